@@ -1,0 +1,219 @@
+//! Analytic classification: domain 1–5 and topology WT1–WT9 from the
+//! surfaces of [`crate::surfaces`] (SPEC §3 tables).
+//!
+//! The tables are stated for `r2 = 1`. This module applies them literally
+//! (inequalities between `d4` and the surface values); where the ordering of
+//! the surfaces changes with `r2`, the geometric engine
+//! ([`crate::topology`]) is the reference and the tests document the
+//! disagreement zones.
+
+use crate::params::Manipulator;
+use crate::surfaces::Surface;
+use serde::Serialize;
+
+/// The workspace topology WT1 … WT9.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, PartialOrd, Ord)]
+pub enum Topology {
+    /// Domain 1: 0 cusps, 0 nodes.
+    WT1,
+    /// Domain 2, `d4 < E1`: 4 cusps, 2 nodes.
+    WT2,
+    /// Domain 2, `E1 < d4 < E2`: 4 cusps, 0 nodes.
+    WT3,
+    /// Domain 2, `d4 > E2`: 4 cusps, 2 nodes.
+    WT4,
+    /// Domain 3, `d4 < E3`: 2 cusps, 1 node.
+    WT5,
+    /// Domain 3, `d4 > E3`: 2 cusps, 3 nodes.
+    WT6,
+    /// Domain 4: 4 cusps, 4 nodes.
+    WT7,
+    /// Domain 5, `d4 < E3`: 0 cusps, 0 nodes.
+    WT8,
+    /// Domain 5, `d4 > E3`: 0 cusps, 2 nodes.
+    WT9,
+}
+
+impl Topology {
+    /// All nine, in order.
+    pub const ALL: [Topology; 9] = [
+        Topology::WT1,
+        Topology::WT2,
+        Topology::WT3,
+        Topology::WT4,
+        Topology::WT5,
+        Topology::WT6,
+        Topology::WT7,
+        Topology::WT8,
+        Topology::WT9,
+    ];
+
+    /// `1 ..= 9`.
+    pub fn index(self) -> usize {
+        self as usize + 1
+    }
+
+    /// `"WT1"` … `"WT9"`.
+    pub fn label(self) -> &'static str {
+        [
+            "WT1", "WT2", "WT3", "WT4", "WT5", "WT6", "WT7", "WT8", "WT9",
+        ][self as usize]
+    }
+
+    /// Parses `"WT1"` … `"WT9"`.
+    pub fn from_label(s: &str) -> Option<Self> {
+        Self::ALL.iter().copied().find(|t| t.label() == s)
+    }
+
+    /// `(cusps, nodes)` as listed in SPEC §3.
+    pub fn cusps_nodes(self) -> (u32, u32) {
+        match self {
+            Topology::WT1 => (0, 0),
+            Topology::WT2 => (4, 2),
+            Topology::WT3 => (4, 0),
+            Topology::WT4 => (4, 2),
+            Topology::WT5 => (2, 1),
+            Topology::WT6 => (2, 3),
+            Topology::WT7 => (4, 4),
+            Topology::WT8 => (0, 0),
+            Topology::WT9 => (0, 2),
+        }
+    }
+
+    /// The cusp domain (1 … 5) the topology belongs to.
+    pub fn domain(self) -> u8 {
+        match self {
+            Topology::WT1 => 1,
+            Topology::WT2 | Topology::WT3 | Topology::WT4 => 2,
+            Topology::WT5 | Topology::WT6 => 3,
+            Topology::WT7 => 4,
+            Topology::WT8 | Topology::WT9 => 5,
+        }
+    }
+}
+
+/// Result of the analytic classification.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Class {
+    /// Cusp domain 1 … 5.
+    pub domain: u8,
+    /// Workspace topology.
+    pub wt: Topology,
+}
+
+/// The cusp domain of `(d3, d4, r2)`.
+///
+/// Boundary conventions (documented, tested): a point exactly on a surface
+/// belongs to the cell above it (`d4 >= C` counts as above); at `d3 = 1`
+/// neither C3 nor C4 exists (both go to infinity), so every `d4 >= C2` is
+/// domain 3.
+pub fn domain(d3: f64, d4: f64, r2: f64) -> u8 {
+    let c1 = Surface::C1.d4(d3, r2).unwrap_or(0.0);
+    let c2 = Surface::C2.d4(d3, r2).unwrap_or(0.0);
+    if d4 < c1 {
+        return 1;
+    }
+    if d4 < c2 {
+        return 2;
+    }
+    if d3 > 1.0 {
+        match Surface::C3.d4(d3, r2) {
+            Some(c3) if d4 >= c3 => 4,
+            _ => 3,
+        }
+    } else if d3 < 1.0 {
+        match Surface::C4.d4(d3, r2) {
+            Some(c4) if d4 >= c4 => 5,
+            _ => 3,
+        }
+    } else {
+        3
+    }
+}
+
+/// Analytic class of a manipulator (SPEC §3 tables, `>=` goes up).
+pub fn classify(man: &Manipulator) -> Class {
+    let (d3, d4, r2) = (man.d3, man.d4, man.r2);
+    let dom = domain(d3, d4, r2);
+    let e = |s: Surface| s.d4(d3, r2).unwrap_or(f64::INFINITY);
+    let wt = match dom {
+        1 => Topology::WT1,
+        2 => {
+            if d4 < e(Surface::E1) {
+                Topology::WT2
+            } else if d4 < e(Surface::E2) {
+                Topology::WT3
+            } else {
+                Topology::WT4
+            }
+        }
+        3 => {
+            if d4 < e(Surface::E3) {
+                Topology::WT5
+            } else {
+                Topology::WT6
+            }
+        }
+        4 => Topology::WT7,
+        _ => {
+            if d4 < e(Surface::E3) {
+                Topology::WT8
+            } else {
+                Topology::WT9
+            }
+        }
+    };
+    Class { domain: dom, wt }
+}
+
+/// Distance in `d4` from the manipulator to the nearest of the seven
+/// surfaces (at the same `d3`, `r2`); used to stay away from boundaries.
+pub fn distance_to_surfaces(man: &Manipulator) -> f64 {
+    Surface::ALL
+        .iter()
+        .filter_map(|s| s.d4(man.d3, man.r2))
+        .map(|v| (v - man.d4).abs())
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reference_points_are_wt3() {
+        for (d3, d4) in [(2.0, 1.5), (3.0, 1.7), (4.5, 2.9)] {
+            let c = classify(&Manipulator::new(d3, d4, 1.0).unwrap());
+            assert_eq!(c.wt, Topology::WT3, "({d3}, {d4})");
+            assert_eq!(c.domain, 2);
+        }
+    }
+
+    #[test]
+    fn d3_equal_one_is_domain_three_above_c2() {
+        let c2 = Surface::C2.d4(1.0, 1.0).unwrap();
+        assert_eq!(domain(1.0, c2 + 10.0, 1.0), 3);
+        assert_eq!(domain(1.0, c2, 1.0), 3);
+        assert_eq!(domain(1.0, c2 - 1e-9, 1.0), 2);
+    }
+
+    #[test]
+    fn on_surface_goes_up() {
+        let c1 = Surface::C1.d4(2.0, 1.0).unwrap();
+        assert_eq!(domain(2.0, c1, 1.0), 2);
+        let e2 = 2.0;
+        let m = Manipulator::new(2.0, e2, 1.0).unwrap();
+        // d4 = d3 exactly: above E2 inside domain 2 → WT4 if still domain 2.
+        if classify(&m).domain == 2 {
+            assert_eq!(classify(&m).wt, Topology::WT4);
+        }
+    }
+
+    #[test]
+    fn labels_round_trip() {
+        for t in Topology::ALL {
+            assert_eq!(Topology::from_label(t.label()), Some(t));
+            assert_eq!(t.index(), t.label()[2..].parse::<usize>().unwrap());
+        }
+    }
+}

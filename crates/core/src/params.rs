@@ -1,0 +1,117 @@
+//! The manipulator parameters `(d3, d4, r2)` with `d2 = 1`.
+
+use crate::error::{finite, Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// Largest length (in units of `d2`) accepted by [`Manipulator::new`].
+///
+/// Beyond it the workspace is dominated by one link and the double-precision
+/// numerics of the quartic are no longer validated.
+pub const MAX_LENGTH: f64 = 1.0e3;
+/// Smallest positive length accepted for `d3` and `d4`.
+pub const MIN_LENGTH: f64 = 1.0e-3;
+
+/// A 3R orthogonal manipulator, lengths normalised by `d2 = 1`.
+///
+/// Modified DH (Khalil–Kleinfinger): `α = (0, −π/2, +π/2)`, `d = (0, 1, d3)`,
+/// `r = (0, r2, 0)`, end point `P = (d4, 0, 0)` in frame 3.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Manipulator {
+    /// Length `d3` (distance between axes 2 and 3), `> 0`.
+    pub d3: f64,
+    /// Length `d4` (distance from axis 3 to the end point), `> 0`.
+    pub d4: f64,
+    /// Offset `r2` along axis 2, `>= 0`.
+    pub r2: f64,
+}
+
+impl Manipulator {
+    /// `d2`, the unit of length.
+    pub const D2: f64 = 1.0;
+
+    /// Validated constructor.
+    ///
+    /// Errors: non-finite values, `d3 <= 0`, `d4 <= 0`, `r2 < 0`, or any length
+    /// outside `[MIN_LENGTH, MAX_LENGTH]` (`r2` may be exactly 0).
+    pub fn new(d3: f64, d4: f64, r2: f64) -> Result<Self> {
+        let d3 = positive("d3", d3)?;
+        let d4 = positive("d4", d4)?;
+        let r2 = finite("r2", r2)?;
+        if r2 < 0.0 {
+            return Err(Error::Negative {
+                name: "r2",
+                value: r2,
+            });
+        }
+        if r2 > MAX_LENGTH {
+            return Err(Error::OutOfRange {
+                name: "r2",
+                value: r2,
+                min: 0.0,
+                max: MAX_LENGTH,
+            });
+        }
+        Ok(Self { d3, d4, r2 })
+    }
+
+    /// Outer radius of the workspace, `ρmax = d4 + sqrt(r2² + (d3 + 1)²)`.
+    pub fn rho_max(&self) -> f64 {
+        self.d4 + (self.r2 * self.r2 + (self.d3 + 1.0).powi(2)).sqrt()
+    }
+}
+
+fn positive(name: &'static str, v: f64) -> Result<f64> {
+    let v = finite(name, v)?;
+    if v <= 0.0 {
+        return Err(Error::NotPositive { name, value: v });
+    }
+    if !(MIN_LENGTH..=MAX_LENGTH).contains(&v) {
+        return Err(Error::OutOfRange {
+            name,
+            value: v,
+            min: MIN_LENGTH,
+            max: MAX_LENGTH,
+        });
+    }
+    Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejects_bad_input() {
+        assert!(matches!(
+            Manipulator::new(f64::NAN, 1.0, 1.0),
+            Err(Error::NotFinite { name: "d3" })
+        ));
+        assert!(matches!(
+            Manipulator::new(1.0, f64::INFINITY, 1.0),
+            Err(Error::NotFinite { name: "d4" })
+        ));
+        assert!(matches!(
+            Manipulator::new(0.0, 1.0, 1.0),
+            Err(Error::NotPositive { name: "d3", .. })
+        ));
+        assert!(matches!(
+            Manipulator::new(1.0, -1.0, 1.0),
+            Err(Error::NotPositive { name: "d4", .. })
+        ));
+        assert!(matches!(
+            Manipulator::new(1.0, 1.0, -0.1),
+            Err(Error::Negative { name: "r2", .. })
+        ));
+        assert!(matches!(
+            Manipulator::new(1e9, 1.0, 1.0),
+            Err(Error::OutOfRange { name: "d3", .. })
+        ));
+        assert!(Manipulator::new(1.0, 1.0, 0.0).is_ok());
+    }
+
+    #[test]
+    fn rho_max_formula() {
+        let m = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        assert!((m.rho_max() - (1.5 + 10f64.sqrt())).abs() < 1e-15);
+    }
+}

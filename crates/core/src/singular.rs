@@ -1,0 +1,315 @@
+//! Singular curves in joint space and their images in the workspace section.
+//!
+//! The bracket factor of `det J` is linear in `(s3, c3)`:
+//! `g = s3·(1 + d3·c2) − r2·c2·c3`, so for every θ2 it vanishes at exactly two
+//! values of θ3, half a turn apart:
+//!
+//! ```text
+//! S1: θ3 = f(θ2) = atan2(r2·c2, 1 + d3·c2)      S2: θ3 = f(θ2) + π
+//! f'(θ2) = −r2·s2 / ((1 + d3·c2)² + r2²·c2²)
+//! ```
+//!
+//! For `r2 > 0` both branches are smooth closed curves on the torus, graphs
+//! over θ2, and never meet. When `d3 <= d4` the first factor `m = d3 + d4·c3`
+//! adds the two lines `θ3 = ±β`, `β = acos(−d3/d4)` (one line `θ3 = π` when
+//! `d3 = d4`); they map to single points of the section, on `z = 0`.
+//!
+//! The images WS1 (of S1) and WS2 (of S2) are `γ_b(θ2) = (ρ, z)(θ2, f_b(θ2))`.
+//! Their velocity is `γ' = D·(1, f')` with `D = ∂(ρ, z)/∂(θ2, θ3)`; it vanishes
+//! exactly at the cusps.
+
+use crate::kinematics::planar;
+use crate::params::Manipulator;
+use std::f64::consts::PI;
+
+/// Which bracket branch: `S1` (`b = 0`) or `S2` (`b = 1`).
+pub type Branch = usize;
+
+/// `r2` used by the geometric engine: the parametrisation above needs
+/// `r2 > 0`; `r2 = 0` is evaluated as the limit `r2 → 0⁺` at this value.
+pub const R2_FLOOR: f64 = 1.0e-7;
+
+/// The manipulator as seen by the geometric engine (`r2 >= R2_FLOOR`).
+pub fn engine_manipulator(man: &Manipulator) -> Manipulator {
+    Manipulator {
+        r2: man.r2.max(R2_FLOOR),
+        ..*man
+    }
+}
+
+/// θ3 on branch `b` at θ2 (not wrapped).
+pub fn theta3_on(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
+    let c2 = theta2.cos();
+    (man.r2 * c2).atan2(1.0 + man.d3 * c2) + if b == 1 { PI } else { 0.0 }
+}
+
+/// `f'(θ2)`, the same for both branches.
+pub fn dtheta3(man: &Manipulator, theta2: f64) -> f64 {
+    let (s2, c2) = theta2.sin_cos();
+    let u = 1.0 + man.d3 * c2;
+    let v = man.r2 * c2;
+    -man.r2 * s2 / (u * u + v * v)
+}
+
+/// Image point `(ρ, z)` of branch `b` at θ2.
+pub fn image(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 2] {
+    let p = planar(man, theta2, theta3_on(man, b, theta2));
+    [p.rho(), p.z]
+}
+
+/// Image velocity `(dρ/dθ2, dz/dθ2)` along branch `b` at θ2.
+pub fn image_velocity(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 2] {
+    let t3 = theta3_on(man, b, theta2);
+    let (s2, c2) = theta2.sin_cos();
+    let (s3, c3) = t3.sin_cos();
+    let d4 = man.d4;
+    let m = man.d3 + d4 * c3;
+    let xx = 1.0 + c2 * m;
+    let yy = man.r2 + d4 * s3;
+    let fp = dtheta3(man, theta2);
+    // R = ρ²/2
+    let r_t2 = -xx * s2 * m;
+    let r_t3 = -xx * c2 * d4 * s3 + yy * d4 * c3;
+    let z_t2 = -c2 * m;
+    let z_t3 = s2 * d4 * s3;
+    let rho = xx.hypot(yy).max(1e-300);
+    [(r_t2 + r_t3 * fp) / rho, z_t2 + z_t3 * fp]
+}
+
+/// `β = acos(−d3/d4)` when `d3 <= d4`: the m = 0 lines are `θ3 = ±β`.
+pub fn axis2_angle(man: &Manipulator) -> Option<f64> {
+    if man.d3 <= man.d4 {
+        Some((-man.d3 / man.d4).clamp(-1.0, 1.0).acos())
+    } else {
+        None
+    }
+}
+
+/// The angles θ3 of the m = 0 lines: `[β, −β]`, `[π]` when `d3 = d4`, or none.
+pub fn axis2_lines(man: &Manipulator) -> Vec<f64> {
+    match axis2_angle(man) {
+        None => vec![],
+        Some(b) if (PI - b).abs() < 1e-12 => vec![PI],
+        Some(b) => vec![b, -b],
+    }
+}
+
+/// θ2 values where branches S1 ∪ S2 cross the line `θ3 = β`, with the branch.
+///
+/// From `tan β = r2·c2/(1 + d3·c2)`: `c2 = sin β/(r2·cos β − d3·sin β)`.
+pub fn crossings_with_line(man: &Manipulator, beta: f64) -> Vec<(Branch, f64)> {
+    let (sb, cb) = beta.sin_cos();
+    let den = man.r2 * cb - man.d3 * sb;
+    let mut out = Vec::new();
+    if den == 0.0 {
+        return out;
+    }
+    let c2 = sb / den;
+    if c2.abs() > 1.0 {
+        return out;
+    }
+    let a = c2.acos();
+    for t2 in [a, -a] {
+        if out
+            .iter()
+            .any(|&(_, o): &(Branch, f64)| (o - t2).abs() < 1e-15)
+        {
+            continue;
+        }
+        for b in 0..2 {
+            let t3 = theta3_on(man, b, t2);
+            if crate::ik::angle_dist(t3, beta) < 1e-9 {
+                out.push((b, t2));
+            }
+        }
+    }
+    out
+}
+
+/// A sampled branch: parameter values and their image points, θ2 increasing
+/// over `[−π, π]` (first and last points coincide: closed curve).
+#[derive(Debug, Clone)]
+pub struct SampledBranch {
+    /// Branch index (0 = S1, 1 = S2).
+    pub branch: Branch,
+    /// θ2 samples, increasing from −π to π.
+    pub theta2: Vec<f64>,
+    /// Image points `(ρ, z)`.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// Samples branch `b` adaptively: starts from `n0` uniform θ2 values and
+/// bisects intervals whose image chord is long or turns sharply (near cusps),
+/// up to `max_points`.
+pub fn sample_branch(man: &Manipulator, b: Branch, n0: usize, max_points: usize) -> SampledBranch {
+    let n0 = n0.max(8);
+    let mut t: Vec<f64> = (0..=n0)
+        .map(|i| -PI + 2.0 * PI * i as f64 / n0 as f64)
+        .collect();
+    let scale = man.rho_max();
+    let max_chord = 0.02 * scale;
+    for _pass in 0..6 {
+        if t.len() >= max_points {
+            break;
+        }
+        let pts: Vec<[f64; 2]> = t.iter().map(|&x| image(man, b, x)).collect();
+        let mut next = Vec::with_capacity(t.len() * 2);
+        let mut added = 0;
+        for i in 0..t.len() - 1 {
+            next.push(t[i]);
+            let p0 = pts[i];
+            let p1 = pts[i + 1];
+            let chord = (p1[0] - p0[0]).hypot(p1[1] - p0[1]);
+            let mut split = chord > max_chord;
+            if !split && i + 2 < t.len() {
+                let p2 = pts[i + 2];
+                let (ax, az) = (p1[0] - p0[0], p1[1] - p0[1]);
+                let (bx, bz) = (p2[0] - p1[0], p2[1] - p1[1]);
+                let cross = ax * bz - az * bx;
+                let dot = ax * bx + az * bz;
+                let turn = cross.atan2(dot).abs();
+                split = turn > 0.15 && chord > 1e-4 * scale;
+            }
+            if split && t.len() + added < max_points {
+                next.push(0.5 * (t[i] + t[i + 1]));
+                added += 1;
+            }
+        }
+        next.push(*t.last().unwrap());
+        t = next;
+        if added == 0 {
+            break;
+        }
+    }
+    let points = t.iter().map(|&x| image(man, b, x)).collect();
+    SampledBranch {
+        branch: b,
+        theta2: t,
+        points,
+    }
+}
+
+/// Joint-space polylines of a branch, θ3 wrapped to `[−π, π)`, split where
+/// the wrap jumps; each piece is extended just past the seam so that drawing
+/// clipped to the torus square shows no gap.
+pub fn joint_polylines(man: &Manipulator, b: Branch, n: usize) -> Vec<Vec<[f64; 2]>> {
+    let n = n.max(4);
+    let mut out = Vec::new();
+    let mut cur: Vec<[f64; 2]> = Vec::new();
+    for i in 0..=n {
+        let t2 = -PI + 2.0 * PI * i as f64 / n as f64;
+        let t3 = crate::ik::wrap(theta3_on(man, b, t2));
+        if let Some(&[p2, p3]) = cur.last() {
+            if (t3 - p3).abs() > PI {
+                let shift = if t3 > p3 { -2.0 * PI } else { 2.0 * PI };
+                cur.push([t2, t3 + shift]);
+                out.push(std::mem::take(&mut cur));
+                cur.push([p2, p3 - shift]);
+            }
+        }
+        cur.push([t2, t3]);
+    }
+    if cur.len() > 1 {
+        out.push(cur);
+    }
+    out
+}
+
+/// Bisection/Illinois root of a continuous function on `[a, b]` with
+/// `fa·fb <= 0`.
+pub(crate) fn bracket_root(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    let mut fa = f(a);
+    let mut fb = f(b);
+    if fa == 0.0 {
+        return a;
+    }
+    if fb == 0.0 {
+        return b;
+    }
+    let mut side = 0i8;
+    for _ in 0..100 {
+        let c = if (fb - fa).abs() > 0.0 {
+            (a * fb - b * fa) / (fb - fa)
+        } else {
+            0.5 * (a + b)
+        };
+        let c = if c <= a.min(b) || c >= a.max(b) {
+            0.5 * (a + b)
+        } else {
+            c
+        };
+        let fc = f(c);
+        if fc == 0.0 || (b - a).abs() < 1e-15 * (1.0 + a.abs()) {
+            return c;
+        }
+        if fc.signum() == fb.signum() {
+            b = c;
+            fb = fc;
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            a = c;
+            fa = fc;
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+        if (b - a).abs() < 4e-16 * (1.0 + a.abs().max(b.abs())) {
+            break;
+        }
+    }
+    0.5 * (a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::{bracket, det_j};
+
+    #[test]
+    fn branches_zero_the_bracket() {
+        for (d3, d4, r2) in [(2.0, 1.5, 1.0), (0.5, 2.0, 0.3), (3.0, 4.0, 2.5)] {
+            let man = Manipulator::new(d3, d4, r2).unwrap();
+            for i in 0..100 {
+                let t2 = -3.1 + 0.062 * i as f64;
+                for b in 0..2 {
+                    let t3 = theta3_on(&man, b, t2);
+                    assert!(bracket(&man, t2, t3).abs() < 1e-12);
+                    assert!(det_j(&man, t2, t3).abs() < 1e-10);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn derivative_and_velocity_match_finite_differences() {
+        let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let h = 1e-6;
+        for i in 0..40 {
+            let t2 = -3.0 + 0.15 * i as f64;
+            let fd = (theta3_on(&man, 0, t2 + h) - theta3_on(&man, 0, t2 - h)) / (2.0 * h);
+            assert!((fd - dtheta3(&man, t2)).abs() < 1e-7);
+            for b in 0..2 {
+                let v = image_velocity(&man, b, t2);
+                let p1 = image(&man, b, t2 + h);
+                let p0 = image(&man, b, t2 - h);
+                assert!((v[0] - (p1[0] - p0[0]) / (2.0 * h)).abs() < 1e-6);
+                assert!((v[1] - (p1[1] - p0[1]) / (2.0 * h)).abs() < 1e-6);
+            }
+        }
+    }
+
+    #[test]
+    fn line_crossings_are_on_both_curves() {
+        let man = Manipulator::new(1.0, 2.0, 0.5).unwrap();
+        for beta in axis2_lines(&man) {
+            for (b, t2) in crossings_with_line(&man, beta) {
+                assert!(crate::ik::angle_dist(theta3_on(&man, b, t2), beta) < 1e-9);
+                assert!(crate::kinematics::axis2_factor(&man, beta).abs() < 1e-12);
+            }
+        }
+    }
+}
