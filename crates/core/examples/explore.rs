@@ -44,3 +44,5 @@ fn main() {
         3.0 * i[5] / rm.powi(3)
     );
 }
+#[allow(dead_code)]
+fn unused() {}

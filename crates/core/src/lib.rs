@@ -20,8 +20,10 @@
 
 pub mod aspects;
 pub mod classify;
+pub mod eigen;
 pub mod error;
 pub mod ik;
+pub mod indices;
 pub mod kinematics;
 pub mod params;
 pub mod regions;
