@@ -110,7 +110,7 @@ fn quartic_roots(p: [f64; 4]) -> [Cx; 4] {
     let bound = 1.0 + p.iter().fold(0.0f64, |m, c| m.max(c.abs()));
     let seed = Cx(0.4, 0.9);
     let mut z = [Cx(1.0, 0.0); 4];
-    let mut w = Cx(bound.min(10.0).max(0.5), 0.0);
+    let mut w = Cx(bound.clamp(0.5, 10.0), 0.0);
     for zi in z.iter_mut() {
         w = w.mul(seed);
         *zi = w;

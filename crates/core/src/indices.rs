@@ -124,15 +124,16 @@ pub fn kinv_max(man: &Manipulator, n: usize) -> (f64, [f64; 2]) {
 }
 
 fn compass(man: &Manipulator, mut v: f64, mut p: [f64; 2], mut step: f64) -> (f64, [f64; 2]) {
+    const H: f64 = std::f64::consts::FRAC_1_SQRT_2;
     let dirs = [
         [1.0, 0.0],
         [-1.0, 0.0],
         [0.0, 1.0],
         [0.0, -1.0],
-        [0.7071, 0.7071],
-        [-0.7071, 0.7071],
-        [0.7071, -0.7071],
-        [-0.7071, -0.7071],
+        [H, H],
+        [-H, H],
+        [H, -H],
+        [-H, -H],
     ];
     let mut iter = 0;
     while step > 1e-9 && iter < 2000 {

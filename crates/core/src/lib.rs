@@ -25,6 +25,7 @@ pub mod error;
 pub mod ik;
 pub mod indices;
 pub mod kinematics;
+pub mod maps;
 pub mod params;
 pub mod regions;
 pub mod singular;

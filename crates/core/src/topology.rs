@@ -165,7 +165,7 @@ impl Analysis {
 
 fn find_cusps(man: &Manipulator, zcrit: &[Vec<f64>; 2]) -> Vec<Cusp> {
     let mut out: Vec<Cusp> = Vec::new();
-    for b in 0..2 {
+    for (b, zc) in zcrit.iter().enumerate() {
         let n = CRITICAL_SAMPLES;
         let vmax = (0..n)
             .map(|i| {
@@ -174,7 +174,7 @@ fn find_cusps(man: &Manipulator, zcrit: &[Vec<f64>; 2]) -> Vec<Cusp> {
             })
             .fold(0.0f64, f64::max)
             .max(1e-300);
-        let mut cands: Vec<f64> = zcrit[b]
+        let mut cands: Vec<f64> = zc
             .iter()
             .copied()
             .filter(|&t| image_velocity(man, b, t)[0].abs() < 1e-6 * vmax)

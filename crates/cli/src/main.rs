@@ -1,0 +1,95 @@
+//! `ortho3r`: the command-line face of ortho3r-core (SPEC §5).
+//!
+//! Errors go to stderr with exit status 2, never a panic trace.
+
+mod batch;
+mod commands;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "ortho3r",
+    version,
+    about = "3R orthogonal manipulators: classification, inverse kinematics, performance indices"
+)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Analytic class and computed geometry of a manipulator.
+    Classify {
+        /// d3, d4, r2 (lengths in units of d2).
+        #[arg(allow_negative_numbers = true, num_args = 0..=3)]
+        params: Vec<String>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+        /// Batch mode: rows `d3,d4,r2` from FILE or `-` (stdin).
+        #[arg(long, value_name = "FILE")]
+        csv: Option<String>,
+    },
+    /// Performance indices: K⁻¹ mean/max and workspace proportions.
+    Indices {
+        /// d3, d4, r2.
+        #[arg(allow_negative_numbers = true, num_args = 0..=3)]
+        params: Vec<String>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+        /// Batch mode: rows `d3,d4,r2`.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<String>,
+    },
+    /// Every inverse-kinematic solution of a point.
+    Ik {
+        /// d3, d4, r2, x, y, z.
+        #[arg(allow_negative_numbers = true, num_args = 0..=6)]
+        params: Vec<String>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+        /// Batch mode: rows `d3,d4,r2,x,y,z`.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<String>,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    let res = match cli.cmd {
+        Cmd::Classify { params, json, csv } => match csv {
+            Some(f) => batch::run(&f, batch::Kind::Classify),
+            None => commands::classify(&params, json),
+        },
+        Cmd::Indices { params, json, csv } => match csv {
+            Some(f) => batch::run(&f, batch::Kind::Indices),
+            None => commands::indices(&params, json),
+        },
+        Cmd::Ik { params, json, csv } => match csv {
+            Some(f) => batch::run(&f, batch::Kind::Ik),
+            None => commands::ik(&params, json),
+        },
+    };
+    match res {
+        Ok(out) => {
+            print!("{out}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("ortho3r: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,84 @@
+//! Maps over the `(d3, d4)` parameter plane for a fixed `r2`.
+
+use crate::classify::{classify, Topology};
+use crate::error::{Error, Result};
+use crate::params::Manipulator;
+use serde::Serialize;
+
+/// A rectangular window of the `(d3, d4)` plane sampled on a `w × h` grid.
+///
+/// Pixel `(i, j)` (column `i` from the left, row `j` from the top) is the
+/// centre `d3 = d3_min + (i + ½)·Δ3`, `d4 = d4_max − (j + ½)·Δ4`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Grid {
+    /// Smallest d3.
+    pub d3_min: f64,
+    /// Largest d3.
+    pub d3_max: f64,
+    /// Smallest d4.
+    pub d4_min: f64,
+    /// Largest d4.
+    pub d4_max: f64,
+    /// Columns.
+    pub w: usize,
+    /// Rows.
+    pub h: usize,
+}
+
+impl Grid {
+    /// Validated constructor (finite, increasing bounds, 1 ≤ w, h ≤ 8192).
+    pub fn new(d3: (f64, f64), d4: (f64, f64), w: usize, h: usize) -> Result<Grid> {
+        let ok = [d3.0, d3.1, d4.0, d4.1].iter().all(|v| v.is_finite());
+        if !ok || d3.1 <= d3.0 || d4.1 <= d4.0 {
+            return Err(Error::InvalidGrid(
+                "bounds must be finite and increasing".into(),
+            ));
+        }
+        if w == 0 || h == 0 || w > 8192 || h > 8192 {
+            return Err(Error::InvalidGrid(format!("size {w}x{h} outside 1..=8192")));
+        }
+        Ok(Grid {
+            d3_min: d3.0,
+            d3_max: d3.1,
+            d4_min: d4.0,
+            d4_max: d4.1,
+            w,
+            h,
+        })
+    }
+
+    /// `(d3, d4)` at the centre of pixel `(i, j)`.
+    pub fn at(&self, i: usize, j: usize) -> (f64, f64) {
+        let d3 = self.d3_min + (i as f64 + 0.5) * (self.d3_max - self.d3_min) / self.w as f64;
+        let d4 = self.d4_max - (j as f64 + 0.5) * (self.d4_max - self.d4_min) / self.h as f64;
+        (d3, d4)
+    }
+}
+
+/// Topology of every pixel of `grid` for `r2`, row-major from the top-left:
+/// `Some(WT)` or `None` where the parameters are not a valid manipulator.
+pub fn classification_map(grid: &Grid, r2: f64) -> Vec<Option<Topology>> {
+    let mut out = Vec::with_capacity(grid.w * grid.h);
+    for j in 0..grid.h {
+        for i in 0..grid.w {
+            let (d3, d4) = grid.at(i, j);
+            out.push(Manipulator::new(d3, d4, r2).ok().map(|m| classify(&m).wt));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn map_contains_the_reference_point() {
+        let g = Grid::new((0.0, 5.0), (0.0, 5.0), 100, 100).unwrap();
+        let m = classification_map(&g, 1.0);
+        // pixel of (2, 1.5): i = 2/0.05 − 0.5 ≈ 39.5, j = (5 − 1.5)/0.05 − 0.5 ≈ 69.5
+        assert_eq!(m[69 * 100 + 40], Some(Topology::WT3));
+        assert!(Grid::new((1.0, 0.0), (0.0, 1.0), 10, 10).is_err());
+        assert!(Grid::new((0.0, 1.0), (0.0, 1.0), 0, 10).is_err());
+    }
+}

@@ -1,0 +1,75 @@
+//! The URL hash `#d3=2&d4=1.5&r2=1` ↔ a manipulator.
+
+use ortho3r_core::Manipulator;
+
+/// The manipulator shown when the hash is missing or rejected.
+pub const DEFAULT: (f64, f64, f64) = (2.0, 1.5, 1.0);
+
+/// Parses a hash (with or without the leading `#`). Every key must be
+/// present and a valid number; the triple must be a valid manipulator.
+pub fn parse(hash: &str) -> Result<Manipulator, String> {
+    let body = hash.trim_start_matches('#');
+    let (mut d3, mut d4, mut r2) = (None, None, None);
+    for part in body.split('&').filter(|p| !p.is_empty()) {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        let slot = match k {
+            "d3" => &mut d3,
+            "d4" => &mut d4,
+            "r2" => &mut r2,
+            _ => continue,
+        };
+        let v: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("{k} = \"{v}\" is not a number"))?;
+        *slot = Some(v);
+    }
+    let need = |name: &str, v: Option<f64>| v.ok_or_else(|| format!("missing {name} in the URL"));
+    let man = Manipulator::new(need("d3", d3)?, need("d4", d4)?, need("r2", r2)?)
+        .map_err(|e| e.to_string())?;
+    Ok(man)
+}
+
+/// Formats the hash of a manipulator (shortest round-trip decimals).
+pub fn format(man: &Manipulator) -> String {
+    format!(
+        "#d3={}&d4={}&r2={}",
+        trim(man.d3),
+        trim(man.d4),
+        trim(man.r2)
+    )
+}
+
+fn trim(v: f64) -> String {
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s.is_empty() || s == "-" {
+        "0".into()
+    } else {
+        s.into()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip() {
+        let m = parse("#d3=2&d4=1.5&r2=1").unwrap();
+        assert_eq!((m.d3, m.d4, m.r2), (2.0, 1.5, 1.0));
+        assert_eq!(format(&m), "#d3=2&d4=1.5&r2=1");
+    }
+
+    #[test]
+    fn rejects_bad_hashes() {
+        assert!(parse("#d3=abc&d4=1&r2=1")
+            .unwrap_err()
+            .contains("not a number"));
+        assert!(parse("#d3=1&d4=-1&r2=1").unwrap_err().contains("d4"));
+        assert!(parse("#d3=1&r2=1").unwrap_err().contains("missing d4"));
+        assert!(parse("").is_err());
+        assert!(parse("#d3=1e300&d4=1&r2=1").is_err());
+        assert!(parse("#d3=NaN&d4=1&r2=1").is_err());
+    }
+}

@@ -1,0 +1,96 @@
+//! Panel `#joint-space`: S1, S2 and the m = 0 lines on the (θ2, θ3) torus,
+//! degrees at this edge, radians in the core.
+
+use crate::canvas::{blit, clear, image_data, raster};
+use crate::palette::SIGNS;
+use crate::plot::pe;
+use crate::view::View;
+use ortho3r_core::kinematics::{axis2_factor, bracket};
+use ortho3r_core::singular::{axis2_lines, joint_polylines};
+use ortho3r_core::Manipulator;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::HtmlCanvasElement;
+
+/// Draws the torus of `man`; `max_at` is the configuration of max K⁻¹
+/// (radians), `marks` are IK solutions to show (radians).
+pub fn draw(
+    canvas: &HtmlCanvasElement,
+    man: &Manipulator,
+    max_at: [f64; 2],
+    marks: &[[f64; 2]],
+) -> Result<View, String> {
+    clear(canvas)?;
+    let r = (-180.0, 180.0);
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas backend")?;
+    let root = backend.into_drawing_area();
+    let mut chart = ChartBuilder::on(&root)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(44)
+        .build_cartesian_2d(r.0..r.1, r.0..r.1)
+        .map_err(pe)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("θ2 (deg)")
+        .y_desc("θ3 (deg)")
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(pe)?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let view = View {
+        x: r,
+        y: r,
+        px: (xr.start, xr.end),
+        py: (yr.start, yr.end),
+    };
+    let (w, h) = view.size();
+    let buf = raster(w, h, |i, j| {
+        let t2 = (r.0 + (i as f64 + 0.5) * 360.0 / w as f64).to_radians();
+        let t3 = (r.1 - (j as f64 + 0.5) * 360.0 / h as f64).to_radians();
+        let s = (axis2_factor(man, t3) > 0.0) as usize * 2 + (bracket(man, t2, t3) > 0.0) as usize;
+        SIGNS[s]
+    });
+    blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
+    let colors = [RGBColor(200, 30, 30), RGBColor(20, 60, 160)];
+    for (b, color) in colors.iter().enumerate() {
+        for line in joint_polylines(man, b, 720) {
+            let pts: Vec<(f64, f64)> = line
+                .iter()
+                .map(|p| (p[0].to_degrees(), p[1].to_degrees().clamp(-180.0, 180.0)))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                .map_err(pe)?;
+        }
+    }
+    for l in axis2_lines(man) {
+        let d = l.to_degrees();
+        let d = if d > 179.999 { 180.0 } else { d };
+        chart
+            .draw_series(LineSeries::new(
+                [(-180.0, d), (180.0, d)],
+                ShapeStyle::from(&RGBColor(0, 130, 0)).stroke_width(2),
+            ))
+            .map_err(pe)?;
+    }
+    chart
+        .draw_series([Circle::new(
+            (max_at[0].to_degrees(), max_at[1].to_degrees()),
+            6,
+            ShapeStyle::from(&BLACK).stroke_width(2),
+        )])
+        .map_err(pe)?;
+    chart
+        .draw_series(marks.iter().map(|m| {
+            Cross::new(
+                (m[0].to_degrees(), m[1].to_degrees()),
+                6,
+                ShapeStyle::from(&BLACK).stroke_width(2),
+            )
+        }))
+        .map_err(pe)?;
+    root.present().map_err(pe)?;
+    Ok(view)
+}

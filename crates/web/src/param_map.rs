@@ -1,0 +1,142 @@
+//! Panel `#param-map`: the (d3, d4) plane for the current r2, coloured by
+//! topology, with the seven classification curves.
+
+use crate::canvas::{blit, clear, image_data, raster};
+use crate::palette::{light, WT};
+use crate::plot::{clip_polyline, pe};
+use crate::view::View;
+use ortho3r_core::maps::{classification_map, Grid};
+use ortho3r_core::surfaces::Surface;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::{HtmlCanvasElement, ImageData};
+
+/// The visible window of the parameter plane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    /// d3 range.
+    pub d3: (f64, f64),
+    /// d4 range.
+    pub d4: (f64, f64),
+}
+
+impl Window {
+    /// The default window `[0, 5] × [0, 5]`.
+    pub const DEFAULT: Window = Window {
+        d3: (0.0, 5.0),
+        d4: (0.0, 5.0),
+    };
+
+    /// Zooms by `factor` (< 1 zooms in) about `(cx, cy)`.
+    pub fn zoom(&self, cx: f64, cy: f64, factor: f64) -> Window {
+        let f = factor.clamp(0.1, 10.0);
+        let sc = |(a, b): (f64, f64), c: f64| (c - (c - a) * f, c + (b - c) * f);
+        let w = Window {
+            d3: sc(self.d3, cx),
+            d4: sc(self.d4, cy),
+        };
+        let span = w.d3.1 - w.d3.0;
+        if !(0.01..=100.0).contains(&span) {
+            *self
+        } else {
+            w
+        }
+    }
+}
+
+/// Cached classification raster (recomputed only when r2, the window or
+/// the canvas size change).
+pub struct Cache {
+    key: (f64, Window, usize, usize),
+    image: ImageData,
+}
+
+/// Draws the panel; returns the pixel↔value transform of its plot area.
+pub fn draw(
+    canvas: &HtmlCanvasElement,
+    r2: f64,
+    win: Window,
+    selected: (f64, f64),
+    cache: &mut Option<Cache>,
+) -> Result<View, String> {
+    clear(canvas)?;
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas backend")?;
+    let root = backend.into_drawing_area();
+    let mut chart = ChartBuilder::on(&root)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(44)
+        .build_cartesian_2d(win.d3.0..win.d3.1, win.d4.0..win.d4.1)
+        .map_err(pe)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("d3 / d2")
+        .y_desc("d4 / d2")
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(pe)?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let view = View {
+        x: win.d3,
+        y: win.d4,
+        px: (xr.start, xr.end),
+        py: (yr.start, yr.end),
+    };
+    let (w, h) = view.size();
+    let key = (r2, win, w, h);
+    if cache.as_ref().map(|c| c.key) != Some(key) {
+        let grid = Grid::new(win.d3, win.d4, w, h).map_err(|e| e.to_string())?;
+        let classes = classification_map(&grid, r2);
+        let buf = raster(w, h, |i, j| match classes[j * w + i] {
+            Some(t) => light(WT[t.index() - 1], 0.35),
+            None => (255, 255, 255),
+        });
+        *cache = Some(Cache {
+            key,
+            image: image_data(&buf, w, h)?,
+        });
+    }
+    if let Some(c) = cache.as_ref() {
+        blit(canvas, &c.image, view.px.0, view.py.0)?;
+    }
+    for s in Surface::ALL {
+        let color = if s.is_cusp() {
+            RGBColor(0, 0, 0)
+        } else {
+            RGBColor(90, 90, 90)
+        };
+        for line in s.sample(r2, win.d3.0.max(1e-4), win.d3.1, 400) {
+            for piece in clip_polyline(&line, win.d3, win.d4) {
+                let style = ShapeStyle {
+                    color: color.to_rgba(),
+                    filled: false,
+                    stroke_width: if s.is_cusp() { 2 } else { 1 },
+                };
+                chart
+                    .draw_series(LineSeries::new(piece.iter().copied(), style))
+                    .map_err(pe)?;
+                if let Some(&(x, y)) = piece.last() {
+                    chart
+                        .draw_series(std::iter::once(Text::new(
+                            s.label(),
+                            (x, y),
+                            ("sans-serif", 13).into_font().color(&color),
+                        )))
+                        .map_err(pe)?;
+                }
+            }
+        }
+    }
+    let (x, y) = selected;
+    if x >= win.d3.0 && x <= win.d3.1 && y >= win.d4.0 && y <= win.d4.1 {
+        chart
+            .draw_series([
+                Circle::new((x, y), 7, ShapeStyle::from(&WHITE).filled()),
+                Circle::new((x, y), 7, ShapeStyle::from(&BLACK).stroke_width(2)),
+            ])
+            .map_err(pe)?;
+    }
+    root.present().map_err(pe)?;
+    Ok(view)
+}

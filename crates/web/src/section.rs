@@ -1,0 +1,106 @@
+//! Panel `#section`: the (ρ, z) half-section with WS1, WS2, cusps, nodes and
+//! regions shaded by their number of inverse solutions.
+
+use crate::canvas::{blit, clear, image_data, raster};
+use crate::palette::count_fill;
+use crate::plot::{clip_polyline, pe};
+use crate::view::View;
+use ortho3r_core::topology::Analysis;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::HtmlCanvasElement;
+
+/// Draws the section of `a`; `picked` is a clicked section point.
+pub fn draw(
+    canvas: &HtmlCanvasElement,
+    a: &Analysis,
+    picked: Option<(f64, f64)>,
+) -> Result<View, String> {
+    clear(canvas)?;
+    let rm = a.manipulator.rho_max();
+    let (x, y) = ((0.0, 1.08 * rm), (-1.08 * rm, 1.08 * rm));
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas backend")?;
+    let root = backend.into_drawing_area();
+    let mut chart = ChartBuilder::on(&root)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(44)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(pe)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("ρ / d2")
+        .y_desc("z / d2")
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(pe)?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let view = View {
+        x,
+        y,
+        px: (xr.start, xr.end),
+        py: (yr.start, yr.end),
+    };
+    let (w, h) = view.size();
+    let mut rows: Vec<Vec<(f64, f64, usize)>> = Vec::with_capacity(h);
+    for j in 0..h {
+        let z = y.1 - (j as f64 + 0.5) * (y.1 - y.0) / h as f64;
+        rows.push(a.sweep.intervals_at(z));
+    }
+    let buf = raster(w, h, |i, j| {
+        let rho = x.0 + (i as f64 + 0.5) * (x.1 - x.0) / w as f64;
+        let c = rows[j]
+            .iter()
+            .find(|(l, r, _)| rho >= *l && rho < *r)
+            .map(|t| t.2)
+            .unwrap_or(0);
+        count_fill(c)
+    });
+    blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
+    // ρmax circle
+    let circle: Vec<[f64; 2]> = (0..=180)
+        .map(|k| {
+            let t = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / 180.0;
+            [rm * t.cos(), rm * t.sin()]
+        })
+        .collect();
+    for piece in clip_polyline(&circle, x, y) {
+        chart
+            .draw_series(LineSeries::new(piece, RGBColor(150, 150, 150)))
+            .map_err(pe)?;
+    }
+    let colors = [RGBColor(200, 30, 30), RGBColor(20, 60, 160)];
+    for (b, c) in a.curves.iter().enumerate() {
+        for piece in clip_polyline(&c.points, x, y) {
+            chart
+                .draw_series(LineSeries::new(piece, colors[b].stroke_width(2)))
+                .map_err(pe)?;
+        }
+    }
+    chart
+        .draw_series(a.cusps.iter().map(|c| {
+            TriangleMarker::new(
+                (c.point[0], c.point[1]),
+                6,
+                ShapeStyle::from(&BLACK).filled(),
+            )
+        }))
+        .map_err(pe)?;
+    chart
+        .draw_series(a.nodes.iter().map(|n| {
+            Circle::new(
+                (n.point[0], n.point[1]),
+                5,
+                ShapeStyle::from(&RGBColor(230, 120, 0)).filled(),
+            )
+        }))
+        .map_err(pe)?;
+    if let Some(p) = picked {
+        chart
+            .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])
+            .map_err(pe)?;
+    }
+    root.present().map_err(pe)?;
+    Ok(view)
+}

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# ortho3r developer entry point: one script, three verbs.
+#
+#   scripts/ortho3r.sh serve   install what is missing, build the page, serve it
+#   scripts/ortho3r.sh test    install what is missing, run every test
+#   scripts/ortho3r.sh setup   only install what is missing
+#
+# Everything is idempotent and fast when already installed. Tools that would
+# download binaries on their own (trunk's wasm-bindgen / wasm-opt, playwright's
+# browsers) are pointed at what this script installs; wasm-opt is disabled in
+# index.html (Debian's wasm-opt 108 breaks externref tables).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+export PATH="$HOME/.cargo/bin:$PATH"
+TRUNK_VERSION="0.21.14"
+log() { printf '\033[1m[ortho3r]\033[0m %s\n' "$*" >&2; }
+
+wasm_bindgen_version() {
+  # The CLI must match the library version pinned in Cargo.lock exactly.
+  awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock
+}
+
+setup() {
+  if ! rustup target list --installed 2>/dev/null | grep -q '^wasm32-unknown-unknown$'; then
+    log "adding the wasm32-unknown-unknown target"
+    rustup target add wasm32-unknown-unknown
+  fi
+  local wbg; wbg="$(wasm_bindgen_version)"
+  if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$wbg" ]; then
+    log "installing wasm-bindgen-cli $wbg (once, ~8 min)"
+    # no --locked: its lock file names a crate version the registry no longer serves
+    CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+      cargo install --force wasm-bindgen-cli@"$wbg"
+  fi
+  if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; then
+    log "installing trunk $TRUNK_VERSION (once, ~8 min)"
+    CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+      cargo install --locked --force trunk@"$TRUNK_VERSION"
+  fi
+  if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
+    log "installing chromium and chromium-driver from Debian"
+    local sudo=""; [ "$(id -u)" = 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium chromium-driver >/dev/null
+  fi
+  if [ ! -d tests/e2e/node_modules/playwright-core ]; then
+    log "installing playwright-core (npm; the browser is Debian's chromium)"
+    (cd tests/e2e && npm ci --no-audit --no-fund --silent)
+  fi
+  # trunk builds offline: make sure every crate is in the local registry.
+  cargo fetch --locked -q
+  export TRUNK_TOOLS_WASM_BINDGEN="$wbg"
+}
+
+build_page() {
+  log "building the page (trunk, release)"
+  trunk build --release
+}
+
+serve() {
+  setup
+  build_page
+  local addr="${ORTHO3R_ADDR:-127.0.0.1}" port="${ORTHO3R_PORT:-8080}"
+  log "serving at http://$addr:$port/#d3=2&d4=1.5&r2=1"
+  exec trunk serve --release --address "$addr" --port "$port"
+}
+
+run_tests() {
+  setup
+  local t0=$SECONDS
+  log "cargo fmt --check"
+  cargo fmt --all -- --check
+  log "cargo clippy (workspace, all targets, native) and wasm"
+  cargo clippy --workspace --all-targets --locked -q -- -D warnings
+  cargo clippy -p ortho3r-web --target wasm32-unknown-unknown --all-targets --locked -q -- -D warnings
+  log "native tests"
+  cargo test --workspace --locked --release
+  log "wasm-bindgen tests of ortho3r-web in headless Chromium"
+  CHROMEDRIVER="$(command -v chromedriver)" \
+    cargo test -p ortho3r-web --target wasm32-unknown-unknown --locked
+  log "end-to-end browser test"
+  cargo build --release --locked -p ortho3r-cli
+  build_page
+  (cd tests/e2e && ORTHO3R_ROOT="$ROOT" node --test --test-reporter=spec)
+  log "all tests passed in $((SECONDS - t0)) s"
+}
+
+case "${1:-}" in
+  setup) setup ;;
+  serve) serve ;;
+  test) run_tests ;;
+  *) echo "usage: $0 {serve|test|setup}" >&2; exit 2 ;;
+esac

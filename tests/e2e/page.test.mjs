@@ -1,0 +1,224 @@
+// End-to-end test of the explorer page: built by trunk (dist/), served on a
+// free loopback port, driven in headless Debian Chromium by playwright-core.
+// Every read-out is compared with the native CLI (`ortho3r classify/indices
+// --json`) for the same manipulator. Screenshots go to target/e2e/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn, execFileSync } from 'node:child_process';
+import { createServer } from 'node:net';
+import { mkdirSync, existsSync } from 'node:fs';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+
+const ROOT = process.env.ORTHO3R_ROOT ?? path.resolve(import.meta.dirname, '../..');
+const DIST = path.join(ROOT, 'dist');
+const SHOTS = path.join(ROOT, 'target', 'e2e');
+const CLI = path.join(ROOT, 'target', 'release', 'ortho3r');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+
+let server, browser, base;
+const consoleErrors = [];
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => resolve(p)); });
+  });
+}
+
+async function waitForServer(url, ms = 15000) {
+  const t0 = Date.now();
+  while (Date.now() - t0 < ms) {
+    try { const r = await fetch(url); if (r.ok) return; } catch { /* not yet */ }
+    await new Promise(r => setTimeout(r, 100));
+  }
+  throw new Error(`server at ${url} did not start`);
+}
+
+function cli(...args) {
+  return JSON.parse(execFileSync(CLI, args, { encoding: 'utf8' }));
+}
+
+async function newPage() {
+  const page = await browser.newPage({ viewport: { width: 1700, height: 1300 } });
+  page.on('console', m => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', e => consoleErrors.push(String(e)));
+  return page;
+}
+
+async function load(page, hash) {
+  await page.goto(`${base}/${hash}`);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 20000 });
+}
+
+async function text(page, id) {
+  return (await page.locator(`#${id}`).textContent()).trim();
+}
+
+/** Clicks the map at (d3, d4) using the page's own axes: the plot area is
+ * found from the canvas size and the known label-area margins. */
+async function mapPoint(page, d3, d4) {
+  const box = await page.locator('#param-map').boundingBox();
+  // plot area of the default window [0,5]x[0,5]: margins 10 + label areas (44 left, 36 bottom)
+  const [w, h] = await page.evaluate(() => {
+    const c = document.getElementById('param-map'); return [c.width, c.height];
+  });
+  const px0 = 10 + 44, px1 = w - 10, py0 = 10, py1 = h - 10 - 36;
+  const u = px0 + (d3 / 5) * (px1 - px0);
+  const v = py0 + (1 - d4 / 5) * (py1 - py0);
+  return { x: box.x + u * box.width / w, y: box.y + v * box.height / h };
+}
+
+before(async () => {
+  assert.ok(existsSync(path.join(DIST, 'index.html')), 'dist/ missing: run trunk build first');
+  assert.ok(existsSync(CLI), 'target/release/ortho3r missing: cargo build --release -p ortho3r-cli');
+  mkdirSync(SHOTS, { recursive: true });
+  const port = await freePort();
+  server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '-d', DIST],
+    { stdio: 'ignore' });
+  base = `http://127.0.0.1:${port}`;
+  await waitForServer(`${base}/index.html`);
+  browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic',
+      '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+});
+
+after(async () => {
+  await browser?.close();
+  server?.kill();
+});
+
+test('reference manipulator loads from the hash', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  assert.equal(await text(page, 'val-d3'), '2.0000');
+  assert.equal(await text(page, 'val-d4'), '1.5000');
+  assert.equal(await text(page, 'val-r2'), '1.0000');
+  assert.equal(await text(page, 'val-wt'), 'WT3');
+  assert.equal(await text(page, 'val-cusps'), '4');
+  assert.equal(await text(page, 'val-nodes'), '0');
+  assert.equal(await text(page, 'val-aspects'), '2');
+  assert.equal(await text(page, 'error'), '');
+  await page.screenshot({ path: path.join(SHOTS, 'page-wt3.png'), fullPage: true });
+  for (const id of ['param-map', 'section', 'joint-space']) {
+    await page.locator(`#${id}`).screenshot({ path: path.join(SHOTS, `${id}.png`) });
+  }
+  await page.close();
+});
+
+test('read-outs equal the native CLI for manipulators of every topology', async () => {
+  const page = await newPage();
+  const cases = [
+    [2.234, 0.119, 1], [1.173, 0.363, 1], [4.538, 1.4, 1], [0.553, 0.634, 1], [0.507, 1.028, 1],
+    [2.132, 2.818, 1], [2.491, 4.781, 1], [0.071, 0.923, 1], [0.451, 4.802, 1], [3, 1.7, 1],
+    [1.5, 2.5, 0.5], [2.5, 1.2, 2],
+  ];
+  const seen = new Set();
+  for (const [d3, d4, r2] of cases) {
+    await load(page, `#d3=${d3}&d4=${d4}&r2=${r2}`);
+    const c = cli('classify', String(d3), String(d4), String(r2), '--json');
+    const ix = cli('indices', String(d3), String(d4), String(r2), '--json');
+    const label = `(${d3}, ${d4}, ${r2})`;
+    assert.equal(await text(page, 'val-wt'), c.surfaces.wt, label);
+    assert.equal(await text(page, 'val-domain'), String(c.surfaces.domain), label);
+    assert.equal(await text(page, 'val-cusps'), String(c.geometry.cusps), label);
+    assert.equal(await text(page, 'val-nodes'), String(c.geometry.nodes), label);
+    assert.equal(await text(page, 'val-aspects'), String(c.geometry.aspects), label);
+    for (const [id, key] of [['val-kinv-mean', 'kinv_mean'], ['val-kinv-max', 'kinv_max'],
+      ['val-prop4', 'prop4'], ['val-prop2', 'prop2']]) {
+      assert.equal(await text(page, id), ix[key].toFixed(4), `${label} ${id}`);
+    }
+    seen.add(c.surfaces.wt);
+  }
+  assert.ok(seen.size >= 9, `only ${[...seen]} covered`);
+  await page.close();
+});
+
+test('clicking and dragging the map selects and rewrites the hash', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const p = await mapPoint(page, 3.0, 1.0);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => location.hash !== '#d3=2&d4=1.5&r2=1');
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  const d3 = Number(await text(page, 'val-d3'));
+  const d4 = Number(await text(page, 'val-d4'));
+  assert.ok(Math.abs(d3 - 3.0) < 0.03 && Math.abs(d4 - 1.0) < 0.03, `clicked (3, 1), got (${d3}, ${d4})`);
+  const hash = await page.evaluate(() => location.hash);
+  assert.match(hash, /^#d3=[\d.]+&d4=[\d.]+&r2=1$/);
+  // drag from (1, 1) to (4, 3): the selection follows the pointer
+  const a = await mapPoint(page, 1.0, 1.0);
+  const b = await mapPoint(page, 4.0, 3.0);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 8 });
+  await page.mouse.up();
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.ok(Math.abs(Number(await text(page, 'val-d3')) - 4.0) < 0.03);
+  assert.ok(Math.abs(Number(await text(page, 'val-d4')) - 3.0) < 0.03);
+  const h2 = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
+  assert.ok(Math.abs(Number(h2.get('d3')) - 4.0) < 0.03 && Math.abs(Number(h2.get('d4')) - 3.0) < 0.03, `hash ${h2}`);
+  assert.equal(h2.get('r2'), '1');
+  // back button returns to the previous selection
+  await page.goBack();
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.ok(Math.abs(Number(await text(page, 'val-d3')) - 3.0) < 0.03);
+  await page.close();
+});
+
+test('bad hashes and bad input show an error and keep a valid state', async () => {
+  const page = await newPage();
+  for (const [hash, needle] of [['#d3=abc&d4=1&r2=1', 'not a number'], ['#d3=2&d4=-1&r2=1', 'd4'],
+    ['#d3=2&r2=1', 'missing d4']]) {
+    await load(page, hash);
+    const err = await text(page, 'error');
+    assert.ok(err.includes(needle), `${hash}: "${err}"`);
+    assert.equal(await text(page, 'val-wt'), 'WT3', 'falls back to the default manipulator');
+  }
+  await load(page, '#d3=3&d4=1.7&r2=1');
+  assert.equal(await text(page, 'error'), '');
+  await page.fill('#d3-input', 'banana');
+  await page.click('#apply');
+  assert.match(await text(page, 'error'), /not a number/);
+  assert.equal(await text(page, 'val-d3'), '3.0000', 'last valid state kept');
+  await page.fill('#d3-input', '1e9');
+  await page.click('#apply');
+  assert.match(await text(page, 'error'), /outside the supported range/);
+  await page.fill('#d3-input', '-2');
+  await page.click('#apply');
+  assert.match(await text(page, 'error'), /d3 must be > 0/);
+  assert.equal(await text(page, 'val-d3'), '3.0000');
+  await page.screenshot({ path: path.join(SHOTS, 'page-error.png') });
+  await page.close();
+});
+
+test('click-to-ready latency (browser timing, reported)', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const times = [];
+  for (let k = 0; k < 24; k++) {
+    const p = await mapPoint(page, 0.5 + 4 * ((k * 7) % 24) / 24, 0.3 + 4 * ((k * 5) % 24) / 24);
+    const ms = await page.evaluate(({ x, y }) => new Promise(resolve => {
+      const t0 = performance.now();
+      const el = document.elementFromPoint(x, y);
+      for (const type of ['mousedown', 'mouseup']) {
+        el.dispatchEvent(new MouseEvent(type, { clientX: x, clientY: y, bubbles: true, buttons: 1 }));
+      }
+      // the page computes and draws synchronously; ready is set at the end
+      requestAnimationFrame(() => resolve(document.body.dataset.state === 'ready' ? performance.now() - t0 : -1));
+    }), p);
+    assert.ok(ms >= 0, 'state not ready after click');
+    times.push(ms);
+  }
+  times.sort((a, b) => a - b);
+  const median = times[Math.floor(times.length / 2)];
+  console.log(`click -> ready: median ${median.toFixed(1)} ms, worst ${times.at(-1).toFixed(1)} ms over ${times.length} clicks`);
+  await page.close();
+});
+
+test('no console errors', () => {
+  assert.deepEqual(consoleErrors, []);
+});
