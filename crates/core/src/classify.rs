@@ -217,3 +217,52 @@ mod tests {
         }
     }
 }
+
+/// Properties of a topology derived by the geometric engine at `r2 = 1`
+/// (see `tests/geometry.rs`, which re-derives them on random members).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct TopologyProperties {
+    /// Number of aspects.
+    pub aspects: usize,
+    /// A toroidal cavity exists.
+    pub cavity: bool,
+    /// A 4-solution region exists.
+    pub quaternary: bool,
+    /// (cavities, 2-solution regions, 4-solution regions).
+    pub regions: (usize, usize, usize),
+}
+
+impl Topology {
+    /// The derived table (r2 = 1):
+    ///
+    /// | WT | aspects | cavity | quaternary | (cav, 2, 4) |
+    /// |---|---|---|---|---|
+    /// | 1 | 2 | yes | no | (1, 1, 0) |
+    /// | 2 | 2 | yes | yes | (1, 1, 2) |
+    /// | 3 | 2 | no | yes | (0, 1, 1) |
+    /// | 4 | 6 | no | yes | (0, 1, 3) |
+    /// | 5 | 5 | no | yes | (0, 1, 2) |
+    /// | 6 | 5 | no | yes | (0, 2, 2) |
+    /// | 7 | 6 | no | yes | (0, 2, 3) |
+    /// | 8 | 4 | no | yes | (0, 1, 1) |
+    /// | 9 | 4 | no | yes | (0, 2, 1) |
+    pub fn properties(self) -> TopologyProperties {
+        let (aspects, cavity, quaternary, regions) = match self {
+            Topology::WT1 => (2, true, false, (1, 1, 0)),
+            Topology::WT2 => (2, true, true, (1, 1, 2)),
+            Topology::WT3 => (2, false, true, (0, 1, 1)),
+            Topology::WT4 => (6, false, true, (0, 1, 3)),
+            Topology::WT5 => (5, false, true, (0, 1, 2)),
+            Topology::WT6 => (5, false, true, (0, 2, 2)),
+            Topology::WT7 => (6, false, true, (0, 2, 3)),
+            Topology::WT8 => (4, false, true, (0, 1, 1)),
+            Topology::WT9 => (4, false, true, (0, 2, 1)),
+        };
+        TopologyProperties {
+            aspects,
+            cavity,
+            quaternary,
+            regions,
+        }
+    }
+}

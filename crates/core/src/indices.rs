@@ -98,22 +98,45 @@ pub fn kinv_stats(man: &Manipulator) -> Kinv {
     }
 }
 
-/// Maximum of K⁻¹: grid search on `n × n` over `θ2 ∈ [0, π]` (symmetry),
-/// then compass-search refinement of the 6 best grid points.
+/// Maximum of K⁻¹: grid search on `n × n` over the torus, then
+/// compass-search refinement from the 8 best *local maxima* of the grid
+/// (distinct peaks, not neighbouring points of one peak).
 pub fn kinv_max(man: &Manipulator, n: usize) -> (f64, [f64; 2]) {
     let n = n.max(8);
     let h = 2.0 * PI / n as f64;
-    let mut cands: Vec<(f64, f64, f64)> = Vec::with_capacity(n * n / 2 + n);
-    for i in 0..=n / 2 {
-        let t2 = i as f64 * h;
-        for j in 0..n {
-            let t3 = -PI + j as f64 * h;
-            cands.push((kinv(man, t2, t3), t2, t3));
+    // rows i = 0..=n/2 cover θ2 ∈ [0, π]; the rest follows by symmetry
+    let rows = n / 2 + 1;
+    let vals: Vec<f64> = (0..rows * n)
+        .map(|k| kinv(man, (k / n) as f64 * h, -PI + (k % n) as f64 * h))
+        .collect();
+    let at = |i: isize, j: isize| -> f64 {
+        // reflect θ2 rows through 0 and π, wrap θ3 columns
+        let i = if i < 0 {
+            -i
+        } else if i >= rows as isize {
+            2 * (rows as isize - 1) - i
+        } else {
+            i
+        };
+        let j = j.rem_euclid(n as isize);
+        vals[i as usize * n + j as usize]
+    };
+    let mut peaks: Vec<(f64, f64, f64)> = Vec::new();
+    for i in 0..rows as isize {
+        for j in 0..n as isize {
+            let v = at(i, j);
+            let is_peak = (-1..=1)
+                .flat_map(|a| (-1..=1).map(move |b| (a, b)))
+                .filter(|&(a, b)| (a, b) != (0, 0))
+                .all(|(a, b)| at(i + a, j + b) <= v);
+            if is_peak {
+                peaks.push((v, i as f64 * h, -PI + j as f64 * h));
+            }
         }
     }
-    cands.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let mut best = (cands[0].0, [cands[0].1, cands[0].2]);
-    for &(v0, t2, t3) in cands.iter().take(6) {
+    peaks.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut best = (peaks[0].0, [peaks[0].1, peaks[0].2]);
+    for &(v0, t2, t3) in peaks.iter().take(8) {
         let (v, p) = compass(man, v0, [t2, t3], h);
         if v > best.0 {
             best = (v, p);
@@ -178,39 +201,23 @@ pub struct Proportions {
 
 /// Proportions from the region sweep of an [`Analysis`].
 ///
-/// Quadrature: Gauss–Legendre per slab after a cosine change of variable;
-/// orders 8 and 16 are compared and the 16-point result returned.
+/// Quadrature: adaptive Gauss–Legendre (8 vs 16 points) per slab after a
+/// cosine change of variable; `change` is the summed |I16 − I8| of the
+/// accepted pieces, normalised like the ratios (an error bound in practice).
 pub fn proportions(analysis: &Analysis) -> Proportions {
     let man = analysis.manipulator;
     let rm = man.rho_max();
     let quarter = PI * rm * rm / 4.0;
     let half_ball_moment = rm * rm * rm / 3.0; // (2/3 π ρ³) / (2π)
-    let ratios = |g: usize| {
-        let i = analysis.sweep.integrals(g);
-        [
-            i[0] / quarter,
-            i[1] / quarter,
-            i[2] / quarter,
-            i[3] / half_ball_moment,
-            i[4] / half_ball_moment,
-            i[5] / half_ball_moment,
-        ]
-    };
-    let a = ratios(8);
-    let b = ratios(16);
-    let change = a
-        .iter()
-        .zip(&b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
+    let (i, err) = analysis.sweep.integrals(PROP_TOL / 20.0);
     Proportions {
-        prop4: b[0],
-        prop2: b[1],
-        prop_reachable: b[2],
-        vol4: b[3],
-        vol2: b[4],
-        vol_reachable: b[5],
-        change,
+        prop4: i[0] / quarter,
+        prop2: i[1] / quarter,
+        prop_reachable: i[2] / quarter,
+        vol4: i[3] / half_ball_moment,
+        vol2: i[4] / half_ball_moment,
+        vol_reachable: i[5] / half_ball_moment,
+        change: (err / quarter).max(err / half_ball_moment),
     }
 }
 

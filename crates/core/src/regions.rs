@@ -385,40 +385,69 @@ impl Sweep {
     /// Integrals over the quarter section `ρ >= 0, z >= 0`:
     /// `[area4, area2, area_reach, vol4, vol2, vol_reach]` where the areas are
     /// `∫∫ dρ dz` and the volume moments `∫∫ ρ dρ dz` of the 4-solution,
-    /// 2-solution and reachable (≥ 1 solution) parts.
-    pub fn integrals(&self, gauss_points: usize) -> [f64; 6] {
-        let (xs, ws) = gauss_legendre(gauss_points);
+    /// 2-solution and reachable (≥ 1 solution) parts; and an error estimate
+    /// (largest component of |I16 − I8| summed over the accepted pieces).
+    ///
+    /// Each slab is integrated with 8- and 16-point Gauss–Legendre after the
+    /// cosine change of variable; a piece whose two results differ by more
+    /// than `tol` (relative to `ρmax²`) is halved, up to 8 times.
+    pub fn integrals(&self, tol: f64) -> ([f64; 6], f64) {
+        let g8 = gauss_legendre(8);
+        let g16 = gauss_legendre(16);
+        let scale = self.man.rho_max().powi(2);
         let mut acc = [0.0; 6];
+        let mut err = [0.0f64; 6];
         for slab in &self.slabs {
             let (lo, hi) = (slab.lo.max(0.0), slab.hi);
             if hi <= lo {
                 continue;
             }
-            for (x, w) in xs.iter().zip(&ws) {
-                // z = lo + (hi − lo)(1 − cos(π s))/2, s = (x + 1)/2
-                let s = 0.5 * (x + 1.0);
-                let z = lo + (hi - lo) * 0.5 * (1.0 - (PI * s).cos());
-                let jac = (hi - lo) * 0.5 * PI * (PI * s).sin() * 0.5;
-                for iv in &slab.intervals {
-                    if iv.count == 0 {
-                        continue;
+            let mut stack = vec![(lo, hi, 0u32)];
+            while let Some((a, b, depth)) = stack.pop() {
+                let i8 = self.slab_rule(slab, a, b, &g8);
+                let i16 = self.slab_rule(slab, a, b, &g16);
+                let d = (0..6).map(|k| (i16[k] - i8[k]).abs()).fold(0.0, f64::max);
+                if d > tol * scale * (b - a) / self.man.rho_max() && depth < 8 {
+                    let m = 0.5 * (a + b);
+                    stack.push((a, m, depth + 1));
+                    stack.push((m, b, depth + 1));
+                } else {
+                    for k in 0..6 {
+                        acc[k] += i16[k];
+                        err[k] += (i16[k] - i8[k]).abs();
                     }
-                    let (l, r) = self.extent(iv, z);
-                    if !r.is_finite() {
-                        continue;
-                    }
-                    let len = (r - l).max(0.0) * jac * w;
-                    let mom = 0.5 * (r * r - l * l).max(0.0) * jac * w;
-                    if iv.count >= 4 {
-                        acc[0] += len;
-                        acc[3] += mom;
-                    } else if iv.count >= 2 {
-                        acc[1] += len;
-                        acc[4] += mom;
-                    }
-                    acc[2] += len;
-                    acc[5] += mom;
                 }
+            }
+        }
+        (acc, err.iter().fold(0.0, |m, e| m.max(*e)))
+    }
+
+    fn slab_rule(&self, slab: &Slab, lo: f64, hi: f64, rule: &(Vec<f64>, Vec<f64>)) -> [f64; 6] {
+        let mut acc = [0.0; 6];
+        for (x, w) in rule.0.iter().zip(&rule.1) {
+            // z = lo + (hi − lo)(1 − cos(π s))/2, s = (x + 1)/2
+            let s = 0.5 * (x + 1.0);
+            let z = lo + (hi - lo) * 0.5 * (1.0 - (PI * s).cos());
+            let jac = (hi - lo) * 0.5 * PI * (PI * s).sin() * 0.5;
+            for iv in &slab.intervals {
+                if iv.count == 0 {
+                    continue;
+                }
+                let (l, r) = self.extent(iv, z);
+                if !r.is_finite() {
+                    continue;
+                }
+                let len = (r - l).max(0.0) * jac * w;
+                let mom = 0.5 * (r * r - l * l).max(0.0) * jac * w;
+                if iv.count >= 4 {
+                    acc[0] += len;
+                    acc[3] += mom;
+                } else if iv.count >= 2 {
+                    acc[1] += len;
+                    acc[4] += mom;
+                }
+                acc[2] += len;
+                acc[5] += mom;
             }
         }
         acc

@@ -1,0 +1,237 @@
+//! Cross-checks of the geometric engine against independent computations:
+//! the analytic classification (SPEC §3 tables), brute-force IK sampling of
+//! the section, and the algebraic cusp condition (triple root of F).
+
+use ortho3r_core::classify::{classify, distance_to_surfaces, Topology};
+use ortho3r_core::ik::{solution_count, trig_coefficients};
+use ortho3r_core::indices::proportions;
+use ortho3r_core::topology::{geometry, Analysis};
+use ortho3r_core::Manipulator;
+
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+}
+
+#[test]
+fn spec_reference_facts_from_the_geometry() {
+    // (2, 1.5, 1): WT3 — 4 cusps, 0 nodes, no cavity, a 4-solution region, 2 aspects.
+    let g = geometry(&Manipulator::new(2.0, 1.5, 1.0).unwrap());
+    assert_eq!((g.cusps, g.nodes, g.aspects), (4, 0, 2));
+    assert!(!g.cavity && g.four_solution_region && g.generic);
+    for (d3, d4) in [(3.0, 1.7), (4.5, 2.9)] {
+        let m = Manipulator::new(d3, d4, 1.0).unwrap();
+        assert_eq!(classify(&m).wt, Topology::WT3);
+        let g = geometry(&m);
+        assert_eq!((g.cusps, g.nodes), (4, 0));
+    }
+}
+
+/// Analytic (surfaces) against geometric (curves) on random manipulators
+/// farther than 0.02 from every surface, for r2 from 0.25 to 4.
+#[test]
+fn analytic_class_agrees_with_geometry_away_from_surfaces() {
+    let mut rng = Lcg(2024);
+    let mut checked = 0;
+    let mut bad = Vec::new();
+    for r2 in [0.25, 0.5, 1.0, 2.0, 4.0] {
+        let mut n = 0;
+        while n < 400 {
+            let d3 = 0.05 + 4.95 * rng.next();
+            let d4 = 0.05 + 4.95 * rng.next();
+            let m = Manipulator::new(d3, d4, r2).unwrap();
+            if distance_to_surfaces(&m) < 0.02 {
+                continue;
+            }
+            n += 1;
+            let (c, nn) = classify(&m).wt.cusps_nodes();
+            let g = geometry(&m);
+            if (g.cusps as u32, g.nodes as u32) != (c, nn) {
+                bad.push((d3, d4, r2, classify(&m).wt, g.cusps, g.nodes));
+            }
+        }
+        checked += n;
+    }
+    assert!(
+        bad.is_empty(),
+        "{} of {checked} disagree: {bad:?}",
+        bad.len()
+    );
+}
+
+/// The table of topology properties derived by the engine (r2 = 1), checked
+/// on random members of every topology.
+#[test]
+fn derived_topology_table_holds_at_r2_one() {
+    let mut rng = Lcg(77);
+    let mut seen = [0usize; 9];
+    let mut tries = 0;
+    while seen.iter().any(|&s| s < 5) && tries < 40000 {
+        tries += 1;
+        let d3 = 0.03 + 4.97 * rng.next();
+        let d4 = 0.03 + 4.97 * rng.next();
+        let m = Manipulator::new(d3, d4, 1.0).unwrap();
+        if distance_to_surfaces(&m) < 0.02 {
+            continue;
+        }
+        let wt = classify(&m).wt;
+        if seen[wt.index() - 1] >= 5 {
+            continue;
+        }
+        seen[wt.index() - 1] += 1;
+        let p = wt.properties();
+        let g = geometry(&m);
+        let got = (
+            g.aspects,
+            g.cavity,
+            g.four_solution_region,
+            (g.regions.cavities, g.regions.two, g.regions.four),
+        );
+        let want = (
+            p.aspects,
+            p.cavity,
+            p.quaternary,
+            (p.regions.0, p.regions.1, p.regions.2),
+        );
+        assert_eq!(got, want, "{wt:?} at ({d3}, {d4}, 1)");
+    }
+    assert!(
+        seen.iter().all(|&s| s >= 5),
+        "not all topologies sampled: {seen:?}"
+    );
+}
+
+/// Counts from the sweep equal IK counts at brute-force sample points, and
+/// areas agree with brute-force counting on a fine grid.
+#[test]
+fn regions_and_areas_match_brute_force_sampling() {
+    for (d3, d4, r2) in [
+        (2.0, 1.5, 1.0),
+        (4.5, 2.9, 1.0),
+        (2.132, 2.818, 1.0),
+        (2.491, 4.781, 1.0),
+        (0.451, 4.802, 1.0),
+        (1.173, 0.363, 1.0),
+        (0.507, 1.028, 1.0),
+    ] {
+        let m = Manipulator::new(d3, d4, r2).unwrap();
+        let a = Analysis::new(&m);
+        let rm = m.rho_max();
+        let n = 300;
+        let mut agree = 0;
+        let mut total = 0;
+        let mut c4 = 0usize;
+        let mut c2 = 0usize;
+        for j in 0..n {
+            let z = (j as f64 + 0.5) / n as f64 * rm;
+            let ivs = a.sweep.intervals_at(z);
+            for i in 0..n {
+                let rho = (i as f64 + 0.5) / n as f64 * rm;
+                let brute = solution_count(&m, rho, z);
+                let swept = ivs
+                    .iter()
+                    .find(|(l, r, _)| rho >= *l && rho < *r)
+                    .map(|t| t.2)
+                    .unwrap();
+                total += 1;
+                if brute == swept {
+                    agree += 1;
+                }
+                if brute == 4 {
+                    c4 += 1;
+                } else if brute == 2 {
+                    c2 += 1;
+                }
+            }
+        }
+        // disagreements only on the curves themselves (measure zero)
+        assert!(
+            total - agree <= total / 2000,
+            "({d3}, {d4}, {r2}): {} of {total} differ",
+            total - agree
+        );
+        let cell = (rm / n as f64).powi(2);
+        let quarter = std::f64::consts::PI * rm * rm / 4.0;
+        let p = proportions(&a);
+        let b4 = c4 as f64 * cell / quarter;
+        let b2 = c2 as f64 * cell / quarter;
+        assert!(
+            (p.prop4 - b4).abs() < 4e-3,
+            "prop4 {} vs brute {b4}",
+            p.prop4
+        );
+        assert!(
+            (p.prop2 - b2).abs() < 4e-3,
+            "prop2 {} vs brute {b2}",
+            p.prop2
+        );
+        assert!(p.change < 1e-3, "quadrature not converged: {}", p.change);
+    }
+}
+
+/// A cusp is a triple root of F(θ3) at its section point.
+#[test]
+fn cusps_are_triple_roots() {
+    for (d3, d4, r2) in [(2.0, 1.5, 1.0), (2.491, 4.781, 1.0), (2.132, 2.818, 1.0)] {
+        let m = Manipulator::new(d3, d4, r2).unwrap();
+        let a = Analysis::new(&m);
+        assert!(!a.cusps.is_empty());
+        for c in &a.cusps {
+            let k = trig_coefficients(&m, c.point[0], c.point[1]);
+            let t = c.theta3;
+            let scale = k.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            let f = k[0]
+                + k[1] * t.cos()
+                + k[2] * t.sin()
+                + k[3] * (2.0 * t).cos()
+                + k[4] * (2.0 * t).sin();
+            let f1 = -k[1] * t.sin() + k[2] * t.cos() - 2.0 * k[3] * (2.0 * t).sin()
+                + 2.0 * k[4] * (2.0 * t).cos();
+            let f2 = -k[1] * t.cos()
+                - k[2] * t.sin()
+                - 4.0 * k[3] * (2.0 * t).cos()
+                - 4.0 * k[4] * (2.0 * t).sin();
+            assert!(f.abs() < 1e-9 * scale, "F = {f}");
+            assert!(f1.abs() < 1e-7 * scale, "F' = {f1}");
+            assert!(f2.abs() < 1e-5 * scale, "F'' = {f2}");
+        }
+    }
+}
+
+/// Documented answers at the boundaries: no panic, and a defined class.
+#[test]
+fn boundary_cases_have_documented_answers() {
+    // d3 = 1: C3, C4 undefined; above C2 is domain 3.
+    let m = Manipulator::new(1.0, 3.0, 1.0).unwrap();
+    assert_eq!(classify(&m).domain, 3);
+    let _ = geometry(&m);
+    // r2 = 0: evaluated as r2 -> 0+, reported non-generic.
+    for (d3, d4) in [(0.5, 1.0), (2.0, 1.5), (1.0, 1.0), (3.0, 4.0)] {
+        let m = Manipulator::new(d3, d4, 0.0).unwrap();
+        let g = geometry(&m);
+        assert!(!g.generic, "r2 = 0 is non-generic");
+        let _ = classify(&m);
+    }
+    // d3 = d4 (on E2): the class goes to the cell above; the m = 0 set is
+    // the single line θ3 = π.
+    let m = Manipulator::new(1.5, 1.5, 1.0).unwrap();
+    assert_eq!(
+        ortho3r_core::singular::axis2_lines(&m),
+        vec![std::f64::consts::PI]
+    );
+    let _ = geometry(&m);
+    // exactly on a surface: no panic, class of the cell above.
+    for s in ortho3r_core::surfaces::Surface::ALL {
+        if let Some(d4) = s.d4(2.0, 1.0) {
+            let m = Manipulator::new(2.0, d4, 1.0).unwrap();
+            let _ = geometry(&m);
+            let _ = classify(&m);
+        }
+    }
+}

@@ -1,0 +1,58 @@
+//! The paper's published numbers (SPEC §4) and the converged references.
+
+use ortho3r_core::indices::{kinv_mean_grid, kinv_stats, proportions, KINV_TOL, PROP_TOL};
+use ortho3r_core::topology::Analysis;
+use ortho3r_core::Manipulator;
+
+#[test]
+fn kinv_of_the_wt3_reference() {
+    let m = Manipulator::new(3.0, 1.7, 1.0).unwrap();
+    let k = kinv_stats(&m);
+    // converged independent computation: 0.2289 and 0.8043
+    assert!((k.mean - 0.2289).abs() < 1e-4, "mean {}", k.mean);
+    assert!((k.max - 0.8043).abs() < 1e-4, "max {}", k.max);
+    // the paper prints 0.23 and 0.81
+    assert!((k.mean - 0.23).abs() < 0.015 && (k.max - 0.81).abs() < 0.015);
+    assert!(k.mean_change < KINV_TOL);
+}
+
+#[test]
+fn kinv_mean_converges_under_refinement() {
+    for (d3, d4, r2) in [
+        (3.0, 1.7, 1.0),
+        (2.0, 1.5, 1.0),
+        (0.5, 2.0, 0.3),
+        (2.5, 4.7, 2.0),
+    ] {
+        let m = Manipulator::new(d3, d4, r2).unwrap();
+        let fine = kinv_mean_grid(&m, 1024);
+        let k = kinv_stats(&m);
+        assert!(
+            (k.mean - fine).abs() < KINV_TOL,
+            "({d3},{d4},{r2}): {} vs {fine}",
+            k.mean
+        );
+        // the maximum is not below any value of a fine grid
+        let (best_grid, _) = ortho3r_core::indices::kinv_max(&m, 256);
+        assert!(k.max >= best_grid - 1e-12);
+    }
+}
+
+#[test]
+fn proportions_of_the_wt3_reference() {
+    let m = Manipulator::new(4.5, 2.9, 1.0).unwrap();
+    let p = proportions(&Analysis::new(&m));
+    // converged: 0.263 / 0.492 / 0.755; the paper prints 0.26 / 0.48 / 0.74
+    assert!((p.prop4 - 0.263).abs() < PROP_TOL, "prop4 {}", p.prop4);
+    assert!((p.prop2 - 0.492).abs() < PROP_TOL, "prop2 {}", p.prop2);
+    assert!(
+        (p.prop_reachable - 0.755).abs() < PROP_TOL,
+        "reach {}",
+        p.prop_reachable
+    );
+    assert!((p.prop4 - 0.26).abs() < 0.015 && (p.prop2 - 0.48).abs() < 0.015);
+    assert!((p.prop_reachable - 0.74).abs() < 0.016);
+    assert!(p.change < PROP_TOL);
+    // the volume ratios weigh the outer parts more: they are larger here
+    assert!(p.vol_reachable > p.prop_reachable);
+}
