@@ -32,7 +32,7 @@ proptest! {
             angle_dist(s[0], t1) < 1e-6 && angle_dist(s[1], t2) < 1e-6 && angle_dist(s[2], t3) < 1e-6
         });
         prop_assert!(found, "q = {:?} not in {:?}", [t1, t2, t3], sol);
-        prop_assert!(sol.count() % 2 == 0 && sol.count() <= 4, "count {}", sol.count());
+        prop_assert!(sol.count().is_multiple_of(2) && sol.count() <= 4, "count {}", sol.count());
     }
 
     /// Arbitrary targets: never a panic; solutions always reproduce them.
