@@ -9,7 +9,7 @@
 //! singularities.
 
 use crate::eigen::sym3_eigenvalues;
-use crate::kinematics::{det_j, gram};
+use crate::kinematics::{gram, gram_sc};
 use crate::params::Manipulator;
 use crate::topology::Analysis;
 use serde::Serialize;
@@ -22,12 +22,20 @@ pub const PROP_TOL: f64 = 1e-3;
 
 /// `K⁻¹` at `(θ2, θ3)`, in `[0, 1]`.
 pub fn kinv(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
-    let g = gram(man, theta2, theta3);
+    let (s2, c2) = theta2.sin_cos();
+    let (s3, c3) = theta3.sin_cos();
+    kinv_sc(man, s2, c2, s3, c3)
+}
+
+/// [`kinv`] from precomputed `sin`/`cos` of θ2 and θ3.
+pub fn kinv_sc(man: &Manipulator, s2: f64, c2: f64, s3: f64, c3: f64) -> f64 {
+    let g = gram_sc(man, s2, c2, s3, c3);
     let (_, l_mid, l_max) = sym3_eigenvalues(g);
     if l_max <= 0.0 {
         return 0.0;
     }
-    let d = det_j(man, theta2, theta3);
+    // det J = d4·m·[s3 + (d3·s3 − r2·c3)·c2]
+    let d = man.d4 * (man.d3 + man.d4 * c3) * (s3 + (man.d3 * s3 - man.r2 * c3) * c2);
     let l_min = if l_mid > 0.0 {
         d * d / (l_mid * l_max)
     } else {
@@ -36,23 +44,84 @@ pub fn kinv(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
     (l_min / l_max).sqrt().clamp(0.0, 1.0)
 }
 
-/// Mean of K⁻¹ on an `n × n` periodic grid (trapezoidal rule, spectrally
-/// accurate for smooth periodic integrands), using the θ2 symmetry.
-pub fn kinv_mean_grid(man: &Manipulator, n: usize) -> f64 {
-    let n = n.max(4) & !1; // even, so θ2 = π is a node
-    let h = 2.0 * PI / n as f64;
-    let half = n / 2;
-    let mut sum = 0.0;
-    for i in 0..=half {
-        let t2 = i as f64 * h;
-        let w = if i == 0 || i == half { 1.0 } else { 2.0 };
-        let mut row = 0.0;
-        for j in 0..n {
-            row += kinv(man, t2, -PI + j as f64 * h);
+/// K⁻¹ sampled on an `n × n` periodic grid, rows `θ2 = i·h` for
+/// `i = 0 ..= n/2` (the other half follows from the θ2 symmetry), columns
+/// `θ3 = −π + j·h`, `h = 2π/n`.
+struct KGrid {
+    n: usize,
+    vals: Vec<f64>,
+}
+
+impl KGrid {
+    fn new(man: &Manipulator, n: usize) -> KGrid {
+        let n = n.max(8) & !3; // divisible by 4, so the half-grid is nested
+        let h = 2.0 * PI / n as f64;
+        let cols: Vec<(f64, f64)> = (0..n).map(|j| (-PI + j as f64 * h).sin_cos()).collect();
+        let mut vals = Vec::with_capacity((n / 2 + 1) * n);
+        for i in 0..=n / 2 {
+            let (s2, c2) = (i as f64 * h).sin_cos();
+            vals.extend(cols.iter().map(|&(s3, c3)| kinv_sc(man, s2, c2, s3, c3)));
         }
-        sum += w * row;
+        KGrid { n, vals }
     }
-    sum / (n * n) as f64
+
+    fn rows(&self) -> usize {
+        self.n / 2 + 1
+    }
+
+    /// Periodic trapezoidal mean using every `step`-th node (1 or 2).
+    fn mean(&self, step: usize) -> f64 {
+        let n = self.n;
+        let half = n / 2;
+        let mut sum = 0.0;
+        for i in (0..=half).step_by(step) {
+            let w = if i == 0 || i == half { 1.0 } else { 2.0 };
+            let row: f64 = self.vals[i * n..(i + 1) * n].iter().step_by(step).sum();
+            sum += w * row;
+        }
+        let m = n / step;
+        sum / (m * m) as f64
+    }
+
+    /// Grid value with θ2 reflected through 0 and π and θ3 wrapped.
+    fn at(&self, i: isize, j: isize) -> f64 {
+        let rows = self.rows() as isize;
+        let i = if i < 0 {
+            -i
+        } else if i >= rows {
+            2 * (rows - 1) - i
+        } else {
+            i
+        };
+        let j = j.rem_euclid(self.n as isize);
+        self.vals[i as usize * self.n + j as usize]
+    }
+
+    /// Local maxima `(value, θ2, θ3)`, best first.
+    fn peaks(&self) -> Vec<(f64, f64, f64)> {
+        let h = 2.0 * PI / self.n as f64;
+        let mut peaks = Vec::new();
+        for i in 0..self.rows() as isize {
+            for j in 0..self.n as isize {
+                let v = self.at(i, j);
+                let is_peak = (-1..=1)
+                    .flat_map(|a| (-1..=1).map(move |b| (a, b)))
+                    .filter(|&(a, b)| (a, b) != (0, 0))
+                    .all(|(a, b)| self.at(i + a, j + b) <= v);
+                if is_peak {
+                    peaks.push((v, i as f64 * h, -PI + j as f64 * h));
+                }
+            }
+        }
+        peaks.sort_by(|a, b| b.0.total_cmp(&a.0));
+        peaks
+    }
+}
+
+/// Mean of K⁻¹ on an `n × n` periodic grid (trapezoidal rule), using the θ2
+/// symmetry.
+pub fn kinv_mean_grid(man: &Manipulator, n: usize) -> f64 {
+    KGrid::new(man, n).mean(1)
 }
 
 /// Result of the K⁻¹ computation.
@@ -72,28 +141,23 @@ pub struct Kinv {
 
 /// Mean and maximum of K⁻¹, both to [`KINV_TOL`].
 ///
-/// The mean doubles the grid from 48×48 until halving the step changes it
-/// by less than `KINV_TOL / 4`; the maximum starts from the best grid points
-/// and is polished by a compass search down to a step of 1e-9 rad.
+/// The mean is computed on a 64×64 grid and on its nested 32×32 subgrid;
+/// while halving the step changes it by `KINV_TOL` or more, the grid doubles
+/// (up to 1024). The maximum starts from the grid's best local maxima and is
+/// polished by a compass search down to a step of 1e-9 rad.
 pub fn kinv_stats(man: &Manipulator) -> Kinv {
-    let mut n = 48;
-    let mut prev = kinv_mean_grid(man, n);
-    let mut change = f64::INFINITY;
-    while n < 1024 {
-        let next = kinv_mean_grid(man, 2 * n);
-        change = (next - prev).abs();
-        n *= 2;
-        prev = next;
-        if change < KINV_TOL / 4.0 {
-            break;
-        }
+    let mut grid = KGrid::new(man, 64);
+    let mut change = (grid.mean(1) - grid.mean(2)).abs();
+    while change >= KINV_TOL && grid.n < 1024 {
+        grid = KGrid::new(man, grid.n * 2);
+        change = (grid.mean(1) - grid.mean(2)).abs();
     }
-    let (max, max_at) = kinv_max(man, 48);
+    let (max, max_at) = refine_max(man, &grid);
     Kinv {
-        mean: prev,
+        mean: grid.mean(1),
         max,
         max_at,
-        grid: n,
+        grid: grid.n,
         mean_change: change,
     }
 }
@@ -102,39 +166,12 @@ pub fn kinv_stats(man: &Manipulator) -> Kinv {
 /// compass-search refinement from the 8 best *local maxima* of the grid
 /// (distinct peaks, not neighbouring points of one peak).
 pub fn kinv_max(man: &Manipulator, n: usize) -> (f64, [f64; 2]) {
-    let n = n.max(8);
-    let h = 2.0 * PI / n as f64;
-    // rows i = 0..=n/2 cover θ2 ∈ [0, π]; the rest follows by symmetry
-    let rows = n / 2 + 1;
-    let vals: Vec<f64> = (0..rows * n)
-        .map(|k| kinv(man, (k / n) as f64 * h, -PI + (k % n) as f64 * h))
-        .collect();
-    let at = |i: isize, j: isize| -> f64 {
-        // reflect θ2 rows through 0 and π, wrap θ3 columns
-        let i = if i < 0 {
-            -i
-        } else if i >= rows as isize {
-            2 * (rows as isize - 1) - i
-        } else {
-            i
-        };
-        let j = j.rem_euclid(n as isize);
-        vals[i as usize * n + j as usize]
-    };
-    let mut peaks: Vec<(f64, f64, f64)> = Vec::new();
-    for i in 0..rows as isize {
-        for j in 0..n as isize {
-            let v = at(i, j);
-            let is_peak = (-1..=1)
-                .flat_map(|a| (-1..=1).map(move |b| (a, b)))
-                .filter(|&(a, b)| (a, b) != (0, 0))
-                .all(|(a, b)| at(i + a, j + b) <= v);
-            if is_peak {
-                peaks.push((v, i as f64 * h, -PI + j as f64 * h));
-            }
-        }
-    }
-    peaks.sort_by(|a, b| b.0.total_cmp(&a.0));
+    refine_max(man, &KGrid::new(man, n))
+}
+
+fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
+    let h = 2.0 * PI / grid.n as f64;
+    let peaks = grid.peaks();
     let mut best = (peaks[0].0, [peaks[0].1, peaks[0].2]);
     for &(v0, t2, t3) in peaks.iter().take(8) {
         let (v, p) = compass(man, v0, [t2, t3], h);

@@ -82,6 +82,11 @@ pub fn jacobian(man: &Manipulator, q: Joints) -> [[f64; 3]; 3] {
 pub fn gram(man: &Manipulator, theta2: f64, theta3: f64) -> [f64; 6] {
     let (s2, c2) = theta2.sin_cos();
     let (s3, c3) = theta3.sin_cos();
+    gram_sc(man, s2, c2, s3, c3)
+}
+
+/// [`gram`] from precomputed `sin`/`cos` of θ2 and θ3.
+pub fn gram_sc(man: &Manipulator, s2: f64, c2: f64, s3: f64, c3: f64) -> [f64; 6] {
     let d4 = man.d4;
     let m = man.d3 + d4 * c3;
     let xx = Manipulator::D2 + c2 * m;

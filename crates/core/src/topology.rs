@@ -27,7 +27,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Number of uniform samples used to bracket the critical points of a branch.
-pub const CRITICAL_SAMPLES: usize = 1024;
+pub const CRITICAL_SAMPLES: usize = 512;
 
 /// A cusp of an image curve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
