@@ -162,6 +162,16 @@ pub fn kinv_stats(man: &Manipulator) -> Kinv {
     }
 }
 
+/// Mean of K⁻¹ to the tolerance `tol` (grid doubling from 32×32 until
+/// halving the step changes the mean by less than `tol`).
+pub fn kinv_mean_tol(man: &Manipulator, tol: f64) -> f64 {
+    let mut grid = KGrid::new(man, 32);
+    while (grid.mean(1) - grid.mean(2)).abs() >= tol && grid.n < 1024 {
+        grid = KGrid::new(man, grid.n * 2);
+    }
+    grid.mean(1)
+}
+
 /// Maximum of K⁻¹: grid search on `n × n` over the torus, then
 /// compass-search refinement from the 8 best *local maxima* of the grid
 /// (distinct peaks, not neighbouring points of one peak).
