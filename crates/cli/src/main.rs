@@ -4,6 +4,8 @@
 
 mod batch;
 mod commands;
+mod figures;
+mod paper;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -57,6 +59,38 @@ enum Cmd {
         #[arg(long, value_name = "FILE")]
         csv: Option<String>,
     },
+    /// Renders one of the paper's figures (fig2, fig3, fig4, fig6, fig7, fig8).
+    Figure {
+        /// Figure name.
+        name: String,
+        /// Output file, `.svg` or `.png`.
+        #[arg(long)]
+        out: std::path::PathBuf,
+        /// r2 of the parameter-plane figures.
+        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+        r2: f64,
+        /// Size in pixels, `WxH`.
+        #[arg(long, default_value = "900x700")]
+        size: String,
+    },
+    /// Prints every number the paper gives next to ours, with the difference.
+    Paper {
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or(format!("size \"{s}\" must be WxH"))?;
+    let p = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("size \"{s}\" must be WxH"))
+    };
+    Ok((p(w)?, p(h)?))
 }
 
 fn main() -> ExitCode {
@@ -81,6 +115,15 @@ fn main() -> ExitCode {
             Some(f) => batch::run(&f, batch::Kind::Ik),
             None => commands::ik(&params, json),
         },
+        Cmd::Figure {
+            name,
+            out,
+            r2,
+            size,
+        } => parse_size(&size)
+            .and_then(|sz| figures::render(&name, &out, sz, r2))
+            .map(|_| format!("wrote {}\n", out.display())),
+        Cmd::Paper { json } => Ok(paper::table(json)),
     };
     match res {
         Ok(out) => {

@@ -9,7 +9,7 @@
 //! singularities.
 
 use crate::eigen::sym3_eigenvalues;
-use crate::kinematics::{gram, gram_sc};
+use crate::kinematics::gram_sc;
 use crate::params::Manipulator;
 use crate::topology::Analysis;
 use serde::Serialize;
@@ -297,7 +297,7 @@ mod tests {
         let s3 = 3f64.sqrt();
         let man = Manipulator::new(2.0 + s3, 2.0, s3 - 1.0).unwrap();
         let t3 = 150f64.to_radians();
-        let g = gram(&man, PI, t3);
+        let g = crate::kinematics::gram(&man, PI, t3);
         assert!((g[0] - g[1]).abs() < 1e-12 && (g[1] - g[2]).abs() < 1e-12);
         assert!(g[3].abs() < 1e-12 && g[4].abs() < 1e-12 && g[5].abs() < 1e-12);
         assert!((kinv(&man, PI, t3) - 1.0).abs() < 1e-12);

@@ -159,7 +159,10 @@ impl Progressive {
     /// Prepares the map; nothing is computed yet.
     pub fn new(grid: Grid, index: MapIndex, r2: f64) -> Result<Progressive> {
         if !r2.is_finite() || r2 < 0.0 {
-            return Err(Error::Negative { name: "r2", value: r2 });
+            return Err(Error::Negative {
+                name: "r2",
+                value: r2,
+            });
         }
         let (w, h) = (grid.w, grid.h);
         let mut stride = 1usize;
@@ -298,10 +301,12 @@ pub fn label_points(grid: &Grid, classes: &[Option<Topology>]) -> Vec<(Topology,
                 || j == 0
                 || i + 1 == w
                 || j + 1 == h
-                || [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)].iter().any(|&(a, b)| {
-                    let (x, y) = (i as i64 + a, j as i64 + b);
-                    classes[(y as usize) * w + x as usize] != me
-                });
+                || [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)]
+                    .iter()
+                    .any(|&(a, b)| {
+                        let (x, y) = (i as i64 + a, j as i64 + b);
+                        classes[(y as usize) * w + x as usize] != me
+                    });
             if border {
                 dist[k] = 0;
                 queue.push_back(k);

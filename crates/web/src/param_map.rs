@@ -116,7 +116,8 @@ pub fn draw(
                 chart
                     .draw_series(LineSeries::new(piece.iter().copied(), style))
                     .map_err(pe)?;
-                if let Some(&(x, y)) = piece.last() {
+                let k = ((piece.len() - 1) as f64 * s.label_fraction()) as usize;
+                if let Some(&(x, y)) = piece.get(k) {
                     chart
                         .draw_series(std::iter::once(Text::new(
                             s.label(),
