@@ -19,131 +19,243 @@ use std::f64::consts::PI;
 /// Number of aspects of the manipulator, and whether the singular branches
 /// are pairwise disjoint (generic).
 pub fn aspects(man: &Manipulator) -> (usize, bool) {
-    let lines = axis2_lines(man);
-    if man.r2 == 0.0 {
-        let mut horiz = vec![0.0, PI];
-        for l in &lines {
-            if !horiz
-                .iter()
-                .any(|h: &f64| crate::ik::angle_dist(*h, *l) < 1e-12)
-            {
-                horiz.push(*l);
+    let m = AspectMap::new(man);
+    (m.count(), m.generic)
+}
+
+/// The aspects of a manipulator as a labelling of the torus.
+#[derive(Debug, Clone)]
+pub struct AspectMap {
+    man: Manipulator,
+    lines: Vec<f64>,
+    /// Sorted crossing abscissae θ2 (empty: the curves never cross).
+    crit: Vec<f64>,
+    /// Curve order (by θ3 mod 2π) in each θ2 interval.
+    orders: Vec<Vec<usize>>,
+    /// Aspect id (0-based, compact) of arc `j` of interval `i`: `ids[i][j]`.
+    ids: Vec<Vec<usize>>,
+    count: usize,
+    /// The singular branches are pairwise disjoint.
+    pub generic: bool,
+    /// r2 = 0: horizontal lines and vertical lines θ2 = ±acos(−1/d3).
+    degenerate: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+impl AspectMap {
+    /// Builds the labelling (exact sweep, see the module doc).
+    pub fn new(man: &Manipulator) -> AspectMap {
+        let lines = axis2_lines(man);
+        if man.r2 == 0.0 {
+            let mut horiz = vec![0.0, PI];
+            for l in &lines {
+                if !horiz
+                    .iter()
+                    .any(|h: &f64| crate::ik::angle_dist(*h, *l) < 1e-12)
+                {
+                    horiz.push(*l);
+                }
             }
-        }
-        let vertical = if man.d3 > 1.0 {
-            2
-        } else if man.d3 == 1.0 {
-            1
-        } else {
-            0
-        };
-        let n = if vertical == 0 {
-            horiz.len()
-        } else {
-            horiz.len() * vertical
-        };
-        return (n, vertical == 0 && horiz.len() == 2 + lines.len());
-    }
-    // Curves: 0 = S1, 1 = S2, 2.. = lines.
-    let ncurves = 2 + lines.len();
-    let value = |c: usize, t2: f64| -> f64 {
-        let v = if c < 2 {
-            theta3_on(man, c, t2)
-        } else {
-            lines[c - 2]
-        };
-        v.rem_euclid(2.0 * PI)
-    };
-    let mut crit: Vec<f64> = Vec::new();
-    for &l in &lines {
-        for (_, t2) in crossings_with_line(man, l) {
-            crit.push(t2);
-        }
-    }
-    let generic = crit.is_empty();
-    crit.sort_by(f64::total_cmp);
-    crit.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
-    if crit.is_empty() {
-        return (ncurves, generic);
-    }
-    // Intervals: (crit[i], crit[i+1]) cyclically; interval i ends at crit[i+1].
-    let k = crit.len();
-    // order[i] = curves sorted by value at interval midpoint
-    let mut orders: Vec<Vec<usize>> = Vec::with_capacity(k);
-    for i in 0..k {
-        let a = crit[i];
-        let b = if i + 1 < k {
-            crit[i + 1]
-        } else {
-            crit[0] + 2.0 * PI
-        };
-        let mid = 0.5 * (a + b);
-        let mut ord: Vec<usize> = (0..ncurves).collect();
-        ord.sort_by(|&p, &q| value(p, mid).total_cmp(&value(q, mid)));
-        orders.push(ord);
-    }
-    // Union-find over arcs (interval i, arc j) where arc j starts at ord[j].
-    let id = |i: usize, j: usize| i * ncurves + j;
-    let mut parent: Vec<usize> = (0..k * ncurves).collect();
-    fn find(p: &mut [usize], x: usize) -> usize {
-        let mut r = x;
-        while p[r] != r {
-            r = p[r];
-        }
-        let mut y = x;
-        while p[y] != r {
-            let n = p[y];
-            p[y] = r;
-            y = n;
-        }
-        r
-    }
-    for i in 0..k {
-        let next = (i + 1) % k;
-        let t = crit[(i + 1) % k];
-        let vals: Vec<f64> = (0..ncurves).map(|c| value(c, t)).collect();
-        // cluster identity of each curve at t
-        let same = |p: usize, q: usize| crate::ik::angle_dist(vals[p], vals[q]) < 1e-9;
-        // boundary arc key for an arc (start curve s, end curve e): the
-        // representative curve of its start cluster, or None if pinched.
-        let key = |s: usize, e: usize| -> Option<usize> {
-            if same(s, e) {
-                None
+            let vert: Vec<f64> = if man.d3 > 1.0 {
+                let a = (-1.0 / man.d3).acos();
+                vec![-a, a]
+            } else if man.d3 == 1.0 {
+                vec![PI]
             } else {
-                // smallest-index curve in s's cluster
-                (0..ncurves).find(|&c| same(c, s))
+                vec![]
+            };
+            let count = horiz.len() * vert.len().max(1);
+            let generic = vert.is_empty() && horiz.len() == 2 + lines.len();
+            let mut h: Vec<f64> = horiz.iter().map(|v| v.rem_euclid(2.0 * PI)).collect();
+            h.sort_by(f64::total_cmp);
+            return AspectMap {
+                man: *man,
+                lines,
+                crit: vec![],
+                orders: vec![],
+                ids: vec![],
+                count,
+                generic,
+                degenerate: Some((h, vert)),
+            };
+        }
+        let ncurves = 2 + lines.len();
+        let mut crit: Vec<f64> = Vec::new();
+        for &l in &lines {
+            for (_, t2) in crossings_with_line(man, l) {
+                crit.push(t2);
             }
+        }
+        let generic = crit.is_empty();
+        crit.sort_by(f64::total_cmp);
+        crit.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        let mut map = AspectMap {
+            man: *man,
+            lines,
+            crit,
+            orders: vec![],
+            ids: vec![],
+            count: 0,
+            generic,
+            degenerate: None,
         };
-        for side_a in 0..ncurves {
-            let oa = &orders[i];
-            let ka = key(oa[side_a], oa[(side_a + 1) % ncurves]);
-            if ka.is_none() {
-                continue;
+        let k = map.crit.len().max(1);
+        for i in 0..k {
+            let mid = map.interval_mid(i);
+            let mut ord: Vec<usize> = (0..ncurves).collect();
+            ord.sort_by(|&p, &q| map.value(p, mid).total_cmp(&map.value(q, mid)));
+            map.orders.push(ord);
+        }
+        let id = |i: usize, j: usize| i * ncurves + j;
+        let mut parent: Vec<usize> = (0..k * ncurves).collect();
+        fn find(p: &mut [usize], x: usize) -> usize {
+            let mut r = x;
+            while p[r] != r {
+                r = p[r];
             }
-            for side_b in 0..ncurves {
-                let ob = &orders[next];
-                let kb = key(ob[side_b], ob[(side_b + 1) % ncurves]);
-                if ka == kb {
-                    let ra = find(&mut parent, id(i, side_a));
-                    let rb = find(&mut parent, id(next, side_b));
-                    parent[ra] = rb;
+            let mut y = x;
+            while p[y] != r {
+                let n = p[y];
+                p[y] = r;
+                y = n;
+            }
+            r
+        }
+        for i in 0..k {
+            let next = (i + 1) % k;
+            // boundary abscissa between interval i and the next one
+            let t = if map.crit.is_empty() {
+                PI
+            } else {
+                map.crit[(i + 1) % k]
+            };
+            let vals: Vec<f64> = (0..ncurves).map(|c| map.value(c, t)).collect();
+            let same = |p: usize, q: usize| crate::ik::angle_dist(vals[p], vals[q]) < 1e-9;
+            let key = |s: usize, e: usize| -> Option<usize> {
+                if same(s, e) {
+                    None
+                } else {
+                    (0..ncurves).find(|&c| same(c, s))
+                }
+            };
+            for a in 0..ncurves {
+                let oa = &map.orders[i];
+                let Some(ka) = key(oa[a], oa[(a + 1) % ncurves]) else {
+                    continue;
+                };
+                for b in 0..ncurves {
+                    let ob = &map.orders[next];
+                    if key(ob[b], ob[(b + 1) % ncurves]) == Some(ka) {
+                        let ra = find(&mut parent, id(i, a));
+                        let rb = find(&mut parent, id(next, b));
+                        parent[ra] = rb;
+                    }
                 }
             }
         }
+        let mut roots: Vec<usize> = Vec::new();
+        let mut ids = vec![vec![0; ncurves]; k];
+        for (i, row) in ids.iter_mut().enumerate() {
+            for (j, slot) in row.iter_mut().enumerate() {
+                let r = find(&mut parent, id(i, j));
+                *slot = match roots.iter().position(|&x| x == r) {
+                    Some(p) => p,
+                    None => {
+                        roots.push(r);
+                        roots.len() - 1
+                    }
+                };
+            }
+        }
+        map.ids = ids;
+        map.count = roots.len();
+        map
     }
-    let mut roots: Vec<usize> = (0..k * ncurves).map(|x| find(&mut parent, x)).collect();
-    roots.sort_unstable();
-    roots.dedup();
-    (roots.len(), generic)
+
+    fn value(&self, c: usize, t2: f64) -> f64 {
+        let v = if c < 2 {
+            theta3_on(&self.man, c, t2)
+        } else {
+            self.lines[c - 2]
+        };
+        v.rem_euclid(2.0 * PI)
+    }
+
+    fn interval_mid(&self, i: usize) -> f64 {
+        let k = self.crit.len();
+        if k == 0 {
+            return 0.0;
+        }
+        let a = self.crit[i];
+        let b = if i + 1 < k {
+            self.crit[i + 1]
+        } else {
+            self.crit[0] + 2.0 * PI
+        };
+        0.5 * (a + b)
+    }
+
+    /// Number of aspects.
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
+    /// The aspect (0-based) of the configuration `(θ2, θ3)`; points on the
+    /// singular set get the aspect on one side.
+    pub fn label(&self, theta2: f64, theta3: f64) -> usize {
+        let t3 = theta3.rem_euclid(2.0 * PI);
+        if let Some((h, v)) = &self.degenerate {
+            let band = h.iter().filter(|&&x| x <= t3).count() % h.len();
+            let vb = if v.is_empty() {
+                0
+            } else {
+                let t2 = crate::ik::wrap(theta2);
+                v.iter().filter(|&&x| x <= t2).count() % v.len()
+            };
+            return band * v.len().max(1) + vb;
+        }
+        let t2 = theta2.rem_euclid(2.0 * PI);
+        let k = self.crit.len();
+        let i = if k == 0 {
+            0
+        } else {
+            // interval i = (crit[i], crit[i+1]); before crit[0] is the last one
+            let c: Vec<f64> = self.crit.iter().map(|x| x.rem_euclid(2.0 * PI)).collect();
+            let mut best = k - 1;
+            let mut gap = f64::INFINITY;
+            for (idx, &ci) in c.iter().enumerate() {
+                let d = (t2 - ci).rem_euclid(2.0 * PI);
+                if d < gap {
+                    gap = d;
+                    best = idx;
+                }
+            }
+            best
+        };
+        let ord = &self.orders[i];
+        let mut best = 0;
+        let mut gap = f64::INFINITY;
+        for (j, &c) in ord.iter().enumerate() {
+            let d = (t3 - self.value(c, theta2)).rem_euclid(2.0 * PI);
+            if d < gap {
+                gap = d;
+                best = j;
+            }
+        }
+        self.ids[i][best]
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// Brute force: flood fill of the signs of the two factors of det J on a
-    /// fine periodic grid.
     fn flood(man: &Manipulator, n: usize) -> usize {
+        flood_labels(man, n).1
+    }
+
+    /// Brute force: flood fill of the signs of the two factors of det J on a
+    /// fine periodic grid; returns the cell labels and their number.
+    fn flood_labels(man: &Manipulator, n: usize) -> (Vec<usize>, usize) {
         let sign: Vec<i8> = (0..n * n)
             .map(|k| {
                 let t2 = -PI + 2.0 * PI * ((k % n) as f64 + 0.5) / n as f64;
@@ -174,7 +286,30 @@ mod tests {
             }
             count += 1;
         }
-        count
+        (lab, count)
+    }
+
+    #[test]
+    fn labels_agree_with_the_flood_fill_partition() {
+        // two grid points in the same flood-fill component get the same
+        // label, and the labels take exactly `count` values
+        for (d3, d4, r2) in [(0.5, 1.0, 1.0), (2.0, 3.0, 1.0), (2.0, 1.5, 1.0), (0.3, 2.5, 1.0)] {
+            let man = Manipulator::new(d3, d4, r2).unwrap();
+            let map = AspectMap::new(&man);
+            let n = 120;
+            let (lab, _) = flood_labels(&man, n);
+            let mut pairs = std::collections::HashMap::new();
+            let mut used = std::collections::HashSet::new();
+            for k in 0..n * n {
+                let t2 = -PI + 2.0 * PI * ((k % n) as f64 + 0.5) / n as f64;
+                let t3 = -PI + 2.0 * PI * ((k / n) as f64 + 0.5) / n as f64;
+                let a = map.label(t2, t3);
+                used.insert(a);
+                let e = pairs.entry(lab[k]).or_insert(a);
+                assert_eq!(*e, a, "({d3},{d4},{r2}) at ({t2}, {t3})");
+            }
+            assert_eq!(used.len(), map.count());
+        }
     }
 
     #[test]

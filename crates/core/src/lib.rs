@@ -27,6 +27,7 @@ pub mod indices;
 pub mod kinematics;
 pub mod maps;
 pub mod params;
+pub mod posture;
 pub mod regions;
 pub mod singular;
 pub mod surfaces;

@@ -1,0 +1,226 @@
+//! Posture change without meeting a singularity (the meaning of "cuspidal").
+//!
+//! A cuspidal manipulator has points with two inverse solutions in the same
+//! aspect. Near a cusp three solutions merge, so a point of a 4-solution
+//! region close to a cusp has such a pair; a singularity-free joint path
+//! joining them (inside their aspect) is found by a breadth-first search on
+//! a grid of the torus, then verified: both factors of `det J` keep their
+//! sign at every sub-sample of the path.
+//!
+//! A non-cuspidal manipulator has at most one solution of each point in each
+//! aspect, so no such path exists.
+
+use crate::aspects::AspectMap;
+use crate::ik::solve;
+use crate::kinematics::{axis2_factor, bracket, forward, Joints};
+use crate::params::Manipulator;
+use crate::topology::Analysis;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// A posture change inside one aspect.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PostureChange {
+    /// The section point `(ρ, z)` both postures reach (with θ1 as given).
+    pub target: [f64; 2],
+    /// Aspect of both postures.
+    pub aspect: usize,
+    /// The joint path, from one solution to the other (θ2, θ3 unwrapped so
+    /// the path is continuous; θ1 interpolated).
+    pub path: Vec<Joints>,
+}
+
+/// Why no posture change is returned.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum NoPostureChange {
+    /// The workspace has no cusp: each aspect holds at most one solution of
+    /// each point, so changing posture needs a singularity.
+    NotCuspidal,
+    /// A cusp exists but the search did not find a verified path.
+    NotFound,
+}
+
+fn signature(man: &Manipulator, t2: f64, t3: f64) -> (bool, bool) {
+    (axis2_factor(man, t3) > 0.0, bracket(man, t2, t3) > 0.0)
+}
+
+/// Finds a posture change for `man` (see the module doc).
+pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChange> {
+    let analysis = Analysis::new(man);
+    if analysis.cusps.is_empty() {
+        return Err(NoPostureChange::NotCuspidal);
+    }
+    let aspects = AspectMap::new(man);
+    let scale = man.rho_max();
+    for cusp in &analysis.cusps {
+        for r in [0.02, 0.05, 0.1, 0.2] {
+            for k in 0..16 {
+                let a = 2.0 * PI * k as f64 / 16.0;
+                let rho = cusp.point[0] + r * scale * a.cos() * 0.1;
+                let z = cusp.point[1] + r * scale * a.sin() * 0.1;
+                if rho <= 0.0 {
+                    continue;
+                }
+                let Ok(sol) = solve(man, [rho, 0.0, z]) else {
+                    continue;
+                };
+                if sol.count() != 4 {
+                    continue;
+                }
+                let q = &sol.solutions;
+                for i in 0..q.len() {
+                    for j in i + 1..q.len() {
+                        let ai = aspects.label(q[i][1], q[i][2]);
+                        if ai != aspects.label(q[j][1], q[j][2]) {
+                            continue;
+                        }
+                        if let Some(path) = joint_path(man, &aspects, ai, q[i], q[j]) {
+                            return Ok(PostureChange {
+                                target: [rho, z],
+                                aspect: ai,
+                                path,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Err(NoPostureChange::NotFound)
+}
+
+/// BFS on an `n × n` torus grid restricted to `aspect`, then verification.
+fn joint_path(man: &Manipulator, asp: &AspectMap, aspect: usize, a: Joints, b: Joints) -> Option<Vec<Joints>> {
+    let sig = signature(man, a[1], a[2]);
+    if signature(man, b[1], b[2]) != sig {
+        return None;
+    }
+    for n in [128usize, 256, 512] {
+        let h = 2.0 * PI / n as f64;
+        let cell = |t: f64| (((t + PI) / h).floor() as i64).rem_euclid(n as i64) as usize;
+        let centre = |i: usize| -PI + (i as f64 + 0.5) * h;
+        let free: Vec<bool> = (0..n * n)
+            .map(|k| {
+                let (i, j) = (k % n, k / n);
+                asp.label(centre(i), centre(j)) == aspect
+                    && signature(man, centre(i), centre(j)) == sig
+            })
+            .collect();
+        let start = cell(a[1]) + n * cell(a[2]);
+        let goal = cell(b[1]) + n * cell(b[2]);
+        if !free[start] || !free[goal] {
+            continue;
+        }
+        let mut prev = vec![usize::MAX; n * n];
+        prev[start] = start;
+        let mut queue = std::collections::VecDeque::from([start]);
+        while let Some(c) = queue.pop_front() {
+            if c == goal {
+                break;
+            }
+            let (i, j) = (c % n, c / n);
+            for (di, dj) in [(1, 0), (n - 1, 0), (0, 1), (0, n - 1)] {
+                let nb = (i + di) % n + n * ((j + dj) % n);
+                if free[nb] && prev[nb] == usize::MAX {
+                    prev[nb] = c;
+                    queue.push_back(nb);
+                }
+            }
+        }
+        if prev[goal] == usize::MAX {
+            continue;
+        }
+        let mut cells = vec![goal];
+        while *cells.last()? != start {
+            let c = *cells.last()?;
+            cells.push(prev[c]);
+        }
+        cells.reverse();
+        // unwrapped (θ2, θ3) polyline: a, cell centres, b
+        let mut pts: Vec<[f64; 2]> = vec![[a[1], a[2]]];
+        for &c in &cells[1..cells.len().saturating_sub(1)] {
+            let p = [centre(c % n), centre(c / n)];
+            let last = *pts.last()?;
+            let unwrap = |v: f64, r: f64| v + 2.0 * PI * ((r - v) / (2.0 * PI)).round();
+            pts.push([unwrap(p[0], last[0]), unwrap(p[1], last[1])]);
+        }
+        let last = *pts.last()?;
+        let unwrap = |v: f64, r: f64| v + 2.0 * PI * ((r - v) / (2.0 * PI)).round();
+        pts.push([unwrap(b[1], last[0]), unwrap(b[2], last[1])]);
+        // verify with sub-samples
+        let ok = pts.windows(2).all(|w| {
+            (0..=16).all(|s| {
+                let t = s as f64 / 16.0;
+                let q2 = w[0][0] + t * (w[1][0] - w[0][0]);
+                let q3 = w[0][1] + t * (w[1][1] - w[0][1]);
+                signature(man, q2, q3) == sig
+                    && crate::kinematics::det_j(man, q2, q3).abs() > 0.0
+            })
+        });
+        if !ok {
+            continue;
+        }
+        let m = pts.len() - 1;
+        let t1b = a[0] + crate::ik::wrap(b[0] - a[0]);
+        let path = pts
+            .iter()
+            .enumerate()
+            .map(|(k, p)| [a[0] + (t1b - a[0]) * k as f64 / m as f64, p[0], p[1]])
+            .collect();
+        return Some(path);
+    }
+    None
+}
+
+/// End-point trajectory `(ρ, z)` of a joint path.
+pub fn section_trajectory(man: &Manipulator, path: &[Joints]) -> Vec<[f64; 2]> {
+    path.iter()
+        .map(|q| {
+            let p = forward(man, *q);
+            [p[0].hypot(p[1]), p[2]]
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wt3_changes_posture_without_singularity() {
+        let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let pc = posture_change(&man).unwrap();
+        let first = pc.path[0];
+        let last = *pc.path.last().unwrap();
+        let pa = forward(&man, first);
+        let pb = forward(&man, last);
+        // same point, different postures
+        assert!((pa[0] - pb[0]).abs() + (pa[1] - pb[1]).abs() + (pa[2] - pb[2]).abs() < 1e-9);
+        assert!(
+            crate::ik::angle_dist(first[1], last[1]) + crate::ik::angle_dist(first[2], last[2]) > 1e-3
+        );
+        // det J never vanishes along the path (dense check, independent of
+        // the search's own verification)
+        let sign = crate::kinematics::det_j(&man, first[1], first[2]).signum();
+        for w in pc.path.windows(2) {
+            for s in 0..=50 {
+                let t = s as f64 / 50.0;
+                let d = crate::kinematics::det_j(
+                    &man,
+                    w[0][1] + t * (w[1][1] - w[0][1]),
+                    w[0][2] + t * (w[1][2] - w[0][2]),
+                );
+                assert_eq!(d.signum(), sign);
+            }
+        }
+    }
+
+    #[test]
+    fn non_cuspidal_manipulators_cannot() {
+        // WT1 and WT8 have no cusp
+        for (d3, d4) in [(2.234, 0.119), (0.071, 0.923)] {
+            let man = Manipulator::new(d3, d4, 1.0).unwrap();
+            assert_eq!(posture_change(&man), Err(NoPostureChange::NotCuspidal));
+        }
+    }
+}
