@@ -213,9 +213,70 @@ test('click-to-ready latency (browser timing, reported)', async () => {
     assert.ok(ms >= 0, 'state not ready after click');
     times.push(ms);
   }
+  const detail = await page.evaluate(() => {
+    const e = document.getElementById('val-time'); return `compute=${e.dataset.computeMs} ${e.dataset.panels}`;
+  });
+  console.log(`last click breakdown (ms): ${detail}`);
   times.sort((a, b) => a - b);
   const median = times[Math.floor(times.length / 2)];
   console.log(`click -> ready: median ${median.toFixed(1)} ms, worst ${times.at(-1).toFixed(1)} ms over ${times.length} clicks`);
+  await page.close();
+});
+
+test('section click lists every inverse solution and draws the postures', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  // (ρ, z) = (2.2, 0.3) is in the 4-solution region of WT3 (2, 1.5, 1)
+  const box = await page.locator('#section').boundingBox();
+  const [w, h] = await page.evaluate(() => { const c = document.getElementById('section'); return [c.width, c.height]; });
+  const rm = 1.5 + Math.sqrt(10);
+  const px0 = 10 + 44, px1 = w - 10, py0 = 10, py1 = h - 10 - 36;
+  const u = px0 + (2.2 / (1.08 * rm)) * (px1 - px0);
+  const v = py0 + (1.08 * rm - 0.3) / (2.16 * rm) * (py1 - py0);
+  await page.mouse.click(box.x + u * box.width / w, box.y + v * box.height / h);
+  await page.waitForFunction(() => document.getElementById('ik-out').textContent.includes('solutions'));
+  assert.match(await text(page, 'ik-out'), /: 4 solutions/);
+  await page.locator('#arm').screenshot({ path: path.join(SHOTS, 'arm.png') });
+  await page.close();
+});
+
+test('posture change: animated for a cuspidal manipulator, explained for a non-cuspidal one', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  await page.click('#posture');
+  assert.match(await text(page, 'posture-msg'), /^Cuspidal: two postures/);
+  await page.waitForTimeout(1500);
+  await page.locator('#joint-space').screenshot({ path: path.join(SHOTS, 'posture-joint-space.png') });
+  await page.locator('#section').screenshot({ path: path.join(SHOTS, 'posture-section.png') });
+  await load(page, '#d3=2.234&d4=0.119&r2=1');
+  await page.click('#posture');
+  assert.match(await text(page, 'posture-msg'), /^Not cuspidal/);
+  await page.close();
+});
+
+test('iso-value overlay fills in web workers, coarse first (timing reported)', async () => {
+  const page = await newPage();
+  await load(page, '#d3=3&d4=1.7&r2=1');
+  await page.selectOption('#overlay', 'kinv-mean');
+  const status = page.locator('#overlay-status');
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 10000 });
+  const coarse = Number(await status.getAttribute('data-coarse-ms'));
+  // the page stays responsive while the workers compute: a click is served
+  const p = await mapPoint(page, 2.0, 1.5);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.fullMs !== undefined, null, { timeout: 60000 });
+  const full = Number(await status.getAttribute('data-full-ms'));
+  console.log(`iso-map mean K^-1 200x162 in workers: coarse picture ${coarse} ms, full ${full} ms`);
+  assert.equal(await text(page, 'error'), '', 'no drawing error while the overlay fills');
+  assert.ok(coarse <= full);
+  await page.locator('#param-map').screenshot({ path: path.join(SHOTS, 'overlay-kinv-mean.png') });
+  // changing r2 cancels and restarts the map
+  await page.fill('#r2-input', '2');
+  await page.dispatchEvent('#r2-input', 'change');
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.equal(await status.getAttribute('data-full-ms'), null, 'restarted for the new r2');
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 10000 });
   await page.close();
 });
 

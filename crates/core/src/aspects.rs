@@ -199,6 +199,38 @@ impl AspectMap {
         self.count
     }
 
+    /// The labels along the vertical circle at θ2: `(θ3 start mod 2π, aspect)`
+    /// of each arc, sorted by start; a θ3 belongs to the arc with the last
+    /// start at or below it (cyclically). Cheap per-column labelling for
+    /// rasters: see [`AspectMap::label_in_column`].
+    pub fn column(&self, theta2: f64) -> Vec<(f64, usize)> {
+        if let Some((h, _)) = &self.degenerate {
+            // few lines: sample the labels between the horizontal lines
+            return h
+                .iter()
+                .map(|&start| (start, self.label(theta2, start + 1e-9)))
+                .collect();
+        }
+        let ncurves = 2 + self.lines.len();
+        let mut starts: Vec<(f64, usize)> = (0..ncurves)
+            .map(|c| {
+                let v = self.value(c, theta2);
+                (v, self.label(theta2, v + 1e-12))
+            })
+            .collect();
+        starts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        starts
+    }
+
+    /// Label of θ3 in a column from [`AspectMap::column`].
+    pub fn label_in_column(column: &[(f64, usize)], theta3: f64) -> usize {
+        let t = theta3.rem_euclid(2.0 * PI);
+        match column.iter().rposition(|&(s, _)| s <= t) {
+            Some(k) => column[k].1,
+            None => column.last().map(|c| c.1).unwrap_or(0),
+        }
+    }
+
     /// The aspect (0-based) of the configuration `(θ2, θ3)`; points on the
     /// singular set get the aspect on one side.
     pub fn label(&self, theta2: f64, theta3: f64) -> usize {
@@ -293,22 +325,43 @@ mod tests {
     fn labels_agree_with_the_flood_fill_partition() {
         // two grid points in the same flood-fill component get the same
         // label, and the labels take exactly `count` values
-        for (d3, d4, r2) in [(0.5, 1.0, 1.0), (2.0, 3.0, 1.0), (2.0, 1.5, 1.0), (0.3, 2.5, 1.0)] {
+        for (d3, d4, r2) in [
+            (0.5, 1.0, 1.0),
+            (2.0, 3.0, 1.0),
+            (2.0, 1.5, 1.0),
+            (0.3, 2.5, 1.0),
+        ] {
             let man = Manipulator::new(d3, d4, r2).unwrap();
             let map = AspectMap::new(&man);
             let n = 120;
             let (lab, _) = flood_labels(&man, n);
             let mut pairs = std::collections::HashMap::new();
             let mut used = std::collections::HashSet::new();
-            for k in 0..n * n {
+            for (k, &cell) in lab.iter().enumerate() {
                 let t2 = -PI + 2.0 * PI * ((k % n) as f64 + 0.5) / n as f64;
                 let t3 = -PI + 2.0 * PI * ((k / n) as f64 + 0.5) / n as f64;
                 let a = map.label(t2, t3);
                 used.insert(a);
-                let e = pairs.entry(lab[k]).or_insert(a);
+                let e = pairs.entry(cell).or_insert(a);
                 assert_eq!(*e, a, "({d3},{d4},{r2}) at ({t2}, {t3})");
             }
             assert_eq!(used.len(), map.count());
+        }
+    }
+
+    #[test]
+    fn column_labels_equal_point_labels() {
+        for (d3, d4, r2) in [(0.5, 1.0, 1.0), (2.0, 3.0, 1.0), (2.0, 1.5, 0.0)] {
+            let man = Manipulator::new(d3, d4, r2).unwrap();
+            let map = AspectMap::new(&man);
+            for i in 0..60 {
+                let t2 = -PI + 2.0 * PI * (i as f64 + 0.5) / 60.0;
+                let col = map.column(t2);
+                for j in 0..60 {
+                    let t3 = -PI + 2.0 * PI * (j as f64 + 0.37) / 60.0;
+                    assert_eq!(AspectMap::label_in_column(&col, t3), map.label(t2, t3));
+                }
+            }
         }
     }
 

@@ -90,7 +90,13 @@ pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChang
 }
 
 /// BFS on an `n × n` torus grid restricted to `aspect`, then verification.
-fn joint_path(man: &Manipulator, asp: &AspectMap, aspect: usize, a: Joints, b: Joints) -> Option<Vec<Joints>> {
+fn joint_path(
+    man: &Manipulator,
+    asp: &AspectMap,
+    aspect: usize,
+    a: Joints,
+    b: Joints,
+) -> Option<Vec<Joints>> {
     let sig = signature(man, a[1], a[2]);
     if signature(man, b[1], b[2]) != sig {
         return None;
@@ -153,8 +159,7 @@ fn joint_path(man: &Manipulator, asp: &AspectMap, aspect: usize, a: Joints, b: J
                 let t = s as f64 / 16.0;
                 let q2 = w[0][0] + t * (w[1][0] - w[0][0]);
                 let q3 = w[0][1] + t * (w[1][1] - w[0][1]);
-                signature(man, q2, q3) == sig
-                    && crate::kinematics::det_j(man, q2, q3).abs() > 0.0
+                signature(man, q2, q3) == sig && crate::kinematics::det_j(man, q2, q3).abs() > 0.0
             })
         });
         if !ok {
@@ -197,7 +202,8 @@ mod tests {
         // same point, different postures
         assert!((pa[0] - pb[0]).abs() + (pa[1] - pb[1]).abs() + (pa[2] - pb[2]).abs() < 1e-9);
         assert!(
-            crate::ik::angle_dist(first[1], last[1]) + crate::ik::angle_dist(first[2], last[2]) > 1e-3
+            crate::ik::angle_dist(first[1], last[1]) + crate::ik::angle_dist(first[2], last[2])
+                > 1e-3
         );
         // det J never vanishes along the path (dense check, independent of
         // the search's own verification)

@@ -2,19 +2,27 @@
 
 use crate::canvas::js_err;
 use crate::hash;
+use crate::overlay::{Job, Overlay};
 use crate::param_map::{self, Window};
 use crate::view::View;
-use crate::{joint_space, section};
+use crate::{arm, joint_space, section};
+use ortho3r_core::aspects::AspectMap;
 use ortho3r_core::classify::{classify, Class};
 use ortho3r_core::ik;
 use ortho3r_core::indices::{kinv_stats, proportions, Kinv, Proportions};
+use ortho3r_core::kinematics::Joints;
+use ortho3r_core::maps::Grid;
+use ortho3r_core::posture::{posture_change, section_trajectory, NoPostureChange};
 use ortho3r_core::topology::{Analysis, Geometry};
 use ortho3r_core::Manipulator;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Document, HtmlCanvasElement, HtmlElement, HtmlInputElement, MouseEvent};
+use web_sys::{
+    Document, HtmlCanvasElement, HtmlElement, HtmlInputElement, HtmlSelectElement, MessageEvent,
+    MouseEvent, Worker, WorkerOptions, WorkerType,
+};
 
 /// Everything computed for the selected manipulator.
 pub struct Selection {
@@ -24,6 +32,7 @@ pub struct Selection {
     geometry: Geometry,
     kinv: Kinv,
     props: Proportions,
+    aspects: AspectMap,
 }
 
 impl Selection {
@@ -37,6 +46,7 @@ impl Selection {
             geometry,
             kinv: kinv_stats(&man),
             props,
+            aspects: AspectMap::new(&man),
             analysis,
         }
     }
@@ -54,7 +64,25 @@ pub struct App {
     sel: Option<Selection>,
     picked: Option<(f64, f64)>,
     marks: Vec<[f64; 2]>,
+    postures: Vec<Joints>,
     dragging: bool,
+    arm: Option<HtmlCanvasElement>,
+    workers: Vec<Worker>,
+    overlay: Option<Overlay>,
+    overlay_choice: String,
+    gen: u32,
+    last_overlay_draw: f64,
+    heat: bool,
+    anim: Option<Anim>,
+    panel_ms: String,
+}
+
+/// A running posture-change animation.
+pub struct Anim {
+    path: Vec<Joints>,
+    trajectory: Vec<[f64; 2]>,
+    frame: usize,
+    interval: i32,
 }
 
 type Shared = Rc<RefCell<App>>;
@@ -74,6 +102,7 @@ impl App {
     pub fn install() -> Result<(), String> {
         let win = web_sys::window().ok_or("no window")?;
         let doc = win.document().ok_or("no document")?;
+        let doc_clone = doc.clone();
         let app = App {
             map: by_id(&doc, "param-map")?,
             sec: by_id(&doc, "section")?,
@@ -86,10 +115,21 @@ impl App {
             sel: None,
             picked: None,
             marks: Vec::new(),
+            postures: Vec::new(),
             dragging: false,
+            arm: by_id(&doc_clone, "arm").ok(),
+            workers: Vec::new(),
+            overlay: None,
+            overlay_choice: "none".into(),
+            gen: 0,
+            last_overlay_draw: 0.0,
+            heat: false,
+            anim: None,
+            panel_ms: String::new(),
         };
         let shared: Shared = Rc::new(RefCell::new(app));
         wire(&shared)?;
+        start_workers(&shared);
         let h = win.location().hash().unwrap_or_default();
         shared.borrow_mut().load_hash(&h);
         Ok(())
@@ -151,11 +191,22 @@ impl App {
             self.picked = None;
         }
         self.marks.clear();
+        self.postures.clear();
         self.picked = None;
+        self.stop_anim();
+        self.set_text("posture-msg", "");
         let sel = Selection::compute(man);
         self.sel = Some(sel);
+        let t_compute = now() - t0;
+        if !same_r2 {
+            self.restart_overlay();
+        }
         if let Err(e) = self.redraw() {
             self.error(&e);
+        }
+        if let Some(el) = self.doc.get_element_by_id("val-time") {
+            let _ = el.set_attribute("data-compute-ms", &format!("{t_compute:.2}"));
+            let _ = el.set_attribute("data-panels", &self.panel_ms.clone());
         }
         self.readouts();
         if write_hash {
@@ -172,16 +223,260 @@ impl App {
             return Ok(());
         };
         let man = sel.man;
+        let t0 = now();
+        self.draw_map()?;
+        let Some(sel) = self.sel.as_ref() else {
+            return Ok(());
+        };
+        let (picked, marks, postures) = match &self.anim {
+            Some(a) => {
+                let q = a.path[a.frame.min(a.path.len() - 1)];
+                let t = a.trajectory[a.frame.min(a.trajectory.len() - 1)];
+                (Some((t[0], t[1])), vec![[q[1], q[2]]], vec![q])
+            }
+            None => (self.picked, self.marks.clone(), self.postures.clone()),
+        };
+        let t1 = now();
+        self.sec_view = Some(section::draw(&self.sec, &sel.analysis, picked)?);
+        let t2 = now();
+        let path: Vec<[f64; 2]> = self
+            .anim
+            .as_ref()
+            .map(|a| a.path.iter().map(|q| [q[1], q[2]]).collect())
+            .unwrap_or_default();
+        joint_space::draw(
+            &self.joint,
+            &man,
+            &sel.aspects,
+            sel.kinv.max_at,
+            &marks,
+            &path,
+            self.heat,
+        )?;
+        let t3 = now();
+        if let Some(c) = &self.arm {
+            let caption = if postures.is_empty() {
+                "click the section to see the postures".to_string()
+            } else {
+                format!("{} posture(s)", postures.len())
+            };
+            arm::draw(c, &man, &postures, &caption)?;
+        }
+        self.panel_ms = format!(
+            "map={:.1} section={:.1} joint={:.1} arm={:.1}",
+            t1 - t0,
+            t2 - t1,
+            t3 - t2,
+            now() - t3
+        );
+        Ok(())
+    }
+
+    fn draw_map(&mut self) -> Result<(), String> {
+        let Some(sel) = self.sel.as_ref() else {
+            return Ok(());
+        };
+        let man = sel.man;
+        let vmax = self.overlay.as_ref().map(|o| o.vmax()).unwrap_or(1.0);
+        let data = self.overlay.as_ref().map(|o| param_map::OverlayData {
+            grid: &o.plan.grid,
+            values: &o.plan.values,
+            vmax,
+        });
         self.map_view = Some(param_map::draw(
             &self.map,
             man.r2,
             self.window,
             (man.d3, man.d4),
             &mut self.cache,
+            data,
         )?);
-        self.sec_view = Some(section::draw(&self.sec, &sel.analysis, self.picked)?);
-        joint_space::draw(&self.joint, &man, sel.kinv.max_at, &self.marks)?;
         Ok(())
+    }
+
+    /// Cancels the running overlay (if any) and starts the chosen one for
+    /// the current r2 and window.
+    fn restart_overlay(&mut self) {
+        self.gen = self.gen.wrapping_add(1);
+        self.overlay = None;
+        if self.overlay_choice == "none" {
+            self.set_text("overlay-status", "");
+            return;
+        }
+        if self.workers.is_empty() {
+            self.error("web workers are unavailable: iso-value overlays are off");
+            return;
+        }
+        let r2 = self.current().r2;
+        let n = if self.overlay_choice == "prop4" {
+            64
+        } else {
+            200
+        };
+        let w = self.window;
+        let grid = match Grid::new(w.d3, w.d4, n, n * 52 / 64) {
+            Ok(g) => g,
+            Err(e) => return self.error(&e.to_string()),
+        };
+        match Overlay::new(&self.overlay_choice, r2, grid, self.gen, now()) {
+            Ok(o) => self.overlay = Some(o),
+            Err(e) => return self.error(&e),
+        }
+        self.set_text("overlay-status", "computing…");
+        if let Some(el) = self.doc.get_element_by_id("overlay-status") {
+            let _ = el.remove_attribute("data-coarse-ms");
+            let _ = el.remove_attribute("data-full-ms");
+        }
+        for k in 0..self.workers.len() {
+            self.dispatch(k);
+        }
+    }
+
+    fn dispatch(&mut self, k: usize) {
+        let Some(job) = self.overlay.as_mut().and_then(|o| o.next_job()) else {
+            return;
+        };
+        post(&self.workers[k], &job);
+    }
+
+    fn on_chunk(&mut self, k: usize, data: JsValue) {
+        let get = |key: &str| js_sys::Reflect::get(&data, &JsValue::from_str(key)).ok();
+        let gen = get("gen").and_then(|v| v.as_f64()).unwrap_or(-1.0) as i64;
+        if gen != self.gen as i64 || self.overlay.is_none() {
+            return; // a cancelled map
+        }
+        if let Some(err) = get("error").and_then(|v| v.as_string()) {
+            self.error(&format!("worker: {err}"));
+            return;
+        }
+        let start = get("start").and_then(|v| v.as_f64()).unwrap_or(0.0) as usize;
+        let values = get("values")
+            .map(|v| js_sys::Float64Array::from(v).to_vec())
+            .unwrap_or_default();
+        let t = now();
+        let (milestone, done, coarse, full) = {
+            let Some(o) = self.overlay.as_mut() else {
+                return;
+            };
+            let m = o.receive(start, &values, t);
+            (m, o.done(), o.coarse_ms, o.full_ms)
+        };
+        self.dispatch(k);
+        if milestone || done || t - self.last_overlay_draw > 200.0 {
+            self.last_overlay_draw = t;
+            if let Err(e) = self.draw_map() {
+                self.error(&e);
+            }
+        }
+        if let Some(el) = self.doc.get_element_by_id("overlay-status") {
+            if let Some(c) = coarse {
+                let _ = el.set_attribute("data-coarse-ms", &format!("{c:.0}"));
+            }
+            if let Some(f) = full {
+                let _ = el.set_attribute("data-full-ms", &format!("{f:.0}"));
+            }
+            let o = self.overlay.as_ref();
+            let pct = o.map(|o| 100.0 * o.received as f64 / o.plan.pending().len().max(1) as f64);
+            let txt = match (coarse, full) {
+                (_, Some(f)) => format!(
+                    "done in {:.1} s (coarse picture after {:.0} ms)",
+                    f / 1e3,
+                    coarse.unwrap_or(f)
+                ),
+                (Some(c), None) => format!(
+                    "{:.0} % (coarse picture after {c:.0} ms)",
+                    pct.unwrap_or(0.0)
+                ),
+                _ => format!("{:.0} %", pct.unwrap_or(0.0)),
+            };
+            el.set_text_content(Some(&txt));
+        }
+    }
+
+    fn stop_anim(&mut self) {
+        if let Some(a) = self.anim.take() {
+            if let Some(w) = web_sys::window() {
+                w.clear_interval_with_handle(a.interval);
+            }
+        }
+    }
+
+    fn start_posture_change(&mut self, app: &Shared) {
+        self.stop_anim();
+        let man = self.current();
+        match posture_change(&man) {
+            Ok(pc) => {
+                let trajectory = section_trajectory(&man, &pc.path);
+                let a = app.clone();
+                let cb = Closure::<dyn FnMut()>::new(move || {
+                    if let Ok(mut s) = a.try_borrow_mut() {
+                        s.anim_step();
+                    }
+                });
+                let interval = web_sys::window()
+                    .and_then(|w| {
+                        w.set_interval_with_callback_and_timeout_and_arguments_0(
+                            cb.as_ref().unchecked_ref(),
+                            30,
+                        )
+                        .ok()
+                    })
+                    .unwrap_or(0);
+                cb.forget();
+                self.set_text(
+                    "posture-msg",
+                    &format!(
+                        "Cuspidal: two postures of (ρ, z) = ({:.3}, {:.3}) lie in aspect {}; the \
+                         path joins them without meeting det J = 0 (the end point loops around a cusp).",
+                        pc.target[0],
+                        pc.target[1],
+                        pc.aspect + 1
+                    ),
+                );
+                self.anim = Some(Anim {
+                    path: pc.path,
+                    trajectory,
+                    frame: 0,
+                    interval,
+                });
+            }
+            Err(NoPostureChange::NotCuspidal) => self.set_text(
+                "posture-msg",
+                "Not cuspidal: the workspace has no cusp, so every aspect holds at most one \
+                 posture of each point — changing posture requires crossing a singularity.",
+            ),
+            Err(NoPostureChange::NotFound) => self.set_text(
+                "posture-msg",
+                "Cuspidal, but no singularity-free path was found at this resolution.",
+            ),
+        }
+    }
+
+    fn anim_step(&mut self) {
+        let Some(a) = self.anim.as_mut() else { return };
+        let n = a.path.len();
+        // about 4 s for the whole path, whatever its length
+        let step = (n / 130).max(1);
+        a.frame += step;
+        let finished = a.frame >= n - 1;
+        if finished {
+            a.frame = n - 1;
+        }
+        if let Err(e) = self.redraw() {
+            self.error(&e);
+        }
+        if finished {
+            if let Some(a) = self.anim.take() {
+                if let Some(w) = web_sys::window() {
+                    w.clear_interval_with_handle(a.interval);
+                }
+                // keep the final postures on screen
+                self.postures = vec![a.path[0], a.path[n - 1]];
+                self.marks = self.postures.iter().map(|q| [q[1], q[2]]).collect();
+                let t = a.trajectory[n - 1];
+                self.picked = Some((t[0], t[1]));
+            }
+        }
     }
 
     fn readouts(&self) {
@@ -265,8 +560,18 @@ impl App {
         let Some(v) = self.map_view else { return };
         let (u, w) = canvas_xy(&self.map, ev);
         if let Some((d3, d4)) = v.to_value(u, w) {
-            let r2 = self.current().r2;
-            self.try_select(round4(d3), round4(d4), r2, write_hash);
+            let cur = self.current();
+            let (d3, d4) = (round4(d3), round4(d4));
+            if self.sel.is_some() && (cur.d3, cur.d4) == (d3, d4) {
+                // already selected (mouseup after mousedown): only the hash
+                if write_hash {
+                    if let Some(w) = web_sys::window() {
+                        let _ = w.location().set_hash(&hash::format(&cur)[1..]);
+                    }
+                }
+                return;
+            }
+            self.try_select(d3, d4, cur.r2, write_hash);
         }
     }
 
@@ -294,7 +599,9 @@ impl App {
         let man = sel.man;
         match ik::solve(&man, [rho, 0.0, z]) {
             Ok(sol) => {
+                self.stop_anim();
                 self.marks = sol.solutions.iter().map(|q| [q[1], q[2]]).collect();
+                self.postures = sol.solutions.clone();
                 self.picked = Some((rho, z));
                 let list: Vec<String> = sol
                     .solutions
@@ -322,6 +629,39 @@ impl App {
             }
             Err(e) => self.error(&e.to_string()),
         }
+    }
+}
+
+fn post(worker: &Worker, job: &Job) {
+    match serde_wasm_bindgen::to_value(job) {
+        Ok(v) => {
+            let _ = worker.post_message(&v);
+        }
+        Err(e) => web_sys::console::error_1(&e.into()),
+    }
+}
+
+/// Starts one module worker per core (at most 4) running `worker.js`.
+fn start_workers(app: &Shared) {
+    let n = web_sys::window()
+        .map(|w| w.navigator().hardware_concurrency())
+        .unwrap_or(2.0)
+        .clamp(1.0, 4.0) as usize;
+    let opts = WorkerOptions::new();
+    opts.set_type(WorkerType::Module);
+    for k in 0..n {
+        let Ok(w) = Worker::new_with_options("./worker.js", &opts) else {
+            continue;
+        };
+        let a = app.clone();
+        let cb = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
+            if let Ok(mut s) = a.try_borrow_mut() {
+                s.on_chunk(k, e.data());
+            }
+        });
+        w.set_onmessage(Some(cb.as_ref().unchecked_ref()));
+        cb.forget();
+        app.borrow_mut().workers.push(w);
     }
 }
 
@@ -365,6 +705,21 @@ fn listen<E: JsCast + 'static>(
         .add_event_listener_with_callback(name, cb.as_ref().unchecked_ref())
         .map_err(js_err)?;
     cb.forget();
+    Ok(())
+}
+
+/// Downloads a canvas as PNG (`<id>.png`).
+fn export_png(doc: &Document, id: &str) -> Result<(), String> {
+    let c: HtmlCanvasElement = by_id(doc, id)?;
+    let url = c.to_data_url_with_type("image/png").map_err(js_err)?;
+    let a: web_sys::HtmlAnchorElement = doc
+        .create_element("a")
+        .map_err(js_err)?
+        .dyn_into()
+        .map_err(|_| "not an anchor".to_string())?;
+    a.set_href(&url);
+    a.set_download(&format!("{id}.png"));
+    a.click();
     Ok(())
 }
 
@@ -415,6 +770,7 @@ fn wire(app: &Shared) -> Result<(), String> {
         if let Some((cx, cy)) = v.to_value(u, w) {
             let f = if e.delta_y() > 0.0 { 1.25 } else { 0.8 };
             a.window = a.window.zoom(cx, cy, f);
+            a.restart_overlay();
             if let Err(err) = a.redraw() {
                 a.error(&err);
             }
@@ -444,6 +800,7 @@ fn wire(app: &Shared) -> Result<(), String> {
     if let Some(el) = doc.get_element_by_id("reset-view") {
         listen::<web_sys::Event>(&el.into(), "click", app, |a, _| {
             a.window = Window::DEFAULT;
+            a.restart_overlay();
             if let Err(err) = a.redraw() {
                 a.error(&err);
             }
@@ -479,6 +836,49 @@ fn wire(app: &Shared) -> Result<(), String> {
             }
         })?;
     }
-    let _ = HtmlElement::focus;
+    if let Some(el) = doc.get_element_by_id("overlay") {
+        listen::<web_sys::Event>(&el.into(), "change", app, |a, _| {
+            if let Ok(sel) = by_id::<HtmlSelectElement>(&a.doc, "overlay") {
+                a.overlay_choice = sel.value();
+            }
+            a.restart_overlay();
+            if let Err(err) = a.redraw() {
+                a.error(&err);
+            }
+        })?;
+    }
+    if let Some(el) = doc.get_element_by_id("kinv-heat") {
+        listen::<web_sys::Event>(&el.into(), "change", app, |a, _| {
+            a.heat = by_id::<HtmlInputElement>(&a.doc, "kinv-heat")
+                .map(|i| i.checked())
+                .unwrap_or(false);
+            if let Err(err) = a.redraw() {
+                a.error(&err);
+            }
+        })?;
+    }
+    if let Some(el) = doc.get_element_by_id("posture") {
+        let shared = app.clone();
+        listen::<web_sys::Event>(&el.into(), "click", app, move |a, _| {
+            a.start_posture_change(&shared);
+        })?;
+    }
+    let buttons = doc
+        .query_selector_all("button[data-export]")
+        .map_err(js_err)?;
+    for k in 0..buttons.length() {
+        let Some(node) = buttons.item(k) else {
+            continue;
+        };
+        let Ok(btn) = node.dyn_into::<HtmlElement>() else {
+            continue;
+        };
+        let target = btn.dataset().get("export").unwrap_or_default();
+        listen::<web_sys::Event>(&btn.clone().into(), "click", app, move |a, _| {
+            if let Err(e) = export_png(&a.doc, &target) {
+                a.error(&e);
+            }
+        })?;
+    }
     Ok(())
 }

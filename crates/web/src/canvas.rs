@@ -1,6 +1,6 @@
 //! Small helpers around a `<canvas>`: the 2-D context and raster blits.
 
-use wasm_bindgen::{Clamped, JsCast, JsValue};
+use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
 /// The 2-D context of a canvas.
@@ -22,8 +22,14 @@ pub fn clear(canvas: &HtmlCanvasElement) -> Result<(), String> {
 }
 
 /// An RGBA buffer of `w × h` pixels as `ImageData`.
+///
+/// The bytes are copied into a JS-owned array: an `ImageData` viewing wasm
+/// memory directly is detached as soon as that memory grows, which breaks a
+/// cached image later ("the source data has been detached").
 pub fn image_data(rgba: &[u8], w: usize, h: usize) -> Result<ImageData, String> {
-    ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), w as u32, h as u32).map_err(js_err)
+    let arr = js_sys::Uint8ClampedArray::new_with_length(rgba.len() as u32);
+    arr.copy_from(rgba);
+    ImageData::new_with_js_u8_clamped_array_and_sh(&arr, w as u32, h as u32).map_err(js_err)
 }
 
 /// Blits an `ImageData` at `(x, y)`.

@@ -2,10 +2,11 @@
 //! degrees at this edge, radians in the core.
 
 use crate::canvas::{blit, clear, image_data, raster};
-use crate::palette::SIGNS;
+use crate::palette::ASPECTS;
 use crate::plot::pe;
 use crate::view::View;
-use ortho3r_core::kinematics::{axis2_factor, bracket};
+use ortho3r_core::aspects::AspectMap;
+use ortho3r_core::indices::kinv;
 use ortho3r_core::singular::{axis2_lines, joint_polylines};
 use ortho3r_core::Manipulator;
 use plotters::prelude::*;
@@ -14,11 +15,15 @@ use web_sys::HtmlCanvasElement;
 
 /// Draws the torus of `man`; `max_at` is the configuration of max K⁻¹
 /// (radians), `marks` are IK solutions to show (radians).
+#[allow(clippy::too_many_arguments)]
 pub fn draw(
     canvas: &HtmlCanvasElement,
     man: &Manipulator,
+    aspects: &AspectMap,
     max_at: [f64; 2],
     marks: &[[f64; 2]],
+    path: &[[f64; 2]],
+    heat: bool,
 ) -> Result<View, String> {
     clear(canvas)?;
     let r = (-180.0, 180.0);
@@ -46,11 +51,17 @@ pub fn draw(
         py: (yr.start, yr.end),
     };
     let (w, h) = view.size();
+    let columns: Vec<Vec<(f64, usize)>> = (0..w)
+        .map(|i| aspects.column((r.0 + (i as f64 + 0.5) * 360.0 / w as f64).to_radians()))
+        .collect();
     let buf = raster(w, h, |i, j| {
         let t2 = (r.0 + (i as f64 + 0.5) * 360.0 / w as f64).to_radians();
         let t3 = (r.1 - (j as f64 + 0.5) * 360.0 / h as f64).to_radians();
-        let s = (axis2_factor(man, t3) > 0.0) as usize * 2 + (bracket(man, t2, t3) > 0.0) as usize;
-        SIGNS[s]
+        if heat {
+            crate::palette::viridis(kinv(man, t2, t3))
+        } else {
+            ASPECTS[AspectMap::label_in_column(&columns[i], t3) % ASPECTS.len()]
+        }
     });
     blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
     let colors = [RGBColor(200, 30, 30), RGBColor(20, 60, 160)];
@@ -82,10 +93,35 @@ pub fn draw(
             ShapeStyle::from(&BLACK).stroke_width(2),
         )])
         .map_err(pe)?;
+    // animation path (unwrapped angles, folded back into the square)
+    if path.len() > 1 {
+        let fold = |v: f64| ortho3r_core::ik::wrap(v).to_degrees();
+        let mut run: Vec<(f64, f64)> = Vec::new();
+        for p in path {
+            let q = (fold(p[0]), fold(p[1]));
+            if let Some(l) = run.last() {
+                if (l.0 - q.0).abs() > 180.0 || (l.1 - q.1).abs() > 180.0 {
+                    chart
+                        .draw_series(LineSeries::new(
+                            std::mem::take(&mut run),
+                            BLACK.stroke_width(1),
+                        ))
+                        .map_err(pe)?;
+                }
+            }
+            run.push(q);
+        }
+        chart
+            .draw_series(LineSeries::new(run, BLACK.stroke_width(1)))
+            .map_err(pe)?;
+    }
     chart
         .draw_series(marks.iter().map(|m| {
             Cross::new(
-                (m[0].to_degrees(), m[1].to_degrees()),
+                (
+                    ortho3r_core::ik::wrap(m[0]).to_degrees(),
+                    ortho3r_core::ik::wrap(m[1]).to_degrees(),
+                ),
                 6,
                 ShapeStyle::from(&BLACK).stroke_width(2),
             )

@@ -7,9 +7,11 @@
 //! **Architecture invariant:** no kinematics here; only translation between
 //! DOM events, core calls and pixels. Degrees appear only in labels.
 
+pub mod arm;
 pub mod canvas;
 pub mod hash;
 pub mod joint_space;
+pub mod overlay;
 pub mod palette;
 pub mod param_map;
 pub mod plot;
@@ -42,4 +44,12 @@ pub fn start() -> Result<(), JsValue> {
         app::App::install().map_err(|e| JsValue::from_str(&e))?;
     }
     Ok(())
+}
+
+/// Worker entry: the values of one chunk of an iso-value map. `job` is an
+/// [`overlay::Job`]; returns a `Float64Array` in the map's progressive order.
+#[wasm_bindgen]
+pub fn map_chunk(job: JsValue) -> Result<Vec<f64>, JsValue> {
+    let job: overlay::Job = serde_wasm_bindgen::from_value(job)?;
+    overlay::chunk_values(&job).map_err(|e| JsValue::from_str(&e))
 }

@@ -52,12 +52,25 @@ pub struct Cache {
 }
 
 /// Draws the panel; returns the pixel↔value transform of its plot area.
+/// An iso-value overlay to draw instead of the topology colours: the grid
+/// it was computed on, its values (`NaN` = not yet computed) and the top of
+/// the colour scale.
+pub struct OverlayData<'a> {
+    /// Grid of the values.
+    pub grid: &'a Grid,
+    /// Row-major values.
+    pub values: &'a [f64],
+    /// Value mapped to the top of the colour scale.
+    pub vmax: f64,
+}
+
 pub fn draw(
     canvas: &HtmlCanvasElement,
     r2: f64,
     win: Window,
     selected: (f64, f64),
     cache: &mut Option<Cache>,
+    overlay: Option<OverlayData>,
 ) -> Result<View, String> {
     clear(canvas)?;
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas backend")?;
@@ -99,6 +112,50 @@ pub fn draw(
     }
     if let Some(c) = cache.as_ref() {
         blit(canvas, &c.image, view.px.0, view.py.0)?;
+    }
+    if let Some(o) = &overlay {
+        let buf = raster(w, h, |i, j| {
+            let d3 = win.d3.0 + (i as f64 + 0.5) / w as f64 * (win.d3.1 - win.d3.0);
+            let d4 = win.d4.1 - (j as f64 + 0.5) / h as f64 * (win.d4.1 - win.d4.0);
+            let gi =
+                ((d3 - o.grid.d3_min) / (o.grid.d3_max - o.grid.d3_min) * o.grid.w as f64).floor();
+            let gj =
+                ((o.grid.d4_max - d4) / (o.grid.d4_max - o.grid.d4_min) * o.grid.h as f64).floor();
+            if gi < 0.0 || gj < 0.0 || gi >= o.grid.w as f64 || gj >= o.grid.h as f64 {
+                return (255, 255, 255);
+            }
+            let v = o.values[gj as usize * o.grid.w + gi as usize];
+            if v.is_finite() {
+                crate::palette::viridis(v / o.vmax)
+            } else {
+                (235, 235, 235)
+            }
+        });
+        blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
+        let step = if o.vmax > 0.5 { 0.1 } else { 0.05 };
+        let mut level = step;
+        while level < o.vmax {
+            let segs = ortho3r_core::maps::iso_segments(o.grid, o.values, level);
+            chart
+                .draw_series(segs.iter().filter_map(|sg| {
+                    let inside = |p: &(f64, f64)| {
+                        p.0 >= win.d3.0 && p.0 <= win.d3.1 && p.1 >= win.d4.0 && p.1 <= win.d4.1
+                    };
+                    (inside(&sg[0]) && inside(&sg[1]))
+                        .then(|| PathElement::new(vec![sg[0], sg[1]], WHITE.stroke_width(1)))
+                }))
+                .map_err(pe)?;
+            if let Some(sg) = segs.get(segs.len() / 2) {
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("{level:.2}"),
+                        sg[0],
+                        ("sans-serif", 11).into_font().color(&WHITE),
+                    )))
+                    .map_err(pe)?;
+            }
+            level += step;
+        }
     }
     for s in Surface::ALL {
         let color = if s.is_cusp() {

@@ -38,7 +38,7 @@ fn hash_parsing_in_the_browser() {
 fn param_map_draws_the_topology_colour_under_a_point() {
     let c = canvas(640, 520);
     let mut cache = None;
-    let v = param_map::draw(&c, 1.0, Window::DEFAULT, (2.0, 1.5), &mut cache).unwrap();
+    let v = param_map::draw(&c, 1.0, Window::DEFAULT, (2.0, 1.5), &mut cache, None).unwrap();
     let (u, w) = v.to_pixel(3.5, 1.0);
     let (d3, d4) = v.to_value(u, w).unwrap();
     assert!((d3 - 3.5).abs() < 1e-9 && (d4 - 1.0).abs() < 1e-9);
@@ -61,5 +61,44 @@ fn section_and_joint_space_draw_without_error() {
     let f = ortho3r_web::palette::count_fill(4);
     assert_eq!([p[0], p[1], p[2]], [f.0, f.1, f.2]);
     let c2 = canvas(460, 520);
-    joint_space::draw(&c2, &man, [0.0, 0.0], &[[0.1, 0.2]]).unwrap();
+    let asp = ortho3r_core::aspects::AspectMap::new(&man);
+    joint_space::draw(
+        &c2,
+        &man,
+        &asp,
+        [0.0, 0.0],
+        &[[0.1, 0.2]],
+        &[[0.0, 0.0], [0.5, 0.5]],
+        true,
+    )
+    .unwrap();
+    let c3 = canvas(420, 360);
+    ortho3r_web::arm::draw(&c3, &man, &[[0.0, 0.3, 0.5]], "test").unwrap();
+}
+
+#[wasm_bindgen_test]
+fn worker_chunk_function_returns_the_core_values() {
+    use ortho3r_web::overlay::{chunk_values, Job};
+    let job = Job {
+        gen: 1,
+        index: "kinv-max".into(),
+        r2: 1.0,
+        d3min: 0.5,
+        d3max: 4.5,
+        d4min: 0.5,
+        d4max: 4.5,
+        w: 16,
+        h: 16,
+        start: 0,
+        count: 10,
+    };
+    let js = serde_wasm_bindgen::to_value(&job).unwrap();
+    let v = ortho3r_web::map_chunk(js).unwrap();
+    assert_eq!(v, chunk_values(&job).unwrap());
+    assert_eq!(v.len(), 10);
+    let bad = Job {
+        index: "nope".into(),
+        ..job
+    };
+    assert!(ortho3r_web::map_chunk(serde_wasm_bindgen::to_value(&bad).unwrap()).is_err());
 }
