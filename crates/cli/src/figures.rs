@@ -20,7 +20,6 @@ use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::path::Path;
 
@@ -321,21 +320,8 @@ pub fn compute_map(
     } else {
         ProgressBar::hidden()
     };
-    while !p.is_done() {
-        let chunk: Vec<(u32, u32, u32)> = p.pending().iter().take(512).copied().collect();
-        let vals: Vec<f64> = chunk
-            .par_iter()
-            .map(|&(i, j, _)| {
-                let (d3, d4) = grid.at(i as usize, j as usize);
-                index.value(d3, d4, r2)
-            })
-            .collect();
-        for (&(i, j, s), v) in chunk.iter().zip(vals) {
-            p.paint(i as usize, j as usize, s as usize, v);
-        }
-        p.advance(chunk.len());
-        bar.inc(chunk.len() as u64);
-    }
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    p.run_parallel(&cancel, |done, _| bar.set_position(done as u64));
     bar.finish_and_clear();
     Ok((grid, p.values))
 }

@@ -54,7 +54,7 @@ struct KGrid {
 
 impl KGrid {
     fn new(man: &Manipulator, n: usize) -> KGrid {
-        let n = n.max(8) & !3; // divisible by 4, so the half-grid is nested
+        let n = (n.max(8) + 3) & !3; // divisible by 4, so the half-grid is nested
         let h = 2.0 * PI / n as f64;
         let cols: Vec<(f64, f64)> = (0..n).map(|j| (-PI + j as f64 * h).sin_cos()).collect();
         let mut vals = Vec::with_capacity((n / 2 + 1) * n);
@@ -162,8 +162,13 @@ pub fn kinv_stats(man: &Manipulator) -> Kinv {
     }
 }
 
-/// Mean of K⁻¹ to the tolerance `tol` (grid doubling from 32×32 until
-/// halving the step changes the mean by less than `tol`).
+/// Mean of K⁻¹ to the tolerance `tol`, for maps: the grid doubles from
+/// 32×32 until halving the step changes the mean by less than `tol`.
+///
+/// (A Richardson extrapolation of the two grids was tried and rejected: on
+/// some manipulators the coarse grids under-sample a narrow valley of K⁻¹
+/// and the extrapolated value was off by 1e-3 with a confident estimate.)
+/// Accuracy is checked against 512×512 references on random manipulators.
 pub fn kinv_mean_tol(man: &Manipulator, tol: f64) -> f64 {
     let mut grid = KGrid::new(man, 32);
     while (grid.mean(1) - grid.mean(2)).abs() >= tol && grid.n < 1024 {

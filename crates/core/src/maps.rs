@@ -247,6 +247,41 @@ impl Progressive {
     }
 }
 
+#[cfg(feature = "parallel")]
+impl Progressive {
+    /// Computes the whole map on all cores (rayon), pass by pass (coarse
+    /// first), calling `progress(done, total)` after each chunk and stopping
+    /// early (returning `false`) when `cancel` becomes true.
+    pub fn run_parallel(
+        &mut self,
+        cancel: &std::sync::atomic::AtomicBool,
+        mut progress: impl FnMut(usize, usize),
+    ) -> bool {
+        use rayon::prelude::*;
+        let total = self.order.len();
+        while !self.is_done() {
+            if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+                return false;
+            }
+            let chunk: Vec<(u32, u32, u32)> = self.pending().iter().take(1024).copied().collect();
+            let (grid, index, r2) = (self.grid, self.index, self.r2);
+            let vals: Vec<f64> = chunk
+                .par_iter()
+                .map(|&(i, j, _)| {
+                    let (d3, d4) = grid.at(i as usize, j as usize);
+                    index.value(d3, d4, r2)
+                })
+                .collect();
+            for (&(i, j, s), v) in chunk.iter().zip(vals) {
+                self.paint(i as usize, j as usize, s as usize, v);
+            }
+            self.advance(chunk.len());
+            progress(self.pos, total);
+        }
+        true
+    }
+}
+
 /// Iso-lines of `values` (row-major, `grid`) at `level`, by marching squares
 /// on the pixel centres; returns segments `[(d3, d4); 2]`.
 pub fn iso_segments(grid: &Grid, values: &[f64], level: f64) -> Vec<[(f64, f64); 2]> {
@@ -378,6 +413,23 @@ mod progressive_tests {
         // a value equals the direct computation
         let (d3, d4) = g.at(5, 7);
         assert_eq!(p.values[7 * 16 + 5], MapIndex::KinvMax.value(d3, d4, 1.0));
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn parallel_run_equals_sequential_and_can_cancel() {
+        use std::sync::atomic::AtomicBool;
+        let g = Grid::new((1.0, 4.0), (0.5, 3.0), 12, 10).unwrap();
+        let mut a = Progressive::new(g, MapIndex::KinvMean, 1.0).unwrap();
+        let mut b = a.clone();
+        while !a.step(17) {}
+        let mut calls = 0;
+        assert!(b.run_parallel(&AtomicBool::new(false), |_, _| calls += 1));
+        assert_eq!(a.values, b.values);
+        assert!(calls >= 1);
+        let mut c = Progressive::new(g, MapIndex::KinvMean, 1.0).unwrap();
+        assert!(!c.run_parallel(&AtomicBool::new(true), |_, _| {}));
+        assert!(!c.is_done());
     }
 
     #[test]

@@ -157,6 +157,46 @@ mod tests {
         }
     }
 
+    /// Where the ordering of the seven curves changes with r2: for
+    /// r2 ∈ [0.25, 4] and d3 ∈ (0, 5) the only crossing is C4 ∩ E3, at d3
+    /// from 0.75 (r2 = 0.25, where C4 = E3 = 1.0607 exactly at d3 = 0.75)
+    /// down to 0.51 (r2 = 4). It already exists at r2 = 1 (d3 ≈ 0.577), so the
+    /// tables' cells cover both orders and no other pair ever swaps.
+    #[test]
+    fn only_c4_and_e3_cross_for_r2_from_quarter_to_four() {
+        for r2 in [0.25, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0] {
+            let mut crossings = Vec::new();
+            for a in 0..7 {
+                for b in a + 1..7 {
+                    let (sa, sb) = (Surface::ALL[a], Surface::ALL[b]);
+                    let mut prev: Option<f64> = None;
+                    for i in 1..5000 {
+                        let d3 = i as f64 * 0.001 + 0.0003;
+                        match (sa.d4(d3, r2), sb.d4(d3, r2)) {
+                            (Some(x), Some(y)) => {
+                                let d = x - y;
+                                if prev.is_some_and(|p| p * d < 0.0) {
+                                    crossings.push((sa, sb, d3));
+                                }
+                                prev = Some(d);
+                            }
+                            _ => prev = None,
+                        }
+                    }
+                }
+            }
+            assert_eq!(crossings.len(), 1, "r2 = {r2}: {crossings:?}");
+            let (sa, sb, d3) = crossings[0];
+            assert_eq!((sa, sb), (Surface::C4, Surface::E3));
+            assert!((0.5..0.76).contains(&d3), "r2 = {r2}: d3 = {d3}");
+        }
+        let (c4, e3) = (
+            Surface::C4.d4(0.75, 0.25).unwrap(),
+            Surface::E3.d4(0.75, 0.25).unwrap(),
+        );
+        assert!((c4 - e3).abs() < 1e-12);
+    }
+
     #[test]
     fn undefined_branches() {
         assert!(Surface::C3.d4(0.5, 1.0).is_none());

@@ -56,3 +56,26 @@ fn proportions_of_the_wt3_reference() {
     // the volume ratios weigh the outer parts more: they are larger here
     assert!(p.vol_reachable > p.prop_reachable);
 }
+
+/// The map's mean K⁻¹ (tolerance 1e-3) against 512×512 references on
+/// random manipulators over the whole map window.
+#[test]
+fn map_tolerance_mean_is_within_its_tolerance() {
+    use ortho3r_core::indices::kinv_mean_tol;
+    let mut s = 5u64;
+    let mut rnd = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64) / ((1u64 << 53) as f64)
+    };
+    let mut worst = 0.0f64;
+    for _ in 0..150 {
+        let m = Manipulator::new(0.05 + 4.95 * rnd(), 0.05 + 4.95 * rnd(), 4.0 * rnd()).unwrap();
+        let fine = kinv_mean_grid(&m, 512);
+        let v = kinv_mean_tol(&m, 1e-3);
+        worst = worst.max((v - fine).abs());
+        assert!((v - fine).abs() < 1e-3, "{m:?}: {v} vs {fine}");
+    }
+    eprintln!("map mean K^-1: worst error {worst:.2e} over 150 random manipulators");
+}
