@@ -128,9 +128,17 @@ test('read-outs equal the native CLI for manipulators of every topology', async 
     assert.equal(await text(page, 'val-nodes'), String(c.geometry.nodes), label);
     assert.equal(await text(page, 'val-aspects'), String(c.geometry.aspects), label);
     for (const [id, key] of [['val-kinv-mean', 'kinv_mean'], ['val-kinv-max', 'kinv_max'],
-      ['val-prop4', 'prop4'], ['val-prop2', 'prop2']]) {
+      ['val-prop4', 'prop4'], ['val-prop2', 'prop2'], ['val-prop-reach', 'prop_reachable'],
+      ['val-vol4', 'vol4'], ['val-vol2', 'vol2'], ['val-vol-reach', 'vol_reachable']]) {
       assert.equal(await text(page, id), ix[key].toFixed(4), `${label} ${id}`);
     }
+    for (const [id, v] of [['val-d3', d3], ['val-d4', d4], ['val-r2', r2]]) {
+      assert.equal(await text(page, id), v.toFixed(4), `${label} ${id}`);
+    }
+    const g = c.geometry;
+    assert.equal(await text(page, 'val-cavity'), g.cavity ? 'yes' : 'no', label);
+    assert.equal(await text(page, 'val-quaternary'), g.four_solution_region ? 'quaternary' : 'binary', label);
+    assert.equal(await text(page, 'val-triplet'), `(${g.regions.cavities}, ${g.regions.two}, ${g.regions.four})`, label);
     seen.add(c.surfaces.wt);
   }
   assert.ok(seen.size >= 9, `only ${[...seen]} covered`);
@@ -218,6 +226,27 @@ test('click-to-ready latency (browser timing, reported)', async () => {
   });
   console.log(`last click breakdown (ms): ${detail}`);
   times.sort((a, b) => a - b);
+  // drag: updates per second while the pointer moves with the button held
+  const a = await mapPoint(page, 1.0, 1.0);
+  const rate = await page.evaluate(({ x, y }) => {
+    const el = document.getElementById('param-map');
+    el.dispatchEvent(new MouseEvent('mousedown', { clientX: x, clientY: y, bubbles: true, buttons: 1 }));
+    const t0 = performance.now();
+    const n = 40;
+    for (let k = 1; k <= n; k++) {
+      el.dispatchEvent(new MouseEvent('mousemove', { clientX: x + 6 * k, clientY: y - 3 * k, bubbles: true, buttons: 1 }));
+    }
+    const dt = performance.now() - t0;
+    el.dispatchEvent(new MouseEvent('mouseup', { clientX: x + 240, clientY: y - 120, bubbles: true }));
+    return n / (dt / 1000);
+  }, a);
+  console.log(`drag: ${rate.toFixed(0)} selections per second`);
+  // keyboard: ArrowRight nudges d3 by 1 % of the window (0.05)
+  const before = Number(await text(page, 'val-d3'));
+  await page.focus('#param-map');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.ok(Math.abs(Number(await text(page, 'val-d3')) - before - 0.05) < 1e-9, 'arrow key nudges d3');
   const median = times[Math.floor(times.length / 2)];
   console.log(`click -> ready: median ${median.toFixed(1)} ms, worst ${times.at(-1).toFixed(1)} ms over ${times.length} clicks`);
   await page.close();
