@@ -131,17 +131,24 @@ where
         .y_desc("θ3 (deg)")
         .draw()
         .map_err(pe)?;
-    const COLORS: [RGBColor; 2] = [RED, BLUE];
+    // branch 0 (extended arm) is the outer S2/WS2, branch 1 the inner S1/WS1
+    const COLORS: [RGBColor; 2] = [BLUE, RED];
     for (b, col) in COLORS.iter().enumerate() {
-        for line in joint_polylines(&man, b, 720) {
-            c.draw_series(LineSeries::new(
-                line.iter()
-                    .map(|p| (p[0].to_degrees(), p[1].to_degrees().clamp(-180.0, 180.0))),
-                col.stroke_width(2),
-            ))
-            .map_err(pe)?
-            .label(if b == 0 { "S1" } else { "S2" })
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], col.stroke_width(2)));
+        for (k, line) in joint_polylines(&man, b, 720).into_iter().enumerate() {
+            let series = c
+                .draw_series(LineSeries::new(
+                    line.iter()
+                        .map(|p| (p[0].to_degrees(), p[1].to_degrees().clamp(-180.0, 180.0))),
+                    col.stroke_width(2),
+                ))
+                .map_err(pe)?;
+            if k == 0 {
+                series
+                    .label(if b == 0 { "S2" } else { "S1" })
+                    .legend(move |(x, y)| {
+                        PathElement::new([(x, y), (x + 16, y)], col.stroke_width(2))
+                    });
+            }
         }
     }
     for l in axis2_lines(&man) {
@@ -178,7 +185,7 @@ where
             col.stroke_width(2),
         ))
         .map_err(pe)?
-        .label(if b == 0 { "WS1" } else { "WS2" })
+        .label(if b == 0 { "WS2" } else { "WS1" })
         .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], col.stroke_width(2)));
     }
     s.draw_series(

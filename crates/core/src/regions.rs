@@ -25,7 +25,7 @@ use std::f64::consts::PI;
 /// A piece of an image curve on which z is monotone in θ2.
 #[derive(Debug, Clone, Copy)]
 pub struct Piece {
-    /// Branch (0 = WS1, 1 = WS2).
+    /// Branch (0 = outer WS2, 1 = inner WS1).
     pub branch: Branch,
     /// θ2 at the start (θ2 increasing along the piece, may exceed π).
     pub t0: f64,

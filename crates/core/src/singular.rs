@@ -14,7 +14,11 @@
 //! adds the two lines `θ3 = ±β`, `β = acos(−d3/d4)` (one line `θ3 = π` when
 //! `d3 = d4`); they map to single points of the section, on `z = 0`.
 //!
-//! The images WS1 (of S1) and WS2 (of S2) are `γ_b(θ2) = (ρ, z)(θ2, f_b(θ2))`.
+//! **Naming.** Branch `b = 0` (`θ3 = f`, the extended arm) maps onto the outer
+//! curve WS2, which reaches `ρmax` at θ2 = 0; branch `b = 1` (`θ3 = f + π`,
+//! the folded arm) is S1 and maps onto the inner curve WS1 (SPEC §2).
+//!
+//! The images are `γ_b(θ2) = (ρ, z)(θ2, f_b(θ2))`.
 //! Their velocity is `γ' = D·(1, f')` with `D = ∂(ρ, z)/∂(θ2, θ3)`; it vanishes
 //! exactly at the cusps.
 
@@ -22,7 +26,8 @@ use crate::kinematics::planar;
 use crate::params::Manipulator;
 use std::f64::consts::PI;
 
-/// Which bracket branch: `S1` (`b = 0`) or `S2` (`b = 1`).
+/// Which bracket branch: `0` = S2 (extended arm, outer image WS2),
+/// `1` = S1 (folded arm, inner image WS1).
 pub type Branch = usize;
 
 /// `r2` used by the geometric engine: the parametrisation above needs
@@ -130,7 +135,7 @@ pub fn crossings_with_line(man: &Manipulator, beta: f64) -> Vec<(Branch, f64)> {
 /// over `[−π, π]` (first and last points coincide: closed curve).
 #[derive(Debug, Clone)]
 pub struct SampledBranch {
-    /// Branch index (0 = S1, 1 = S2).
+    /// Branch index (0 = S2 outer, 1 = S1 inner).
     pub branch: Branch,
     /// θ2 samples, increasing from −π to π.
     pub theta2: Vec<f64>,
@@ -299,6 +304,27 @@ mod tests {
                 assert!((v[0] - (p1[0] - p0[0]) / (2.0 * h)).abs() < 1e-6);
                 assert!((v[1] - (p1[1] - p0[1]) / (2.0 * h)).abs() < 1e-6);
             }
+        }
+    }
+
+    #[test]
+    fn branch_zero_is_the_outer_curve() {
+        let mut s = 3u64;
+        let mut rnd = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 11) as f64) / ((1u64 << 53) as f64)
+        };
+        for _ in 0..200 {
+            let man =
+                Manipulator::new(0.05 + 5.0 * rnd(), 0.05 + 5.0 * rnd(), 4.0 * rnd()).unwrap();
+            let rm = man.rho_max();
+            assert!((image(&man, 0, 0.0)[0] - rm).abs() < 1e-9 * rm);
+            let inner = (0..720)
+                .map(|k| image(&man, 1, -PI + k as f64 * PI / 360.0)[0])
+                .fold(0.0f64, f64::max);
+            assert!(inner < rm, "{man:?}");
         }
     }
 

@@ -32,7 +32,7 @@ pub const CRITICAL_SAMPLES: usize = 512;
 /// A cusp of an image curve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Cusp {
-    /// Branch (0 = WS1, 1 = WS2).
+    /// Branch (0 = outer WS2, 1 = inner WS1).
     pub branch: Branch,
     /// θ2 of the cusp on its branch.
     pub theta2: f64,
@@ -75,7 +75,7 @@ pub struct Analysis {
     pub aspects: usize,
     /// Singular branches pairwise disjoint in joint space.
     pub generic: bool,
-    /// Sampled image curves WS1, WS2.
+    /// Sampled image curves, indexed by branch: `[WS2 (outer), WS1 (inner)]`.
     pub curves: [SampledBranch; 2],
     /// The z-sweep of the section.
     pub sweep: Sweep,

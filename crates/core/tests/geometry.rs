@@ -119,6 +119,10 @@ fn regions_and_areas_match_brute_force_sampling() {
         (0.451, 4.802, 1.0),
         (1.173, 0.363, 1.0),
         (0.507, 1.028, 1.0),
+        (0.2, 2.4, 1.0),
+        (0.071, 0.923, 1.0),
+        (3.0, 4.0, 0.25),
+        (1.0, 2.0, 4.0),
     ] {
         let m = Manipulator::new(d3, d4, r2).unwrap();
         let a = Analysis::new(&m);

@@ -64,7 +64,8 @@ pub fn draw(
         }
     });
     blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
-    let colors = [RGBColor(200, 30, 30), RGBColor(20, 60, 160)];
+    // branch 0 (extended arm) is the outer WS2 (blue), branch 1 the inner WS1 (red)
+    let colors = [RGBColor(20, 60, 160), RGBColor(200, 30, 30)];
     for (b, color) in colors.iter().enumerate() {
         for line in joint_polylines(man, b, 720) {
             let pts: Vec<(f64, f64)> = line

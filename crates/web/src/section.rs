@@ -70,7 +70,8 @@ pub fn draw(
             .draw_series(LineSeries::new(piece, RGBColor(150, 150, 150)))
             .map_err(pe)?;
     }
-    let colors = [RGBColor(200, 30, 30), RGBColor(20, 60, 160)];
+    // branch 0 (extended arm) is the outer WS2 (blue), branch 1 the inner WS1 (red)
+    let colors = [RGBColor(20, 60, 160), RGBColor(200, 30, 30)];
     for (b, c) in a.curves.iter().enumerate() {
         for piece in clip_polyline(&c.points, x, y) {
             chart
