@@ -61,3 +61,22 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// The whole geometric and index pipeline never panics over the entire
+    /// accepted parameter range (log-uniform lengths from 1e-3 to 1e3).
+    #[test]
+    fn analysis_never_panics(a in -3.0f64..3.0, b in -3.0f64..3.0, c in -3.0f64..3.0, zero_r2 in any::<bool>()) {
+        let r2 = if zero_r2 { 0.0 } else { 10f64.powf(c) };
+        let man = Manipulator::new(10f64.powf(a), 10f64.powf(b), r2).unwrap();
+        let g = ortho3r_core::topology::geometry(&man);
+        prop_assert!(g.cusps <= 8 && g.aspects >= 1);
+        let _ = ortho3r_core::classify::classify(&man);
+        let k = ortho3r_core::indices::kinv_stats(&man);
+        prop_assert!((0.0..=1.0).contains(&k.mean) && (0.0..=1.0).contains(&k.max));
+        let p = ortho3r_core::indices::proportions(&ortho3r_core::topology::Analysis::new(&man));
+        prop_assert!(p.prop_reachable.is_finite() && p.prop_reachable >= 0.0 && p.prop_reachable <= 1.0 + 1e-9);
+    }
+}

@@ -237,7 +237,12 @@ impl App {
             None => (self.picked, self.marks.clone(), self.postures.clone()),
         };
         let t1 = now();
-        self.sec_view = Some(section::draw(&self.sec, &sel.analysis, picked)?);
+        let trail: Vec<[f64; 2]> = self
+            .anim
+            .as_ref()
+            .map(|a| a.trajectory[..=a.frame.min(a.trajectory.len() - 1)].to_vec())
+            .unwrap_or_default();
+        self.sec_view = Some(section::draw(&self.sec, &sel.analysis, picked, &trail)?);
         let t2 = now();
         let path: Vec<[f64; 2]> = self
             .anim
@@ -255,12 +260,23 @@ impl App {
         )?;
         let t3 = now();
         if let Some(c) = &self.arm {
-            let caption = if postures.is_empty() {
-                "click the section to see the postures".to_string()
+            if postures.is_empty() {
+                // by default, the best-conditioned posture
+                let q = [0.0, sel.kinv.max_at[0], sel.kinv.max_at[1]];
+                arm::draw(
+                    c,
+                    &man,
+                    &[q],
+                    "posture of max K⁻¹ (click the section for others)",
+                )?;
             } else {
-                format!("{} posture(s)", postures.len())
-            };
-            arm::draw(c, &man, &postures, &caption)?;
+                arm::draw(
+                    c,
+                    &man,
+                    &postures,
+                    &format!("{} posture(s)", postures.len()),
+                )?;
+            }
         }
         self.panel_ms = format!(
             "map={:.1} section={:.1} joint={:.1} arm={:.1}",

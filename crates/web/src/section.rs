@@ -10,11 +10,13 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-/// Draws the section of `a`; `picked` is a clicked section point.
+/// Draws the section of `a`; `picked` is a clicked section point, `trail` an
+/// end-point trajectory (posture-change animation).
 pub fn draw(
     canvas: &HtmlCanvasElement,
     a: &Analysis,
     picked: Option<(f64, f64)>,
+    trail: &[[f64; 2]],
 ) -> Result<View, String> {
     clear(canvas)?;
     let rm = a.manipulator.rho_max();
@@ -97,6 +99,14 @@ pub fn draw(
             )
         }))
         .map_err(pe)?;
+    if trail.len() > 1 {
+        chart
+            .draw_series(LineSeries::new(
+                trail.iter().map(|p| (p[0], p[1])),
+                RGBColor(0, 0, 0).stroke_width(1),
+            ))
+            .map_err(pe)?;
+    }
     if let Some(p) = picked {
         chart
             .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])

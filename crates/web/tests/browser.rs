@@ -54,7 +54,7 @@ fn section_and_joint_space_draw_without_error() {
     let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
     let a = Analysis::new(&man);
     let c = canvas(460, 520);
-    let v = section::draw(&c, &a, None).unwrap();
+    let v = section::draw(&c, &a, None, &[]).unwrap();
     // (ρ, z) = (2.2, 0.3) lies in the 4-solution region of WT3 (2, 1.5, 1)
     let (u, w) = v.to_pixel(2.2, 0.3);
     let p = pixel(&c, u.round(), w.round());
