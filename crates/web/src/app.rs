@@ -294,6 +294,19 @@ impl App {
         };
         let man = sel.man;
         let vmax = self.overlay.as_ref().map(|o| o.vmax()).unwrap_or(1.0);
+        if let Some(el) = self.doc.get_element_by_id("overlay-scale") {
+            match &self.overlay {
+                Some(o) => {
+                    let _ = el.remove_attribute("hidden");
+                    let label = o.plan.index.label();
+                    self.set_text("overlay-name", label);
+                    self.set_text("overlay-max", &format!("{vmax:.3}"));
+                }
+                None => {
+                    let _ = el.set_attribute("hidden", "");
+                }
+            }
+        }
         let data = self.overlay.as_ref().map(|o| param_map::OverlayData {
             grid: &o.plan.grid,
             values: &o.plan.values,
