@@ -334,23 +334,8 @@ pub fn compute_map(
 }
 
 fn viridis(t: f64) -> RGBColor {
-    // 5-stop approximation of matplotlib's viridis (colour-blind safe)
-    let stops = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
-    let t = t.clamp(0.0, 1.0) * 4.0;
-    let k = (t.floor() as usize).min(3);
-    let f = t - k as f64;
-    let (a, b) = (stops[k], stops[k + 1]);
-    RGBColor(
-        (a.0 + f * (b.0 - a.0)) as u8,
-        (a.1 + f * (b.1 - a.1)) as u8,
-        (a.2 + f * (b.2 - a.2)) as u8,
-    )
+    let [r, g, b] = ortho3r_core::maps::viridis(t);
+    RGBColor(r, g, b)
 }
 
 fn iso<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r2: f64, index: MapIndex) -> R

@@ -14,6 +14,7 @@
 
 use crate::params::Manipulator;
 use crate::singular::{axis2_lines, crossings_with_line, theta3_on};
+use crate::unionfind::UnionFind;
 use std::f64::consts::PI;
 
 /// Number of aspects of the manipulator, and whether the singular branches
@@ -106,20 +107,7 @@ impl AspectMap {
             map.orders.push(ord);
         }
         let id = |i: usize, j: usize| i * ncurves + j;
-        let mut parent: Vec<usize> = (0..k * ncurves).collect();
-        fn find(p: &mut [usize], x: usize) -> usize {
-            let mut r = x;
-            while p[r] != r {
-                r = p[r];
-            }
-            let mut y = x;
-            while p[y] != r {
-                let n = p[y];
-                p[y] = r;
-                y = n;
-            }
-            r
-        }
+        let mut uf = UnionFind::new(k * ncurves);
         for i in 0..k {
             let next = (i + 1) % k;
             // boundary abscissa between interval i and the next one
@@ -145,9 +133,7 @@ impl AspectMap {
                 for b in 0..ncurves {
                     let ob = &map.orders[next];
                     if key(ob[b], ob[(b + 1) % ncurves]) == Some(ka) {
-                        let ra = find(&mut parent, id(i, a));
-                        let rb = find(&mut parent, id(next, b));
-                        parent[ra] = rb;
+                        uf.union(id(i, a), id(next, b));
                     }
                 }
             }
@@ -156,7 +142,7 @@ impl AspectMap {
         let mut ids = vec![vec![0; ncurves]; k];
         for (i, row) in ids.iter_mut().enumerate() {
             for (j, slot) in row.iter_mut().enumerate() {
-                let r = find(&mut parent, id(i, j));
+                let r = uf.find(id(i, j));
                 *slot = match roots.iter().position(|&x| x == r) {
                     Some(p) => p,
                     None => {

@@ -32,6 +32,7 @@ pub mod regions;
 pub mod singular;
 pub mod surfaces;
 pub mod topology;
+mod unionfind;
 
 pub use error::{Error, Result};
 pub use params::Manipulator;

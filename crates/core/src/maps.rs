@@ -282,6 +282,30 @@ impl Progressive {
     }
 }
 
+/// The colour scale of the iso-value maps: a 5-stop piecewise-linear
+/// approximation of viridis (perceptually ordered, colour-blind safe),
+/// `t ∈ [0, 1]` (clamped; non-finite → 0), as 8-bit RGB. Shared by the page
+/// and the command line so both draw the same colours.
+pub fn viridis(t: f64) -> [u8; 3] {
+    const STOPS: [[f64; 3]; 5] = [
+        [68.0, 1.0, 84.0],
+        [59.0, 82.0, 139.0],
+        [33.0, 145.0, 140.0],
+        [94.0, 201.0, 98.0],
+        [253.0, 231.0, 37.0],
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    } * 4.0;
+    let k = (t.floor() as usize).min(3);
+    let f = t - k as f64;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    let mix = |i: usize| (a[i] + f * (b[i] - a[i])).round() as u8;
+    [mix(0), mix(1), mix(2)]
+}
+
 /// Iso-lines of `values` (row-major, `grid`) at `level`, by marching squares
 /// on the pixel centres; returns segments `[(d3, d4); 2]`.
 pub fn iso_segments(grid: &Grid, values: &[f64], level: f64) -> Vec<[(f64, f64); 2]> {
@@ -430,6 +454,17 @@ mod progressive_tests {
         let mut c = Progressive::new(g, MapIndex::KinvMean, 1.0).unwrap();
         assert!(!c.run_parallel(&AtomicBool::new(true), |_, _| {}));
         assert!(!c.is_done());
+    }
+
+    #[test]
+    fn viridis_ends_and_monotone_lightness() {
+        assert_eq!(viridis(0.0), [68, 1, 84]);
+        assert_eq!(viridis(1.0), [253, 231, 37]);
+        assert_eq!(viridis(f64::NAN), viridis(0.0));
+        let luma = |c: [u8; 3]| 0.3 * c[0] as f64 + 0.59 * c[1] as f64 + 0.11 * c[2] as f64;
+        for k in 0..100 {
+            assert!(luma(viridis(k as f64 / 100.0)) <= luma(viridis((k + 1) as f64 / 100.0)));
+        }
     }
 
     #[test]

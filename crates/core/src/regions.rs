@@ -19,6 +19,7 @@
 use crate::ik::solution_count;
 use crate::params::Manipulator;
 use crate::singular::{bracket_root, image, image_velocity, Branch};
+use crate::unionfind::UnionFind;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -257,31 +258,13 @@ impl Sweep {
         let total: usize = self.slabs.iter().map(|s| s.intervals.len()).sum();
         // node `total` = the outside (the implicit slabs above and below).
         let outside = total;
-        let mut parent: Vec<usize> = (0..=total).collect();
-        fn find(p: &mut [usize], x: usize) -> usize {
-            let mut r = x;
-            while p[r] != r {
-                r = p[r];
-            }
-            let mut y = x;
-            while p[y] != r {
-                let n = p[y];
-                p[y] = r;
-                y = n;
-            }
-            r
-        }
-        let union = |p: &mut Vec<usize>, a: usize, b: usize| {
-            let ra = find(p, a);
-            let rb = find(p, b);
-            p[ra] = rb;
-        };
+        let mut uf = UnionFind::new(total + 1);
         let tol = 1e-9 * self.man.rho_max();
         let mut bad = 0;
         for (s, slab) in self.slabs.iter().enumerate() {
             for (k, iv) in slab.intervals.iter().enumerate() {
                 if iv.right.is_none() {
-                    union(&mut parent, offsets[s] + k, outside);
+                    uf.union(offsets[s] + k, outside);
                 }
             }
             // The lowest and highest slabs border the outside along their
@@ -295,7 +278,7 @@ impl Sweep {
                 for (k, iv) in slab.intervals.iter().enumerate() {
                     let (l, r) = self.extent(iv, z);
                     if r - l > tol {
-                        union(&mut parent, offsets[s] + k, outside);
+                        uf.union(offsets[s] + k, outside);
                     }
                 }
             }
@@ -317,7 +300,7 @@ impl Sweep {
                     let ov = ar.min(br) - al.max(bl);
                     if ov > tol {
                         if a.count == b.count {
-                            union(&mut parent, offsets[s - 1] + ka, offsets[s] + kb);
+                            uf.union(offsets[s - 1] + ka, offsets[s] + kb);
                         } else {
                             bad += 1;
                         }
@@ -328,8 +311,8 @@ impl Sweep {
         let mut roots: Vec<(usize, Region)> = Vec::new();
         for (s, slab) in self.slabs.iter().enumerate() {
             for (k, iv) in slab.intervals.iter().enumerate() {
-                let r = find(&mut parent, offsets[s] + k);
-                let unbounded = r == find(&mut parent, outside);
+                let r = uf.find(offsets[s] + k);
+                let unbounded = r == uf.find(outside);
                 let entry = roots.iter_mut().find(|(rr, _)| *rr == r);
                 match entry {
                     Some((_, reg)) => {

@@ -34,26 +34,10 @@ pub fn css(c: (u8, u8, u8)) -> String {
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
 }
 
-/// Viridis colour scale (5-stop approximation), `t ∈ [0, 1]`; colour-blind
-/// safe and monotone in lightness.
+/// The maps' colour scale ([`ortho3r_core::maps::viridis`]) as a tuple.
 pub fn viridis(t: f64) -> (u8, u8, u8) {
-    let stops = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    } * 4.0;
-    let k = (t.floor() as usize).min(3);
-    let f = t - k as f64;
-    let (a, b) = (stops[k], stops[k + 1]);
-    let mix = |x: f64, y: f64| (x + f * (y - x)).round() as u8;
-    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    let [r, g, b] = ortho3r_core::maps::viridis(t);
+    (r, g, b)
 }
 
 /// Pastel fills of up to 8 aspects (cycled beyond).
