@@ -8,7 +8,7 @@
 //! `λmin = det(J)²/(λmid·λmax)`, which keeps relative accuracy near
 //! singularities.
 
-use crate::eigen::sym3_eigenvalues;
+use crate::eigen::sym3_top_two;
 use crate::kinematics::gram_sc;
 use crate::params::Manipulator;
 use crate::topology::Analysis;
@@ -30,12 +30,12 @@ pub fn kinv(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
 /// [`kinv`] from precomputed `sin`/`cos` of θ2 and θ3.
 pub fn kinv_sc(man: &Manipulator, s2: f64, c2: f64, s3: f64, c3: f64) -> f64 {
     let g = gram_sc(man, s2, c2, s3, c3);
-    let (_, l_mid, l_max) = sym3_eigenvalues(g);
+    // det J = d4·m·[s3 + (d3·s3 − r2·c3)·c2]
+    let d = man.d4 * (man.d3 + man.d4 * c3) * (s3 + (man.d3 * s3 - man.r2 * c3) * c2);
+    let (l_mid, l_max) = sym3_top_two(g, d * d);
     if l_max <= 0.0 {
         return 0.0;
     }
-    // det J = d4·m·[s3 + (d3·s3 − r2·c3)·c2]
-    let d = man.d4 * (man.d3 + man.d4 * c3) * (s3 + (man.d3 * s3 - man.r2 * c3) * c2);
     let l_min = if l_mid > 0.0 {
         d * d / (l_mid * l_max)
     } else {
@@ -163,14 +163,14 @@ pub fn kinv_stats(man: &Manipulator) -> Kinv {
 }
 
 /// Mean of K⁻¹ to the tolerance `tol`, for maps: the grid doubles from
-/// 32×32 until halving the step changes the mean by less than `tol`.
+/// 48×48 until halving the step changes the mean by less than `tol`.
 ///
 /// (A Richardson extrapolation of the two grids was tried and rejected: on
 /// some manipulators the coarse grids under-sample a narrow valley of K⁻¹
 /// and the extrapolated value was off by 1e-3 with a confident estimate.)
 /// Accuracy is checked against 512×512 references on random manipulators.
 pub fn kinv_mean_tol(man: &Manipulator, tol: f64) -> f64 {
-    let mut grid = KGrid::new(man, 32);
+    let mut grid = KGrid::new(man, 48);
     while (grid.mean(1) - grid.mean(2)).abs() >= tol && grid.n < 1024 {
         grid = KGrid::new(man, grid.n * 2);
     }
@@ -305,9 +305,11 @@ mod tests {
         let g = crate::kinematics::gram(&man, PI, t3);
         assert!((g[0] - g[1]).abs() < 1e-12 && (g[1] - g[2]).abs() < 1e-12);
         assert!(g[3].abs() < 1e-12 && g[4].abs() < 1e-12 && g[5].abs() < 1e-12);
-        assert!((kinv(&man, PI, t3) - 1.0).abs() < 1e-12);
+        // the deflated quadratic loses half the digits where λmid = λmax
+        // (square root of a vanishing discriminant): 1e-7 is far below 1e-4
+        assert!((kinv(&man, PI, t3) - 1.0).abs() < 1e-7);
         let (mx, _) = kinv_max(&man, 48);
-        assert!((mx - 1.0).abs() < 1e-8, "{mx}");
+        assert!((mx - 1.0).abs() < 1e-7, "{mx}");
     }
 
     #[test]
