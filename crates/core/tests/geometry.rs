@@ -239,3 +239,91 @@ fn boundary_cases_have_documented_answers() {
         }
     }
 }
+
+/// Region triplets from the sweep against a brute-force flood fill of IK
+/// counts on a fine (ρ, z) grid. Regions that only touch at a node are
+/// distinct (their interiors do not meet), which a pixel grid cannot see: the
+/// pixels within 1.5 % of ρmax of a node are left out of the fill.
+#[test]
+fn region_triplets_match_a_flood_fill_of_ik_counts() {
+    for (d3, d4, r2) in [
+        (2.0, 1.5, 1.0),     // WT3
+        (2.491, 4.781, 1.0), // WT7
+        (2.132, 2.818, 1.0), // WT6
+        (2.234, 0.119, 1.0), // WT1, with a toroidal cavity
+        (0.451, 4.802, 1.0), // WT9
+    ] {
+        let m = Manipulator::new(d3, d4, r2).unwrap();
+        let g = geometry(&m);
+        let rm = m.rho_max() * 1.02;
+        let (nw, nh) = (300usize, 600usize);
+        const BLOCKED: usize = usize::MAX - 1;
+        let counts: Vec<usize> = (0..nw * nh)
+            .map(|k| {
+                let rho = (k % nw) as f64 / nw as f64 * rm + 0.5 * rm / nw as f64;
+                let z = rm - (k / nw) as f64 / nh as f64 * 2.0 * rm - rm / nh as f64;
+                let near_node = g
+                    .node_points
+                    .iter()
+                    .any(|n| (n[0] - rho).hypot(n[1] - z) < 0.015 * rm);
+                if near_node {
+                    BLOCKED
+                } else {
+                    solution_count(&m, rho, z)
+                }
+            })
+            .collect();
+        let mut label = vec![usize::MAX; nw * nh];
+        let (mut two, mut four, mut cav) = (0, 0, 0);
+        for s in 0..nw * nh {
+            if label[s] != usize::MAX {
+                continue;
+            }
+            let c = counts[s];
+            if c == BLOCKED {
+                continue;
+            }
+            let (mut size, mut border, mut axis) = (0usize, false, false);
+            let mut stack = vec![s];
+            label[s] = s;
+            while let Some(p) = stack.pop() {
+                size += 1;
+                let (i, j) = (p % nw, p / nw);
+                axis |= i == 0;
+                border |= i + 1 == nw || j == 0 || j + 1 == nh;
+                let mut push = |q: usize| {
+                    if label[q] == usize::MAX && counts[q] == c {
+                        label[q] = s;
+                        stack.push(q);
+                    }
+                };
+                if i > 0 {
+                    push(p - 1);
+                }
+                if i + 1 < nw {
+                    push(p + 1);
+                }
+                if j > 0 {
+                    push(p - nw);
+                }
+                if j + 1 < nh {
+                    push(p + nw);
+                }
+            }
+            if size < 4 {
+                continue; // pixels on a curve
+            }
+            match c {
+                2 => two += 1,
+                4 => four += 1,
+                0 if !border && !axis => cav += 1,
+                _ => {}
+            }
+        }
+        assert_eq!(
+            (g.regions.cavities, g.regions.two, g.regions.four),
+            (cav, two, four),
+            "({d3}, {d4}, {r2})"
+        );
+    }
+}
