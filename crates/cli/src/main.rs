@@ -127,8 +127,17 @@ fn main() -> ExitCode {
     };
     match res {
         Ok(out) => {
-            print!("{out}");
-            ExitCode::SUCCESS
+            // a closed pipe (`ortho3r … | head`) is not an error worth a trace
+            use std::io::Write;
+            let mut so = std::io::stdout().lock();
+            match so.write_all(out.as_bytes()).and_then(|_| so.flush()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("ortho3r: writing the output failed: {e}");
+                    ExitCode::from(2)
+                }
+            }
         }
         Err(e) => {
             eprintln!("ortho3r: {e}");

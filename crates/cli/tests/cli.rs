@@ -230,3 +230,32 @@ fn figures_are_written() {
         assert!(row["diff"].as_f64().unwrap().abs() < 0.015, "{row}");
     }
 }
+
+#[test]
+fn closed_pipe_is_not_a_panic() {
+    // write 3,000 rows into a reader that stops after the first line
+    let mut input = String::new();
+    for k in 0..3000 {
+        input.push_str(&format!("{},1.5,1\n", 0.5 + (k % 40) as f64 * 0.1));
+    }
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ortho3r"))
+        .args(["classify", "--csv", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let mut out = child.stdout.take().unwrap();
+    let mut first = [0u8; 16];
+    std::io::Read::read_exact(&mut out, &mut first).unwrap();
+    drop(out);
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
