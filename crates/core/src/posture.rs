@@ -153,17 +153,48 @@ fn joint_path(
         let last = *pts.last()?;
         let unwrap = |v: f64, r: f64| v + 2.0 * PI * ((r - v) / (2.0 * PI)).round();
         pts.push([unwrap(b[1], last[0]), unwrap(b[2], last[1])]);
-        // verify with sub-samples
-        let ok = pts.windows(2).all(|w| {
-            (0..=16).all(|s| {
-                let t = s as f64 / 16.0;
-                let q2 = w[0][0] + t * (w[1][0] - w[0][0]);
-                let q3 = w[0][1] + t * (w[1][1] - w[0][1]);
-                signature(man, q2, q3) == sig && crate::kinematics::det_j(man, q2, q3).abs() > 0.0
+        // a segment is free when its sub-samples stay in the aspect
+        let free_segment = |p: [f64; 2], q: [f64; 2], samples: usize| {
+            (0..=samples).all(|s| {
+                let t = s as f64 / samples as f64;
+                let q2 = p[0] + t * (q[0] - p[0]);
+                let q3 = p[1] + t * (q[1] - p[1]);
+                signature(man, q2, q3) == sig
+                    && asp.label(q2, q3) == aspect
+                    && crate::kinematics::det_j(man, q2, q3) != 0.0
             })
-        });
-        if !ok {
+        };
+        if !pts.windows(2).all(|w| free_segment(w[0], w[1], 16)) {
             continue;
+        }
+        // string pulling: keep the farthest visible point, so the path no
+        // longer hugs the singular curves cell by cell
+        let mut pulled = vec![pts[0]];
+        let mut i = 0;
+        while i + 1 < pts.len() {
+            let mut j = i + 1;
+            for k in (i + 2..pts.len()).rev() {
+                let len = (pts[k][0] - pts[i][0]).hypot(pts[k][1] - pts[i][1]);
+                if free_segment(pts[i], pts[k], ((len / h) as usize * 4).max(16)) {
+                    j = k;
+                    break;
+                }
+            }
+            pulled.push(pts[j]);
+            i = j;
+        }
+        // resample evenly (about one step per 0.5 cell) for a smooth animation
+        let mut pts: Vec<[f64; 2]> = vec![pulled[0]];
+        for w in pulled.windows(2) {
+            let len = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+            let steps = ((len / (0.5 * h)).ceil() as usize).max(1);
+            for s in 1..=steps {
+                let t = s as f64 / steps as f64;
+                pts.push([
+                    w[0][0] + t * (w[1][0] - w[0][0]),
+                    w[0][1] + t * (w[1][1] - w[0][1]),
+                ]);
+            }
         }
         let m = pts.len() - 1;
         let t1b = a[0] + crate::ik::wrap(b[0] - a[0]);
