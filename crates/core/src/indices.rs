@@ -141,12 +141,12 @@ pub struct Kinv {
 
 /// Mean and maximum of K⁻¹, both to [`KINV_TOL`].
 ///
-/// The mean is computed on a 64×64 grid and on its nested 32×32 subgrid;
+/// The mean is computed on a 96×96 grid and on its nested 48×48 subgrid;
 /// while halving the step changes it by `KINV_TOL` or more, the grid doubles
 /// (up to 1024). The maximum starts from the grid's best local maxima and is
-/// polished by a compass search down to a step of 1e-9 rad.
+/// polished by a compass search down to a step of 1e-8 rad.
 pub fn kinv_stats(man: &Manipulator) -> Kinv {
-    let mut grid = KGrid::new(man, 64);
+    let mut grid = KGrid::new(man, 96);
     let mut change = (grid.mean(1) - grid.mean(2)).abs();
     while change >= KINV_TOL && grid.n < 1024 {
         grid = KGrid::new(man, grid.n * 2);
@@ -178,7 +178,7 @@ pub fn kinv_mean_tol(man: &Manipulator, tol: f64) -> f64 {
 }
 
 /// Maximum of K⁻¹: grid search on `n × n` over the torus, then
-/// compass-search refinement from the 8 best *local maxima* of the grid
+/// compass-search refinement from the 4 best *local maxima* of the grid
 /// (distinct peaks, not neighbouring points of one peak).
 pub fn kinv_max(man: &Manipulator, n: usize) -> (f64, [f64; 2]) {
     refine_max(man, &KGrid::new(man, n))
@@ -188,7 +188,7 @@ fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
     let h = 2.0 * PI / grid.n as f64;
     let peaks = grid.peaks();
     let mut best = (peaks[0].0, [peaks[0].1, peaks[0].2]);
-    for &(v0, t2, t3) in peaks.iter().take(8) {
+    for &(v0, t2, t3) in peaks.iter().take(4) {
         let (v, p) = compass(man, v0, [t2, t3], h);
         if v > best.0 {
             best = (v, p);
@@ -211,7 +211,7 @@ fn compass(man: &Manipulator, mut v: f64, mut p: [f64; 2], mut step: f64) -> (f6
         [-H, -H],
     ];
     let mut iter = 0;
-    while step > 1e-9 && iter < 2000 {
+    while step > 1e-8 && iter < 2000 {
         iter += 1;
         let mut moved = false;
         for d in dirs {

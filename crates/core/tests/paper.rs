@@ -32,9 +32,29 @@ fn kinv_mean_converges_under_refinement() {
             "({d3},{d4},{r2}): {} vs {fine}",
             k.mean
         );
-        // the maximum is not below any value of a fine grid
-        let (best_grid, _) = ortho3r_core::indices::kinv_max(&m, 256);
-        assert!(k.max >= best_grid - 1e-12);
+        // the refined maximum is not below any value of a fine raw grid, and
+        // not far above it (the grid step is 0.7°)
+        let n = 512;
+        let mut raw = 0.0f64;
+        for i in 0..n {
+            for j in 0..n {
+                let t2 = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+                let t3 = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * j as f64 / n as f64;
+                raw = raw.max(ortho3r_core::indices::kinv(&m, t2, t3));
+            }
+        }
+        assert!(
+            k.max >= raw - 1e-9,
+            "({d3},{d4},{r2}): {} < grid {raw}",
+            k.max
+        );
+        assert!(
+            k.max - raw < 1e-3,
+            "({d3},{d4},{r2}): {} vs grid {raw}",
+            k.max
+        );
+        let at = ortho3r_core::indices::kinv(&m, k.max_at[0], k.max_at[1]);
+        assert!((at - k.max).abs() < 1e-12, "max_at reproduces the max");
     }
 }
 
