@@ -309,6 +309,28 @@ test('iso-value overlay fills in web workers, coarse first (timing reported)', a
   await page.close();
 });
 
+test('panels export as SVG and PNG files', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2.491&d4=4.781&r2=1');
+  for (const id of ['param-map', 'section', 'joint-space']) {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`button[data-export-svg="${id}"]`)]);
+    assert.equal(dl.suggestedFilename(), `${id}.svg`);
+    const file = path.join(SHOTS, `${id}.svg`);
+    await dl.saveAs(file);
+    const svg = (await import('node:fs')).readFileSync(file, 'utf8');
+    assert.ok(svg.startsWith('<svg') && svg.includes('<polyline'), `${id}.svg is a vector drawing`);
+    const [png] = await Promise.all([page.waitForEvent('download'), page.click(`button[data-export="${id}"]`)]);
+    assert.equal(png.suggestedFilename(), `${id}.png`);
+  }
+  assert.equal(await text(page, 'error'), '');
+  // the exported section renders in the browser like the page's own panel
+  const svgPage = await newPage();
+  await svgPage.goto('file://' + path.join(SHOTS, 'section.svg'));
+  await svgPage.screenshot({ path: path.join(SHOTS, 'section-svg.png') });
+  await svgPage.close();
+  await page.close();
+});
+
 test('no console errors', () => {
   assert.deepEqual(consoleErrors, []);
 });

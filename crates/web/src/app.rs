@@ -249,15 +249,13 @@ impl App {
             .as_ref()
             .map(|a| a.path.iter().map(|q| [q[1], q[2]]).collect())
             .unwrap_or_default();
-        joint_space::draw(
-            &self.joint,
-            &man,
-            &sel.aspects,
-            sel.kinv.max_at,
-            &marks,
-            &path,
-            self.heat,
-        )?;
+        let jm = joint_space::Marks {
+            max_at: sel.kinv.max_at,
+            marks: &marks,
+            path: &path,
+            heat: self.heat,
+        };
+        joint_space::draw(&self.joint, &man, &sel.aspects, &jm)?;
         let t3 = now();
         if let Some(c) = &self.arm {
             if postures.is_empty() {
@@ -737,6 +735,61 @@ fn listen<E: JsCast + 'static>(
     Ok(())
 }
 
+impl App {
+    /// The SVG document of a panel (same drawing code, vector backend).
+    fn panel_svg(&self, id: &str) -> Result<String, String> {
+        let sel = self.sel.as_ref().ok_or("nothing selected")?;
+        let man = sel.man;
+        let size = |c: &HtmlCanvasElement| (c.width(), c.height());
+        match id {
+            "param-map" => {
+                let (w, h) = size(&self.map);
+                let vmax = self.overlay.as_ref().map(|o| o.vmax()).unwrap_or(1.0);
+                let data = self.overlay.as_ref().map(|o| param_map::OverlayData {
+                    grid: &o.plan.grid,
+                    values: &o.plan.values,
+                    vmax,
+                });
+                param_map::svg(man.r2, self.window, (man.d3, man.d4), data, w, h)
+            }
+            "section" => {
+                let (w, h) = size(&self.sec);
+                section::svg(&sel.analysis, w, h, self.picked)
+            }
+            "joint-space" => {
+                let (w, h) = size(&self.joint);
+                let jm = joint_space::Marks {
+                    max_at: sel.kinv.max_at,
+                    marks: &self.marks,
+                    path: &[],
+                    heat: self.heat,
+                };
+                joint_space::svg(&man, &sel.aspects, &jm, w, h)
+            }
+            _ => Err(format!("no SVG export for {id}")),
+        }
+    }
+}
+
+/// Downloads an SVG document as `<id>.svg`.
+fn download_svg(doc: &Document, id: &str, svg: &str) -> Result<(), String> {
+    let parts = js_sys::Array::of1(&JsValue::from_str(svg));
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type("image/svg+xml");
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(js_err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_err)?;
+    let a: web_sys::HtmlAnchorElement = doc
+        .create_element("a")
+        .map_err(js_err)?
+        .dyn_into()
+        .map_err(|_| "not an anchor".to_string())?;
+    a.set_href(&url);
+    a.set_download(&format!("{id}.svg"));
+    a.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}
+
 /// Downloads a canvas as PNG (`<id>.png`).
 fn export_png(doc: &Document, id: &str) -> Result<(), String> {
     let c: HtmlCanvasElement = by_id(doc, id)?;
@@ -890,6 +943,30 @@ fn wire(app: &Shared) -> Result<(), String> {
         let shared = app.clone();
         listen::<web_sys::Event>(&el.into(), "click", app, move |a, _| {
             a.start_posture_change(&shared);
+        })?;
+    }
+    let svg_buttons = doc
+        .query_selector_all("button[data-export-svg]")
+        .map_err(js_err)?;
+    for k in 0..svg_buttons.length() {
+        let Some(node) = svg_buttons.item(k) else {
+            continue;
+        };
+        let Ok(btn) = node.dyn_into::<HtmlElement>() else {
+            continue;
+        };
+        let target = btn.dataset().get("exportSvg").unwrap_or_default();
+        listen::<web_sys::Event>(&btn.clone().into(), "click", app, move |a, _| {
+            let res = a.panel_svg(&target).and_then(|svg| {
+                if let Some(el) = a.doc.get_element_by_id("last-svg") {
+                    let _ = el.set_attribute("data-bytes", &svg.len().to_string());
+                    let _ = el.set_attribute("data-panel", &target);
+                }
+                download_svg(&a.doc, &target, &svg)
+            });
+            if let Err(e) = res {
+                a.error(&e);
+            }
         })?;
     }
     let buttons = doc

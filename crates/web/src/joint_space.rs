@@ -1,35 +1,78 @@
 //! Panel `#joint-space`: S1, S2 and the m = 0 lines on the (θ2, θ3) torus,
 //! degrees at this edge, radians in the core.
 
-use crate::canvas::{blit, clear, image_data, raster};
+use crate::canvas::clear;
 use crate::palette::ASPECTS;
-use crate::plot::pe;
+use crate::plot::{fill_area, pe, Target};
 use crate::view::View;
 use ortho3r_core::aspects::AspectMap;
 use ortho3r_core::indices::kinv;
 use ortho3r_core::singular::{axis2_lines, joint_polylines};
 use ortho3r_core::Manipulator;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 /// Draws the torus of `man`; `max_at` is the configuration of max K⁻¹
 /// (radians), `marks` are IK solutions to show (radians).
-#[allow(clippy::too_many_arguments)]
+/// What the joint-space panel shows besides the curves.
+pub struct Marks<'a> {
+    /// Configuration of max K⁻¹ (radians).
+    pub max_at: [f64; 2],
+    /// IK solutions or the animated configuration (radians).
+    pub marks: &'a [[f64; 2]],
+    /// Animation path (radians, unwrapped).
+    pub path: &'a [[f64; 2]],
+    /// K⁻¹ heat map instead of aspects.
+    pub heat: bool,
+}
+
+/// Draws the torus of `man` on its canvas.
 pub fn draw(
     canvas: &HtmlCanvasElement,
     man: &Manipulator,
     aspects: &AspectMap,
-    max_at: [f64; 2],
-    marks: &[[f64; 2]],
-    path: &[[f64; 2]],
-    heat: bool,
+    marks: &Marks,
 ) -> Result<View, String> {
     clear(canvas)?;
-    let r = (-180.0, 180.0);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas backend")?;
     let root = backend.into_drawing_area();
-    let mut chart = ChartBuilder::on(&root)
+    draw_on(&root, &Target::Canvas(canvas), man, aspects, marks)
+}
+
+/// The joint-space panel as an SVG document.
+pub fn svg(
+    man: &Manipulator,
+    aspects: &AspectMap,
+    marks: &Marks,
+    w: u32,
+    h: u32,
+) -> Result<String, String> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        draw_on(&root, &Target::Vector { cells: 180 }, man, aspects, marks)?;
+        root.present().map_err(pe)?;
+    }
+    Ok(out)
+}
+
+/// Draws the torus on any plotters drawing area.
+pub fn draw_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    target: &Target,
+    man: &Manipulator,
+    aspects: &AspectMap,
+    m: &Marks,
+) -> Result<View, String>
+where
+    DB::ErrorType: 'static,
+{
+    let (max_at, marks, path, heat) = (m.max_at, m.marks, m.path, m.heat);
+    let r = (-180.0, 180.0);
+    let mut chart = ChartBuilder::on(root)
         .margin(10)
         .x_label_area_size(36)
         .y_label_area_size(44)
@@ -50,20 +93,24 @@ pub fn draw(
         px: (xr.start, xr.end),
         py: (yr.start, yr.end),
     };
-    let (w, h) = view.size();
-    let columns: Vec<Vec<(f64, usize)>> = (0..w)
-        .map(|i| aspects.column((r.0 + (i as f64 + 0.5) * 360.0 / w as f64).to_radians()))
-        .collect();
-    let buf = raster(w, h, |i, j| {
-        let t2 = (r.0 + (i as f64 + 0.5) * 360.0 / w as f64).to_radians();
-        let t3 = (r.1 - (j as f64 + 0.5) * 360.0 / h as f64).to_radians();
-        if heat {
-            crate::palette::viridis(kinv(man, t2, t3))
-        } else {
-            ASPECTS[AspectMap::label_in_column(&columns[i], t3) % ASPECTS.len()]
+    fill_area(target, &mut chart, &view, |xs, ys| {
+        let columns: Vec<Vec<(f64, usize)>> = xs
+            .iter()
+            .map(|t2| aspects.column(t2.to_radians()))
+            .collect();
+        let mut c = Vec::with_capacity(xs.len() * ys.len());
+        for &t3d in ys {
+            let t3 = t3d.to_radians();
+            for (i, &t2d) in xs.iter().enumerate() {
+                c.push(if heat {
+                    crate::palette::viridis(kinv(man, t2d.to_radians(), t3))
+                } else {
+                    ASPECTS[AspectMap::label_in_column(&columns[i], t3) % ASPECTS.len()]
+                });
+            }
         }
-    });
-    blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
+        c
+    })?;
     // branch 0 (extended arm) is the outer WS2 (blue), branch 1 the inner WS1 (red)
     let colors = [RGBColor(20, 60, 160), RGBColor(200, 30, 30)];
     for (b, color) in colors.iter().enumerate() {

@@ -3,10 +3,13 @@
 
 use crate::canvas::{blit, clear, image_data, raster};
 use crate::palette::{light, WT};
-use crate::plot::{clip_polyline, pe};
+use crate::plot::{clip_polyline, fill_area, pe, Target};
 use crate::view::View;
+use ortho3r_core::classify::classify;
 use ortho3r_core::maps::{classification_map, Grid};
 use ortho3r_core::surfaces::Surface;
+use ortho3r_core::Manipulator;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::{HtmlCanvasElement, ImageData};
@@ -64,6 +67,7 @@ pub struct OverlayData<'a> {
     pub vmax: f64,
 }
 
+/// Draws the panel on its canvas (topology raster cached).
 pub fn draw(
     canvas: &HtmlCanvasElement,
     r2: f64,
@@ -75,7 +79,44 @@ pub fn draw(
     clear(canvas)?;
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas backend")?;
     let root = backend.into_drawing_area();
-    let mut chart = ChartBuilder::on(&root)
+    draw_on(&root, Some((canvas, cache)), r2, win, selected, overlay)
+}
+
+/// The panel as an SVG document.
+pub fn svg(
+    r2: f64,
+    win: Window,
+    selected: (f64, f64),
+    overlay: Option<OverlayData>,
+    w: u32,
+    h: u32,
+) -> Result<String, String> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        draw_on(&root, None, r2, win, selected, overlay)?;
+        root.present().map_err(pe)?;
+    }
+    Ok(out)
+}
+
+type CanvasAndCache<'a> = (&'a HtmlCanvasElement, &'a mut Option<Cache>);
+
+/// Draws the panel on any plotters drawing area (`canvas = None`: vector
+/// output, backgrounds as rectangles).
+pub fn draw_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    canvas: Option<CanvasAndCache>,
+    r2: f64,
+    win: Window,
+    selected: (f64, f64),
+    overlay: Option<OverlayData>,
+) -> Result<View, String>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(root)
         .margin(10)
         .x_label_area_size(36)
         .y_label_area_size(44)
@@ -97,41 +138,68 @@ pub fn draw(
         py: (yr.start, yr.end),
     };
     let (w, h) = view.size();
-    let key = (r2, win, w, h);
-    if cache.as_ref().map(|c| c.key) != Some(key) {
-        let grid = Grid::new(win.d3, win.d4, w, h).map_err(|e| e.to_string())?;
-        let classes = classification_map(&grid, r2);
-        let buf = raster(w, h, |i, j| match classes[j * w + i] {
-            Some(t) => light(WT[t.index() - 1], 0.35),
-            None => (255, 255, 255),
-        });
-        *cache = Some(Cache {
-            key,
-            image: image_data(&buf, w, h)?,
-        });
-    }
-    if let Some(c) = cache.as_ref() {
-        blit(canvas, &c.image, view.px.0, view.py.0)?;
+    let target = match &canvas {
+        Some((c, _)) => Target::Canvas(c),
+        None => Target::Vector { cells: 160 },
+    };
+    let class_colors = |xs: &[f64], ys: &[f64]| {
+        let mut c = Vec::with_capacity(xs.len() * ys.len());
+        for &d4 in ys {
+            c.extend(xs.iter().map(|&d3| match Manipulator::new(d3, d4, r2) {
+                Ok(m) => light(WT[classify(&m).wt.index() - 1], 0.35),
+                Err(_) => (255, 255, 255),
+            }));
+        }
+        c
+    };
+    match canvas {
+        Some((cv, cache)) => {
+            let key = (r2, win, w, h);
+            if cache.as_ref().map(|c| c.key) != Some(key) {
+                let grid = Grid::new(win.d3, win.d4, w, h).map_err(|e| e.to_string())?;
+                let classes = classification_map(&grid, r2);
+                let buf = raster(w, h, |i, j| match classes[j * w + i] {
+                    Some(t) => light(WT[t.index() - 1], 0.35),
+                    None => (255, 255, 255),
+                });
+                *cache = Some(Cache {
+                    key,
+                    image: image_data(&buf, w, h)?,
+                });
+            }
+            if let Some(c) = cache.as_ref() {
+                blit(cv, &c.image, view.px.0, view.py.0)?;
+            }
+        }
+        None => fill_area(&target, &mut chart, &view, class_colors)?,
     }
     if let Some(o) = &overlay {
-        let buf = raster(w, h, |i, j| {
-            let d3 = win.d3.0 + (i as f64 + 0.5) / w as f64 * (win.d3.1 - win.d3.0);
-            let d4 = win.d4.1 - (j as f64 + 0.5) / h as f64 * (win.d4.1 - win.d4.0);
-            let gi =
-                ((d3 - o.grid.d3_min) / (o.grid.d3_max - o.grid.d3_min) * o.grid.w as f64).floor();
-            let gj =
-                ((o.grid.d4_max - d4) / (o.grid.d4_max - o.grid.d4_min) * o.grid.h as f64).floor();
-            if gi < 0.0 || gj < 0.0 || gi >= o.grid.w as f64 || gj >= o.grid.h as f64 {
-                return (255, 255, 255);
+        fill_area(&target, &mut chart, &view, |xs, ys| {
+            let mut c = Vec::with_capacity(xs.len() * ys.len());
+            for &d4 in ys {
+                for &d3 in xs {
+                    let gi = ((d3 - o.grid.d3_min) / (o.grid.d3_max - o.grid.d3_min)
+                        * o.grid.w as f64)
+                        .floor();
+                    let gj = ((o.grid.d4_max - d4) / (o.grid.d4_max - o.grid.d4_min)
+                        * o.grid.h as f64)
+                        .floor();
+                    c.push(
+                        if gi < 0.0 || gj < 0.0 || gi >= o.grid.w as f64 || gj >= o.grid.h as f64 {
+                            (255, 255, 255)
+                        } else {
+                            let v = o.values[gj as usize * o.grid.w + gi as usize];
+                            if v.is_finite() {
+                                crate::palette::viridis(v / o.vmax)
+                            } else {
+                                (235, 235, 235)
+                            }
+                        },
+                    );
+                }
             }
-            let v = o.values[gj as usize * o.grid.w + gi as usize];
-            if v.is_finite() {
-                crate::palette::viridis(v / o.vmax)
-            } else {
-                (235, 235, 235)
-            }
-        });
-        blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
+            c
+        })?;
         let step = if o.vmax > 0.5 { 0.1 } else { 0.05 };
         let mut level = step;
         while level < o.vmax {

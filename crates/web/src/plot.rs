@@ -1,5 +1,90 @@
 //! Plotting helpers shared by the panels.
 
+use crate::view::View;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+/// Where a panel is drawn: on its canvas (backgrounds blitted as one
+/// `ImageData`) or into a vector document (backgrounds as run-length
+/// rectangles on a `cells`-row lattice).
+pub enum Target<'a> {
+    /// The page's canvas.
+    Canvas(&'a HtmlCanvasElement),
+    /// An SVG document.
+    Vector {
+        /// Rows of the background lattice.
+        cells: usize,
+    },
+}
+
+/// The chart type every panel uses.
+pub type Chart<'a, 'b, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Fills the plot area with `colors(xs, ys)` (row-major, `ys` from the top)
+/// sampled at pixel centres (canvas) or on a coarse lattice merged into
+/// horizontal runs (vector).
+pub fn fill_area<DB: DrawingBackend>(
+    target: &Target,
+    chart: &mut Chart<DB>,
+    view: &View,
+    colors: impl Fn(&[f64], &[f64]) -> Vec<(u8, u8, u8)>,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let (pw, ph) = view.size();
+    let (w, h) = match target {
+        Target::Canvas(_) => (pw, ph),
+        Target::Vector { cells } => {
+            let h = (*cells).max(2);
+            (
+                ((h as f64) * pw as f64 / ph.max(1) as f64).round().max(2.0) as usize,
+                h,
+            )
+        }
+    };
+    let (x, y) = (view.x, view.y);
+    let xs: Vec<f64> = (0..w)
+        .map(|i| x.0 + (i as f64 + 0.5) * (x.1 - x.0) / w as f64)
+        .collect();
+    let ys: Vec<f64> = (0..h)
+        .map(|j| y.1 - (j as f64 + 0.5) * (y.1 - y.0) / h as f64)
+        .collect();
+    let c = colors(&xs, &ys);
+    match target {
+        Target::Canvas(canvas) => {
+            let buf = crate::canvas::raster(w, h, |i, j| c[j * w + i]);
+            crate::canvas::blit(
+                canvas,
+                &crate::canvas::image_data(&buf, w, h)?,
+                view.px.0,
+                view.py.0,
+            )
+        }
+        Target::Vector { .. } => {
+            let (dx, dy) = ((x.1 - x.0) / w as f64, (y.1 - y.0) / h as f64);
+            let mut rects = Vec::new();
+            for j in 0..h {
+                let mut i0 = 0;
+                for i in 1..=w {
+                    if i == w || c[j * w + i] != c[j * w + i0] {
+                        let (r, g, b) = c[j * w + i0];
+                        let top = y.1 - j as f64 * dy;
+                        rects.push(Rectangle::new(
+                            [(x.0 + i0 as f64 * dx, top), (x.0 + i as f64 * dx, top - dy)],
+                            RGBColor(r, g, b).filled(),
+                        ));
+                        i0 = i;
+                    }
+                }
+            }
+            chart.draw_series(rects).map_err(pe)?;
+            Ok(())
+        }
+    }
+}
+
 /// Debug text of a plotters error.
 pub fn pe<E: std::fmt::Debug>(e: E) -> String {
     format!("drawing failed: {e:?}")

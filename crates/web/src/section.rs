@@ -1,17 +1,18 @@
 //! Panel `#section`: the (ρ, z) half-section with WS1, WS2, cusps, nodes and
 //! regions shaded by their number of inverse solutions.
 
-use crate::canvas::{blit, clear, image_data, raster};
+use crate::canvas::clear;
 use crate::palette::count_fill;
-use crate::plot::{clip_polyline, pe};
+use crate::plot::{clip_polyline, fill_area, pe, Target};
 use crate::view::View;
 use ortho3r_core::topology::Analysis;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-/// Draws the section of `a`; `picked` is a clicked section point, `trail` an
-/// end-point trajectory (posture-change animation).
+/// Draws the section of `a` on its canvas; `picked` is a clicked section
+/// point, `trail` an end-point trajectory (posture-change animation).
 pub fn draw(
     canvas: &HtmlCanvasElement,
     a: &Analysis,
@@ -19,11 +20,37 @@ pub fn draw(
     trail: &[[f64; 2]],
 ) -> Result<View, String> {
     clear(canvas)?;
-    let rm = a.manipulator.rho_max();
-    let (x, y) = ((0.0, 1.08 * rm), (-1.08 * rm, 1.08 * rm));
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("canvas backend")?;
     let root = backend.into_drawing_area();
-    let mut chart = ChartBuilder::on(&root)
+    draw_on(&root, &Target::Canvas(canvas), a, picked, trail)
+}
+
+/// The section as an SVG document of `w × h` pixels.
+pub fn svg(a: &Analysis, w: u32, h: u32, picked: Option<(f64, f64)>) -> Result<String, String> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        draw_on(&root, &Target::Vector { cells: 240 }, a, picked, &[])?;
+        root.present().map_err(pe)?;
+    }
+    Ok(out)
+}
+
+/// Draws the section on any plotters drawing area.
+pub fn draw_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    target: &Target,
+    a: &Analysis,
+    picked: Option<(f64, f64)>,
+    trail: &[[f64; 2]],
+) -> Result<View, String>
+where
+    DB::ErrorType: 'static,
+{
+    let rm = a.manipulator.rho_max();
+    let (x, y) = ((0.0, 1.08 * rm), (-1.08 * rm, 1.08 * rm));
+    let mut chart = ChartBuilder::on(root)
         .margin(10)
         .x_label_area_size(36)
         .y_label_area_size(44)
@@ -44,22 +71,21 @@ pub fn draw(
         px: (xr.start, xr.end),
         py: (yr.start, yr.end),
     };
-    let (w, h) = view.size();
-    let mut rows: Vec<Vec<(f64, f64, usize)>> = Vec::with_capacity(h);
-    for j in 0..h {
-        let z = y.1 - (j as f64 + 0.5) * (y.1 - y.0) / h as f64;
-        rows.push(a.sweep.intervals_at(z));
-    }
-    let buf = raster(w, h, |i, j| {
-        let rho = x.0 + (i as f64 + 0.5) * (x.1 - x.0) / w as f64;
-        let c = rows[j]
-            .iter()
-            .find(|(l, r, _)| rho >= *l && rho < *r)
-            .map(|t| t.2)
-            .unwrap_or(0);
-        count_fill(c)
-    });
-    blit(canvas, &image_data(&buf, w, h)?, view.px.0, view.py.0)?;
+    fill_area(target, &mut chart, &view, |xs, ys| {
+        let mut c = Vec::with_capacity(xs.len() * ys.len());
+        for &z in ys {
+            let row = a.sweep.intervals_at(z);
+            c.extend(xs.iter().map(|&rho| {
+                let n = row
+                    .iter()
+                    .find(|(l, r, _)| rho >= *l && rho < *r)
+                    .map(|t| t.2)
+                    .unwrap_or(0);
+                count_fill(n)
+            }));
+        }
+        c
+    })?;
     // ρmax circle
     let circle: Vec<[f64; 2]> = (0..=180)
         .map(|k| {

@@ -62,16 +62,13 @@ fn section_and_joint_space_draw_without_error() {
     assert_eq!([p[0], p[1], p[2]], [f.0, f.1, f.2]);
     let c2 = canvas(460, 520);
     let asp = ortho3r_core::aspects::AspectMap::new(&man);
-    joint_space::draw(
-        &c2,
-        &man,
-        &asp,
-        [0.0, 0.0],
-        &[[0.1, 0.2]],
-        &[[0.0, 0.0], [0.5, 0.5]],
-        true,
-    )
-    .unwrap();
+    let marks = joint_space::Marks {
+        max_at: [0.0, 0.0],
+        marks: &[[0.1, 0.2]],
+        path: &[[0.0, 0.0], [0.5, 0.5]],
+        heat: true,
+    };
+    joint_space::draw(&c2, &man, &asp, &marks).unwrap();
     let c3 = canvas(420, 360);
     ortho3r_web::arm::draw(&c3, &man, &[[0.0, 0.3, 0.5]], "test").unwrap();
 }
@@ -101,4 +98,31 @@ fn worker_chunk_function_returns_the_core_values() {
         ..job
     };
     assert!(ortho3r_web::map_chunk(serde_wasm_bindgen::to_value(&bad).unwrap()).is_err());
+}
+
+#[wasm_bindgen_test]
+fn panels_export_as_svg_documents() {
+    let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+    let a = Analysis::new(&man);
+    let s = section::svg(&a, 340, 620, Some((2.0, 0.3))).unwrap();
+    assert!(s.starts_with("<svg") && s.contains("<polyline") && s.contains("<rect"));
+    // the 4-solution shade is present as vector rectangles
+    let f = ortho3r_web::palette::count_fill(4);
+    assert!(
+        s.contains(&format!("rgb({},{},{})", f.0, f.1, f.2))
+            || s.contains("#4292C6")
+            || s.contains("#4292c6"),
+        "no 4-solution fill"
+    );
+    let asp = ortho3r_core::aspects::AspectMap::new(&man);
+    let marks = joint_space::Marks {
+        max_at: [0.0, 0.0],
+        marks: &[],
+        path: &[],
+        heat: false,
+    };
+    let j = joint_space::svg(&man, &asp, &marks, 460, 520).unwrap();
+    assert!(j.contains("<polyline"));
+    let p = param_map::svg(1.0, Window::DEFAULT, (2.0, 1.5), None, 640, 520).unwrap();
+    assert!(p.contains("<polyline") && p.matches("<rect").count() > 50);
 }
