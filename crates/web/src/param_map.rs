@@ -254,6 +254,36 @@ where
             }
         }
     }
+    // topology labels WTi(cusps, nodes) at the deepest point of each cell
+    if overlay.is_none() {
+        let lg = Grid::new(win.d3, win.d4, 96, 78).map_err(|e| e.to_string())?;
+        let classes = classification_map(&lg, r2);
+        for (t, lx, ly) in ortho3r_core::maps::label_points(&lg, &classes) {
+            let (c, n) = t.cusps_nodes();
+            // keep labels inside the plot: right-align near the right edge,
+            // step down from the top edge
+            let (sx, sy) = (win.d3.1 - win.d3.0, win.d4.1 - win.d4.0);
+            let hpos = if lx > win.d3.0 + 0.88 * sx {
+                plotters::style::text_anchor::HPos::Right
+            } else {
+                plotters::style::text_anchor::HPos::Center
+            };
+            let ly = ly.min(win.d4.1 - 0.03 * sy);
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!("{}({c},{n})", t.label()),
+                    (lx, ly),
+                    ("sans-serif", 11)
+                        .into_font()
+                        .color(&RGBColor(30, 30, 30))
+                        .pos(plotters::style::text_anchor::Pos::new(
+                            hpos,
+                            plotters::style::text_anchor::VPos::Center,
+                        )),
+                )))
+                .map_err(pe)?;
+        }
+    }
     let (x, y) = selected;
     if x >= win.d3.0 && x <= win.d3.1 && y >= win.d4.0 && y <= win.d4.1 {
         chart
