@@ -2,7 +2,7 @@
 //!
 //! | name | content |
 //! |---|---|
-//! | fig2 | joint-space branches S1, S2 and workspace section of (2, 1.5, 1) |
+//! | fig2 | joint-space branches S1, S2 and workspace section of (2, 1.5, 1), or of `--d3 --d4 --r2` |
 //! | fig3 | cusp surfaces C1–C4 and the five domains (0, 4, 2, 4, 0 cusps) |
 //! | fig4 | the seven curves and the nine topologies `WTi(cusps, nodes)` |
 //! | fig6 | iso-values of mean K⁻¹ over (d3, d4) with the classification curves |
@@ -57,7 +57,8 @@ fn register_font() -> R {
 }
 
 /// Renders figure `name` to `out` (`.svg` or `.png`).
-pub fn render(name: &str, out: &Path, size: (u32, u32), r2: f64) -> R {
+/// `pick` = `(d3, d4)` of fig2's manipulator (default (2, 1.5)), with `r2`.
+pub fn render(name: &str, out: &Path, size: (u32, u32), r2: f64, pick: Option<(f64, f64)>) -> R {
     if !NAMES.contains(&name) {
         return Err(format!(
             "unknown figure {name}; one of {}",
@@ -82,12 +83,12 @@ pub fn render(name: &str, out: &Path, size: (u32, u32), r2: f64) -> R {
     match ext.as_str() {
         "svg" => {
             let root = SVGBackend::new(out, size).into_drawing_area();
-            draw(name, &root, r2)?;
+            draw(name, &root, r2, pick)?;
             root.present().map_err(pe)
         }
         "png" => {
             let root = BitMapBackend::new(out, size).into_drawing_area();
-            draw(name, &root, r2)?;
+            draw(name, &root, r2, pick)?;
             root.present().map_err(pe)
         }
         _ => Err(format!(
@@ -97,13 +98,24 @@ pub fn render(name: &str, out: &Path, size: (u32, u32), r2: f64) -> R {
     }
 }
 
-fn draw<DB: DrawingBackend>(name: &str, root: &DrawingArea<DB, Shift>, r2: f64) -> R
+fn draw<DB: DrawingBackend>(
+    name: &str,
+    root: &DrawingArea<DB, Shift>,
+    r2: f64,
+    pick: Option<(f64, f64)>,
+) -> R
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(pe)?;
     match name {
-        "fig2" => fig2(root),
+        "fig2" => {
+            let (d3, d4) = pick.unwrap_or((2.0, 1.5));
+            fig2(
+                root,
+                Manipulator::new(d3, d4, r2).map_err(|e| e.to_string())?,
+            )
+        }
         "fig3" => plane(root, r2, false),
         "fig4" => plane(root, r2, true),
         "fig6" => iso(root, r2, MapIndex::KinvMean),
@@ -112,14 +124,16 @@ where
     }
 }
 
-fn fig2<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>) -> R
+fn fig2<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, man: Manipulator) -> R
 where
     DB::ErrorType: 'static,
 {
-    let man = Manipulator::new(2.0, 1.5, 1.0).map_err(|e| e.to_string())?;
     let (left, right) = root.split_horizontally(root.dim_in_pixel().0 / 2);
     let mut c = ChartBuilder::on(&left)
-        .caption("joint space (2, 1.5, 1)", ("sans-serif", 18))
+        .caption(
+            format!("joint space ({}, {}, {})", man.d3, man.d4, man.r2),
+            ("sans-serif", 18),
+        )
         .margin(12)
         .x_label_area_size(36)
         .y_label_area_size(48)

@@ -72,6 +72,12 @@ enum Cmd {
         /// Size in pixels, `WxH`.
         #[arg(long, default_value = "900x700")]
         size: String,
+        /// d3 of fig2's manipulator (with --d4; default 2).
+        #[arg(long, requires = "d4", allow_negative_numbers = true)]
+        d3: Option<f64>,
+        /// d4 of fig2's manipulator (with --d3; default 1.5).
+        #[arg(long, requires = "d3", allow_negative_numbers = true)]
+        d4: Option<f64>,
     },
     /// Prints every number the paper gives next to ours, with the difference.
     Paper {
@@ -120,8 +126,10 @@ fn main() -> ExitCode {
             out,
             r2,
             size,
+            d3,
+            d4,
         } => parse_size(&size)
-            .and_then(|sz| figures::render(&name, &out, sz, r2))
+            .and_then(|sz| figures::render(&name, &out, sz, r2, d3.zip(d4)))
             .map(|_| format!("wrote {}\n", out.display())),
         Cmd::Paper { json } => Ok(paper::table(json)),
     };

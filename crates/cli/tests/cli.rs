@@ -224,6 +224,31 @@ fn figures_are_written() {
             assert!(text.contains("<svg") && text.contains("polyline"));
         }
     }
+    // fig2 of another manipulator; a bad one is a typed error
+    let out = dir.join("fig2-wt7.svg");
+    let o = run(&[
+        "figure",
+        "fig2",
+        "--out",
+        out.to_str().unwrap(),
+        "--d3",
+        "2.491",
+        "--d4",
+        "4.781",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read_to_string(&out).unwrap().contains("2.491"));
+    let o = run(&[
+        "figure",
+        "fig2",
+        "--out",
+        out.to_str().unwrap(),
+        "--d3",
+        "-1",
+        "--d4",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
     let o = run(&["paper", "--json"]);
     let v = json(&o);
     for row in v.as_array().unwrap() {
