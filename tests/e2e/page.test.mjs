@@ -114,7 +114,7 @@ test('read-outs equal the native CLI for manipulators of every topology', async 
   const cases = [
     [2.234, 0.119, 1], [1.173, 0.363, 1], [4.538, 1.4, 1], [0.553, 0.634, 1], [0.507, 1.028, 1],
     [2.132, 2.818, 1], [2.491, 4.781, 1], [0.071, 0.923, 1], [0.451, 4.802, 1], [3, 1.7, 1],
-    [1.5, 2.5, 0.5], [2.5, 1.2, 2],
+    [1.5, 2.5, 0.5], [2.5, 1.2, 2], [2, 1.5, 0],
   ];
   const seen = new Set();
   for (const [d3, d4, r2] of cases) {
@@ -137,6 +137,8 @@ test('read-outs equal the native CLI for manipulators of every topology', async 
     }
     const g = c.geometry;
     assert.equal(await text(page, 'val-cavity'), g.cavity ? 'yes' : 'no', label);
+    assert.equal(await text(page, 'val-generic'), g.generic ? 'yes' : 'no', label);
+    assert.equal(await text(page, 'val-axial-void'), g.axial_void ? 'yes' : 'no', label);
     assert.equal(await text(page, 'val-quaternary'), g.four_solution_region ? 'quaternary' : 'binary', label);
     assert.equal(await text(page, 'val-triplet'), `(${g.regions.cavities}, ${g.regions.two}, ${g.regions.four})`, label);
     seen.add(c.surfaces.wt);

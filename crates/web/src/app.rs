@@ -518,6 +518,8 @@ impl App {
         self.set_text("val-nodes", &g.nodes.to_string());
         self.set_text("val-aspects", &g.aspects.to_string());
         self.set_text("val-cavity", if g.cavity { "yes" } else { "no" });
+        self.set_text("val-generic", if g.generic { "yes" } else { "no" });
+        self.set_text("val-axial-void", if g.axial_void { "yes" } else { "no" });
         self.set_text(
             "val-quaternary",
             if g.four_solution_region {
@@ -545,7 +547,10 @@ impl App {
         let agree = c as usize == g.cusps && n as usize == g.nodes;
         self.set_text(
             "val-agree",
-            if agree {
+            if s.man.r2 == 0.0 {
+                "r2 = 0 is non-generic (the singular branches meet): the geometry shown is the \
+                 limit r2 → 0⁺ and may differ from the tables"
+            } else if agree {
                 "surfaces and geometry agree"
             } else {
                 "near a surface: analytic class and computed geometry differ"
