@@ -70,11 +70,10 @@ impl Piece {
 pub fn z_critical_params(man: &Manipulator, b: Branch, n: usize) -> Vec<f64> {
     let dz = |t: f64| image_velocity(man, b, t)[1];
     let mut out = Vec::new();
-    let h = 2.0 * PI / n as f64;
-    let mut prev_t = -PI;
+    let grid = crate::singular::parameter_grid(man, n);
+    let mut prev_t = grid[0];
     let mut prev = dz(prev_t);
-    for i in 1..=n {
-        let t = -PI + h * i as f64;
+    for &t in &grid[1..] {
         let v = dz(t);
         if prev == 0.0 {
             out.push(prev_t);

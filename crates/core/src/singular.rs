@@ -31,8 +31,10 @@ use std::f64::consts::PI;
 pub type Branch = usize;
 
 /// `r2` used by the geometric engine: the parametrisation above needs
-/// `r2 > 0`; `r2 = 0` is evaluated as the limit `r2 → 0⁺` at this value.
-pub const R2_FLOOR: f64 = 1.0e-7;
+/// `r2 > 0`; `r2 = 0` is evaluated as the limit `r2 → 0⁺` at this value
+/// (the counts are stable from 1e-5 to 1e-2 in the tests; much smaller
+/// values make features of size ~r2 that double precision cannot resolve).
+pub const R2_FLOOR: f64 = 1.0e-4;
 
 /// The manipulator as seen by the geometric engine (`r2 >= R2_FLOOR`).
 pub fn engine_manipulator(man: &Manipulator) -> Manipulator {
@@ -131,6 +133,38 @@ pub fn crossings_with_line(man: &Manipulator, beta: f64) -> Vec<(Branch, f64)> {
     out
 }
 
+/// Sample parameters θ2 ∈ [−π, π] (both ends included, increasing): `n`
+/// uniform steps plus, for small r2, dense clusters where the branches turn
+/// fast. When `d3 >= 1` the point `(1 + d3·c2, r2·c2)` passes within r2 of
+/// the origin at `c2 = −1/d3`, where θ3 = f(θ2) sweeps about π over a θ2
+/// interval of width ~r2 (`|f'| ~ 1/r2`); a uniform grid would step over
+/// the cusps and crossings there. Each cluster has 192 points spread as
+/// `θ2* + 20·r2·sinh(t)/sinh(4)`, `t ∈ [−4, 4]` (spacing 0.02·r2 at the
+/// centre).
+pub fn parameter_grid(man: &Manipulator, n: usize) -> Vec<f64> {
+    let n = n.max(8);
+    let mut t: Vec<f64> = (0..=n)
+        .map(|i| -PI + 2.0 * PI * i as f64 / n as f64)
+        .collect();
+    if man.d3 >= 1.0 && man.r2 < 0.3 {
+        let a = (-1.0 / man.d3).acos();
+        let half = (20.0 * man.r2).min(0.5);
+        let k = 192;
+        for centre in [a, -a] {
+            for i in 0..=k {
+                let u = -4.0 + 8.0 * i as f64 / k as f64;
+                let v = centre + half * u.sinh() / 4f64.sinh();
+                if v > -PI && v < PI {
+                    t.push(v);
+                }
+            }
+        }
+        t.sort_by(f64::total_cmp);
+        t.dedup_by(|x, y| (*x - *y).abs() < 1e-15);
+    }
+    t
+}
+
 /// A sampled branch: parameter values and their image points, θ2 increasing
 /// over `[−π, π]` (first and last points coincide: closed curve).
 #[derive(Debug, Clone)]
@@ -148,9 +182,7 @@ pub struct SampledBranch {
 /// up to `max_points`.
 pub fn sample_branch(man: &Manipulator, b: Branch, n0: usize, max_points: usize) -> SampledBranch {
     let n0 = n0.max(8);
-    let mut t: Vec<f64> = (0..=n0)
-        .map(|i| -PI + 2.0 * PI * i as f64 / n0 as f64)
-        .collect();
+    let mut t: Vec<f64> = parameter_grid(man, n0);
     let scale = man.rho_max();
     let max_chord = 0.02 * scale;
     for _pass in 0..6 {

@@ -2,8 +2,10 @@
 //!
 //! * **Cusps** are the zeros of the image velocity `γ'(θ2) = D·(1, f')` along
 //!   a branch (three inverse solutions merge there). Found as zeros of
-//!   `dz/dθ2` at which `dρ/dθ2` also vanishes, and conversely, then refined by
-//!   root bracketing to machine precision.
+//!   `dz/dθ2` (or `dρ/dθ2`), refined by root bracketing to machine precision,
+//!   at which the whole speed `|γ'|` is negligible (< 1e-4) against the speed
+//!   1e-6 rad away — it grows linearly away from a cusp, while at a plain
+//!   horizontal or vertical tangent it stays the same.
 //! * **Nodes** are transversal crossings of the image curves (self and
 //!   mutual), found on the adaptive polylines and refined by Newton on
 //!   `γ_a(t) = γ_b(s)`. Convention (SPEC §3): the images `Q± = (ρ(±β), 0)` of
@@ -24,7 +26,6 @@ use crate::singular::{
     sample_branch, Branch, SampledBranch,
 };
 use serde::Serialize;
-use std::f64::consts::PI;
 
 /// Number of uniform samples used to bracket the critical points of a branch.
 pub const CRITICAL_SAMPLES: usize = 512;
@@ -167,30 +168,29 @@ fn find_cusps(man: &Manipulator, zcrit: &[Vec<f64>; 2]) -> Vec<Cusp> {
     let mut out: Vec<Cusp> = Vec::new();
     for (b, zc) in zcrit.iter().enumerate() {
         let n = CRITICAL_SAMPLES;
-        let vmax = (0..n)
-            .map(|i| {
-                let v = image_velocity(man, b, -PI + 2.0 * PI * i as f64 / n as f64);
-                v[0].hypot(v[1])
-            })
-            .fold(0.0f64, f64::max)
-            .max(1e-300);
-        let mut cands: Vec<f64> = zc
-            .iter()
-            .copied()
-            .filter(|&t| image_velocity(man, b, t)[0].abs() < 1e-6 * vmax)
-            .collect();
+        let grid = crate::singular::parameter_grid(man, n);
+        let speed = |t: f64| {
+            let v = image_velocity(man, b, t);
+            v[0].hypot(v[1])
+        };
+        // A cusp is a zero of the whole velocity: at a root of one component
+        // the speed must be negligible against the speed a little way off
+        // (which grows linearly away from a cusp), not merely small.
+        let is_cusp = |t: f64| {
+            let d = 1e-6;
+            speed(t) < 1e-4 * speed(t - d).max(speed(t + d)).max(1e-300)
+        };
+        let mut cands: Vec<f64> = zc.iter().copied().filter(|&t| is_cusp(t)).collect();
         // zeros of dρ/dθ2 where dz/dθ2 also vanishes (cusps with a
         // horizontal tangent)
         let dr = |t: f64| image_velocity(man, b, t)[0];
-        let h = 2.0 * PI / n as f64;
-        let mut prev_t = -PI;
+        let mut prev_t = grid[0];
         let mut prev = dr(prev_t);
-        for i in 1..=n {
-            let t = -PI + h * i as f64;
+        for &t in &grid[1..] {
             let v = dr(t);
             if prev * v < 0.0 {
                 let r = bracket_root(dr, prev_t, t);
-                if image_velocity(man, b, r)[1].abs() < 1e-6 * vmax {
+                if is_cusp(r) {
                     cands.push(r);
                 }
             }

@@ -40,9 +40,11 @@ fn analytic_class_agrees_with_geometry_away_from_surfaces() {
     let mut rng = Lcg(2024);
     let mut checked = 0;
     let mut bad = Vec::new();
-    for r2 in [0.25, 0.5, 1.0, 2.0, 4.0] {
+    // r2 = 0 is evaluated as the limit r2 → 0⁺; small r2 make fast turns of
+    // the branches that the parameter grid clusters on
+    for r2 in [0.0, 0.001, 0.01, 0.1, 0.25, 0.5, 1.0, 2.0, 4.0] {
         let mut n = 0;
-        while n < 400 {
+        while n < 250 {
             let d3 = 0.05 + 4.95 * rng.next();
             let d4 = 0.05 + 4.95 * rng.next();
             let m = Manipulator::new(d3, d4, r2).unwrap();
