@@ -218,7 +218,8 @@ mod tests {
     }
 }
 
-/// Properties of a topology derived by the geometric engine at `r2 = 1`
+/// Properties of a topology derived by the geometric engine (the same at
+/// r2 = 0.25, 1, 2, 4)
 /// (see `tests/geometry.rs`, which re-derives them on random members).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct TopologyProperties {

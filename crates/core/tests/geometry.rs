@@ -67,46 +67,52 @@ fn analytic_class_agrees_with_geometry_away_from_surfaces() {
     );
 }
 
-/// The table of topology properties derived by the engine (r2 = 1), checked
-/// on random members of every topology.
+/// The table of topology properties derived by the engine, checked on
+/// random members of every topology, at r2 = 1 (all nine must be met) and at
+/// r2 = 0.25, 2, 4 (those present in the window): the properties do not
+/// depend on r2.
 #[test]
-fn derived_topology_table_holds_at_r2_one() {
-    let mut rng = Lcg(77);
-    let mut seen = [0usize; 9];
-    let mut tries = 0;
-    while seen.iter().any(|&s| s < 5) && tries < 40000 {
-        tries += 1;
-        let d3 = 0.03 + 4.97 * rng.next();
-        let d4 = 0.03 + 4.97 * rng.next();
-        let m = Manipulator::new(d3, d4, 1.0).unwrap();
-        if distance_to_surfaces(&m) < 0.02 {
-            continue;
+fn derived_topology_table_holds_for_several_r2() {
+    for (r2, seed) in [(1.0, 77u64), (0.25, 78), (2.0, 79), (4.0, 80)] {
+        let mut rng = Lcg(seed);
+        let mut seen = [0usize; 9];
+        let mut tries = 0;
+        while seen.iter().any(|&s| s < 4) && tries < 20000 {
+            tries += 1;
+            let d3 = 0.03 + 4.97 * rng.next();
+            let d4 = 0.03 + 4.97 * rng.next();
+            let m = Manipulator::new(d3, d4, r2).unwrap();
+            if distance_to_surfaces(&m) < 0.02 {
+                continue;
+            }
+            let wt = classify(&m).wt;
+            if seen[wt.index() - 1] >= 4 {
+                continue;
+            }
+            seen[wt.index() - 1] += 1;
+            let p = wt.properties();
+            let g = geometry(&m);
+            let got = (
+                g.aspects,
+                g.cavity,
+                g.four_solution_region,
+                (g.regions.cavities, g.regions.two, g.regions.four),
+            );
+            let want = (
+                p.aspects,
+                p.cavity,
+                p.quaternary,
+                (p.regions.0, p.regions.1, p.regions.2),
+            );
+            assert_eq!(got, want, "{wt:?} at ({d3}, {d4}, {r2})");
         }
-        let wt = classify(&m).wt;
-        if seen[wt.index() - 1] >= 5 {
-            continue;
+        if r2 == 1.0 {
+            assert!(
+                seen.iter().all(|&s| s >= 4),
+                "not all topologies sampled: {seen:?}"
+            );
         }
-        seen[wt.index() - 1] += 1;
-        let p = wt.properties();
-        let g = geometry(&m);
-        let got = (
-            g.aspects,
-            g.cavity,
-            g.four_solution_region,
-            (g.regions.cavities, g.regions.two, g.regions.four),
-        );
-        let want = (
-            p.aspects,
-            p.cavity,
-            p.quaternary,
-            (p.regions.0, p.regions.1, p.regions.2),
-        );
-        assert_eq!(got, want, "{wt:?} at ({d3}, {d4}, 1)");
     }
-    assert!(
-        seen.iter().all(|&s| s >= 5),
-        "not all topologies sampled: {seen:?}"
-    );
 }
 
 /// Counts from the sweep equal IK counts at brute-force sample points, and
