@@ -264,8 +264,13 @@ test('section click lists every inverse solution and draws the postures', async 
   const px0 = 10 + 44, px1 = w - 10, py0 = 10, py1 = h - 10 - 36;
   const u = px0 + (2.2 / (1.08 * rm)) * (px1 - px0);
   const v = py0 + (1.08 * rm - 0.3) / (2.16 * rm) * (py1 - py0);
+  await page.mouse.move(box.x + u * box.width / w, box.y + v * box.height / h);
+  assert.match(await text(page, 'section-hover'), /4 inverse solutions$/);
   await page.mouse.click(box.x + u * box.width / w, box.y + v * box.height / h);
   await page.waitForFunction(() => document.getElementById('ik-out').textContent.includes('solutions'));
+  const jb = await page.locator('#joint-space').boundingBox();
+  await page.mouse.move(jb.x + jb.width / 2, jb.y + jb.height / 2);
+  assert.match(await text(page, 'joint-hover'), /aspect [12] of 2, K⁻¹ = 0\.\d{4}$/);
   assert.match(await text(page, 'ik-out'), /: 4 solutions/);
   await page.locator('#arm').screenshot({ path: path.join(SHOTS, 'arm.png') });
   await page.close();

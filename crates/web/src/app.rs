@@ -61,6 +61,7 @@ pub struct App {
     cache: Option<param_map::Cache>,
     map_view: Option<View>,
     sec_view: Option<View>,
+    joint_view: Option<View>,
     sel: Option<Selection>,
     picked: Option<(f64, f64)>,
     marks: Vec<[f64; 2]>,
@@ -112,6 +113,7 @@ impl App {
             cache: None,
             map_view: None,
             sec_view: None,
+            joint_view: None,
             sel: None,
             picked: None,
             marks: Vec::new(),
@@ -255,7 +257,7 @@ impl App {
             path: &path,
             heat: self.heat,
         };
-        joint_space::draw(&self.joint, &man, &sel.aspects, &jm)?;
+        self.joint_view = Some(joint_space::draw(&self.joint, &man, &sel.aspects, &jm)?);
         let t3 = now();
         if let Some(c) = &self.arm {
             if postures.is_empty() {
@@ -620,6 +622,43 @@ impl App {
         self.set_text("hover", &text);
     }
 
+    /// Hover on the section: the point and its number of inverse solutions.
+    fn section_hover(&self, ev: &MouseEvent) {
+        let (Some(v), Some(sel)) = (self.sec_view, self.sel.as_ref()) else {
+            return;
+        };
+        let (u, w) = canvas_xy(&self.sec, ev);
+        let text = match v.to_value(u, w) {
+            Some((rho, z)) if rho >= 0.0 => format!(
+                "ρ = {rho:.3}, z = {z:.3}: {} inverse solutions",
+                ik::solution_count(&sel.man, rho, z)
+            ),
+            _ => String::new(),
+        };
+        self.set_text("section-hover", &text);
+    }
+
+    /// Hover on the joint space: the configuration, its aspect and K⁻¹.
+    fn joint_hover(&self, ev: &MouseEvent) {
+        let (Some(v), Some(sel)) = (self.joint_view, self.sel.as_ref()) else {
+            return;
+        };
+        let (u, w) = canvas_xy(&self.joint, ev);
+        let text = match v.to_value(u, w) {
+            Some((t2, t3)) => {
+                let (r2, r3) = (t2.to_radians(), t3.to_radians());
+                format!(
+                    "θ2 = {t2:.1}°, θ3 = {t3:.1}°: aspect {} of {}, K⁻¹ = {:.4}",
+                    sel.aspects.label(r2, r3) + 1,
+                    sel.aspects.count(),
+                    ortho3r_core::indices::kinv(&sel.man, r2, r3)
+                )
+            }
+            None => String::new(),
+        };
+        self.set_text("joint-hover", &text);
+    }
+
     fn section_click(&mut self, ev: &MouseEvent) {
         let (Some(v), Some(sel)) = (self.sec_view, self.sel.as_ref()) else {
             return;
@@ -825,6 +864,7 @@ fn wire(app: &Shared) -> Result<(), String> {
     let a = app.borrow();
     let map: web_sys::EventTarget = a.map.clone().into();
     let sec: web_sys::EventTarget = a.sec.clone().into();
+    let a_joint = a.joint.clone();
     let doc = a.doc.clone();
     drop(a);
     listen::<MouseEvent>(&map, "mousedown", app, |a, e| {
@@ -864,6 +904,9 @@ fn wire(app: &Shared) -> Result<(), String> {
         }
     })?;
     listen::<MouseEvent>(&sec, "click", app, |a, e| a.section_click(&e))?;
+    listen::<MouseEvent>(&sec, "mousemove", app, |a, e| a.section_hover(&e))?;
+    let joint: web_sys::EventTarget = a_joint.into();
+    listen::<MouseEvent>(&joint, "mousemove", app, |a, e| a.joint_hover(&e))?;
     let win: web_sys::EventTarget = web_sys::window().ok_or("no window")?.into();
     listen::<web_sys::Event>(&win, "hashchange", app, |a, _| {
         let h = web_sys::window()
