@@ -232,23 +232,17 @@ impl AspectMap {
             return band * v.len().max(1) + vb;
         }
         let t2 = theta2.rem_euclid(2.0 * PI);
-        let k = self.crit.len();
-        let i = if k == 0 {
-            0
-        } else {
-            // interval i = (crit[i], crit[i+1]); before crit[0] is the last one
-            let c: Vec<f64> = self.crit.iter().map(|x| x.rem_euclid(2.0 * PI)).collect();
-            let mut best = k - 1;
-            let mut gap = f64::INFINITY;
-            for (idx, &ci) in c.iter().enumerate() {
-                let d = (t2 - ci).rem_euclid(2.0 * PI);
-                if d < gap {
-                    gap = d;
-                    best = idx;
-                }
+        // interval i = (crit[i], crit[i+1]): the crossing abscissa nearest
+        // below θ2 on the circle (before crit[0] it is the last one)
+        let mut i = 0;
+        let mut gap = f64::INFINITY;
+        for (idx, &ci) in self.crit.iter().enumerate() {
+            let d = (t2 - ci).rem_euclid(2.0 * PI);
+            if d < gap {
+                gap = d;
+                i = idx;
             }
-            best
-        };
+        }
         let ord = &self.orders[i];
         let mut best = 0;
         let mut gap = f64::INFINITY;

@@ -46,11 +46,19 @@ fn signature(man: &Manipulator, t2: f64, t3: f64) -> (bool, bool) {
 
 /// Finds a posture change for `man` (see the module doc).
 pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChange> {
-    let analysis = Analysis::new(man);
+    posture_change_in(&Analysis::new(man), &AspectMap::new(man))
+}
+
+/// [`posture_change`] from an analysis and aspect map already computed for
+/// the manipulator (the page has both for its selection).
+pub fn posture_change_in(
+    analysis: &Analysis,
+    aspects: &AspectMap,
+) -> Result<PostureChange, NoPostureChange> {
     if analysis.cusps.is_empty() {
         return Err(NoPostureChange::NotCuspidal);
     }
-    let aspects = AspectMap::new(man);
+    let man = &analysis.manipulator;
     let scale = man.rho_max();
     for cusp in &analysis.cusps {
         for r in [0.02, 0.05, 0.1, 0.2] {
@@ -74,7 +82,7 @@ pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChang
                         if ai != aspects.label(q[j][1], q[j][2]) {
                             continue;
                         }
-                        if let Some(path) = joint_path(man, &aspects, ai, q[i], q[j]) {
+                        if let Some(path) = joint_path(man, aspects, ai, q[i], q[j]) {
                             return Ok(PostureChange {
                                 target: [rho, z],
                                 aspect: ai,

@@ -66,11 +66,12 @@ impl Piece {
     }
 }
 
-/// θ2 where `dz/dθ2 = 0` on branch `b`, sorted in `[−π, π)`.
-pub fn z_critical_params(man: &Manipulator, b: Branch, n: usize) -> Vec<f64> {
+/// θ2 where `dz/dθ2 = 0` on branch `b`, sorted in `[−π, π)`, bracketed on
+/// the increasing parameter samples `grid` (see
+/// [`crate::singular::parameter_grid`]).
+pub fn z_critical_params(man: &Manipulator, b: Branch, grid: &[f64]) -> Vec<f64> {
     let dz = |t: f64| image_velocity(man, b, t)[1];
     let mut out = Vec::new();
-    let grid = crate::singular::parameter_grid(man, n);
     let mut prev_t = grid[0];
     let mut prev = dz(prev_t);
     for &t in &grid[1..] {

@@ -112,11 +112,13 @@ impl Analysis {
     pub fn new(man: &Manipulator) -> Analysis {
         let given = *man;
         let man = engine_manipulator(man);
+        // one parameter grid brackets both the z-critical points and the cusps
+        let grid = crate::singular::parameter_grid(&man, CRITICAL_SAMPLES);
         let crit = [
-            z_critical_params(&man, 0, CRITICAL_SAMPLES),
-            z_critical_params(&man, 1, CRITICAL_SAMPLES),
+            z_critical_params(&man, 0, &grid),
+            z_critical_params(&man, 1, &grid),
         ];
-        let cusps = find_cusps(&man, &crit);
+        let cusps = find_cusps(&man, &crit, &grid);
         let curves = [
             sample_branch(&man, 0, 256, 4096),
             sample_branch(&man, 1, 256, 4096),
@@ -164,11 +166,9 @@ impl Analysis {
     }
 }
 
-fn find_cusps(man: &Manipulator, zcrit: &[Vec<f64>; 2]) -> Vec<Cusp> {
+fn find_cusps(man: &Manipulator, zcrit: &[Vec<f64>; 2], grid: &[f64]) -> Vec<Cusp> {
     let mut out: Vec<Cusp> = Vec::new();
     for (b, zc) in zcrit.iter().enumerate() {
-        let n = CRITICAL_SAMPLES;
-        let grid = crate::singular::parameter_grid(man, n);
         let speed = |t: f64| {
             let v = image_velocity(man, b, t);
             v[0].hypot(v[1])
