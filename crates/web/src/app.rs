@@ -12,7 +12,7 @@ use ortho3r_core::ik;
 use ortho3r_core::indices::{kinv_stats, proportions, Kinv, Proportions};
 use ortho3r_core::kinematics::Joints;
 use ortho3r_core::maps::Grid;
-use ortho3r_core::posture::{posture_change, section_trajectory, NoPostureChange};
+use ortho3r_core::posture::{posture_change_in, section_trajectory, NoPostureChange};
 use ortho3r_core::topology::{Analysis, Geometry};
 use ortho3r_core::Manipulator;
 use std::cell::RefCell;
@@ -162,9 +162,7 @@ impl App {
         match hash::parse(h) {
             Ok(man) => {
                 self.error("");
-                if self.sel.as_ref().map(|s| s.man) != Some(man) {
-                    self.select(man, false);
-                }
+                self.select(man, false);
             }
             Err(e) => {
                 let fallback = if h.trim_start_matches('#').is_empty() {
@@ -185,13 +183,18 @@ impl App {
     }
 
     /// Selects a manipulator: recompute, redraw every panel, update hash.
+    /// Selecting the current manipulator again (the mouseup after a
+    /// mousedown, a hash we wrote ourselves) only writes the hash.
     fn select(&mut self, man: Manipulator, write_hash: bool) {
+        if self.sel.as_ref().map(|s| s.man) == Some(man) {
+            if write_hash {
+                self.write_hash(&man);
+            }
+            return;
+        }
         self.set_state("busy");
         let t0 = now();
         let same_r2 = self.sel.as_ref().map(|s| s.man.r2) == Some(man.r2);
-        if !same_r2 {
-            self.picked = None;
-        }
         self.marks.clear();
         self.postures.clear();
         self.picked = None;
@@ -203,21 +206,31 @@ impl App {
         if !same_r2 {
             self.restart_overlay();
         }
-        if let Err(e) = self.redraw() {
-            self.error(&e);
-        }
+        self.refresh();
         if let Some(el) = self.doc.get_element_by_id("val-time") {
             let _ = el.set_attribute("data-compute-ms", &format!("{t_compute:.2}"));
             let _ = el.set_attribute("data-panels", &self.panel_ms.clone());
         }
         self.readouts();
         if write_hash {
-            if let Some(w) = web_sys::window() {
-                let _ = w.location().set_hash(&hash::format(&man)[1..]);
-            }
+            self.write_hash(&man);
         }
         self.set_text("val-time", &format!("{:.1}", now() - t0));
         self.set_state("ready");
+    }
+
+    /// Redraws every panel, reporting a drawing failure in `#error`.
+    fn refresh(&mut self) {
+        if let Err(e) = self.redraw() {
+            self.error(&e);
+        }
+    }
+
+    /// Writes the manipulator into the URL hash (a history entry).
+    fn write_hash(&self, man: &Manipulator) {
+        if let Some(w) = web_sys::window() {
+            let _ = w.location().set_hash(&hash::format(man)[1..]);
+        }
     }
 
     fn redraw(&mut self) -> Result<(), String> {
@@ -432,8 +445,9 @@ impl App {
 
     fn start_posture_change(&mut self, app: &Shared) {
         self.stop_anim();
-        let man = self.current();
-        match posture_change(&man) {
+        let Some(sel) = self.sel.as_ref() else { return };
+        let man = sel.man;
+        match posture_change_in(&sel.analysis, &sel.aspects) {
             Ok(pc) => {
                 let trajectory = section_trajectory(&man, &pc.path);
                 let a = app.clone();
@@ -491,9 +505,7 @@ impl App {
         if finished {
             a.frame = n - 1;
         }
-        if let Err(e) = self.redraw() {
-            self.error(&e);
-        }
+        self.refresh();
         if finished {
             if let Some(a) = self.anim.take() {
                 if let Some(w) = web_sys::window() {
@@ -594,18 +606,8 @@ impl App {
         let Some(v) = self.map_view else { return };
         let (u, w) = canvas_xy(&self.map, ev);
         if let Some((d3, d4)) = v.to_value(u, w) {
-            let cur = self.current();
-            let (d3, d4) = (round4(d3), round4(d4));
-            if self.sel.is_some() && (cur.d3, cur.d4) == (d3, d4) {
-                // already selected (mouseup after mousedown): only the hash
-                if write_hash {
-                    if let Some(w) = web_sys::window() {
-                        let _ = w.location().set_hash(&hash::format(&cur)[1..]);
-                    }
-                }
-                return;
-            }
-            self.try_select(d3, d4, cur.r2, write_hash);
+            let r2 = self.current().r2;
+            self.try_select(round4(d3), round4(d4), r2, write_hash);
         }
     }
 
@@ -694,9 +696,7 @@ impl App {
                         list.join(" ")
                     ),
                 );
-                if let Err(e) = self.redraw() {
-                    self.error(&e);
-                }
+                self.refresh();
             }
             Err(e) => self.error(&e.to_string()),
         }
@@ -815,6 +815,36 @@ impl App {
     }
 }
 
+/// Wires every `<button data-KEY="target">` to `action(app, target)`;
+/// an error goes to `#error`.
+fn on_buttons(
+    doc: &Document,
+    app: &Shared,
+    key: &str,
+    action: fn(&mut App, &str) -> Result<(), String>,
+) -> Result<(), String> {
+    let buttons = doc
+        .query_selector_all(&format!("button[data-{key}]"))
+        .map_err(js_err)?;
+    for k in 0..buttons.length() {
+        let Some(btn) = buttons
+            .item(k)
+            .and_then(|n| n.dyn_into::<HtmlElement>().ok())
+        else {
+            continue;
+        };
+        let target = btn
+            .get_attribute(&format!("data-{key}"))
+            .unwrap_or_default();
+        listen::<web_sys::Event>(&btn.into(), "click", app, move |a, _| {
+            if let Err(e) = action(a, &target) {
+                a.error(&e);
+            }
+        })?;
+    }
+    Ok(())
+}
+
 /// Downloads an SVG document as `<id>.svg`.
 fn download_svg(doc: &Document, id: &str, svg: &str) -> Result<(), String> {
     let parts = js_sys::Array::of1(&JsValue::from_str(svg));
@@ -884,10 +914,7 @@ fn wire(app: &Shared) -> Result<(), String> {
     listen::<MouseEvent>(&map, "mouseleave", app, |a, _| {
         if a.dragging {
             a.dragging = false;
-            let m = a.current();
-            if let Some(w) = web_sys::window() {
-                let _ = w.location().set_hash(&hash::format(&m)[1..]);
-            }
+            a.write_hash(&a.current());
         }
     })?;
     listen::<web_sys::WheelEvent>(&map, "wheel", app, |a, e| {
@@ -898,9 +925,7 @@ fn wire(app: &Shared) -> Result<(), String> {
             let f = if e.delta_y() > 0.0 { 1.25 } else { 0.8 };
             a.window = a.window.zoom(cx, cy, f);
             a.restart_overlay();
-            if let Err(err) = a.redraw() {
-                a.error(&err);
-            }
+            a.refresh();
         }
     })?;
     listen::<MouseEvent>(&sec, "click", app, |a, e| a.section_click(&e))?;
@@ -931,9 +956,7 @@ fn wire(app: &Shared) -> Result<(), String> {
         listen::<web_sys::Event>(&el.into(), "click", app, |a, _| {
             a.window = Window::DEFAULT;
             a.restart_overlay();
-            if let Err(err) = a.redraw() {
-                a.error(&err);
-            }
+            a.refresh();
         })?;
     }
     for id in ["r2-slider", "r2-input"] {
@@ -972,9 +995,7 @@ fn wire(app: &Shared) -> Result<(), String> {
                 a.overlay_choice = sel.value();
             }
             a.restart_overlay();
-            if let Err(err) = a.redraw() {
-                a.error(&err);
-            }
+            a.refresh();
         })?;
     }
     if let Some(el) = doc.get_element_by_id("kinv-heat") {
@@ -982,9 +1003,7 @@ fn wire(app: &Shared) -> Result<(), String> {
             a.heat = by_id::<HtmlInputElement>(&a.doc, "kinv-heat")
                 .map(|i| i.checked())
                 .unwrap_or(false);
-            if let Err(err) = a.redraw() {
-                a.error(&err);
-            }
+            a.refresh();
         })?;
     }
     if let Some(el) = doc.get_element_by_id("posture") {
@@ -993,46 +1012,14 @@ fn wire(app: &Shared) -> Result<(), String> {
             a.start_posture_change(&shared);
         })?;
     }
-    let svg_buttons = doc
-        .query_selector_all("button[data-export-svg]")
-        .map_err(js_err)?;
-    for k in 0..svg_buttons.length() {
-        let Some(node) = svg_buttons.item(k) else {
-            continue;
-        };
-        let Ok(btn) = node.dyn_into::<HtmlElement>() else {
-            continue;
-        };
-        let target = btn.dataset().get("exportSvg").unwrap_or_default();
-        listen::<web_sys::Event>(&btn.clone().into(), "click", app, move |a, _| {
-            let res = a.panel_svg(&target).and_then(|svg| {
-                if let Some(el) = a.doc.get_element_by_id("last-svg") {
-                    let _ = el.set_attribute("data-bytes", &svg.len().to_string());
-                    let _ = el.set_attribute("data-panel", &target);
-                }
-                download_svg(&a.doc, &target, &svg)
-            });
-            if let Err(e) = res {
-                a.error(&e);
-            }
-        })?;
-    }
-    let buttons = doc
-        .query_selector_all("button[data-export]")
-        .map_err(js_err)?;
-    for k in 0..buttons.length() {
-        let Some(node) = buttons.item(k) else {
-            continue;
-        };
-        let Ok(btn) = node.dyn_into::<HtmlElement>() else {
-            continue;
-        };
-        let target = btn.dataset().get("export").unwrap_or_default();
-        listen::<web_sys::Event>(&btn.clone().into(), "click", app, move |a, _| {
-            if let Err(e) = export_png(&a.doc, &target) {
-                a.error(&e);
-            }
-        })?;
-    }
+    on_buttons(&doc, app, "export-svg", |a, target| {
+        let svg = a.panel_svg(target)?;
+        if let Some(el) = a.doc.get_element_by_id("last-svg") {
+            let _ = el.set_attribute("data-bytes", &svg.len().to_string());
+            let _ = el.set_attribute("data-panel", target);
+        }
+        download_svg(&a.doc, target, &svg)
+    })?;
+    on_buttons(&doc, app, "export", |a, target| export_png(&a.doc, target))?;
     Ok(())
 }

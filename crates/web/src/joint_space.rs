@@ -3,7 +3,7 @@
 
 use crate::canvas::clear;
 use crate::palette::ASPECTS;
-use crate::plot::{fill_area, pe, Target};
+use crate::plot::{fill_area, frame, pe, Target};
 use crate::view::View;
 use ortho3r_core::aspects::AspectMap;
 use ortho3r_core::indices::kinv;
@@ -72,27 +72,7 @@ where
 {
     let (max_at, marks, path, heat) = (m.max_at, m.marks, m.path, m.heat);
     let r = (-180.0, 180.0);
-    let mut chart = ChartBuilder::on(root)
-        .margin(10)
-        .x_label_area_size(36)
-        .y_label_area_size(44)
-        .build_cartesian_2d(r.0..r.1, r.0..r.1)
-        .map_err(pe)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("θ2 (deg)")
-        .y_desc("θ3 (deg)")
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(pe)?;
-    let (xr, yr) = chart.plotting_area().get_pixel_range();
-    let view = View {
-        x: r,
-        y: r,
-        px: (xr.start, xr.end),
-        py: (yr.start, yr.end),
-    };
+    let (mut chart, view) = frame(root, r, r, "θ2 (deg)", "θ3 (deg)")?;
     fill_area(target, &mut chart, &view, |xs, ys| {
         let columns: Vec<Vec<(f64, usize)>> = xs
             .iter()

@@ -31,10 +31,12 @@ pub struct Job {
     pub w: usize,
     /// Rows.
     pub h: usize,
-    /// First pending pixel of the chunk.
+    /// Position of the chunk's first pixel in the map's progressive order
+    /// (the main thread maps the answer back with it).
     pub start: usize,
-    /// Number of pixels.
-    pub count: usize,
+    /// The chunk's pixels as flattened `(i, j)` pairs, so the worker does
+    /// not rebuild the whole plan for every chunk.
+    pub pixels: Vec<u32>,
 }
 
 /// The state of one overlay map.
@@ -99,6 +101,10 @@ impl Overlay {
         }
         .min(total - self.next);
         let g = self.plan.grid;
+        let pixels = self.plan.pending()[self.next..self.next + n]
+            .iter()
+            .flat_map(|&(i, j, _)| [i, j])
+            .collect();
         let job = Job {
             gen: self.gen,
             index: self.name.clone(),
@@ -110,7 +116,7 @@ impl Overlay {
             w: g.w,
             h: g.h,
             start: self.next,
-            count: n,
+            pixels,
         };
         self.next += n;
         Some(job)
@@ -154,25 +160,25 @@ impl Overlay {
     }
 }
 
-/// Values of the chunk `[start, start + count)` of the progressive order of
-/// the map (the worker side).
+/// Values of a job's pixels, in order (the worker side).
 pub fn chunk_values(job: &Job) -> Result<Vec<f64>, String> {
     let index = MapIndex::from_name(&job.index).ok_or(format!("unknown index {}", job.index))?;
     let grid = Grid::new((job.d3min, job.d3max), (job.d4min, job.d4max), job.w, job.h)
         .map_err(|e| e.to_string())?;
-    let plan = Progressive::new(grid, index, job.r2).map_err(|e| e.to_string())?;
-    let pending = plan.pending();
-    if job.start > pending.len() {
-        return Err("chunk outside the map".into());
-    }
-    let end = (job.start + job.count).min(pending.len());
-    Ok(pending[job.start..end]
-        .iter()
-        .map(|&(i, j, _)| {
-            let (d3, d4) = grid.at(i as usize, j as usize);
-            index.value(d3, d4, job.r2)
+    let (w, h) = (job.w as u32, job.h as u32);
+    job.pixels
+        .chunks_exact(2)
+        .map(|p| {
+            if p[0] >= w || p[1] >= h {
+                return Err(format!(
+                    "pixel ({}, {}) outside the {w}x{h} map",
+                    p[0], p[1]
+                ));
+            }
+            let (d3, d4) = grid.at(p[0] as usize, p[1] as usize);
+            Ok(index.value(d3, d4, job.r2))
         })
-        .collect())
+        .collect()
 }
 
 #[cfg(test)]
@@ -187,11 +193,11 @@ mod tests {
         while let Some(j) = o.next_job() {
             jobs.push(j);
         }
-        let total: usize = jobs.iter().map(|j| j.count).sum();
+        let total: usize = jobs.iter().map(|j| j.pixels.len() / 2).sum();
         assert_eq!(total, 400);
         for j in &jobs {
             let v = chunk_values(j).unwrap();
-            assert_eq!(v.len(), j.count);
+            assert_eq!(v.len(), j.pixels.len() / 2);
             o.receive(j.start, &v, 1.0);
         }
         assert!(o.done() && o.coarse_ms.is_some());
@@ -202,5 +208,8 @@ mod tests {
             MapIndex::KinvMax.value(d3, d4, 1.0)
         );
         assert!(Overlay::new("nope", 1.0, g, 1, 0.0).is_err());
+        let mut bad = jobs[0].clone();
+        bad.pixels = vec![20, 0];
+        assert!(chunk_values(&bad).is_err());
     }
 }

@@ -29,11 +29,6 @@ pub fn count_fill(count: usize) -> (u8, u8, u8) {
     }
 }
 
-/// CSS hex string of a colour.
-pub fn css(c: (u8, u8, u8)) -> String {
-    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
-}
-
 /// The maps' colour scale ([`ortho3r_core::maps::viridis`]) as a tuple.
 pub fn viridis(t: f64) -> (u8, u8, u8) {
     let [r, g, b] = ortho3r_core::maps::viridis(t);

@@ -3,9 +3,9 @@
 
 use crate::canvas::{blit, clear, image_data, raster};
 use crate::palette::{light, WT};
-use crate::plot::{clip_polyline, fill_area, pe, Target};
+use crate::plot::{clip_polyline, fill_area, frame, pe, Target};
 use crate::view::View;
-use ortho3r_core::classify::classify;
+use ortho3r_core::classify::{classify, Topology};
 use ortho3r_core::maps::{classification_map, Grid};
 use ortho3r_core::surfaces::Surface;
 use ortho3r_core::Manipulator;
@@ -47,11 +47,31 @@ impl Window {
     }
 }
 
+/// Fill of a map pixel: its topology's colour lightened, white where the
+/// parameters are not a manipulator.
+fn class_fill(t: Option<Topology>) -> (u8, u8, u8) {
+    match t {
+        Some(t) => light(WT[t.index() - 1], 0.35),
+        None => (255, 255, 255),
+    }
+}
+
 /// Cached classification raster (recomputed only when r2, the window or
 /// the canvas size change).
 pub struct Cache {
     key: (f64, Window, usize, usize),
     image: ImageData,
+    labels: Vec<(Topology, f64, f64)>,
+}
+
+/// Where the topology labels go: the deepest point of each cell of a
+/// 96×78 classification of the window.
+fn label_points_for(win: Window, r2: f64) -> Result<Vec<(Topology, f64, f64)>, String> {
+    let lg = Grid::new(win.d3, win.d4, 96, 78).map_err(|e| e.to_string())?;
+    Ok(ortho3r_core::maps::label_points(
+        &lg,
+        &classification_map(&lg, r2),
+    ))
 }
 
 /// Draws the panel; returns the pixel↔value transform of its plot area.
@@ -116,63 +136,48 @@ pub fn draw_on<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let mut chart = ChartBuilder::on(root)
-        .margin(10)
-        .x_label_area_size(36)
-        .y_label_area_size(44)
-        .build_cartesian_2d(win.d3.0..win.d3.1, win.d4.0..win.d4.1)
-        .map_err(pe)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("d3 / d2")
-        .y_desc("d4 / d2")
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(pe)?;
-    let (xr, yr) = chart.plotting_area().get_pixel_range();
-    let view = View {
-        x: win.d3,
-        y: win.d4,
-        px: (xr.start, xr.end),
-        py: (yr.start, yr.end),
-    };
+    let (mut chart, view) = frame(root, win.d3, win.d4, "d3 / d2", "d4 / d2")?;
     let (w, h) = view.size();
     let target = match &canvas {
         Some((c, _)) => Target::Canvas(c),
         None => Target::Vector { cells: 160 },
     };
-    let class_colors = |xs: &[f64], ys: &[f64]| {
-        let mut c = Vec::with_capacity(xs.len() * ys.len());
-        for &d4 in ys {
-            c.extend(xs.iter().map(|&d3| match Manipulator::new(d3, d4, r2) {
-                Ok(m) => light(WT[classify(&m).wt.index() - 1], 0.35),
-                Err(_) => (255, 255, 255),
-            }));
-        }
-        c
-    };
-    match canvas {
+    let class_colors =
+        |xs: &[f64], ys: &[f64]| {
+            let mut c = Vec::with_capacity(xs.len() * ys.len());
+            for &d4 in ys {
+                c.extend(xs.iter().map(|&d3| {
+                    class_fill(Manipulator::new(d3, d4, r2).ok().map(|m| classify(&m).wt))
+                }));
+            }
+            c
+        };
+    let labels = match canvas {
         Some((cv, cache)) => {
             let key = (r2, win, w, h);
             if cache.as_ref().map(|c| c.key) != Some(key) {
                 let grid = Grid::new(win.d3, win.d4, w, h).map_err(|e| e.to_string())?;
                 let classes = classification_map(&grid, r2);
-                let buf = raster(w, h, |i, j| match classes[j * w + i] {
-                    Some(t) => light(WT[t.index() - 1], 0.35),
-                    None => (255, 255, 255),
-                });
+                let buf = raster(w, h, |i, j| class_fill(classes[j * w + i]));
                 *cache = Some(Cache {
                     key,
                     image: image_data(&buf, w, h)?,
+                    labels: label_points_for(win, r2)?,
                 });
             }
-            if let Some(c) = cache.as_ref() {
-                blit(cv, &c.image, view.px.0, view.py.0)?;
+            match cache.as_ref() {
+                Some(c) => {
+                    blit(cv, &c.image, view.px.0, view.py.0)?;
+                    c.labels.clone()
+                }
+                None => Vec::new(),
             }
         }
-        None => fill_area(&target, &mut chart, &view, class_colors)?,
-    }
+        None => {
+            fill_area(&target, &mut chart, &view, class_colors)?;
+            label_points_for(win, r2)?
+        }
+    };
     if let Some(o) = &overlay {
         fill_area(&target, &mut chart, &view, |xs, ys| {
             let mut c = Vec::with_capacity(xs.len() * ys.len());
@@ -256,9 +261,7 @@ where
     }
     // topology labels WTi(cusps, nodes) at the deepest point of each cell
     if overlay.is_none() {
-        let lg = Grid::new(win.d3, win.d4, 96, 78).map_err(|e| e.to_string())?;
-        let classes = classification_map(&lg, r2);
-        for (t, lx, ly) in ortho3r_core::maps::label_points(&lg, &classes) {
+        for (t, lx, ly) in labels {
             let (c, n) = t.cusps_nodes();
             // keep labels inside the plot: right-align near the right edge,
             // step down from the top edge

@@ -2,6 +2,7 @@
 
 use crate::view::View;
 use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -19,7 +20,44 @@ pub enum Target<'a> {
 }
 
 /// The chart type every panel uses.
-pub type Chart<'a, 'b, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The frame shared by the panels: 10 px margin, axis label areas of 36 px
+/// (bottom) and 44 px (left), no grid, the axis descriptions; returns the
+/// chart and the pixel↔value transform of its plot area.
+pub fn frame<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    x: (f64, f64),
+    y: (f64, f64),
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<(Chart<'a, DB>, View), String>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(root)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(44)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(pe)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(pe)?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let view = View {
+        x,
+        y,
+        px: (xr.start, xr.end),
+        py: (yr.start, yr.end),
+    };
+    Ok((chart, view))
+}
 
 /// Fills the plot area with `colors(xs, ys)` (row-major, `ys` from the top)
 /// sampled at pixel centres (canvas) or on a coarse lattice merged into

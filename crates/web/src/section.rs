@@ -3,7 +3,7 @@
 
 use crate::canvas::clear;
 use crate::palette::count_fill;
-use crate::plot::{clip_polyline, fill_area, pe, Target};
+use crate::plot::{clip_polyline, fill_area, frame, pe, Target};
 use crate::view::View;
 use ortho3r_core::topology::Analysis;
 use plotters::coord::Shift;
@@ -50,27 +50,7 @@ where
 {
     let rm = a.manipulator.rho_max();
     let (x, y) = ((0.0, 1.08 * rm), (-1.08 * rm, 1.08 * rm));
-    let mut chart = ChartBuilder::on(root)
-        .margin(10)
-        .x_label_area_size(36)
-        .y_label_area_size(44)
-        .build_cartesian_2d(x.0..x.1, y.0..y.1)
-        .map_err(pe)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("ρ / d2")
-        .y_desc("z / d2")
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(pe)?;
-    let (xr, yr) = chart.plotting_area().get_pixel_range();
-    let view = View {
-        x,
-        y,
-        px: (xr.start, xr.end),
-        py: (yr.start, yr.end),
-    };
+    let (mut chart, view) = frame(root, x, y, "ρ / d2", "z / d2")?;
     fill_area(target, &mut chart, &view, |xs, ys| {
         let mut c = Vec::with_capacity(xs.len() * ys.len());
         for &z in ys {

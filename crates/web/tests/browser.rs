@@ -75,25 +75,19 @@ fn section_and_joint_space_draw_without_error() {
 
 #[wasm_bindgen_test]
 fn worker_chunk_function_returns_the_core_values() {
-    use ortho3r_web::overlay::{chunk_values, Job};
-    let job = Job {
-        gen: 1,
-        index: "kinv-max".into(),
-        r2: 1.0,
-        d3min: 0.5,
-        d3max: 4.5,
-        d4min: 0.5,
-        d4max: 4.5,
-        w: 16,
-        h: 16,
-        start: 0,
-        count: 10,
-    };
+    use ortho3r_core::maps::Grid;
+    use ortho3r_web::overlay::{chunk_values, Overlay};
+    let grid = Grid::new((0.5, 4.5), (0.5, 4.5), 16, 16).unwrap();
+    let job = Overlay::new("kinv-max", 1.0, grid, 1, 0.0)
+        .unwrap()
+        .next_job()
+        .unwrap();
     let js = serde_wasm_bindgen::to_value(&job).unwrap();
     let v = ortho3r_web::map_chunk(js).unwrap();
     assert_eq!(v, chunk_values(&job).unwrap());
-    assert_eq!(v.len(), 10);
-    let bad = Job {
+    assert_eq!(v.len(), job.pixels.len() / 2);
+    assert!(!v.is_empty());
+    let bad = ortho3r_web::overlay::Job {
         index: "nope".into(),
         ..job
     };
