@@ -18,6 +18,7 @@ use ortho3r_core::singular::{axis2_lines, joint_polylines};
 use ortho3r_core::surfaces::Surface;
 use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::io::IsTerminal;
@@ -253,16 +254,15 @@ where
     Ok(())
 }
 
-fn plane<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r2: f64, topologies: bool) -> R
+/// The (d3, d4) chart of the parameter-plane figures, over [`WINDOW`].
+fn plane_chart<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: String,
+) -> Result<ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String>
 where
     DB::ErrorType: 'static,
 {
-    let title = if topologies {
-        format!("the nine workspace topologies, r2 = {r2}")
-    } else {
-        format!("cusp surfaces and the five domains, r2 = {r2}")
-    };
-    let mut c = ChartBuilder::on(root)
+    let mut c = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 20))
         .margin(14)
         .x_label_area_size(40)
@@ -275,6 +275,19 @@ where
         .y_desc("d4")
         .draw()
         .map_err(pe)?;
+    Ok(c)
+}
+
+fn plane<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, r2: f64, topologies: bool) -> R
+where
+    DB::ErrorType: 'static,
+{
+    let title = if topologies {
+        format!("the nine workspace topologies, r2 = {r2}")
+    } else {
+        format!("cusp surfaces and the five domains, r2 = {r2}")
+    };
+    let mut c = plane_chart(root, title)?;
     curves(&mut c, r2, topologies)?;
     let grid = Grid::new(WINDOW.0, WINDOW.1, 250, 250).map_err(|e| e.to_string())?;
     let classes = classification_map(&grid, r2);
@@ -364,22 +377,7 @@ where
     let finite: Vec<f64> = vals.iter().copied().filter(|v| v.is_finite()).collect();
     let vmax = finite.iter().copied().fold(0.0f64, f64::max).max(1e-9);
     let (main, bar) = root.split_horizontally(root.dim_in_pixel().0 * 88 / 100);
-    let mut c = ChartBuilder::on(&main)
-        .caption(
-            format!("iso-values of {}, r2 = {r2}", index.label()),
-            ("sans-serif", 20),
-        )
-        .margin(14)
-        .x_label_area_size(40)
-        .y_label_area_size(48)
-        .build_cartesian_2d(WINDOW.0 .0..WINDOW.0 .1, WINDOW.1 .0..WINDOW.1 .1)
-        .map_err(pe)?;
-    c.configure_mesh()
-        .disable_mesh()
-        .x_desc("d3")
-        .y_desc("d4")
-        .draw()
-        .map_err(pe)?;
+    let mut c = plane_chart(&main, format!("iso-values of {}, r2 = {r2}", index.label()))?;
     let dx = (grid.d3_max - grid.d3_min) / grid.w as f64;
     let dy = (grid.d4_max - grid.d4_min) / grid.h as f64;
     c.draw_series((0..grid.w * grid.h).filter_map(|k| {

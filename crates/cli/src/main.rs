@@ -7,7 +7,7 @@ mod commands;
 mod figures;
 mod paper;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -21,44 +21,46 @@ struct Cli {
     cmd: Cmd,
 }
 
+/// The input of `classify`, `indices` and `ik`: numbers on the command
+/// line, or a CSV batch.
+#[derive(Args)]
+struct Input {
+    /// The numbers (see the command's description).
+    #[arg(allow_negative_numbers = true, num_args = 0..=6)]
+    params: Vec<String>,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+    /// Batch mode: CSV rows from FILE or `-` (stdin).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<String>,
+}
+
+impl Input {
+    /// Runs the single-manipulator command `one`, or the batch of `kind`.
+    fn run(
+        self,
+        kind: batch::Kind,
+        one: fn(&[String], bool) -> Result<String, String>,
+    ) -> Result<String, String> {
+        match self.csv {
+            Some(f) => batch::run(&f, kind),
+            None => one(&self.params, self.json),
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Cmd {
-    /// Analytic class and computed geometry of a manipulator.
-    Classify {
-        /// d3, d4, r2 (lengths in units of d2).
-        #[arg(allow_negative_numbers = true, num_args = 0..=3)]
-        params: Vec<String>,
-        /// Print JSON.
-        #[arg(long)]
-        json: bool,
-        /// Batch mode: rows `d3,d4,r2` from FILE or `-` (stdin).
-        #[arg(long, value_name = "FILE")]
-        csv: Option<String>,
-    },
-    /// Performance indices: K⁻¹ mean/max and workspace proportions.
-    Indices {
-        /// d3, d4, r2.
-        #[arg(allow_negative_numbers = true, num_args = 0..=3)]
-        params: Vec<String>,
-        /// Print JSON.
-        #[arg(long)]
-        json: bool,
-        /// Batch mode: rows `d3,d4,r2`.
-        #[arg(long, value_name = "FILE")]
-        csv: Option<String>,
-    },
-    /// Every inverse-kinematic solution of a point.
-    Ik {
-        /// d3, d4, r2, x, y, z.
-        #[arg(allow_negative_numbers = true, num_args = 0..=6)]
-        params: Vec<String>,
-        /// Print JSON.
-        #[arg(long)]
-        json: bool,
-        /// Batch mode: rows `d3,d4,r2,x,y,z`.
-        #[arg(long, value_name = "FILE")]
-        csv: Option<String>,
-    },
+    /// Analytic class and computed geometry of a manipulator: D3 D4 R2
+    /// (lengths in units of d2), or CSV rows `d3,d4,r2`.
+    Classify(Input),
+    /// Performance indices (K⁻¹ mean/max, workspace proportions): D3 D4 R2,
+    /// or CSV rows `d3,d4,r2`.
+    Indices(Input),
+    /// Every inverse-kinematic solution of a point: D3 D4 R2 X Y Z, or CSV
+    /// rows `d3,d4,r2,x,y,z`.
+    Ik(Input),
     /// Renders one of the paper's figures (fig2, fig3, fig4, fig6, fig7, fig8).
     Figure {
         /// Figure name.
@@ -109,18 +111,9 @@ fn main() -> ExitCode {
         }
     };
     let res = match cli.cmd {
-        Cmd::Classify { params, json, csv } => match csv {
-            Some(f) => batch::run(&f, batch::Kind::Classify),
-            None => commands::classify(&params, json),
-        },
-        Cmd::Indices { params, json, csv } => match csv {
-            Some(f) => batch::run(&f, batch::Kind::Indices),
-            None => commands::indices(&params, json),
-        },
-        Cmd::Ik { params, json, csv } => match csv {
-            Some(f) => batch::run(&f, batch::Kind::Ik),
-            None => commands::ik(&params, json),
-        },
+        Cmd::Classify(i) => i.run(batch::Kind::Classify, commands::classify),
+        Cmd::Indices(i) => i.run(batch::Kind::Indices, commands::indices),
+        Cmd::Ik(i) => i.run(batch::Kind::Ik, commands::ik),
         Cmd::Figure {
             name,
             out,
