@@ -68,13 +68,8 @@ mod tests {
 
     #[test]
     fn matches_nalgebra() {
-        let mut s = 99u64;
-        let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64) / ((1u64 << 53) as f64) - 0.5
-        };
+        let mut lcg = crate::testutil::Lcg(99u64);
+        let mut rnd = || lcg.next() - 0.5;
         for _ in 0..500 {
             let a = [rnd(), rnd(), rnd(), rnd(), rnd(), rnd()];
             let m = nalgebra::Matrix3::new(a[0], a[3], a[4], a[3], a[1], a[5], a[4], a[5], a[2]);
@@ -91,5 +86,41 @@ mod tests {
             sym3_eigenvalues([2.0, 2.0, 2.0, 0.0, 0.0, 0.0]),
             (2.0, 2.0, 2.0)
         );
+    }
+
+    #[test]
+    fn newton_top_two_matches_nalgebra_on_gram_matrices() {
+        let mut lcg = crate::testutil::Lcg(7);
+        let mut rnd = || lcg.next() - 0.5;
+        for k in 0..2000 {
+            let mut j = nalgebra::Matrix3::from_fn(|_, _| rnd());
+            if k % 5 == 0 {
+                // rank-deficient: a singular configuration
+                let c = j.column(0) * 0.7 + j.column(1) * 0.3;
+                j.set_column(2, &c);
+            }
+            let g = j.transpose() * j;
+            let a = [
+                g[(0, 0)],
+                g[(1, 1)],
+                g[(2, 2)],
+                g[(0, 1)],
+                g[(0, 2)],
+                g[(1, 2)],
+            ];
+            let mut ev: Vec<f64> = g.symmetric_eigenvalues().iter().copied().collect();
+            ev.sort_by(f64::total_cmp);
+            let (mid, max) = sym3_top_two(a, j.determinant().powi(2));
+            assert!(
+                (max - ev[2]).abs() < 1e-11 * (1.0 + ev[2]),
+                "{max} vs {}",
+                ev[2]
+            );
+            assert!(
+                (mid - ev[1]).abs() < 1e-7 * (1.0 + ev[2]),
+                "{mid} vs {}",
+                ev[1]
+            );
+        }
     }
 }

@@ -203,13 +203,8 @@ mod tests {
 
     fn samples() -> Vec<(Manipulator, Joints)> {
         let mut v = Vec::new();
-        let mut s = 12345u64;
-        let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64) / ((1u64 << 53) as f64)
-        };
+        let mut lcg = crate::testutil::Lcg(12345u64);
+        let mut rnd = || lcg.next();
         for _ in 0..200 {
             let man = Manipulator::new(0.1 + 4.0 * rnd(), 0.1 + 4.0 * rnd(), 3.0 * rnd()).unwrap();
             let q = [

@@ -34,5 +34,8 @@ pub mod surfaces;
 pub mod topology;
 mod unionfind;
 
+#[cfg(test)]
+mod testutil;
+
 pub use error::{Error, Result};
 pub use params::Manipulator;

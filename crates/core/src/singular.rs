@@ -341,13 +341,8 @@ mod tests {
 
     #[test]
     fn branch_zero_is_the_outer_curve() {
-        let mut s = 3u64;
-        let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64) / ((1u64 << 53) as f64)
-        };
+        let mut lcg = crate::testutil::Lcg(3u64);
+        let mut rnd = || lcg.next();
         for _ in 0..200 {
             let man =
                 Manipulator::new(0.05 + 5.0 * rnd(), 0.05 + 5.0 * rnd(), 4.0 * rnd()).unwrap();

@@ -3,7 +3,7 @@
 
 use crate::canvas::clear;
 use crate::palette::ASPECTS;
-use crate::plot::{fill_area, frame, pe, Target};
+use crate::plot::{fill_area, frame, pe, svg_document, Target};
 use crate::view::View;
 use ortho3r_core::aspects::AspectMap;
 use ortho3r_core::indices::kinv;
@@ -49,14 +49,9 @@ pub fn svg(
     w: u32,
     h: u32,
 ) -> Result<String, String> {
-    let mut out = String::new();
-    {
-        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
-        draw_on(&root, &Target::Vector { cells: 180 }, man, aspects, marks)?;
-        root.present().map_err(pe)?;
-    }
-    Ok(out)
+    svg_document(w, h, |root| {
+        draw_on(root, &Target::Vector { cells: 180 }, man, aspects, marks)
+    })
 }
 
 /// Draws the torus on any plotters drawing area.

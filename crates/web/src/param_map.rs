@@ -3,7 +3,7 @@
 
 use crate::canvas::{blit, clear, image_data, raster};
 use crate::palette::{light, WT};
-use crate::plot::{clip_polyline, fill_area, frame, pe, Target};
+use crate::plot::{clip_polyline, fill_area, frame, pe, svg_document, Target};
 use crate::view::View;
 use ortho3r_core::classify::{classify, Topology};
 use ortho3r_core::maps::{classification_map, Grid};
@@ -111,14 +111,7 @@ pub fn svg(
     w: u32,
     h: u32,
 ) -> Result<String, String> {
-    let mut out = String::new();
-    {
-        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
-        draw_on(&root, None, r2, win, selected, overlay)?;
-        root.present().map_err(pe)?;
-    }
-    Ok(out)
+    svg_document(w, h, |root| draw_on(root, None, r2, win, selected, overlay))
 }
 
 type CanvasAndCache<'a> = (&'a HtmlCanvasElement, &'a mut Option<Cache>);

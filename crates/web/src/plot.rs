@@ -123,6 +123,23 @@ where
     }
 }
 
+/// An SVG document of `w × h` pixels on a white background, drawn by `draw`
+/// (the panels' own `draw_on`, so the export is the same picture).
+pub fn svg_document(
+    w: u32,
+    h: u32,
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<View, String>,
+) -> Result<String, String> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        draw(&root)?;
+        root.present().map_err(pe)?;
+    }
+    Ok(out)
+}
+
 /// Debug text of a plotters error.
 pub fn pe<E: std::fmt::Debug>(e: E) -> String {
     format!("drawing failed: {e:?}")

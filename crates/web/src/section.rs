@@ -3,7 +3,7 @@
 
 use crate::canvas::clear;
 use crate::palette::count_fill;
-use crate::plot::{clip_polyline, fill_area, frame, pe, Target};
+use crate::plot::{clip_polyline, fill_area, frame, pe, svg_document, Target};
 use crate::view::View;
 use ortho3r_core::topology::Analysis;
 use plotters::coord::Shift;
@@ -27,14 +27,9 @@ pub fn draw(
 
 /// The section as an SVG document of `w × h` pixels.
 pub fn svg(a: &Analysis, w: u32, h: u32, picked: Option<(f64, f64)>) -> Result<String, String> {
-    let mut out = String::new();
-    {
-        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
-        draw_on(&root, &Target::Vector { cells: 240 }, a, picked, &[])?;
-        root.present().map_err(pe)?;
-    }
-    Ok(out)
+    svg_document(w, h, |root| {
+        draw_on(root, &Target::Vector { cells: 240 }, a, picked, &[])
+    })
 }
 
 /// Draws the section on any plotters drawing area.

@@ -1,0 +1,16 @@
+//! Test support: a small deterministic generator (64-bit LCG), so that
+//! random-sample tests are reproducible without a dependency.
+
+/// Uniform numbers in `[0, 1)` from a 64-bit linear congruential generator.
+pub(crate) struct Lcg(pub(crate) u64);
+
+impl Lcg {
+    /// The next number in `[0, 1)` (53 random bits).
+    pub(crate) fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+}
