@@ -1,56 +1,125 @@
 //! Inverse kinematics: every real solution `(θ1, θ2, θ3)` of a point (SPEC §2).
 //!
-//! With `K = (ρ² + z² − 1 − d3² − d4² − r2²)/2` the position problem reduces to
+//! With `K = (ρ² + z² − 1 − d3² − d4² − r2²)/2` and `P(θ3) = K − d3·d4·c3 − d4·r2·s3`
+//! the position problem reduces to one equation in θ3,
 //!
 //! ```text
-//! F(θ3) = (K − d3·d4·c3 − d4·r2·s3)² + z² − (d3 + d4·c3)² = 0,
+//! F(θ3) = P² + z² − m² = 0,        m = d3 + d4·c3,
 //! ```
 //!
-//! a trigonometric polynomial of degree 2 in θ3, written here as
-//! `F = A0 + A1·cos θ3 + B1·sin θ3 + A2·cos 2θ3 + B2·sin 2θ3`. It is turned into
-//! a quartic in `t = tan((θ3 − φ)/2)`; the offset `φ` is chosen so that
-//! `θ3 = φ + π` is far from a root, which keeps the leading coefficient
-//! `F(φ + π)` away from zero (the classic `θ3 = π` trap of the half-angle
-//! substitution). Roots are found with Durand–Kerner, polished by Newton on
-//! `F` itself, then `s2 = −z/m`, `c2 = (K − d3·d4·c3 − d4·r2·s3)/m` and θ1 from
-//! the angle between `(x, y)` and `(X, Y)`. Every returned solution is checked
-//! through forward kinematics.
+//! a trigonometric polynomial of degree 2,
+//! `F = A0 + A1·cos θ3 + B1·sin θ3 + A2·cos 2θ3 + B2·sin 2θ3`; then
+//! `s2 = −z/m`, `c2 = P/m` and θ1 from the angle between `(x, y)` and `(X, Y)`.
+//!
+//! **Real roots, all of them.** With `t = tan((θ3 − φ)/2)`,
+//! `(1 + t²)²·F(φ + 2·atan t)` is a quartic `q(t)`; the offset φ maximises
+//! `|F(φ + π)| = |q4|` among eight candidates, which keeps the leading
+//! coefficient away from zero (the classic θ3 = π trap of the half-angle
+//! substitution). The real roots are *isolated* by the derivative sequence:
+//! the roots of `q''` (a quadratic) split the line into intervals where `q'`
+//! is monotone, which bracket the roots of `q'` (the critical points of `q`),
+//! which split the line into intervals where `q` is monotone. Each sign
+//! change of `q` between consecutive critical points brackets exactly one
+//! root, polished to machine precision by the Illinois method. A critical
+//! point where `|q|` is below its rounding noise is a **double root** (the
+//! target is on a singular curve, within rounding) and is listed once. No
+//! root can be lost between samples, and two close roots are never merged
+//! by a polishing step.
+//!
+//! **Degenerate targets** (one joint free, a continuum of solutions) are
+//! decided exactly and listed with one representative each
+//! ([`Degenerate`]):
+//!
+//! * on axis 1 (`ρ <= AXIS1_TOL·L`, `L = 1 + d3 + d4 + r2`): `X = Y = 0`
+//!   gives `s3 = −r2/d4`, `c2 = −1/m`, `s2 = −z/m`, so the axis is reached at
+//!   most at four heights `z = ±sqrt(m² − 1)`; the pairs `(θ2, θ3)` are
+//!   listed with `θ1 = 0` and θ1 is free;
+//! * on axis 2 (`m = 0`, `z = 0`): θ2 is free; listed with `θ2 = 0`;
+//! * `r2 = 0`, `d3 = d2`, `ρ = d4`, `z = 0`: axis 3 lies on axis 1 when
+//!   `θ2 = π`, `F ≡ 0`, and θ3 is free (θ1 follows it); listed with `θ3 = 0`.
+//!
+//! **Near axis 1** (`ρ <= NEAR_AXIS·L`) two solutions differ by about π in θ1
+//! but only by `O(ρ)` in `(θ2, θ3)`, a near-double root that `F` (whose terms
+//! are of order `L⁴`) cannot separate. There the roots are found on
+//! `h_σ(θ3) = X² + Y² − ρ²` along `s2 = −z/m`, `c2 = σ·sqrt(1 − s2²)`, whose
+//! small terms are computed without cancellation (sampled, sign changes and
+//! refined extrema, see [`crate::roots`]).
+//!
+//! Every returned solution reproduces the target through forward kinematics
+//! to `1e-9·L`.
 
 use crate::error::{finite, Error, Result};
 use crate::kinematics::{forward, Joints};
 use crate::params::Manipulator;
+use crate::roots::{bracket_root_with, sampled_roots_and_minima};
 use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Largest coordinate magnitude accepted by [`solve`].
 pub const MAX_COORD: f64 = 1.0e4;
+/// Relative distance to axis 1 (in units of `L = 1 + d3 + d4 + r2`) below
+/// which a target is on the axis: θ1 is free.
+pub const AXIS1_TOL: f64 = 1e-12;
+/// Relative distance to axis 1 below which the near-axis solver is used.
+pub const NEAR_AXIS: f64 = 1e-5;
+/// Relative forward-kinematics residual a solution must meet.
+pub const FK_TOL: f64 = 1e-9;
 
-/// A degenerate target where one joint does not move the end point.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Degeneracy {
-    /// The point is on axis 1 (`ρ = 0`): θ1 is free; solutions are listed
-    /// with `θ1 = 0`.
+/// A joint of the arm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Joint {
+    /// θ1, about axis 1.
+    Theta1,
+    /// θ2, about axis 2.
+    Theta2,
+    /// θ3, about axis 3.
+    Theta3,
+}
+
+/// The kind of a degenerate target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DegeneracyKind {
+    /// The point is on axis 1 (`ρ = 0`): θ1 does not move it.
     Axis1,
-    /// The end point is on axis 2 (`m = d3 + d4·c3 = 0`) for this θ3:
-    /// θ2 is free, so this θ3 is not listed among the isolated solutions.
-    Axis2 {
-        /// The θ3 (radians) for which θ2 is free.
-        theta3: f64,
-    },
+    /// The end point is on axis 2 (`m = 0`): θ2 does not move it.
+    Axis2,
+    /// `r2 = 0`, `d3 = d2`, `θ2 = π`: axis 3 coincides with axis 1, so θ3
+    /// and θ1 turn the arm about the same line.
+    Axis3OnAxis1,
+}
+
+/// A continuum of solutions in which one joint is free.
+///
+/// JSON: `{"kind": "axis1"|"axis2"|"axis3_on_axis1", "free": "theta1"|…,
+/// "theta3": … (axis2 only), "representatives": [indices into solutions]}`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Degenerate {
+    /// Which degeneracy.
+    pub kind: DegeneracyKind,
+    /// The joint that is free along the continuum.
+    pub free: Joint,
+    /// For [`DegeneracyKind::Axis2`]: the θ3 (radians) of the m = 0 line.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub theta3: Option<f64>,
+    /// Indices (into [`IkSolutions::solutions`]) of the listed
+    /// representatives of the continuum.
+    pub representatives: Vec<usize>,
 }
 
 /// All inverse-kinematic solutions of one point.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct IkSolutions {
-    /// Isolated solutions `[θ1, θ2, θ3]`, radians in `(−π, π]`, sorted by θ3.
+    /// Solutions `[θ1, θ2, θ3]`, radians in `(−π, π]`, sorted by θ3, then
+    /// θ2, then θ1; a continuum appears through its representatives.
     pub solutions: Vec<Joints>,
-    /// Degenerate families (free joints), if any.
-    pub degenerate: Vec<Degeneracy>,
+    /// Degenerate continua (free joints), if any.
+    pub degenerate: Vec<Degenerate>,
 }
 
 impl IkSolutions {
-    /// Number of isolated solutions.
+    /// Number of listed solutions (isolated ones and representatives).
     pub fn count(&self) -> usize {
         self.solutions.len()
     }
@@ -71,95 +140,174 @@ pub fn trig_coefficients(man: &Manipulator, rho: f64, z: f64) -> [f64; 5] {
     ]
 }
 
-fn eval_trig(c: &[f64; 5], th: f64) -> (f64, f64) {
+/// A bound on the rounding noise of `F` at `(ρ, z)`, in units of one ulp:
+/// `K` is a difference of terms of total size `k'`, so it carries an error
+/// `ε·k'` that `F` amplifies by `2·(|K| + d3·d4 + d4·r2)`; the other terms
+/// carry their own relative rounding.
+fn noise_scale(man: &Manipulator, rho: f64, z: f64, c: &[f64; 5]) -> f64 {
+    let (d3, d4, r2) = (man.d3, man.d4, man.r2);
+    let kp = 0.5 * (rho * rho + z * z + 1.0 + d3 * d3 + d4 * d4 + r2 * r2);
+    let k = 0.5 * (rho * rho + z * z - 1.0 - d3 * d3 - d4 * d4 - r2 * r2);
+    let (a, b) = (d3 * d4, d4 * r2);
+    2.0 * kp * (k.abs() + a + b)
+        + c.iter().map(|v| v.abs()).sum::<f64>()
+        + k * k
+        + a * a
+        + b * b
+        + z * z
+        + d3 * d3
+        + d4 * d4
+}
+
+/// `(F(θ), F'(θ))`.
+pub(crate) fn eval_trig(c: &[f64; 5], th: f64) -> (f64, f64) {
     let (s, co) = th.sin_cos();
-    let (s2, c2) = (2.0 * th).sin_cos();
+    let (s2, c2) = (2.0 * s * co, co * co - s * s);
     let f = c[0] + c[1] * co + c[2] * s + c[3] * c2 + c[4] * s2;
     let df = -c[1] * s + c[2] * co - 2.0 * c[3] * s2 + 2.0 * c[4] * c2;
     (f, df)
 }
 
-#[derive(Clone, Copy, Debug)]
-struct Cx(f64, f64);
+/// The real roots of `F(θ3)` at one section point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Theta3Roots {
+    values: [f64; 4],
+    double: [bool; 4],
+    len: usize,
+    vanishes: bool,
+    /// Local extrema of `F` that approach zero without reaching it: where a
+    /// target just outside a singular curve (within rounding) touches it.
+    near: [f64; 3],
+    nnear: usize,
+}
 
-impl Cx {
-    fn add(self, o: Cx) -> Cx {
-        Cx(self.0 + o.0, self.1 + o.1)
+impl Theta3Roots {
+    /// The distinct roots, radians in `(−π, π]`, sorted.
+    pub fn values(&self) -> &[f64] {
+        &self.values[..self.len]
     }
-    fn sub(self, o: Cx) -> Cx {
-        Cx(self.0 - o.0, self.1 - o.1)
+    /// Whether root `i` is double (a point on a singular curve).
+    pub fn is_double(&self, i: usize) -> bool {
+        self.double[i]
     }
-    fn mul(self, o: Cx) -> Cx {
-        Cx(self.0 * o.0 - self.1 * o.1, self.0 * o.1 + self.1 * o.0)
+    /// Number of distinct roots.
+    pub fn len(&self) -> usize {
+        self.len
     }
-    fn div(self, o: Cx) -> Cx {
-        let d = o.0 * o.0 + o.1 * o.1;
-        Cx(
-            (self.0 * o.0 + self.1 * o.1) / d,
-            (self.1 * o.0 - self.0 * o.1) / d,
-        )
+    /// No root at all.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
     }
-    fn norm(self) -> f64 {
-        self.0.hypot(self.1)
+    /// `F ≡ 0` within rounding: every θ3 is a root (see the module doc).
+    pub fn vanishes(&self) -> bool {
+        self.vanishes
+    }
+    /// The θ3 of the local extrema of `F` where it approaches zero without
+    /// changing sign (candidates for a target within rounding of a singular
+    /// curve, to be verified by forward kinematics).
+    pub fn near_misses(&self) -> &[f64] {
+        &self.near[..self.nnear]
     }
 }
 
-/// Roots of the monic quartic `t⁴ + p[0]t³ + p[1]t² + p[2]t + p[3]` by
-/// Durand–Kerner (Weierstrass) iteration.
-fn quartic_roots(p: [f64; 4]) -> [Cx; 4] {
-    let bound = 1.0 + p.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    let seed = Cx(0.4, 0.9);
-    let mut z = [Cx(1.0, 0.0); 4];
-    let mut w = Cx(bound.clamp(0.5, 10.0), 0.0);
-    for zi in z.iter_mut() {
-        w = w.mul(seed);
-        *zi = w;
-    }
-    let eval = |t: Cx| {
-        let mut r = Cx(1.0, 0.0);
-        for c in p {
-            r = r.mul(t).add(Cx(c, 0.0));
-        }
-        r
-    };
-    for _ in 0..500 {
-        let mut delta = 0.0f64;
-        for i in 0..4 {
-            let mut den = Cx(1.0, 0.0);
-            for j in 0..4 {
-                if i != j {
-                    den = den.mul(z[i].sub(z[j]));
-                }
-            }
-            if den.norm() == 0.0 {
-                den = Cx(1e-300, 0.0);
-            }
-            let step = eval(z[i]).div(den);
-            z[i] = z[i].sub(step);
-            delta = delta.max(step.norm() / (1.0 + z[i].norm()));
-        }
-        if delta < 1e-15 {
-            break;
-        }
-    }
-    z
-}
-
-/// Distinct real roots θ3 ∈ (−π, π] of `F(θ3) = 0` for the section point
-/// `(ρ, z)`, sorted. A double root (a point on a singular curve) appears once.
-/// Returns at most 4 values; `len` is the count.
-pub fn theta3_roots(man: &Manipulator, rho: f64, z: f64) -> ([f64; 4], usize) {
+/// The real roots of `F(θ3) = 0` at the section point `(ρ, z)` (see the
+/// module doc for the method).
+pub fn roots(man: &Manipulator, rho: f64, z: f64) -> Theta3Roots {
     let c = trig_coefficients(man, rho, z);
-    theta3_roots_from(&c)
+    roots_from(&c, noise_scale(man, rho, z, &c))
 }
 
-fn theta3_roots_from(c: &[f64; 5]) -> ([f64; 4], usize) {
-    let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let mut out = [0.0; 4];
-    if scale == 0.0 {
-        return (out, 0);
+/// Distinct real roots θ3 ∈ (−π, π] of `F(θ3) = 0` at `(ρ, z)`, sorted; a
+/// double root (a point on a singular curve) appears once. Returns at most 4
+/// values; `len` is the count.
+pub fn theta3_roots(man: &Manipulator, rho: f64, z: f64) -> ([f64; 4], usize) {
+    let r = roots(man, rho, z);
+    (r.values, r.len)
+}
+
+/// Number of distinct real θ3 roots at `(ρ, z)`: the number of inverse
+/// solutions of a generic point of the section (0, 2 or 4).
+pub fn solution_count(man: &Manipulator, rho: f64, z: f64) -> usize {
+    roots(man, rho, z).len
+}
+
+/// Horner value and rounding-noise bound of the monic quartic
+/// `t⁴ + a0·t³ + a1·t² + a2·t + a3`.
+fn monic4(a: &[f64; 4], t: f64) -> (f64, f64) {
+    let v = (((t + a[0]) * t + a[1]) * t + a[2]) * t + a[3];
+    let at = t.abs();
+    let mag = (((at + a[0].abs()) * at + a[1].abs()) * at + a[2].abs()) * at + a[3].abs();
+    (v, mag)
+}
+
+/// Real roots of the monic cubic `t³ + b0·t² + b1·t + b2`, sorted; a double
+/// root (within rounding) is listed once.
+fn cubic_real_roots(b: [f64; 3]) -> ([f64; 3], usize) {
+    let f = |t: f64| ((t + b[0]) * t + b[1]) * t + b[2];
+    let noise = |t: f64| {
+        let at = t.abs();
+        16.0 * f64::EPSILON * (((at + b[0].abs()) * at + b[1].abs()) * at + b[2].abs())
+    };
+    let bound = 1.0 + b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // critical points: 3t² + 2·b0·t + b1 = 0
+    let disc = b[0] * b[0] - 3.0 * b[1];
+    let mut xs = [-bound, 0.0, 0.0, bound];
+    let mut nx = 1;
+    if disc > 0.0 {
+        let s = disc.sqrt();
+        let sg = if b[0] >= 0.0 { 1.0 } else { -1.0 };
+        let q = -(b[0] + sg * s);
+        let (r1, r2) = if q != 0.0 {
+            (q / 3.0, b[1] / q)
+        } else {
+            (-s / 3.0, s / 3.0)
+        };
+        let (lo, hi) = if r1 < r2 { (r1, r2) } else { (r2, r1) };
+        xs[1] = lo.clamp(-bound, bound);
+        xs[2] = hi.clamp(-bound, bound);
+        nx = 3;
     }
-    // Pick φ maximising |F(φ + π)| among 8 candidates.
+    xs[nx] = bound;
+    let pts = &xs[..=nx];
+    let mut out = [0.0; 3];
+    let mut n = 0;
+    let vals: Vec<f64> = pts
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let v = f(x);
+            if i > 0 && i < nx && v.abs() <= noise(x) {
+                0.0
+            } else {
+                v
+            }
+        })
+        .collect();
+    let mut g = f;
+    for i in 0..nx {
+        let (a, fa, c, fc) = (pts[i], vals[i], pts[i + 1], vals[i + 1]);
+        if fa == 0.0 && i > 0 {
+            out[n] = a;
+            n += 1;
+        }
+        if fa * fc < 0.0 {
+            out[n] = bracket_root_with(&mut g, a, fa, c, fc);
+            n += 1;
+        }
+    }
+    (out, n)
+}
+
+fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
+    let mut out = Theta3Roots {
+        values: [0.0; 4],
+        double: [false; 4],
+        len: 0,
+        vanishes: false,
+        near: [0.0; 3],
+        nnear: 0,
+    };
+    // φ maximising |F(φ + π)| among 8 candidates
     let mut phi = 0.0;
     let mut best = -1.0;
     for k in 0..8 {
@@ -170,7 +318,11 @@ fn theta3_roots_from(c: &[f64; 5]) -> ([f64; 4], usize) {
             phi = cand;
         }
     }
-    // Rotate the coefficients: F(φ + u) in terms of u.
+    if best <= 1e-13 * natural {
+        // a degree-2 trigonometric polynomial vanishing at 8 points is ≡ 0
+        out.vanishes = true;
+        return out;
+    }
     let (s1, c1) = phi.sin_cos();
     let (s2, c2) = (2.0 * phi).sin_cos();
     let a0 = c[0];
@@ -179,49 +331,71 @@ fn theta3_roots_from(c: &[f64; 5]) -> ([f64; 4], usize) {
     let a2 = c[3] * c2 + c[4] * s2;
     let b2 = c[4] * c2 - c[3] * s2;
     let q4 = a0 - a1 + a2;
-    let q3 = 2.0 * b1 - 4.0 * b2;
-    let q2 = 2.0 * a0 - 6.0 * a2;
-    let q1 = 2.0 * b1 + 4.0 * b2;
-    let q0 = a0 + a1 + a2;
-    let roots = quartic_roots([q3 / q4, q2 / q4, q1 / q4, q0 / q4]);
-    let mut n = 0;
-    for r in roots {
-        if r.1.abs() > 1e-5 * (1.0 + r.0.abs()) {
-            continue;
-        }
-        let mut th = phi + 2.0 * r.0.atan();
-        // Newton polish on F itself.
-        for _ in 0..30 {
-            let (f, df) = eval_trig(c, th);
-            if df == 0.0 {
-                break;
-            }
-            let step = f / df;
-            let step = step.clamp(-0.1, 0.1);
-            th -= step;
-            if step.abs() < 1e-15 {
-                break;
-            }
-        }
-        let f = eval_trig(c, th).0;
-        if f.abs() > 1e-9 * scale {
-            continue;
-        }
-        let th = wrap(th);
-        if out[..n].iter().any(|&o: &f64| angle_dist(o, th) < 1e-9) {
-            continue;
-        }
-        out[n] = th;
-        n += 1;
+    let a = [
+        (2.0 * b1 - 4.0 * b2) / q4,
+        (2.0 * a0 - 6.0 * a2) / q4,
+        (2.0 * b1 + 4.0 * b2) / q4,
+        (a0 + a1 + a2) / q4,
+    ];
+    // rounding noise of q(t)/q4: F's terms are of order `natural`
+    let rel = natural / q4.abs();
+    let noise = |t: f64, mag: f64| 2.0 * f64::EPSILON * (mag + rel * (1.0 + t * t).powi(2));
+    let (crit, nc) = cubic_real_roots([0.75 * a[0], 0.5 * a[1], 0.25 * a[2]]);
+    let bound = 1.0 + a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut xs = [0.0; 5];
+    let mut vs = [0.0; 5];
+    let mut is_crit = [false; 5];
+    xs[0] = -bound;
+    vs[0] = monic4(&a, -bound).0;
+    let mut nx = 1;
+    for &x in &crit[..nc] {
+        let (v, mag) = monic4(&a, x);
+        xs[nx] = x;
+        vs[nx] = if v.abs() <= noise(x, mag) { 0.0 } else { v };
+        is_crit[nx] = true;
+        nx += 1;
     }
-    out[..n].sort_by(f64::total_cmp);
-    (out, n)
-}
-
-/// Number of distinct real θ3 roots at `(ρ, z)`: the number of inverse
-/// solutions of a generic point of the section (0, 2 or 4).
-pub fn solution_count(man: &Manipulator, rho: f64, z: f64) -> usize {
-    theta3_roots(man, rho, z).1
+    xs[nx] = bound;
+    vs[nx] = monic4(&a, bound).0;
+    nx += 1;
+    let mut g = |t: f64| monic4(&a, t).0;
+    let push = |t: f64, double: bool, out: &mut Theta3Roots| {
+        let th = wrap(phi + 2.0 * t.atan());
+        if out.len < 4 {
+            out.values[out.len] = th;
+            out.double[out.len] = double;
+            out.len += 1;
+        }
+    };
+    for i in 0..nx {
+        if is_crit[i] && vs[i] == 0.0 {
+            push(xs[i], true, &mut out);
+        }
+        if is_crit[i]
+            && vs[i] != 0.0
+            && vs[i] * vs[i - 1] > 0.0
+            && vs[i] * vs[i + 1] > 0.0
+            && vs[i].abs() < vs[i - 1].abs().min(vs[i + 1].abs())
+            && out.nnear < 3
+        {
+            out.near[out.nnear] = wrap(phi + 2.0 * xs[i].atan());
+            out.nnear += 1;
+        }
+        if i + 1 < nx && vs[i] * vs[i + 1] < 0.0 {
+            let t = bracket_root_with(&mut g, xs[i], vs[i], xs[i + 1], vs[i + 1]);
+            push(t, false, &mut out);
+        }
+    }
+    // sort by θ (wrapped), keeping the flags
+    let n = out.len;
+    let mut idx = [0usize, 1, 2, 3];
+    idx[..n].sort_by(|&p, &q| out.values[p].total_cmp(&out.values[q]));
+    let (v, d) = (out.values, out.double);
+    for (k, &i) in idx[..n].iter().enumerate() {
+        out.values[k] = v[i];
+        out.double[k] = d[i];
+    }
+    out
 }
 
 /// Wraps an angle to `(−π, π]`.
@@ -240,10 +414,163 @@ pub fn angle_dist(a: f64, b: f64) -> f64 {
     wrap(a - b).abs()
 }
 
+/// The length scale `L = 1 + d3 + d4 + r2` of the tolerances.
+fn length_scale(man: &Manipulator) -> f64 {
+    1.0 + man.d3 + man.d4 + man.r2
+}
+
+/// Collects verified solutions and degenerate continua.
+struct Collector<'a> {
+    man: &'a Manipulator,
+    target: [f64; 3],
+    tol: f64,
+    solutions: Vec<Joints>,
+    degenerate: Vec<(Degenerate, Joints)>,
+}
+
+impl Collector<'_> {
+    fn residual(&self, q: Joints) -> f64 {
+        let p = forward(self.man, q);
+        let t = self.target;
+        ((p[0] - t[0]).powi(2) + (p[1] - t[1]).powi(2) + (p[2] - t[2]).powi(2)).sqrt()
+    }
+
+    /// θ1 that turns `(X, Y)` onto the target's `(x, y)`.
+    fn theta1(&self, xx: f64, yy: f64) -> f64 {
+        wrap(self.target[1].atan2(self.target[0]) - yy.atan2(xx))
+    }
+
+    /// Adds `q` if it reproduces the target and is not already listed.
+    fn push(&mut self, q: Joints) -> bool {
+        let mut q = [wrap(q[0]), wrap(q[1]), wrap(q[2])];
+        let mut r = self.residual(q);
+        if r > 1e-3 * self.tol && r < 1e3 * self.tol {
+            // a root of F known only to its rounding (near-double roots of
+            // long arms): a few damped Gauss–Newton steps on the position
+            (q, r) = polish(self.man, self.target, q, r);
+        }
+        if r > self.tol {
+            return false;
+        }
+        let same = |s: &Joints| (0..3).all(|i| angle_dist(s[i], q[i]) < 1e-9);
+        if !self.solutions.iter().any(same) && !self.degenerate.iter().any(|(_, r)| same(r)) {
+            self.solutions.push(q);
+        }
+        true
+    }
+
+    /// Adds a representative of a continuum.
+    fn push_degenerate(&mut self, d: Degenerate, q: Joints) {
+        let q = [wrap(q[0]), wrap(q[1]), wrap(q[2])];
+        if self.residual(q) > self.tol {
+            return;
+        }
+        self.degenerate.push((d, q));
+    }
+
+    fn finish(mut self) -> IkSolutions {
+        let mut all: Vec<(Joints, Option<usize>)> =
+            self.solutions.drain(..).map(|q| (q, None)).collect();
+        for (k, (_, q)) in self.degenerate.iter().enumerate() {
+            all.push((*q, Some(k)));
+        }
+        all.sort_by(|a, b| {
+            a.0[2]
+                .total_cmp(&b.0[2])
+                .then(a.0[1].total_cmp(&b.0[1]))
+                .then(a.0[0].total_cmp(&b.0[0]))
+        });
+        let mut degenerate: Vec<Degenerate> = Vec::new();
+        for (i, (_, d)) in all.iter().enumerate() {
+            let Some(k) = d else { continue };
+            let mut entry = self.degenerate[*k].0.clone();
+            entry.representatives = vec![i];
+            // one entry per continuum: axis 1 lists every pair under one entry
+            if let Some(e) = degenerate
+                .iter_mut()
+                .find(|e| e.kind == entry.kind && e.theta3 == entry.theta3)
+            {
+                e.representatives.push(i);
+            } else {
+                degenerate.push(entry);
+            }
+        }
+        IkSolutions {
+            solutions: all.into_iter().map(|(q, _)| q).collect(),
+            degenerate,
+        }
+    }
+}
+
+/// Damped Gauss–Newton (Levenberg–Marquardt) on `FK(q) = target` from `q`
+/// with residual `r`; returns the best point met and its residual.
+fn polish(man: &Manipulator, target: [f64; 3], mut q: Joints, mut r: f64) -> (Joints, f64) {
+    let res = |q: Joints| {
+        let p = forward(man, q);
+        [p[0] - target[0], p[1] - target[1], p[2] - target[2]]
+    };
+    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let mut lambda = 1e-12;
+    for _ in 0..20 {
+        let e = res(q);
+        let j = crate::kinematics::jacobian(man, q);
+        // normal equations (JᵀJ + λ·tr·I)·δ = −Jᵀe
+        let mut a = [[0.0; 3]; 3];
+        let mut g = [0.0; 3];
+        for i in 0..3 {
+            for k in 0..3 {
+                a[i][k] = (0..3).map(|l| j[l][i] * j[l][k]).sum();
+            }
+            g[i] = -(0..3).map(|l| j[l][i] * e[l]).sum::<f64>();
+        }
+        let tr = a[0][0] + a[1][1] + a[2][2];
+        for (i, row) in a.iter_mut().enumerate() {
+            row[i] += lambda * tr.max(1e-300);
+        }
+        let Some(d) = solve3(a, g) else { break };
+        let cand = [q[0] + d[0], q[1] + d[1], q[2] + d[2]];
+        let rc = norm(res(cand));
+        if rc < r {
+            q = cand;
+            r = rc;
+            lambda = (lambda * 0.1).max(1e-15);
+        } else {
+            lambda *= 100.0;
+            if lambda > 1e6 {
+                break;
+            }
+        }
+    }
+    ([wrap(q[0]), wrap(q[1]), wrap(q[2])], r)
+}
+
+/// Solves the 3×3 system `a·x = b` by Cramer's rule (`None` if singular).
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    if d == 0.0 || !d.is_finite() {
+        return None;
+    }
+    let mut x = [0.0; 3];
+    for (c, xc) in x.iter_mut().enumerate() {
+        let mut m = a;
+        for r in 0..3 {
+            m[r][c] = b[r];
+        }
+        *xc = det(m) / d;
+    }
+    Some(x)
+}
+
 /// Every inverse-kinematic solution of the point `(x, y, z)`.
 ///
 /// Errors: non-finite coordinates or `|coordinate| > MAX_COORD`.
-/// Degenerate cases are reported in [`IkSolutions::degenerate`].
+/// Degenerate continua are listed through representatives and described in
+/// [`IkSolutions::degenerate`] (see the module doc).
 pub fn solve(man: &Manipulator, target: [f64; 3]) -> Result<IkSolutions> {
     let names = ["x", "y", "z"];
     for (i, &v) in target.iter().enumerate() {
@@ -259,48 +586,203 @@ pub fn solve(man: &Manipulator, target: [f64; 3]) -> Result<IkSolutions> {
     }
     let [x, y, z] = target;
     let rho = x.hypot(y);
-    let (d3, d4, r2) = (man.d3, man.d4, man.r2);
-    let k = 0.5 * (rho * rho + z * z - 1.0 - d3 * d3 - d4 * d4 - r2 * r2);
-    let (roots, n) = theta3_roots(man, rho, z);
-    let scale = 1.0 + rho + z.abs();
-    let axis1 = rho < 1e-12 * scale;
-    let mut solutions = Vec::with_capacity(n);
-    let mut degenerate = Vec::new();
-    if axis1 {
-        degenerate.push(Degeneracy::Axis1);
+    let len = length_scale(man);
+    let mut col = Collector {
+        man,
+        target,
+        tol: FK_TOL * len,
+        solutions: Vec::with_capacity(4),
+        degenerate: Vec::new(),
+    };
+    if rho <= AXIS1_TOL * len {
+        on_axis1(man, z, &mut col);
+    } else {
+        let skip = on_axis2(man, rho, z, &mut col);
+        if rho <= NEAR_AXIS * len {
+            near_axis1(man, rho, z, &mut col);
+        } else {
+            general(man, rho, z, skip, &mut col);
+        }
     }
-    for &t3 in &roots[..n] {
-        let (s3, c3) = t3.sin_cos();
-        let m = d3 + d4 * c3;
-        if m.abs() < 1e-6 * (d3 + d4) && z.abs() < 1e-6 * scale {
-            // The end point sits on axis 2 (a double root of F): θ2 is free.
-            let exact = (-d3 / d4).clamp(-1.0, 1.0).acos();
-            let t3 = if t3 >= 0.0 { exact } else { -exact };
-            if !degenerate.contains(&Degeneracy::Axis2 { theta3: t3 }) {
-                degenerate.push(Degeneracy::Axis2 { theta3: t3 });
-            }
+    Ok(col.finish())
+}
+
+/// Targets on axis 2: the images `Q± = (sqrt(1 + (r2 + d4·sin(±β))²), 0)`
+/// of the m = 0 lines `θ3 = ±β`, `β = acos(−d3/d4)` (when `d3 <= d4`).
+/// Adds the continuum (θ2 free) and returns the θ3 of the lines met, whose
+/// double roots of F are then not listed again as isolated solutions.
+fn on_axis2(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) -> Vec<f64> {
+    let mut met = Vec::new();
+    let Some(beta) = crate::singular::axis2_angle(man) else {
+        return met;
+    };
+    for t3 in crate::singular::axis2_lines(man)
+        .into_iter()
+        .chain(std::iter::once(-beta))
+    {
+        if met.iter().any(|&m: &f64| angle_dist(m, t3) < 1e-12) {
             continue;
         }
-        let c2m = k - d3 * d4 * c3 - d4 * r2 * s3;
-        let t2 = (-z / m).atan2(c2m / m);
-        let xx = 1.0 + t2.cos() * m;
-        let yy = r2 + d4 * s3;
-        let t1 = if axis1 {
-            0.0
-        } else {
-            wrap(y.atan2(x) - yy.atan2(xx))
-        };
-        let q = [t1, wrap(t2), wrap(t3)];
-        let p = forward(man, q);
-        let err = ((p[0] - x).powi(2) + (p[1] - y).powi(2) + (p[2] - z).powi(2)).sqrt();
-        if err <= 1e-9 * scale {
-            solutions.push(q);
+        let yy = man.r2 + man.d4 * t3.sin();
+        let xx = 1.0 + man.d3 + man.d4 * t3.cos();
+        let q_rho = xx.hypot(yy);
+        if (rho - q_rho).abs().hypot(z) <= col.tol {
+            met.push(t3);
+            let q = [col.theta1(xx, yy), 0.0, t3];
+            col.push_degenerate(
+                Degenerate {
+                    kind: DegeneracyKind::Axis2,
+                    free: Joint::Theta2,
+                    theta3: Some(t3),
+                    representatives: vec![],
+                },
+                q,
+            );
         }
     }
-    Ok(IkSolutions {
-        solutions,
-        degenerate,
-    })
+    met
+}
+
+/// Targets on axis 1: `X = Y = 0` (see the module doc).
+fn on_axis1(man: &Manipulator, z: f64, col: &mut Collector) {
+    let s3 = -man.r2 / man.d4;
+    if s3.abs() > 1.0 {
+        return;
+    }
+    let a = s3.asin();
+    for t3 in [a, PI - a] {
+        let m = man.d3 + man.d4 * t3.cos();
+        if m == 0.0 {
+            continue;
+        }
+        let t2 = (-z / m).atan2(-1.0 / m);
+        col.push_degenerate(
+            Degenerate {
+                kind: DegeneracyKind::Axis1,
+                free: Joint::Theta1,
+                theta3: None,
+                representatives: vec![],
+            },
+            [0.0, t2, t3],
+        );
+    }
+    // s3 = −1 (r2 = d4) gives the same θ3 twice: keep one
+    col.degenerate
+        .dedup_by(|p, q| (0..3).all(|i| angle_dist(p.1[i], q.1[i]) < 1e-12));
+}
+
+/// Targets near axis 1: the roots of `h_σ(θ3) = X² + Y² − ρ²` (module doc).
+fn near_axis1(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) {
+    let (d3, d4, r2) = (man.d3, man.d4, man.r2);
+    // θ3 where |m| = |z| (c2 = 0): the ends of the intervals where θ2 exists
+    let mut ends: Vec<f64> = vec![-PI, PI];
+    for m in [z, -z] {
+        let c = (m - d3) / d4;
+        if c.abs() <= 1.0 {
+            let a = c.acos();
+            ends.extend([a, -a]);
+        }
+    }
+    ends.sort_by(f64::total_cmp);
+    ends.dedup();
+    let valid = |t3: f64| (d3 + d4 * t3.cos()).abs() >= z.abs();
+    for w in ends.windows(2) {
+        let (lo, hi) = (w[0], w[1]);
+        if hi - lo < 1e-15 || !valid(0.5 * (lo + hi)) {
+            continue;
+        }
+        let n = ((hi - lo) / (2.0 * PI) * 512.0).ceil().max(8.0) as usize;
+        let mut t: Vec<f64> = (0..=n)
+            .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+            .collect();
+        // the structure near an axis configuration (s3 = −r2/d4) has the
+        // scale ρ/d4: sample it geometrically
+        if (r2 / d4) <= 1.0 {
+            let a = (-r2 / d4).asin();
+            let w = rho / d4;
+            for c in [a, PI - a, a - 2.0 * PI, PI - a - 2.0 * PI] {
+                for k in -12..=12 {
+                    let off = w * 2f64.powi(k);
+                    for v in [c - off, c, c + off] {
+                        if v > lo && v < hi {
+                            t.push(v);
+                        }
+                    }
+                }
+            }
+            t.sort_by(f64::total_cmp);
+            t.dedup();
+        }
+        for sigma in [1.0, -1.0] {
+            let parts = |t3: f64| {
+                let (s3, c3) = t3.sin_cos();
+                let m = d3 + d4 * c3;
+                let s2 = if m == 0.0 {
+                    0.0
+                } else {
+                    (-z / m).clamp(-1.0, 1.0)
+                };
+                let c2 = sigma * (1.0 - s2 * s2).max(0.0).sqrt();
+                (s2, c2, 1.0 + c2 * m, r2 + d4 * s3)
+            };
+            let h = |t3: f64| {
+                let (_, _, xx, yy) = parts(t3);
+                xx * xx + yy * yy - rho * rho
+            };
+            let v: Vec<f64> = t.iter().map(|&a| h(a)).collect();
+            let (roots, minima) = sampled_roots_and_minima(h, &t, &v);
+            // a minimum of h just above zero: a target within rounding of
+            // the boundary (the forward check decides)
+            let touching = minima.into_iter().filter(|&(_, v)| v > 0.0).map(|m| m.0);
+            for t3 in roots.into_iter().chain(touching) {
+                let (s2, c2, xx, yy) = parts(t3);
+                let q = [col.theta1(xx, yy), s2.atan2(c2), t3];
+                col.push(q);
+            }
+        }
+    }
+}
+
+/// The general case: the roots of `F` (module doc); roots on the m = 0
+/// lines in `skip` belong to an axis-2 continuum already listed.
+fn general(man: &Manipulator, rho: f64, z: f64, skip: Vec<f64>, col: &mut Collector) {
+    let (d3, d4, r2) = (man.d3, man.d4, man.r2);
+    let roots = roots(man, rho, z);
+    if roots.vanishes() {
+        // r2 = 0, d3 = 1, ρ = d4, z = 0: θ2 = π, θ3 free, X = −d4·c3, Y = d4·s3
+        let q = [col.theta1(-d4, 0.0), PI, 0.0];
+        col.push_degenerate(
+            Degenerate {
+                kind: DegeneracyKind::Axis3OnAxis1,
+                free: Joint::Theta3,
+                theta3: None,
+                representatives: vec![],
+            },
+            q,
+        );
+        return;
+    }
+    let k = 0.5 * (rho * rho + z * z - 1.0 - d3 * d3 - d4 * d4 - r2 * r2);
+    let n = roots.len();
+    let mut candidates = [0.0; 7];
+    candidates[..n].copy_from_slice(roots.values());
+    let nm = roots.near_misses().len();
+    candidates[n..n + nm].copy_from_slice(roots.near_misses());
+    for &t3 in &candidates[..n + nm] {
+        if skip.iter().any(|&b| angle_dist(b, t3) < 1e-4) {
+            continue;
+        }
+        let (s3, c3) = t3.sin_cos();
+        let m = d3 + d4 * c3;
+        if m == 0.0 {
+            continue;
+        }
+        let p = k - d3 * d4 * c3 - d4 * r2 * s3;
+        let t2 = (-z / m).atan2(p / m);
+        let xx = 1.0 + t2.cos() * m;
+        let yy = r2 + d4 * s3;
+        col.push([col.theta1(xx, yy), t2, t3]);
+    }
 }
 
 #[cfg(test)]
@@ -368,7 +850,10 @@ mod tests {
             let q = [0.0, c2.acos(), t3];
             let pt = forward(&man, q);
             let sol = solve(&man, [0.0, 0.0, pt[2]]).unwrap();
-            assert!(sol.degenerate.contains(&Degeneracy::Axis1));
+            assert!(sol
+                .degenerate
+                .iter()
+                .any(|d| d.kind == DegeneracyKind::Axis1));
             for s in &sol.solutions {
                 let f = forward(&man, *s);
                 assert!(f[0].hypot(f[1]) < 1e-9);
@@ -386,7 +871,9 @@ mod tests {
         assert!(sol
             .degenerate
             .iter()
-            .any(|d| matches!(d, Degeneracy::Axis2 { theta3 } if angle_dist(*theta3, t3) < 1e-7)));
+            .any(|d| d.kind == DegeneracyKind::Axis2
+                && d.free == Joint::Theta2
+                && angle_dist(d.theta3.unwrap(), t3) < 1e-7));
         for s in &sol.solutions {
             let f = forward(&man, *s);
             assert!((f[0] - p[0]).abs() + (f[1] - p[1]).abs() + (f[2] - p[2]).abs() < 1e-8);

@@ -29,6 +29,7 @@ pub mod maps;
 pub mod params;
 pub mod posture;
 pub mod regions;
+mod roots;
 pub mod singular;
 pub mod surfaces;
 pub mod topology;
