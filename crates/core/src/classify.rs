@@ -176,6 +176,59 @@ pub fn distance_to_surfaces(man: &Manipulator) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Relative distance below which a manipulator is reported *near a
+/// boundary*: closer than this to a classification surface, the geometric
+/// cusp and node counts are not guaranteed to equal the analytic topology's
+/// (the tests check them from this distance on, on both sides of every
+/// surface).
+pub const NEAR_SURFACE: f64 = 1e-4;
+
+/// The nearest classification surface and the relative offset from it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SurfaceOffset {
+    /// The nearest of the seven surfaces (at the same `d3`, `r2`).
+    pub surface: Surface,
+    /// Signed relative offset in `d4`: `(d4 − S(d3, r2)) / S(d3, r2)`;
+    /// positive above the surface.
+    pub offset: f64,
+}
+
+impl SurfaceOffset {
+    /// The relative distance `|offset|`.
+    pub fn distance(&self) -> f64 {
+        self.offset.abs()
+    }
+
+    /// Closer than [`NEAR_SURFACE`]: the topology may change within the
+    /// numerical margin of the geometry.
+    pub fn near_boundary(&self) -> bool {
+        self.distance() < NEAR_SURFACE
+    }
+}
+
+/// The nearest surface in relative `d4` distance (E2 is defined
+/// everywhere, so there always is one).
+pub fn nearest_surface(man: &Manipulator) -> SurfaceOffset {
+    let mut best = SurfaceOffset {
+        surface: Surface::E2,
+        offset: (man.d4 - man.d3) / man.d3,
+    };
+    for s in Surface::ALL {
+        if let Some(v) = s.d4(man.d3, man.r2) {
+            if v > 0.0 {
+                let off = (man.d4 - v) / v;
+                if off.abs() < best.offset.abs() {
+                    best = SurfaceOffset {
+                        surface: s,
+                        offset: off,
+                    };
+                }
+            }
+        }
+    }
+    best
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

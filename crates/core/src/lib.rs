@@ -19,6 +19,7 @@
 #![warn(missing_docs)]
 
 pub mod aspects;
+pub mod branches;
 pub mod classify;
 pub mod eigen;
 pub mod error;

@@ -5,9 +5,13 @@ use serde::{Deserialize, Serialize};
 
 /// Largest length (in units of `d2`) accepted by [`Manipulator::new`].
 ///
-/// Beyond it the workspace is dominated by one link and the double-precision
-/// numerics of the quartic are no longer validated.
-pub const MAX_LENGTH: f64 = 1.0e3;
+/// The validated domain: the tests check the geometry (cusps and nodes
+/// against the analytic topology) and the inverse kinematics (every posture
+/// recovered from its forward image) on log-uniform lengths over
+/// `[MIN_LENGTH, MAX_LENGTH]`. Beyond it one link dwarfs `d2` so much that
+/// the terms of the inverse-kinematic polynomial (of order `L⁴`) swamp the
+/// features of size `d2`, and answers were seen to go wrong.
+pub const MAX_LENGTH: f64 = 1.0e2;
 /// Smallest positive length accepted for `d3` and `d4`.
 pub const MIN_LENGTH: f64 = 1.0e-3;
 

@@ -18,7 +18,8 @@
 
 use crate::ik::solution_count;
 use crate::params::Manipulator;
-use crate::singular::{bracket_root, image, image_velocity, Branch};
+use crate::roots::bracket_root;
+use crate::singular::{image, Branch};
 use crate::unionfind::UnionFind;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -64,34 +65,6 @@ impl Piece {
         };
         image(man, self.branch, t)[0]
     }
-}
-
-/// θ2 where `dz/dθ2 = 0` on branch `b`, sorted in `[−π, π)`, bracketed on
-/// the increasing parameter samples `grid` (see
-/// [`crate::singular::parameter_grid`]).
-pub fn z_critical_params(man: &Manipulator, b: Branch, grid: &[f64]) -> Vec<f64> {
-    let dz = |t: f64| image_velocity(man, b, t)[1];
-    let mut out = Vec::new();
-    let mut prev_t = grid[0];
-    let mut prev = dz(prev_t);
-    for &t in &grid[1..] {
-        let v = dz(t);
-        if prev == 0.0 {
-            out.push(prev_t);
-        } else if prev * v < 0.0 {
-            out.push(bracket_root(dz, prev_t, t));
-        }
-        prev = v;
-        prev_t = t;
-    }
-    for o in out.iter_mut() {
-        if *o >= PI {
-            *o -= 2.0 * PI;
-        }
-    }
-    out.sort_by(f64::total_cmp);
-    out.dedup_by(|a, b| (*a - *b).abs() < 1e-13);
-    out
 }
 
 /// Splits both image curves into z-monotone pieces.
@@ -211,12 +184,16 @@ impl Sweep {
                 } else {
                     (None, left_rho + 1.0 + scale)
                 };
-                let mid = 0.5 * (left_rho + right_rho);
-                intervals.push(Interval {
-                    left,
-                    right,
-                    count: solution_count(man, mid, zm),
-                });
+                let mut count = solution_count(man, 0.5 * (left_rho + right_rho), zm);
+                if right.is_some()
+                    && (right_rho - left_rho < 0.05 * scale || !count.is_multiple_of(2))
+                {
+                    // a thin or odd interval at mid-height (a curve passing
+                    // close by, where the roots are nearly double): count
+                    // where the interval is widest
+                    count = widest_count(man, &pieces, left, right, lo, hi).unwrap_or(count);
+                }
+                intervals.push(Interval { left, right, count });
                 left = right;
                 left_rho = right_rho;
             }
@@ -435,6 +412,43 @@ impl Sweep {
         }
         acc
     }
+}
+
+/// The solution count of the interval between pieces `left` (or the axis)
+/// and `right` of the slab `(lo, hi)`, taken at the height among seven
+/// where the interval is widest (an even count preferred).
+fn widest_count(
+    man: &Manipulator,
+    pieces: &[Piece],
+    left: Option<usize>,
+    right: Option<usize>,
+    lo: f64,
+    hi: f64,
+) -> Option<usize> {
+    let right = right?;
+    let mut best: Option<(f64, usize)> = None;
+    let mut heights: Vec<(f64, f64, f64)> = (1..8)
+        .map(|k| {
+            let z = lo + (hi - lo) * k as f64 / 8.0;
+            let l = left.map(|p| pieces[p].rho_at(man, z)).unwrap_or(0.0);
+            let r = pieces[right].rho_at(man, z);
+            (r - l, z, 0.5 * (l + r))
+        })
+        .collect();
+    heights.sort_by(|a, b| b.0.total_cmp(&a.0));
+    for &(w, z, rho) in heights.iter().take(3) {
+        if w <= 0.0 {
+            break;
+        }
+        let c = solution_count(man, rho, z);
+        if c.is_multiple_of(2) {
+            return Some(c);
+        }
+        if best.is_none() {
+            best = Some((w, c));
+        }
+    }
+    best.map(|b| b.1)
 }
 
 /// Gauss–Legendre nodes and weights on `[−1, 1]` (Newton on `P_n`).

@@ -30,16 +30,24 @@ use std::f64::consts::PI;
 /// `1` = S1 (folded arm, inner image WS1).
 pub type Branch = usize;
 
-/// `r2` used by the geometric engine: the parametrisation above needs
-/// `r2 > 0`; `r2 = 0` is evaluated as the limit `r2 → 0⁺` at this value
-/// (the counts are stable from 1e-5 to 1e-2 in the tests; much smaller
-/// values make features of size ~r2 that double precision cannot resolve).
-pub const R2_FLOOR: f64 = 1.0e-4;
+/// `r2 = 0` is non-generic (S1 and S2 meet), and the parametrisation above
+/// needs `r2 > 0`: the geometric engine evaluates it as the limit `r2 → 0⁺`
+/// at `r2 = min(R2_FLOOR·L, 0.01·|d3 − 1|)` (`L = 1 + d3 + d4`, at least
+/// `1e-4·R2_FLOOR·L`). The first bound keeps the features of size ~r2 far
+/// above rounding; the second keeps the classification surfaces in place:
+/// their `r2`-dependence is through `B = sqrt((d3 − 1)² + r2²)`, which moves
+/// by less than the margin [`crate::classify::NEAR_SURFACE`] when
+/// `r2 <= 0.01·|d3 − 1|`.
+pub const R2_FLOOR: f64 = 1.0e-6;
 
-/// The manipulator as seen by the geometric engine (`r2 >= R2_FLOOR`).
+/// The manipulator as seen by the geometric engine (see [`R2_FLOOR`]).
 pub fn engine_manipulator(man: &Manipulator) -> Manipulator {
+    let l = 1.0 + man.d3 + man.d4;
+    let floor = (R2_FLOOR * l)
+        .min(0.01 * (man.d3 - 1.0).abs())
+        .max(1e-4 * R2_FLOOR * l);
     Manipulator {
-        r2: man.r2.max(R2_FLOOR),
+        r2: man.r2.max(floor),
         ..*man
     }
 }
@@ -103,7 +111,10 @@ pub fn axis2_lines(man: &Manipulator) -> Vec<f64> {
 
 /// θ2 values where branches S1 ∪ S2 cross the line `θ3 = β`, with the branch.
 ///
-/// From `tan β = r2·c2/(1 + d3·c2)`: `c2 = sin β/(r2·cos β − d3·sin β)`.
+/// From `tan β = r2·c2/(1 + d3·c2)`: `c2 = sin β/(r2·cos β − d3·sin β)`; at
+/// that θ2 one of the two branches (half a turn apart) passes through β —
+/// the nearer one (where the branch turns fast, small r2, θ3 is only known
+/// to ε·|f'| there, so the branch is chosen rather than tested).
 pub fn crossings_with_line(man: &Manipulator, beta: f64) -> Vec<(Branch, f64)> {
     let (sb, cb) = beta.sin_cos();
     let den = man.r2 * cb - man.d3 * sb;
@@ -123,46 +134,13 @@ pub fn crossings_with_line(man: &Manipulator, beta: f64) -> Vec<(Branch, f64)> {
         {
             continue;
         }
-        for b in 0..2 {
-            let t3 = theta3_on(man, b, t2);
-            if crate::ik::angle_dist(t3, beta) < 1e-9 {
-                out.push((b, t2));
-            }
+        let d = |b: Branch| crate::ik::angle_dist(theta3_on(man, b, t2), beta);
+        let b = if d(0) <= d(1) { 0 } else { 1 };
+        if d(b) < 1e-6 {
+            out.push((b, t2));
         }
     }
     out
-}
-
-/// Sample parameters θ2 ∈ [−π, π] (both ends included, increasing): `n`
-/// uniform steps plus, for small r2, dense clusters where the branches turn
-/// fast. When `d3 >= 1` the point `(1 + d3·c2, r2·c2)` passes within r2 of
-/// the origin at `c2 = −1/d3`, where θ3 = f(θ2) sweeps about π over a θ2
-/// interval of width ~r2 (`|f'| ~ 1/r2`); a uniform grid would step over
-/// the cusps and crossings there. Each cluster has 192 points spread as
-/// `θ2* + 20·r2·sinh(t)/sinh(4)`, `t ∈ [−4, 4]` (spacing 0.02·r2 at the
-/// centre).
-pub fn parameter_grid(man: &Manipulator, n: usize) -> Vec<f64> {
-    let n = n.max(8);
-    let mut t: Vec<f64> = (0..=n)
-        .map(|i| -PI + 2.0 * PI * i as f64 / n as f64)
-        .collect();
-    if man.d3 >= 1.0 && man.r2 < 0.3 {
-        let a = (-1.0 / man.d3).acos();
-        let half = (20.0 * man.r2).min(0.5);
-        let k = 192;
-        for centre in [a, -a] {
-            for i in 0..=k {
-                let u = -4.0 + 8.0 * i as f64 / k as f64;
-                let v = centre + half * u.sinh() / 4f64.sinh();
-                if v > -PI && v < PI {
-                    t.push(v);
-                }
-            }
-        }
-        t.sort_by(f64::total_cmp);
-        t.dedup_by(|x, y| (*x - *y).abs() < 1e-15);
-    }
-    t
 }
 
 /// A sampled branch: parameter values and their image points, θ2 increasing
@@ -175,55 +153,6 @@ pub struct SampledBranch {
     pub theta2: Vec<f64>,
     /// Image points `(ρ, z)`.
     pub points: Vec<[f64; 2]>,
-}
-
-/// Samples branch `b` adaptively: starts from `n0` uniform θ2 values and
-/// bisects intervals whose image chord is long or turns sharply (near cusps),
-/// up to `max_points`.
-pub fn sample_branch(man: &Manipulator, b: Branch, n0: usize, max_points: usize) -> SampledBranch {
-    let n0 = n0.max(8);
-    let mut t: Vec<f64> = parameter_grid(man, n0);
-    let scale = man.rho_max();
-    let max_chord = 0.02 * scale;
-    for _pass in 0..6 {
-        if t.len() >= max_points {
-            break;
-        }
-        let pts: Vec<[f64; 2]> = t.iter().map(|&x| image(man, b, x)).collect();
-        let mut next = Vec::with_capacity(t.len() * 2);
-        let mut added = 0;
-        for i in 0..t.len() - 1 {
-            next.push(t[i]);
-            let p0 = pts[i];
-            let p1 = pts[i + 1];
-            let chord = (p1[0] - p0[0]).hypot(p1[1] - p0[1]);
-            let mut split = chord > max_chord;
-            if !split && i + 2 < t.len() {
-                let p2 = pts[i + 2];
-                let (ax, az) = (p1[0] - p0[0], p1[1] - p0[1]);
-                let (bx, bz) = (p2[0] - p1[0], p2[1] - p1[1]);
-                let cross = ax * bz - az * bx;
-                let dot = ax * bx + az * bz;
-                let turn = cross.atan2(dot).abs();
-                split = turn > 0.15 && chord > 1e-4 * scale;
-            }
-            if split && t.len() + added < max_points {
-                next.push(0.5 * (t[i] + t[i + 1]));
-                added += 1;
-            }
-        }
-        next.push(*t.last().unwrap());
-        t = next;
-        if added == 0 {
-            break;
-        }
-    }
-    let points = t.iter().map(|&x| image(man, b, x)).collect();
-    SampledBranch {
-        branch: b,
-        theta2: t,
-        points,
-    }
 }
 
 /// Joint-space polylines of a branch, θ3 wrapped to `[−π, π)`, split where
@@ -250,55 +179,6 @@ pub fn joint_polylines(man: &Manipulator, b: Branch, n: usize) -> Vec<Vec<[f64; 
         out.push(cur);
     }
     out
-}
-
-/// Bisection/Illinois root of a continuous function on `[a, b]` with
-/// `fa·fb <= 0`.
-pub(crate) fn bracket_root(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let mut fa = f(a);
-    let mut fb = f(b);
-    if fa == 0.0 {
-        return a;
-    }
-    if fb == 0.0 {
-        return b;
-    }
-    let mut side = 0i8;
-    for _ in 0..100 {
-        let c = if (fb - fa).abs() > 0.0 {
-            (a * fb - b * fa) / (fb - fa)
-        } else {
-            0.5 * (a + b)
-        };
-        let c = if c <= a.min(b) || c >= a.max(b) {
-            0.5 * (a + b)
-        } else {
-            c
-        };
-        let fc = f(c);
-        if fc == 0.0 || (b - a).abs() < 1e-15 * (1.0 + a.abs()) {
-            return c;
-        }
-        if fc.signum() == fb.signum() {
-            b = c;
-            fb = fc;
-            if side == -1 {
-                fa *= 0.5;
-            }
-            side = -1;
-        } else {
-            a = c;
-            fa = fc;
-            if side == 1 {
-                fb *= 0.5;
-            }
-            side = 1;
-        }
-        if (b - a).abs() < 4e-16 * (1.0 + a.abs().max(b.abs())) {
-            break;
-        }
-    }
-    0.5 * (a + b)
 }
 
 #[cfg(test)]

@@ -1,16 +1,13 @@
 //! The geometric analysis of one manipulator: cusps, nodes, aspects, regions.
 //!
-//! * **Cusps** are the zeros of the image velocity `γ'(θ2) = D·(1, f')` along
-//!   a branch (three inverse solutions merge there). Found as zeros of
-//!   `dz/dθ2` (or `dρ/dθ2`), refined by root bracketing to machine precision,
-//!   at which the whole speed `|γ'|` is negligible (< 1e-4) against the speed
-//!   1e-6 rad away — it grows linearly away from a cusp, while at a plain
-//!   horizontal or vertical tangent it stays the same.
-//! * **Nodes** are transversal crossings of the image curves (self and
-//!   mutual), found on the adaptive polylines and refined by Newton on
-//!   `γ_a(t) = γ_b(s)`. Convention (SPEC §3): the images `Q± = (ρ(±β), 0)` of
-//!   the m = 0 lines count as one node each when the singular curves pass
-//!   through them twice.
+//! * **Cusps** are the zeros of `F''(θ0)` along each branch and **nodes** the
+//!   zeros of the discriminant `Δ` of the remaining quadratic (see
+//!   [`crate::branches`]): roots of their defining equations, bracketed on an
+//!   adaptive sampling of the branch and polished to machine precision. Each
+//!   node is met by two passes, which are paired by their common image
+//!   point. Convention (SPEC §3): the images `Q± = (ρ(±β), 0)` of the m = 0
+//!   lines count as one node each when the singular curves pass through them
+//!   twice.
 //! * **Aspects** come from [`crate::aspects`], regions from
 //!   [`crate::regions`].
 //!
@@ -18,17 +15,15 @@
 //! [`crate::singular::R2_FLOOR`]); such a manipulator is reported non-generic.
 
 use crate::aspects::aspects;
+use crate::branches::{cusp_function, dz_function, half_samples, half_zeros, node_function};
 use crate::kinematics::planar;
 use crate::params::Manipulator;
-use crate::regions::{pieces, z_critical_params, Region, Sweep};
+use crate::regions::{pieces, Region, Sweep};
 use crate::singular::{
-    axis2_lines, bracket_root, crossings_with_line, engine_manipulator, image, image_velocity,
-    sample_branch, Branch, SampledBranch,
+    axis2_lines, crossings_with_line, engine_manipulator, image, Branch, SampledBranch,
 };
 use serde::Serialize;
-
-/// Number of uniform samples used to bracket the critical points of a branch.
-pub const CRITICAL_SAMPLES: usize = 512;
+use std::f64::consts::PI;
 
 /// A cusp of an image curve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -112,18 +107,14 @@ impl Analysis {
     pub fn new(man: &Manipulator) -> Analysis {
         let given = *man;
         let man = engine_manipulator(man);
-        // one parameter grid brackets both the z-critical points and the cusps
-        let grid = crate::singular::parameter_grid(&man, CRITICAL_SAMPLES);
+        let half = [half_samples(&man, 0), half_samples(&man, 1)];
+        let cusps = find_cusps(&man, &half);
         let crit = [
-            z_critical_params(&man, 0, &grid),
-            z_critical_params(&man, 1, &grid),
+            z_critical(&man, 0, &half[0], &cusps),
+            z_critical(&man, 1, &half[1], &cusps),
         ];
-        let cusps = find_cusps(&man, &crit, &grid);
-        let curves = [
-            sample_branch(&man, 0, 256, 4096),
-            sample_branch(&man, 1, 256, 4096),
-        ];
-        let nodes = find_nodes(&man, &curves, &cusps);
+        let nodes = find_nodes(&man, &half);
+        let curves = [full_curve(&man, 0, &half[0]), full_curve(&man, 1, &half[1])];
         let (aspects, generic) = aspects(&given);
         let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
         let sweep = Sweep::new(&man, pieces(&man, &crit), &heights);
@@ -166,52 +157,19 @@ impl Analysis {
     }
 }
 
-fn find_cusps(man: &Manipulator, zcrit: &[Vec<f64>; 2], grid: &[f64]) -> Vec<Cusp> {
-    let mut out: Vec<Cusp> = Vec::new();
-    for (b, zc) in zcrit.iter().enumerate() {
-        let speed = |t: f64| {
-            let v = image_velocity(man, b, t);
-            v[0].hypot(v[1])
-        };
-        // A cusp is a zero of the whole velocity: at a root of one component
-        // the speed must be negligible against the speed a little way off
-        // (which grows linearly away from a cusp), not merely small.
-        let is_cusp = |t: f64| {
-            let d = 1e-6;
-            speed(t) < 1e-4 * speed(t - d).max(speed(t + d)).max(1e-300)
-        };
-        let mut cands: Vec<f64> = zc.iter().copied().filter(|&t| is_cusp(t)).collect();
-        // zeros of dρ/dθ2 where dz/dθ2 also vanishes (cusps with a
-        // horizontal tangent)
-        let dr = |t: f64| image_velocity(man, b, t)[0];
-        let mut prev_t = grid[0];
-        let mut prev = dr(prev_t);
-        for &t in &grid[1..] {
-            let v = dr(t);
-            if prev * v < 0.0 {
-                let r = bracket_root(dr, prev_t, t);
-                if is_cusp(r) {
-                    cands.push(r);
-                }
+/// Cusps: zeros of `F''` along each branch in `(0, π)` and their mirrors.
+fn find_cusps(man: &Manipulator, half: &[Vec<f64>; 2]) -> Vec<Cusp> {
+    let mut out = Vec::new();
+    for (b, t) in half.iter().enumerate() {
+        for t2 in half_zeros(man, b, t, cusp_function) {
+            for t2 in [t2, -t2] {
+                out.push(Cusp {
+                    branch: b,
+                    theta2: t2,
+                    theta3: crate::ik::wrap(crate::singular::theta3_on(man, b, t2)),
+                    point: image(man, b, t2),
+                });
             }
-            prev = v;
-            prev_t = t;
-        }
-        for t in cands {
-            let t = crate::ik::wrap(t);
-            if out
-                .iter()
-                .any(|c| c.branch == b && crate::ik::angle_dist(c.theta2, t) < 1e-7)
-            {
-                continue;
-            }
-            let t3 = crate::ik::wrap(crate::singular::theta3_on(man, b, t));
-            out.push(Cusp {
-                branch: b,
-                theta2: t,
-                theta3: t3,
-                point: image(man, b, t),
-            });
         }
     }
     out.sort_by(|a, b| {
@@ -222,160 +180,78 @@ fn find_cusps(man: &Manipulator, zcrit: &[Vec<f64>; 2], grid: &[f64]) -> Vec<Cus
     out
 }
 
-fn seg_intersect(p: [f64; 2], q: [f64; 2], r: [f64; 2], s: [f64; 2]) -> Option<(f64, f64)> {
-    let d1 = [q[0] - p[0], q[1] - p[1]];
-    let d2 = [s[0] - r[0], s[1] - r[1]];
-    let den = d1[0] * d2[1] - d1[1] * d2[0];
-    if den == 0.0 {
-        return None;
+/// θ2 in `(−π, π]` where `dz/dθ2 = 0` on branch `b` (horizontal tangents
+/// and cusps), sorted: the ends of the z-monotone pieces of the sweep.
+fn z_critical(man: &Manipulator, b: Branch, half: &[f64], cusps: &[Cusp]) -> Vec<f64> {
+    let mut pos: Vec<f64> = half_zeros(man, b, half, dz_function);
+    // the cusps are zeros of the velocity: use their exact parameters
+    for c in cusps.iter().filter(|c| c.branch == b && c.theta2 > 0.0) {
+        match pos.iter_mut().find(|t| (**t - c.theta2).abs() < 1e-9) {
+            Some(t) => *t = c.theta2,
+            None => pos.push(c.theta2),
+        }
     }
-    let w = [r[0] - p[0], r[1] - p[1]];
-    let a = (w[0] * d2[1] - w[1] * d2[0]) / den;
-    let b = (w[0] * d1[1] - w[1] * d1[0]) / den;
-    if (0.0..=1.0).contains(&a) && (0.0..=1.0).contains(&b) {
-        Some((a, b))
-    } else {
-        None
-    }
+    let mut all: Vec<f64> = pos.iter().flat_map(|&t| [t, -t]).collect();
+    all.sort_by(f64::total_cmp);
+    all.dedup_by(|a, b| (*a - *b).abs() < 1e-13);
+    all
 }
 
-/// Newton on `γ_a(t) − γ_b(s) = 0`.
-fn refine_node(
-    man: &Manipulator,
-    ba: Branch,
-    bb: Branch,
-    mut t: f64,
-    mut s: f64,
-) -> Option<(f64, f64)> {
-    for _ in 0..50 {
-        let pa = image(man, ba, t);
-        let pb = image(man, bb, s);
-        let f = [pa[0] - pb[0], pa[1] - pb[1]];
-        if f[0].abs() + f[1].abs() < 1e-14 * (1.0 + pa[0].abs()) {
-            return Some((t, s));
-        }
-        let va = image_velocity(man, ba, t);
-        let vb = image_velocity(man, bb, s);
-        // J = [va, −vb]
-        let det = va[0] * (-vb[1]) - (-vb[0]) * va[1];
-        if det.abs() < 1e-300 {
-            return None;
-        }
-        let dt = (f[0] * (-vb[1]) - (-vb[0]) * f[1]) / det;
-        let ds = (va[0] * f[1] - va[1] * f[0]) / det;
-        t -= dt.clamp(-0.05, 0.05);
-        s -= ds.clamp(-0.05, 0.05);
-    }
-    let pa = image(man, ba, t);
-    let pb = image(man, bb, s);
-    if (pa[0] - pb[0]).abs() + (pa[1] - pb[1]).abs() < 1e-10 * (1.0 + pa[0].abs()) {
-        Some((t, s))
-    } else {
-        None
-    }
-}
-
-fn find_nodes(man: &Manipulator, curves: &[SampledBranch; 2], cusps: &[Cusp]) -> Vec<Node> {
+/// Nodes: zeros of `Δ` along each branch (one per pass), their mirrors,
+/// paired by image point (never with their own mirror), each pair polished
+/// by Newton on `γ_a(t) = γ_b(s)`; then the m = 0 convention.
+fn find_nodes(man: &Manipulator, half: &[Vec<f64>; 2]) -> Vec<Node> {
     let scale = man.rho_max();
-    // Segments bucketed on a uniform grid.
-    struct Seg {
-        b: Branch,
-        i: usize,
-    }
-    let segs: Vec<Seg> = curves
-        .iter()
-        .flat_map(|c| (0..c.points.len() - 1).map(move |i| Seg { b: c.branch, i }))
-        .collect();
-    let g = 48usize;
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for c in curves {
-        for p in &c.points {
-            x0 = x0.min(p[0]);
-            x1 = x1.max(p[0]);
-            y0 = y0.min(p[1]);
-            y1 = y1.max(p[1]);
-        }
-    }
-    let cw = ((x1 - x0) / g as f64).max(1e-12);
-    let ch = ((y1 - y0) / g as f64).max(1e-12);
-    let mut grid: Vec<Vec<usize>> = vec![Vec::new(); g * g];
-    let cell = |v: f64, lo: f64, w: f64| (((v - lo) / w).floor().max(0.0) as usize).min(g - 1);
-    for (k, s) in segs.iter().enumerate() {
-        let p = curves[s.b].points[s.i];
-        let q = curves[s.b].points[s.i + 1];
-        let (ia, ib) = (cell(p[0].min(q[0]), x0, cw), cell(p[0].max(q[0]), x0, cw));
-        let (ja, jb) = (cell(p[1].min(q[1]), y0, ch), cell(p[1].max(q[1]), y0, ch));
-        for i in ia..=ib {
-            for j in ja..=jb {
-                grid[i + g * j].push(k);
+    // (branch, θ2, image point)
+    let mut passes: Vec<(Branch, f64, [f64; 2])> = Vec::new();
+    for (b, t) in half.iter().enumerate() {
+        for t2 in half_zeros(man, b, t, node_function) {
+            for t2 in [t2, -t2] {
+                passes.push((b, t2, image(man, b, t2)));
             }
         }
     }
+    let dist = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
     let mut found: Vec<Node> = Vec::new();
-    let push = |found: &mut Vec<Node>, p: [f64; 2], axis2: bool| {
-        if let Some(n) = found
-            .iter_mut()
-            .find(|n| (n.point[0] - p[0]).abs() + (n.point[1] - p[1]).abs() < 1e-7 * scale)
-        {
-            n.axis2 |= axis2;
-        } else {
-            found.push(Node { point: p, axis2 });
+    let mut used = vec![false; passes.len()];
+    for i in 0..passes.len() {
+        if used[i] {
+            continue;
         }
-    };
-    let nseg = |b: Branch| curves[b].points.len() - 1;
-    for bucket in &grid {
-        for (u, &ka) in bucket.iter().enumerate() {
-            for &kb in &bucket[u + 1..] {
-                let (sa, sb) = (&segs[ka], &segs[kb]);
-                if sa.b == sb.b {
-                    let n = nseg(sa.b);
-                    let d = sa.i.abs_diff(sb.i);
-                    if d <= 1 || d >= n - 1 {
-                        continue;
-                    }
-                }
-                let ca = &curves[sa.b];
-                let cb = &curves[sb.b];
-                let Some((a, b)) = seg_intersect(
-                    ca.points[sa.i],
-                    ca.points[sa.i + 1],
-                    cb.points[sb.i],
-                    cb.points[sb.i + 1],
-                ) else {
-                    continue;
-                };
-                let t = ca.theta2[sa.i] + a * (ca.theta2[sa.i + 1] - ca.theta2[sa.i]);
-                let s = cb.theta2[sb.i] + b * (cb.theta2[sb.i + 1] - cb.theta2[sb.i]);
-                let Some((t, s)) = refine_node(man, sa.b, sb.b, t, s) else {
-                    continue;
-                };
-                if sa.b == sb.b && crate::ik::angle_dist(t, s) < 1e-6 {
-                    continue; // converged onto a cusp, not a crossing
-                }
-                let p = image(man, sa.b, t);
-                if cusps
-                    .iter()
-                    .any(|c| (c.point[0] - p[0]).abs() + (c.point[1] - p[1]).abs() < 1e-7 * scale)
-                {
-                    continue;
-                }
-                // transversality: the two tangents must not be parallel
-                let va = image_velocity(man, sa.b, t);
-                let vb = image_velocity(man, sb.b, s);
-                let cross = va[0] * vb[1] - va[1] * vb[0];
-                if cross.abs() < 1e-9 * va[0].hypot(va[1]) * vb[0].hypot(vb[1]) {
-                    continue;
-                }
-                push(&mut found, p, false);
-            }
+        let (bi, ti, pi) = passes[i];
+        let mirror = |j: usize| passes[j].0 == bi && (passes[j].1 + ti).abs() < 1e-12;
+        let best = (0..passes.len())
+            .filter(|&j| j != i && !used[j] && !mirror(j))
+            .min_by(|&a, &b| dist(pi, passes[a].2).total_cmp(&dist(pi, passes[b].2)));
+        let Some(j) = best else { continue };
+        let (bj, tj, pj) = passes[j];
+        if dist(pi, pj) > 1e-3 * scale {
+            continue;
         }
+        used[i] = true;
+        used[j] = true;
+        let p = match refine_node(man, bi, bj, ti, tj) {
+            Some((t, _)) => image(man, bi, t),
+            None => [0.5 * (pi[0] + pj[0]), 0.5 * (pi[1] + pj[1])],
+        };
+        found.push(Node {
+            point: p,
+            axis2: false,
+        });
     }
     // The m = 0 convention: a point Q_β passed twice is one node.
     for beta in axis2_lines(man) {
         let passes = crossings_with_line(man, beta);
         if passes.len() >= 2 {
-            let p = planar(man, 0.0, beta);
-            push(&mut found, [p.rho(), 0.0], true);
+            let q = planar(man, 0.0, beta);
+            let p = [q.rho(), 0.0];
+            // (Δ does not vanish at Q: the two passes share the double root
+            // β there; a crossing node that tends to Q as r2 → 0 stays a
+            // separate node)
+            found.push(Node {
+                point: p,
+                axis2: true,
+            });
         }
     }
     found.sort_by(|a, b| {
@@ -384,6 +260,55 @@ fn find_nodes(man: &Manipulator, curves: &[SampledBranch; 2], cusps: &[Cusp]) ->
             .then(a.point[0].total_cmp(&b.point[0]))
     });
     found
+}
+
+/// Newton on `γ_a(t) − γ_b(s) = 0` from `(t, s)`, steps clamped to 0.05 rad.
+fn refine_node(
+    man: &Manipulator,
+    ba: Branch,
+    bb: Branch,
+    mut t: f64,
+    mut s: f64,
+) -> Option<(f64, f64)> {
+    let scale = man.rho_max();
+    for _ in 0..60 {
+        let pa = image(man, ba, t);
+        let pb = image(man, bb, s);
+        let f = [pa[0] - pb[0], pa[1] - pb[1]];
+        if f[0].abs() + f[1].abs() <= 4.0 * f64::EPSILON * scale {
+            return Some((t, s));
+        }
+        let va = crate::singular::image_velocity(man, ba, t);
+        let vb = crate::singular::image_velocity(man, bb, s);
+        // J = [va, −vb]
+        let det = -va[0] * vb[1] + vb[0] * va[1];
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let dt = (-f[0] * vb[1] + vb[0] * f[1]) / det;
+        let ds = (va[0] * f[1] - va[1] * f[0]) / det;
+        t -= dt.clamp(-0.05, 0.05);
+        s -= ds.clamp(-0.05, 0.05);
+    }
+    let pa = image(man, ba, t);
+    let pb = image(man, bb, s);
+    ((pa[0] - pb[0]).abs() + (pa[1] - pb[1]).abs() < 1e-12 * scale).then_some((t, s))
+}
+
+/// The whole closed image curve of branch `b` for drawing, θ2 from −π to π,
+/// from the half samples and their mirrors.
+fn full_curve(man: &Manipulator, b: Branch, half: &[f64]) -> SampledBranch {
+    let mut theta2: Vec<f64> = half.iter().rev().map(|&t| -t).collect();
+    theta2.extend(half.iter().skip(1).copied());
+    if let Some(first) = theta2.first_mut() {
+        *first = -PI;
+    }
+    let points = theta2.iter().map(|&t| image(man, b, t)).collect();
+    SampledBranch {
+        branch: b,
+        theta2,
+        points,
+    }
 }
 
 /// Convenience: the SPEC §5 geometry summary of a manipulator.

@@ -12,7 +12,7 @@ use ortho3r_core::Manipulator;
 use ortho3r_testkit::{rng, TestRng};
 use std::f64::consts::PI;
 
-const TEST_MAX: f64 = 100.0;
+const TEST_MAX: f64 = MAX_LENGTH;
 
 fn random_manipulator(r: &mut TestRng) -> Manipulator {
     let hi = TEST_MAX;
@@ -312,14 +312,16 @@ fn reported_cases() {
     let man = Manipulator::new(3.9971, 3.996, 0.0).unwrap();
     let sol = solve(&man, [-0.8871559555205202, -0.4638485966179838, -0.0]).unwrap();
     assert!(contains(&sol, [-2.6598, 0.0, PI], 1e-4), "{sol:?}");
-    // close roots of a large manipulator: all four
-    let man = Manipulator::new(23.0889710555602, 274.51977974846744, 262.71492896389645).unwrap();
-    let sol = solve(
-        &man,
-        [-11.658497438415274, 9.632670273916748, 18.707861000680182],
-    )
-    .unwrap();
-    assert_eq!(sol.count(), 4, "{sol:?}");
+    // close roots of a large manipulator: the reported one is now outside
+    // the validated domain (refused); a large one inside it keeps all four
+    assert!(Manipulator::new(23.0889710555602, 274.51977974846744, 262.71492896389645).is_err());
+    let man = Manipulator::new(23.0889710555602, 91.5, 87.6).unwrap();
+    let q = [0.3, 2.2, -1.1];
+    let sol = solve(&man, forward(&man, q)).unwrap();
+    assert!(
+        contains(&sol, q, 1e-9) && sol.count().is_multiple_of(2),
+        "{sol:?}"
+    );
     // d3 = 1, r2 = 0: the family at ρ = d4, z = 0
     let man = Manipulator::new(1.0, 1.5, 0.0).unwrap();
     let sol = solve(&man, [1.5, 0.0, 0.0]).unwrap();

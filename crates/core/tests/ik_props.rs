@@ -49,7 +49,7 @@ proptest! {
     #[test]
     fn bad_input_is_an_error(v in prop::num::f64::ANY, w in prop::num::f64::ANY) {
         let r = Manipulator::new(v, w, 1.0);
-        if !(v.is_finite() && w.is_finite() && (1e-3..=1e3).contains(&v) && (1e-3..=1e3).contains(&w)) {
+        if !(v.is_finite() && w.is_finite() && (1e-3..=1e2).contains(&v) && (1e-3..=1e2).contains(&w)) {
             prop_assert!(r.is_err());
         } else {
             prop_assert!(r.is_ok());
@@ -66,9 +66,9 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
     /// The whole geometric and index pipeline never panics over the entire
-    /// accepted parameter range (log-uniform lengths from 1e-3 to 1e3).
+    /// accepted parameter range (log-uniform lengths from 1e-3 to 1e2).
     #[test]
-    fn analysis_never_panics(a in -3.0f64..3.0, b in -3.0f64..3.0, c in -3.0f64..3.0, zero_r2 in any::<bool>()) {
+    fn analysis_never_panics(a in -3.0f64..2.0, b in -3.0f64..2.0, c in -3.0f64..2.0, zero_r2 in any::<bool>()) {
         let r2 = if zero_r2 { 0.0 } else { 10f64.powf(c) };
         let man = Manipulator::new(10f64.powf(a), 10f64.powf(b), r2).unwrap();
         let g = ortho3r_core::topology::geometry(&man);

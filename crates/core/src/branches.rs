@@ -1,0 +1,216 @@
+//! The singular branches sampled adaptively, and the scalar functions along
+//! them whose zeros are the features of the workspace section.
+//!
+//! Along branch `b` (θ3 = f_b(θ2), see [`crate::singular`]) the image point
+//! `γ(θ2) = (ρ, z)` is a point where `F(θ3) = 0` (the inverse-kinematic
+//! equation of [`crate::ik`]) has the **double root** `θ0 = f_b(θ2)`. Writing
+//! `F(θ0 + u)` as the quartic `q(t)`, `t = tan(u/2)` (so `q0 = q1 = 0`), the
+//! other roots are those of `Q(t) = q4·t² + q3·t + q2`, and:
+//!
+//! * a **cusp** is a triple root: `q2 = 2·(a0 − 3·a2) = 2·F''(θ0) = 0`;
+//! * a **node** (the curve passes a second time) is a second double root:
+//!   the discriminant `Δ = q3² − 4·q4·q2` of `Q` vanishes.
+//!
+//! Both are smooth functions of θ2 (through the trigonometric coefficients
+//! of `F` at `γ(θ2)` and θ0), so cusps and nodes are found as their zeros
+//! ([`crate::roots`]: sign changes and refined extrema of a sampling that
+//! resolves the branch), polished to machine precision — not as events that
+//! a polyline happens to show. Each node is met once per pass: the zeros of
+//! `Δ` over both branches come in pairs with a common image point.
+//!
+//! The image is symmetric in z (`f_b` depends on `cos θ2` only and
+//! `z(−θ2) = −z(θ2)`), and `F''`, `Δ`, `dz/dθ2` are even in θ2, so every
+//! function is sampled on `θ2 ∈ [0, π]` only; a zero at `t` has its mirror
+//! at `−t` (zeros at 0 or π would be double, a non-generic event).
+
+use crate::ik::trig_coefficients;
+use crate::params::Manipulator;
+use crate::singular::{image, image_velocity, theta3_on, Branch};
+use std::f64::consts::PI;
+
+/// Largest joint-space step between samples (radians, `|Δθ2| + |Δθ3|`).
+const MAX_JOINT_STEP: f64 = 0.05;
+/// Largest image chord between samples, relative to ρmax.
+const MAX_IMAGE_CHORD: f64 = 0.01;
+/// Largest turn of the joint-space polyline between consecutive chords.
+const MAX_TURN: f64 = 0.2;
+/// Cap on the samples of one half branch.
+const MAX_SAMPLES: usize = 8192;
+
+/// The rotated coefficients of `F(θ0 + u)` at the image of `(b, θ2)`:
+/// `(a0, a1, b1, a2, b2)` with `F = a0 + a1·cos u + b1·sin u + a2·cos 2u +
+/// b2·sin 2u`.
+fn rotated(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 5] {
+    let [rho, z] = image(man, b, theta2);
+    let c = trig_coefficients(man, rho, z);
+    let t0 = theta3_on(man, b, theta2);
+    let (s1, c1) = t0.sin_cos();
+    let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
+    [
+        c[0],
+        c[1] * c1 + c[2] * s1,
+        c[2] * c1 - c[1] * s1,
+        c[3] * c2 + c[4] * s2,
+        c[4] * c2 - c[3] * s2,
+    ]
+}
+
+/// `F''(θ0)` at the image of `(b, θ2)`: zero exactly at the cusps.
+pub fn cusp_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
+    let [a0, _, _, a2, _] = rotated(man, b, theta2);
+    // F''(θ0) = −a1 − 4·a2 = a0 − 3·a2 since F(θ0) = a0 + a1 + a2 = 0
+    a0 - 3.0 * a2
+}
+
+/// The discriminant `Δ = q3² − 4·q4·q2` of the quadratic left when the
+/// double root θ0 is divided out: zero exactly where the curve passes a
+/// second time (a node, or a tangency of two arcs).
+pub fn node_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
+    let [a0, a1, b1, a2, b2] = rotated(man, b, theta2);
+    let q4 = a0 - a1 + a2;
+    let q3 = 2.0 * b1 - 4.0 * b2;
+    let q2 = 2.0 * a0 - 6.0 * a2;
+    q3 * q3 - 4.0 * q4 * q2
+}
+
+/// `dz/dθ2` along branch `b`: zero at the horizontal tangents and cusps.
+pub fn dz_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
+    image_velocity(man, b, theta2)[1]
+}
+
+/// Increasing θ2 samples of branch `b` over `[0, π]` (both ends included),
+/// refined by bisection until every step is short in joint space
+/// (`MAX_JOINT_STEP`), short in the image (`MAX_IMAGE_CHORD·ρmax`) and
+/// turns little in joint space (`MAX_TURN`, down to steps of 1e-9): where the
+/// branch turns fast (small r2, near `c2 = −1/d3`, where θ3 sweeps about π
+/// over a θ2 interval of width ~r2) the samples follow it.
+pub fn half_samples(man: &Manipulator, b: Branch) -> Vec<f64> {
+    let rm = man.rho_max();
+    let n0 = 64;
+    let mut t: Vec<f64> = (0..=n0).map(|i| PI * i as f64 / n0 as f64).collect();
+    let joint = |x: f64| [x, theta3_on(man, b, x)];
+    for _pass in 0..40 {
+        let js: Vec<[f64; 2]> = t.iter().map(|&x| joint(x)).collect();
+        let ps: Vec<[f64; 2]> = t.iter().map(|&x| image(man, b, x)).collect();
+        let mut next = Vec::with_capacity(t.len() * 2);
+        let mut added = 0;
+        for i in 0..t.len() - 1 {
+            next.push(t[i]);
+            let (j0, j1) = (js[i], js[i + 1]);
+            let dj = [j1[0] - j0[0], j1[1] - j0[1]];
+            let step = dj[0].abs() + dj[1].abs();
+            let chord = (ps[i + 1][0] - ps[i][0]).hypot(ps[i + 1][1] - ps[i][1]);
+            let mut split = step > MAX_JOINT_STEP || chord > MAX_IMAGE_CHORD * rm;
+            if !split && step > 1e-9 {
+                // turning of the joint polyline at either end of the step
+                let turn = |a: [f64; 2], c: [f64; 2]| {
+                    let cross = a[0] * c[1] - a[1] * c[0];
+                    let dot = a[0] * c[0] + a[1] * c[1];
+                    cross.atan2(dot).abs()
+                };
+                if i > 0 {
+                    let jp = js[i - 1];
+                    split |= turn([j0[0] - jp[0], j0[1] - jp[1]], dj) > MAX_TURN;
+                }
+                if i + 2 < t.len() {
+                    let jn = js[i + 2];
+                    split |= turn(dj, [jn[0] - j1[0], jn[1] - j1[1]]) > MAX_TURN;
+                }
+            }
+            if split && t.len() + added < MAX_SAMPLES {
+                next.push(0.5 * (t[i] + t[i + 1]));
+                added += 1;
+            }
+        }
+        next.push(*t.last().unwrap());
+        t = next;
+        if added == 0 {
+            break;
+        }
+    }
+    t
+}
+
+/// Zeros in `(0, π)` of `g(b, ·)` over the half samples `t` of branch `b`.
+pub(crate) fn half_zeros(
+    man: &Manipulator,
+    b: Branch,
+    t: &[f64],
+    g: fn(&Manipulator, Branch, f64) -> f64,
+) -> Vec<f64> {
+    let v: Vec<f64> = t.iter().map(|&x| g(man, b, x)).collect();
+    crate::roots::sampled_roots(|x| g(man, b, x), t, &v)
+        .into_iter()
+        .filter(|&x| x > 1e-12 && x < PI - 1e-12)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ik::eval_trig;
+
+    #[test]
+    fn the_branch_point_is_a_double_root_and_the_functions_match_derivatives() {
+        let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        for i in 1..40 {
+            let t2 = i as f64 * PI / 40.0;
+            for b in 0..2 {
+                let [rho, z] = image(&man, b, t2);
+                let c = trig_coefficients(&man, rho, z);
+                let t0 = theta3_on(&man, b, t2);
+                let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let (f, df) = eval_trig(&c, t0);
+                assert!(f.abs() < 1e-12 * scale && df.abs() < 1e-12 * scale);
+                // F'' by central differences of F'
+                let h = 1e-5;
+                let fd = (eval_trig(&c, t0 + h).1 - eval_trig(&c, t0 - h).1) / (2.0 * h);
+                assert!((fd - cusp_function(&man, b, t2)).abs() < 1e-6 * scale);
+            }
+        }
+    }
+
+    #[test]
+    fn at_a_zero_of_the_node_function_f_has_a_second_double_root() {
+        // WT7 (2.491, 4.781, 1) has 4 nodes; at each zero of Δ the double
+        // root of Q, θ0 + 2·atan(−q3/(2·q4)), is a second root of F and F'
+        let man = Manipulator::new(2.491, 4.781, 1.0).unwrap();
+        let mut zeros = 0;
+        for b in 0..2 {
+            let t = half_samples(&man, b);
+            for t2 in half_zeros(&man, b, &t, node_function) {
+                zeros += 1;
+                let [a0, a1, b1, a2, b2] = rotated(&man, b, t2);
+                let (q4, q3) = (a0 - a1 + a2, 2.0 * b1 - 4.0 * b2);
+                let second = theta3_on(&man, b, t2) + 2.0 * (-q3 / (2.0 * q4)).atan();
+                let [rho, z] = image(&man, b, t2);
+                let c = trig_coefficients(&man, rho, z);
+                let scale = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let (f, df) = eval_trig(&c, second);
+                assert!(
+                    f.abs() < 1e-10 * scale && df.abs() < 1e-6 * scale,
+                    "{f} {df}"
+                );
+                assert!(crate::ik::angle_dist(second, theta3_on(&man, b, t2)) > 1e-3);
+            }
+        }
+        // 4 nodes: the two images Q± of the m = 0 lines (by convention) and
+        // one mirror pair of crossings, met by two passes each, half of the
+        // passes in (0, π)
+        assert_eq!(zeros, 2);
+        let g = crate::topology::geometry(&man);
+        assert_eq!(g.nodes, 4);
+    }
+
+    #[test]
+    fn samples_follow_a_fast_turn() {
+        // r2 = 1e-4, d3 = 2: θ3 sweeps ~π near c2 = −1/2 within ~1e-4 rad
+        let man = Manipulator::new(2.0, 1.5, 1e-4).unwrap();
+        let t = half_samples(&man, 0);
+        for w in t.windows(2) {
+            let d3 = (theta3_on(&man, 0, w[1]) - theta3_on(&man, 0, w[0])).abs();
+            assert!((w[1] - w[0]).abs() + d3 <= MAX_JOINT_STEP + 1e-12, "{w:?}");
+        }
+        assert!(t.len() < MAX_SAMPLES);
+    }
+}
