@@ -196,7 +196,7 @@ test('bad hashes and bad input show an error and keep a valid state', async () =
   assert.equal(await text(page, 'val-d3'), '3.0000', 'last valid state kept');
   await page.fill('#d3-input', '1e9');
   await page.click('#apply');
-  assert.match(await text(page, 'error'), /outside the supported range/);
+  assert.match(await text(page, 'error'), /outside the validated range/);
   await page.fill('#d3-input', '-2');
   await page.click('#apply');
   assert.match(await text(page, 'error'), /d3 must be > 0/);

@@ -65,7 +65,7 @@ def rtb_kinv(d3, d4, r2, n):
 
 
 def ours():
-    rows = "\n".join(f"{a},{b},{c}" for a, b, c in CASES) + "\n"
+    rows = "d3,d4,r2\n" + "\n".join(f"{a},{b},{c}" for a, b, c in CASES) + "\n"
     t0 = time.perf_counter()
     out = subprocess.run([CLI, "indices", "--csv", "-"], input=rows, capture_output=True, text=True, check=True)
     dt = (time.perf_counter() - t0) / len(CASES)

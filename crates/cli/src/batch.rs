@@ -1,114 +1,293 @@
-//! CSV batch mode: one row in, one row out; a bad row gets its own error.
-//! Rows are processed in parallel with rayon, output in input order.
+//! CSV batch mode (SPEC §5): one row in, one row out, a bad row gets its own
+//! error and the others are computed.
+//!
+//! Rules: the input is read with the `csv` crate (quoted fields, LF / CRLF /
+//! CR line ends, a UTF-8 byte-order mark, spaces around fields, `#` comment
+//! lines, blank lines skipped). The first row must be the header
+//! (`d3,d4,r2` for classify and indices, `d3,d4,r2,x,y,z` for ik, in any
+//! letter case). A row with the wrong number of fields, a field that is not a
+//! number, bytes that are not UTF-8 or values outside the validated domain
+//! gets an error in its own `error` column.
+//!
+//! The input is streamed: a reader thread hands chunks of rows through a
+//! bounded channel, each chunk is computed in parallel on all cores (rayon)
+//! and written in input order before the next, so memory stays flat on
+//! endless input and results appear as they come.
 
-use crate::commands::{manipulator, numbers};
-use ortho3r_core::classify::classify;
+use crate::commands::{degenerate_words, number, Classified};
 use ortho3r_core::ik::solve;
 use ortho3r_core::indices::indices;
-use ortho3r_core::topology::geometry;
+use ortho3r_core::Manipulator;
 use rayon::prelude::*;
 use std::io::Read;
+use std::sync::mpsc::sync_channel;
 
-#[derive(Clone, Copy)]
+/// The three batch commands.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Kind {
     Classify,
     Indices,
     Ik,
 }
 
-const CLASSIFY_HEADER: &str =
-    "d3,d4,r2,domain,wt,cusps,nodes,aspects,cavity,four_solution_region,generic,error";
-const INDICES_HEADER: &str =
-    "d3,d4,r2,kinv_mean,kinv_max,prop4,prop2,prop_reachable,vol4,vol2,vol_reachable,error";
-const IK_HEADER: &str = "d3,d4,r2,x,y,z,count,solutions,error";
+impl Kind {
+    /// Input columns.
+    fn input(self) -> &'static [&'static str] {
+        match self {
+            Kind::Classify | Kind::Indices => &["d3", "d4", "r2"],
+            Kind::Ik => &["d3", "d4", "r2", "x", "y", "z"],
+        }
+    }
 
-pub fn run(file: &str, kind: Kind) -> Result<String, String> {
-    let mut text = String::new();
-    if file == "-" {
-        std::io::stdin()
-            .read_to_string(&mut text)
-            .map_err(|e| format!("stdin: {e}"))?;
+    /// Output header (SPEC §5 columns, then the extensions after `error`).
+    fn header(self) -> &'static [&'static str] {
+        match self {
+            Kind::Classify => &[
+                "d3",
+                "d4",
+                "r2",
+                "domain",
+                "wt",
+                "cusps",
+                "nodes",
+                "aspects",
+                "cavity",
+                "four_solution_region",
+                "generic",
+                "error",
+                "nearest_surface",
+                "surface_distance",
+                "near_boundary",
+            ],
+            Kind::Indices => &[
+                "d3",
+                "d4",
+                "r2",
+                "kinv_mean",
+                "kinv_max",
+                "prop4",
+                "prop2",
+                "prop_reachable",
+                "vol4",
+                "vol2",
+                "vol_reachable",
+                "error",
+            ],
+            Kind::Ik => &[
+                "d3",
+                "d4",
+                "r2",
+                "x",
+                "y",
+                "z",
+                "count",
+                "solutions",
+                "error",
+                "degenerate",
+            ],
+        }
+    }
+
+    /// Rows per parallel chunk: about 50–200 ms of work on two cores.
+    fn chunk(self) -> usize {
+        match self {
+            Kind::Classify => 256,
+            Kind::Indices => 128,
+            Kind::Ik => 8192,
+        }
+    }
+}
+
+/// One input row: its number (1 = the first row after the header) and raw
+/// fields (or why it is unreadable).
+struct Row {
+    line: u64,
+    fields: Result<Vec<String>, String>,
+}
+
+/// Reads `file` (`-` = stdin), computes every row and writes the CSV to
+/// stdout. Errors: the file cannot be opened, the header is missing or
+/// wrong, or the output cannot be written.
+pub fn run(file: &str, kind: Kind) -> Result<(), String> {
+    let reader: Box<dyn Read + Send> = if file == "-" {
+        Box::new(std::io::stdin())
     } else {
-        text = std::fs::read_to_string(file).map_err(|e| format!("{file}: {e}"))?;
-    }
-    let rows: Vec<&str> = text
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .filter(|l| !l.starts_with("d3"))
-        .collect();
-    let header = match kind {
-        Kind::Classify => CLASSIFY_HEADER,
-        Kind::Indices => INDICES_HEADER,
-        Kind::Ik => IK_HEADER,
+        Box::new(std::fs::File::open(file).map_err(|e| format!("cannot read {file}: {e}"))?)
     };
-    let lines: Vec<String> = rows.par_iter().map(|r| row(r, kind)).collect();
-    let mut out = String::with_capacity(lines.len() * 64);
-    out.push_str(header);
-    out.push('\n');
-    for l in lines {
-        out.push_str(&l);
-        out.push('\n');
+    let mut csv = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .from_reader(reader);
+    let mut record = csv::ByteRecord::new();
+    // the header
+    let expected = kind.input();
+    loop {
+        match csv.read_byte_record(&mut record) {
+            Ok(true) => {
+                let cells: Vec<String> = record
+                    .iter()
+                    .map(|f| {
+                        String::from_utf8_lossy(f)
+                            .trim_start_matches('\u{feff}')
+                            .trim()
+                            .to_lowercase()
+                    })
+                    .collect();
+                if cells.iter().all(|c| c.is_empty()) {
+                    continue;
+                }
+                if cells != expected {
+                    return Err(format!(
+                        "the first row must be the header {} (got \"{}\")",
+                        expected.join(","),
+                        cells.join(",")
+                    ));
+                }
+                break;
+            }
+            Ok(false) => {
+                return Err(format!(
+                    "the input is empty: the first row must be the header {}",
+                    expected.join(",")
+                ))
+            }
+            Err(e) => return Err(format!("cannot read the CSV input: {e}")),
+        }
     }
-    Ok(out)
+    let chunk = kind.chunk();
+    let (tx, rx) = sync_channel::<Vec<Row>>(2);
+    let reader = std::thread::spawn(move || -> Result<(), String> {
+        let mut rows = Vec::with_capacity(chunk);
+        let mut line = 0u64;
+        loop {
+            match csv.read_byte_record(&mut record) {
+                Ok(true) => {
+                    if record.iter().all(|f| f.is_empty()) {
+                        continue;
+                    }
+                    line += 1;
+                    let fields = record
+                        .iter()
+                        .map(|f| {
+                            std::str::from_utf8(f)
+                                .map(|s| s.trim().to_string())
+                                .map_err(|_| "the row is not valid UTF-8 text".to_string())
+                        })
+                        .collect();
+                    rows.push(Row { line, fields });
+                    if rows.len() == chunk && tx.send(std::mem::take(&mut rows)).is_err() {
+                        return Ok(()); // the writer stopped (closed pipe)
+                    }
+                }
+                Ok(false) => break,
+                Err(e) => {
+                    // an I/O error ends the input; what was read is computed
+                    let _ = tx.send(std::mem::take(&mut rows));
+                    return Err(format!("cannot read the CSV input: {e}"));
+                }
+            }
+        }
+        let _ = tx.send(rows);
+        Ok(())
+    });
+    let stdout = std::io::stdout();
+    let mut out = csv::WriterBuilder::new()
+        .flexible(true)
+        .from_writer(std::io::BufWriter::new(stdout.lock()));
+    let write = |out: &mut csv::Writer<_>, cells: &[String]| -> Result<(), String> {
+        out.write_record(cells).map_err(write_error)
+    };
+    let header: Vec<String> = kind.header().iter().map(|s| s.to_string()).collect();
+    write(&mut out, &header)?;
+    out.flush().map_err(|e| write_error(e.into()))?;
+    for rows in rx {
+        let lines: Vec<Vec<String>> = rows.par_iter().map(|r| compute(r, kind)).collect();
+        for l in &lines {
+            write(&mut out, l)?;
+        }
+        out.flush().map_err(|e| write_error(e.into()))?;
+    }
+    drop(out);
+    reader
+        .join()
+        .map_err(|_| "the CSV reader stopped unexpectedly".to_string())?
 }
 
-fn clean(s: &str) -> String {
-    s.replace([',', '\n'], ";").replace('"', "'")
+fn write_error(e: csv::Error) -> String {
+    match e.kind() {
+        csv::ErrorKind::Io(io) if io.kind() == std::io::ErrorKind::BrokenPipe => {
+            crate::BROKEN_PIPE.to_string()
+        }
+        _ => format!("writing the output failed: {e}"),
+    }
 }
 
-fn row(line: &str, kind: Kind) -> String {
-    let cells: Vec<String> = line.split(',').map(|c| c.trim().to_string()).collect();
-    let n = match kind {
-        Kind::Ik => 6,
-        _ => 3,
+/// The output cells of one row.
+fn compute(row: &Row, kind: Kind) -> Vec<String> {
+    let names = kind.input();
+    let n = names.len();
+    let width = kind.header().len();
+    let err_col = kind.header().iter().position(|h| *h == "error").unwrap();
+    let fail = |echo: &[String], e: String| {
+        let mut cells: Vec<String> = (0..n)
+            .map(|i| echo.get(i).cloned().unwrap_or_default())
+            .collect();
+        cells.resize(width, String::new());
+        cells[err_col] = format!("row {}: {e}", row.line);
+        cells
     };
-    let names = ["d3", "d4", "r2", "x", "y", "z"];
-    let echo: Vec<String> = (0..n)
-        .map(|i| cells.get(i).cloned().unwrap_or_default())
-        .collect();
-    let empty = match kind {
-        Kind::Classify => 8,
-        Kind::Indices => 8,
-        Kind::Ik => 2,
+    let fields = match &row.fields {
+        Ok(f) => f,
+        Err(e) => return fail(&[], e.clone()),
     };
-    let fail = |e: String| format!("{},{}{}", echo.join(","), ",".repeat(empty), clean(&e));
-    let vals = match numbers(&cells, &names[..n]) {
-        Ok(v) => v,
-        Err(e) => return fail(e),
-    };
-    let man = match manipulator(&vals) {
+    if fields.len() != n {
+        return fail(
+            fields,
+            format!(
+                "expected {n} fields ({}), got {}",
+                names.join(","),
+                fields.len()
+            ),
+        );
+    }
+    let mut vals = Vec::with_capacity(n);
+    for (f, name) in fields.iter().zip(names) {
+        match number(name, f) {
+            Ok(v) => vals.push(v),
+            Err(e) => return fail(fields, e),
+        }
+    }
+    let man = match Manipulator::new(vals[0], vals[1], vals[2]) {
         Ok(m) => m,
-        Err(e) => return fail(e),
+        Err(e) => return fail(fields, e.to_string()),
     };
-    let b = |v: bool| if v { "1" } else { "0" };
+    let b = |v: bool| if v { "1" } else { "0" }.to_string();
+    let mut cells: Vec<String> = vals.iter().map(|v| v.to_string()).collect();
     match kind {
         Kind::Classify => {
-            let c = classify(&man);
-            let g = geometry(&man);
-            format!(
-                "{},{},{},{},{},{},{},{},{},{},{},",
-                vals[0],
-                vals[1],
-                vals[2],
-                c.domain,
-                c.wt.label(),
-                g.cusps,
-                g.nodes,
-                g.aspects,
+            let c = Classified::of(man);
+            let g = &c.geometry;
+            cells.extend([
+                c.class.domain.to_string(),
+                c.class.wt.label().to_string(),
+                g.cusps.to_string(),
+                g.nodes.to_string(),
+                g.aspects.to_string(),
                 b(g.cavity),
                 b(g.four_solution_region),
-                b(g.generic)
-            )
+                b(g.generic),
+                String::new(),
+                c.nearest.surface.label().to_string(),
+                c.nearest.distance().to_string(),
+                b(c.nearest.near_boundary()),
+            ]);
         }
         Kind::Indices => {
             let i = indices(&man);
             let p = i.proportions;
-            format!(
-                "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},",
-                vals[0],
-                vals[1],
-                vals[2],
+            for v in [
                 i.kinv.mean,
                 i.kinv.max,
                 p.prop4,
@@ -116,8 +295,11 @@ fn row(line: &str, kind: Kind) -> String {
                 p.prop_reachable,
                 p.vol4,
                 p.vol2,
-                p.vol_reachable
-            )
+                p.vol_reachable,
+            ] {
+                cells.push(format!("{v:.6}"));
+            }
+            cells.push(String::new());
         }
         Kind::Ik => match solve(&man, [vals[3], vals[4], vals[5]]) {
             Ok(s) => {
@@ -126,9 +308,16 @@ fn row(line: &str, kind: Kind) -> String {
                     .iter()
                     .map(|q| format!("{:.12};{:.12};{:.12}", q[0], q[1], q[2]))
                     .collect();
-                format!("{},{},{},", echo.join(","), s.count(), sols.join("|"))
+                let deg: Vec<String> = s.degenerate.iter().map(degenerate_words).collect();
+                cells.extend([
+                    s.count().to_string(),
+                    sols.join("|"),
+                    String::new(),
+                    deg.join("|"),
+                ]);
             }
-            Err(e) => fail(e.to_string()),
+            Err(e) => return fail(fields, e.to_string()),
         },
     }
+    cells
 }

@@ -29,8 +29,8 @@ pub const NAMES: [&str; 6] = ["fig2", "fig3", "fig4", "fig6", "fig7", "fig8"];
 
 type R = Result<(), String>;
 
-fn pe<E: std::fmt::Debug>(e: E) -> String {
-    format!("drawing failed: {e:?}")
+fn pe<E: std::fmt::Display>(e: E) -> String {
+    format!("drawing the figure failed: {e}")
 }
 
 /// Registers a TrueType font for text (plotters' `ab_glyph` backend needs
@@ -81,6 +81,10 @@ pub fn render(name: &str, out: &Path, size: (u32, u32), r2: f64, pick: Option<(f
         .and_then(|e| e.to_str())
         .unwrap_or("")
         .to_ascii_lowercase();
+    if ext == "svg" || ext == "png" {
+        // a file that cannot be written is said plainly before any drawing
+        std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    }
     match ext.as_str() {
         "svg" => {
             let root = SVGBackend::new(out, size).into_drawing_area();

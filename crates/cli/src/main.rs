@@ -31,23 +31,55 @@ struct Input {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-    /// Batch mode: CSV rows from FILE or `-` (stdin).
-    #[arg(long, value_name = "FILE")]
+    /// Batch mode: CSV from FILE or `-` (stdin), with a header row
+    /// (`d3,d4,r2`, or `d3,d4,r2,x,y,z` for ik).
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["json", "params"])]
     csv: Option<String>,
 }
 
+/// The message of a closed output pipe (`ortho3r … | head`): not an error.
+pub const BROKEN_PIPE: &str = "broken pipe";
+
 impl Input {
-    /// Runs the single-manipulator command `one`, or the batch of `kind`.
+    /// Runs the single-manipulator command `one`, or the batch of `kind`
+    /// (which writes its output as it goes).
     fn run(
         self,
         kind: batch::Kind,
         one: fn(&[String], bool) -> Result<String, String>,
     ) -> Result<String, String> {
         match self.csv {
-            Some(f) => batch::run(&f, kind),
+            Some(f) => batch::run(&f, kind).map(|()| String::new()),
             None => one(&self.params, self.json),
         }
     }
+}
+
+/// Rewrites negative numbers that clap would take for flags (`-1e-3`,
+/// `-.5`, `-inf`) into a form it accepts as values (`-0.001`, `-0.5`,
+/// `-1e999`), so that they reach the validation and get its message.
+fn normalize_negative_numbers(
+    args: impl Iterator<Item = std::ffi::OsString>,
+) -> Vec<std::ffi::OsString> {
+    args.map(|a| {
+        let Some(s) = a.to_str() else { return a };
+        let Some(rest) = s.strip_prefix('-') else {
+            return a;
+        };
+        let numeric_start = rest.starts_with(|c: char| c.is_ascii_digit() || c == '.');
+        let lower = rest.to_ascii_lowercase();
+        if lower == "inf" || lower == "infinity" {
+            return "-1e999".into();
+        }
+        if lower == "nan" {
+            return "nan".into();
+        }
+        match s.parse::<f64>() {
+            Ok(v) if numeric_start && v.is_finite() => format!("{v}").into(),
+            _ => a,
+        }
+    })
+    .collect()
 }
 
 #[derive(Subcommand)]
@@ -102,7 +134,7 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 }
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_from(normalize_negative_numbers(std::env::args_os())) {
         Ok(c) => c,
         Err(e) => {
             let code = if e.use_stderr() { 2 } else { 0 };
@@ -140,6 +172,7 @@ fn main() -> ExitCode {
                 }
             }
         }
+        Err(e) if e == BROKEN_PIPE => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("ortho3r: {e}");
             ExitCode::from(2)

@@ -30,6 +30,18 @@ fn run_stdin(args: &[&str], input: &str) -> Output {
     child.wait_with_output().unwrap()
 }
 
+fn run_stdin_bytes(args: &[&str], input: &[u8]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ortho3r"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    child.stdin.take().unwrap().write_all(input).unwrap();
+    child.wait_with_output().unwrap()
+}
+
 fn json(o: &Output) -> serde_json::Value {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_slice(&o.stdout).expect("valid JSON")
@@ -100,13 +112,45 @@ fn bad_input_exits_2_without_panic() {
         vec!["classify", "2", "1.5"],
         vec!["figure", "fig99", "--out", "/tmp/x.svg"],
         vec!["figure", "fig2", "--out", "/tmp/x.txt"],
+        vec!["figure", "fig3", "--out", "/nonexistent-dir/x.svg"],
+        vec!["classify", "-1e-3", "1", "1"],
+        vec!["classify", "2", "-inf", "1"],
+        vec!["classify", "101", "1", "1"],
     ] {
         let o = run(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(!err.contains("panicked"), "{err}");
         assert!(!err.is_empty());
+        // sentences, not debug dumps or parser noise
+        assert!(
+            !err.contains("Os {") && !err.contains("unexpected argument"),
+            "{err}"
+        );
     }
+    // the messages of the issue
+    let msg = |args: &[&str]| String::from_utf8_lossy(&run(args).stderr).to_string();
+    assert_eq!(
+        msg(&["classify", "-1e-3", "1", "1"]),
+        "ortho3r: d3 must be > 0 (got -0.001)\n"
+    );
+    assert!(msg(&["figure", "fig3", "--out", "/nonexistent-dir/x.svg"])
+        .starts_with("ortho3r: cannot write /nonexistent-dir/x.svg: No such file"));
+    assert!(msg(&["classify", "1,5", "1", "1"]).contains("use a decimal point"));
+    assert!(
+        msg(&["classify", "101", "1", "1"]).contains("outside the validated range [0.001, 100]")
+    );
+}
+
+fn csv_rows(o: &Output) -> Vec<csv::StringRecord> {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(&o.stdout[..])
+        .records()
+        .map(|r| r.unwrap())
+        .collect()
 }
 
 #[test]
@@ -115,36 +159,128 @@ fn csv_batch_has_one_error_per_bad_row() {
         &["classify", "--csv", "-"],
         "d3,d4,r2\n2,1.5,1\n1,-1,1\nx,1,1\n3,1.7,1\n",
     );
-    assert!(o.status.success());
-    let out = String::from_utf8(o.stdout).unwrap();
-    let lines: Vec<&str> = out.lines().collect();
+    let rows = csv_rows(&o);
     assert_eq!(
-        lines[0],
-        "d3,d4,r2,domain,wt,cusps,nodes,aspects,cavity,four_solution_region,generic,error"
+        rows[0].iter().collect::<Vec<_>>().join(","),
+        "d3,d4,r2,domain,wt,cusps,nodes,aspects,cavity,four_solution_region,generic,error,\
+         nearest_surface,surface_distance,near_boundary"
     );
-    assert_eq!(lines.len(), 5);
-    assert!(lines[1].starts_with("2,1.5,1,2,WT3,4,0,2,0,1,1,") && lines[1].ends_with(','));
-    assert!(lines[2].ends_with("d4 must be > 0 (got -1)"));
-    assert!(lines[3].contains("not a number"));
-    assert!(lines[4].contains("WT3"));
-    for l in &lines {
-        assert_eq!(l.matches(',').count(), 11, "{l}");
+    assert_eq!(rows.len(), 5);
+    assert_eq!(
+        &rows[1].iter().take(12).collect::<Vec<_>>().join(","),
+        "2,1.5,1,2,WT3,4,0,2,0,1,1,"
+    );
+    assert_eq!(&rows[1][12], "E2");
+    assert_eq!(&rows[2][11], "row 2: d4 must be > 0 (got -1)");
+    assert!(rows[3][11].contains("not a number"));
+    assert_eq!(&rows[4][4], "WT3");
+    for r in &rows {
+        assert_eq!(r.len(), 15, "{r:?}");
     }
-    let o = run_stdin(&["ik", "--csv", "-"], "2,1.5,1,2,0.5,0.3\n2,1.5,1,99,0,0\n");
-    let out = String::from_utf8(o.stdout).unwrap();
-    let lines: Vec<&str> = out.lines().collect();
-    assert_eq!(lines[0], "d3,d4,r2,x,y,z,count,solutions,error");
-    assert_eq!(lines[1].split(',').nth(6), Some("4"));
-    assert_eq!(lines[1].split(',').nth(7).unwrap().split('|').count(), 4);
-    assert_eq!(lines[2].split(',').nth(6), Some("0"));
-    let o = run_stdin(&["indices", "--csv", "-"], "3,1.7,1\n-3,1,1\n");
-    let out = String::from_utf8(o.stdout).unwrap();
-    assert!(out.lines().nth(1).unwrap().starts_with("3,1.7,1,0.2289"));
-    assert!(out
-        .lines()
-        .nth(2)
-        .unwrap()
-        .ends_with("d3 must be > 0 (got -3)"));
+    let o = run_stdin(
+        &["ik", "--csv", "-"],
+        "d3,d4,r2,x,y,z\n2,1.5,1,2,0.5,0.3\n2,1.5,1,99,0,0\n0.5,2,1,0,0,-1.9955076566049248\n",
+    );
+    let rows = csv_rows(&o);
+    assert_eq!(
+        rows[0].iter().collect::<Vec<_>>().join(","),
+        "d3,d4,r2,x,y,z,count,solutions,error,degenerate"
+    );
+    assert_eq!(&rows[1][6], "4");
+    assert_eq!(rows[1][7].split('|').count(), 4);
+    assert_eq!(&rows[2][6], "0");
+    assert_eq!(&rows[3][6], "1");
+    assert!(rows[3][9].contains("axis 1") && rows[3][9].contains("theta1 is free"));
+    let o = run_stdin(&["indices", "--csv", "-"], "d3,d4,r2\n3,1.7,1\n-3,1,1\n");
+    let rows = csv_rows(&o);
+    assert!(rows[1][3].starts_with("0.2289"));
+    assert_eq!(&rows[2][11], "row 2: d3 must be > 0 (got -3)");
+}
+
+/// The CSV rules (README): quotes, CRLF / CR / LF, a UTF-8 BOM, spaces,
+/// comments and blank lines; a required header; bad bytes in one row only.
+#[test]
+fn csv_reader_follows_the_rules() {
+    let mut input = b"\xef\xbb\xbfd3, D4 ,r2\r\n".to_vec();
+    input.extend_from_slice(b"\"2\",\"1.5\",\"1\"\r\n");
+    input.extend_from_slice(b"# a comment\n\n");
+    input.extend_from_slice(b"3,1.7,1\r");
+    input.extend_from_slice(b"2\xff,1.5,1\n");
+    input.extend_from_slice(b"d3,1.5,1\n");
+    input.extend_from_slice(b" 4.5 , 2.9 , 1 \n");
+    let o = run_stdin_bytes(&["classify", "--csv", "-"], &input);
+    let rows = csv_rows(&o);
+    let wt: Vec<&str> = rows.iter().skip(1).map(|r| &r[4]).collect();
+    assert_eq!(wt, ["WT3", "WT3", "", "", "WT3"], "{rows:?}");
+    assert!(rows[3][11].contains("not valid UTF-8"), "{rows:?}");
+    // a data row starting with "d3" is a row (with an error), not dropped
+    assert!(
+        rows[4][11].contains("d3 = \"d3\" is not a number"),
+        "{rows:?}"
+    );
+    // no header, a wrong header, an empty input: one exact error, exit 2
+    for (input, needle) in [
+        (
+            "2,1.5,1\n",
+            "the first row must be the header d3,d4,r2 (got \"2,1.5,1\")",
+        ),
+        (
+            "d3,d4\n2,1.5\n",
+            "the first row must be the header d3,d4,r2 (got \"d3,d4\")",
+        ),
+        ("", "the input is empty"),
+    ] {
+        let o = run_stdin(&["classify", "--csv", "-"], input);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(needle),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let o = run_stdin(&["ik", "--csv", "-"], "d3,d4,r2\n");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("d3,d4,r2,x,y,z"));
+    // conflicting flags are refused
+    for args in [
+        vec!["classify", "2", "1.5", "1", "--csv", "-"],
+        vec!["classify", "--csv", "-", "--json"],
+    ] {
+        let o = run_stdin(&args, "d3,d4,r2\n2,1.5,1\n");
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains("cannot be used with"));
+    }
+}
+
+/// Results come out while the input is still being written (streaming):
+/// the first rows are read back before stdin is closed.
+#[test]
+fn csv_batch_streams() {
+    use std::io::{BufRead, BufReader};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ortho3r"))
+        .args(["classify", "--csv", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let mut out = BufReader::new(child.stdout.take().unwrap());
+    stdin.write_all(b"d3,d4,r2\n").unwrap();
+    // more than one chunk, then wait for output without closing stdin
+    for k in 0..600 {
+        writeln!(stdin, "{},1.5,1", 0.5 + (k % 40) as f64 * 0.1).unwrap();
+    }
+    stdin.flush().unwrap();
+    let mut line = String::new();
+    out.read_line(&mut line).unwrap();
+    assert!(line.starts_with("d3,d4,r2,domain"));
+    line.clear();
+    out.read_line(&mut line).unwrap();
+    assert!(line.starts_with("0.5,1.5,1,"), "{line}");
+    drop(stdin);
+    let rest: Vec<String> = out.lines().map(|l| l.unwrap()).collect();
+    assert_eq!(rest.len(), 599);
+    assert!(child.wait().unwrap().success());
 }
 
 /// Issue 3 acceptance: 5,000 random manipulators through `classify --csv`;
@@ -159,7 +295,7 @@ fn csv_5000_random_manipulators_agree_away_from_surfaces() {
             .wrapping_add(1442695040888963407);
         ((s >> 11) as f64) / ((1u64 << 53) as f64)
     };
-    let mut input = String::new();
+    let mut input = String::from("d3,d4,r2\n");
     let r2s = [0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0];
     for k in 0..5000 {
         let d3 = 0.05 + 4.95 * rnd();
@@ -259,7 +395,7 @@ fn figures_are_written() {
 #[test]
 fn closed_pipe_is_not_a_panic() {
     // write 3,000 rows into a reader that stops after the first line
-    let mut input = String::new();
+    let mut input = String::from("d3,d4,r2\n");
     for k in 0..3000 {
         input.push_str(&format!("{},1.5,1\n", 0.5 + (k % 40) as f64 * 0.1));
     }

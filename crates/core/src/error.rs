@@ -30,7 +30,9 @@ pub enum Error {
         value: f64,
     },
     /// A value outside the range the numerics are validated for.
-    #[error("{name} = {value} is outside the supported range [{min}, {max}]")]
+    #[error(
+        "{name} = {value} is outside the validated range [{min}, {max}] (lengths in units of d2)"
+    )]
     OutOfRange {
         /// Name of the offending quantity.
         name: &'static str,

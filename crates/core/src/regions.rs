@@ -48,7 +48,15 @@ impl Piece {
     }
     /// ρ where the piece meets the height `z` (clamped to the piece's range).
     pub fn rho_at(&self, man: &Manipulator, z: f64) -> f64 {
-        let t = if z <= self.zmin() {
+        // at (or within rounding of) an end height take the end itself: z is
+        // flat there (a horizontal tangent or a cusp), so solving z(t) = z
+        // would put t off by the square root of the rounding
+        let tol = 1e-13 * (1.0 + self.z0.abs() + self.z1.abs());
+        let t = if (z - self.z0).abs() <= tol {
+            self.t0
+        } else if (z - self.z1).abs() <= tol {
+            self.t1
+        } else if z <= self.zmin() {
             if self.z0 <= self.z1 {
                 self.t0
             } else {
@@ -236,7 +244,9 @@ impl Sweep {
         // node `total` = the outside (the implicit slabs above and below).
         let outside = total;
         let mut uf = UnionFind::new(total + 1);
-        let tol = 1e-9 * self.man.rho_max();
+        // overlaps below 1e-7·ρmax are under the resolution of the piece ends
+        // (a cusp next to a horizontal tangent ends two pieces a few 1e-9 apart)
+        let tol = 1e-7 * self.man.rho_max();
         let mut bad = 0;
         for (s, slab) in self.slabs.iter().enumerate() {
             for (k, iv) in slab.intervals.iter().enumerate() {
