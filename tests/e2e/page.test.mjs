@@ -141,9 +141,29 @@ test('read-outs equal the native CLI for manipulators of every topology', async 
     assert.equal(await text(page, 'val-axial-void'), g.axial_void ? 'yes' : 'no', label);
     assert.equal(await text(page, 'val-quaternary'), g.four_solution_region ? 'quaternary' : 'binary', label);
     assert.equal(await text(page, 'val-triplet'), `(${g.regions.cavities}, ${g.regions.two}, ${g.regions.four})`, label);
+    const surf = await text(page, 'val-surface');
+    assert.ok(surf.endsWith(` ${c.surface_offset >= 0 ? 'above' : 'below'} ${c.nearest_surface}`), `${label} ${surf}`);
     seen.add(c.surfaces.wt);
   }
   assert.ok(seen.size >= 9, `only ${[...seen]} covered`);
+  await page.close();
+});
+
+test('a manipulator next to a surface says so instead of a confident count', async () => {
+  const page = await newPage();
+  // 0.23 % above C1 (the WT2 swallowtail is small there): counts are right
+  await load(page, '#d3=1.8849&d4=0.2183&r2=1');
+  assert.equal(await text(page, 'val-surface'), '0.23 % above C1');
+  assert.equal(await text(page, 'val-nodes'), '2');
+  assert.match(await text(page, 'val-agree'), /surfaces and geometry agree/);
+  // 0.005 % above C1: below the certain-count margin
+  const c1 = cli('classify', '1.8849', '0.2183', '1', '--json');
+  assert.equal(c1.nearest_surface, 'C1');
+  const d4 = (0.2183 / (1 + c1.surface_offset)) * 1.00005;
+  await load(page, `#d3=1.8849&d4=${d4}&r2=1`);
+  assert.match(await text(page, 'val-agree'), /near a boundary/);
+  assert.match(await text(page, 'val-surface'), /% above C1$/);
+  assert.ok(await page.locator('#val-nodes.near-boundary').count() === 1);
   await page.close();
 });
 

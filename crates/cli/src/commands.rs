@@ -90,11 +90,7 @@ impl Classified {
             c.domain,
             c.wt.label()
         );
-        s.push_str(&format!(
-            "nearest surface: {} ({})\n",
-            n.surface.label(),
-            offset_words(n)
-        ));
+        s.push_str(&format!("nearest surface: {n} (relative in d4)\n"));
         if n.near_boundary() {
             s.push_str(
                 "  near a boundary: the cusp and node counts below may differ from the \
@@ -124,20 +120,6 @@ impl Classified {
         ));
         s
     }
-}
-
-/// "0.31 % above" / "2.1 % below" the surface.
-pub fn offset_words(n: &SurfaceOffset) -> String {
-    let pct = 100.0 * n.offset.abs();
-    let side = if n.offset >= 0.0 { "above" } else { "below" };
-    let digits = if pct < 0.1 {
-        4
-    } else if pct < 10.0 {
-        2
-    } else {
-        1
-    };
-    format!("{pct:.digits$} % {side}, relative in d4")
 }
 
 fn points(v: &[[f64; 2]]) -> String {

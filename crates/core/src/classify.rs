@@ -206,6 +206,23 @@ impl SurfaceOffset {
     }
 }
 
+impl std::fmt::Display for SurfaceOffset {
+    /// `"0.31 % above C1"` (percent of the surface's `d4`; more digits when
+    /// close).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let pct = 100.0 * self.offset.abs();
+        let side = if self.offset >= 0.0 { "above" } else { "below" };
+        let digits = if pct < 0.1 {
+            4
+        } else if pct < 10.0 {
+            2
+        } else {
+            1
+        };
+        write!(f, "{pct:.digits$} % {side} {}", self.surface.label())
+    }
+}
+
 /// The nearest surface in relative `d4` distance (E2 is defined
 /// everywhere, so there always is one).
 pub fn nearest_surface(man: &Manipulator) -> SurfaceOffset {
@@ -260,6 +277,20 @@ mod tests {
         if classify(&m).domain == 2 {
             assert_eq!(classify(&m).wt, Topology::WT4);
         }
+    }
+
+    #[test]
+    fn nearest_surface_and_its_words() {
+        // (2, 1.5, 1): E2 is d4 = 2, 25 % above d4 = 1.5
+        let n = nearest_surface(&Manipulator::new(2.0, 1.5, 1.0).unwrap());
+        assert_eq!(n.surface, Surface::E2);
+        assert!((n.offset + 0.25).abs() < 1e-15);
+        assert_eq!(n.to_string(), "25.0 % below E2");
+        let c1 = Surface::C1.d4(1.8849, 1.0).unwrap();
+        let n = nearest_surface(&Manipulator::new(1.8849, c1 * 1.00003, 1.0).unwrap());
+        assert_eq!(n.surface, Surface::C1);
+        assert!(n.near_boundary());
+        assert_eq!(n.to_string(), "0.0030 % above C1");
     }
 
     #[test]

@@ -7,7 +7,7 @@ use crate::param_map::{self, Window};
 use crate::view::View;
 use crate::{arm, joint_space, section};
 use ortho3r_core::aspects::AspectMap;
-use ortho3r_core::classify::{classify, Class};
+use ortho3r_core::classify::{classify, nearest_surface, Class, SurfaceOffset};
 use ortho3r_core::ik;
 use ortho3r_core::indices::{kinv_stats, proportions, Kinv, Proportions};
 use ortho3r_core::kinematics::Joints;
@@ -33,6 +33,7 @@ pub struct Selection {
     kinv: Kinv,
     props: Proportions,
     aspects: AspectMap,
+    nearest: SurfaceOffset,
 }
 
 impl Selection {
@@ -47,6 +48,7 @@ impl Selection {
             kinv: kinv_stats(&man),
             props,
             aspects: AspectMap::new(&man),
+            nearest: nearest_surface(&man),
             analysis,
         }
     }
@@ -559,15 +561,34 @@ impl App {
         self.set_text("val-vol-reach", &fmt4(s.props.vol_reachable));
         let (c, n) = s.class.wt.cusps_nodes();
         let agree = c as usize == g.cusps && n as usize == g.nodes;
+        let near = s.nearest.near_boundary();
+        self.set_text("val-surface", &s.nearest.to_string());
+        for id in ["val-cusps", "val-nodes", "val-wt", "val-surface"] {
+            if let Some(e) = self.doc.get_element_by_id(id) {
+                let _ = e.class_list().toggle_with_force("near-boundary", near);
+            }
+        }
         self.set_text(
             "val-agree",
-            if s.man.r2 == 0.0 {
+            &if near {
+                format!(
+                    "near a boundary ({}): closer than 0.01 % to a surface the cusp and \
+                     node counts are not certain{}",
+                    s.nearest,
+                    if agree {
+                        ""
+                    } else {
+                        " (the computed geometry differs from the tables)"
+                    }
+                )
+            } else if s.man.r2 == 0.0 {
                 "r2 = 0 is non-generic (the singular branches meet): the geometry shown is the \
-                 limit r2 → 0⁺ and may differ from the tables"
+                 limit r2 → 0⁺"
+                    .to_string()
             } else if agree {
-                "surfaces and geometry agree"
+                "surfaces and geometry agree".to_string()
             } else {
-                "near a surface: analytic class and computed geometry differ"
+                "analytic class and computed geometry differ".to_string()
             },
         );
         if let (Ok(r2s), Ok(r2n)) = (
