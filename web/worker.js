@@ -1,5 +1,5 @@
 // Web worker: computes chunks of iso-value maps with ortho3r-core (wasm).
-// No drawing here (plotters needs `window`); values go back to the page.
+// No drawing here; the typed reply goes back to the page.
 import init, { map_chunk } from './ortho3r-web.js';
 
 const ready = init();
@@ -8,9 +8,8 @@ self.onmessage = async (event) => {
   await ready;
   const job = event.data;
   try {
-    const values = map_chunk(job);
-    self.postMessage({ gen: job.gen, start: job.start, values }, [values.buffer]);
+    self.postMessage(map_chunk(job));
   } catch (err) {
-    self.postMessage({ gen: job.gen, start: job.start, error: String(err) });
+    self.postMessage({ gen: job.gen, start: job.start, values: { Err: String(err) } });
   }
 };

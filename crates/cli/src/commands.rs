@@ -67,7 +67,7 @@ impl Classified {
     pub fn json(&self) -> Value {
         let (c, g, n) = (&self.class, &self.geometry, &self.nearest);
         json!({
-            "d3": self.man.d3, "d4": self.man.d4, "r2": self.man.r2,
+            "d3": self.man.d3(), "d4": self.man.d4(), "r2": self.man.r2(),
             "surfaces": {"domain": c.domain, "wt": c.wt.label()},
             "geometry": g,
             "nearest_surface": n.surface.label(),
@@ -84,9 +84,9 @@ impl Classified {
         let mut s = format!(
             "manipulator d3={} d4={} r2={}\n\
              surfaces: domain {} -> {}\n",
-            m.d3,
-            m.d4,
-            m.r2,
+            m.d3(),
+            m.d4(),
+            m.r2(),
             c.domain,
             c.wt.label()
         );
@@ -136,7 +136,7 @@ fn points(v: &[[f64; 2]]) -> String {
 pub fn indices_json(man: &Manipulator, i: &Indices) -> Value {
     let p = i.proportions;
     json!({
-        "d3": man.d3, "d4": man.d4, "r2": man.r2,
+        "d3": man.d3(), "d4": man.d4(), "r2": man.r2(),
         "kinv_mean": i.kinv.mean, "kinv_max": i.kinv.max, "kinv_max_at": i.kinv.max_at,
         "prop4": p.prop4, "prop2": p.prop2, "prop_reachable": p.prop_reachable,
         "vol4": p.vol4, "vol2": p.vol2, "vol_reachable": p.vol_reachable,
@@ -150,9 +150,9 @@ fn indices_text(man: &Manipulator, i: &Indices) -> String {
          K^-1 mean {:.4}, max {:.4} at (theta2, theta3) = ({:.2} deg, {:.2} deg)\n\
          area ratios (paper, quarter section / (pi rho_max^2 / 4)): 4 sol {:.4}, 2 sol {:.4}, reachable {:.4}\n\
          volume ratios (solids / (4/3 pi rho_max^3)): 4 sol {:.4}, 2 sol {:.4}, reachable {:.4}\n",
-        man.d3,
-        man.d4,
-        man.r2,
+        man.d3(),
+        man.d4(),
+        man.r2(),
         i.kinv.mean,
         i.kinv.max,
         i.kinv.max_at[0].to_degrees(),

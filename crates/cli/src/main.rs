@@ -96,7 +96,8 @@ enum Cmd {
     /// Renders one of the paper's figures (fig2, fig3, fig4, fig6, fig7, fig8).
     Figure {
         /// Figure name.
-        name: String,
+        #[arg(value_enum)]
+        name: figures::FigureName,
         /// Output file, `.svg` or `.png`.
         #[arg(long)]
         out: std::path::PathBuf,
@@ -154,7 +155,7 @@ fn main() -> ExitCode {
             d3,
             d4,
         } => parse_size(&size)
-            .and_then(|sz| figures::render(&name, &out, sz, r2, d3.zip(d4)))
+            .and_then(|sz| figures::render(name.into(), &out, sz, r2, d3.zip(d4)))
             .map(|_| format!("wrote {}\n", out.display())),
         Cmd::Paper { json } => Ok(paper::table(json)),
     };

@@ -17,13 +17,6 @@ use crate::singular::{axis2_lines, crossings_with_line, theta3_on};
 use crate::unionfind::UnionFind;
 use std::f64::consts::PI;
 
-/// Number of aspects of the manipulator, and whether the singular branches
-/// are pairwise disjoint (generic).
-pub fn aspects(man: &Manipulator) -> (usize, bool) {
-    let m = AspectMap::new(man);
-    (m.count(), m.generic)
-}
-
 /// The aspects of a manipulator as a labelling of the torus.
 #[derive(Debug, Clone)]
 pub struct AspectMap {
@@ -159,7 +152,7 @@ impl AspectMap {
 
     fn value(&self, c: usize, t2: f64) -> f64 {
         let v = if c < 2 {
-            theta3_on(&self.man, c, t2)
+            theta3_on(&self.man, crate::singular::Branch::ALL[c], t2)
         } else {
             self.lines[c - 2]
         };
@@ -348,7 +341,7 @@ mod tests {
     #[test]
     fn wt3_reference_has_two_aspects() {
         let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
-        assert_eq!(aspects(&man).0, 2);
+        assert_eq!(AspectMap::new(&man).count(), 2);
     }
 
     #[test]
@@ -366,7 +359,7 @@ mod tests {
             (3.0, 1.7, 1.0),
         ] {
             let man = Manipulator::new(d3, d4, r2).unwrap();
-            let (a, _) = aspects(&man);
+            let a = AspectMap::new(&man).count();
             assert_eq!(a, flood(&man, 400), "({d3}, {d4}, {r2})");
         }
     }

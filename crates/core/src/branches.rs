@@ -155,7 +155,7 @@ mod tests {
         let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
         for i in 1..40 {
             let t2 = i as f64 * PI / 40.0;
-            for b in 0..2 {
+            for b in crate::singular::Branch::ALL {
                 let [rho, z] = image(&man, b, t2);
                 let c = trig_coefficients(&man, rho, z);
                 let t0 = theta3_on(&man, b, t2);
@@ -176,7 +176,7 @@ mod tests {
         // root of Q, θ0 + 2·atan(−q3/(2·q4)), is a second root of F and F'
         let man = Manipulator::new(2.491, 4.781, 1.0).unwrap();
         let mut zeros = 0;
-        for b in 0..2 {
+        for b in crate::singular::Branch::ALL {
             let t = half_samples(&man, b);
             for t2 in half_zeros(&man, b, &t, node_function) {
                 zeros += 1;
@@ -206,9 +206,11 @@ mod tests {
     fn samples_follow_a_fast_turn() {
         // r2 = 1e-4, d3 = 2: θ3 sweeps ~π near c2 = −1/2 within ~1e-4 rad
         let man = Manipulator::new(2.0, 1.5, 1e-4).unwrap();
-        let t = half_samples(&man, 0);
+        let t = half_samples(&man, crate::singular::Branch::S2);
         for w in t.windows(2) {
-            let d3 = (theta3_on(&man, 0, w[1]) - theta3_on(&man, 0, w[0])).abs();
+            let d3 = (theta3_on(&man, crate::singular::Branch::S2, w[1])
+                - theta3_on(&man, crate::singular::Branch::S2, w[0]))
+            .abs();
             assert!((w[1] - w[0]).abs() + d3 <= MAX_JOINT_STEP + 1e-12, "{w:?}");
         }
         assert!(t.len() < MAX_SAMPLES);

@@ -80,23 +80,71 @@ impl Topology {
         }
     }
 
-    /// The cusp domain (1 … 5) the topology belongs to.
-    pub fn domain(self) -> u8 {
+    /// The cusp domain the topology belongs to.
+    pub fn domain(self) -> Domain {
         match self {
-            Topology::WT1 => 1,
-            Topology::WT2 | Topology::WT3 | Topology::WT4 => 2,
-            Topology::WT5 | Topology::WT6 => 3,
-            Topology::WT7 => 4,
-            Topology::WT8 | Topology::WT9 => 5,
+            Topology::WT1 => Domain::D1,
+            Topology::WT2 | Topology::WT3 | Topology::WT4 => Domain::D2,
+            Topology::WT5 | Topology::WT6 => Domain::D3,
+            Topology::WT7 => Domain::D4,
+            Topology::WT8 | Topology::WT9 => Domain::D5,
         }
+    }
+}
+
+/// The five cusp domains cut by the surfaces C1–C4 (SPEC §3); serialised
+/// as the number 1 … 5.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(into = "u8")]
+pub enum Domain {
+    /// `d4 < C1`: 0 cusps.
+    D1,
+    /// `C1 < d4 < C2`: 4 cusps.
+    D2,
+    /// Between C2 and C3 (d3 > 1) or C4 (d3 < 1): 2 cusps.
+    D3,
+    /// `d3 > 1`, `d4 > C3`: 4 cusps.
+    D4,
+    /// `d3 < 1`, `d4 > C4`: 0 cusps.
+    D5,
+}
+
+impl Domain {
+    /// All five, in order.
+    pub const ALL: [Domain; 5] = [Domain::D1, Domain::D2, Domain::D3, Domain::D4, Domain::D5];
+
+    /// `1 ..= 5`.
+    pub fn number(self) -> u8 {
+        self as u8 + 1
+    }
+
+    /// The number of cusps of its manipulators.
+    pub fn cusps(self) -> u32 {
+        match self {
+            Domain::D1 | Domain::D5 => 0,
+            Domain::D2 | Domain::D4 => 4,
+            Domain::D3 => 2,
+        }
+    }
+}
+
+impl From<Domain> for u8 {
+    fn from(d: Domain) -> u8 {
+        d.number()
+    }
+}
+
+impl std::fmt::Display for Domain {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.number())
     }
 }
 
 /// Result of the analytic classification.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Class {
-    /// Cusp domain 1 … 5.
-    pub domain: u8,
+    /// Cusp domain.
+    pub domain: Domain,
     /// Workspace topology.
     pub wt: Topology,
 }
@@ -107,27 +155,27 @@ pub struct Class {
 /// belongs to the cell above it (`d4 >= C` counts as above); at `d3 = 1`
 /// neither C3 nor C4 exists (both go to infinity), so every `d4 >= C2` is
 /// domain 3.
-pub fn domain(d3: f64, d4: f64, r2: f64) -> u8 {
+pub fn domain(d3: f64, d4: f64, r2: f64) -> Domain {
     let c1 = Surface::C1.d4(d3, r2).unwrap_or(0.0);
     let c2 = Surface::C2.d4(d3, r2).unwrap_or(0.0);
     if d4 < c1 {
-        return 1;
+        return Domain::D1;
     }
     if d4 < c2 {
-        return 2;
+        return Domain::D2;
     }
     if d3 > 1.0 {
         match Surface::C3.d4(d3, r2) {
-            Some(c3) if d4 >= c3 => 4,
-            _ => 3,
+            Some(c3) if d4 >= c3 => Domain::D4,
+            _ => Domain::D3,
         }
     } else if d3 < 1.0 {
         match Surface::C4.d4(d3, r2) {
-            Some(c4) if d4 >= c4 => 5,
-            _ => 3,
+            Some(c4) if d4 >= c4 => Domain::D5,
+            _ => Domain::D3,
         }
     } else {
-        3
+        Domain::D3
     }
 }
 
@@ -137,8 +185,8 @@ pub fn classify(man: &Manipulator) -> Class {
     let dom = domain(d3, d4, r2);
     let e = |s: Surface| s.d4(d3, r2).unwrap_or(f64::INFINITY);
     let wt = match dom {
-        1 => Topology::WT1,
-        2 => {
+        Domain::D1 => Topology::WT1,
+        Domain::D2 => {
             if d4 < e(Surface::E1) {
                 Topology::WT2
             } else if d4 < e(Surface::E2) {
@@ -147,15 +195,15 @@ pub fn classify(man: &Manipulator) -> Class {
                 Topology::WT4
             }
         }
-        3 => {
+        Domain::D3 => {
             if d4 < e(Surface::E3) {
                 Topology::WT5
             } else {
                 Topology::WT6
             }
         }
-        4 => Topology::WT7,
-        _ => {
+        Domain::D4 => Topology::WT7,
+        Domain::D5 => {
             if d4 < e(Surface::E3) {
                 Topology::WT8
             } else {
@@ -255,26 +303,26 @@ mod tests {
         for (d3, d4) in [(2.0, 1.5), (3.0, 1.7), (4.5, 2.9)] {
             let c = classify(&Manipulator::new(d3, d4, 1.0).unwrap());
             assert_eq!(c.wt, Topology::WT3, "({d3}, {d4})");
-            assert_eq!(c.domain, 2);
+            assert_eq!(c.domain, Domain::D2);
         }
     }
 
     #[test]
     fn d3_equal_one_is_domain_three_above_c2() {
         let c2 = Surface::C2.d4(1.0, 1.0).unwrap();
-        assert_eq!(domain(1.0, c2 + 10.0, 1.0), 3);
-        assert_eq!(domain(1.0, c2, 1.0), 3);
-        assert_eq!(domain(1.0, c2 - 1e-9, 1.0), 2);
+        assert_eq!(domain(1.0, c2 + 10.0, 1.0), Domain::D3);
+        assert_eq!(domain(1.0, c2, 1.0), Domain::D3);
+        assert_eq!(domain(1.0, c2 - 1e-9, 1.0), Domain::D2);
     }
 
     #[test]
     fn on_surface_goes_up() {
         let c1 = Surface::C1.d4(2.0, 1.0).unwrap();
-        assert_eq!(domain(2.0, c1, 1.0), 2);
+        assert_eq!(domain(2.0, c1, 1.0), Domain::D2);
         let e2 = 2.0;
         let m = Manipulator::new(2.0, e2, 1.0).unwrap();
         // d4 = d3 exactly: above E2 inside domain 2 → WT4 if still domain 2.
-        if classify(&m).domain == 2 {
+        if classify(&m).domain == Domain::D2 {
             assert_eq!(classify(&m).wt, Topology::WT4);
         }
     }
@@ -311,16 +359,16 @@ pub struct TopologyProperties {
     pub aspects: usize,
     /// A toroidal cavity exists.
     pub cavity: bool,
-    /// A 4-solution region exists.
-    pub quaternary: bool,
-    /// (cavities, 2-solution regions, 4-solution regions).
-    pub regions: (usize, usize, usize),
+    /// A 4-solution region exists (quaternary manipulator).
+    pub four_solution_region: bool,
+    /// The region triplet.
+    pub regions: crate::topology::RegionCounts,
 }
 
 impl Topology {
     /// The derived table (r2 = 1):
     ///
-    /// | WT | aspects | cavity | quaternary | (cav, 2, 4) |
+    /// | WT | aspects | cavity | 4-solution region | (cav, 2, 4) |
     /// |---|---|---|---|---|
     /// | 1 | 2 | yes | no | (1, 1, 0) |
     /// | 2 | 2 | yes | yes | (1, 1, 2) |
@@ -332,7 +380,7 @@ impl Topology {
     /// | 8 | 4 | no | yes | (0, 1, 1) |
     /// | 9 | 4 | no | yes | (0, 2, 1) |
     pub fn properties(self) -> TopologyProperties {
-        let (aspects, cavity, quaternary, regions) = match self {
+        let (aspects, cavity, four_solution_region, (cavities, two, four)) = match self {
             Topology::WT1 => (2, true, false, (1, 1, 0)),
             Topology::WT2 => (2, true, true, (1, 1, 2)),
             Topology::WT3 => (2, false, true, (0, 1, 1)),
@@ -346,8 +394,12 @@ impl Topology {
         TopologyProperties {
             aspects,
             cavity,
-            quaternary,
-            regions,
+            four_solution_region,
+            regions: crate::topology::RegionCounts {
+                cavities,
+                two,
+                four,
+            },
         }
     }
 }

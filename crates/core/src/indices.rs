@@ -263,12 +263,12 @@ pub fn proportions(analysis: &Analysis) -> Proportions {
     let half_ball_moment = rm * rm * rm / 3.0; // (2/3 π ρ³) / (2π)
     let (i, err) = analysis.sweep.integrals(PROP_TOL / 20.0);
     Proportions {
-        prop4: i[0] / quarter,
-        prop2: i[1] / quarter,
-        prop_reachable: i[2] / quarter,
-        vol4: i[3] / half_ball_moment,
-        vol2: i[4] / half_ball_moment,
-        vol_reachable: i[5] / half_ball_moment,
+        prop4: i.area4 / quarter,
+        prop2: i.area2 / quarter,
+        prop_reachable: i.area_reachable / quarter,
+        vol4: i.moment4 / half_ball_moment,
+        vol2: i.moment2 / half_ball_moment,
+        vol_reachable: i.moment_reachable / half_ball_moment,
         change: (err / quarter).max(err / half_ball_moment),
     }
 }
@@ -317,7 +317,7 @@ mod tests {
         let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
         for i in 0..20 {
             let t2 = -3.0 + 0.3 * i as f64;
-            let t3 = crate::singular::theta3_on(&man, 0, t2);
+            let t3 = crate::singular::theta3_on(&man, crate::singular::Branch::S2, t2);
             assert!(kinv(&man, t2, t3) < 1e-6);
         }
     }

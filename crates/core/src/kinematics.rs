@@ -54,12 +54,6 @@ pub fn forward(man: &Manipulator, q: Joints) -> [f64; 3] {
     [c1 * p.x - s1 * p.y, s1 * p.x + c1 * p.y, p.z]
 }
 
-/// Workspace half-section coordinates `(ρ, z)` of the configuration `(θ2, θ3)`.
-pub fn section_point(man: &Manipulator, theta2: f64, theta3: f64) -> [f64; 2] {
-    let p = planar(man, theta2, theta3);
-    [p.rho(), p.z]
-}
-
 /// The arm's polyline for drawing: `[O1, A, O2, O3, P]` in the base frame,
 /// where `O1` is the origin (on axis 1), `A = d2` along `x1`, `O2 = A + r2`
 /// along axis 2, `O3` the origin of frame 3 (on axis 3) and `P` the end point.
@@ -287,16 +281,6 @@ mod tests {
             assert!((d(pts[2], pts[1]) - man.r2).abs() < 1e-12);
             assert!((d(pts[3], pts[2]) - man.d3).abs() < 1e-12);
             assert!((d(pts[4], pts[3]) - man.d4).abs() < 1e-12);
-        }
-    }
-
-    #[test]
-    fn section_point_is_rotation_invariant() {
-        for (man, q) in samples() {
-            let p = forward(&man, q);
-            let [rho, z] = section_point(&man, q[1], q[2]);
-            assert!((p[0].hypot(p[1]) - rho).abs() < 1e-12);
-            assert!((p[2] - z).abs() < 1e-12);
         }
     }
 }

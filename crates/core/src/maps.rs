@@ -3,13 +3,14 @@
 use crate::classify::{classify, Topology};
 use crate::error::{Error, Result};
 use crate::params::Manipulator;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A rectangular window of the `(d3, d4)` plane sampled on a `w × h` grid.
 ///
 /// Pixel `(i, j)` (column `i` from the left, row `j` from the top) is the
 /// centre `d3 = d3_min + (i + ½)·Δ3`, `d4 = d4_max − (j + ½)·Δ4`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "GridSpec")]
 pub struct Grid {
     /// Smallest d3.
     pub d3_min: f64,
@@ -23,6 +24,24 @@ pub struct Grid {
     pub w: usize,
     /// Rows.
     pub h: usize,
+}
+
+/// The unvalidated fields a [`Grid`] is deserialised from.
+#[derive(Deserialize)]
+struct GridSpec {
+    d3_min: f64,
+    d3_max: f64,
+    d4_min: f64,
+    d4_max: f64,
+    w: usize,
+    h: usize,
+}
+
+impl TryFrom<GridSpec> for Grid {
+    type Error = Error;
+    fn try_from(g: GridSpec) -> Result<Grid> {
+        Grid::new((g.d3_min, g.d3_max), (g.d4_min, g.d4_max), g.w, g.h)
+    }
 }
 
 impl Grid {
@@ -83,8 +102,10 @@ mod tests {
     }
 }
 
-/// The index drawn by an iso-value map.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+/// The index drawn by an iso-value map (serialised as its name:
+/// `kinv-mean`, `kinv-max`, `prop4`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum MapIndex {
     /// Mean of K⁻¹ over the joint torus (to [`MAP_KINV_TOL`]).
     KinvMean,
@@ -98,6 +119,18 @@ pub enum MapIndex {
 pub const MAP_KINV_TOL: f64 = 1e-3;
 
 impl MapIndex {
+    /// All map indices.
+    pub const ALL: [MapIndex; 3] = [MapIndex::KinvMean, MapIndex::KinvMax, MapIndex::Prop4];
+
+    /// `kinv-mean`, `kinv-max`, `prop4` (the page's and the URL's name).
+    pub fn name(self) -> &'static str {
+        match self {
+            MapIndex::KinvMean => "kinv-mean",
+            MapIndex::KinvMax => "kinv-max",
+            MapIndex::Prop4 => "prop4",
+        }
+    }
+
     /// Parses `kinv-mean`, `kinv-max`, `prop4`.
     pub fn from_name(s: &str) -> Option<MapIndex> {
         match s {
@@ -137,9 +170,9 @@ impl MapIndex {
 /// Pass `k` computes the pixels on a lattice of stride `2^(L−k)` not computed
 /// before and paints each over its `stride × stride` block, so a complete
 /// (blocky) picture exists after the first pass and sharpens afterwards.
-/// [`Progressive::step`] does a bounded amount of work, so a caller (a web
-/// worker, a CLI loop) can report progress and stop at any time: cancelling
-/// is simply not calling `step` again.
+/// A caller (a web worker, a CLI loop) takes pixels from
+/// [`Progressive::pending`] in bounded chunks, so it can report progress and
+/// stop at any time: cancelling is simply not asking for more.
 #[derive(Debug, Clone)]
 pub struct Progressive {
     /// The grid.
@@ -211,19 +244,6 @@ impl Progressive {
         }
     }
 
-    /// Computes up to `budget` pixels; returns `true` when the map is complete.
-    pub fn step(&mut self, budget: usize) -> bool {
-        let end = (self.pos + budget).min(self.order.len());
-        for k in self.pos..end {
-            let (i, j, s) = self.order[k];
-            let (d3, d4) = self.grid.at(i as usize, j as usize);
-            let v = self.index.value(d3, d4, self.r2);
-            self.paint(i as usize, j as usize, s as usize, v);
-        }
-        self.pos = end;
-        self.is_done()
-    }
-
     /// Marks `n` pending pixels as done (after computing them elsewhere, e.g.
     /// in parallel, and storing them with [`Progressive::paint`]).
     pub fn advance(&mut self, n: usize) {
@@ -282,134 +302,21 @@ impl Progressive {
     }
 }
 
-/// The colour scale of the iso-value maps: a 5-stop piecewise-linear
-/// approximation of viridis (perceptually ordered, colour-blind safe),
-/// `t ∈ [0, 1]` (clamped; non-finite → 0), as 8-bit RGB. Shared by the page
-/// and the command line so both draw the same colours.
-pub fn viridis(t: f64) -> [u8; 3] {
-    const STOPS: [[f64; 3]; 5] = [
-        [68.0, 1.0, 84.0],
-        [59.0, 82.0, 139.0],
-        [33.0, 145.0, 140.0],
-        [94.0, 201.0, 98.0],
-        [253.0, 231.0, 37.0],
-    ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    } * 4.0;
-    let k = (t.floor() as usize).min(3);
-    let f = t - k as f64;
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
-    let mix = |i: usize| (a[i] + f * (b[i] - a[i])).round() as u8;
-    [mix(0), mix(1), mix(2)]
-}
-
-/// Iso-lines of `values` (row-major, `grid`) at `level`, by marching squares
-/// on the pixel centres; returns segments `[(d3, d4); 2]`.
-pub fn iso_segments(grid: &Grid, values: &[f64], level: f64) -> Vec<[(f64, f64); 2]> {
-    let (w, h) = (grid.w, grid.h);
-    let mut out = Vec::new();
-    if w < 2 || h < 2 || values.len() != w * h {
-        return out;
-    }
-    let v = |i: usize, j: usize| values[j * w + i];
-    let lerp = |a: (f64, f64), b: (f64, f64), va: f64, vb: f64| {
-        let t = ((level - va) / (vb - va)).clamp(0.0, 1.0);
-        (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
-    };
-    for j in 0..h - 1 {
-        for i in 0..w - 1 {
-            let c = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
-            let vals: Vec<f64> = c.iter().map(|&(a, b)| v(a, b)).collect();
-            if vals.iter().any(|x| !x.is_finite()) {
-                continue;
-            }
-            let pts: Vec<(f64, f64)> = c.iter().map(|&(a, b)| grid.at(a, b)).collect();
-            let mut cross = Vec::with_capacity(4);
-            for e in 0..4 {
-                let (a, b) = (e, (e + 1) % 4);
-                if (vals[a] < level) != (vals[b] < level) {
-                    cross.push(lerp(pts[a], pts[b], vals[a], vals[b]));
-                }
-            }
-            if cross.len() == 2 {
-                out.push([cross[0], cross[1]]);
-            } else if cross.len() == 4 {
-                out.push([cross[0], cross[1]]);
-                out.push([cross[2], cross[3]]);
-            }
-        }
-    }
-    out
-}
-
-/// For each topology present in `classes` (from [`classification_map`]),
-/// the point of its largest cell farthest from any other class (a good
-/// place for a label): `(WT, d3, d4)`.
-pub fn label_points(grid: &Grid, classes: &[Option<Topology>]) -> Vec<(Topology, f64, f64)> {
-    let (w, h) = (grid.w, grid.h);
-    let mut dist = vec![u32::MAX; w * h];
-    let mut queue = std::collections::VecDeque::new();
-    for j in 0..h {
-        for i in 0..w {
-            let k = j * w + i;
-            let me = classes[k];
-            let border = i == 0
-                || j == 0
-                || i + 1 == w
-                || j + 1 == h
-                || [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)]
-                    .iter()
-                    .any(|&(a, b)| {
-                        let (x, y) = (i as i64 + a, j as i64 + b);
-                        classes[(y as usize) * w + x as usize] != me
-                    });
-            if border {
-                dist[k] = 0;
-                queue.push_back(k);
-            }
-        }
-    }
-    while let Some(k) = queue.pop_front() {
-        let (i, j) = (k % w, k / w);
-        for (a, b) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
-            let (x, y) = (i as i64 + a, j as i64 + b);
-            if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
-                continue;
-            }
-            let n = y as usize * w + x as usize;
-            if classes[n] == classes[k] && dist[n] == u32::MAX {
-                dist[n] = dist[k] + 1;
-                queue.push_back(n);
-            }
-        }
-    }
-    let mut best: Vec<(Topology, u32, usize)> = Vec::new();
-    for (k, c) in classes.iter().enumerate() {
-        let Some(t) = c else { continue };
-        match best.iter_mut().find(|b| b.0 == *t) {
-            Some(b) if dist[k] > b.1 => {
-                b.1 = dist[k];
-                b.2 = k;
-            }
-            Some(_) => {}
-            None => best.push((*t, dist[k], k)),
-        }
-    }
-    best.sort_by_key(|b| b.0);
-    best.into_iter()
-        .map(|(t, _, k)| {
-            let (d3, d4) = grid.at(k % w, k / w);
-            (t, d3, d4)
-        })
-        .collect()
-}
-
 #[cfg(test)]
 mod progressive_tests {
     use super::*;
+
+    /// Computes up to `budget` pending pixels in order, as a caller does.
+    fn step(p: &mut Progressive, budget: usize) -> bool {
+        let chunk: Vec<(u32, u32, u32)> = p.pending().iter().take(budget).copied().collect();
+        for &(i, j, s) in &chunk {
+            let (d3, d4) = p.grid.at(i as usize, j as usize);
+            let v = p.index.value(d3, d4, p.r2);
+            p.paint(i as usize, j as usize, s as usize, v);
+        }
+        p.advance(chunk.len());
+        p.is_done()
+    }
 
     #[test]
     fn progressive_visits_every_pixel_once_coarse_first() {
@@ -430,9 +337,9 @@ mod progressive_tests {
         let g = Grid::new((1.0, 4.0), (0.5, 3.0), 16, 16).unwrap();
         let mut p = Progressive::new(g, MapIndex::KinvMax, 1.0).unwrap();
         let c = p.coarse_len();
-        assert!(!p.step(c));
+        assert!(!step(&mut p, c));
         assert!(p.values.iter().all(|v| v.is_finite()));
-        while !p.step(50) {}
+        while !step(&mut p, 50) {}
         assert!((p.progress() - 1.0).abs() < 1e-12);
         // a value equals the direct computation
         let (d3, d4) = g.at(5, 7);
@@ -446,7 +353,7 @@ mod progressive_tests {
         let g = Grid::new((1.0, 4.0), (0.5, 3.0), 12, 10).unwrap();
         let mut a = Progressive::new(g, MapIndex::KinvMean, 1.0).unwrap();
         let mut b = a.clone();
-        while !a.step(17) {}
+        while !step(&mut a, 17) {}
         let mut calls = 0;
         assert!(b.run_parallel(&AtomicBool::new(false), |_, _| calls += 1));
         assert_eq!(a.values, b.values);
@@ -454,39 +361,5 @@ mod progressive_tests {
         let mut c = Progressive::new(g, MapIndex::KinvMean, 1.0).unwrap();
         assert!(!c.run_parallel(&AtomicBool::new(true), |_, _| {}));
         assert!(!c.is_done());
-    }
-
-    #[test]
-    fn viridis_ends_and_monotone_lightness() {
-        assert_eq!(viridis(0.0), [68, 1, 84]);
-        assert_eq!(viridis(1.0), [253, 231, 37]);
-        assert_eq!(viridis(f64::NAN), viridis(0.0));
-        let luma = |c: [u8; 3]| 0.3 * c[0] as f64 + 0.59 * c[1] as f64 + 0.11 * c[2] as f64;
-        for k in 0..100 {
-            assert!(luma(viridis(k as f64 / 100.0)) <= luma(viridis((k + 1) as f64 / 100.0)));
-        }
-    }
-
-    #[test]
-    fn iso_segments_of_a_linear_field_lie_on_the_level() {
-        let g = Grid::new((0.0, 1.0), (0.0, 1.0), 20, 20).unwrap();
-        let vals: Vec<f64> = (0..400).map(|k| g.at(k % 20, k / 20).0).collect();
-        let segs = iso_segments(&g, &vals, 0.5);
-        assert!(!segs.is_empty());
-        for s in segs {
-            assert!((s[0].0 - 0.5).abs() < 1e-12 && (s[1].0 - 0.5).abs() < 1e-12);
-        }
-    }
-
-    #[test]
-    fn label_points_fall_in_their_cell() {
-        let g = Grid::new((0.0, 5.0), (0.0, 5.0), 120, 120).unwrap();
-        let cls = classification_map(&g, 1.0);
-        let pts = label_points(&g, &cls);
-        assert_eq!(pts.len(), 9);
-        for (t, d3, d4) in pts {
-            let m = Manipulator::new(d3, d4, 1.0).unwrap();
-            assert_eq!(classify(&m).wt, t);
-        }
     }
 }

@@ -19,14 +19,30 @@ pub const MIN_LENGTH: f64 = 1.0e-3;
 ///
 /// Modified DH (Khalil–Kleinfinger): `α = (0, −π/2, +π/2)`, `d = (0, 1, d3)`,
 /// `r = (0, r2, 0)`, end point `P = (d4, 0, 0)` in frame 3.
+///
+/// Always valid: the only ways to build one are [`Manipulator::new`] and
+/// deserialisation, which goes through it (`{"d3", "d4", "r2"}`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "Lengths")]
 pub struct Manipulator {
-    /// Length `d3` (distance between axes 2 and 3), `> 0`.
-    pub d3: f64,
-    /// Length `d4` (distance from axis 3 to the end point), `> 0`.
-    pub d4: f64,
-    /// Offset `r2` along axis 2, `>= 0`.
-    pub r2: f64,
+    pub(crate) d3: f64,
+    pub(crate) d4: f64,
+    pub(crate) r2: f64,
+}
+
+/// The unvalidated lengths a [`Manipulator`] is deserialised from.
+#[derive(Deserialize)]
+struct Lengths {
+    d3: f64,
+    d4: f64,
+    r2: f64,
+}
+
+impl TryFrom<Lengths> for Manipulator {
+    type Error = Error;
+    fn try_from(l: Lengths) -> Result<Self> {
+        Manipulator::new(l.d3, l.d4, l.r2)
+    }
 }
 
 impl Manipulator {
@@ -56,6 +72,26 @@ impl Manipulator {
             });
         }
         Ok(Self { d3, d4, r2 })
+    }
+
+    /// Length `d3` (distance between axes 2 and 3), `> 0`, units of d2.
+    pub fn d3(&self) -> f64 {
+        self.d3
+    }
+
+    /// Length `d4` (distance from axis 3 to the end point), `> 0`.
+    pub fn d4(&self) -> f64 {
+        self.d4
+    }
+
+    /// Offset `r2` along axis 2, `>= 0`.
+    pub fn r2(&self) -> f64 {
+        self.r2
+    }
+
+    /// The same manipulator with another `r2` (validated).
+    pub fn with_r2(&self, r2: f64) -> Result<Self> {
+        Manipulator::new(self.d3, self.d4, r2)
     }
 
     /// Outer radius of the workspace, `ρmax = d4 + sqrt(r2² + (d3 + 1)²)`.
@@ -111,6 +147,14 @@ mod tests {
             Err(Error::OutOfRange { name: "d3", .. })
         ));
         assert!(Manipulator::new(1.0, 1.0, 0.0).is_ok());
+    }
+
+    #[test]
+    fn deserialisation_is_validated() {
+        let m: Manipulator = serde_json::from_str(r#"{"d3": 2, "d4": 1.5, "r2": 1}"#).unwrap();
+        assert_eq!((m.d3(), m.d4(), m.r2()), (2.0, 1.5, 1.0));
+        let e = serde_json::from_str::<Manipulator>(r#"{"d3": -2, "d4": 1.5, "r2": 1}"#);
+        assert!(e.unwrap_err().to_string().contains("d3 must be > 0"));
     }
 
     #[test]

@@ -46,15 +46,13 @@ fn signature(man: &Manipulator, t2: f64, t3: f64) -> (bool, bool) {
 
 /// Finds a posture change for `man` (see the module doc).
 pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChange> {
-    posture_change_in(&Analysis::new(man), &AspectMap::new(man))
+    posture_change_in(&Analysis::new(man))
 }
 
-/// [`posture_change`] from an analysis and aspect map already computed for
-/// the manipulator (the page has both for its selection).
-pub fn posture_change_in(
-    analysis: &Analysis,
-    aspects: &AspectMap,
-) -> Result<PostureChange, NoPostureChange> {
+/// [`posture_change`] from an analysis already computed for the
+/// manipulator (the page has one for its selection).
+pub fn posture_change_in(analysis: &Analysis) -> Result<PostureChange, NoPostureChange> {
+    let aspects = &analysis.aspect_map;
     if analysis.cusps.is_empty() {
         return Err(NoPostureChange::NotCuspidal);
     }

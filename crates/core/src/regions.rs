@@ -78,7 +78,7 @@ impl Piece {
 /// Splits both image curves into z-monotone pieces.
 pub fn pieces(man: &Manipulator, crit: &[Vec<f64>; 2]) -> Vec<Piece> {
     let mut out = Vec::new();
-    for (b, c) in crit.iter().enumerate() {
+    for (b, c) in crate::singular::Branch::ALL.into_iter().zip(crit.iter()) {
         if c.is_empty() {
             continue;
         }
@@ -352,16 +352,14 @@ impl Sweep {
         }
     }
 
-    /// Integrals over the quarter section `ρ >= 0, z >= 0`:
-    /// `[area4, area2, area_reach, vol4, vol2, vol_reach]` where the areas are
-    /// `∫∫ dρ dz` and the volume moments `∫∫ ρ dρ dz` of the 4-solution,
-    /// 2-solution and reachable (≥ 1 solution) parts; and an error estimate
-    /// (largest component of |I16 − I8| summed over the accepted pieces).
+    /// Integrals over the quarter section `ρ >= 0, z >= 0` (see
+    /// [`Integrals`]) and an error estimate (largest component of
+    /// |I16 − I8| summed over the accepted pieces).
     ///
     /// Each slab is integrated with 8- and 16-point Gauss–Legendre after the
     /// cosine change of variable; a piece whose two results differ by more
     /// than `tol` (relative to `ρmax²`) is halved, up to 8 times.
-    pub fn integrals(&self, tol: f64) -> ([f64; 6], f64) {
+    pub fn integrals(&self, tol: f64) -> (Integrals, f64) {
         let g8 = gauss_legendre(8);
         let g16 = gauss_legendre(16);
         let scale = self.man.rho_max().powi(2);
@@ -389,7 +387,15 @@ impl Sweep {
                 }
             }
         }
-        (acc, err.iter().fold(0.0, |m, e| m.max(*e)))
+        let integrals = Integrals {
+            area4: acc[0],
+            area2: acc[1],
+            area_reachable: acc[2],
+            moment4: acc[3],
+            moment2: acc[4],
+            moment_reachable: acc[5],
+        };
+        (integrals, err.iter().fold(0.0, |m, e| m.max(*e)))
     }
 
     fn slab_rule(&self, slab: &Slab, lo: f64, hi: f64, rule: &(Vec<f64>, Vec<f64>)) -> [f64; 6] {
@@ -459,6 +465,26 @@ fn widest_count(
         }
     }
     best.map(|b| b.1)
+}
+
+/// Integrals of the quarter section `ρ >= 0, z >= 0`: areas `∫∫ dρ dz` and
+/// volume moments `∫∫ ρ dρ dz` (the volume of the solid of revolution is
+/// `2π` times the moment) of the 4-solution, 2-solution and reachable
+/// (at least one solution) parts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Integrals {
+    /// Area of the 4-solution part.
+    pub area4: f64,
+    /// Area of the 2-solution part.
+    pub area2: f64,
+    /// Area of the reachable part.
+    pub area_reachable: f64,
+    /// Moment of the 4-solution part.
+    pub moment4: f64,
+    /// Moment of the 2-solution part.
+    pub moment2: f64,
+    /// Moment of the reachable part.
+    pub moment_reachable: f64,
 }
 
 /// Gauss–Legendre nodes and weights on `[−1, 1]` (Newton on `P_n`).

@@ -24,11 +24,52 @@
 
 use crate::kinematics::planar;
 use crate::params::Manipulator;
+use serde::Serialize;
 use std::f64::consts::PI;
 
-/// Which bracket branch: `0` = S2 (extended arm, outer image WS2),
-/// `1` = S1 (folded arm, inner image WS1).
-pub type Branch = usize;
+/// A bracket branch of the singular set (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum Branch {
+    /// `θ3 = f(θ2)`, the extended arm; its image is the outer curve WS2,
+    /// which reaches ρmax at θ2 = 0.
+    S2,
+    /// `θ3 = f(θ2) + π`, the folded arm; its image is the inner curve WS1.
+    S1,
+}
+
+impl Branch {
+    /// Both branches, S2 first (the order of [`Branch::index`]).
+    pub const ALL: [Branch; 2] = [Branch::S2, Branch::S1];
+
+    /// `0` for S2, `1` for S1: the slot in per-branch arrays.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The offset added to `f(θ2)`: 0 or π.
+    pub fn offset(self) -> f64 {
+        match self {
+            Branch::S2 => 0.0,
+            Branch::S1 => PI,
+        }
+    }
+
+    /// `"S2"` or `"S1"`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Branch::S2 => "S2",
+            Branch::S1 => "S1",
+        }
+    }
+
+    /// The name of its image in the section: `"WS2"` or `"WS1"`.
+    pub fn image_label(self) -> &'static str {
+        match self {
+            Branch::S2 => "WS2",
+            Branch::S1 => "WS1",
+        }
+    }
+}
 
 /// `r2 = 0` is non-generic (S1 and S2 meet), and the parametrisation above
 /// needs `r2 > 0`: the geometric engine evaluates it as the limit `r2 → 0⁺`
@@ -55,7 +96,7 @@ pub fn engine_manipulator(man: &Manipulator) -> Manipulator {
 /// θ3 on branch `b` at θ2 (not wrapped).
 pub fn theta3_on(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
     let c2 = theta2.cos();
-    (man.r2 * c2).atan2(1.0 + man.d3 * c2) + if b == 1 { PI } else { 0.0 }
+    (man.r2 * c2).atan2(1.0 + man.d3 * c2) + b.offset()
 }
 
 /// `f'(θ2)`, the same for both branches.
@@ -135,7 +176,11 @@ pub fn crossings_with_line(man: &Manipulator, beta: f64) -> Vec<(Branch, f64)> {
             continue;
         }
         let d = |b: Branch| crate::ik::angle_dist(theta3_on(man, b, t2), beta);
-        let b = if d(0) <= d(1) { 0 } else { 1 };
+        let b = if d(Branch::S2) <= d(Branch::S1) {
+            Branch::S2
+        } else {
+            Branch::S1
+        };
         if d(b) < 1e-6 {
             out.push((b, t2));
         }
@@ -192,7 +237,7 @@ mod tests {
             let man = Manipulator::new(d3, d4, r2).unwrap();
             for i in 0..100 {
                 let t2 = -3.1 + 0.062 * i as f64;
-                for b in 0..2 {
+                for b in crate::singular::Branch::ALL {
                     let t3 = theta3_on(&man, b, t2);
                     assert!(bracket(&man, t2, t3).abs() < 1e-12);
                     assert!(det_j(&man, t2, t3).abs() < 1e-10);
@@ -207,9 +252,11 @@ mod tests {
         let h = 1e-6;
         for i in 0..40 {
             let t2 = -3.0 + 0.15 * i as f64;
-            let fd = (theta3_on(&man, 0, t2 + h) - theta3_on(&man, 0, t2 - h)) / (2.0 * h);
+            let fd = (theta3_on(&man, crate::singular::Branch::S2, t2 + h)
+                - theta3_on(&man, crate::singular::Branch::S2, t2 - h))
+                / (2.0 * h);
             assert!((fd - dtheta3(&man, t2)).abs() < 1e-7);
-            for b in 0..2 {
+            for b in crate::singular::Branch::ALL {
                 let v = image_velocity(&man, b, t2);
                 let p1 = image(&man, b, t2 + h);
                 let p0 = image(&man, b, t2 - h);
@@ -227,9 +274,15 @@ mod tests {
             let man =
                 Manipulator::new(0.05 + 5.0 * rnd(), 0.05 + 5.0 * rnd(), 4.0 * rnd()).unwrap();
             let rm = man.rho_max();
-            assert!((image(&man, 0, 0.0)[0] - rm).abs() < 1e-9 * rm);
+            assert!((image(&man, crate::singular::Branch::S2, 0.0)[0] - rm).abs() < 1e-9 * rm);
             let inner = (0..720)
-                .map(|k| image(&man, 1, -PI + k as f64 * PI / 360.0)[0])
+                .map(|k| {
+                    image(
+                        &man,
+                        crate::singular::Branch::S1,
+                        -PI + k as f64 * PI / 360.0,
+                    )[0]
+                })
                 .fold(0.0f64, f64::max);
             assert!(inner < rm, "{man:?}");
         }

@@ -98,20 +98,6 @@ impl Surface {
         }
     }
 
-    /// Where along its visible polyline a label reads best (fraction of the
-    /// points), chosen so that the seven labels do not collide at r2 = 1.
-    pub fn label_fraction(self) -> f64 {
-        match self {
-            Surface::C1 => 0.97,
-            Surface::C2 => 0.55,
-            Surface::C3 => 0.35,
-            Surface::C4 => 0.9,
-            Surface::E1 => 0.97,
-            Surface::E2 => 0.8,
-            Surface::E3 => 0.65,
-        }
-    }
-
     /// The surface sampled over `d3 ∈ [lo, hi]` (`n` points) for drawing;
     /// undefined stretches are skipped, so the result may have gaps: it is
     /// returned as a list of polylines `[(d3, d4)]`.

@@ -14,7 +14,7 @@
 //! `r2 = 0` is evaluated as the limit `r2 → 0⁺` (see
 //! [`crate::singular::R2_FLOOR`]); such a manipulator is reported non-generic.
 
-use crate::aspects::aspects;
+use crate::aspects::AspectMap;
 use crate::branches::{cusp_function, dz_function, half_samples, half_zeros, node_function};
 use crate::kinematics::planar;
 use crate::params::Manipulator;
@@ -69,6 +69,8 @@ pub struct Analysis {
     pub nodes: Vec<Node>,
     /// Number of aspects.
     pub aspects: usize,
+    /// The aspects as a labelling of the joint torus.
+    pub aspect_map: AspectMap,
     /// Singular branches pairwise disjoint in joint space.
     pub generic: bool,
     /// Sampled image curves, indexed by branch: `[WS2 (outer), WS1 (inner)]`.
@@ -107,15 +109,13 @@ impl Analysis {
     pub fn new(man: &Manipulator) -> Analysis {
         let given = *man;
         let man = engine_manipulator(man);
-        let half = [half_samples(&man, 0), half_samples(&man, 1)];
+        let half = Branch::ALL.map(|b| half_samples(&man, b));
         let cusps = find_cusps(&man, &half);
-        let crit = [
-            z_critical(&man, 0, &half[0], &cusps),
-            z_critical(&man, 1, &half[1], &cusps),
-        ];
+        let crit = Branch::ALL.map(|b| z_critical(&man, b, &half[b.index()], &cusps));
         let nodes = find_nodes(&man, &half);
-        let curves = [full_curve(&man, 0, &half[0]), full_curve(&man, 1, &half[1])];
-        let (aspects, generic) = aspects(&given);
+        let curves = Branch::ALL.map(|b| full_curve(&man, b, &half[b.index()]));
+        let aspect_map = AspectMap::new(&given);
+        let (aspects, generic) = (aspect_map.count(), aspect_map.generic);
         let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
         let sweep = Sweep::new(&man, pieces(&man, &crit), &heights);
         Analysis {
@@ -123,6 +123,7 @@ impl Analysis {
             cusps,
             nodes,
             aspects,
+            aspect_map,
             generic: generic && given.r2 > 0.0,
             curves,
             sweep,
@@ -160,7 +161,7 @@ impl Analysis {
 /// Cusps: zeros of `F''` along each branch in `(0, π)` and their mirrors.
 fn find_cusps(man: &Manipulator, half: &[Vec<f64>; 2]) -> Vec<Cusp> {
     let mut out = Vec::new();
-    for (b, t) in half.iter().enumerate() {
+    for (b, t) in Branch::ALL.into_iter().zip(half.iter()) {
         for t2 in half_zeros(man, b, t, cusp_function) {
             for t2 in [t2, -t2] {
                 out.push(Cusp {
@@ -204,7 +205,7 @@ fn find_nodes(man: &Manipulator, half: &[Vec<f64>; 2]) -> Vec<Node> {
     let scale = man.rho_max();
     // (branch, θ2, image point)
     let mut passes: Vec<(Branch, f64, [f64; 2])> = Vec::new();
-    for (b, t) in half.iter().enumerate() {
+    for (b, t) in Branch::ALL.into_iter().zip(half.iter()) {
         for t2 in half_zeros(man, b, t, node_function) {
             for t2 in [t2, -t2] {
                 passes.push((b, t2, image(man, b, t2)));

@@ -101,8 +101,8 @@ fn derived_topology_table_holds_for_several_r2() {
             let want = (
                 p.aspects,
                 p.cavity,
-                p.quaternary,
-                (p.regions.0, p.regions.1, p.regions.2),
+                p.four_solution_region,
+                (p.regions.cavities, p.regions.two, p.regions.four),
             );
             assert_eq!(got, want, "{wt:?} at ({d3}, {d4}, {r2})");
         }
@@ -221,7 +221,7 @@ fn cusps_are_triple_roots() {
 fn boundary_cases_have_documented_answers() {
     // d3 = 1: C3, C4 undefined; above C2 is domain 3.
     let m = Manipulator::new(1.0, 3.0, 1.0).unwrap();
-    assert_eq!(classify(&m).domain, 3);
+    assert_eq!(classify(&m).domain, ortho3r_core::classify::Domain::D3);
     let _ = geometry(&m);
     // r2 = 0: evaluated as r2 -> 0+, reported non-generic.
     for (d3, d4) in [(0.5, 1.0), (2.0, 1.5), (1.0, 1.0), (3.0, 4.0)] {

@@ -27,7 +27,7 @@ fn random_manipulator(r: &mut TestRng) -> Manipulator {
 }
 
 fn len(man: &Manipulator) -> f64 {
-    1.0 + man.d3 + man.d4 + man.r2
+    1.0 + man.d3() + man.d4() + man.r2()
 }
 
 /// Every listed solution reproduces the target.
@@ -83,15 +83,15 @@ fn special_joints(r: &mut TestRng, man: &Manipulator) -> Joints {
             q[1] = *r.pick(&[0.0, PI]);
             q[2] = *r.pick(&[0.0, PI]);
         }
-        4 if man.d3 <= man.d4 => {
+        4 if man.d3() <= man.d4() => {
             // on an m = 0 line
-            let b = (-man.d3 / man.d4).acos();
+            let b = (-man.d3() / man.d4()).acos();
             q[2] = *r.pick(&[b, -b]);
         }
         5 => {
             // on a singular branch S1 or S2
             let c2 = q[1].cos();
-            q[2] = (man.r2 * c2).atan2(1.0 + man.d3 * c2) + *r.pick(&[0.0, PI]);
+            q[2] = (man.r2() * c2).atan2(1.0 + man.d3() * c2) + *r.pick(&[0.0, PI]);
         }
         _ => {}
     }
@@ -113,7 +113,7 @@ fn forward_then_inverse_returns_the_posture_everywhere() {
         // one may sit between them
         let tol = 1e-6 + 2.5 * distance_to_singular_set(&man, q);
         // within rounding of an m = 0 line, θ2 hardly moves the end point
-        let m = man.d3 + man.d4 * q[2].cos();
+        let m = man.d3() + man.d4() * q[2].cos();
         let q = if m.abs() < 1e-9 * len(&man) {
             let ok = sol.solutions.iter().any(|s| angle_dist(s[2], q[2]) < tol);
             assert!(ok, "{man:?}: q = {q:?} (on axis 2) not in {sol:?}");
@@ -138,7 +138,7 @@ fn points_on_axis_one_list_every_pair_with_theta1_free() {
     let (mut reachable, mut unreachable) = (0, 0);
     for _ in 0..3_000 {
         let man = random_manipulator(&mut r);
-        if man.r2 > man.d4 {
+        if man.r2() > man.d4() {
             // Y = r2 + d4·s3 never vanishes: the axis is out of reach
             let sol = solve(&man, [0.0, 0.0, r.uniform(-5.0, 5.0)]).unwrap();
             assert_eq!(sol.count(), 0);
@@ -147,9 +147,9 @@ fn points_on_axis_one_list_every_pair_with_theta1_free() {
             continue;
         }
         // an axis configuration: s3 = −r2/d4, c2 = −1/m
-        let a = (-man.r2 / man.d4).asin();
+        let a = (-man.r2() / man.d4()).asin();
         let t3 = *r.pick(&[a, PI - a]);
-        let m = man.d3 + man.d4 * t3.cos();
+        let m = man.d3() + man.d4() * t3.cos();
         if m.abs() < 1.0 + 1e-6 {
             continue;
         }
@@ -189,12 +189,12 @@ fn points_near_axis_one_get_both_solutions() {
     let mut checked = 0;
     while checked < 2_000 {
         let man = random_manipulator(&mut r);
-        if man.r2 > man.d4 {
+        if man.r2() > man.d4() {
             continue;
         }
-        let a = (-man.r2 / man.d4).asin();
+        let a = (-man.r2() / man.d4()).asin();
         let t3 = *r.pick(&[a, PI - a]);
-        let m = man.d3 + man.d4 * t3.cos();
+        let m = man.d3() + man.d4() * t3.cos();
         if m.abs() < 1.0 + 1e-3 {
             continue;
         }
@@ -202,7 +202,7 @@ fn points_near_axis_one_get_both_solutions() {
         let t2 = *r.pick(&[c2.acos(), -c2.acos()]);
         // move off the axis configuration by a tiny joint offset: the target
         // is then between 1e-10 and 1e-5 (relative) from the axis
-        let eps = r.log_uniform(1e-10, 1e-5) * len(&man) / (1.0 + man.d4 + m.abs());
+        let eps = r.log_uniform(1e-10, 1e-5) * len(&man) / (1.0 + man.d4() + m.abs());
         let ang = r.angle();
         let q = [r.angle(), t2 + eps * ang.cos(), t3 + eps * ang.sin()];
         let p = forward(&man, q);
@@ -212,7 +212,7 @@ fn points_near_axis_one_get_both_solutions() {
         }
         let sol = solve(&man, p).unwrap();
         check_residuals(&man, p, &sol);
-        if man.r2 == 0.0 {
+        if man.r2() == 0.0 {
             // the axis configurations lie on the singular lines θ3 ∈ {0, π},
             // where θ3 enters the target only through (d4·θ3)² next to ρ²:
             // the target's own rounding leaves θ3 undetermined to ~1e-5
@@ -240,7 +240,7 @@ fn points_near_axis_one_get_both_solutions() {
         );
         // the twin solution: the same (θ2, θ3) to O(ρ), another θ1
         // the twin is O(ρ) away in (θ2, θ3): ρ/d4 through Y = r2 + d4·s3
-        let w = 1e-3 + 10.0 * rho / man.d4.min(1.0);
+        let w = 1e-3 + 10.0 * rho / man.d4().min(1.0);
         let near = sol
             .solutions
             .iter()

@@ -18,7 +18,7 @@ proptest! {
     #[test]
     fn ik_of_fk_contains_q(man in manipulator(), t1 in -PI..PI, t2 in -PI..PI, t3 in -PI..PI) {
         // stay away from singular configurations, where q is a double root
-        let scale = man.d4 * (man.d3 + man.d4) * (1.0 + man.d3 + man.r2);
+        let scale = man.d4() * (man.d3() + man.d4()) * (1.0 + man.d3() + man.r2());
         prop_assume!(det_j(&man, t2, t3).abs() > 1e-4 * scale);
         let p = forward(&man, [t1, t2, t3]);
         let sol = solve(&man, p).unwrap();

@@ -18,7 +18,14 @@ fn check(man: &Manipulator, bad: &mut Bad) {
     let want = wt.cusps_nodes();
     let g = geometry(man);
     if (g.cusps as u32, g.nodes as u32) != want {
-        bad.push((man.d3, man.d4, man.r2, wt.label(), want, (g.cusps, g.nodes)));
+        bad.push((
+            man.d3(),
+            man.d4(),
+            man.r2(),
+            wt.label(),
+            want,
+            (g.cusps, g.nodes),
+        ));
     }
 }
 

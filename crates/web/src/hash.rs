@@ -5,6 +5,19 @@ use ortho3r_core::Manipulator;
 /// The manipulator shown when the hash is missing or rejected.
 pub const DEFAULT: (f64, f64, f64) = (2.0, 1.5, 1.0);
 
+/// A number typed by a person: a decimal comma is read as a point
+/// (`1,5` = 1.5) when there is no point already.
+pub fn parse_number(name: &str, text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    let t = if t.contains(',') && !t.contains('.') {
+        t.replace(',', ".")
+    } else {
+        t.to_string()
+    };
+    t.parse::<f64>()
+        .map_err(|_| format!("{name} = \"{}\" is not a number", text.trim()))
+}
+
 /// Parses a hash (with or without the leading `#`). Every key must be
 /// present and a valid number; the triple must be a valid manipulator.
 pub fn parse(hash: &str) -> Result<Manipulator, String> {
@@ -21,7 +34,7 @@ pub fn parse(hash: &str) -> Result<Manipulator, String> {
         let v: f64 = v
             .trim()
             .parse()
-            .map_err(|_| format!("{k} = \"{v}\" is not a number"))?;
+            .map_err(|_| format!("{k} = \"{v}\" is not a number in the URL"))?;
         *slot = Some(v);
     }
     let need = |name: &str, v: Option<f64>| v.ok_or_else(|| format!("missing {name} in the URL"));
@@ -34,9 +47,9 @@ pub fn parse(hash: &str) -> Result<Manipulator, String> {
 pub fn format(man: &Manipulator) -> String {
     format!(
         "#d3={}&d4={}&r2={}",
-        trim(man.d3),
-        trim(man.d4),
-        trim(man.r2)
+        trim(man.d3()),
+        trim(man.d4()),
+        trim(man.r2())
     )
 }
 
@@ -57,7 +70,7 @@ mod tests {
     #[test]
     fn round_trip() {
         let m = parse("#d3=2&d4=1.5&r2=1").unwrap();
-        assert_eq!((m.d3, m.d4, m.r2), (2.0, 1.5, 1.0));
+        assert_eq!((m.d3(), m.d4(), m.r2()), (2.0, 1.5, 1.0));
         assert_eq!(format(&m), "#d3=2&d4=1.5&r2=1");
     }
 
@@ -71,5 +84,17 @@ mod tests {
         assert!(parse("").is_err());
         assert!(parse("#d3=1e300&d4=1&r2=1").is_err());
         assert!(parse("#d3=NaN&d4=1&r2=1").is_err());
+    }
+
+    #[test]
+    fn typed_numbers_accept_a_decimal_comma() {
+        assert_eq!(parse_number("d3", " 1,5 ").unwrap(), 1.5);
+        assert_eq!(parse_number("d3", "2.5").unwrap(), 2.5);
+        assert!(parse_number("d3", "1,5.2")
+            .unwrap_err()
+            .contains("not a number"));
+        assert!(parse_number("d3", "banana")
+            .unwrap_err()
+            .contains("d3 = \"banana\""));
     }
 }

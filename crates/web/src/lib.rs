@@ -1,24 +1,24 @@
 //! # ortho3r-web
 //!
-//! The browser face of ortho3r: a thin wasm-bindgen adapter. It reads the
-//! URL hash and the controls, asks `ortho3r-core` for every number, and
-//! draws the three panels with plotters on `<canvas>` elements.
+//! The browser face of ortho3r. Its logic is a pure page state
+//! ([`state::PageState`], a [`state::Msg`] per event, [`state::update`]),
+//! unit-tested natively; a thin DOM layer ([`dom`], wasm only) turns events
+//! into messages and the update's redraws and effects into calls; every
+//! panel is drawn by `ortho3r-plot` ([`panels`]).
 //!
-//! **Architecture invariant:** no kinematics here; only translation between
-//! DOM events, core calls and pixels. Degrees appear only in labels.
+//! **Architecture invariant:** no kinematics here; numbers come from
+//! `ortho3r-core`, pictures from `ortho3r-plot`. Degrees appear only in
+//! labels.
 
-pub mod arm;
-pub mod canvas;
 pub mod hash;
-pub mod joint_space;
 pub mod overlay;
-pub mod palette;
-pub mod param_map;
-pub mod plot;
-pub mod section;
-pub mod view;
+pub mod readouts;
+pub mod selection;
+pub mod state;
 
-mod app;
+pub mod canvas;
+pub mod dom;
+pub mod panels;
 
 use wasm_bindgen::prelude::*;
 
@@ -35,21 +35,20 @@ pub fn start() -> Result<(), JsValue> {
             el.set_text_content(Some(&msg));
         }
     }));
-    // In the test harness there is no page: do nothing.
+    // in a worker or the test harness there is no page: do nothing
     let has_page = web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.get_element_by_id("param-map"))
         .is_some();
     if has_page {
-        app::App::install().map_err(|e| JsValue::from_str(&e))?;
+        dom::install().map_err(|e| JsValue::from_str(&e))?;
     }
     Ok(())
 }
 
-/// Worker entry: the values of one chunk of an iso-value map. `job` is an
-/// [`overlay::Job`]; returns a `Float64Array` in the map's progressive order.
+/// Worker entry: the [`overlay::Reply`] to an [`overlay::Job`].
 #[wasm_bindgen]
-pub fn map_chunk(job: JsValue) -> Result<Vec<f64>, JsValue> {
+pub fn map_chunk(job: JsValue) -> Result<JsValue, JsValue> {
     let job: overlay::Job = serde_wasm_bindgen::from_value(job)?;
-    overlay::chunk_values(&job).map_err(|e| JsValue::from_str(&e))
+    Ok(serde_wasm_bindgen::to_value(&overlay::answer(&job))?)
 }

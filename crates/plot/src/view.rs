@@ -1,4 +1,5 @@
-//! Pixel ↔ value transforms of a plot's drawing area.
+//! Pixel ↔ value transforms of a plot area, and the visible window of the
+//! parameter plane.
 
 /// Maps the rectangle `[x0, x1] × [y0, y1]` (values) onto the pixel
 /// rectangle `[px0, px1) × [py0, py1)` with y pointing up.
@@ -44,6 +45,54 @@ impl View {
             (self.py.1 - self.py.0).max(1) as usize,
         )
     }
+
+    /// The transform as the page publishes it (`data-view` of a canvas):
+    /// `x0,x1,y0,y1,px0,px1,py0,py1`.
+    pub fn to_attribute(&self) -> String {
+        format!(
+            "{},{},{},{},{},{},{},{}",
+            self.x.0, self.x.1, self.y.0, self.y.1, self.px.0, self.px.1, self.py.0, self.py.1
+        )
+    }
+}
+
+/// The visible window of the parameter plane `(d3, d4)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    /// d3 range.
+    pub d3: (f64, f64),
+    /// d4 range.
+    pub d4: (f64, f64),
+}
+
+impl Window {
+    /// The default window `[0, 5] × [0, 5]` (the paper's).
+    pub const DEFAULT: Window = Window {
+        d3: (0.0, 5.0),
+        d4: (0.0, 5.0),
+    };
+
+    /// Zooms by `factor` (< 1 zooms in) about `(cx, cy)`; spans stay within
+    /// `[0.01, 100]`.
+    pub fn zoom(&self, cx: f64, cy: f64, factor: f64) -> Window {
+        let f = factor.clamp(0.1, 10.0);
+        let sc = |(a, b): (f64, f64), c: f64| (c - (c - a) * f, c + (b - c) * f);
+        let w = Window {
+            d3: sc(self.d3, cx),
+            d4: sc(self.d4, cy),
+        };
+        let span = w.d3.1 - w.d3.0;
+        if !(0.01..=100.0).contains(&span) {
+            *self
+        } else {
+            w
+        }
+    }
+
+    /// Whether `(d3, d4)` is inside.
+    pub fn contains(&self, d3: f64, d4: f64) -> bool {
+        d3 >= self.d3.0 && d3 <= self.d3.1 && d4 >= self.d4.0 && d4 <= self.d4.1
+    }
 }
 
 #[cfg(test)]
@@ -63,5 +112,18 @@ mod tests {
         assert!((x - 2.0).abs() < 1e-12 && (y - 1.5).abs() < 1e-12);
         assert_eq!(v.to_value(0.0, 0.0), None);
         assert_eq!(v.to_pixel(0.0, 4.0), (40.0, 10.0));
+        assert_eq!(v.to_attribute(), "0,5,0,4,40,540,10,410");
+    }
+
+    #[test]
+    fn zoom_keeps_the_centre_and_bounds() {
+        let w = Window::DEFAULT.zoom(2.0, 3.0, 0.5);
+        assert_eq!(w.d3, (1.0, 3.5));
+        assert_eq!(w.d4, (1.5, 4.0));
+        // spans below 0.01 are refused: 5 → 0.5 → 0.05, then stays
+        let z = Window::DEFAULT.zoom(1.0, 1.0, 0.1).zoom(1.0, 1.0, 0.1);
+        assert!((z.d3.1 - z.d3.0 - 0.05).abs() < 1e-12);
+        assert_eq!(z.zoom(1.0, 1.0, 0.1), z);
+        assert!(w.contains(2.0, 2.0) && !w.contains(0.5, 2.0));
     }
 }

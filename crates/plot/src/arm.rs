@@ -1,0 +1,92 @@
+//! The arm's postures of one end point in an oblique 3-D view (axis 1
+//! vertical).
+
+use crate::palette::{self, rgb};
+use crate::{pe, PlotResult};
+use ortho3r_core::kinematics::{arm_points, Joints};
+use ortho3r_core::Manipulator;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Oblique projection: azimuth 35°, elevation 25° (x right, z up).
+pub fn project(p: [f64; 3]) -> (f64, f64) {
+    let (sa, ca) = 35f64.to_radians().sin_cos();
+    let (se, ce) = 25f64.to_radians().sin_cos();
+    let x = ca * p[0] - sa * p[1];
+    let depth = sa * p[0] + ca * p[1];
+    (x, ce * p[2] + se * depth)
+}
+
+/// What the panel shows.
+#[derive(Debug, Clone, Copy)]
+pub struct ArmScene<'a> {
+    /// The manipulator.
+    pub manipulator: &'a Manipulator,
+    /// Its postures, in the colours [`palette::posture`] by index.
+    pub postures: &'a [Joints],
+    /// The caption.
+    pub caption: &'a str,
+    /// Caption font size.
+    pub font: u32,
+}
+
+/// Draws the panel on `root`.
+pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, scene: &ArmScene) -> PlotResult<()> {
+    let man = scene.manipulator;
+    let r = man.rho_max() * 1.05;
+    let (w, h) = root.dim_in_pixel();
+    let aspect = w as f64 / h.max(1) as f64;
+    let mut chart = ChartBuilder::on(root)
+        .caption(scene.caption, ("sans-serif", scene.font))
+        .margin(8)
+        .build_cartesian_2d(-r * aspect..r * aspect, -r..r)
+        .map_err(pe)?;
+    let axis = [project([0.0, 0.0, -r]), project([0.0, 0.0, r])];
+    chart
+        .draw_series(LineSeries::new(axis, rgb(palette::GUIDE).stroke_width(1)))
+        .map_err(pe)?;
+    for (k, q) in scene.postures.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = arm_points(man, *q).iter().map(|p| project(*p)).collect();
+        let col = rgb(palette::posture(k));
+        chart
+            .draw_series(LineSeries::new(pts.clone(), col.stroke_width(3)))
+            .map_err(pe)?;
+        chart
+            .draw_series(
+                pts.iter()
+                    .map(|p| Circle::new(*p, 3, ShapeStyle::from(&BLACK).filled())),
+            )
+            .map_err(pe)?;
+    }
+    root.present().map_err(pe)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::bitmap;
+
+    #[test]
+    fn each_posture_is_drawn_in_its_colour() {
+        let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let qs = [[0.0, 0.3, 0.5], [1.0, -2.0, 2.5]];
+        let buf = bitmap(420, 360, |root| {
+            draw(
+                root,
+                &ArmScene {
+                    manipulator: &man,
+                    postures: &qs,
+                    caption: "t",
+                    font: 13,
+                },
+            )
+            .unwrap()
+        });
+        for k in 0..2 {
+            let c = palette::posture(k);
+            let n = buf.chunks(3).filter(|p| (p[0], p[1], p[2]) == c).count();
+            assert!(n > 50, "posture {k}: {n} pixels");
+        }
+    }
+}

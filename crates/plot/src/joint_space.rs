@@ -1,0 +1,216 @@
+//! The joint torus `(θ2, θ3)`: aspects (or a K⁻¹ heat map), the singular
+//! branches S1 and S2, the m = 0 lines, the configuration of max K⁻¹ ○,
+//! marked postures × and an animated path. Degrees on the axes, radians in
+//! the core.
+
+use crate::chart::{frame, FrameStyle};
+use crate::palette::{self, rgb};
+use crate::raster::{lattice, paint, Background, Raster};
+use crate::view::View;
+use crate::{pe, PlotResult};
+use ortho3r_core::aspects::AspectMap;
+use ortho3r_core::ik::wrap;
+use ortho3r_core::indices::kinv;
+use ortho3r_core::singular::{axis2_lines, joint_polylines, Branch};
+use ortho3r_core::topology::Analysis;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// What the panel shows.
+#[derive(Debug, Clone, Copy)]
+pub struct JointScene<'a> {
+    /// The manipulator's analysis (its aspect map colours the cells).
+    pub analysis: &'a Analysis,
+    /// Configuration of max K⁻¹ `[θ2, θ3]` (radians), drawn as ○.
+    pub max_at: Option<[f64; 2]>,
+    /// Postures to mark `[θ2, θ3]` (radians), × in the posture colours.
+    pub marks: &'a [[f64; 2]],
+    /// A joint path (radians, unwrapped), drawn folded into the square.
+    pub path: &'a [[f64; 2]],
+    /// K⁻¹ heat map instead of the aspects.
+    pub heat: bool,
+    /// A legend of the curves inside the plot (the figures).
+    pub legend: bool,
+    /// Frame sizes.
+    pub style: FrameStyle,
+}
+
+impl<'a> JointScene<'a> {
+    /// The torus alone.
+    pub fn of(analysis: &'a Analysis) -> JointScene<'a> {
+        JointScene {
+            analysis,
+            max_at: None,
+            marks: &[],
+            path: &[],
+            heat: false,
+            legend: false,
+            style: FrameStyle::PANEL,
+        }
+    }
+}
+
+fn cell_colors(a: &Analysis, heat: bool, xs: &[f64], ys: &[f64]) -> Vec<palette::Rgb> {
+    let man = &a.manipulator;
+    let columns: Vec<Vec<(f64, usize)>> = xs
+        .iter()
+        .map(|t2| a.aspect_map.column(t2.to_radians()))
+        .collect();
+    let mut c = Vec::with_capacity(xs.len() * ys.len());
+    for &t3d in ys {
+        let t3 = t3d.to_radians();
+        for (i, &t2d) in xs.iter().enumerate() {
+            c.push(if heat {
+                palette::scale(kinv(man, t2d.to_radians(), t3))
+            } else {
+                palette::aspect(AspectMap::label_in_column(&columns[i], t3))
+            });
+        }
+    }
+    c
+}
+
+/// Draws the panel on `root`; returns the transform of its plot area.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &JointScene,
+    mut bg: Background,
+) -> PlotResult<View> {
+    let a = scene.analysis;
+    let man = &a.manipulator;
+    let r = (-180.0, 180.0);
+    let (mut chart, view) = frame(root, r, r, ("θ2 (deg)", "θ3 (deg)"), scene.style)?;
+    let (w, h) = lattice(&bg, &view);
+    let cells = Raster::sample(w, h, r, r, |xs, ys| cell_colors(a, scene.heat, xs, ys));
+    paint(&mut bg, &mut chart, &view, &cells)?;
+    for b in Branch::ALL {
+        let color = rgb(palette::branch(b));
+        for (k, line) in joint_polylines(man, b, 720).into_iter().enumerate() {
+            let pts: Vec<(f64, f64)> = line
+                .iter()
+                .map(|p| (p[0].to_degrees(), p[1].to_degrees().clamp(-180.0, 180.0)))
+                .collect();
+            let series = chart
+                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                .map_err(pe)?;
+            if scene.legend && k == 0 {
+                series.label(b.label()).legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 16, y)], color.stroke_width(2))
+                });
+            }
+        }
+    }
+    let green = rgb(palette::AXIS2_LINES);
+    for (k, l) in axis2_lines(man).into_iter().enumerate() {
+        let d = l.to_degrees();
+        let d = if d > 179.999 { 180.0 } else { d };
+        let series = chart
+            .draw_series(LineSeries::new(
+                [(-180.0, d), (180.0, d)],
+                ShapeStyle::from(&green).stroke_width(2),
+            ))
+            .map_err(pe)?;
+        if scene.legend && k == 0 {
+            series.label("m = 0").legend(move |(x, y)| {
+                PathElement::new([(x, y), (x + 16, y)], green.stroke_width(2))
+            });
+        }
+    }
+    if let Some(m) = scene.max_at {
+        chart
+            .draw_series([Circle::new(
+                (wrap(m[0]).to_degrees(), wrap(m[1]).to_degrees()),
+                6,
+                ShapeStyle::from(&BLACK).stroke_width(2),
+            )])
+            .map_err(pe)?;
+    }
+    if scene.path.len() > 1 {
+        let fold = |v: f64| wrap(v).to_degrees();
+        let mut run: Vec<(f64, f64)> = Vec::new();
+        for p in scene.path {
+            let q = (fold(p[0]), fold(p[1]));
+            if let Some(l) = run.last() {
+                if (l.0 - q.0).abs() > 180.0 || (l.1 - q.1).abs() > 180.0 {
+                    chart
+                        .draw_series(LineSeries::new(
+                            std::mem::take(&mut run),
+                            BLACK.stroke_width(1),
+                        ))
+                        .map_err(pe)?;
+                }
+            }
+            run.push(q);
+        }
+        chart
+            .draw_series(LineSeries::new(run, BLACK.stroke_width(1)))
+            .map_err(pe)?;
+    }
+    for (k, m) in scene.marks.iter().enumerate() {
+        let c = rgb(palette::posture(k));
+        chart
+            .draw_series([Cross::new(
+                (wrap(m[0]).to_degrees(), wrap(m[1]).to_degrees()),
+                7,
+                ShapeStyle::from(&c).stroke_width(3),
+            )])
+            .map_err(pe)?;
+    }
+    if scene.legend {
+        chart
+            .configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE.mix(0.8))
+            .draw()
+            .map_err(pe)?;
+    }
+    root.present().map_err(pe)?;
+    Ok(view)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::{bitmap, pixel};
+    use ortho3r_core::Manipulator;
+
+    #[test]
+    fn cells_carry_the_aspect_colours_and_the_heat_map_the_scale() {
+        let a = Analysis::new(&Manipulator::new(2.0, 1.5, 1.0).unwrap());
+        let (w, h) = (460, 520);
+        for heat in [false, true] {
+            let mut view = None;
+            let scene = JointScene {
+                heat,
+                ..JointScene::of(&a)
+            };
+            let buf = bitmap(w, h, |root| {
+                view = Some(draw(root, &scene, Background::Pixels).unwrap())
+            });
+            let v = view.unwrap();
+            let mut labels = Vec::new();
+            for (t2, t3) in [(10.0f64, 60.0f64), (-100.0, -120.0), (150.0, 20.0)] {
+                let (u, y) = v.to_pixel(t2, t3);
+                // the pixel centre's own angles (the raster samples centres)
+                let (c2, c3) = v.to_value(u.floor() + 0.5, y.floor() + 0.5).unwrap();
+                let want = if heat {
+                    palette::scale(kinv(&a.manipulator, c2.to_radians(), c3.to_radians()))
+                } else {
+                    let l = a.aspect_map.label(c2.to_radians(), c3.to_radians());
+                    labels.push(l);
+                    palette::aspect(l)
+                };
+                assert_eq!(
+                    pixel(&buf, w, u.floor(), y.floor()),
+                    want,
+                    "heat {heat} ({t2}, {t3})"
+                );
+            }
+            if !heat {
+                labels.sort();
+                labels.dedup();
+                assert_eq!(labels.len(), 2, "both aspects of WT3 sampled");
+            }
+        }
+    }
+}

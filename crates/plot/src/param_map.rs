@@ -1,0 +1,385 @@
+//! The parameter plane `(d3, d4)` for one r2: topology cells (or an
+//! iso-value overlay with its iso-lines), the seven classification curves
+//! with their labels, the `WTi(cusps, nodes)` labels, and the selection.
+
+use crate::chart::{frame, Chart, FrameStyle};
+use crate::iso::iso_segments;
+use crate::labels::{label_points, surface_label_fraction};
+use crate::palette::{self, rgb, Rgb};
+use crate::raster::{lattice, paint, Background, Raster};
+use crate::view::{View, Window};
+use crate::{clip_polyline, pe, PlotResult};
+use ortho3r_core::classify::{classify, domain, Domain, Topology};
+use ortho3r_core::maps::{classification_map, Grid};
+use ortho3r_core::surfaces::Surface;
+use ortho3r_core::Manipulator;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// An iso-value map drawn instead of the topology colours.
+#[derive(Debug, Clone, Copy)]
+pub struct Overlay<'a> {
+    /// The grid the values were computed on.
+    pub grid: &'a Grid,
+    /// Row-major values (`NaN` = not computed yet or not a manipulator).
+    pub values: &'a [f64],
+    /// The values mapped to the bottom and the top of the colour scale.
+    pub range: (f64, f64),
+}
+
+impl Overlay<'_> {
+    /// The value under `(d3, d4)` (nearest grid cell), if computed.
+    pub fn value_at(&self, d3: f64, d4: f64) -> Option<f64> {
+        let g = self.grid;
+        let gi = ((d3 - g.d3_min) / (g.d3_max - g.d3_min) * g.w as f64).floor();
+        let gj = ((g.d4_max - d4) / (g.d4_max - g.d4_min) * g.h as f64).floor();
+        if gi < 0.0 || gj < 0.0 || gi >= g.w as f64 || gj >= g.h as f64 {
+            return None;
+        }
+        let v = self.values[gj as usize * g.w + gi as usize];
+        v.is_finite().then_some(v)
+    }
+
+    fn color_at(&self, d3: f64, d4: f64) -> Rgb {
+        let g = self.grid;
+        let inside = d3 >= g.d3_min && d3 <= g.d3_max && d4 >= g.d4_min && d4 <= g.d4_max;
+        match self.value_at(d3, d4) {
+            Some(v) => {
+                let (lo, hi) = self.range;
+                palette::scale((v - lo) / (hi - lo).max(1e-12))
+            }
+            None if inside => palette::PENDING,
+            None => palette::INVALID,
+        }
+    }
+}
+
+/// Which labels sit on the cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CellLabels {
+    /// None.
+    None,
+    /// `WTi(cusps, nodes)`.
+    Topologies,
+    /// `domain k (c cusps)` (the figure of the five domains).
+    Domains,
+}
+
+/// What the panel shows.
+#[derive(Debug, Clone, Copy)]
+pub struct MapScene<'a> {
+    /// r2 of the plane.
+    pub r2: f64,
+    /// The visible window.
+    pub window: Window,
+    /// The selected manipulator `(d3, d4)`, drawn as a ring.
+    pub selected: Option<(f64, f64)>,
+    /// An iso-value overlay instead of the topology colours.
+    pub overlay: Option<Overlay<'a>>,
+    /// The cells coloured by topology (else white).
+    pub fill: bool,
+    /// The node surfaces E1–E3 too (else the cusp surfaces only).
+    pub node_surfaces: bool,
+    /// Labels on the cells.
+    pub labels: CellLabels,
+    /// Extra markers `(d3, d4)` (designs of a search).
+    pub markers: &'a [(f64, f64)],
+    /// A class raster already computed for this window, r2 and plot size
+    /// ([`class_raster`]): used when its size matches, else recomputed.
+    pub cached: Option<&'a Raster>,
+    /// Frame sizes.
+    pub style: FrameStyle,
+}
+
+impl<'a> MapScene<'a> {
+    /// The page's map: topology cells, all seven curves, `WTi` labels.
+    pub fn page(r2: f64, window: Window, selected: Option<(f64, f64)>) -> MapScene<'a> {
+        MapScene {
+            r2,
+            window,
+            selected,
+            overlay: None,
+            fill: true,
+            node_surfaces: true,
+            labels: CellLabels::Topologies,
+            markers: &[],
+            cached: None,
+            style: FrameStyle::PANEL,
+        }
+    }
+}
+
+/// The colour of every cell of a `w × h` lattice over `window`.
+pub fn class_raster(window: Window, r2: f64, w: usize, h: usize) -> Raster {
+    Raster::sample(w, h, window.d3, window.d4, |xs, ys| {
+        let mut c = Vec::with_capacity(xs.len() * ys.len());
+        for &d4 in ys {
+            c.extend(xs.iter().map(|&d3| match Manipulator::new(d3, d4, r2) {
+                Ok(m) => palette::topology(classify(&m).wt),
+                Err(_) => palette::INVALID,
+            }));
+        }
+        c
+    })
+}
+
+/// The plot area the panel will have on a `w × h` drawing (to size a
+/// cached [`class_raster`]).
+pub fn plot_size(w: u32, h: u32, style: FrameStyle) -> (usize, usize) {
+    let pw = w as i64 - 2 * style.margin as i64 - style.y_label_area as i64;
+    let ph = h as i64 - 2 * style.margin as i64 - style.x_label_area as i64;
+    (pw.max(1) as usize, ph.max(1) as usize)
+}
+
+fn label_grid(window: Window) -> Option<Grid> {
+    Grid::new(window.d3, window.d4, 96, 78).ok()
+}
+
+/// Draws the panel on `root`; returns the transform of its plot area.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &MapScene,
+    mut bg: Background,
+) -> PlotResult<View> {
+    let win = scene.window;
+    let (mut chart, view) = frame(root, win.d3, win.d4, ("d3 / d2", "d4 / d2"), scene.style)?;
+    let (w, h) = lattice(&bg, &view);
+    if let Some(o) = &scene.overlay {
+        let r = Raster::sample(w, h, win.d3, win.d4, |xs, ys| {
+            let mut c = Vec::with_capacity(xs.len() * ys.len());
+            for &d4 in ys {
+                c.extend(xs.iter().map(|&d3| o.color_at(d3, d4)));
+            }
+            c
+        });
+        paint(&mut bg, &mut chart, &view, &r)?;
+        iso_lines(&mut chart, o, win, scene.style)?;
+    } else if scene.fill {
+        match scene.cached.filter(|r| (r.w, r.h) == (w, h)) {
+            Some(r) => paint(&mut bg, &mut chart, &view, r)?,
+            None => paint(
+                &mut bg,
+                &mut chart,
+                &view,
+                &class_raster(win, scene.r2, w, h),
+            )?,
+        }
+    }
+    surfaces(&mut chart, scene)?;
+    if scene.overlay.is_none() {
+        cell_labels(&mut chart, scene)?;
+    }
+    for &(x, y) in scene.markers {
+        if win.contains(x, y) {
+            chart
+                .draw_series([TriangleMarker::new(
+                    (x, y),
+                    5,
+                    ShapeStyle::from(&rgb(palette::INK)).filled(),
+                )])
+                .map_err(pe)?;
+        }
+    }
+    if let Some((x, y)) = scene.selected {
+        if win.contains(x, y) {
+            chart
+                .draw_series([
+                    Circle::new((x, y), 7, ShapeStyle::from(&WHITE).filled()),
+                    Circle::new((x, y), 7, ShapeStyle::from(&BLACK).stroke_width(2)),
+                ])
+                .map_err(pe)?;
+        }
+    }
+    root.present().map_err(pe)?;
+    Ok(view)
+}
+
+fn iso_lines<DB: DrawingBackend>(
+    chart: &mut Chart<DB>,
+    o: &Overlay,
+    win: Window,
+    style: FrameStyle,
+) -> PlotResult<()> {
+    let (lo, hi) = o.range;
+    let step = if hi - lo > 0.5 { 0.1 } else { 0.05 };
+    let mut level = (lo / step).floor() * step + step;
+    while level < hi {
+        let segs = iso_segments(o.grid, o.values, level);
+        let inside: Vec<&[(f64, f64); 2]> = segs
+            .iter()
+            .filter(|s| win.contains(s[0].0, s[0].1) && win.contains(s[1].0, s[1].1))
+            .collect();
+        chart
+            .draw_series(
+                inside
+                    .iter()
+                    .map(|s| PathElement::new(vec![s[0], s[1]], WHITE.stroke_width(1))),
+            )
+            .map_err(pe)?;
+        // the label at the segment nearest to the middle of the window
+        let mid = (0.5 * (win.d3.0 + win.d3.1), 0.5 * (win.d4.0 + win.d4.1));
+        let d = |p: &(f64, f64)| (p.0 - mid.0).powi(2) + (p.1 - mid.1).powi(2);
+        if let Some(s) = inside.iter().min_by(|a, b| d(&a[0]).total_cmp(&d(&b[0]))) {
+            chart
+                .draw_series([Text::new(
+                    format!("{level:.2}"),
+                    s[0],
+                    ("sans-serif", style.font.saturating_sub(2).max(8))
+                        .into_font()
+                        .color(&WHITE),
+                )])
+                .map_err(pe)?;
+        }
+        level += step;
+    }
+    Ok(())
+}
+
+fn surfaces<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> PlotResult<()> {
+    let win = scene.window;
+    let (sx, sy) = (win.d3.1 - win.d3.0, win.d4.1 - win.d4.0);
+    for s in Surface::ALL {
+        if !s.is_cusp() && !scene.node_surfaces {
+            continue;
+        }
+        let color = rgb(if s.is_cusp() {
+            palette::CUSP_SURFACE
+        } else {
+            palette::NODE_SURFACE
+        });
+        let style = ShapeStyle {
+            color: color.to_rgba(),
+            filled: false,
+            stroke_width: if s.is_cusp() { 2 } else { 1 },
+        };
+        let mut labelled = false;
+        for line in s.sample(scene.r2, win.d3.0.max(1e-4), win.d3.1, 400) {
+            for piece in clip_polyline(&line, win.d3, win.d4) {
+                chart
+                    .draw_series(LineSeries::new(piece.iter().copied(), style))
+                    .map_err(pe)?;
+                // one label per surface, on its longest visible piece,
+                // kept inside the plot
+                if labelled || piece.len() < 8 {
+                    continue;
+                }
+                labelled = true;
+                let k = ((piece.len() - 1) as f64 * surface_label_fraction(s)) as usize;
+                let (x, y) = piece[k];
+                let x = x.clamp(win.d3.0 + 0.02 * sx, win.d3.1 - 0.06 * sx);
+                let y = y.clamp(win.d4.0 + 0.04 * sy, win.d4.1 - 0.02 * sy);
+                chart
+                    .draw_series([Text::new(
+                        s.label(),
+                        (x, y),
+                        ("sans-serif", scene.style.font).into_font().color(&color),
+                    )])
+                    .map_err(pe)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> PlotResult<()> {
+    let win = scene.window;
+    let Some(grid) = label_grid(win) else {
+        return Ok(());
+    };
+    let (sx, sy) = (win.d3.1 - win.d3.0, win.d4.1 - win.d4.0);
+    let place = |x: f64, y: f64| {
+        let hpos = if x > win.d3.0 + 0.85 * sx {
+            HPos::Right
+        } else if x < win.d3.0 + 0.12 * sx {
+            HPos::Left
+        } else {
+            HPos::Center
+        };
+        (hpos, y.clamp(win.d4.0 + 0.03 * sy, win.d4.1 - 0.03 * sy))
+    };
+    let texts: Vec<(String, f64, f64)> = match scene.labels {
+        CellLabels::None => return Ok(()),
+        CellLabels::Topologies => label_points(&grid, &classification_map(&grid, scene.r2))
+            .into_iter()
+            .map(|(t, x, y): (Topology, f64, f64)| {
+                let (c, n) = t.cusps_nodes();
+                (format!("{}({c},{n})", t.label()), x, y)
+            })
+            .collect(),
+        CellLabels::Domains => {
+            let doms: Vec<Option<Domain>> = (0..grid.w * grid.h)
+                .map(|k| {
+                    let (x, y) = grid.at(k % grid.w, k / grid.w);
+                    (x > 0.0 && y > 0.0).then(|| domain(x, y, scene.r2))
+                })
+                .collect();
+            label_points(&grid, &doms)
+                .into_iter()
+                .map(|(d, x, y)| (format!("domain {d} ({} cusps)", d.cusps()), x, y))
+                .collect()
+        }
+    };
+    for (text, x, y) in texts {
+        let (hpos, y) = place(x, y);
+        chart
+            .draw_series([Text::new(
+                text,
+                (x, y),
+                ("sans-serif", scene.style.font.saturating_sub(2).max(8))
+                    .into_font()
+                    .color(&rgb(palette::INK))
+                    .pos(Pos::new(hpos, VPos::Center)),
+            )])
+            .map_err(pe)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::{bitmap, pixel};
+
+    #[test]
+    fn the_cell_under_a_point_has_its_topology_colour() {
+        let (w, h) = (640, 520);
+        let mut view = None;
+        let buf = bitmap(w, h, |root| {
+            view = Some(
+                draw(
+                    root,
+                    &MapScene::page(1.0, Window::DEFAULT, Some((2.0, 1.5))),
+                    Background::Pixels,
+                )
+                .unwrap(),
+            );
+        });
+        let v = view.unwrap();
+        // (3.5, 1.0) is WT3 at r2 = 1, (0.3, 4.5) is WT9
+        for (d3, d4, t) in [(3.5, 1.0, Topology::WT3), (0.3, 4.5, Topology::WT9)] {
+            let (u, y) = v.to_pixel(d3, d4);
+            assert_eq!(pixel(&buf, w, u, y), palette::topology(t), "({d3}, {d4})");
+        }
+        assert_eq!(plot_size(w, h, FrameStyle::PANEL), v.size());
+    }
+
+    #[test]
+    fn an_overlay_paints_the_scale_and_pending_cells() {
+        let g = Grid::new((0.0, 5.0), (0.0, 5.0), 10, 10).unwrap();
+        let mut values = vec![f64::NAN; 100];
+        for (k, v) in values.iter_mut().enumerate().take(50) {
+            *v = k as f64 / 50.0;
+        }
+        let o = Overlay {
+            grid: &g,
+            values: &values,
+            range: (0.0, 1.0),
+        };
+        // top row, first cell: value 0 → bottom of the scale; last row: pending
+        assert_eq!(o.color_at(0.2, 4.8), palette::scale(0.0));
+        assert_eq!(o.color_at(0.2, 0.2), palette::PENDING);
+        assert_eq!(o.value_at(0.2, 0.2), None);
+        assert_eq!(o.color_at(6.0, 1.0), palette::INVALID);
+    }
+}

@@ -1,0 +1,170 @@
+//! The workspace half-section `(ρ, z)`: regions shaded by their number of
+//! inverse solutions, WS1 and WS2, cusps ▲, nodes ●, the ρmax circle, a
+//! picked point and an end-point trail.
+
+use crate::chart::{frame, FrameStyle};
+use crate::palette::{self, rgb};
+use crate::raster::{lattice, paint, Background, Raster};
+use crate::view::View;
+use crate::{clip_polyline, pe, PlotResult};
+use ortho3r_core::singular::Branch;
+use ortho3r_core::topology::Analysis;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// What the panel shows.
+#[derive(Debug, Clone, Copy)]
+pub struct SectionScene<'a> {
+    /// The manipulator's analysis.
+    pub analysis: &'a Analysis,
+    /// A picked section point `(ρ, z)`, drawn as ×.
+    pub picked: Option<(f64, f64)>,
+    /// An end-point trail (the posture-change animation, a path).
+    pub trail: &'a [[f64; 2]],
+    /// Frame sizes.
+    pub style: FrameStyle,
+}
+
+impl<'a> SectionScene<'a> {
+    /// The section alone.
+    pub fn of(analysis: &'a Analysis) -> SectionScene<'a> {
+        SectionScene {
+            analysis,
+            picked: None,
+            trail: &[],
+            style: FrameStyle::PANEL,
+        }
+    }
+}
+
+/// The value ranges of the panel: `ρ ∈ [0, 1.08·ρmax]`, `z` symmetric.
+pub fn ranges(a: &Analysis) -> ((f64, f64), (f64, f64)) {
+    let rm = a.manipulator.rho_max();
+    ((0.0, 1.08 * rm), (-1.08 * rm, 1.08 * rm))
+}
+
+/// Draws the panel on `root`; returns the transform of its plot area.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &SectionScene,
+    mut bg: Background,
+) -> PlotResult<View> {
+    let a = scene.analysis;
+    let rm = a.manipulator.rho_max();
+    let (x, y) = ranges(a);
+    let (mut chart, view) = frame(root, x, y, ("ρ / d2", "z / d2"), scene.style)?;
+    let (w, h) = lattice(&bg, &view);
+    let regions = Raster::sample(w, h, x, y, |xs, ys| {
+        let mut c = Vec::with_capacity(xs.len() * ys.len());
+        for &z in ys {
+            let row = a.sweep.intervals_at(z);
+            c.extend(xs.iter().map(|&rho| {
+                let n = row
+                    .iter()
+                    .find(|(l, r, _)| rho >= *l && rho < *r)
+                    .map(|t| t.2)
+                    .unwrap_or(0);
+                palette::solutions(n)
+            }));
+        }
+        c
+    });
+    paint(&mut bg, &mut chart, &view, &regions)?;
+    let circle: Vec<[f64; 2]> = (0..=180)
+        .map(|k| {
+            let t = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / 180.0;
+            [rm * t.cos(), rm * t.sin()]
+        })
+        .collect();
+    for piece in clip_polyline(&circle, x, y) {
+        chart
+            .draw_series(LineSeries::new(piece, rgb(palette::GUIDE)))
+            .map_err(pe)?;
+    }
+    for b in Branch::ALL {
+        let c = &a.curves[b.index()];
+        for piece in clip_polyline(&c.points, x, y) {
+            chart
+                .draw_series(LineSeries::new(
+                    piece,
+                    rgb(palette::branch(b)).stroke_width(2),
+                ))
+                .map_err(pe)?;
+        }
+    }
+    chart
+        .draw_series(a.cusps.iter().map(|c| {
+            TriangleMarker::new(
+                (c.point[0], c.point[1]),
+                6,
+                ShapeStyle::from(&rgb(palette::CUSP)).filled(),
+            )
+        }))
+        .map_err(pe)?;
+    chart
+        .draw_series(a.nodes.iter().map(|n| {
+            Circle::new(
+                (n.point[0], n.point[1]),
+                5,
+                ShapeStyle::from(&rgb(palette::NODE)).filled(),
+            )
+        }))
+        .map_err(pe)?;
+    if scene.trail.len() > 1 {
+        chart
+            .draw_series(LineSeries::new(
+                scene.trail.iter().map(|p| (p[0], p[1])),
+                rgb(palette::INK).stroke_width(1),
+            ))
+            .map_err(pe)?;
+    }
+    if let Some(p) = scene.picked {
+        chart
+            .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])
+            .map_err(pe)?;
+    }
+    root.present().map_err(pe)?;
+    Ok(view)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::{bitmap, pixel};
+    use ortho3r_core::Manipulator;
+
+    #[test]
+    fn regions_are_shaded_by_their_solution_count() {
+        let a = Analysis::new(&Manipulator::new(2.0, 1.5, 1.0).unwrap());
+        let (w, h) = (340, 620);
+        let mut view = None;
+        let buf = bitmap(w, h, |root| {
+            view = Some(draw(root, &SectionScene::of(&a), Background::Pixels).unwrap());
+        });
+        let v = view.unwrap();
+        // the shade under a point is its count by inverse kinematics (an
+        // independent computation); the points cover 4, 2 and 0 solutions
+        let mut seen = Vec::new();
+        let far = |rho: f64, z: f64| {
+            a.curves
+                .iter()
+                .flat_map(|c| c.points.iter())
+                .all(|p| (p[0] - rho).hypot(p[1] - z) > 0.12)
+                && (rho.hypot(z) - a.manipulator.rho_max()).abs() > 0.12
+        };
+        let pts: Vec<(f64, f64)> = (0..12)
+            .flat_map(|i| (0..24).map(move |j| (0.2 + 0.4 * i as f64, -4.6 + 0.4 * j as f64)))
+            .filter(|&(r, z)| far(r, z))
+            .collect();
+        assert!(pts.len() > 40);
+        for (rho, z) in pts {
+            let n = ortho3r_core::ik::solution_count(&a.manipulator, rho, z);
+            let (u, y) = v.to_pixel(rho, z);
+            assert_eq!(pixel(&buf, w, u, y), palette::solutions(n), "({rho}, {z})");
+            seen.push(n);
+        }
+        seen.sort();
+        seen.dedup();
+        assert_eq!(seen, [0, 2, 4]);
+    }
+}

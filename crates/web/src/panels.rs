@@ -1,0 +1,179 @@
+//! The four panels drawn from the page state with `ortho3r-plot`: on their
+//! canvases (raster backgrounds blitted as one `ImageData`) or as SVG
+//! documents for export (the same drawing, backgrounds as rectangles).
+
+use crate::canvas::{blit, clear};
+use crate::state::PageState;
+use ortho3r_plot::arm::{self, ArmScene};
+use ortho3r_plot::chart::FrameStyle;
+use ortho3r_plot::joint_space::{self, JointScene};
+use ortho3r_plot::param_map::{self, MapScene, Overlay};
+use ortho3r_plot::raster::{Background, Raster};
+use ortho3r_plot::section::{self, SectionScene};
+use ortho3r_plot::view::{View, Window};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::HtmlCanvasElement;
+
+/// The panels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Panel {
+    /// `#param-map`.
+    Map,
+    /// `#section`.
+    Section,
+    /// `#joint-space`.
+    Joint,
+    /// `#arm`.
+    Arm,
+}
+
+impl Panel {
+    /// All four.
+    pub const ALL: [Panel; 4] = [Panel::Map, Panel::Section, Panel::Joint, Panel::Arm];
+
+    /// The canvas id.
+    pub fn id(self) -> &'static str {
+        match self {
+            Panel::Map => "param-map",
+            Panel::Section => "section",
+            Panel::Joint => "joint-space",
+            Panel::Arm => "arm",
+        }
+    }
+
+    /// The panel of a canvas id.
+    pub fn from_id(id: &str) -> Option<Panel> {
+        Panel::ALL.into_iter().find(|p| p.id() == id)
+    }
+}
+
+/// The cached topology raster of the map, keyed by what it depends on.
+#[derive(Debug, Clone)]
+pub struct ClassCache {
+    key: (u64, Window, usize, usize),
+    raster: Raster,
+}
+
+fn map_scene<'a>(s: &'a PageState, cached: Option<&'a Raster>) -> MapScene<'a> {
+    let m = s.man();
+    MapScene {
+        overlay: s.overlay.as_ref().map(|o| Overlay {
+            grid: &o.plan.grid,
+            values: &o.plan.values,
+            range: o.range(),
+        }),
+        cached,
+        ..MapScene::page(m.r2(), s.window, Some((m.d3(), m.d4())))
+    }
+}
+
+/// Draws a panel on any backend; `bg` says how rasters reach it.
+pub fn draw_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panel: Panel,
+    s: &PageState,
+    cached: Option<&Raster>,
+    bg: Background,
+) -> Result<Option<View>, String> {
+    let e = |e: ortho3r_plot::PlotError| e.to_string();
+    match panel {
+        Panel::Map => param_map::draw(root, &map_scene(s, cached), bg)
+            .map(Some)
+            .map_err(e),
+        Panel::Section => {
+            let trail = s.trail();
+            let scene = SectionScene {
+                picked: s.section_mark(),
+                trail: &trail,
+                ..SectionScene::of(&s.sel.analysis)
+            };
+            section::draw(root, &scene, bg).map(Some).map_err(e)
+        }
+        Panel::Joint => {
+            let marks: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
+            let path = s.joint_path();
+            let scene = JointScene {
+                max_at: Some(s.sel.kinv.max_at),
+                marks: &marks,
+                path: &path,
+                heat: s.heat,
+                ..JointScene::of(&s.sel.analysis)
+            };
+            joint_space::draw(root, &scene, bg).map(Some).map_err(e)
+        }
+        Panel::Arm => {
+            let mut postures = s.postures();
+            let caption = if postures.is_empty() {
+                // by default, the best-conditioned posture
+                let m = s.sel.kinv.max_at;
+                postures = vec![[0.0, m[0], m[1]]];
+                "the posture of max K⁻¹ (click the section for others)".to_string()
+            } else if s.anim.is_some() {
+                "changing posture without meeting a singularity".to_string()
+            } else {
+                format!(
+                    "{} posture{} of the point",
+                    postures.len(),
+                    if postures.len() == 1 { "" } else { "s" }
+                )
+            };
+            arm::draw(
+                root,
+                &ArmScene {
+                    manipulator: &s.sel.man,
+                    postures: &postures,
+                    caption: &caption,
+                    font: FrameStyle::PANEL.font,
+                },
+            )
+            .map(|()| None)
+            .map_err(e)
+        }
+    }
+}
+
+/// Draws a panel on its canvas; the map's topology raster is cached.
+pub fn draw_canvas(
+    canvas: &HtmlCanvasElement,
+    panel: Panel,
+    s: &PageState,
+    cache: &mut Option<ClassCache>,
+) -> Result<Option<View>, String> {
+    clear(canvas)?;
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
+    let root = backend.into_drawing_area();
+    let mut painter = |r: &Raster, at: (i32, i32)| blit(canvas, r, at);
+    let cached = if panel == Panel::Map && s.overlay.is_none() {
+        let (w, h) = param_map::plot_size(canvas.width(), canvas.height(), FrameStyle::PANEL);
+        let key = (s.man().r2().to_bits(), s.window, w, h);
+        if cache.as_ref().map(|c| c.key) != Some(key) {
+            *cache = Some(ClassCache {
+                key,
+                raster: param_map::class_raster(s.window, s.man().r2(), w, h),
+            });
+        }
+        cache.as_ref().map(|c| &c.raster)
+    } else {
+        None
+    };
+    draw_on(&root, panel, s, cached, Background::Painter(&mut painter))
+}
+
+/// A panel as an SVG document of `w × h` pixels (the same drawing).
+pub fn svg(panel: Panel, s: &PageState, w: u32, h: u32) -> Result<String, String> {
+    let cells = match panel {
+        Panel::Map => 160,
+        Panel::Section => 240,
+        _ => 180,
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        draw_on(&root, panel, s, None, Background::Cells(cells))?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}

@@ -1,0 +1,171 @@
+//! The text of every read-out, message and hover line, from the state (pure:
+//! the DOM layer only copies it into the page).
+
+use crate::state::PageState;
+
+fn fmt4(v: f64) -> String {
+    format!("{v:.4}")
+}
+
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
+
+/// `(element id, text)` of every read-out and message.
+pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
+    let sel = &s.sel;
+    let g = &sel.geometry;
+    let m = sel.man;
+    let (c, n) = sel.class.wt.cusps_nodes();
+    let agree = c as usize == g.cusps && n as usize == g.nodes;
+    let near = sel.nearest.near_boundary();
+    let agree_text = if near {
+        format!(
+            "near a boundary ({}): closer than 0.01 % to a surface the cusp and node counts \
+             are not certain{}",
+            sel.nearest,
+            if agree {
+                ""
+            } else {
+                " (the computed geometry differs from the tables)"
+            }
+        )
+    } else if m.r2() == 0.0 {
+        "r2 = 0 is non-generic (the singular branches meet): the geometry shown is the limit \
+         r2 → 0⁺"
+            .to_string()
+    } else if agree {
+        "surfaces and geometry agree".to_string()
+    } else {
+        "analytic class and computed geometry differ".to_string()
+    };
+    let ik = match &s.picked {
+        Some(p) => {
+            let list: Vec<String> = p
+                .solutions
+                .solutions
+                .iter()
+                .enumerate()
+                .map(|(k, q)| {
+                    format!(
+                        "#{}: θ1 = {:.1}°, θ2 = {:.1}°, θ3 = {:.1}°",
+                        k + 1,
+                        q[0].to_degrees(),
+                        q[1].to_degrees(),
+                        q[2].to_degrees()
+                    )
+                })
+                .collect();
+            format!(
+                "ρ = {:.3}, z = {:.3}: {} solution{}. {}",
+                p.point.0,
+                p.point.1,
+                p.solutions.count(),
+                if p.solutions.count() == 1 { "" } else { "s" },
+                list.join("; ")
+            )
+        }
+        None => "Click inside the section to see every inverse solution.".to_string(),
+    };
+    let overlay = s.overlay.as_ref().map(|o| o.status()).unwrap_or_default();
+    let (overlay_name, overlay_max) = match &s.overlay {
+        Some(o) => (
+            o.plan.index.label().to_string(),
+            format!("{:.3}", o.range().1),
+        ),
+        None => (String::new(), String::new()),
+    };
+    vec![
+        ("val-d3", fmt4(m.d3())),
+        ("val-d4", fmt4(m.d4())),
+        ("val-r2", fmt4(m.r2())),
+        ("val-wt", sel.class.wt.label().to_string()),
+        ("val-domain", sel.class.domain.to_string()),
+        ("val-surface", sel.nearest.to_string()),
+        ("val-cusps", g.cusps.to_string()),
+        ("val-nodes", g.nodes.to_string()),
+        ("val-aspects", g.aspects.to_string()),
+        ("val-cavity", yes(g.cavity).to_string()),
+        ("val-generic", yes(g.generic).to_string()),
+        ("val-axial-void", yes(g.axial_void).to_string()),
+        (
+            "val-quaternary",
+            if g.four_solution_region {
+                "quaternary"
+            } else {
+                "binary"
+            }
+            .to_string(),
+        ),
+        (
+            "val-triplet",
+            format!(
+                "({}, {}, {})",
+                g.regions.cavities, g.regions.two, g.regions.four
+            ),
+        ),
+        ("val-kinv-mean", fmt4(sel.kinv.mean)),
+        ("val-kinv-max", fmt4(sel.kinv.max)),
+        ("val-prop4", fmt4(sel.props.prop4)),
+        ("val-prop2", fmt4(sel.props.prop2)),
+        ("val-prop-reach", fmt4(sel.props.prop_reachable)),
+        ("val-vol4", fmt4(sel.props.vol4)),
+        ("val-vol2", fmt4(sel.props.vol2)),
+        ("val-vol-reach", fmt4(sel.props.vol_reachable)),
+        ("val-agree", agree_text),
+        ("error", s.error.clone()),
+        ("posture-msg", s.posture_msg.clone()),
+        ("ik-out", ik),
+        ("overlay-status", overlay),
+        ("overlay-name", overlay_name),
+        ("overlay-max", overlay_max),
+        ("hover", s.hover[0].clone()),
+        ("section-hover", s.hover[1].clone()),
+        ("joint-hover", s.hover[2].clone()),
+    ]
+}
+
+/// Ids that carry the `near-boundary` class when the manipulator is closer
+/// than the certain-count margin to a surface.
+pub const NEAR_BOUNDARY_IDS: [&str; 4] = ["val-cusps", "val-nodes", "val-wt", "val-surface"];
+
+/// The values the input fields show for the selection.
+pub fn inputs(s: &PageState) -> Vec<(&'static str, String)> {
+    let m = s.man();
+    vec![
+        ("d3-input", fmt4(m.d3())),
+        ("d4-input", fmt4(m.d4())),
+        ("r2-input", fmt4(m.r2())),
+        ("r2-slider", fmt4(m.r2().min(4.0))),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::{update, Msg};
+
+    #[test]
+    fn readouts_of_the_reference_manipulator() {
+        let s = PageState::new(0);
+        let t: std::collections::HashMap<_, _> = texts(&s).into_iter().collect();
+        assert_eq!(t["val-wt"], "WT3");
+        assert_eq!(t["val-cusps"], "4");
+        assert_eq!(t["val-surface"], "25.0 % below E2");
+        assert_eq!(t["val-agree"], "surfaces and geometry agree");
+        assert_eq!(t["error"], "");
+        assert!(t["ik-out"].starts_with("Click inside"));
+    }
+
+    #[test]
+    fn the_ik_list_names_the_joints() {
+        let mut s = PageState::new(0);
+        update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+        let t: std::collections::HashMap<_, _> = texts(&s).into_iter().collect();
+        assert!(t["ik-out"].contains("4 solutions") && t["ik-out"].contains("#4: θ1 = "));
+    }
+}
