@@ -17,7 +17,6 @@ const CLI = path.join(ROOT, 'target', 'release', 'ortho3r');
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 
 let server, browser, base;
-const consoleErrors = [];
 
 function freePort() {
   return new Promise((resolve, reject) => {
@@ -40,11 +39,19 @@ function cli(...args) {
   return JSON.parse(execFileSync(CLI, args, { encoding: 'utf8' }));
 }
 
+/** A page that records its own console errors; `done(page)` checks there
+ * were none and closes it (each test on its own: no order dependence). */
 async function newPage() {
   const page = await browser.newPage({ viewport: { width: 1700, height: 1300 } });
-  page.on('console', m => { if (m.type() === 'error') consoleErrors.push(m.text()); });
-  page.on('pageerror', e => consoleErrors.push(String(e)));
+  page.consoleErrors = [];
+  page.on('console', m => { if (m.type() === 'error') page.consoleErrors.push(m.text()); });
+  page.on('pageerror', e => page.consoleErrors.push(String(e)));
   return page;
+}
+
+async function done(page) {
+  assert.deepEqual(page.consoleErrors, [], 'no console errors');
+  await page.close();
 }
 
 async function load(page, hash) {
@@ -56,19 +63,20 @@ async function text(page, id) {
   return (await page.locator(`#${id}`).textContent()).trim();
 }
 
-/** Clicks the map at (d3, d4) using the page's own axes: the plot area is
- * found from the canvas size and the known label-area margins. */
-async function mapPoint(page, d3, d4) {
-  const box = await page.locator('#param-map').boundingBox();
-  // plot area of the default window [0,5]x[0,5]: margins 10 + label areas (44 left, 36 bottom)
-  const [w, h] = await page.evaluate(() => {
-    const c = document.getElementById('param-map'); return [c.width, c.height];
-  });
-  const px0 = 10 + 44, px1 = w - 10, py0 = 10, py1 = h - 10 - 36;
-  const u = px0 + (d3 / 5) * (px1 - px0);
-  const v = py0 + (1 - d4 / 5) * (py1 - py0);
+/** The client position of the value (x, y) on a panel, from the transform
+ * the page publishes on the canvas (`data-view`: x0,x1,y0,y1,px0,px1,py0,py1). */
+async function toClient(page, id, x, y) {
+  const [view, w, h] = await page.evaluate(id => {
+    const c = document.getElementById(id); return [c.dataset.view, c.width, c.height];
+  }, id);
+  const [x0, x1, y0, y1, px0, px1, py0, py1] = view.split(',').map(Number);
+  const u = px0 + (x - x0) / (x1 - x0) * (px1 - px0);
+  const v = py0 + (y1 - y) / (y1 - y0) * (py1 - py0);
+  const box = await page.locator(`#${id}`).boundingBox();
   return { x: box.x + u * box.width / w, y: box.y + v * box.height / h };
 }
+
+const mapPoint = (page, d3, d4) => toClient(page, 'param-map', d3, d4);
 
 before(async () => {
   assert.ok(existsSync(path.join(DIST, 'index.html')), 'dist/ missing: run trunk build first');
@@ -106,7 +114,7 @@ test('reference manipulator loads from the hash', async () => {
   for (const id of ['param-map', 'section', 'joint-space']) {
     await page.locator(`#${id}`).screenshot({ path: path.join(SHOTS, `${id}.png`) });
   }
-  await page.close();
+  await done(page);
 });
 
 test('read-outs equal the native CLI for manipulators of every topology', async () => {
@@ -146,7 +154,7 @@ test('read-outs equal the native CLI for manipulators of every topology', async 
     seen.add(c.surfaces.wt);
   }
   assert.ok(seen.size >= 9, `only ${[...seen]} covered`);
-  await page.close();
+  await done(page);
 });
 
 test('a manipulator next to a surface says so instead of a confident count', async () => {
@@ -164,7 +172,7 @@ test('a manipulator next to a surface says so instead of a confident count', asy
   assert.match(await text(page, 'val-agree'), /near a boundary/);
   assert.match(await text(page, 'val-surface'), /% above C1$/);
   assert.ok(await page.locator('#val-nodes.near-boundary').count() === 1);
-  await page.close();
+  await done(page);
 });
 
 test('clicking and dragging the map selects and rewrites the hash', async () => {
@@ -196,7 +204,7 @@ test('clicking and dragging the map selects and rewrites the hash', async () => 
   await page.goBack();
   await page.waitForFunction(() => document.body.dataset.state === 'ready');
   assert.ok(Math.abs(Number(await text(page, 'val-d3')) - 3.0) < 0.03);
-  await page.close();
+  await done(page);
 });
 
 test('bad hashes and bad input show an error and keep a valid state', async () => {
@@ -222,7 +230,7 @@ test('bad hashes and bad input show an error and keep a valid state', async () =
   assert.match(await text(page, 'error'), /d3 must be > 0/);
   assert.equal(await text(page, 'val-d3'), '3.0000');
   await page.screenshot({ path: path.join(SHOTS, 'page-error.png') });
-  await page.close();
+  await done(page);
 });
 
 test('click-to-ready latency (browser timing, reported)', async () => {
@@ -234,8 +242,8 @@ test('click-to-ready latency (browser timing, reported)', async () => {
     const ms = await page.evaluate(({ x, y }) => new Promise(resolve => {
       const t0 = performance.now();
       const el = document.elementFromPoint(x, y);
-      for (const type of ['mousedown', 'mouseup']) {
-        el.dispatchEvent(new MouseEvent(type, { clientX: x, clientY: y, bubbles: true, buttons: 1 }));
+      for (const type of ['pointerdown', 'pointerup']) {
+        el.dispatchEvent(new PointerEvent(type, { clientX: x, clientY: y, bubbles: true, buttons: 1, pointerId: 1 }));
       }
       // the page computes and draws synchronously; ready is set at the end
       requestAnimationFrame(() => resolve(document.body.dataset.state === 'ready' ? performance.now() - t0 : -1));
@@ -252,14 +260,15 @@ test('click-to-ready latency (browser timing, reported)', async () => {
   const a = await mapPoint(page, 1.0, 1.0);
   const rate = await page.evaluate(({ x, y }) => {
     const el = document.getElementById('param-map');
-    el.dispatchEvent(new MouseEvent('mousedown', { clientX: x, clientY: y, bubbles: true, buttons: 1 }));
+    const ev = (type, cx, cy) => new PointerEvent(type, { clientX: cx, clientY: cy, bubbles: true, buttons: 1, pointerId: 1 });
+    el.dispatchEvent(ev('pointerdown', x, y));
     const t0 = performance.now();
     const n = 40;
     for (let k = 1; k <= n; k++) {
-      el.dispatchEvent(new MouseEvent('mousemove', { clientX: x + 6 * k, clientY: y - 3 * k, bubbles: true, buttons: 1 }));
+      el.dispatchEvent(ev('pointermove', x + 6 * k, y - 3 * k));
     }
     const dt = performance.now() - t0;
-    el.dispatchEvent(new MouseEvent('mouseup', { clientX: x + 240, clientY: y - 120, bubbles: true }));
+    el.dispatchEvent(ev('pointerup', x + 240, y - 120));
     return n / (dt / 1000);
   }, a);
   console.log(`drag: ${rate.toFixed(0)} selections per second`);
@@ -271,29 +280,24 @@ test('click-to-ready latency (browser timing, reported)', async () => {
   assert.ok(Math.abs(Number(await text(page, 'val-d3')) - before - 0.05) < 1e-9, 'arrow key nudges d3');
   const median = times[Math.floor(times.length / 2)];
   console.log(`click -> ready: median ${median.toFixed(1)} ms, worst ${times.at(-1).toFixed(1)} ms over ${times.length} clicks`);
-  await page.close();
+  await done(page);
 });
 
 test('section click lists every inverse solution and draws the postures', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1');
   // (ρ, z) = (2.2, 0.3) is in the 4-solution region of WT3 (2, 1.5, 1)
-  const box = await page.locator('#section').boundingBox();
-  const [w, h] = await page.evaluate(() => { const c = document.getElementById('section'); return [c.width, c.height]; });
-  const rm = 1.5 + Math.sqrt(10);
-  const px0 = 10 + 44, px1 = w - 10, py0 = 10, py1 = h - 10 - 36;
-  const u = px0 + (2.2 / (1.08 * rm)) * (px1 - px0);
-  const v = py0 + (1.08 * rm - 0.3) / (2.16 * rm) * (py1 - py0);
-  await page.mouse.move(box.x + u * box.width / w, box.y + v * box.height / h);
+  const p = await toClient(page, 'section', 2.2, 0.3);
+  await page.mouse.move(p.x, p.y);
   assert.match(await text(page, 'section-hover'), /4 inverse solutions$/);
-  await page.mouse.click(box.x + u * box.width / w, box.y + v * box.height / h);
+  await page.mouse.click(p.x, p.y);
   await page.waitForFunction(() => document.getElementById('ik-out').textContent.includes('solutions'));
   const jb = await page.locator('#joint-space').boundingBox();
   await page.mouse.move(jb.x + jb.width / 2, jb.y + jb.height / 2);
   assert.match(await text(page, 'joint-hover'), /aspect [12] of 2, K⁻¹ = 0\.\d{4}$/);
   assert.match(await text(page, 'ik-out'), /: 4 solutions/);
   await page.locator('#arm').screenshot({ path: path.join(SHOTS, 'arm.png') });
-  await page.close();
+  await done(page);
 });
 
 test('posture change: animated for a cuspidal manipulator, explained for a non-cuspidal one', async () => {
@@ -307,7 +311,7 @@ test('posture change: animated for a cuspidal manipulator, explained for a non-c
   await load(page, '#d3=2.234&d4=0.119&r2=1');
   await page.click('#posture');
   assert.match(await text(page, 'posture-msg'), /^Not cuspidal/);
-  await page.close();
+  await done(page);
 });
 
 test('iso-value overlay fills in web workers, coarse first (timing reported)', async () => {
@@ -329,11 +333,11 @@ test('iso-value overlay fills in web workers, coarse first (timing reported)', a
   await page.locator('#param-map').screenshot({ path: path.join(SHOTS, 'overlay-kinv-mean.png') });
   // changing r2 cancels and restarts the map
   await page.fill('#r2-input', '2');
-  await page.dispatchEvent('#r2-input', 'change');
+  await page.press('#r2-input', 'Enter');
   await page.waitForFunction(() => document.body.dataset.state === 'ready');
   assert.equal(await status.getAttribute('data-full-ms'), null, 'restarted for the new r2');
   await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 10000 });
-  await page.close();
+  await done(page);
 });
 
 test('panels export as SVG and PNG files', async () => {
@@ -354,10 +358,7 @@ test('panels export as SVG and PNG files', async () => {
   const svgPage = await newPage();
   await svgPage.goto('file://' + path.join(SHOTS, 'section.svg'));
   await svgPage.screenshot({ path: path.join(SHOTS, 'section-svg.png') });
-  await svgPage.close();
-  await page.close();
+  await done(svgPage);
+  await done(page);
 });
 
-test('no console errors', () => {
-  assert.deepEqual(consoleErrors, []);
-});

@@ -228,6 +228,8 @@ mod tests {
     use ortho3r_core::Manipulator;
 
     fn svg(w: u32, h: u32, f: impl FnOnce(&DrawingArea<SVGBackend, Shift>)) -> String {
+        #[cfg(feature = "ttf")]
+        crate::register_system_font().expect("a TrueType font for the tests");
         let mut out = String::new();
         {
             let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();

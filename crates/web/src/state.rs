@@ -73,6 +73,8 @@ pub struct PageState {
     pub anim: Option<Anim>,
     /// A drag on the map is in progress.
     pub dragging: bool,
+    /// The pointer moved during the current drag.
+    pub drag_moved: bool,
     /// The message of the last rejected input ("" = none).
     pub error: String,
     /// The posture-change explanation.
@@ -245,6 +247,7 @@ impl PageState {
             posture_pair: Vec::new(),
             anim: None,
             dragging: false,
+            drag_moved: false,
             error: String::new(),
             posture_msg: String::new(),
             hover: Default::default(),
@@ -330,12 +333,14 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         },
         Msg::MapDown(d3, d4) => {
             s.dragging = true;
+            s.drag_moved = false;
             let r2 = s.man().r2();
             try_select(s, round4(d3), round4(d4), r2, false, now)
         }
         Msg::MapMove(p) => {
             let mut u = hover_map(s, p);
             if let (true, Some((d3, d4))) = (s.dragging, p) {
+                s.drag_moved = true;
                 let r2 = s.man().r2();
                 let sel = try_select(s, round4(d3), round4(d4), r2, false, now);
                 u.redraw = u.redraw.or(sel.redraw);
@@ -344,8 +349,10 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             u
         }
         Msg::MapUp(p) => {
+            // a plain click selects on the press; a drag ends where released
+            let moved = std::mem::take(&mut s.drag_moved);
             s.dragging = false;
-            match p {
+            match p.filter(|_| moved) {
                 Some((d3, d4)) => {
                     let r2 = s.man().r2();
                     try_select(s, round4(d3), round4(d4), r2, true, now)
