@@ -30,7 +30,7 @@
 //! decided exactly and listed with one representative each
 //! ([`Degenerate`]):
 //!
-//! * on axis 1 (`ρ <= AXIS1_TOL·L`, `L = 1 + d3 + d4 + r2`): `X = Y = 0`
+//! * on axis 1 (`ρ <= 1e-9·L`, `L = 1 + d3 + d4 + r2`, the tolerance): `X = Y = 0`
 //!   gives `s3 = −r2/d4`, `c2 = −1/m`, `s2 = −z/m`, so the axis is reached at
 //!   most at four heights `z = ±sqrt(m² − 1)`; the pairs `(θ2, θ3)` are
 //!   listed with `θ1 = 0` and θ1 is free;
@@ -58,8 +58,10 @@ use std::f64::consts::PI;
 /// Largest coordinate magnitude accepted by [`solve`].
 pub const MAX_COORD: f64 = 1.0e4;
 /// Relative distance to axis 1 (in units of `L = 1 + d3 + d4 + r2`) below
-/// which a target is on the axis: θ1 is free.
-pub const AXIS1_TOL: f64 = 1e-12;
+/// which a target is on the axis: θ1 is free. It is the forward tolerance
+/// [`FK_TOL`]: closer than that, turning θ1 moves the end point by less
+/// than the tolerance, so the whole circle of θ1 reaches the target.
+pub const AXIS1_TOL: f64 = FK_TOL;
 /// Relative distance to axis 1 below which the near-axis solver is used.
 pub const NEAR_AXIS: f64 = 1e-5;
 /// Relative forward-kinematics residual a solution must meet.
@@ -318,7 +320,7 @@ fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
             phi = cand;
         }
     }
-    if best <= 1e-13 * natural {
+    if best <= 16.0 * f64::EPSILON * natural {
         // a degree-2 trigonometric polynomial vanishing at 8 points is ≡ 0
         out.vanishes = true;
         return out;
@@ -424,6 +426,8 @@ struct Collector<'a> {
     man: &'a Manipulator,
     target: [f64; 3],
     tol: f64,
+    /// Joint distance under which two found postures are one.
+    merge: f64,
     solutions: Vec<Joints>,
     degenerate: Vec<(Degenerate, Joints)>,
 }
@@ -440,6 +444,17 @@ impl Collector<'_> {
         wrap(self.target[1].atan2(self.target[0]) - yy.atan2(xx))
     }
 
+    /// Adds `q` if it reproduces the target to a fraction `k` of the
+    /// tolerance (a minimum of h or F that does not reach zero: a target
+    /// within rounding of a fold, not merely within the tolerance).
+    fn push_touching(&mut self, q: Joints, k: f64) -> bool {
+        let q = [wrap(q[0]), wrap(q[1]), wrap(q[2])];
+        if self.residual(q) > k * self.tol {
+            return false;
+        }
+        self.push(q)
+    }
+
     /// Adds `q` if it reproduces the target and is not already listed.
     fn push(&mut self, q: Joints) -> bool {
         let mut q = [wrap(q[0]), wrap(q[1]), wrap(q[2])];
@@ -452,20 +467,34 @@ impl Collector<'_> {
         if r > self.tol {
             return false;
         }
-        let same = |s: &Joints| (0..3).all(|i| angle_dist(s[i], q[i]) < 1e-9);
+        // two methods (F and h) may find one posture to slightly different
+        // rounding (`merge`); next to axis 2 θ2 moves the end point by only
+        // |m|·Δθ2, so postures that differ by less than the tolerance there
+        // are one
+        let merge = self.merge;
+        let m = self.man.d3 + self.man.d4 * q[2].cos();
+        let tol = self.tol;
+        let same = |s: &Joints| {
+            (0..3).all(|i| angle_dist(s[i], q[i]) < merge)
+                || (angle_dist(s[0], q[0]) < 1e-7
+                    && angle_dist(s[2], q[2]) < 1e-7
+                    && m.abs() * angle_dist(s[1], q[1]) <= tol)
+        };
         if !self.solutions.iter().any(same) && !self.degenerate.iter().any(|(_, r)| same(r)) {
             self.solutions.push(q);
         }
         true
     }
 
-    /// Adds a representative of a continuum.
-    fn push_degenerate(&mut self, d: Degenerate, q: Joints) {
+    /// Adds a representative of a continuum; `false` if it does not reach
+    /// the target.
+    fn push_degenerate(&mut self, d: Degenerate, q: Joints) -> bool {
         let q = [wrap(q[0]), wrap(q[1]), wrap(q[2])];
         if self.residual(q) > self.tol {
-            return;
+            return false;
         }
         self.degenerate.push((d, q));
+        true
     }
 
     fn finish(mut self) -> IkSolutions {
@@ -591,6 +620,7 @@ pub fn solve(man: &Manipulator, target: [f64; 3]) -> Result<IkSolutions> {
         man,
         target,
         tol: FK_TOL * len,
+        merge: 1e-9,
         solutions: Vec::with_capacity(4),
         degenerate: Vec::new(),
     };
@@ -600,7 +630,13 @@ pub fn solve(man: &Manipulator, target: [f64; 3]) -> Result<IkSolutions> {
         let skip = on_axis2(man, rho, z, &mut col);
         if rho <= NEAR_AXIS * len {
             near_axis1(man, rho, z, &mut col);
-        } else {
+        } else if !on_axis3_circle(man, z, &mut col) {
+            let (windows, clusters) = axis2_windows(man, rho, z);
+            if !windows.is_empty() {
+                h_solver(man, rho, z, &clusters, &skip, Some(&windows), &mut col);
+                // F finds the same postures to another rounding
+                col.merge = 1e-7;
+            }
             general(man, rho, z, skip, &mut col);
         }
     }
@@ -671,16 +707,47 @@ fn on_axis1(man: &Manipulator, z: f64, col: &mut Collector) {
         .dedup_by(|p, q| (0..3).all(|i| angle_dist(p.1[i], q.1[i]) < 1e-12));
 }
 
-/// Targets near axis 1: the roots of `h_σ(θ3) = X² + Y² − ρ²` (module doc).
+/// Targets near axis 1: the roots of `h_σ(θ3) = X² + Y² − ρ²` (module
+/// doc), sampled densely at the scale `ρ/d4` around the axis
+/// configurations (`s3 = −r2/d4`).
 fn near_axis1(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) {
+    let mut clusters = Vec::new();
+    if man.r2 <= man.d4 {
+        let a = (-man.r2 / man.d4).asin();
+        clusters.extend([(a, rho / man.d4), (PI - a, rho / man.d4)]);
+    }
+    h_solver(man, rho, z, &clusters, &[], None, col);
+}
+
+/// The roots of `h_σ(θ3) = X² + Y² − ρ²` along `s2 = −z/m`,
+/// `c2 = σ·sqrt(1 − s2²)`, on the θ3 intervals where `|m| >= |z|`: sampled
+/// uniformly (512 per turn), plus geometric clusters `(centre, scale)` where
+/// the structure is small (near axis 1, at the ends `|m| = |z|` near axis
+/// 2), bracketed by sign changes and refined extrema ([`crate::roots`]).
+/// Its small terms are computed without the cancellation of `F`'s. Roots
+/// within 1e-6 of a θ3 in `skip` (an axis-2 continuum already listed) are
+/// left out.
+fn h_solver(
+    man: &Manipulator,
+    rho: f64,
+    z: f64,
+    clusters: &[(f64, f64)],
+    skip: &[f64],
+    windows: Option<&[(f64, f64)]>,
+    col: &mut Collector,
+) {
     let (d3, d4, r2) = (man.d3, man.d4, man.r2);
     // θ3 where |m| = |z| (c2 = 0): the ends of the intervals where θ2 exists
     let mut ends: Vec<f64> = vec![-PI, PI];
+    let mut clusters = clusters.to_vec();
     for m in [z, -z] {
         let c = (m - d3) / d4;
         if c.abs() <= 1.0 {
             let a = c.acos();
             ends.extend([a, -a]);
+            // c2 grows from 0 over |m| ∈ [|z|, 2|z|]: a θ3 scale of |z|/d4
+            let sc = (z.abs() / (d4 * a.sin().abs().max(1e-12))).max(1e-15);
+            clusters.extend([(a, sc), (-a, sc)]);
         }
     }
     ends.sort_by(f64::total_cmp);
@@ -695,14 +762,10 @@ fn near_axis1(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) {
         let mut t: Vec<f64> = (0..=n)
             .map(|i| lo + (hi - lo) * i as f64 / n as f64)
             .collect();
-        // the structure near an axis configuration (s3 = −r2/d4) has the
-        // scale ρ/d4: sample it geometrically
-        if (r2 / d4) <= 1.0 {
-            let a = (-r2 / d4).asin();
-            let w = rho / d4;
-            for c in [a, PI - a, a - 2.0 * PI, PI - a - 2.0 * PI] {
-                for k in -12..=12 {
-                    let off = w * 2f64.powi(k);
+        for &(centre, scale) in &clusters {
+            for c in [centre, centre - 2.0 * PI, centre + 2.0 * PI] {
+                for k in -14..=14 {
+                    let off = scale * 2f64.powi(k);
                     for v in [c - off, c, c + off] {
                         if v > lo && v < hi {
                             t.push(v);
@@ -710,9 +773,9 @@ fn near_axis1(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) {
                     }
                 }
             }
-            t.sort_by(f64::total_cmp);
-            t.dedup();
         }
+        t.sort_by(f64::total_cmp);
+        t.dedup();
         for sigma in [1.0, -1.0] {
             let parts = |t3: f64| {
                 let (s3, c3) = t3.sin_cos();
@@ -731,16 +794,85 @@ fn near_axis1(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) {
             };
             let v: Vec<f64> = t.iter().map(|&a| h(a)).collect();
             let (roots, minima) = sampled_roots_and_minima(h, &t, &v);
-            // a minimum of h just above zero: a target within rounding of
-            // the boundary (the forward check decides)
-            let touching = minima.into_iter().filter(|&(_, v)| v > 0.0).map(|m| m.0);
-            for t3 in roots.into_iter().chain(touching) {
+            let q_of = |t3: f64| {
                 let (s2, c2, xx, yy) = parts(t3);
-                let q = [col.theta1(xx, yy), s2.atan2(c2), t3];
+                [col.theta1(xx, yy), s2.atan2(c2), t3]
+            };
+            let keep = |t3: &f64| {
+                !skip.iter().any(|&b| angle_dist(b, *t3) < 1e-6)
+                    && windows.is_none_or(|w| w.iter().any(|&(c, hw)| angle_dist(c, *t3) <= hw))
+            };
+            let found: Vec<Joints> = roots.into_iter().filter(keep).map(q_of).collect();
+            // a minimum of h just above zero: a target within rounding of
+            // a fold (the forward check, to a thousandth of the tolerance)
+            let touching: Vec<Joints> = minima
+                .into_iter()
+                .filter(|&(t3, v)| v > 0.0 && keep(&t3))
+                .map(|m| q_of(m.0))
+                .collect();
+            for q in found {
                 col.push(q);
+            }
+            for q in touching {
+                col.push_touching(q, 1e-3);
             }
         }
     }
+}
+
+/// `r2 = 0`, `d3 = d2`: the circle `ρ = d4`, `z = 0` reached by the
+/// continuum θ2 = π, θ3 free. Near it (`|z|` small) the bent continuum
+/// `s2 = −z/m`, `c2 = −sqrt(1 − s2²)` stays within `z²/m` of the target for
+/// every θ3: when its representative (θ3 = 0) reproduces the target to the
+/// tolerance, the target is listed as on the continuum.
+fn on_axis3_circle(man: &Manipulator, z: f64, col: &mut Collector) -> bool {
+    let len = length_scale(man);
+    if man.r2 > 1e-9 * len || (man.d3 - 1.0).abs() > 1e-6 {
+        return false;
+    }
+    let m = man.d3 + man.d4;
+    let s2 = -z / m;
+    if s2.abs() >= 1.0 {
+        return false;
+    }
+    let c2 = -(1.0 - s2 * s2).sqrt();
+    let q = [col.theta1(1.0 + c2 * m, man.r2), s2.atan2(c2), 0.0];
+    col.push_degenerate(
+        Degenerate {
+            kind: DegeneracyKind::Axis3OnAxis1,
+            free: Joint::Theta3,
+            theta3: None,
+            representatives: vec![],
+        },
+        q,
+    )
+}
+
+/// The windows of θ3 around the m = 0 lines `±β` where `F`'s two roots are
+/// nearly double because the target is near an axis-2 point Q± (within
+/// `1e-3·L`): there the two postures differ in θ2 (the sign of m flips
+/// across the line) and are found with the `h`-solver as well. Returns
+/// `(centre, half width)` and the sampling clusters.
+fn axis2_windows(man: &Manipulator, rho: f64, z: f64) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+    let near = 1e-3 * length_scale(man);
+    let (mut windows, mut clusters) = (Vec::new(), Vec::new());
+    if z.abs() > near {
+        return (windows, clusters);
+    }
+    let Some(beta) = crate::singular::axis2_angle(man) else {
+        return (windows, clusters);
+    };
+    for t3 in [beta, -beta] {
+        let q = (1.0 + man.d3 + man.d4 * t3.cos()).hypot(man.r2 + man.d4 * t3.sin());
+        let off = z.abs() + (rho - q).abs();
+        if off <= near {
+            let sb = t3.sin().abs().max(1e-3);
+            let hw = (100.0 * off / (man.d4 * sb)).clamp(1e-6, 0.1);
+            windows.push((t3, hw));
+            clusters.push((t3, (off / (man.d4 * sb)).max(1e-15)));
+        }
+    }
+    (windows, clusters)
 }
 
 /// The general case: the roots of `F` (module doc); roots on the m = 0
@@ -751,7 +883,7 @@ fn general(man: &Manipulator, rho: f64, z: f64, skip: Vec<f64>, col: &mut Collec
     if roots.vanishes() {
         // r2 = 0, d3 = 1, ρ = d4, z = 0: θ2 = π, θ3 free, X = −d4·c3, Y = d4·s3
         let q = [col.theta1(-d4, 0.0), PI, 0.0];
-        col.push_degenerate(
+        if col.push_degenerate(
             Degenerate {
                 kind: DegeneracyKind::Axis3OnAxis1,
                 free: Joint::Theta3,
@@ -759,29 +891,38 @@ fn general(man: &Manipulator, rho: f64, z: f64, skip: Vec<f64>, col: &mut Collec
                 representatives: vec![],
             },
             q,
-        );
+        ) {
+            return;
+        }
+        // F is tiny but the target is not on the circle: its roots were
+        // found by the h-solver (near_degenerate)
         return;
     }
-    let k = 0.5 * (rho * rho + z * z - 1.0 - d3 * d3 - d4 * d4 - r2 * r2);
+    let kk = 0.5 * (rho * rho + z * z - 1.0 - d3 * d3 - d4 * d4 - r2 * r2);
     let n = roots.len();
     let mut candidates = [0.0; 7];
     candidates[..n].copy_from_slice(roots.values());
     let nm = roots.near_misses().len();
     candidates[n..n + nm].copy_from_slice(roots.near_misses());
-    for &t3 in &candidates[..n + nm] {
+    for (k, &t3) in candidates[..n + nm].iter().enumerate() {
         if skip.iter().any(|&b| angle_dist(b, t3) < 1e-4) {
-            continue;
+            continue; // an axis-2 continuum
         }
         let (s3, c3) = t3.sin_cos();
         let m = d3 + d4 * c3;
         if m == 0.0 {
             continue;
         }
-        let p = k - d3 * d4 * c3 - d4 * r2 * s3;
+        let p = kk - d3 * d4 * c3 - d4 * r2 * s3;
         let t2 = (-z / m).atan2(p / m);
         let xx = 1.0 + t2.cos() * m;
         let yy = r2 + d4 * s3;
-        col.push([col.theta1(xx, yy), t2, t3]);
+        let q = [col.theta1(xx, yy), t2, t3];
+        if k < n {
+            col.push(q);
+        } else {
+            col.push_touching(q, 1e-3);
+        }
     }
 }
 

@@ -43,6 +43,19 @@ fn check_residuals(man: &Manipulator, p: [f64; 3], sol: &IkSolutions) {
     }
 }
 
+/// `q` and the listed `s` are one posture to the solver's tolerance: the
+/// straight joint path between them stays within a few FK_TOL·L of the
+/// target (next to axis 2 or a fold, a whole stretch of postures does).
+fn equivalent(man: &Manipulator, p: [f64; 3], q: Joints, s: &Joints) -> bool {
+    (0..=10).all(|k| {
+        let t = k as f64 / 10.0;
+        let x: Joints = std::array::from_fn(|i| q[i] + t * ortho3r_core::ik::wrap(s[i] - q[i]));
+        let f = forward(man, x);
+        ((f[0] - p[0]).powi(2) + (f[1] - p[1]).powi(2) + (f[2] - p[2]).powi(2)).sqrt()
+            <= 4.0 * FK_TOL * len(man)
+    })
+}
+
 /// `q` is among the solutions, or belongs to a listed continuum.
 fn contains(sol: &IkSolutions, q: Joints, tol: f64) -> bool {
     let close = |s: &Joints, joints: &[usize]| joints.iter().all(|&i| angle_dist(s[i], q[i]) < tol);
@@ -112,17 +125,8 @@ fn forward_then_inverse_returns_the_posture_everywhere() {
         // two are one double root below the rounding of F, so the listed
         // one may sit between them
         let tol = 1e-6 + 2.5 * distance_to_singular_set(&man, q);
-        // within rounding of an m = 0 line, θ2 hardly moves the end point
-        let m = man.d3() + man.d4() * q[2].cos();
-        let q = if m.abs() < 1e-9 * len(&man) {
-            let ok = sol.solutions.iter().any(|s| angle_dist(s[2], q[2]) < tol);
-            assert!(ok, "{man:?}: q = {q:?} (on axis 2) not in {sol:?}");
-            continue;
-        } else {
-            q
-        };
         assert!(
-            contains(&sol, q, tol),
+            contains(&sol, q, tol) || sol.solutions.iter().any(|s| equivalent(&man, p, q, s)),
             "{man:?}: q = {q:?} (target {p:?}) not in {sol:?}"
         );
         counts[sol.count().min(4)] += 1;
@@ -202,13 +206,13 @@ fn points_near_axis_one_get_both_solutions() {
         let t2 = *r.pick(&[c2.acos(), -c2.acos()]);
         // move off the axis configuration by a tiny joint offset: the target
         // is then between 1e-10 and 1e-5 (relative) from the axis
-        let eps = r.log_uniform(1e-10, 1e-5) * len(&man) / (1.0 + man.d4() + m.abs());
+        let eps = r.log_uniform(1e-9, 1e-5) * len(&man) / (1.0 + man.d4() + m.abs());
         let ang = r.angle();
         let q = [r.angle(), t2 + eps * ang.cos(), t3 + eps * ang.sin()];
         let p = forward(&man, q);
         let rho = p[0].hypot(p[1]);
-        if rho <= 1e-12 * len(&man) {
-            continue;
+        if rho <= 2.0 * FK_TOL * len(&man) {
+            continue; // on the axis to the tolerance: the continuum (tested above)
         }
         let sol = solve(&man, p).unwrap();
         check_residuals(&man, p, &sol);
@@ -295,6 +299,49 @@ fn one_parameter_families_at_r2_zero() {
     }
 }
 
+/// Postures just off an m = 0 line (the end point near axis 2, targets near
+/// Q±): both postures on either side of the line, which differ in θ2, are
+/// found (a review found them dropped or merged).
+#[test]
+fn postures_next_to_the_m0_lines_are_all_found() {
+    let mut r = rng(8_005);
+    let mut checked = 0;
+    while checked < 3_000 {
+        let man = random_manipulator(&mut r);
+        if man.d3() >= man.d4() {
+            continue;
+        }
+        let b = (-man.d3() / man.d4()).acos();
+        let d = r.log_uniform(1e-9, 1e-3) * if r.chance(0.5) { 1.0 } else { -1.0 };
+        let q = [r.angle(), r.angle(), *r.pick(&[b, -b]) + d];
+        let p = forward(&man, q);
+        let m = man.d3() + man.d4() * q[2].cos();
+        let sol = solve(&man, p).unwrap();
+        check_residuals(&man, p, &sol);
+        // θ2 moves the end point by only |m|·Δθ2: it is known to
+        // FK_TOL·L/|m| (the other joints to 1e-6)
+        let tol = 1e-6 + 2.5 * distance_to_singular_set(&man, q);
+        let t2 = tol + 2.0 * FK_TOL * len(&man) / m.abs().max(1e-300);
+        let found = sol.solutions.iter().any(|s| {
+            (angle_dist(s[0], q[0]) < tol
+                && angle_dist(s[1], q[1]) < t2
+                && angle_dist(s[2], q[2]) < tol)
+                || equivalent(&man, p, q, s)
+        }) || contains(&sol, q, tol);
+        assert!(
+            found,
+            "{man:?} m {m:e}: {q:?} (target {p:?}) not in {sol:?}"
+        );
+        // postures within the tolerance of one another along the fuzzy
+        // stretch next to axis 2 of a long arm may be listed twice
+        assert!(
+            sol.count() <= 6 + sol.degenerate.len(),
+            "{man:?} {q:?}: {sol:?}"
+        );
+        checked += 1;
+    }
+}
+
 /// The examples of the issue that found the bugs.
 #[test]
 fn reported_cases() {
@@ -302,9 +349,13 @@ fn reported_cases() {
     let man = Manipulator::new(0.5, 2.0, 1.0).unwrap();
     let sol = solve(&man, [0.0, 0.0, -1.9955076566049248]).unwrap();
     assert!(contains(&sol, [0.0, 2.035344, -PI / 6.0], 1e-5), "{sol:?}");
-    // 1.8e-9 from the axis: two solutions
+    // 1.8e-9 from the axis is on it to the tolerance (4.5e-9): θ1 free
     let sol = solve(&man, [1.8e-9, 0.0, -1.9955076566049248]).unwrap();
+    assert_eq!(sol.degenerate[0].kind, DegeneracyKind::Axis1, "{sol:?}");
+    // 1.8e-7 from it: the two solutions, half a turn apart in θ1
+    let sol = solve(&man, [1.8e-7, 0.0, -1.9955076566049248]).unwrap();
     assert_eq!(sol.count(), 2, "{sol:?}");
+    assert!(angle_dist(sol.solutions[0][0], sol.solutions[1][0]) > 3.0);
     // an unreachable axis point: nothing
     let sol = solve(&Manipulator::new(2.0, 1.5, 1.0).unwrap(), [0.0, 0.0, 1.0]).unwrap();
     assert_eq!((sol.count(), sol.degenerate.len()), (0, 0));
@@ -322,6 +373,32 @@ fn reported_cases() {
         contains(&sol, q, 1e-9) && sol.count().is_multiple_of(2),
         "{sol:?}"
     );
+    // near Q+ of (0.5, 1.5, 1): all four (a review found 2)
+    let man = Manipulator::new(0.5, 1.5, 1.0).unwrap();
+    let sol = solve(&man, [1.0, 2.414213562373095, 1e-7]).unwrap();
+    assert_eq!(sol.count(), 4, "{sol:?}");
+    let man = Manipulator::new(9.182067452686116, 15.993309834632269, 0.0).unwrap();
+    let sol = solve(
+        &man,
+        [
+            9.251271689612585,
+            -9.321449887806859,
+            -7.010626755492051e-06,
+        ],
+    )
+    .unwrap();
+    assert_eq!(sol.count(), 4, "{sol:?}");
+    // within the tolerance of the axis-3-on-axis-1 circle: the continuum
+    for (d4, z) in [(0.5, 1e-6), (2.0, 1e-6), (100.0, 1e-5)] {
+        let man = Manipulator::new(1.0, d4, 0.0).unwrap();
+        let sol = solve(&man, [d4, 0.0, z]).unwrap();
+        assert_eq!(sol.degenerate.len(), 1, "{sol:?}");
+        assert_eq!(sol.degenerate[0].kind, DegeneracyKind::Axis3OnAxis1);
+    }
+    // farther from it: the two isolated solutions (θ3 ≈ ±90°)
+    let man = Manipulator::new(1.0, 0.5, 0.0).unwrap();
+    let sol = solve(&man, [0.5, 0.0, 1e-3]).unwrap();
+    assert_eq!((sol.count(), sol.degenerate.len()), (2, 0), "{sol:?}");
     // d3 = 1, r2 = 0: the family at ρ = d4, z = 0
     let man = Manipulator::new(1.0, 1.5, 0.0).unwrap();
     let sol = solve(&man, [1.5, 0.0, 0.0]).unwrap();
