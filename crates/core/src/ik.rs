@@ -848,12 +848,15 @@ fn on_axis3_circle(man: &Manipulator, z: f64, col: &mut Collector) -> bool {
     )
 }
 
+/// A stretch of θ3: `(centre, half width or scale)`.
+type Window = (f64, f64);
+
 /// The windows of θ3 around the m = 0 lines `±β` where `F`'s two roots are
 /// nearly double because the target is near an axis-2 point Q± (within
 /// `1e-3·L`): there the two postures differ in θ2 (the sign of m flips
 /// across the line) and are found with the `h`-solver as well. Returns
 /// `(centre, half width)` and the sampling clusters.
-fn axis2_windows(man: &Manipulator, rho: f64, z: f64) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+fn axis2_windows(man: &Manipulator, rho: f64, z: f64) -> (Vec<Window>, Vec<Window>) {
     let near = 1e-3 * length_scale(man);
     let (mut windows, mut clusters) = (Vec::new(), Vec::new());
     if z.abs() > near {
