@@ -5,14 +5,16 @@
 //! CR line ends, a UTF-8 byte-order mark, spaces around fields, `#` comment
 //! lines, blank lines skipped). The first row must be the header
 //! (`d3,d4,r2` for classify and indices, `d3,d4,r2,x,y,z` for ik, in any
-//! letter case). A row with the wrong number of fields, a field that is not a
-//! number, bytes that are not UTF-8 or values outside the validated domain
-//! gets an error in its own `error` column.
+//! letter case). A row with the wrong number of fields (a row of empty
+//! fields too), a field that is not a number, bytes that are not UTF-8 or
+//! values outside the validated domain gets an error in its own `error`
+//! column, naming its row (data rows counted from 1 after the header).
 //!
-//! The input is streamed: a reader thread hands chunks of rows through a
-//! bounded channel, each chunk is computed in parallel on all cores (rayon)
-//! and written in input order before the next, so memory stays flat on
-//! endless input and results appear as they come.
+//! The input is streamed: a reader thread hands rows through a bounded
+//! channel; a chunk (full, or whatever came before the input paused for
+//! 50 ms) is computed in parallel on all cores (rayon) and written in input
+//! order before the next, so memory stays flat on endless input and results
+//! appear as they come.
 
 use crate::commands::{degenerate_words, number, Classified};
 use ortho3r_core::ik::solve;
@@ -58,6 +60,8 @@ impl Kind {
                 "nearest_surface",
                 "surface_distance",
                 "near_boundary",
+                "surface_offset",
+                "axial_void",
             ],
             Kind::Indices => &[
                 "d3",
@@ -98,10 +102,11 @@ impl Kind {
     }
 }
 
-/// One input row: its number (1 = the first row after the header) and raw
-/// fields (or why it is unreadable).
+/// One input row: its number (1 = the first data row after the header;
+/// blank and comment lines are not counted) and its raw fields (or why it
+/// is unreadable).
 struct Row {
-    line: u64,
+    row: u64,
     fields: Result<Vec<String>, String>,
 }
 
@@ -157,39 +162,35 @@ pub fn run(file: &str, kind: Kind) -> Result<(), String> {
         }
     }
     let chunk = kind.chunk();
-    let (tx, rx) = sync_channel::<Vec<Row>>(2);
+    // rows go one by one through a bounded channel (memory stays flat); the
+    // writer computes a chunk when it is full or when the input pauses
+    let (tx, rx) = sync_channel::<Row>(4 * chunk);
     let reader = std::thread::spawn(move || -> Result<(), String> {
-        let mut rows = Vec::with_capacity(chunk);
-        let mut line = 0u64;
+        let mut row = 0u64;
         loop {
             match csv.read_byte_record(&mut record) {
                 Ok(true) => {
-                    if record.iter().all(|f| f.is_empty()) {
+                    // a blank line is no row; a row of empty fields is one
+                    if record.len() == 1 && record[0].is_empty() {
                         continue;
                     }
-                    line += 1;
+                    row += 1;
                     let fields = record
                         .iter()
                         .map(|f| {
                             std::str::from_utf8(f)
-                                .map(|s| s.trim().to_string())
+                                .map(|s| unquote(s.trim()).to_string())
                                 .map_err(|_| "the row is not valid UTF-8 text".to_string())
                         })
                         .collect();
-                    rows.push(Row { line, fields });
-                    if rows.len() == chunk && tx.send(std::mem::take(&mut rows)).is_err() {
+                    if tx.send(Row { row, fields }).is_err() {
                         return Ok(()); // the writer stopped (closed pipe)
                     }
                 }
                 Ok(false) => break,
-                Err(e) => {
-                    // an I/O error ends the input; what was read is computed
-                    let _ = tx.send(std::mem::take(&mut rows));
-                    return Err(format!("cannot read the CSV input: {e}"));
-                }
+                Err(e) => return Err(format!("cannot read the CSV input: {e}")),
             }
         }
-        let _ = tx.send(rows);
         Ok(())
     });
     let stdout = std::io::stdout();
@@ -202,7 +203,15 @@ pub fn run(file: &str, kind: Kind) -> Result<(), String> {
     let header: Vec<String> = kind.header().iter().map(|s| s.to_string()).collect();
     write(&mut out, &header)?;
     out.flush().map_err(|e| write_error(e.into()))?;
-    for rows in rx {
+    let pause = std::time::Duration::from_millis(50);
+    while let Ok(first) = rx.recv() {
+        let mut rows = vec![first];
+        while rows.len() < chunk {
+            match rx.recv_timeout(pause) {
+                Ok(r) => rows.push(r),
+                Err(_) => break, // the input pauses (or ended): compute what came
+            }
+        }
         let lines: Vec<Vec<String>> = rows.par_iter().map(|r| compute(r, kind)).collect();
         for l in &lines {
             write(&mut out, l)?;
@@ -213,6 +222,16 @@ pub fn run(file: &str, kind: Kind) -> Result<(), String> {
     reader
         .join()
         .map_err(|_| "the CSV reader stopped unexpectedly".to_string())?
+}
+
+/// A field quoted after leading spaces (` "2"`), which the reader leaves
+/// quoted: the quotes are dropped.
+fn unquote(s: &str) -> &str {
+    if s.len() >= 2 && s.starts_with('"') && s.ends_with('"') {
+        &s[1..s.len() - 1]
+    } else {
+        s
+    }
 }
 
 fn write_error(e: csv::Error) -> String {
@@ -235,7 +254,7 @@ fn compute(row: &Row, kind: Kind) -> Vec<String> {
             .map(|i| echo.get(i).cloned().unwrap_or_default())
             .collect();
         cells.resize(width, String::new());
-        cells[err_col] = format!("row {}: {e}", row.line);
+        cells[err_col] = format!("row {}: {e}", row.row);
         cells
     };
     let fields = match &row.fields {
@@ -264,7 +283,7 @@ fn compute(row: &Row, kind: Kind) -> Vec<String> {
         Err(e) => return fail(fields, e.to_string()),
     };
     let b = |v: bool| if v { "1" } else { "0" }.to_string();
-    let mut cells: Vec<String> = vals.iter().map(|v| v.to_string()).collect();
+    let mut cells: Vec<String> = vals.iter().map(|&v| crate::commands::short(v)).collect();
     match kind {
         Kind::Classify => {
             let c = Classified::of(man);
@@ -282,6 +301,8 @@ fn compute(row: &Row, kind: Kind) -> Vec<String> {
                 c.nearest.surface.label().to_string(),
                 c.nearest.distance().to_string(),
                 b(c.nearest.near_boundary()),
+                c.nearest.offset.to_string(),
+                b(g.axial_void),
             ]);
         }
         Kind::Indices => {
@@ -297,7 +318,7 @@ fn compute(row: &Row, kind: Kind) -> Vec<String> {
                 p.vol2,
                 p.vol_reachable,
             ] {
-                cells.push(format!("{v:.6}"));
+                cells.push(v.to_string());
             }
             cells.push(String::new());
         }

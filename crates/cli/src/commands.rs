@@ -8,6 +8,8 @@ use ortho3r_core::topology::{geometry, Geometry};
 use ortho3r_core::Manipulator;
 use serde_json::{json, Value};
 
+pub use ortho3r_core::error::short;
+
 /// Parses one number named `name`; the message is a sentence.
 pub fn number(name: &str, text: &str) -> Result<f64, String> {
     let t = text.trim();
@@ -84,9 +86,9 @@ impl Classified {
         let mut s = format!(
             "manipulator d3={} d4={} r2={}\n\
              surfaces: domain {} -> {}\n",
-            m.d3(),
-            m.d4(),
-            m.r2(),
+            short(m.d3()),
+            short(m.d4()),
+            short(m.r2()),
             c.domain,
             c.wt.label()
         );
@@ -150,9 +152,9 @@ fn indices_text(man: &Manipulator, i: &Indices) -> String {
          K^-1 mean {:.4}, max {:.4} at (theta2, theta3) = ({:.2} deg, {:.2} deg)\n\
          area ratios (paper, quarter section / (pi rho_max^2 / 4)): 4 sol {:.4}, 2 sol {:.4}, reachable {:.4}\n\
          volume ratios (solids / (4/3 pi rho_max^3)): 4 sol {:.4}, 2 sol {:.4}, reachable {:.4}\n",
-        man.d3(),
-        man.d4(),
-        man.r2(),
+        short(man.d3()),
+        short(man.d4()),
+        short(man.r2()),
         i.kinv.mean,
         i.kinv.max,
         i.kinv.max_at[0].to_degrees(),

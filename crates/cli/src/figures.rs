@@ -60,9 +60,13 @@ pub fn render(
     r2: f64,
     pick: Option<(f64, f64)>,
 ) -> Result<(), String> {
+    if !r2.is_finite() {
+        return Err("r2 is not a finite number".into());
+    }
     if !(0.0..=ortho3r_core::params::MAX_LENGTH).contains(&r2) {
         return Err(format!(
-            "r2 = {r2} is outside the validated range [0, {}]",
+            "r2 = {} is outside the validated range [0, {}] (lengths in units of d2)",
+            ortho3r_core::error::short(r2),
             ortho3r_core::params::MAX_LENGTH
         ));
     }

@@ -138,9 +138,22 @@ fn main() -> ExitCode {
     let cli = match Cli::try_parse_from(normalize_negative_numbers(std::env::args_os())) {
         Ok(c) => c,
         Err(e) => {
-            let code = if e.use_stderr() { 2 } else { 0 };
-            let _ = e.print();
-            return ExitCode::from(code);
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
+                let _ = e.print();
+                return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+            }
+            // one sentence, like every other error
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("").trim();
+            let first = first.strip_prefix("error: ").unwrap_or(first);
+            eprintln!("ortho3r: {first} (see ortho3r --help)");
+            return ExitCode::from(2);
         }
     };
     let res = match cli.cmd {
@@ -154,9 +167,13 @@ fn main() -> ExitCode {
             size,
             d3,
             d4,
-        } => parse_size(&size)
-            .and_then(|sz| figures::render(name.into(), &out, sz, r2, d3.zip(d4)))
-            .map(|_| format!("wrote {}\n", out.display())),
+        } => if name != figures::FigureName::Fig2 && (d3.is_some() || d4.is_some()) {
+            Err("--d3 and --d4 choose the manipulator of fig2 only".to_string())
+        } else {
+            parse_size(&size)
+        }
+        .and_then(|sz| figures::render(name.into(), &out, sz, r2, d3.zip(d4)))
+        .map(|_| format!("wrote {}\n", out.display())),
         Cmd::Paper { json } => Ok(paper::table(json)),
     };
     match res {

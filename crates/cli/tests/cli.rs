@@ -163,7 +163,7 @@ fn csv_batch_has_one_error_per_bad_row() {
     assert_eq!(
         rows[0].iter().collect::<Vec<_>>().join(","),
         "d3,d4,r2,domain,wt,cusps,nodes,aspects,cavity,four_solution_region,generic,error,\
-         nearest_surface,surface_distance,near_boundary"
+         nearest_surface,surface_distance,near_boundary,surface_offset,axial_void"
     );
     assert_eq!(rows.len(), 5);
     assert_eq!(
@@ -175,7 +175,7 @@ fn csv_batch_has_one_error_per_bad_row() {
     assert!(rows[3][11].contains("not a number"));
     assert_eq!(&rows[4][4], "WT3");
     for r in &rows {
-        assert_eq!(r.len(), 15, "{r:?}");
+        assert_eq!(r.len(), 17, "{r:?}");
     }
     let o = run_stdin(
         &["ik", "--csv", "-"],
@@ -249,6 +249,34 @@ fn csv_reader_follows_the_rules() {
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(String::from_utf8_lossy(&o.stderr).contains("cannot be used with"));
     }
+}
+
+/// A few rows and a pause: they are answered before the input ends (the
+/// writer does not wait for a full chunk).
+#[test]
+fn csv_batch_answers_a_paused_input() {
+    use std::io::{BufRead, BufReader};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ortho3r"))
+        .args(["ik", "--csv", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let mut out = BufReader::new(child.stdout.take().unwrap());
+    stdin
+        .write_all(b"d3,d4,r2,x,y,z\n2,1.5,1,2,0.5,0.3\n")
+        .unwrap();
+    stdin.flush().unwrap();
+    let mut line = String::new();
+    out.read_line(&mut line).unwrap();
+    line.clear();
+    // stdin stays open: the row must come anyway
+    out.read_line(&mut line).unwrap();
+    assert!(line.starts_with("2,1.5,1,2,0.5,0.3,4,"), "{line}");
+    drop(stdin);
+    assert!(child.wait().unwrap().success());
 }
 
 /// Results come out while the input is still being written (streaming):

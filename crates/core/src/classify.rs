@@ -180,8 +180,13 @@ pub fn domain(d3: f64, d4: f64, r2: f64) -> Domain {
 }
 
 /// Analytic class of a manipulator (SPEC §3 tables, `>=` goes up).
+///
+/// `r2 = 0` (and any r2 below the engine's floor) is classified in the limit
+/// `r2 → 0⁺`, like the geometry ([`crate::singular::R2_FLOOR`]): at r2 = 0
+/// exactly the surfaces degenerate (C1, C2, C3/C4 and E2 all become d4 = d3,
+/// and at d3 = 1 C1 is undefined while its limit is 1/√2).
 pub fn classify(man: &Manipulator) -> Class {
-    let (d3, d4, r2) = (man.d3, man.d4, man.r2);
+    let (d3, d4, r2) = (man.d3, man.d4, crate::singular::engine_manipulator(man).r2);
     let dom = domain(d3, d4, r2);
     let e = |s: Surface| s.d4(d3, r2).unwrap_or(f64::INFINITY);
     let wt = match dom {
@@ -274,6 +279,8 @@ impl std::fmt::Display for SurfaceOffset {
 /// The nearest surface in relative `d4` distance (E2 is defined
 /// everywhere, so there always is one).
 pub fn nearest_surface(man: &Manipulator) -> SurfaceOffset {
+    // the surfaces where the classification reads them (the r2 → 0⁺ limit)
+    let man = &crate::singular::engine_manipulator(man);
     let mut best = SurfaceOffset {
         surface: Surface::E2,
         offset: (man.d4 - man.d3) / man.d3,
@@ -339,6 +346,20 @@ mod tests {
         assert_eq!(n.surface, Surface::C1);
         assert!(n.near_boundary());
         assert_eq!(n.to_string(), "0.0030 % above C1");
+    }
+
+    #[test]
+    fn r2_zero_is_classified_in_the_limit() {
+        // at d3 = 1, r2 = 0 C1 is undefined; its limit r2 → 0⁺ is 1/√2, so
+        // d4 = 0.5 is below it: WT1, as the geometry says (0 cusps, 0 nodes)
+        let m = Manipulator::new(1.0, 0.5, 0.0).unwrap();
+        assert_eq!(classify(&m).wt, Topology::WT1);
+        let g = crate::topology::geometry(&m);
+        assert_eq!((g.cusps, g.nodes), (0, 0));
+        assert_eq!(
+            classify(&Manipulator::new(1.0, 0.8, 0.0).unwrap()).domain,
+            Domain::D2
+        );
     }
 
     #[test]

@@ -14,7 +14,7 @@ pub enum Error {
         name: &'static str,
     },
     /// A length that must be strictly positive is zero or negative.
-    #[error("{name} must be > 0 (got {value})")]
+    #[error("{name} must be > 0 (got {})", short(*.value))]
     NotPositive {
         /// Name of the offending quantity.
         name: &'static str,
@@ -22,7 +22,7 @@ pub enum Error {
         value: f64,
     },
     /// A length that must be non-negative is negative.
-    #[error("{name} must be >= 0 (got {value})")]
+    #[error("{name} must be >= 0 (got {})", short(*.value))]
     Negative {
         /// Name of the offending quantity.
         name: &'static str,
@@ -31,7 +31,10 @@ pub enum Error {
     },
     /// A value outside the range the numerics are validated for.
     #[error(
-        "{name} = {value} is outside the validated range [{min}, {max}] (lengths in units of d2)"
+        "{name} = {} is outside the validated range [{}, {}] (lengths in units of d2)",
+        short(*.value),
+        short(*.min),
+        short(*.max)
     )]
     OutOfRange {
         /// Name of the offending quantity.
@@ -48,6 +51,19 @@ pub enum Error {
     InvalidGrid(String),
 }
 
+/// A number as people write it: the shortest decimals that read back the
+/// same, in exponent form when very large or very small (`1e300`, not 301
+/// digits); `-0` reads `0`.
+pub fn short(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Short alias used across the crate.
 pub type Result<T> = std::result::Result<T, Error>;
 
@@ -57,5 +73,23 @@ pub(crate) fn finite(name: &'static str, v: f64) -> Result<f64> {
         Ok(v)
     } else {
         Err(Error::NotFinite { name })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        assert_eq!(short(1e300), "1e300");
+        assert_eq!(short(-0.0), "0");
+        assert_eq!(short(2.5), "2.5");
+        assert_eq!(short(1.5e-7), "1.5e-7");
+        let e = Error::NotPositive {
+            name: "d3",
+            value: -1e300,
+        };
+        assert_eq!(e.to_string(), "d3 must be > 0 (got -1e300)");
     }
 }

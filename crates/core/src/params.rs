@@ -56,7 +56,8 @@ impl Manipulator {
     pub fn new(d3: f64, d4: f64, r2: f64) -> Result<Self> {
         let d3 = positive("d3", d3)?;
         let d4 = positive("d4", d4)?;
-        let r2 = finite("r2", r2)?;
+        // −0 is 0 (it would print, and serialise, as "-0")
+        let r2 = finite("r2", r2)? + 0.0;
         if r2 < 0.0 {
             return Err(Error::Negative {
                 name: "r2",

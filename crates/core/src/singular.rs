@@ -79,7 +79,7 @@ impl Branch {
 /// their `r2`-dependence is through `B = sqrt((d3 − 1)² + r2²)`, which moves
 /// by less than the margin [`crate::classify::NEAR_SURFACE`] when
 /// `r2 <= 0.01·|d3 − 1|`.
-pub const R2_FLOOR: f64 = 1.0e-6;
+pub const R2_FLOOR: f64 = 1.0e-4;
 
 /// The manipulator as seen by the geometric engine (see [`R2_FLOOR`]).
 pub fn engine_manipulator(man: &Manipulator) -> Manipulator {

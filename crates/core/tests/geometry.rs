@@ -335,3 +335,31 @@ fn region_triplets_match_a_flood_fill_of_ik_counts() {
         );
     }
 }
+
+/// In the limit r2 → 0⁺ (r2 = 0 and r2 below the engine's floor) the region
+/// triplets, cavities and 4-solution regions are those of the table (the
+/// aspects at r2 = 0 are counted exactly, so they differ: S1 and S2 meet).
+#[test]
+fn region_triplets_hold_in_the_limit_r2_to_zero() {
+    let mut rng = ortho3r_testkit::rng(81);
+    for r2 in [0.0, 1e-6, 1e-3] {
+        let mut n = 0;
+        while n < 60 {
+            let d3 = rng.uniform(0.05, 5.0);
+            let d4 = rng.uniform(0.05, 5.0);
+            let m = Manipulator::new(d3, d4, r2).unwrap();
+            if ortho3r_core::classify::nearest_surface(&m).distance() < 0.02 {
+                continue;
+            }
+            n += 1;
+            let wt = classify(&m).wt;
+            let p = wt.properties();
+            let g = geometry(&m);
+            assert_eq!(
+                (g.cavity, g.four_solution_region, g.regions),
+                (p.cavity, p.four_solution_region, p.regions),
+                "{wt:?} at ({d3}, {d4}, {r2})"
+            );
+        }
+    }
+}
