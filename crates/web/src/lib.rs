@@ -18,6 +18,8 @@ pub mod state;
 
 pub mod canvas;
 pub mod dom;
+mod events;
+mod export;
 pub mod panels;
 
 use wasm_bindgen::prelude::*;

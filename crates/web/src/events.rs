@@ -1,0 +1,257 @@
+//! The page's events, each turned into a [`Msg`] and dispatched.
+
+use crate::canvas::js_err;
+use crate::dom::{by_id, dispatch, render, Shared};
+use crate::export::{export_png, export_svg};
+use crate::overlay::Reply;
+use crate::panels::Panel;
+use crate::state::{Msg, Redraw};
+use gloo_events::{EventListener, EventListenerOptions};
+use ortho3r_core::maps::MapIndex;
+use wasm_bindgen::JsCast;
+use web_sys::{
+    Document, HtmlElement, HtmlInputElement, HtmlSelectElement, KeyboardEvent, MessageEvent,
+    PointerEvent,
+};
+
+/// Pointer position in canvas pixels (accounts for CSS scaling), and the
+/// value under it in the panel's last view.
+fn value_at(app: &Shared, p: Panel, x: f64, y: f64) -> Option<(f64, f64)> {
+    let a = app.borrow();
+    let c = a.canvas(p)?;
+    let r = c.get_bounding_client_rect();
+    let sx = c.width() as f64 / r.width().max(1.0);
+    let sy = c.height() as f64 / r.height().max(1.0);
+    a.view(p)?.to_value((x - r.left()) * sx, (y - r.top()) * sy)
+}
+
+fn listen(
+    app: &Shared,
+    target: &web_sys::EventTarget,
+    name: &'static str,
+    passive: bool,
+    f: impl Fn(&Shared, &web_sys::Event) + 'static,
+) {
+    let app2 = app.clone();
+    let opts = if passive {
+        EventListenerOptions::default()
+    } else {
+        EventListenerOptions::enable_prevent_default()
+    };
+    let l = EventListener::new_with_options(target, name, opts, move |e| f(&app2, e));
+    app.borrow_mut().listeners.push(l);
+}
+
+fn field(doc: &Document, id: &str) -> String {
+    by_id::<HtmlInputElement>(doc, id)
+        .map(|i| i.value())
+        .unwrap_or_default()
+}
+
+fn apply_msg(doc: &Document) -> Msg {
+    Msg::Apply {
+        d3: field(doc, "d3-input"),
+        d4: field(doc, "d4-input"),
+        r2: field(doc, "r2-input"),
+    }
+}
+
+fn as_pointer(e: &web_sys::Event) -> Option<PointerEvent> {
+    e.dyn_ref::<PointerEvent>().cloned()
+}
+
+pub(crate) fn wire(app: &Shared) -> Result<(), String> {
+    let doc = app.borrow().doc.clone();
+    let canvas = |p: Panel| app.borrow().canvas(p);
+    if let Some(map) = canvas(Panel::Map) {
+        let t: web_sys::EventTarget = map.clone().into();
+        let m2 = map.clone();
+        listen(app, &t, "pointerdown", false, move |app, e| {
+            let Some(p) = as_pointer(e) else { return };
+            let _ = m2.set_pointer_capture(p.pointer_id());
+            if let Some((d3, d4)) =
+                value_at(app, Panel::Map, p.client_x() as f64, p.client_y() as f64)
+            {
+                dispatch(app, Msg::MapDown(d3, d4));
+            }
+        });
+        listen(app, &t, "pointermove", true, move |app, e| {
+            let Some(p) = as_pointer(e) else { return };
+            let v = value_at(app, Panel::Map, p.client_x() as f64, p.client_y() as f64);
+            dispatch(app, Msg::MapMove(v));
+        });
+        listen(app, &t, "pointerup", true, move |app, e| {
+            let Some(p) = as_pointer(e) else { return };
+            let v = value_at(app, Panel::Map, p.client_x() as f64, p.client_y() as f64);
+            dispatch(app, Msg::MapUp(v));
+        });
+        listen(app, &t, "pointerleave", true, |app, _| {
+            dispatch(app, Msg::MapLeave)
+        });
+        listen(app, &t, "wheel", false, |app, e| {
+            let Some(w) = e.dyn_ref::<web_sys::WheelEvent>() else {
+                return;
+            };
+            e.prevent_default();
+            if let Some((cx, cy)) =
+                value_at(app, Panel::Map, w.client_x() as f64, w.client_y() as f64)
+            {
+                let f = if w.delta_y() > 0.0 { 1.25 } else { 0.8 };
+                dispatch(app, Msg::Zoom(cx, cy, f));
+            }
+        });
+        listen(app, &t, "keydown", false, |app, e| {
+            let Some(k) = e.dyn_ref::<KeyboardEvent>() else {
+                return;
+            };
+            let (dx, dy) = match k.key().as_str() {
+                "ArrowLeft" => (-1, 0),
+                "ArrowRight" => (1, 0),
+                "ArrowUp" => (0, 1),
+                "ArrowDown" => (0, -1),
+                _ => return,
+            };
+            e.prevent_default();
+            dispatch(
+                app,
+                Msg::Nudge {
+                    dx,
+                    dy,
+                    big: k.shift_key(),
+                },
+            );
+        });
+    }
+    if let Some(sec) = canvas(Panel::Section) {
+        let t: web_sys::EventTarget = sec.into();
+        listen(app, &t, "click", true, |app, e| {
+            let Some(m) = e.dyn_ref::<web_sys::MouseEvent>() else {
+                return;
+            };
+            if let Some((rho, z)) = value_at(
+                app,
+                Panel::Section,
+                m.client_x() as f64,
+                m.client_y() as f64,
+            ) {
+                dispatch(app, Msg::SectionClick(rho, z));
+            }
+        });
+        listen(app, &t, "pointermove", true, |app, e| {
+            let Some(p) = as_pointer(e) else { return };
+            let v = value_at(
+                app,
+                Panel::Section,
+                p.client_x() as f64,
+                p.client_y() as f64,
+            );
+            dispatch(app, Msg::SectionHover(v));
+        });
+        listen(app, &t, "pointerleave", true, |app, _| {
+            dispatch(app, Msg::SectionHover(None))
+        });
+    }
+    if let Some(j) = canvas(Panel::Joint) {
+        let t: web_sys::EventTarget = j.into();
+        listen(app, &t, "pointermove", true, |app, e| {
+            let Some(p) = as_pointer(e) else { return };
+            let v = value_at(app, Panel::Joint, p.client_x() as f64, p.client_y() as f64)
+                .map(|(a, b)| (a.to_radians(), b.to_radians()));
+            dispatch(app, Msg::JointHover(v));
+        });
+        listen(app, &t, "pointerleave", true, |app, _| {
+            dispatch(app, Msg::JointHover(None))
+        });
+    }
+    let win: web_sys::EventTarget = web_sys::window().ok_or("no window")?.into();
+    listen(app, &win, "hashchange", true, |app, _| {
+        let h = web_sys::window()
+            .and_then(|w| w.location().hash().ok())
+            .unwrap_or_default();
+        dispatch(app, Msg::Hash(h));
+    });
+    let on = |id: &str, name: &'static str, f: fn(&Shared, &web_sys::Event)| {
+        if let Some(el) = doc.get_element_by_id(id) {
+            listen(app, &el.into(), name, true, f);
+        }
+    };
+    on("apply", "click", |app, _| {
+        let m = apply_msg(&app.borrow().doc);
+        dispatch(app, m);
+    });
+    for id in ["d3-input", "d4-input", "r2-input"] {
+        on(id, "keydown", |app, e| {
+            if e.dyn_ref::<KeyboardEvent>().map(|k| k.key()) == Some("Enter".into()) {
+                let m = apply_msg(&app.borrow().doc);
+                dispatch(app, m);
+            }
+        });
+    }
+    on("r2-slider", "input", |app, _| {
+        let v = field(&app.borrow().doc, "r2-slider");
+        dispatch(app, Msg::R2Slider(v));
+    });
+    on("reset-view", "click", |app, _| {
+        dispatch(app, Msg::ResetView)
+    });
+    on("overlay", "change", |app, _| {
+        let v = by_id::<HtmlSelectElement>(&app.borrow().doc, "overlay")
+            .map(|s| s.value())
+            .unwrap_or_default();
+        dispatch(app, Msg::Overlay(MapIndex::from_name(&v)));
+    });
+    on("kinv-heat", "change", |app, _| {
+        let on = by_id::<HtmlInputElement>(&app.borrow().doc, "kinv-heat")
+            .map(|i| i.checked())
+            .unwrap_or(false);
+        dispatch(app, Msg::Heat(on));
+    });
+    on("posture", "click", |app, _| {
+        dispatch(app, Msg::PostureChange)
+    });
+    // exports
+    let buttons = doc
+        .query_selector_all("button[data-export], button[data-export-svg]")
+        .map_err(js_err)?;
+    for k in 0..buttons.length() {
+        let Some(btn) = buttons
+            .item(k)
+            .and_then(|n| n.dyn_into::<HtmlElement>().ok())
+        else {
+            continue;
+        };
+        let (svg, target) = match (
+            btn.get_attribute("data-export-svg"),
+            btn.get_attribute("data-export"),
+        ) {
+            (Some(t), _) => (true, t),
+            (None, Some(t)) => (false, t),
+            _ => continue,
+        };
+        listen(app, &btn.into(), "click", true, move |app, _| {
+            let r = if svg {
+                export_svg(app, &target)
+            } else {
+                export_png(app, &target)
+            };
+            if let Err(e) = r {
+                app.borrow_mut().state.error = e;
+                render(app, Redraw::TEXTS, 0.0, 0.0);
+            }
+        });
+    }
+    // worker replies
+    let workers = app.borrow().workers.clone();
+    for (k, w) in workers.iter().enumerate() {
+        listen(app, &w.clone().into(), "message", true, move |app, e| {
+            let Some(m) = e.dyn_ref::<MessageEvent>() else {
+                return;
+            };
+            match serde_wasm_bindgen::from_value::<Reply>(m.data()) {
+                Ok(r) => dispatch(app, Msg::Worker(k, r)),
+                Err(e) => web_sys::console::error_1(&format!("worker reply: {e}").into()),
+            }
+        });
+    }
+    Ok(())
+}

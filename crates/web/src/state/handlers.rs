@@ -1,0 +1,243 @@
+//! What each message does to the state (the bodies of [`super::update`]).
+
+use super::*;
+
+pub(super) fn round4(v: f64) -> f64 {
+    (v * 1e4).round() / 1e4
+}
+
+pub(super) fn reject(s: &mut PageState, e: String) -> Update {
+    s.error = format!("{e} — keeping the last valid manipulator");
+    Update::texts()
+}
+
+pub(super) fn write_hash(s: &PageState) -> Update {
+    Update {
+        redraw: Redraw::default(),
+        effects: vec![Effect::WriteHash(hash::format(&s.sel.man))],
+    }
+}
+
+pub(super) fn hover_map(s: &mut PageState, p: Option<(f64, f64)>) -> Update {
+    s.hover[0] = match p {
+        Some((d3, d4)) => match Manipulator::new(d3, d4, s.man().r2()) {
+            Ok(m) => {
+                let wt = ortho3r_core::classify::classify(&m).wt.label();
+                let value = s.overlay.as_ref().and_then(|o| {
+                    let ov = ortho3r_plot::param_map::Overlay {
+                        grid: &o.plan.grid,
+                        values: &o.plan.values,
+                        range: o.range(),
+                    };
+                    ov.value_at(d3, d4).map(|v| (o.plan.index.label(), v))
+                });
+                match value {
+                    Some((label, v)) => {
+                        format!("d3 = {d3:.3}, d4 = {d4:.3}: {wt}, {label} = {v:.4}")
+                    }
+                    None => format!("d3 = {d3:.3}, d4 = {d4:.3}: {wt}"),
+                }
+            }
+            Err(_) => String::new(),
+        },
+        None => String::new(),
+    };
+    Update::texts()
+}
+
+pub(super) fn try_select(
+    s: &mut PageState,
+    d3: f64,
+    d4: f64,
+    r2: f64,
+    hash: bool,
+    now: f64,
+) -> Update {
+    match Manipulator::new(d3, d4, r2) {
+        Ok(m) => {
+            s.error.clear();
+            let mut u = select(s, m, hash, now);
+            u.redraw.texts = true;
+            u
+        }
+        Err(e) => reject(s, e.to_string()),
+    }
+}
+
+/// Selects a manipulator: recompute, redraw, update the hash. Selecting the
+/// current one again (the pointer release after a press, a hash we wrote
+/// ourselves) only writes the hash.
+pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) -> Update {
+    if s.sel.man == man {
+        let mut u = if hash {
+            write_hash(s)
+        } else {
+            Update::default()
+        };
+        u.redraw = Redraw::TEXTS;
+        return u;
+    }
+    let same_r2 = s.sel.man.r2() == man.r2();
+    let mut effects = stop_anim(s);
+    s.picked = None;
+    s.posture_pair.clear();
+    s.posture_msg.clear();
+    s.sel = Selection::compute(man);
+    if !same_r2 {
+        let u = restart_overlay(s, now);
+        effects.extend(u.effects);
+    }
+    if hash {
+        effects.push(Effect::WriteHash(hash::format(&man)));
+    }
+    Update {
+        redraw: Redraw::ALL,
+        effects,
+    }
+}
+
+pub(super) fn stop_anim(s: &mut PageState) -> Vec<Effect> {
+    if s.anim.take().is_some() {
+        vec![Effect::StopTimer]
+    } else {
+        vec![]
+    }
+}
+
+/// Cancels the running overlay and starts the chosen one for the current
+/// r2 and window.
+pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
+    s.gen = s.gen.wrapping_add(1);
+    s.overlay = None;
+    let Some(index) = s.overlay_choice else {
+        return Update::texts();
+    };
+    if s.workers == 0 {
+        s.error = "web workers are unavailable: iso-value overlays are off".into();
+        return Update::texts();
+    }
+    let n = match index {
+        MapIndex::Prop4 => 64,
+        _ => OVERLAY_COLUMNS,
+    };
+    let w = s.window;
+    let grid = match Grid::new(w.d3, w.d4, n, n * 52 / 64) {
+        Ok(g) => g,
+        Err(e) => return reject(s, e.to_string()),
+    };
+    match Overlay::new(index, s.man().r2(), grid, s.gen, now) {
+        Ok(mut o) => {
+            let effects = (0..s.workers)
+                .filter_map(|k| o.next_job().map(|job| Effect::Post { worker: k, job }))
+                .collect();
+            s.overlay = Some(o);
+            s.last_overlay_draw = now;
+            Update {
+                redraw: Redraw::TEXTS,
+                effects,
+            }
+        }
+        Err(e) => reject(s, e),
+    }
+}
+
+/// The worker that answered gets the next job.
+pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> Update {
+    let Some(o) = s.overlay.as_mut() else {
+        return Update::default();
+    };
+    if r.gen != o.gen {
+        return Update::default(); // a cancelled map
+    }
+    let values = match r.values {
+        Ok(v) => v,
+        Err(e) => return reject(s, format!("worker: {e}")),
+    };
+    let milestone = match o.receive(r.start, &values, now) {
+        Ok(m) => m,
+        Err(e) => return reject(s, format!("worker: {e}")),
+    };
+    // a worker has one job at a time: the next one goes to it
+    let mut effects = Vec::new();
+    if let Some(job) = o.next_job() {
+        effects.push(Effect::Post { worker, job });
+    }
+    let redraw_map = milestone || o.done() || now - s.last_overlay_draw > 200.0;
+    if redraw_map {
+        s.last_overlay_draw = now;
+    }
+    Update {
+        redraw: Redraw {
+            map: redraw_map,
+            texts: true,
+            ..Redraw::default()
+        },
+        effects,
+    }
+}
+
+pub(super) fn start_posture_change(s: &mut PageState) -> Update {
+    let mut effects = stop_anim(s);
+    match posture_change_in(&s.sel.analysis) {
+        Ok(pc) => {
+            let trajectory = section_trajectory(&s.sel.man, &pc.path);
+            s.posture_msg = format!(
+                "Cuspidal: two postures of (ρ, z) = ({:.3}, {:.3}) lie in aspect {}; the path \
+                 joins them without meeting det J = 0 (the end point loops around a cusp).",
+                pc.target[0],
+                pc.target[1],
+                pc.aspect + 1
+            );
+            s.picked = None;
+            s.posture_pair.clear();
+            s.anim = Some(Anim {
+                path: pc.path,
+                trajectory,
+                frame: 0,
+            });
+            effects.push(Effect::StartTimer);
+        }
+        Err(NoPostureChange::NotCuspidal) => {
+            s.posture_msg = "Not cuspidal: the workspace has no cusp, so every aspect holds at \
+                             most one posture of each point — changing posture requires crossing \
+                             a singularity."
+                .into();
+        }
+        Err(NoPostureChange::NotFound) => {
+            s.posture_msg =
+                "Cuspidal, but no singularity-free path was found at this resolution.".into();
+        }
+    }
+    Update {
+        redraw: Redraw::MANIPULATOR,
+        effects,
+    }
+}
+
+pub(super) fn anim_tick(s: &mut PageState) -> Update {
+    let Some(a) = s.anim.as_mut() else {
+        return Update {
+            redraw: Redraw::default(),
+            effects: vec![Effect::StopTimer],
+        };
+    };
+    // about 4 s for the whole path, whatever its length
+    let step = (a.path.len() / 130).max(1);
+    a.frame = (a.frame + step).min(a.last());
+    let mut effects = vec![];
+    if a.frame >= a.last() {
+        // keep the two final postures on screen
+        let a = s.anim.take().expect("animating");
+        s.posture_pair = vec![a.path[0], a.path[a.last()]];
+        effects.push(Effect::StopTimer);
+    }
+    Update {
+        redraw: Redraw {
+            section: true,
+            joint: true,
+            arm: true,
+            ..Redraw::default()
+        },
+        effects,
+    }
+}

@@ -1,0 +1,305 @@
+//! The page as plain data: [`PageState`], every event as a [`Msg`], and
+//! [`update`], which changes the state and says which panels to redraw and
+//! which effects to run (write the URL hash, post worker jobs, start or
+//! stop the animation timer). No DOM here: it is unit-tested natively.
+
+use crate::hash;
+use crate::overlay::{Job, Overlay, Reply};
+use crate::selection::Selection;
+use ortho3r_core::ik::{self, IkSolutions};
+use ortho3r_core::kinematics::Joints;
+use ortho3r_core::maps::{Grid, MapIndex};
+use ortho3r_core::posture::{posture_change_in, section_trajectory, NoPostureChange};
+use ortho3r_core::Manipulator;
+use ortho3r_plot::view::Window;
+
+/// The manipulator shown when the hash is missing or rejected.
+pub fn default_manipulator() -> Manipulator {
+    let (a, b, c) = hash::DEFAULT;
+    Manipulator::new(a, b, c).expect("the default manipulator is valid")
+}
+
+/// A clicked section point and its inverse solutions.
+#[derive(Debug, Clone)]
+pub struct Picked {
+    /// `(ρ, z)`.
+    pub point: (f64, f64),
+    /// Every inverse solution.
+    pub solutions: IkSolutions,
+}
+
+/// A running posture-change animation.
+#[derive(Debug, Clone)]
+pub struct Anim {
+    /// The joint path.
+    pub path: Vec<Joints>,
+    /// The end point's section trajectory, one point per path point.
+    pub trajectory: Vec<[f64; 2]>,
+    /// The frame shown.
+    pub frame: usize,
+}
+
+impl Anim {
+    fn last(&self) -> usize {
+        self.path.len().saturating_sub(1)
+    }
+}
+
+/// Everything the page shows.
+#[derive(Debug, Clone)]
+pub struct PageState {
+    /// The selected manipulator and its analysis.
+    pub sel: Selection,
+    /// The visible window of the parameter plane.
+    pub window: Window,
+    /// The overlay chosen (None: topology colours).
+    pub overlay_choice: Option<MapIndex>,
+    /// The overlay being computed or computed.
+    pub overlay: Option<Overlay>,
+    /// Generation of the overlay (bumped on every restart).
+    pub gen: u32,
+    /// Number of web workers.
+    pub workers: usize,
+    /// When the map was last redrawn for overlay progress (ms).
+    pub last_overlay_draw: f64,
+    /// K⁻¹ heat map in joint space.
+    pub heat: bool,
+    /// A clicked section point.
+    pub picked: Option<Picked>,
+    /// The final postures of a finished posture change (shown until the
+    /// next click).
+    pub posture_pair: Vec<Joints>,
+    /// The posture-change animation.
+    pub anim: Option<Anim>,
+    /// A drag on the map is in progress.
+    pub dragging: bool,
+    /// The pointer moved during the current drag.
+    pub drag_moved: bool,
+    /// The message of the last rejected input ("" = none).
+    pub error: String,
+    /// The posture-change explanation.
+    pub posture_msg: String,
+    /// Hover read-outs: map, section, joint space.
+    pub hover: [String; 3],
+}
+
+/// Every event of the page, from a person or from a worker.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Msg {
+    /// The URL hash (on load, typed, back button).
+    Hash(String),
+    /// Apply (the button or Enter in a field): the three fields as typed.
+    Apply {
+        /// d3 field.
+        d3: String,
+        /// d4 field.
+        d4: String,
+        /// r2 field.
+        r2: String,
+    },
+    /// The r2 slider moved (d3 and d4 stay).
+    R2Slider(String),
+    /// Pointer pressed on the map at `(d3, d4)`.
+    MapDown(f64, f64),
+    /// Pointer moved on the map (`None` outside the plot area).
+    MapMove(Option<(f64, f64)>),
+    /// Pointer released on the map.
+    MapUp(Option<(f64, f64)>),
+    /// Pointer left the map.
+    MapLeave,
+    /// Arrow keys on the map: steps of 1 % of the window (10 % with Shift).
+    Nudge {
+        /// Steps right (negative: left).
+        dx: i32,
+        /// Steps up (negative: down).
+        dy: i32,
+        /// Shift held.
+        big: bool,
+    },
+    /// Wheel zoom about `(d3, d4)`.
+    Zoom(f64, f64, f64),
+    /// The default window.
+    ResetView,
+    /// The overlay select.
+    Overlay(Option<MapIndex>),
+    /// Worker `k` answered.
+    Worker(usize, Reply),
+    /// The heat-map checkbox.
+    Heat(bool),
+    /// A click on the section at `(ρ, z)`.
+    SectionClick(f64, f64),
+    /// Pointer over the section (`None` outside).
+    SectionHover(Option<(f64, f64)>),
+    /// Pointer over the joint space at `(θ2, θ3)` in radians.
+    JointHover(Option<(f64, f64)>),
+    /// The posture-change button.
+    PostureChange,
+    /// A tick of the animation timer.
+    AnimTick,
+}
+
+/// Panels and texts to redraw.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Redraw {
+    /// `#param-map`.
+    pub map: bool,
+    /// `#section`.
+    pub section: bool,
+    /// `#joint-space`.
+    pub joint: bool,
+    /// `#arm`.
+    pub arm: bool,
+    /// The read-outs, inputs and messages.
+    pub texts: bool,
+}
+
+impl Redraw {
+    /// Everything.
+    pub const ALL: Redraw = Redraw {
+        map: true,
+        section: true,
+        joint: true,
+        arm: true,
+        texts: true,
+    };
+    /// Texts only.
+    pub const TEXTS: Redraw = Redraw {
+        map: false,
+        section: false,
+        joint: false,
+        arm: false,
+        texts: true,
+    };
+    /// The panels of one manipulator (not the map) and the texts.
+    pub const MANIPULATOR: Redraw = Redraw {
+        map: false,
+        section: true,
+        joint: true,
+        arm: true,
+        texts: true,
+    };
+
+    fn or(self, o: Redraw) -> Redraw {
+        Redraw {
+            map: self.map || o.map,
+            section: self.section || o.section,
+            joint: self.joint || o.joint,
+            arm: self.arm || o.arm,
+            texts: self.texts || o.texts,
+        }
+    }
+}
+
+/// What the DOM layer does besides redrawing.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Effect {
+    /// Write the URL hash (a history entry).
+    WriteHash(String),
+    /// Post a job to worker `worker`.
+    Post {
+        /// Worker index.
+        worker: usize,
+        /// The job.
+        job: Job,
+    },
+    /// Start the animation timer (ticks send [`Msg::AnimTick`]).
+    StartTimer,
+    /// Stop it.
+    StopTimer,
+}
+
+/// The result of [`update`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Update {
+    /// What to redraw.
+    pub redraw: Redraw,
+    /// What to do.
+    pub effects: Vec<Effect>,
+}
+
+impl Update {
+    fn texts() -> Update {
+        Update {
+            redraw: Redraw::TEXTS,
+            effects: vec![],
+        }
+    }
+}
+
+/// Rows of the overlay grid for a width of 200 columns (the map panel's
+/// aspect).
+const OVERLAY_COLUMNS: usize = 200;
+
+impl PageState {
+    /// The page at start-up (the default manipulator), with `workers` web
+    /// workers for the overlays.
+    pub fn new(workers: usize) -> PageState {
+        PageState {
+            sel: Selection::compute(default_manipulator()),
+            window: Window::DEFAULT,
+            overlay_choice: None,
+            overlay: None,
+            gen: 0,
+            workers,
+            last_overlay_draw: 0.0,
+            heat: false,
+            picked: None,
+            posture_pair: Vec::new(),
+            anim: None,
+            dragging: false,
+            drag_moved: false,
+            error: String::new(),
+            posture_msg: String::new(),
+            hover: Default::default(),
+        }
+    }
+
+    /// The selected manipulator.
+    pub fn man(&self) -> Manipulator {
+        self.sel.man
+    }
+
+    /// The postures shown in the arm view and as × in joint space: the
+    /// animated one, the clicked point's, or a finished posture change's.
+    pub fn postures(&self) -> Vec<Joints> {
+        if let Some(a) = &self.anim {
+            return vec![a.path[a.frame.min(a.last())]];
+        }
+        if let Some(p) = &self.picked {
+            return p.solutions.solutions.clone();
+        }
+        self.posture_pair.clone()
+    }
+
+    /// The section point marked ×.
+    pub fn section_mark(&self) -> Option<(f64, f64)> {
+        if let Some(a) = &self.anim {
+            let t = a.trajectory[a.frame.min(a.last())];
+            return Some((t[0], t[1]));
+        }
+        self.picked.as_ref().map(|p| p.point)
+    }
+
+    /// The end-point trail of the animation.
+    pub fn trail(&self) -> Vec<[f64; 2]> {
+        self.anim
+            .as_ref()
+            .map(|a| a.trajectory[..=a.frame.min(a.last())].to_vec())
+            .unwrap_or_default()
+    }
+
+    /// The animated joint path `[θ2, θ3]`.
+    pub fn joint_path(&self) -> Vec<[f64; 2]> {
+        self.anim
+            .as_ref()
+            .map(|a| a.path.iter().map(|q| [q[1], q[2]]).collect())
+            .unwrap_or_default()
+    }
+}
+
+mod handlers;
+mod update;
+pub use update::update;
+
+#[cfg(test)]
+mod tests;

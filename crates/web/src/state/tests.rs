@@ -1,0 +1,193 @@
+//! Native tests of the page logic: every message, and what it redraws.
+
+use super::*;
+
+fn apply(d3: &str, d4: &str, r2: &str) -> Msg {
+    Msg::Apply {
+        d3: d3.into(),
+        d4: d4.into(),
+        r2: r2.into(),
+    }
+}
+
+#[test]
+fn apply_takes_all_three_typed_values() {
+    let mut s = PageState::new(2);
+    let u = update(&mut s, apply("2.5", "2,5", "1.2"), 0.0);
+    let m = s.man();
+    assert_eq!((m.d3(), m.d4(), m.r2()), (2.5, 2.5, 1.2));
+    assert!(u.redraw.map && u.redraw.section && u.redraw.texts);
+    assert!(u
+        .effects
+        .contains(&Effect::WriteHash("#d3=2.5&d4=2.5&r2=1.2".into())));
+    assert_eq!(s.error, "");
+}
+
+#[test]
+fn bad_input_keeps_the_last_valid_state() {
+    let mut s = PageState::new(2);
+    let before = s.man();
+    for (d3, want) in [
+        ("banana", "not a number"),
+        ("-2", "d3 must be > 0"),
+        ("1e9", "outside the validated range"),
+    ] {
+        let u = update(&mut s, apply(d3, "1.5", "1"), 0.0);
+        assert!(s.error.contains(want), "{}", s.error);
+        assert_eq!(s.man(), before);
+        assert_eq!(u.redraw, Redraw::TEXTS);
+        assert!(u.effects.is_empty());
+    }
+    update(&mut s, Msg::Hash("#d3=1&d4=-1&r2=1".into()), 0.0);
+    assert!(s.error.contains("showing the last valid manipulator"));
+    assert_eq!(s.man(), before);
+    update(&mut s, Msg::Hash("#d3=3&d4=1.7&r2=1".into()), 0.0);
+    assert_eq!((s.man().d3(), s.error.as_str()), (3.0, ""));
+}
+
+#[test]
+fn a_drag_selects_without_history_entries_until_release() {
+    let mut s = PageState::new(0);
+    let u = update(&mut s, Msg::MapDown(1.0, 1.0), 0.0);
+    assert!(s.dragging && u.redraw.map);
+    assert!(!u.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))));
+    let u = update(&mut s, Msg::MapMove(Some((4.0, 3.0))), 1.0);
+    assert_eq!((s.man().d3(), s.man().d4()), (4.0, 3.0));
+    assert!(!u.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))));
+    assert!(s.hover[0].contains("d3 = 4.000"));
+    let u = update(&mut s, Msg::MapUp(Some((4.0, 3.0))), 2.0);
+    assert!(!s.dragging);
+    assert_eq!(u.effects, vec![Effect::WriteHash("#d3=4&d4=3&r2=1".into())]);
+    // a move without the button only hovers
+    let u = update(&mut s, Msg::MapMove(Some((1.0, 1.0))), 3.0);
+    assert_eq!((s.man().d3(), u.redraw), (4.0, Redraw::TEXTS));
+}
+
+#[test]
+fn nudges_step_by_one_or_ten_percent_of_the_window() {
+    let mut s = PageState::new(0);
+    update(
+        &mut s,
+        Msg::Nudge {
+            dx: 1,
+            dy: 0,
+            big: false,
+        },
+        0.0,
+    );
+    assert!((s.man().d3() - 2.05).abs() < 1e-12);
+    update(
+        &mut s,
+        Msg::Nudge {
+            dx: 0,
+            dy: -1,
+            big: true,
+        },
+        0.0,
+    );
+    assert!((s.man().d4() - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn the_overlay_runs_in_workers_and_drops_stale_replies() {
+    let mut s = PageState::new(2);
+    let u = update(&mut s, Msg::Overlay(Some(MapIndex::KinvMax)), 0.0);
+    let jobs: Vec<Job> = u
+        .effects
+        .iter()
+        .filter_map(|e| match e {
+            Effect::Post { job, .. } => Some(job.clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(jobs.len(), 2);
+    assert!(u.redraw.map);
+    // a stale generation is ignored
+    let mut stale = crate::overlay::answer(&jobs[0]);
+    stale.gen = jobs[0].gen.wrapping_sub(1);
+    assert_eq!(
+        update(&mut s, Msg::Worker(0, stale), 10.0),
+        Update::default()
+    );
+    // the real answers fill the map; each answer posts the next job to
+    // the worker that answered
+    let mut pending: Vec<(usize, Job)> = jobs.into_iter().enumerate().collect();
+    let mut t = 10.0;
+    while let Some((k, job)) = pending.pop() {
+        t += 1.0;
+        let u = update(&mut s, Msg::Worker(k, crate::overlay::answer(&job)), t);
+        for e in u.effects {
+            if let Effect::Post { worker, job } = e {
+                assert_eq!(worker, k);
+                pending.push((worker, job));
+            }
+        }
+    }
+    let o = s.overlay.as_ref().unwrap();
+    assert!(o.done() && o.plan.values.iter().all(|v| v.is_finite()));
+    assert!(o.status().starts_with("done in"));
+    // changing r2 restarts it with a new generation
+    let gen = s.gen;
+    let u = update(&mut s, Msg::R2Slider("2".into()), t);
+    assert_eq!(s.gen, gen + 1);
+    assert_eq!(
+        u.effects
+            .iter()
+            .filter(|e| matches!(e, Effect::Post { .. }))
+            .count(),
+        2
+    );
+    assert!(!s.overlay.as_ref().unwrap().done());
+    // the hover shows the value where it is computed
+    update(&mut s, Msg::Overlay(None), t);
+    assert!(s.overlay.is_none());
+}
+
+#[test]
+fn animation_ticks_redraw_only_the_manipulator_panels() {
+    let mut s = PageState::new(0);
+    let u = update(&mut s, Msg::PostureChange, 0.0);
+    assert!(u.effects.contains(&Effect::StartTimer));
+    assert!(s.posture_msg.starts_with("Cuspidal"));
+    let mut ticks = 0;
+    loop {
+        let u = update(&mut s, Msg::AnimTick, 0.0);
+        assert!(!u.redraw.map, "an animation tick never redraws the map");
+        assert!(u.redraw.section && u.redraw.joint && u.redraw.arm);
+        ticks += 1;
+        if u.effects.contains(&Effect::StopTimer) {
+            break;
+        }
+        assert!(ticks < 1000);
+    }
+    assert_eq!(s.postures().len(), 2);
+    // a non-cuspidal manipulator explains why not
+    update(&mut s, Msg::Hash("#d3=2.234&d4=0.119&r2=1".into()), 0.0);
+    let u = update(&mut s, Msg::PostureChange, 0.0);
+    assert!(s.posture_msg.starts_with("Not cuspidal") && u.effects.is_empty());
+}
+
+#[test]
+fn a_section_click_lists_the_solutions_and_hovers_count_them() {
+    let mut s = PageState::new(0);
+    let u = update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+    assert_eq!(u.redraw, Redraw::MANIPULATOR);
+    let p = s.picked.as_ref().unwrap();
+    assert_eq!(p.solutions.count(), 4);
+    assert_eq!(s.postures().len(), 4);
+    update(&mut s, Msg::SectionHover(Some((2.2, 0.3))), 0.0);
+    assert!(s.hover[1].ends_with("4 inverse solutions"));
+    update(&mut s, Msg::JointHover(Some((0.1, 0.2))), 0.0);
+    assert!(s.hover[2].contains("aspect") && s.hover[2].contains("K⁻¹"));
+    // selecting another manipulator clears the clicked point
+    update(&mut s, apply("3", "1.7", "1"), 0.0);
+    assert!(s.picked.is_none());
+}
+
+#[test]
+fn reselecting_the_same_manipulator_only_writes_the_hash() {
+    let mut s = PageState::new(0);
+    let u = update(&mut s, Msg::Hash("#d3=2&d4=1.5&r2=1".into()), 0.0);
+    assert_eq!(u.redraw, Redraw::TEXTS);
+    assert!(u.effects.is_empty());
+}

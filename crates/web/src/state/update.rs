@@ -1,0 +1,170 @@
+//! [`update`]: one arm per message.
+
+use super::handlers::*;
+use super::*;
+
+/// Applies `msg` at time `now` (ms).
+pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
+    match msg {
+        Msg::Hash(h) => match hash::parse(&h) {
+            Ok(man) => {
+                s.error.clear();
+                select(s, man, false, now)
+            }
+            Err(e) => {
+                let empty = h.trim_start_matches('#').is_empty();
+                if !empty {
+                    s.error = format!("{e} — showing the last valid manipulator");
+                }
+                Update::texts()
+            }
+        },
+        Msg::Apply { d3, d4, r2 } => {
+            let vals = (
+                hash::parse_number("d3", &d3),
+                hash::parse_number("d4", &d4),
+                hash::parse_number("r2", &r2),
+            );
+            match vals {
+                (Ok(d3), Ok(d4), Ok(r2)) => try_select(s, d3, d4, r2, true, now),
+                (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => reject(s, e),
+            }
+        }
+        Msg::R2Slider(v) => match hash::parse_number("r2", &v) {
+            Ok(r2) => {
+                let m = s.man();
+                try_select(s, m.d3(), m.d4(), r2, true, now)
+            }
+            Err(e) => reject(s, e),
+        },
+        Msg::MapDown(d3, d4) => {
+            s.dragging = true;
+            s.drag_moved = false;
+            let r2 = s.man().r2();
+            try_select(s, round4(d3), round4(d4), r2, false, now)
+        }
+        Msg::MapMove(p) => {
+            let mut u = hover_map(s, p);
+            if let (true, Some((d3, d4))) = (s.dragging, p) {
+                s.drag_moved = true;
+                let r2 = s.man().r2();
+                let sel = try_select(s, round4(d3), round4(d4), r2, false, now);
+                u.redraw = u.redraw.or(sel.redraw);
+                u.effects.extend(sel.effects);
+            }
+            u
+        }
+        Msg::MapUp(p) => {
+            // a plain click selects on the press; a drag ends where released
+            let moved = std::mem::take(&mut s.drag_moved);
+            s.dragging = false;
+            match p.filter(|_| moved) {
+                Some((d3, d4)) => {
+                    let r2 = s.man().r2();
+                    try_select(s, round4(d3), round4(d4), r2, true, now)
+                }
+                None => write_hash(s),
+            }
+        }
+        Msg::MapLeave => {
+            s.hover[0].clear();
+            if s.dragging {
+                s.dragging = false;
+                let mut u = write_hash(s);
+                u.redraw = Redraw::TEXTS;
+                u
+            } else {
+                Update::texts()
+            }
+        }
+        Msg::Nudge { dx, dy, big } => {
+            let m = s.man();
+            let step = (if big { 0.1 } else { 0.01 }) * (s.window.d3.1 - s.window.d3.0);
+            try_select(
+                s,
+                round4(m.d3() + dx as f64 * step),
+                round4(m.d4() + dy as f64 * step),
+                m.r2(),
+                true,
+                now,
+            )
+        }
+        Msg::Zoom(cx, cy, f) => {
+            s.window = s.window.zoom(cx, cy, f);
+            let mut u = restart_overlay(s, now);
+            u.redraw.map = true;
+            u
+        }
+        Msg::ResetView => {
+            s.window = Window::DEFAULT;
+            let mut u = restart_overlay(s, now);
+            u.redraw.map = true;
+            u
+        }
+        Msg::Overlay(choice) => {
+            s.overlay_choice = choice;
+            let mut u = restart_overlay(s, now);
+            u.redraw.map = true;
+            u
+        }
+        Msg::Worker(k, r) => on_reply(s, k, r, now),
+        Msg::Heat(on) => {
+            s.heat = on;
+            Update {
+                redraw: Redraw {
+                    joint: true,
+                    ..Redraw::default()
+                },
+                effects: vec![],
+            }
+        }
+        Msg::SectionClick(rho, z) => match ik::solve(&s.sel.man, [rho, 0.0, z]) {
+            Ok(solutions) => {
+                let mut effects = stop_anim(s);
+                effects.retain(|e| *e == Effect::StopTimer);
+                s.posture_pair.clear();
+                s.picked = Some(Picked {
+                    point: (rho, z),
+                    solutions,
+                });
+                Update {
+                    redraw: Redraw::MANIPULATOR,
+                    effects,
+                }
+            }
+            Err(e) => reject(s, e.to_string()),
+        },
+        Msg::SectionHover(p) => {
+            s.hover[1] = match p {
+                Some((rho, z)) if rho >= 0.0 => {
+                    let n = ik::solution_count(&s.sel.man, rho, z);
+                    format!(
+                        "ρ = {rho:.3}, z = {z:.3}: {n} inverse solution{}",
+                        if n == 1 { "" } else { "s" }
+                    )
+                }
+                _ => String::new(),
+            };
+            Update::texts()
+        }
+        Msg::JointHover(p) => {
+            s.hover[2] = match p {
+                Some((t2, t3)) => {
+                    let a = &s.sel.analysis.aspect_map;
+                    format!(
+                        "θ2 = {:.1}°, θ3 = {:.1}°: aspect {} of {}, K⁻¹ = {:.4}",
+                        t2.to_degrees(),
+                        t3.to_degrees(),
+                        a.label(t2, t3) + 1,
+                        a.count(),
+                        ortho3r_core::indices::kinv(&s.sel.man, t2, t3)
+                    )
+                }
+                None => String::new(),
+            };
+            Update::texts()
+        }
+        Msg::PostureChange => start_posture_change(s),
+        Msg::AnimTick => anim_tick(s),
+    }
+}
