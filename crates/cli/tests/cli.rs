@@ -313,13 +313,8 @@ fn csv_batch_streams() {
 /// (cusps, nodes) equals the analytic class.
 #[test]
 fn csv_5000_random_manipulators_agree_away_from_surfaces() {
-    let mut s = 99u64;
-    let mut rnd = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((s >> 11) as f64) / ((1u64 << 53) as f64)
-    };
+    let mut rng = ortho3r_testkit::rng(99);
+    let mut rnd = || rng.unit();
     let mut input = String::from("d3,d4,r2\n");
     let r2s = [0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0];
     for k in 0..5000 {

@@ -45,8 +45,8 @@ mod tests {
 
     #[test]
     fn newton_top_two_matches_nalgebra_on_gram_matrices() {
-        let mut lcg = crate::testutil::Lcg(7);
-        let mut rnd = || lcg.next() - 0.5;
+        let mut rng = ortho3r_testkit::rng(7);
+        let mut rnd = || rng.unit() - 0.5;
         for k in 0..2000 {
             let mut j = nalgebra::Matrix3::from_fn(|_, _| rnd());
             if k % 5 == 0 {

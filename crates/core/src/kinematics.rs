@@ -197,8 +197,8 @@ mod tests {
 
     fn samples() -> Vec<(Manipulator, Joints)> {
         let mut v = Vec::new();
-        let mut lcg = crate::testutil::Lcg(12345u64);
-        let mut rnd = || lcg.next();
+        let mut rng = ortho3r_testkit::rng(12345);
+        let mut rnd = || rng.unit();
         for _ in 0..200 {
             let man = Manipulator::new(0.1 + 4.0 * rnd(), 0.1 + 4.0 * rnd(), 3.0 * rnd()).unwrap();
             let q = [

@@ -36,8 +36,5 @@ pub mod surfaces;
 pub mod topology;
 mod unionfind;
 
-#[cfg(test)]
-mod testutil;
-
 pub use error::{Error, Result};
 pub use params::Manipulator;

@@ -268,8 +268,8 @@ mod tests {
 
     #[test]
     fn branch_zero_is_the_outer_curve() {
-        let mut lcg = crate::testutil::Lcg(3u64);
-        let mut rnd = || lcg.next();
+        let mut rng = ortho3r_testkit::rng(3);
+        let mut rnd = || rng.unit();
         for _ in 0..200 {
             let man =
                 Manipulator::new(0.05 + 5.0 * rnd(), 0.05 + 5.0 * rnd(), 4.0 * rnd()).unwrap();

@@ -8,17 +8,6 @@ use ortho3r_core::indices::proportions;
 use ortho3r_core::topology::{geometry, Analysis};
 use ortho3r_core::Manipulator;
 
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-    }
-}
-
 #[test]
 fn spec_reference_facts_from_the_geometry() {
     // (2, 1.5, 1): WT3 — 4 cusps, 0 nodes, no cavity, a 4-solution region, 2 aspects.
@@ -37,7 +26,7 @@ fn spec_reference_facts_from_the_geometry() {
 /// farther than 0.02 from every surface, for r2 from 0.25 to 4.
 #[test]
 fn analytic_class_agrees_with_geometry_away_from_surfaces() {
-    let mut rng = Lcg(2024);
+    let mut rng = ortho3r_testkit::rng(2024);
     let mut checked = 0;
     let mut bad = Vec::new();
     // r2 = 0 is evaluated as the limit r2 → 0⁺; small r2 make fast turns of
@@ -45,8 +34,8 @@ fn analytic_class_agrees_with_geometry_away_from_surfaces() {
     for r2 in [0.0, 0.001, 0.01, 0.1, 0.25, 0.5, 1.0, 2.0, 4.0] {
         let mut n = 0;
         while n < 250 {
-            let d3 = 0.05 + 4.95 * rng.next();
-            let d4 = 0.05 + 4.95 * rng.next();
+            let d3 = 0.05 + 4.95 * rng.unit();
+            let d4 = 0.05 + 4.95 * rng.unit();
             let m = Manipulator::new(d3, d4, r2).unwrap();
             if distance_to_surfaces(&m) < 0.02 {
                 continue;
@@ -74,13 +63,13 @@ fn analytic_class_agrees_with_geometry_away_from_surfaces() {
 #[test]
 fn derived_topology_table_holds_for_several_r2() {
     for (r2, seed) in [(1.0, 77u64), (0.25, 78), (2.0, 79), (4.0, 80)] {
-        let mut rng = Lcg(seed);
+        let mut rng = ortho3r_testkit::rng(seed);
         let mut seen = [0usize; 9];
         let mut tries = 0;
         while seen.iter().any(|&s| s < 4) && tries < 20000 {
             tries += 1;
-            let d3 = 0.03 + 4.97 * rng.next();
-            let d4 = 0.03 + 4.97 * rng.next();
+            let d3 = 0.03 + 4.97 * rng.unit();
+            let d4 = 0.03 + 4.97 * rng.unit();
             let m = Manipulator::new(d3, d4, r2).unwrap();
             if distance_to_surfaces(&m) < 0.02 {
                 continue;
