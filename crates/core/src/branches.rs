@@ -41,9 +41,13 @@ const MAX_SAMPLES: usize = 8192;
 /// `(a0, a1, b1, a2, b2)` with `F = a0 + a1·cos u + b1·sin u + a2·cos 2u +
 /// b2·sin 2u`.
 fn rotated(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 5] {
-    let [rho, z] = image(man, b, theta2);
+    rotated_at(man, image(man, b, theta2), theta3_on(man, b, theta2))
+}
+
+/// [`rotated`] from the image point and θ0 already known.
+fn rotated_at(man: &Manipulator, point: [f64; 2], t0: f64) -> [f64; 5] {
+    let [rho, z] = point;
     let c = trig_coefficients(man, rho, z);
-    let t0 = theta3_on(man, b, theta2);
     let (s1, c1) = t0.sin_cos();
     let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
     [
@@ -57,7 +61,11 @@ fn rotated(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 5] {
 
 /// `F''(θ0)` at the image of `(b, θ2)`: zero exactly at the cusps.
 pub fn cusp_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
-    let [a0, _, _, a2, _] = rotated(man, b, theta2);
+    cusp_of(&rotated(man, b, theta2))
+}
+
+fn cusp_of(r: &[f64; 5]) -> f64 {
+    let [a0, _, _, a2, _] = *r;
     // F''(θ0) = −a1 − 4·a2 = a0 − 3·a2 since F(θ0) = a0 + a1 + a2 = 0
     a0 - 3.0 * a2
 }
@@ -66,7 +74,11 @@ pub fn cusp_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
 /// double root θ0 is divided out: zero exactly where the curve passes a
 /// second time (a node, or a tangency of two arcs).
 pub fn node_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
-    let [a0, a1, b1, a2, b2] = rotated(man, b, theta2);
+    node_of(&rotated(man, b, theta2))
+}
+
+fn node_of(r: &[f64; 5]) -> f64 {
+    let [a0, a1, b1, a2, b2] = *r;
     let q4 = a0 - a1 + a2;
     let q3 = 2.0 * b1 - 4.0 * b2;
     let q2 = 2.0 * a0 - 6.0 * a2;
@@ -85,64 +97,128 @@ pub fn dz_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
 /// branch turns fast (small r2, near `c2 = −1/d3`, where θ3 sweeps about π
 /// over a θ2 interval of width ~r2) the samples follow it.
 pub fn half_samples(man: &Manipulator, b: Branch) -> Vec<f64> {
+    half_branch(man, b).t
+}
+
+/// A half branch sampled, with its image points and the values of the three
+/// feature functions at every sample.
+#[derive(Debug, Clone)]
+pub struct HalfBranch {
+    /// The branch.
+    pub branch: Branch,
+    /// θ2 samples over `[0, π]`, increasing.
+    pub t: Vec<f64>,
+    /// Image points `(ρ, z)`.
+    pub points: Vec<[f64; 2]>,
+    /// [`cusp_function`] at the samples.
+    pub cusp: Vec<f64>,
+    /// [`node_function`] at the samples.
+    pub node: Vec<f64>,
+    /// [`dz_function`] at the samples.
+    pub dz: Vec<f64>,
+}
+
+/// One of the three feature functions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Feature {
+    /// `F''(θ0)`: cusps.
+    Cusp,
+    /// `Δ`: nodes.
+    Node,
+    /// `dz/dθ2`: horizontal tangents and cusps.
+    Dz,
+}
+
+/// Samples branch `b` (see [`half_samples`]) and evaluates the features.
+pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
     let rm = man.rho_max();
     let n0 = 64;
-    let mut t: Vec<f64> = (0..=n0).map(|i| PI * i as f64 / n0 as f64).collect();
-    let joint = |x: f64| [x, theta3_on(man, b, x)];
+    // (θ2, joint point, image point); new samples are computed once
+    let eval = |x: f64| ([x, theta3_on(man, b, x)], image(man, b, x));
+    let mut samples: Vec<(f64, [f64; 2], [f64; 2])> = (0..=n0)
+        .map(|i| {
+            let x = PI * i as f64 / n0 as f64;
+            let (j, p) = eval(x);
+            (x, j, p)
+        })
+        .collect();
+    let turn = |a: [f64; 2], c: [f64; 2]| {
+        let cross = a[0] * c[1] - a[1] * c[0];
+        let dot = a[0] * c[0] + a[1] * c[1];
+        cross.atan2(dot).abs()
+    };
     for _pass in 0..40 {
-        let js: Vec<[f64; 2]> = t.iter().map(|&x| joint(x)).collect();
-        let ps: Vec<[f64; 2]> = t.iter().map(|&x| image(man, b, x)).collect();
-        let mut next = Vec::with_capacity(t.len() * 2);
+        let n = samples.len();
+        let mut next = Vec::with_capacity(n * 2);
         let mut added = 0;
-        for i in 0..t.len() - 1 {
-            next.push(t[i]);
-            let (j0, j1) = (js[i], js[i + 1]);
+        for i in 0..n - 1 {
+            let (t0, j0, p0) = samples[i];
+            let (t1, j1, p1) = samples[i + 1];
+            next.push(samples[i]);
             let dj = [j1[0] - j0[0], j1[1] - j0[1]];
             let step = dj[0].abs() + dj[1].abs();
-            let chord = (ps[i + 1][0] - ps[i][0]).hypot(ps[i + 1][1] - ps[i][1]);
+            let chord = (p1[0] - p0[0]).hypot(p1[1] - p0[1]);
             let mut split = step > MAX_JOINT_STEP || chord > MAX_IMAGE_CHORD * rm;
             if !split && step > 1e-9 {
                 // turning of the joint polyline at either end of the step
-                let turn = |a: [f64; 2], c: [f64; 2]| {
-                    let cross = a[0] * c[1] - a[1] * c[0];
-                    let dot = a[0] * c[0] + a[1] * c[1];
-                    cross.atan2(dot).abs()
-                };
                 if i > 0 {
-                    let jp = js[i - 1];
+                    let jp = samples[i - 1].1;
                     split |= turn([j0[0] - jp[0], j0[1] - jp[1]], dj) > MAX_TURN;
                 }
-                if i + 2 < t.len() {
-                    let jn = js[i + 2];
+                if i + 2 < n {
+                    let jn = samples[i + 2].1;
                     split |= turn(dj, [jn[0] - j1[0], jn[1] - j1[1]]) > MAX_TURN;
                 }
             }
-            if split && t.len() + added < MAX_SAMPLES {
-                next.push(0.5 * (t[i] + t[i + 1]));
+            if split && n + added < MAX_SAMPLES {
+                let tm = 0.5 * (t0 + t1);
+                let (j, p) = eval(tm);
+                next.push((tm, j, p));
                 added += 1;
             }
         }
-        next.push(*t.last().unwrap());
-        t = next;
+        next.push(samples[n - 1]);
+        samples = next;
         if added == 0 {
             break;
         }
     }
-    t
+    let mut h = HalfBranch {
+        branch: b,
+        t: Vec::with_capacity(samples.len()),
+        points: Vec::with_capacity(samples.len()),
+        cusp: Vec::with_capacity(samples.len()),
+        node: Vec::with_capacity(samples.len()),
+        dz: Vec::with_capacity(samples.len()),
+    };
+    for (t, j, p) in samples {
+        let r = rotated_at(man, p, j[1]);
+        h.t.push(t);
+        h.points.push(p);
+        h.cusp.push(cusp_of(&r));
+        h.node.push(node_of(&r));
+        h.dz.push(dz_function(man, b, t));
+    }
+    h
 }
 
-/// Zeros in `(0, π)` of `g(b, ·)` over the half samples `t` of branch `b`.
-pub(crate) fn half_zeros(
-    man: &Manipulator,
-    b: Branch,
-    t: &[f64],
-    g: fn(&Manipulator, Branch, f64) -> f64,
-) -> Vec<f64> {
-    let v: Vec<f64> = t.iter().map(|&x| g(man, b, x)).collect();
-    crate::roots::sampled_roots(|x| g(man, b, x), t, &v)
-        .into_iter()
-        .filter(|&x| x > 1e-12 && x < PI - 1e-12)
-        .collect()
+/// A feature function `g(man, branch, θ2)` whose zeros are sought.
+type FeatureFn = fn(&Manipulator, Branch, f64) -> f64;
+
+impl HalfBranch {
+    /// Zeros in `(0, π)` of a feature function along the branch.
+    pub fn zeros(&self, man: &Manipulator, f: Feature) -> Vec<f64> {
+        let (v, g): (&[f64], FeatureFn) = match f {
+            Feature::Cusp => (&self.cusp, cusp_function),
+            Feature::Node => (&self.node, node_function),
+            Feature::Dz => (&self.dz, dz_function),
+        };
+        let b = self.branch;
+        crate::roots::sampled_roots(|x| g(man, b, x), &self.t, v)
+            .into_iter()
+            .filter(|&x| x > 1e-12 && x < PI - 1e-12)
+            .collect()
+    }
 }
 
 #[cfg(test)]
@@ -177,8 +253,7 @@ mod tests {
         let man = Manipulator::new(2.491, 4.781, 1.0).unwrap();
         let mut zeros = 0;
         for b in crate::singular::Branch::ALL {
-            let t = half_samples(&man, b);
-            for t2 in half_zeros(&man, b, &t, node_function) {
+            for t2 in half_branch(&man, b).zeros(&man, Feature::Node) {
                 zeros += 1;
                 let [a0, a1, b1, a2, b2] = rotated(&man, b, t2);
                 let (q4, q3) = (a0 - a1 + a2, 2.0 * b1 - 4.0 * b2);

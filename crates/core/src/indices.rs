@@ -19,6 +19,12 @@ use std::f64::consts::PI;
 pub const KINV_TOL: f64 = 1e-4;
 /// Required accuracy of the proportions.
 pub const PROP_TOL: f64 = 1e-3;
+/// Tolerance of each quadrature segment of the proportions, relative to
+/// `ρmax²`. Segments are many (every piece is cut at every critical height
+/// and at its fast stretches), so the summed error of a proportion is about
+/// `1e-6`, well inside [`PROP_TOL`]; measured against an independent
+/// integration on random manipulators (tests/proportions.rs).
+pub const QUAD_TOL: f64 = 1e-7;
 
 /// `K⁻¹` at `(θ2, θ3)`, in `[0, 1]`.
 pub fn kinv(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
@@ -253,15 +259,17 @@ pub struct Proportions {
 
 /// Proportions from the region sweep of an [`Analysis`].
 ///
-/// Quadrature: adaptive Gauss–Legendre (8 vs 16 points) per slab after a
-/// cosine change of variable; `change` is the summed |I16 − I8| of the
-/// accepted pieces, normalised like the ratios (an error bound in practice).
+/// Quadrature: `∫ ρ dz` along each image-curve piece in θ2, adaptive
+/// Gauss–Legendre (8 vs 16 points) to [`QUAD_TOL`] per segment (see
+/// [`crate::regions::Sweep::integrals`]); `change` is the summed |I16 − I8|
+/// of the accepted segments, normalised like the ratios (an error bound in
+/// practice).
 pub fn proportions(analysis: &Analysis) -> Proportions {
     let man = analysis.manipulator;
     let rm = man.rho_max();
     let quarter = PI * rm * rm / 4.0;
     let half_ball_moment = rm * rm * rm / 3.0; // (2/3 π ρ³) / (2π)
-    let (i, err) = analysis.sweep.integrals(PROP_TOL / 20.0);
+    let (i, err) = analysis.sweep.integrals(QUAD_TOL);
     Proportions {
         prop4: i.area4 / quarter,
         prop2: i.area2 / quarter,

@@ -12,17 +12,24 @@
 //! positive length at the common critical height. The result is exact on the
 //! arrangement of the curves, up to the root-finding tolerance.
 //!
-//! Areas are integrated slab by slab over `z >= 0` with a cosine change of
-//! variable (which removes the square-root behaviour at tangencies) and
-//! Gauss–Legendre nodes.
+//! Areas and moments are integrated along the curves, not across the slabs:
+//! on a z-monotone piece `∫ ρ dz = ∫ ρ(θ2)·z'(θ2) dθ2` has a smooth integrand
+//! (no square-root ends at tangencies, no root finding at quadrature nodes),
+//! and each piece is integrated once, cumulatively, through all the slabs it
+//! crosses (see [`Sweep::integrals`]).
 
 use crate::ik::solution_count;
 use crate::params::Manipulator;
-use crate::roots::bracket_root;
+pub use crate::quadrature::gauss_legendre;
+use crate::quadrature::kronrod15;
 use crate::singular::{image, Branch};
 use crate::unionfind::UnionFind;
 use serde::Serialize;
 use std::f64::consts::PI;
+
+/// Cumulative integrals `(z, [∫ ρ dz, ∫ ρ²/2 dz])` of a piece at the
+/// critical heights, ascending in z (see [`Sweep::integrals`]).
+type Profile = Vec<(f64, [f64; 2])>;
 
 /// A piece of an image curve on which z is monotone in θ2.
 #[derive(Debug, Clone, Copy)]
@@ -48,30 +55,103 @@ impl Piece {
     }
     /// ρ where the piece meets the height `z` (clamped to the piece's range).
     pub fn rho_at(&self, man: &Manipulator, z: f64) -> f64 {
+        image(man, self.branch, self.t_at(man, z))[0]
+    }
+
+    /// Cut points θ2 (ascending, inside the piece) for quadrature along
+    /// the piece:
+    /// - where z crosses 7 equally spaced heights of the piece: a piece can
+    ///   cover most of its z-range in a short stretch of θ2 (z' grows like
+    ///   1/r2 near the axis when r2 is small);
+    /// - where the curve crosses or comes closest to the plane `x = 0` of
+    ///   the arm (zeros and local minima of |x|): there `ρ = hypot(x, y)`
+    ///   turns within a θ2-width of order |y|, a kink when `r2 → 0`.
+    ///
+    /// Quadrature in θ2 resolves such stretches only when they are cut out.
+    fn breaks(&self, man: &Manipulator) -> Vec<f64> {
+        let equal_z: Vec<f64> = (1..8)
+            .map(|k| self.t_at(man, self.z0 + (self.z1 - self.z0) * k as f64 / 8.0))
+            .collect();
+        let mut t: Vec<f64> = equal_z
+            .iter()
+            .copied()
+            .chain((0..=16).map(|k| self.t0 + (self.t1 - self.t0) * k as f64 / 16.0))
+            .collect();
+        t.sort_by(f64::total_cmp);
+        t.dedup();
+        let x = |t: f64| {
+            let t3 = crate::singular::theta3_on(man, self.branch, t);
+            crate::kinematics::planar(man, t, t3).x
+        };
+        let v: Vec<f64> = t.iter().map(|&t| x(t)).collect();
+        let (roots, minima) = crate::roots::sampled_roots_and_minima(x, &t, &v);
+        let (lo, hi) = (self.t0.min(self.t1), self.t0.max(self.t1));
+        let mut out: Vec<f64> = equal_z
+            .into_iter()
+            .chain(roots)
+            .chain(minima.into_iter().map(|m| m.0))
+            .filter(|&u| u > lo && u < hi)
+            .collect();
+        out.sort_by(f64::total_cmp);
+        out.dedup();
+        out
+    }
+
+    /// The parameter θ2 where the piece meets the height `z` (clamped to the
+    /// piece's range): safeguarded Newton on `z(t) − z` inside the piece's
+    /// bracket (z is monotone there), from the linear guess.
+    pub fn t_at(&self, man: &Manipulator, z: f64) -> f64 {
         // at (or within rounding of) an end height take the end itself: z is
         // flat there (a horizontal tangent or a cusp), so solving z(t) = z
         // would put t off by the square root of the rounding
         let tol = 1e-13 * (1.0 + self.z0.abs() + self.z1.abs());
-        let t = if (z - self.z0).abs() <= tol {
-            self.t0
-        } else if (z - self.z1).abs() <= tol {
-            self.t1
-        } else if z <= self.zmin() {
-            if self.z0 <= self.z1 {
-                self.t0
-            } else {
-                self.t1
-            }
-        } else if z >= self.zmax() {
-            if self.z0 >= self.z1 {
-                self.t0
-            } else {
-                self.t1
-            }
+        if (z - self.z0).abs() <= tol {
+            return self.t0;
+        }
+        if (z - self.z1).abs() <= tol {
+            return self.t1;
+        }
+        if z <= self.zmin() {
+            return if self.z0 <= self.z1 { self.t0 } else { self.t1 };
+        }
+        if z >= self.zmax() {
+            return if self.z0 >= self.z1 { self.t0 } else { self.t1 };
+        }
+        // bracket [a, b] with fa < 0 < fb in the direction of increasing z
+        let (mut a, mut b) = if self.z0 < self.z1 {
+            (self.t0, self.t1)
         } else {
-            bracket_root(|t| image(man, self.branch, t)[1] - z, self.t0, self.t1)
+            (self.t1, self.t0)
         };
-        image(man, self.branch, t)[0]
+        let mut t = a + (b - a) * (z - self.zmin()) / (self.zmax() - self.zmin());
+        for _ in 0..60 {
+            let ([_, zt], [_, df]) = crate::singular::image_and_velocity(man, self.branch, t);
+            let f = zt - z;
+            if f == 0.0 {
+                return t;
+            }
+            if f < 0.0 {
+                a = t;
+            } else {
+                b = t;
+            }
+            let (lo, hi) = (a.min(b), a.max(b));
+            let step = f / df;
+            // converged: the Newton correction is below rounding
+            if step.abs() <= 1e-15 * (1.0 + t.abs()) {
+                return (t - step).clamp(lo, hi);
+            }
+            let newton = t - step;
+            t = if step.is_finite() && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (a + b)
+            };
+            if hi - lo <= 4.0 * f64::EPSILON * (1.0 + t.abs()) {
+                break;
+            }
+        }
+        t
     }
 }
 
@@ -274,13 +354,16 @@ impl Sweep {
             }
             let below = &self.slabs[s - 1];
             let z = slab.lo;
+            // the extents at the common height, once per interval
+            let ea: Vec<(f64, f64)> = below.intervals.iter().map(|a| self.extent(a, z)).collect();
+            let eb: Vec<(f64, f64)> = slab.intervals.iter().map(|b| self.extent(b, z)).collect();
             for (ka, a) in below.intervals.iter().enumerate() {
-                let (al, ar) = self.extent(a, z);
+                let (al, ar) = ea[ka];
                 if ar - al <= tol {
                     continue;
                 }
                 for (kb, b) in slab.intervals.iter().enumerate() {
-                    let (bl, br) = self.extent(b, z);
+                    let (bl, br) = eb[kb];
                     if br - bl <= tol {
                         continue;
                     }
@@ -353,68 +436,56 @@ impl Sweep {
     }
 
     /// Integrals over the quarter section `ρ >= 0, z >= 0` (see
-    /// [`Integrals`]) and an error estimate (largest component of
-    /// |I16 − I8| summed over the accepted pieces).
+    /// [`Integrals`]) and an error estimate (the summed |K15 − G7|).
     ///
-    /// Each slab is integrated with 8- and 16-point Gauss–Legendre after the
-    /// cosine change of variable; a piece whose two results differ by more
-    /// than `tol` (relative to `ρmax²`) is halved, up to 8 times.
+    /// The area between two pieces over a slab is `∫ (ρ_r − ρ_l) dz`. Each
+    /// piece is integrated once along θ2 (`∫ ρ z' dθ2`), cut at every
+    /// critical height it crosses and at its fast stretches
+    /// ([`Piece::breaks`]); every segment is integrated by adaptive
+    /// Gauss–Kronrod 7/15 to `tol·ρmax²`. The cumulative values at the
+    /// critical heights give each slab's `∫ ρ dz` by a difference, and the
+    /// intervals of the slab add and subtract those.
     pub fn integrals(&self, tol: f64) -> (Integrals, f64) {
-        let g8 = gauss_legendre(8);
-        let g16 = gauss_legendre(16);
-        let scale = self.man.rho_max().powi(2);
+        let rm = self.man.rho_max();
+        let abs_tol = tol * rm * rm;
+        // every slab boundary in z >= 0, ascending
+        let mut heights: Vec<f64> = self
+            .slabs
+            .iter()
+            .flat_map(|s| [s.lo.max(0.0), s.hi.max(0.0)])
+            .collect();
+        heights.sort_by(f64::total_cmp);
+        heights.dedup();
+        let mut err = 0.0f64;
+        let mut profiles: Vec<Option<Profile>> = vec![None; self.pieces.len()];
         let mut acc = [0.0; 6];
-        let mut err = [0.0f64; 6];
         for slab in &self.slabs {
             let (lo, hi) = (slab.lo.max(0.0), slab.hi);
             if hi <= lo {
                 continue;
             }
-            let mut stack = vec![(lo, hi, 0u32)];
-            while let Some((a, b, depth)) = stack.pop() {
-                let i8 = self.slab_rule(slab, a, b, &g8);
-                let i16 = self.slab_rule(slab, a, b, &g16);
-                let d = (0..6).map(|k| (i16[k] - i8[k]).abs()).fold(0.0, f64::max);
-                if d > tol * scale * (b - a) / self.man.rho_max() && depth < 8 {
-                    let m = 0.5 * (a + b);
-                    stack.push((a, m, depth + 1));
-                    stack.push((m, b, depth + 1));
-                } else {
-                    for k in 0..6 {
-                        acc[k] += i16[k];
-                        err[k] += (i16[k] - i8[k]).abs();
-                    }
-                }
-            }
-        }
-        let integrals = Integrals {
-            area4: acc[0],
-            area2: acc[1],
-            area_reachable: acc[2],
-            moment4: acc[3],
-            moment2: acc[4],
-            moment_reachable: acc[5],
-        };
-        (integrals, err.iter().fold(0.0, |m, e| m.max(*e)))
-    }
-
-    fn slab_rule(&self, slab: &Slab, lo: f64, hi: f64, rule: &(Vec<f64>, Vec<f64>)) -> [f64; 6] {
-        let mut acc = [0.0; 6];
-        for (x, w) in rule.0.iter().zip(&rule.1) {
-            // z = lo + (hi − lo)(1 − cos(π s))/2, s = (x + 1)/2
-            let s = 0.5 * (x + 1.0);
-            let z = lo + (hi - lo) * 0.5 * (1.0 - (PI * s).cos());
-            let jac = (hi - lo) * 0.5 * PI * (PI * s).sin() * 0.5;
+            // [∫ ρ dz, ∫ ρ²/2 dz] over [lo, hi] of the piece p
+            let mut over_slab = |p: usize| -> [f64; 2] {
+                let prof = profiles[p].get_or_insert_with(|| {
+                    let (prof, e) = self.profile(&self.pieces[p], &heights, abs_tol);
+                    err += e;
+                    prof
+                });
+                let at = |z: f64| {
+                    let i = prof.partition_point(|q| q.0 < z).min(prof.len() - 1);
+                    prof[i].1
+                };
+                let (a, b) = (at(lo), at(hi));
+                [b[0] - a[0], b[1] - a[1]]
+            };
             for iv in &slab.intervals {
                 if iv.count == 0 {
                     continue;
                 }
-                let (l, r) = self.extent(iv, z);
-                if !r.is_finite() {
-                    continue;
-                }
-                let len = (r - l).max(0.0) * jac * w;
-                let mom = 0.5 * (r * r - l * l).max(0.0) * jac * w;
+                let Some(right) = iv.right else { continue };
+                let r = over_slab(right);
+                let l = iv.left.map(&mut over_slab).unwrap_or([0.0, 0.0]);
+                let (len, mom) = ((r[0] - l[0]).max(0.0), (r[1] - l[1]).max(0.0));
                 if iv.count >= 4 {
                     acc[0] += len;
                     acc[3] += mom;
@@ -426,7 +497,94 @@ impl Sweep {
                 acc[5] += mom;
             }
         }
-        acc
+        let integrals = Integrals {
+            area4: acc[0],
+            area2: acc[1],
+            area_reachable: acc[2],
+            moment4: acc[3],
+            moment2: acc[4],
+            moment_reachable: acc[5],
+        };
+        (integrals, err)
+    }
+
+    /// The cumulative integrals `G(z) = [∫ ρ dz, ∫ ρ²/2 dz]` of a piece from
+    /// the bottom of its part in `z >= 0`, at every height of `heights`
+    /// (ascending) inside its z-range, as `(z, G(z))` ascending in z; and
+    /// the summed error estimate. The piece is integrated once along θ2,
+    /// cut at those heights and at its [`Piece::breaks`].
+    fn profile(&self, piece: &Piece, heights: &[f64], tol: f64) -> (Vec<(f64, [f64; 2])>, f64) {
+        let (zlo, zhi) = (piece.zmin().max(0.0), piece.zmax());
+        let mut out = Vec::new();
+        if zhi < zlo {
+            return (out, 0.0);
+        }
+        // cut points as (t, Some(z) for a recorded height), ordered by z
+        let rising = piece.z1 >= piece.z0;
+        let mut cuts: Vec<(f64, Option<f64>)> = heights
+            .iter()
+            .filter(|&&z| z >= zlo && z <= zhi)
+            .map(|&z| (piece.t_at(&self.man, z), Some(z)))
+            .collect();
+        let (t_first, t_last) = match (cuts.first(), cuts.last()) {
+            (Some(f), Some(l)) => (f.0, l.0),
+            _ => return (out, 0.0),
+        };
+        let (t_lo, t_hi) = (t_first.min(t_last), t_first.max(t_last));
+        cuts.extend(
+            piece
+                .breaks(&self.man)
+                .into_iter()
+                .filter(|&t| t > t_lo && t < t_hi)
+                .map(|t| (t, None)),
+        );
+        cuts.sort_by(|a, b| {
+            let o = a.0.total_cmp(&b.0);
+            if rising {
+                o
+            } else {
+                o.reverse()
+            }
+        });
+        let mut g = [0.0; 2];
+        let mut err = 0.0;
+        for (i, &(t, z)) in cuts.iter().enumerate() {
+            if i > 0 {
+                let (v, e) = self.along(piece, cuts[i - 1].0, t, tol, 0);
+                g = [g[0] + v[0], g[1] + v[1]];
+                err += e;
+            }
+            if let Some(z) = z {
+                out.push((z, g));
+            }
+        }
+        (out, err)
+    }
+
+    /// `[∫ ρ z' dt, ∫ ρ²/2 z' dt]` over `[ta, tb]` of a piece: K15 with the
+    /// G7 estimate, bisected (the tolerance halving) while they differ by
+    /// more than `tol`; returns the value and the summed estimate.
+    fn along(&self, piece: &Piece, ta: f64, tb: f64, tol: f64, depth: u32) -> ([f64; 2], f64) {
+        let (k, g) = kronrod15(
+            |t| {
+                let ([rho, _], [_, dz]) =
+                    crate::singular::image_and_velocity(&self.man, piece.branch, t);
+                [rho * dz, 0.5 * rho * rho * dz]
+            },
+            ta,
+            tb,
+        );
+        let d = (k[0] - g[0])
+            .abs()
+            .max((k[1] - g[1]).abs() / self.man.rho_max());
+        if d > tol && depth < 30 {
+            let m = 0.5 * (ta + tb);
+            let (l, el) = self.along(piece, ta, m, tol * 0.5, depth + 1);
+            let (r, er) = self.along(piece, m, tb, tol * 0.5, depth + 1);
+            ([l[0] + r[0], l[1] + r[1]], el + er)
+        } else {
+            (k, d)
+        }
     }
 }
 
@@ -485,57 +643,4 @@ pub struct Integrals {
     pub moment2: f64,
     /// Moment of the reachable part.
     pub moment_reachable: f64,
-}
-
-/// Gauss–Legendre nodes and weights on `[−1, 1]` (Newton on `P_n`).
-pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
-    let n = n.max(1);
-    let mut x = vec![0.0; n];
-    let mut w = vec![0.0; n];
-    for i in 0..n {
-        let mut t = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-        for _ in 0..100 {
-            let (p, dp) = legendre(n, t);
-            let dt = p / dp;
-            t -= dt;
-            if dt.abs() < 1e-16 {
-                break;
-            }
-        }
-        let (_, dp) = legendre(n, t);
-        x[i] = t;
-        w[i] = 2.0 / ((1.0 - t * t) * dp * dp);
-    }
-    (x, w)
-}
-
-fn legendre(n: usize, t: f64) -> (f64, f64) {
-    let mut p0 = 1.0;
-    let mut p1 = t;
-    for k in 2..=n {
-        let p2 = ((2 * k - 1) as f64 * t * p1 - (k - 1) as f64 * p0) / k as f64;
-        p0 = p1;
-        p1 = p2;
-    }
-    let dp = n as f64 * (t * p1 - p0) / (t * t - 1.0);
-    (p1, dp)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn gauss_legendre_integrates_polynomials() {
-        let (x, w) = gauss_legendre(6);
-        for deg in 0..12 {
-            let q: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(deg)).sum();
-            let exact = if deg % 2 == 1 {
-                0.0
-            } else {
-                2.0 / (deg as f64 + 1.0)
-            };
-            assert!((q - exact).abs() < 1e-13, "deg {deg}: {q}");
-        }
-    }
 }

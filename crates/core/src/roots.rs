@@ -18,14 +18,8 @@
 //! every pair. Brackets are then polished to machine precision by the
 //! Illinois method (regula falsi with the Illinois modification).
 
-/// Illinois root of a continuous `f` on `[a, b]` with `f(a)·f(b) <= 0`.
-pub(crate) fn bracket_root(mut f: impl FnMut(f64) -> f64, a: f64, b: f64) -> f64 {
-    let fa = f(a);
-    let fb = f(b);
-    bracket_root_with(&mut f, a, fa, b, fb)
-}
-
-/// [`bracket_root`] with the end values already known.
+/// Illinois root of a continuous `f` on `[a, b]` with `f(a)·f(b) <= 0`,
+/// the end values already known.
 pub(crate) fn bracket_root_with(
     f: &mut impl FnMut(f64) -> f64,
     mut a: f64,

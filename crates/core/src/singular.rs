@@ -132,6 +132,44 @@ pub fn image_velocity(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 2] {
     [(r_t2 + r_t3 * fp) / rho, z_t2 + z_t3 * fp]
 }
 
+/// Image point `(ρ, z)` and velocity `(dρ/dθ2, dz/dθ2)` of branch `b` at
+/// θ2 together, without evaluating θ3: on the branch
+/// `(cos θ3, sin θ3) = ±(1 + d3·c2, r2·c2) / |(1 + d3·c2, r2·c2)|`
+/// (+ on S2, − on S1), so one `sin_cos` and one `hypot` serve both — the
+/// inner loop of the quadrature and of [`crate::regions::Piece::t_at`].
+pub fn image_and_velocity(man: &Manipulator, b: Branch, theta2: f64) -> ([f64; 2], [f64; 2]) {
+    let (s2, c2) = theta2.sin_cos();
+    let u = 1.0 + man.d3 * c2;
+    let v = man.r2 * c2;
+    let n2 = u * u + v * v;
+    let sign = match b {
+        Branch::S2 => 1.0,
+        Branch::S1 => -1.0,
+    };
+    let (c3, s3) = if n2 > 0.0 {
+        let n = n2.sqrt();
+        (sign * u / n, sign * v / n)
+    } else {
+        // atan2(0, 0) = 0: θ3 = offset
+        (sign, 0.0)
+    };
+    let fp = if n2 > 0.0 { -man.r2 * s2 / n2 } else { 0.0 };
+    let d4 = man.d4;
+    let m = man.d3 + d4 * c3;
+    let xx = Manipulator::D2 + c2 * m;
+    let yy = man.r2 + d4 * s3;
+    let z = -s2 * m;
+    let rho = xx.hypot(yy);
+    let r_t2 = -xx * s2 * m;
+    let r_t3 = -xx * c2 * d4 * s3 + yy * d4 * c3;
+    let z_t2 = -c2 * m;
+    let z_t3 = s2 * d4 * s3;
+    (
+        [rho, z],
+        [(r_t2 + r_t3 * fp) / rho.max(1e-300), z_t2 + z_t3 * fp],
+    )
+}
+
 /// `β = acos(−d3/d4)` when `d3 <= d4`: the m = 0 lines are `θ3 = ±β`.
 pub fn axis2_angle(man: &Manipulator) -> Option<f64> {
     if man.d3 <= man.d4 {
@@ -241,6 +279,29 @@ mod tests {
                     let t3 = theta3_on(&man, b, t2);
                     assert!(bracket(&man, t2, t3).abs() < 1e-12);
                     assert!(det_j(&man, t2, t3).abs() < 1e-10);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_trig_free_image_matches_the_one_through_theta3() {
+        for (d3, d4, r2) in [
+            (2.0, 1.5, 1.0),
+            (0.5, 2.0, 0.3),
+            (3.0, 0.7, 0.0),
+            (0.2, 4.0, 1e-4),
+        ] {
+            let man = Manipulator::new(d3, d4, r2).unwrap();
+            for i in 0..400 {
+                let t2 = -7.0 + 0.035 * i as f64;
+                for b in Branch::ALL {
+                    let (p, v) = image_and_velocity(&man, b, t2);
+                    let (p0, v0) = (image(&man, b, t2), image_velocity(&man, b, t2));
+                    for k in 0..2 {
+                        assert!((p[k] - p0[k]).abs() < 1e-12, "{man:?} {b:?} {t2}");
+                        assert!((v[k] - v0[k]).abs() < 1e-10 * (1.0 + v0[k].abs()));
+                    }
                 }
             }
         }

@@ -15,7 +15,7 @@
 //! [`crate::singular::R2_FLOOR`]); such a manipulator is reported non-generic.
 
 use crate::aspects::AspectMap;
-use crate::branches::{cusp_function, dz_function, half_samples, half_zeros, node_function};
+use crate::branches::{half_branch, Feature, HalfBranch};
 use crate::kinematics::planar;
 use crate::params::Manipulator;
 use crate::regions::{pieces, Region, Sweep};
@@ -109,11 +109,11 @@ impl Analysis {
     pub fn new(man: &Manipulator) -> Analysis {
         let given = *man;
         let man = engine_manipulator(man);
-        let half = Branch::ALL.map(|b| half_samples(&man, b));
+        let half = Branch::ALL.map(|b| half_branch(&man, b));
         let cusps = find_cusps(&man, &half);
-        let crit = Branch::ALL.map(|b| z_critical(&man, b, &half[b.index()], &cusps));
+        let crit = Branch::ALL.map(|b| z_critical(&man, &half[b.index()], &cusps));
         let nodes = find_nodes(&man, &half);
-        let curves = Branch::ALL.map(|b| full_curve(&man, b, &half[b.index()]));
+        let curves = Branch::ALL.map(|b| full_curve(b, &half[b.index()]));
         let aspect_map = AspectMap::new(&given);
         let (aspects, generic) = (aspect_map.count(), aspect_map.generic);
         let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
@@ -159,10 +159,11 @@ impl Analysis {
 }
 
 /// Cusps: zeros of `F''` along each branch in `(0, π)` and their mirrors.
-fn find_cusps(man: &Manipulator, half: &[Vec<f64>; 2]) -> Vec<Cusp> {
+fn find_cusps(man: &Manipulator, half: &[HalfBranch; 2]) -> Vec<Cusp> {
     let mut out = Vec::new();
-    for (b, t) in Branch::ALL.into_iter().zip(half.iter()) {
-        for t2 in half_zeros(man, b, t, cusp_function) {
+    for h in half {
+        let b = h.branch;
+        for t2 in h.zeros(man, Feature::Cusp) {
             for t2 in [t2, -t2] {
                 out.push(Cusp {
                     branch: b,
@@ -183,8 +184,9 @@ fn find_cusps(man: &Manipulator, half: &[Vec<f64>; 2]) -> Vec<Cusp> {
 
 /// θ2 in `(−π, π]` where `dz/dθ2 = 0` on branch `b` (horizontal tangents
 /// and cusps), sorted: the ends of the z-monotone pieces of the sweep.
-fn z_critical(man: &Manipulator, b: Branch, half: &[f64], cusps: &[Cusp]) -> Vec<f64> {
-    let mut pos: Vec<f64> = half_zeros(man, b, half, dz_function);
+fn z_critical(man: &Manipulator, half: &HalfBranch, cusps: &[Cusp]) -> Vec<f64> {
+    let b = half.branch;
+    let mut pos: Vec<f64> = half.zeros(man, Feature::Dz);
     // the cusps are zeros of the velocity: use their exact parameters
     for c in cusps.iter().filter(|c| c.branch == b && c.theta2 > 0.0) {
         match pos.iter_mut().find(|t| (**t - c.theta2).abs() < 1e-9) {
@@ -201,12 +203,13 @@ fn z_critical(man: &Manipulator, b: Branch, half: &[f64], cusps: &[Cusp]) -> Vec
 /// Nodes: zeros of `Δ` along each branch (one per pass), their mirrors,
 /// paired by image point (never with their own mirror), each pair polished
 /// by Newton on `γ_a(t) = γ_b(s)`; then the m = 0 convention.
-fn find_nodes(man: &Manipulator, half: &[Vec<f64>; 2]) -> Vec<Node> {
+fn find_nodes(man: &Manipulator, half: &[HalfBranch; 2]) -> Vec<Node> {
     let scale = man.rho_max();
     // (branch, θ2, image point)
     let mut passes: Vec<(Branch, f64, [f64; 2])> = Vec::new();
-    for (b, t) in Branch::ALL.into_iter().zip(half.iter()) {
-        for t2 in half_zeros(man, b, t, node_function) {
+    for h in half {
+        let b = h.branch;
+        for t2 in h.zeros(man, Feature::Node) {
             for t2 in [t2, -t2] {
                 passes.push((b, t2, image(man, b, t2)));
             }
@@ -298,13 +301,15 @@ fn refine_node(
 
 /// The whole closed image curve of branch `b` for drawing, θ2 from −π to π,
 /// from the half samples and their mirrors.
-fn full_curve(man: &Manipulator, b: Branch, half: &[f64]) -> SampledBranch {
-    let mut theta2: Vec<f64> = half.iter().rev().map(|&t| -t).collect();
-    theta2.extend(half.iter().skip(1).copied());
+fn full_curve(b: Branch, half: &HalfBranch) -> SampledBranch {
+    // the mirror z → −z of the half for θ2 ∈ [−π, 0]
+    let mut theta2: Vec<f64> = half.t.iter().rev().map(|&t| -t).collect();
+    theta2.extend(half.t.iter().skip(1).copied());
     if let Some(first) = theta2.first_mut() {
         *first = -PI;
     }
-    let points = theta2.iter().map(|&t| image(man, b, t)).collect();
+    let mut points: Vec<[f64; 2]> = half.points.iter().rev().map(|p| [p[0], -p[1]]).collect();
+    points.extend(half.points.iter().skip(1).copied());
     SampledBranch {
         branch: b,
         theta2,

@@ -102,3 +102,85 @@ fn reported_cases() {
         p.prop_reachable
     );
 }
+
+/// The areas and moments of the sweep, integrated independently of the
+/// engine's quadrature along θ2: slab by slab in z, with the cosine change
+/// of variable `z = lo + (hi − lo)(1 − cos u)/2` (square-root ends become
+/// smooth) and a fixed 192-point Gauss–Legendre rule, the ρ of every
+/// interval end found by root finding at each node. Returns
+/// `[area4, area2, moment4, moment2]`.
+fn dense_integrals(a: &Analysis) -> [f64; 4] {
+    let (x, w) = ortho3r_core::regions::gauss_legendre(192);
+    let mut acc = [0.0; 4];
+    for s in &a.sweep.slabs {
+        let (lo, hi) = (s.lo.max(0.0), s.hi);
+        if hi <= lo {
+            continue;
+        }
+        for (xi, wi) in x.iter().zip(&w) {
+            let u = 0.5 * std::f64::consts::PI * (1.0 + xi);
+            let z = lo + 0.5 * (hi - lo) * (1.0 - u.cos());
+            let dz = 0.5 * (hi - lo) * u.sin() * 0.5 * std::f64::consts::PI * wi;
+            for (l, r, c) in a.sweep.intervals_at(z) {
+                let k = match c {
+                    4.. => 0,
+                    2 | 3 => 1,
+                    _ => continue,
+                };
+                acc[k] += (r - l) * dz;
+                acc[k + 2] += 0.5 * (r * r - l * l) * dz;
+            }
+        }
+    }
+    acc
+}
+
+#[test]
+fn quadrature_along_the_curves_matches_an_independent_integration() {
+    let mut r = rng(10_007);
+    let mut worst = (0.0f64, String::new());
+    let mut bad = Vec::new();
+    for k in 0..240 {
+        let man = match k % 4 {
+            // r2 = 0 and tiny r2: the curves touch the axis (a kink in ρ)
+            0 => Manipulator::new(r.uniform(0.05, 5.0), r.uniform(0.05, 5.0), 0.0),
+            1 => Manipulator::new(
+                r.uniform(0.05, 5.0),
+                r.uniform(0.05, 5.0),
+                r.log_uniform(1e-4, 1e-2),
+            ),
+            2 => Manipulator::new(
+                r.uniform(0.05, 5.0),
+                r.uniform(0.05, 5.0),
+                r.uniform(0.0, 4.0),
+            ),
+            _ => Manipulator::new(
+                r.log_uniform(MIN_LENGTH, MAX_LENGTH),
+                r.log_uniform(MIN_LENGTH, MAX_LENGTH),
+                r.log_uniform(MIN_LENGTH, MAX_LENGTH),
+            ),
+        }
+        .unwrap();
+        let a = Analysis::new(&man);
+        let p = proportions(&a);
+        let rm = man.rho_max();
+        let quarter = std::f64::consts::PI * rm * rm / 4.0;
+        let half_ball = rm * rm * rm / 3.0;
+        let d = dense_integrals(&a);
+        let diffs = [
+            (p.prop4 - d[0] / quarter).abs(),
+            (p.prop2 - d[1] / quarter).abs(),
+            (p.vol4 - d[2] / half_ball).abs(),
+            (p.vol2 - d[3] / half_ball).abs(),
+        ];
+        let m = diffs.iter().fold(0.0f64, |s, &v| s.max(v));
+        if m > worst.0 {
+            worst = (m, format!("{man:?} {diffs:?}"));
+        }
+        if m > 2e-5 {
+            bad.push(format!("{man:?}: {diffs:?}"));
+        }
+    }
+    eprintln!("worst difference {:e} at {}", worst.0, worst.1);
+    assert!(bad.is_empty(), "{} of 240: {bad:#?}", bad.len());
+}
