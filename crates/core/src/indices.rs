@@ -8,7 +8,7 @@
 //! `λmin = det(J)²/(λmid·λmax)`, which keeps relative accuracy near
 //! singularities.
 
-use crate::eigen::sym3_top_two;
+use crate::eigen::sym3_top_two_from;
 use crate::kinematics::gram_sc;
 use crate::params::Manipulator;
 use crate::topology::Analysis;
@@ -35,27 +35,136 @@ pub fn kinv(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
 
 /// [`kinv`] from precomputed `sin`/`cos` of θ2 and θ3.
 pub fn kinv_sc(man: &Manipulator, s2: f64, c2: f64, s3: f64, c3: f64) -> f64 {
+    kinv_sc_from(man, s2, c2, s3, c3, f64::INFINITY).0
+}
+
+/// [`kinv_sc`] and `λmax`, Newton for `λmax` starting from `guess` (a
+/// neighbouring sample's `λmax`, see [`crate::eigen::sym3_top_two_from`]).
+pub fn kinv_sc_from(
+    man: &Manipulator,
+    s2: f64,
+    c2: f64,
+    s3: f64,
+    c3: f64,
+    guess: f64,
+) -> (f64, f64) {
     let g = gram_sc(man, s2, c2, s3, c3);
     // det J = d4·m·[s3 + (d3·s3 − r2·c3)·c2]
     let d = man.d4 * (man.d3 + man.d4 * c3) * (s3 + (man.d3 * s3 - man.r2 * c3) * c2);
-    let (l_mid, l_max) = sym3_top_two(g, d * d);
-    if l_max <= 0.0 {
-        return 0.0;
+    let (l_mid, l_max) = sym3_top_two_from(g, d * d, guess);
+    if l_max <= 0.0 || l_mid <= 0.0 {
+        return (0.0, l_max);
     }
-    let l_min = if l_mid > 0.0 {
-        d * d / (l_mid * l_max)
-    } else {
-        0.0
-    };
-    (l_min / l_max).sqrt().clamp(0.0, 1.0)
+    // sqrt(λmin/λmax) with λmin = det²/(λmid·λmax)
+    ((d.abs() / (l_max * l_mid.sqrt())).clamp(0.0, 1.0), l_max)
 }
 
 /// K⁻¹ sampled on an `n × n` periodic grid, rows `θ2 = i·h` for
 /// `i = 0 ..= n/2` (the other half follows from the θ2 symmetry), columns
-/// `θ3 = −π + j·h`, `h = 2π/n`.
+/// `θ3 = −π + j·h`, `h = 2π/n`; with the kinks of every row.
 struct KGrid {
     n: usize,
     vals: Vec<f64>,
+    /// Per row, the kinks `(θ3, J)` of K⁻¹ along θ3 (see [`row_kinks`]).
+    kinks: Vec<Vec<(f64, f64)>>,
+    /// The kink of the row mean along θ2 when `r2 = 0` (see
+    /// [`singular_row_kink`]).
+    row_kink: Option<(f64, f64)>,
+}
+
+/// With `r2 = 0` and `d3 > 1` the whole row `1 + d3·c2 = 0` is singular
+/// (`det J = d4·m·s3·(1 + d3·c2)`), and the row mean `R(θ2)` has a kink
+/// there: `R = |1 + d3·c2|·H(θ2)` with `H` the row mean of
+/// `|d4·m·s3|·g` (`g` as in [`row_kinks`]), so at `θ2* = acos(−1/d3)` the
+/// jump of `R'` is `2·d3·sin θ2*·H(θ2*)`. `H` is integrated on the `n`
+/// columns with its own kink corrections (at `s3 = 0` and `m = 0`).
+///
+/// For a small `r2 > 0` the row is nearly singular: `R` behaves like
+/// `H·√((1 + d3·c2)² + (r2·c2)²)`, a kink rounded over a θ2-width
+/// `w = (r2/d3)/(d3·sin θ2*)`. While `w < h/20` the kink model is used (its
+/// error is of order `h·w·H`); above, the grid has to resolve the rounded
+/// kink and the refinement test decides. Returns `(θ2*, jump)`.
+fn singular_row_kink(man: &Manipulator, n: usize) -> Option<(f64, f64)> {
+    if man.d3 <= 1.0 {
+        return None;
+    }
+    let t2 = (-1.0 / man.d3).acos();
+    let (s2, c2) = t2.sin_cos();
+    let w = (man.r2 / man.d3) / (man.d3 * s2);
+    if w >= (2.0 * PI / n as f64) / 20.0 {
+        return None;
+    }
+    let g = |s3: f64, c3: f64| -> f64 {
+        let (l_mid, l_max) = sym3_top_two_from(gram_sc(man, s2, c2, s3, c3), 0.0, f64::INFINITY);
+        if l_mid > 0.0 && l_max > 0.0 {
+            1.0 / (l_max * l_mid.sqrt())
+        } else {
+            0.0
+        }
+    };
+    let h = 2.0 * PI / n as f64;
+    let sum: f64 = (0..n)
+        .map(|j| {
+            let (s3, c3) = (-PI + j as f64 * h).sin_cos();
+            (man.d4 * (man.d3 + man.d4 * c3) * s3).abs() * g(s3, c3)
+        })
+        .sum();
+    // kinks of |d4·m·s3|: s3 = 0 (θ3 = 0, π) and m = 0 (θ3 = ±β)
+    let mut at = vec![0.0, PI];
+    if man.d3 < man.d4 {
+        let beta = (-man.d3 / man.d4).acos();
+        at.extend([beta, -beta]);
+    }
+    let corr: f64 = at
+        .into_iter()
+        .map(|t3: f64| {
+            let (s3, c3) = t3.sin_cos();
+            let m = man.d3 + man.d4 * c3;
+            let dprod = man.d4 * (-man.d4 * s3 * s3 + m * c3);
+            let jump = 2.0 * dprod.abs() * g(s3, c3);
+            let phi = ((t3 + PI) / h).rem_euclid(1.0);
+            0.5 * jump * h * h * bernoulli2(phi)
+        })
+        .sum();
+    let h_mean = sum / n as f64 + corr / (2.0 * PI);
+    Some((t2, 2.0 * man.d3 * s2 * h_mean))
+}
+
+/// The kinks of K⁻¹ along the row `θ2` (fixed), as `(s, J)`: the zeros `s`
+/// of `det J` in θ3 — the branches `θ3 = f(θ2)`, `f(θ2) + π` and, when
+/// `d3 < d4`, the lines `m = 0` (`θ3 = ±β`) — and the jumps `J` of
+/// `∂K⁻¹/∂θ3` there.
+///
+/// `K⁻¹ = |det J|·g` with `g = 1/(λmax·√λmid)` smooth where `λmid > 0`
+/// (from `λmin·λmid·λmax = det²`), so `J = 2·|∂det/∂θ3|·g` at `s`, with
+/// `det = d4·m·b`, `m = d3 + d4·c3`, `b = s3·(1 + d3·c2) − r2·c2·c3`:
+/// `∂det/∂θ3 = d4·(m'·b + m·b')`, `m' = −d4·s3`,
+/// `b' = c3·(1 + d3·c2) + r2·c2·s3`.
+fn row_kinks(man: &Manipulator, s2: f64, c2: f64) -> Vec<(f64, f64)> {
+    let f = (man.r2 * c2).atan2(1.0 + man.d3 * c2);
+    let mut at: Vec<f64> = vec![f, f + PI];
+    if man.d3 < man.d4 {
+        let beta = (-man.d3 / man.d4).acos();
+        at.extend([beta, -beta]);
+    }
+    at.into_iter()
+        .filter_map(|t3| {
+            let (s3, c3) = t3.sin_cos();
+            let m = man.d3 + man.d4 * c3;
+            let b = s3 * (1.0 + man.d3 * c2) - man.r2 * c2 * c3;
+            let dm = -man.d4 * s3;
+            let db = c3 * (1.0 + man.d3 * c2) + man.r2 * c2 * s3;
+            let ddet = man.d4 * (dm * b + m * db);
+            let (l_mid, l_max) =
+                sym3_top_two_from(gram_sc(man, s2, c2, s3, c3), 0.0, f64::INFINITY);
+            (l_mid > 0.0 && l_max > 0.0).then(|| (t3, 2.0 * ddet.abs() / (l_max * l_mid.sqrt())))
+        })
+        .collect()
+}
+
+/// `B2(φ) = φ² − φ + 1/6`, the second Bernoulli polynomial.
+fn bernoulli2(phi: f64) -> f64 {
+    phi * phi - phi + 1.0 / 6.0
 }
 
 impl KGrid {
@@ -64,29 +173,80 @@ impl KGrid {
         let h = 2.0 * PI / n as f64;
         let cols: Vec<(f64, f64)> = (0..n).map(|j| (-PI + j as f64 * h).sin_cos()).collect();
         let mut vals = Vec::with_capacity((n / 2 + 1) * n);
+        let mut kinks = Vec::with_capacity(n / 2 + 1);
         for i in 0..=n / 2 {
             let (s2, c2) = (i as f64 * h).sin_cos();
-            vals.extend(cols.iter().map(|&(s3, c3)| kinv_sc(man, s2, c2, s3, c3)));
+            // λmax of the previous column starts Newton for the next
+            let mut guess = f64::INFINITY;
+            vals.extend(cols.iter().map(|&(s3, c3)| {
+                let (v, l) = kinv_sc_from(man, s2, c2, s3, c3, guess);
+                guess = l;
+                v
+            }));
+            kinks.push(row_kinks(man, s2, c2));
         }
-        KGrid { n, vals }
+        let row_kink = singular_row_kink(man, n);
+        KGrid {
+            n,
+            vals,
+            kinks,
+            row_kink,
+        }
     }
 
     fn rows(&self) -> usize {
         self.n / 2 + 1
     }
 
-    /// Periodic trapezoidal mean using every `step`-th node (1 or 2).
+    /// Periodic trapezoidal mean using every `step`-th node (1 or 2), each
+    /// row corrected for its kinks.
+    ///
+    /// For a periodic function with a jump `J` of the derivative at `s`, the
+    /// trapezoidal rule of step `h` on the nodes `x0 + j·h` errs by
+    /// `−J·h²·B2(φ)/2 + O(h⁴)`, `φ = frac((s − x0)/h)` (Euler–Maclaurin on
+    /// the two smooth sides); adding it back leaves the error of the smooth
+    /// part, which is spectrally small.
     fn mean(&self, step: usize) -> f64 {
         let n = self.n;
         let half = n / 2;
+        let m = n / step;
+        let hs = 2.0 * PI / m as f64;
         let mut sum = 0.0;
         for i in (0..=half).step_by(step) {
             let w = if i == 0 || i == half { 1.0 } else { 2.0 };
             let row: f64 = self.vals[i * n..(i + 1) * n].iter().step_by(step).sum();
-            sum += w * row;
+            let corr: f64 = self.kinks[i]
+                .iter()
+                .map(|&(s, jump)| {
+                    let phi = ((s + PI) / hs).rem_euclid(1.0);
+                    0.5 * jump * hs * hs * bernoulli2(phi)
+                })
+                .sum();
+            sum += w * (row / m as f64 + corr / (2.0 * PI));
         }
-        let m = n / step;
-        sum / (m * m) as f64
+        // the same correction along θ2 for a singular row (at ±θ2*)
+        let outer: f64 = self.row_kink.map_or(0.0, |(t2, jump)| {
+            [t2, -t2]
+                .iter()
+                .map(|&t| 0.5 * jump * hs * hs * bernoulli2((t / hs).rem_euclid(1.0)))
+                .sum::<f64>()
+                / (2.0 * PI)
+        });
+        sum / m as f64 + outer
+    }
+
+    /// The kink-corrected mean and its change against the nested half grid;
+    /// the mean is clamped to `[0, 1]`, the range of K⁻¹ (the correction
+    /// assumes K⁻¹ smooth on the grid scale away from its kinks; for extreme
+    /// manipulators, e.g. `d4 ≪ d3` where K⁻¹ is tiny and sharp everywhere,
+    /// it can overshoot until the grid refines).
+    ///
+    /// (Choosing, per grid, whichever of the corrected and the plain rule
+    /// changed less was tried and dropped: the plain rule's change is
+    /// sometimes small by chance — 9e-5 on a 32-grid whose error is 1.6e-3.)
+    fn estimate(&self) -> (f64, f64) {
+        let (c1, c2) = (self.mean(1), self.mean(2));
+        (c1.clamp(0.0, 1.0), (c1 - c2).abs())
     }
 
     /// Grid value with θ2 reflected through 0 and π and θ3 wrapped.
@@ -127,7 +287,7 @@ impl KGrid {
 /// Mean of K⁻¹ on an `n × n` periodic grid (trapezoidal rule), using the θ2
 /// symmetry.
 pub fn kinv_mean_grid(man: &Manipulator, n: usize) -> f64 {
-    KGrid::new(man, n).mean(1)
+    KGrid::new(man, n).estimate().0
 }
 
 /// Result of the K⁻¹ computation.
@@ -147,20 +307,17 @@ pub struct Kinv {
 
 /// Mean and maximum of K⁻¹, both to [`KINV_TOL`].
 ///
-/// The mean is computed on a 96×96 grid and on its nested 48×48 subgrid;
-/// while halving the step changes it by `KINV_TOL` or more, the grid doubles
-/// (up to 1024). The maximum starts from the grid's best local maxima and is
-/// polished by a compass search down to a step of 1e-8 rad.
+/// The mean is the kink-corrected trapezoidal rule (see [`KGrid::mean`]) on
+/// a 64×64 grid, compared with its nested 32×32 subgrid; while halving the
+/// step changes it by `KINV_TOL` or more, the next grid of the sequence
+/// 96, 192, 384, 768 is tried (each against its own nested half). The
+/// maximum starts from the grid's best local maxima and is polished by a
+/// compass search down to a step of 1e-7 rad.
 pub fn kinv_stats(man: &Manipulator) -> Kinv {
-    let mut grid = KGrid::new(man, 96);
-    let mut change = (grid.mean(1) - grid.mean(2)).abs();
-    while change >= KINV_TOL && grid.n < 1024 {
-        grid = KGrid::new(man, grid.n * 2);
-        change = (grid.mean(1) - grid.mean(2)).abs();
-    }
+    let (grid, mean, change) = converged_grid(man, 64, KINV_TOL);
     let (max, max_at) = refine_max(man, &grid);
     Kinv {
-        mean: grid.mean(1),
+        mean,
         max,
         max_at,
         grid: grid.n,
@@ -168,19 +325,36 @@ pub fn kinv_stats(man: &Manipulator) -> Kinv {
     }
 }
 
-/// Mean of K⁻¹ to the tolerance `tol`, for maps: the grid doubles from
-/// 48×48 until halving the step changes the mean by less than `tol`.
-///
-/// (A Richardson extrapolation of the two grids was tried and rejected: on
-/// some manipulators the coarse grids under-sample a narrow valley of K⁻¹
-/// and the extrapolated value was off by 1e-3 with a confident estimate.)
-/// Accuracy is checked against 512×512 references on random manipulators.
-pub fn kinv_mean_tol(man: &Manipulator, tol: f64) -> f64 {
-    let mut grid = KGrid::new(man, 48);
-    while (grid.mean(1) - grid.mean(2)).abs() >= tol && grid.n < 1024 {
-        grid = KGrid::new(man, grid.n * 2);
+/// The first grid of `first, 64, 96, 192, 384, 768` (sizes above `first`) whose
+/// mean changes by less than `tol` against its nested half, its mean and
+/// that change (the last grid when none does); see [`KGrid::estimate`].
+fn converged_grid(man: &Manipulator, first: usize, tol: f64) -> (KGrid, f64, f64) {
+    let mut grid = KGrid::new(man, first);
+    let (mut mean, mut change) = grid.estimate();
+    for n in [64, 96, 192, 384, 768] {
+        if change < tol {
+            break;
+        }
+        if n <= grid.n {
+            continue;
+        }
+        grid = KGrid::new(man, n);
+        (mean, change) = grid.estimate();
     }
-    grid.mean(1)
+    (grid, mean, change)
+}
+
+/// Mean of K⁻¹ to the tolerance `tol`, for maps: as [`kinv_stats`] from a
+/// 32×32 grid (against its nested 16×16).
+///
+/// (A Richardson extrapolation of two plain trapezoidal grids was tried and
+/// rejected: on some manipulators the coarse grids under-sample a narrow
+/// valley of K⁻¹ and the extrapolated value was off by 1e-3 with a
+/// confident estimate. The kink correction removes the leading error term
+/// where it comes from, at the singular curves.) Accuracy is checked
+/// against plain 512×512 references on random manipulators.
+pub fn kinv_mean_tol(man: &Manipulator, tol: f64) -> f64 {
+    converged_grid(man, 32, tol).1
 }
 
 /// Maximum of K⁻¹: grid search on `n × n` over the torus, then
@@ -195,7 +369,7 @@ fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
     let peaks = grid.peaks();
     let mut best = (peaks[0].0, [peaks[0].1, peaks[0].2]);
     for &(v0, t2, t3) in peaks.iter().take(4) {
-        let (v, p) = compass(man, v0, [t2, t3], h);
+        let (v, p) = compass(man, v0, [t2, t3], 0.5 * h);
         if v > best.0 {
             best = (v, p);
         }
@@ -204,6 +378,10 @@ fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
     (best.0, [crate::ik::wrap(p[0]), crate::ik::wrap(p[1])])
 }
 
+/// Compass search for a local maximum of K⁻¹ from `p` (value `v`): poll the
+/// 8 neighbours at distance `step` (the last successful direction first),
+/// move to the first better one, halve the step when none is; stop below
+/// [`COMPASS_STOP`]. Works at conical maxima, where K⁻¹ is not smooth.
 fn compass(man: &Manipulator, mut v: f64, mut p: [f64; 2], mut step: f64) -> (f64, [f64; 2]) {
     const H: f64 = std::f64::consts::FRAC_1_SQRT_2;
     let dirs = [
@@ -216,16 +394,20 @@ fn compass(man: &Manipulator, mut v: f64, mut p: [f64; 2], mut step: f64) -> (f6
         [H, -H],
         [-H, -H],
     ];
+    let mut last = 0;
     let mut iter = 0;
-    while step > 1e-8 && iter < 2000 {
+    while step > COMPASS_STOP && iter < 2000 {
         iter += 1;
         let mut moved = false;
-        for d in dirs {
+        for k in 0..dirs.len() {
+            let i = (last + k) % dirs.len();
+            let d = dirs[i];
             let q = [p[0] + step * d[0], p[1] + step * d[1]];
             let w = kinv(man, q[0], q[1]);
             if w > v {
                 v = w;
                 p = q;
+                last = i;
                 moved = true;
                 break;
             }
@@ -236,6 +418,11 @@ fn compass(man: &Manipulator, mut v: f64, mut p: [f64; 2], mut step: f64) -> (f6
     }
     (v, p)
 }
+
+/// Final step of the compass search (rad): the maximum is then within
+/// about `1e-7` of the local supremum (K⁻¹ changes by less than one per
+/// radian near its maxima).
+const COMPASS_STOP: f64 = 1e-7;
 
 /// Workspace proportions (SPEC §4): paper's area ratios in the quarter
 /// section and true volume ratios.

@@ -124,7 +124,12 @@ impl Piece {
             (self.t1, self.t0)
         };
         let mut t = a + (b - a) * (z - self.zmin()) / (self.zmax() - self.zmin());
-        for _ in 0..60 {
+        // Newton only while it stays in the bracket and at least halves the
+        // step of the iteration before (rtsafe): near the axis z' has a
+        // spike, where a tiny Newton step does not mean a nearby root
+        let mut step_before = (b - a).abs();
+        let f_tol = 1e-13 * (1.0 + self.z0.abs() + self.z1.abs());
+        for _ in 0..200 {
             let ([_, zt], [_, df]) = crate::singular::image_and_velocity(man, self.branch, t);
             let f = zt - z;
             if f == 0.0 {
@@ -136,19 +141,20 @@ impl Piece {
                 b = t;
             }
             let (lo, hi) = (a.min(b), a.max(b));
-            let step = f / df;
-            // converged: the Newton correction is below rounding
-            if step.abs() <= 1e-15 * (1.0 + t.abs()) {
-                return (t - step).clamp(lo, hi);
-            }
-            let newton = t - step;
-            t = if step.is_finite() && newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (a + b)
-            };
             if hi - lo <= 4.0 * f64::EPSILON * (1.0 + t.abs()) {
                 break;
+            }
+            let step = f / df;
+            let newton = t - step;
+            if step.is_finite() && newton > lo && newton < hi && 2.0 * step.abs() < step_before {
+                step_before = step.abs();
+                t = newton;
+                if step.abs() <= 1e-15 * (1.0 + t.abs()) && f.abs() <= f_tol {
+                    return t;
+                }
+            } else {
+                step_before = hi - lo;
+                t = 0.5 * (a + b);
             }
         }
         t

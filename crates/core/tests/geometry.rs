@@ -352,3 +352,51 @@ fn region_triplets_hold_in_the_limit_r2_to_zero() {
         }
     }
 }
+
+/// `Piece::t_at` inverts z along every z-monotone piece, also where the
+/// curve races past the axis (r2 → 0, z' ~ 1/r2: a tiny Newton step there
+/// once ended the iteration far from the root).
+#[test]
+fn piece_parameters_reproduce_their_heights() {
+    let mut r = ortho3r_testkit::rng(30_001);
+    let mut bad = Vec::new();
+    let mut cases = vec![(1.073202909063584, 0.18837488264835056, 0.0)];
+    for k in 0..200 {
+        let r2 = match k % 3 {
+            0 => 0.0,
+            1 => r.log_uniform(1e-4, 1e-2),
+            _ => r.uniform(0.0, 4.0),
+        };
+        cases.push(if k % 4 == 0 {
+            // d3 near 1 and a short d4: the outer curve grazes the axis
+            (r.uniform(0.9, 1.2), r.uniform(0.05, 0.5), r2)
+        } else {
+            (r.uniform(0.05, 5.0), r.uniform(0.05, 5.0), r2)
+        });
+    }
+    for (d3, d4, r2) in cases {
+        let m = Manipulator::new(d3, d4, r2).unwrap();
+        let a = Analysis::new(&m);
+        let engine = ortho3r_core::singular::engine_manipulator(&m);
+        for p in &a.sweep.pieces {
+            for j in 1..400 {
+                let z = p.z0 + (p.z1 - p.z0) * j as f64 / 400.0;
+                let t = p.t_at(&engine, z);
+                let back = ortho3r_core::singular::image(&engine, p.branch, t)[1];
+                let inside = t >= p.t0.min(p.t1) && t <= p.t0.max(p.t1);
+                if (back - z).abs() > 1e-9 * m.rho_max() || !inside {
+                    bad.push(format!(
+                        "{m:?} {:?}: z {z} -> t {t}, z(t) = {back}",
+                        p.branch
+                    ));
+                }
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} misses: {:#?}",
+        bad.len(),
+        &bad[..bad.len().min(5)]
+    );
+}

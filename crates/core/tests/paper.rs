@@ -1,8 +1,25 @@
 //! The paper's published numbers (SPEC §4) and the converged references.
 
-use ortho3r_core::indices::{kinv_mean_grid, kinv_stats, proportions, KINV_TOL, PROP_TOL};
+use ortho3r_core::indices::{kinv, kinv_stats, proportions, KINV_TOL, PROP_TOL};
 use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;
+use ortho3r_testkit::rng;
+use std::f64::consts::PI;
+
+/// Independent reference for the mean: the plain trapezoidal rule on an
+/// `n × n` grid of [`kinv`] over the whole torus (no symmetry, no kink
+/// correction). Its error is O(h²) from the kinks at the singular curves:
+/// about 5e-7 at n = 1024 (checked against n = 2048).
+fn plain_mean(m: &Manipulator, n: usize) -> f64 {
+    let h = 2.0 * PI / n as f64;
+    let mut sum = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            sum += kinv(m, -PI + i as f64 * h, -PI + j as f64 * h);
+        }
+    }
+    sum / (n * n) as f64
+}
 
 #[test]
 fn kinv_of_the_wt3_reference() {
@@ -18,29 +35,51 @@ fn kinv_of_the_wt3_reference() {
 
 #[test]
 fn kinv_mean_converges_under_refinement() {
-    for (d3, d4, r2) in [
+    let mut cases = vec![
         (3.0, 1.7, 1.0),
         (2.0, 1.5, 1.0),
         (0.5, 2.0, 0.3),
         (2.5, 4.7, 2.0),
-    ] {
+        // r2 = 0: a whole row of the torus is singular (d3 > 1)
+        (1.7113, 1.29, 0.0),
+        (4.082, 1.127, 0.0),
+        // small r2: that row is nearly singular (the correction does not
+        // apply, the grid refines)
+        (3.0, 1.0, 0.001),
+        (3.0, 1.0, 0.02),
+        // d3 ≈ d4: the m = 0 lines merge
+        (2.0, 2.001, 0.3),
+        (2.0, 1.999, 0.3),
+    ];
+    let mut r = rng(20_001);
+    for _ in 0..6 {
+        cases.push((
+            r.uniform(0.05, 5.0),
+            r.uniform(0.05, 5.0),
+            r.uniform(0.0, 4.0),
+        ));
+    }
+    for (d3, d4, r2) in cases {
         let m = Manipulator::new(d3, d4, r2).unwrap();
-        let fine = kinv_mean_grid(&m, 1024);
+        let fine = plain_mean(&m, 1024);
         let k = kinv_stats(&m);
         assert!(
             (k.mean - fine).abs() < KINV_TOL,
             "({d3},{d4},{r2}): {} vs {fine}",
             k.mean
         );
-        // the refined maximum is not below any value of a fine raw grid, and
-        // not far above it (the grid step is 0.7°)
+        assert!(k.mean_change < KINV_TOL);
+        // the refined maximum is not below any value of a fine raw grid, not
+        // far above it (the grid step is 0.7°; near a conical peak K⁻¹
+        // changes by up to ~0.2 per radian), and no point of a fine local
+        // grid around it (step 1e-5 rad) is higher
         let n = 512;
         let mut raw = 0.0f64;
         for i in 0..n {
             for j in 0..n {
-                let t2 = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * i as f64 / n as f64;
-                let t3 = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * j as f64 / n as f64;
-                raw = raw.max(ortho3r_core::indices::kinv(&m, t2, t3));
+                let t2 = -PI + 2.0 * PI * i as f64 / n as f64;
+                let t3 = -PI + 2.0 * PI * j as f64 / n as f64;
+                raw = raw.max(kinv(&m, t2, t3));
             }
         }
         assert!(
@@ -49,10 +88,21 @@ fn kinv_mean_converges_under_refinement() {
             k.max
         );
         assert!(
-            k.max - raw < 1e-3,
+            k.max - raw < 5e-3,
             "({d3},{d4},{r2}): {} vs grid {raw}",
             k.max
         );
+        let [a, b] = k.max_at;
+        for i in -20..=20 {
+            for j in -20..=20 {
+                let v = kinv(&m, a + 1e-5 * i as f64, b + 1e-5 * j as f64);
+                assert!(
+                    v <= k.max + 1e-9,
+                    "({d3},{d4},{r2}): {v} near the max {}",
+                    k.max
+                );
+            }
+        }
         let at = ortho3r_core::indices::kinv(&m, k.max_at[0], k.max_at[1]);
         assert!((at - k.max).abs() < 1e-12, "max_at reproduces the max");
     }
@@ -82,17 +132,16 @@ fn proportions_of_the_wt3_reference() {
 #[test]
 fn map_tolerance_mean_is_within_its_tolerance() {
     use ortho3r_core::indices::kinv_mean_tol;
-    let mut s = 5u64;
-    let mut rnd = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((s >> 11) as f64) / ((1u64 << 53) as f64)
-    };
+    let mut r = rng(20_002);
     let mut worst = 0.0f64;
-    for _ in 0..150 {
-        let m = Manipulator::new(0.05 + 4.95 * rnd(), 0.05 + 4.95 * rnd(), 4.0 * rnd()).unwrap();
-        let fine = kinv_mean_grid(&m, 512);
+    for k in 0..150 {
+        let r2 = if k % 10 == 0 {
+            0.0
+        } else {
+            r.uniform(0.0, 4.0)
+        };
+        let m = Manipulator::new(r.uniform(0.05, 5.0), r.uniform(0.05, 5.0), r2).unwrap();
+        let fine = plain_mean(&m, 512);
         let v = kinv_mean_tol(&m, 1e-3);
         worst = worst.max((v - fine).abs());
         assert!((v - fine).abs() < 1e-3, "{m:?}: {v} vs {fine}");
