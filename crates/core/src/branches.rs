@@ -25,7 +25,7 @@
 
 use crate::ik::trig_coefficients;
 use crate::params::Manipulator;
-use crate::singular::{image, image_velocity, theta3_on, Branch};
+use crate::singular::{branch_point, image_velocity, theta3_on, Branch, BranchPoint};
 use std::f64::consts::PI;
 
 /// Largest joint-space step between samples (radians, `|Δθ2| + |Δθ3|`).
@@ -41,14 +41,15 @@ const MAX_SAMPLES: usize = 8192;
 /// `(a0, a1, b1, a2, b2)` with `F = a0 + a1·cos u + b1·sin u + a2·cos 2u +
 /// b2·sin 2u`.
 fn rotated(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 5] {
-    rotated_at(man, image(man, b, theta2), theta3_on(man, b, theta2))
+    let p = crate::singular::branch_point(man, b, theta2);
+    rotated_at(man, p.point, p.cs3)
 }
 
-/// [`rotated`] from the image point and θ0 already known.
-fn rotated_at(man: &Manipulator, point: [f64; 2], t0: f64) -> [f64; 5] {
+/// [`rotated`] from the image point and `(cos θ0, sin θ0)` already known.
+fn rotated_at(man: &Manipulator, point: [f64; 2], cs0: [f64; 2]) -> [f64; 5] {
     let [rho, z] = point;
     let c = trig_coefficients(man, rho, z);
-    let (s1, c1) = t0.sin_cos();
+    let [c1, s1] = cs0;
     let (s2, c2) = (2.0 * s1 * c1, c1 * c1 - s1 * s1);
     [
         c[0],
@@ -133,20 +134,23 @@ pub enum Feature {
 pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
     let rm = man.rho_max();
     let n0 = 64;
-    // (θ2, joint point, image point); new samples are computed once
-    let eval = |x: f64| ([x, theta3_on(man, b, x)], image(man, b, x));
-    let mut samples: Vec<(f64, [f64; 2], [f64; 2])> = (0..=n0)
+    // (θ2, joint point, branch point); new samples are computed once
+    let eval = |x: f64| ([x, theta3_on(man, b, x)], branch_point(man, b, x));
+    let mut samples: Vec<(f64, [f64; 2], BranchPoint)> = (0..=n0)
         .map(|i| {
             let x = PI * i as f64 / n0 as f64;
             let (j, p) = eval(x);
             (x, j, p)
         })
         .collect();
-    let turn = |a: [f64; 2], c: [f64; 2]| {
+    // the angle between a and c exceeds MAX_TURN (without an atan2)
+    let tan_max_turn = MAX_TURN.tan();
+    let turns = |a: [f64; 2], c: [f64; 2]| {
         let cross = a[0] * c[1] - a[1] * c[0];
         let dot = a[0] * c[0] + a[1] * c[1];
-        cross.atan2(dot).abs()
+        dot <= 0.0 || cross.abs() > tan_max_turn * dot
     };
+    let chord_max2 = (MAX_IMAGE_CHORD * rm).powi(2);
     for _pass in 0..40 {
         let n = samples.len();
         let mut next = Vec::with_capacity(n * 2);
@@ -157,17 +161,18 @@ pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
             next.push(samples[i]);
             let dj = [j1[0] - j0[0], j1[1] - j0[1]];
             let step = dj[0].abs() + dj[1].abs();
-            let chord = (p1[0] - p0[0]).hypot(p1[1] - p0[1]);
-            let mut split = step > MAX_JOINT_STEP || chord > MAX_IMAGE_CHORD * rm;
+            let (p0, p1) = (p0.point, p1.point);
+            let chord2 = (p1[0] - p0[0]).powi(2) + (p1[1] - p0[1]).powi(2);
+            let mut split = step > MAX_JOINT_STEP || chord2 > chord_max2;
             if !split && step > 1e-9 {
                 // turning of the joint polyline at either end of the step
                 if i > 0 {
                     let jp = samples[i - 1].1;
-                    split |= turn([j0[0] - jp[0], j0[1] - jp[1]], dj) > MAX_TURN;
+                    split |= turns([j0[0] - jp[0], j0[1] - jp[1]], dj);
                 }
                 if i + 2 < n {
                     let jn = samples[i + 2].1;
-                    split |= turn(dj, [jn[0] - j1[0], jn[1] - j1[1]]) > MAX_TURN;
+                    split |= turns(dj, [jn[0] - j1[0], jn[1] - j1[1]]);
                 }
             }
             if split && n + added < MAX_SAMPLES {
@@ -191,13 +196,13 @@ pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
         node: Vec::with_capacity(samples.len()),
         dz: Vec::with_capacity(samples.len()),
     };
-    for (t, j, p) in samples {
-        let r = rotated_at(man, p, j[1]);
+    for (t, _, p) in samples {
+        let r = rotated_at(man, p.point, p.cs3);
         h.t.push(t);
-        h.points.push(p);
+        h.points.push(p.point);
         h.cusp.push(cusp_of(&r));
         h.node.push(node_of(&r));
-        h.dz.push(dz_function(man, b, t));
+        h.dz.push(p.velocity[1]);
     }
     h
 }
@@ -225,6 +230,7 @@ impl HalfBranch {
 mod tests {
     use super::*;
     use crate::ik::eval_trig;
+    use crate::singular::image;
 
     #[test]
     fn the_branch_point_is_a_double_root_and_the_functions_match_derivatives() {

@@ -30,7 +30,8 @@ pub struct Planar {
 impl Planar {
     /// Radial distance `ρ = sqrt(X² + Y²)` from axis 1.
     pub fn rho(&self) -> f64 {
-        self.x.hypot(self.y)
+        // lengths are at most 100: no overflow, and libm hypot is slow
+        (self.x * self.x + self.y * self.y).sqrt()
     }
 }
 

@@ -269,6 +269,12 @@ impl Sweep {
                 .map(|(i, p)| (p.rho_at(man, zm), i))
                 .collect();
             active.sort_by(|a, b| a.0.total_cmp(&b.0));
+            // ρ of the active pieces at the 7 probe heights `lo + k/8·(hi − lo)`,
+            // on demand (NaN = not computed yet); the middle one is known
+            let mut probes: Vec<[f64; 7]> = vec![[f64::NAN; 7]; pieces.len()];
+            for &(r, p) in &active {
+                probes[p][3] = r;
+            }
             let mut intervals = Vec::with_capacity(active.len() + 1);
             let mut left: Option<usize> = None;
             let mut left_rho = 0.0;
@@ -285,7 +291,14 @@ impl Sweep {
                     // a thin or odd interval at mid-height (a curve passing
                     // close by, where the roots are nearly double): count
                     // where the interval is widest
-                    count = widest_count(man, &pieces, left, right, lo, hi).unwrap_or(count);
+                    let mut rho = |p: usize, k: usize| {
+                        let v = &mut probes[p][k];
+                        if v.is_nan() {
+                            *v = pieces[p].rho_at(man, lo + (hi - lo) * (k + 1) as f64 / 8.0);
+                        }
+                        *v
+                    };
+                    count = widest_count(man, &mut rho, left, right, lo, hi).unwrap_or(count);
                 }
                 intervals.push(Interval { left, right, count });
                 left = right;
@@ -360,9 +373,18 @@ impl Sweep {
             }
             let below = &self.slabs[s - 1];
             let z = slab.lo;
-            // the extents at the common height, once per interval
-            let ea: Vec<(f64, f64)> = below.intervals.iter().map(|a| self.extent(a, z)).collect();
-            let eb: Vec<(f64, f64)> = slab.intervals.iter().map(|b| self.extent(b, z)).collect();
+            // the extents at the common height, ρ once per piece
+            let mut at: Vec<Option<f64>> = vec![None; self.pieces.len()];
+            let mut rho =
+                |p: usize| *at[p].get_or_insert_with(|| self.pieces[p].rho_at(&self.man, z));
+            let mut extent = |iv: &Interval| {
+                (
+                    iv.left.map(&mut rho).unwrap_or(0.0),
+                    iv.right.map(&mut rho).unwrap_or(f64::INFINITY),
+                )
+            };
+            let ea: Vec<(f64, f64)> = below.intervals.iter().map(&mut extent).collect();
+            let eb: Vec<(f64, f64)> = slab.intervals.iter().map(&mut extent).collect();
             for (ka, a) in below.intervals.iter().enumerate() {
                 let (al, ar) = ea[ka];
                 if ar - al <= tol {
@@ -599,7 +621,7 @@ impl Sweep {
 /// where the interval is widest (an even count preferred).
 fn widest_count(
     man: &Manipulator,
-    pieces: &[Piece],
+    rho: &mut impl FnMut(usize, usize) -> f64,
     left: Option<usize>,
     right: Option<usize>,
     lo: f64,
@@ -607,25 +629,30 @@ fn widest_count(
 ) -> Option<usize> {
     let right = right?;
     let mut best: Option<(f64, usize)> = None;
-    let mut heights: Vec<(f64, f64, f64)> = (1..8)
-        .map(|k| {
-            let z = lo + (hi - lo) * k as f64 / 8.0;
-            let l = left.map(|p| pieces[p].rho_at(man, z)).unwrap_or(0.0);
-            let r = pieces[right].rho_at(man, z);
-            (r - l, z, 0.5 * (l + r))
-        })
-        .collect();
-    heights.sort_by(|a, b| b.0.total_cmp(&a.0));
-    for &(w, z, rho) in heights.iter().take(3) {
-        if w <= 0.0 {
-            break;
-        }
-        let c = solution_count(man, rho, z);
-        if c.is_multiple_of(2) {
-            return Some(c);
-        }
-        if best.is_none() {
-            best = Some((w, c));
+    // three probes first (2/8, 4/8, 6/8 of the slab); the other four only
+    // when none of them gives an even count
+    for ks in [&[1usize, 3, 5][..], &[0, 1, 2, 3, 4, 5, 6][..]] {
+        let mut heights: Vec<(f64, f64, f64)> = ks
+            .iter()
+            .map(|&k| {
+                let z = lo + (hi - lo) * (k + 1) as f64 / 8.0;
+                let l = left.map_or(0.0, |p| rho(p, k));
+                let r = rho(right, k);
+                (r - l, z, 0.5 * (l + r))
+            })
+            .collect();
+        heights.sort_by(|a, b| b.0.total_cmp(&a.0));
+        for &(w, z, rho) in heights.iter().take(3) {
+            if w <= 0.0 {
+                break;
+            }
+            let c = solution_count(man, rho, z);
+            if c.is_multiple_of(2) {
+                return Some(c);
+            }
+            if best.is_none() {
+                best = Some((w, c));
+            }
         }
     }
     best.map(|b| b.1)

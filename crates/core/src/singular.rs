@@ -132,12 +132,25 @@ pub fn image_velocity(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 2] {
     [(r_t2 + r_t3 * fp) / rho, z_t2 + z_t3 * fp]
 }
 
-/// Image point `(ρ, z)` and velocity `(dρ/dθ2, dz/dθ2)` of branch `b` at
-/// θ2 together, without evaluating θ3: on the branch
-/// `(cos θ3, sin θ3) = ±(1 + d3·c2, r2·c2) / |(1 + d3·c2, r2·c2)|`
-/// (+ on S2, − on S1), so one `sin_cos` and one `hypot` serve both — the
-/// inner loop of the quadrature and of [`crate::regions::Piece::t_at`].
-pub fn image_and_velocity(man: &Manipulator, b: Branch, theta2: f64) -> ([f64; 2], [f64; 2]) {
+/// A point of branch `b` at θ2 with everything the engine needs there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BranchPoint {
+    /// `cos θ3`, `sin θ3`.
+    pub cs3: [f64; 2],
+    /// Image point `(ρ, z)`.
+    pub point: [f64; 2],
+    /// Image velocity `(dρ/dθ2, dz/dθ2)`.
+    pub velocity: [f64; 2],
+}
+
+/// [`BranchPoint`] of branch `b` at θ2, without evaluating θ3: on the
+/// branch `(cos θ3, sin θ3) = ±(1 + d3·c2, r2·c2) / |(1 + d3·c2, r2·c2)|`
+/// (+ on S2, − on S1), so one `sin_cos` and two square roots serve the
+/// point and the velocity — the inner loop of the sampling, of the
+/// quadrature and of [`crate::regions::Piece::t_at`]. (`ρ = √(x² + y²)`
+/// directly: lengths are at most 100, far from overflow, and libm's
+/// `hypot` cost a quarter of the whole analysis.)
+pub fn branch_point(man: &Manipulator, b: Branch, theta2: f64) -> BranchPoint {
     let (s2, c2) = theta2.sin_cos();
     let u = 1.0 + man.d3 * c2;
     let v = man.r2 * c2;
@@ -159,15 +172,23 @@ pub fn image_and_velocity(man: &Manipulator, b: Branch, theta2: f64) -> ([f64; 2
     let xx = Manipulator::D2 + c2 * m;
     let yy = man.r2 + d4 * s3;
     let z = -s2 * m;
-    let rho = xx.hypot(yy);
+    let rho = (xx * xx + yy * yy).sqrt();
     let r_t2 = -xx * s2 * m;
     let r_t3 = -xx * c2 * d4 * s3 + yy * d4 * c3;
     let z_t2 = -c2 * m;
     let z_t3 = s2 * d4 * s3;
-    (
-        [rho, z],
-        [(r_t2 + r_t3 * fp) / rho.max(1e-300), z_t2 + z_t3 * fp],
-    )
+    BranchPoint {
+        cs3: [c3, s3],
+        point: [rho, z],
+        velocity: [(r_t2 + r_t3 * fp) / rho.max(1e-300), z_t2 + z_t3 * fp],
+    }
+}
+
+/// Image point `(ρ, z)` and velocity `(dρ/dθ2, dz/dθ2)` of branch `b` at
+/// θ2 together (see [`branch_point`]).
+pub fn image_and_velocity(man: &Manipulator, b: Branch, theta2: f64) -> ([f64; 2], [f64; 2]) {
+    let p = branch_point(man, b, theta2);
+    (p.point, p.velocity)
 }
 
 /// `β = acos(−d3/d4)` when `d3 <= d4`: the m = 0 lines are `θ3 = ±β`.
