@@ -340,6 +340,32 @@ test('iso-value overlay fills in web workers, coarse first (timing reported)', a
   await done(page);
 });
 
+test('every overlay at full resolution: coarse and full times (reported)', async () => {
+  const page = await newPage();
+  await load(page, '#d3=3&d4=1.7&r2=1');
+  const status = page.locator('#overlay-status');
+  const lines = [];
+  for (const index of ['kinv-mean', 'kinv-max', 'prop4']) {
+    // chosen from the drop-down, as a person does
+    await page.focus('#overlay');
+    await page.selectOption('#overlay', index);
+    await page.waitForFunction((ix) => {
+      const d = document.getElementById('overlay-status').dataset;
+      return d.index === ix && d.fullMs !== undefined;
+    }, index, { timeout: 120000 });
+    const coarse = Number(await status.getAttribute('data-coarse-ms'));
+    const full = Number(await status.getAttribute('data-full-ms'));
+    const msg = await status.textContent();
+    assert.ok(coarse > 0 && coarse <= full, `${index}: coarse ${coarse}, full ${full}`);
+    assert.match(msg, /of 32400 pixels computed/, `${index}: the status names the full 200x162 grid`);
+    assert.equal(await text(page, 'error'), '', `${index}: no error while filling`);
+    await page.locator('#param-map').screenshot({ path: path.join(SHOTS, `overlay-${index}.png`) });
+    lines.push(`${index}: coarse ${coarse} ms, full ${full} ms (${msg.match(/(\d+) of 32400/)[1]} computed)`);
+  }
+  console.log(`overlays 200x162 in 2 workers: ${lines.join('; ')}`);
+  await done(page);
+});
+
 test('panels export as SVG and PNG files', async () => {
   const page = await newPage();
   await load(page, '#d3=2.491&d4=4.781&r2=1');

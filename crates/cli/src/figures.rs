@@ -113,6 +113,9 @@ pub fn render(
     }
 }
 
+/// Side of the iso-value maps of fig6–fig8 (pixels of the parameter grid).
+const MAP_SIZE: usize = 200;
+
 /// What a figure is drawn from.
 enum Data {
     Manipulator(Box<Analysis>),
@@ -131,11 +134,8 @@ impl Data {
             Figure::Fig3 | Figure::Fig4 => Data::Plane,
             Figure::Fig6 | Figure::Fig7 | Figure::Fig8 => {
                 let index = figure.map_index().expect("an iso-value figure");
-                let n = match index {
-                    MapIndex::Prop4 => 72,
-                    _ => 120,
-                };
-                let (grid, values) = compute_map(index, r2, n, n)?;
+                // full resolution for every index (the map is adaptive)
+                let (grid, values) = compute_map(index, r2, MAP_SIZE, MAP_SIZE)?;
                 Data::Map(index, grid, values)
             }
         })
@@ -165,8 +165,8 @@ fn draw<DB: DrawingBackend>(
     }
 }
 
-/// Computes an iso-value map with rayon, coarse first, with a progress bar
-/// on a terminal.
+/// Computes an iso-value map with rayon, adaptively and coarse first (see
+/// [`Progressive`]), with a progress bar on a terminal.
 pub fn compute_map(
     index: MapIndex,
     r2: f64,
@@ -175,7 +175,7 @@ pub fn compute_map(
 ) -> Result<(Grid, Vec<f64>), String> {
     let grid = Grid::new((0.05, 5.0), (0.05, 5.0), w, h).map_err(|e| e.to_string())?;
     let mut p = Progressive::new(grid, index, r2).map_err(|e| e.to_string())?;
-    let total = p.pending().len() as u64;
+    let total = (w * h) as u64;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(total);
         b.set_style(

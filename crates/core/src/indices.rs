@@ -358,18 +358,38 @@ pub fn kinv_mean_tol(man: &Manipulator, tol: f64) -> f64 {
 }
 
 /// Maximum of K⁻¹: grid search on `n × n` over the torus, then
-/// compass-search refinement from the 4 best *local maxima* of the grid
+/// compass-search refinement from the best *local maxima* of the grid
 /// (distinct peaks, not neighbouring points of one peak).
 pub fn kinv_max(man: &Manipulator, n: usize) -> (f64, [f64; 2]) {
     refine_max(man, &KGrid::new(man, n))
 }
 
+/// Maximum of K⁻¹ for maps (to about 1e-5): [`kinv_max`] on a 48×48 grid
+/// with the compass stopped at 1e-5 rad. (A 32×32 grid was tried and
+/// dropped: with r2 = 0 the maximum can be a peak 0.1 rad wide next to the
+/// singular row, which its samples missed by 1.6e-3. Known limit: a narrow
+/// conical peak rising 2e-3 above a flat ridge, with r2 = 0, is still
+/// missed on one pixel of the 200×162 map; seeding from the highest samples
+/// as well did not find it — the apex is narrower than the grid step.)
+pub fn kinv_max_map(man: &Manipulator) -> f64 {
+    refine_max_to(man, &KGrid::new(man, 48), 1e-5).0
+}
+
 fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
+    refine_max_to(man, grid, COMPASS_STOP)
+}
+
+/// Compass searches from the grid's local maxima (at most 4) whose value is
+/// within `2h` of the best one — K⁻¹ changes by less than one per radian
+/// near its maxima, so a peak sampled lower than that cannot be the
+/// highest — down to a step of `stop`.
+fn refine_max_to(man: &Manipulator, grid: &KGrid, stop: f64) -> (f64, [f64; 2]) {
     let h = 2.0 * PI / grid.n as f64;
     let peaks = grid.peaks();
     let mut best = (peaks[0].0, [peaks[0].1, peaks[0].2]);
-    for &(v0, t2, t3) in peaks.iter().take(4) {
-        let (v, p) = compass(man, v0, [t2, t3], 0.5 * h);
+    let floor = peaks[0].0 - 2.0 * h;
+    for &(v0, t2, t3) in peaks.iter().take(4).filter(|p| p.0 >= floor) {
+        let (v, p) = compass(man, v0, [t2, t3], 0.5 * h, stop);
         if v > best.0 {
             best = (v, p);
         }
@@ -381,8 +401,14 @@ fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
 /// Compass search for a local maximum of K⁻¹ from `p` (value `v`): poll the
 /// 8 neighbours at distance `step` (the last successful direction first),
 /// move to the first better one, halve the step when none is; stop below
-/// [`COMPASS_STOP`]. Works at conical maxima, where K⁻¹ is not smooth.
-fn compass(man: &Manipulator, mut v: f64, mut p: [f64; 2], mut step: f64) -> (f64, [f64; 2]) {
+/// `stop`. Works at conical maxima, where K⁻¹ is not smooth.
+fn compass(
+    man: &Manipulator,
+    mut v: f64,
+    mut p: [f64; 2],
+    mut step: f64,
+    stop: f64,
+) -> (f64, [f64; 2]) {
     const H: f64 = std::f64::consts::FRAC_1_SQRT_2;
     let dirs = [
         [1.0, 0.0],
@@ -396,7 +422,7 @@ fn compass(man: &Manipulator, mut v: f64, mut p: [f64; 2], mut step: f64) -> (f6
     ];
     let mut last = 0;
     let mut iter = 0;
-    while step > COMPASS_STOP && iter < 2000 {
+    while step > stop && iter < 2000 {
         iter += 1;
         let mut moved = false;
         for k in 0..dirs.len() {

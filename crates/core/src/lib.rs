@@ -29,6 +29,7 @@ pub mod kinematics;
 pub mod maps;
 pub mod params;
 pub mod posture;
+pub mod progressive;
 pub mod quadrature;
 pub mod regions;
 mod roots;

@@ -222,6 +222,7 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
             }
         }
         if let (Some(el), Some(o)) = (doc.get_element_by_id("overlay-status"), &a.state.overlay) {
+            let _ = el.set_attribute("data-index", o.plan.index.name());
             for (k, v) in [("data-coarse-ms", o.coarse_ms), ("data-full-ms", o.full_ms)] {
                 match v {
                     Some(v) => {

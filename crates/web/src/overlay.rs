@@ -1,10 +1,12 @@
 //! Iso-value overlays computed in web workers, coarse first.
 //!
-//! The main thread keeps the plan (a core [`Progressive`] whose pixel order
-//! both sides derive identically) and hands out chunks of that order to the
-//! workers as typed [`Job`]s; each worker runs [`chunk_values`] (core only,
-//! no drawing) and answers with a typed [`Reply`]. A generation number drops
-//! the answers of a cancelled map (r2 or the window changed).
+//! The main thread keeps the plan (a core [`Progressive`]: adaptive, level
+//! by level) and hands out chunks of its pixel order to the idle workers as
+//! typed [`Job`]s; each worker runs [`chunk_values`] (core only, no drawing)
+//! and answers with a typed [`Reply`]. When the last pixel of a level
+//! arrives the plan grows and every idle worker gets work again. A
+//! generation number drops the answers of a cancelled map (r2 or the window
+//! changed).
 
 use ortho3r_core::maps::{Grid, MapIndex, Progressive};
 use serde::{Deserialize, Serialize};
@@ -20,8 +22,8 @@ pub struct Job {
     pub r2: f64,
     /// The map's grid.
     pub grid: Grid,
-    /// Position of the chunk's first pixel in the map's progressive order
-    /// (the main thread maps the answer back with it).
+    /// Position of the chunk's first pixel in the plan's order (the main
+    /// thread maps the answer back with it).
     pub start: usize,
     /// The chunk's pixels as flattened `(i, j)` pairs.
     pub pixels: Vec<u32>,
@@ -32,7 +34,7 @@ pub struct Job {
 pub struct Reply {
     /// Generation of the job.
     pub gen: u32,
-    /// Position of the chunk in the progressive order.
+    /// Position of the chunk in the plan's order.
     pub start: usize,
     /// The values, or why there are none.
     pub values: Result<Vec<f64>, String>,
@@ -41,15 +43,15 @@ pub struct Reply {
 /// The state of one overlay map.
 #[derive(Debug, Clone)]
 pub struct Overlay {
-    /// The plan and the painted values.
+    /// The plan and the values.
     pub plan: Progressive,
     /// Generation.
     pub gen: u32,
-    /// Next pixel of the order to hand out.
+    /// Next position of the plan's order to hand out.
     pub next: usize,
-    /// Pixels received.
+    /// Values received.
     pub received: usize,
-    /// Length of the coarse pass.
+    /// Length of the coarse level.
     pub coarse: usize,
     /// Start time (ms).
     pub t0: f64,
@@ -59,16 +61,25 @@ pub struct Overlay {
     pub full_ms: Option<f64>,
     /// Chunk size.
     pub chunk: usize,
+    /// Workers with a job out.
+    busy: Vec<bool>,
 }
 
 impl Overlay {
-    /// A new overlay of `index` over `grid`.
-    pub fn new(index: MapIndex, r2: f64, grid: Grid, gen: u32, t0: f64) -> Result<Overlay, String> {
+    /// A new overlay of `index` over `grid`, for `workers` workers.
+    pub fn new(
+        index: MapIndex,
+        r2: f64,
+        grid: Grid,
+        gen: u32,
+        t0: f64,
+        workers: usize,
+    ) -> Result<Overlay, String> {
         let plan = Progressive::new(grid, index, r2).map_err(|e| e.to_string())?;
         let coarse = plan.coarse_len();
         let chunk = match index {
-            MapIndex::Prop4 => 4,
-            _ => 48,
+            MapIndex::Prop4 => 8,
+            _ => 32,
         };
         Ok(Overlay {
             plan,
@@ -80,25 +91,45 @@ impl Overlay {
             coarse_ms: None,
             full_ms: None,
             chunk,
+            busy: vec![false; workers],
         })
     }
 
-    /// The next job, if any pixel is left to hand out.
-    pub fn next_job(&mut self) -> Option<Job> {
-        let total = self.plan.pending().len();
+    /// Jobs for every idle worker, as far as the plan has pixels to hand
+    /// out: `(worker, job)`.
+    pub fn dispatch(&mut self) -> Vec<(usize, Job)> {
+        let mut out = Vec::new();
+        for k in 0..self.busy.len() {
+            if self.busy[k] {
+                continue;
+            }
+            match self.next_job() {
+                Some(job) => {
+                    self.busy[k] = true;
+                    out.push((k, job));
+                }
+                None => break,
+            }
+        }
+        out
+    }
+
+    /// The next job, if a pixel of the plan is left to hand out now.
+    fn next_job(&mut self) -> Option<Job> {
+        let total = self.plan.available();
         if self.next >= total {
             return None;
         }
-        // the coarse pass goes out in small pieces so it arrives early
+        // the coarse level goes out in small pieces so it arrives early
         let n = if self.next < self.coarse {
             (self.coarse - self.next).min(self.chunk.max(8) / 2 + 1)
         } else {
             self.chunk
         }
         .min(total - self.next);
-        let pixels = self.plan.pending()[self.next..self.next + n]
+        let pixels = self.plan.order()[self.next..self.next + n]
             .iter()
-            .flat_map(|&(i, j, _)| [i, j])
+            .flat_map(|&(i, j)| [i, j])
             .collect();
         let job = Job {
             gen: self.gen,
@@ -112,44 +143,51 @@ impl Overlay {
         Some(job)
     }
 
-    /// Stores the values of a job starting at `start`; returns `true` when
-    /// the coarse pass or the whole map just completed. Values that do not
-    /// fit the plan are refused.
-    pub fn receive(&mut self, start: usize, values: &[f64], now: f64) -> Result<bool, String> {
-        let pending = self.plan.pending();
-        if start + values.len() > pending.len() {
+    /// Stores the values of worker `worker`'s job starting at `start` (the
+    /// worker is idle again); returns `true` when the coarse picture or the
+    /// whole map just completed. Values that do not fit the plan are
+    /// refused.
+    pub fn receive(
+        &mut self,
+        worker: usize,
+        start: usize,
+        values: &[f64],
+        now: f64,
+    ) -> Result<bool, String> {
+        if let Some(b) = self.busy.get_mut(worker) {
+            *b = false;
+        }
+        if start + values.len() > self.next {
             return Err(format!(
-                "a reply for pixels {start}..{} of a {}-pixel map",
+                "a reply for pixels {start}..{} of {} handed out",
                 start + values.len(),
-                pending.len()
+                self.next
             ));
         }
-        let cells: Vec<(u32, u32, u32)> = pending[start..start + values.len()].to_vec();
-        for (&(i, j, s), &v) in cells.iter().zip(values) {
-            self.plan.paint(i as usize, j as usize, s as usize, v);
+        for (k, &v) in values.iter().enumerate() {
+            self.plan.set(start + k, v).map_err(|e| e.to_string())?;
         }
         self.received += values.len();
-        let total = self.plan.pending().len();
         let mut milestone = false;
         if self.coarse_ms.is_none() && self.received >= self.coarse {
             self.coarse_ms = Some(now - self.t0);
             milestone = true;
         }
-        if self.full_ms.is_none() && self.received >= total {
+        if self.full_ms.is_none() && self.plan.is_done() {
             self.full_ms = Some(now - self.t0);
             milestone = true;
         }
         Ok(milestone)
     }
 
-    /// `true` when every pixel has arrived.
+    /// `true` when every pixel is final.
     pub fn done(&self) -> bool {
         self.full_ms.is_some()
     }
 
-    /// Fraction of the pixels received, in `[0, 1]`.
+    /// Fraction of the pixels final, in `[0, 1]`.
     pub fn progress(&self) -> f64 {
-        self.received as f64 / self.plan.pending().len().max(1) as f64
+        self.plan.progress()
     }
 
     /// The colour scale's range: from 0 to the largest value so far (at
@@ -165,13 +203,16 @@ impl Overlay {
         (0.0, top)
     }
 
-    /// The status line: progress and timings.
+    /// The status line: progress, timings and the evaluations saved.
     pub fn status(&self) -> String {
+        let total = self.plan.grid.w * self.plan.grid.h;
         match (self.coarse_ms, self.full_ms) {
             (_, Some(f)) => format!(
-                "done in {:.1} s (coarse picture after {:.0} ms)",
+                "done in {:.1} s (coarse picture after {:.0} ms; {} of {total} pixels computed, \
+                 the rest interpolated)",
                 f / 1e3,
-                self.coarse_ms.unwrap_or(f)
+                self.coarse_ms.unwrap_or(f),
+                self.received
             ),
             (Some(c), None) => format!(
                 "{:.0} % (coarse picture after {c:.0} ms)",
@@ -215,30 +256,45 @@ mod tests {
 
     #[test]
     fn jobs_cover_the_map_and_chunks_match_direct_values() {
-        let g = Grid::new((0.5, 4.5), (0.5, 4.5), 20, 20).unwrap();
-        let mut o = Overlay::new(MapIndex::KinvMax, 1.0, g, 1, 0.0).unwrap();
-        let mut jobs = Vec::new();
-        while let Some(j) = o.next_job() {
-            jobs.push(j);
+        let g = Grid::new((0.5, 4.5), (0.5, 4.5), 40, 30).unwrap();
+        let mut o = Overlay::new(MapIndex::KinvMax, 1.0, g, 1, 0.0, 2).unwrap();
+        let mut handed = 0;
+        let mut rounds = 0;
+        // two workers answering in turn, in reverse order of dispatch
+        let mut out = o.dispatch();
+        assert_eq!(out.len(), 2);
+        while !out.is_empty() {
+            rounds += 1;
+            while let Some((k, job)) = out.pop() {
+                handed += job.pixels.len() / 2;
+                let r = answer(&job);
+                let v = r.values.unwrap();
+                assert_eq!(v.len(), job.pixels.len() / 2);
+                o.receive(k, job.start, &v, 1.0).unwrap();
+            }
+            out = o.dispatch();
         }
-        let total: usize = jobs.iter().map(|j| j.pixels.len() / 2).sum();
-        assert_eq!(total, 400);
-        for j in &jobs {
-            let r = answer(j);
-            let v = r.values.unwrap();
-            assert_eq!(v.len(), j.pixels.len() / 2);
-            o.receive(j.start, &v, 1.0).unwrap();
-        }
-        assert!(o.done() && o.coarse_ms.is_some());
+        assert!(o.done() && o.coarse_ms.is_some(), "after {rounds} rounds");
+        assert_eq!(handed, o.plan.computed());
+        assert!(handed < 40 * 30);
         assert!(o.plan.values.iter().all(|v| v.is_finite()));
-        let (d3, d4) = g.at(3, 4);
+        // a computed pixel equals the direct value
+        let (i, j) = o.plan.order()[3];
+        let (d3, d4) = g.at(i as usize, j as usize);
         assert_eq!(
-            o.plan.values[4 * 20 + 3],
+            o.plan.values[j as usize * 40 + i as usize],
             MapIndex::KinvMax.value(d3, d4, 1.0)
         );
-        let mut bad = jobs[0].clone();
-        bad.pixels = vec![20, 0];
+        let mut bad = Job {
+            gen: 1,
+            index: MapIndex::KinvMax,
+            r2: 1.0,
+            grid: g,
+            start: 0,
+            pixels: vec![40, 0],
+        };
         assert!(chunk_values(&bad).is_err());
-        assert!(o.receive(399, &[0.0, 1.0], 2.0).is_err());
+        bad.pixels = vec![0, 0];
+        assert!(o.receive(0, o.next, &[0.0, 1.0], 2.0).is_err());
     }
 }

@@ -103,9 +103,10 @@ fn the_arm_draws_each_posture_in_its_colour() {
 #[wasm_bindgen_test]
 fn the_worker_entry_answers_a_typed_job() {
     let grid = Grid::new((0.5, 4.5), (0.5, 4.5), 16, 16).unwrap();
-    let job = Overlay::new(MapIndex::KinvMax, 1.0, grid, 1, 0.0)
+    let (_, job) = Overlay::new(MapIndex::KinvMax, 1.0, grid, 1, 0.0, 1)
         .unwrap()
-        .next_job()
+        .dispatch()
+        .pop()
         .unwrap();
     let js = serde_wasm_bindgen::to_value(&job).unwrap();
     let reply: Reply = serde_wasm_bindgen::from_value(ortho3r_web::map_chunk(js).unwrap()).unwrap();

@@ -116,19 +116,19 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
         s.error = "web workers are unavailable: iso-value overlays are off".into();
         return Update::texts();
     }
-    let n = match index {
-        MapIndex::Prop4 => 64,
-        _ => OVERLAY_COLUMNS,
-    };
+    // every overlay at the panel's full resolution (the plan is adaptive)
+    let n = OVERLAY_COLUMNS;
     let w = s.window;
     let grid = match Grid::new(w.d3, w.d4, n, n * 52 / 64) {
         Ok(g) => g,
         Err(e) => return reject(s, e.to_string()),
     };
-    match Overlay::new(index, s.man().r2(), grid, s.gen, now) {
+    match Overlay::new(index, s.man().r2(), grid, s.gen, now, s.workers) {
         Ok(mut o) => {
-            let effects = (0..s.workers)
-                .filter_map(|k| o.next_job().map(|job| Effect::Post { worker: k, job }))
+            let effects = o
+                .dispatch()
+                .into_iter()
+                .map(|(worker, job)| Effect::Post { worker, job })
                 .collect();
             s.overlay = Some(o);
             s.last_overlay_draw = now;
@@ -153,15 +153,17 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
         Ok(v) => v,
         Err(e) => return reject(s, format!("worker: {e}")),
     };
-    let milestone = match o.receive(r.start, &values, now) {
+    let milestone = match o.receive(worker, r.start, &values, now) {
         Ok(m) => m,
         Err(e) => return reject(s, format!("worker: {e}")),
     };
-    // a worker has one job at a time: the next one goes to it
-    let mut effects = Vec::new();
-    if let Some(job) = o.next_job() {
-        effects.push(Effect::Post { worker, job });
-    }
+    // a worker has one job at a time; a completed level gives work to every
+    // idle worker
+    let effects: Vec<Effect> = o
+        .dispatch()
+        .into_iter()
+        .map(|(worker, job)| Effect::Post { worker, job })
+        .collect();
     let redraw_map = milestone || o.done() || now - s.last_overlay_draw > 200.0;
     if redraw_map {
         s.last_overlay_draw = now;

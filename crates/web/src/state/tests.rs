@@ -109,20 +109,32 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
         update(&mut s, Msg::Worker(0, stale), 10.0),
         Update::default()
     );
-    // the real answers fill the map; each answer posts the next job to
-    // the worker that answered
+    // the real answers fill the map; each answer posts the next job to an
+    // idle worker (the one that answered, or both when a level completes)
     let mut pending: Vec<(usize, Job)> = jobs.into_iter().enumerate().collect();
     let mut t = 10.0;
+    let mut both = 0;
     while let Some((k, job)) = pending.pop() {
         t += 1.0;
         let u = update(&mut s, Msg::Worker(k, crate::overlay::answer(&job)), t);
-        for e in u.effects {
-            if let Effect::Post { worker, job } = e {
-                assert_eq!(worker, k);
-                pending.push((worker, job));
-            }
+        let posted: Vec<(usize, Job)> = u
+            .effects
+            .into_iter()
+            .filter_map(|e| match e {
+                Effect::Post { worker, job } => Some((worker, job)),
+                _ => None,
+            })
+            .collect();
+        for (worker, _) in &posted {
+            assert!(
+                pending.iter().all(|(w, _)| w != worker),
+                "worker {worker} already has a job"
+            );
         }
+        both += usize::from(posted.len() == 2);
+        pending.extend(posted);
     }
+    assert!(both >= 1, "a completed level wakes the idle worker");
     let o = s.overlay.as_ref().unwrap();
     assert!(o.done() && o.plan.values.iter().all(|v| v.is_finite()));
     assert!(o.status().starts_with("done in"));

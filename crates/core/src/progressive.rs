@@ -1,0 +1,645 @@
+//! Iso-value maps computed adaptively, coarse to fine, by hierarchical
+//! cubic interpolation.
+//!
+//! Level `k` of the map is the lattice `L_k` of the pixels whose column is
+//! a multiple of the stride `s_k = S/2^k` (or the last column), and likewise
+//! for rows; `L_0` has stride [`FIRST_STRIDE`], the last level stride 1 (every
+//! pixel). A pixel new at level `k + 1` is *predicted* from `L_k` by cubic
+//! Lagrange interpolation (4 lattice points along its row or column, 4×4
+//! around a cell centre; fewer at the edges of the map). `L_0` and `L_1` are
+//! computed. From then on, a cell of `L_k` is *active* when its new points
+//! were computed and one of them differed from its prediction (its
+//! *surplus*) by more than [`SURPLUS_TOL`]: only the new points of active
+//! cells are computed at the next level, every other pixel is predicted.
+//!
+//! For an index smooth at the pixel scale the surplus shrinks about 16-fold
+//! per level (the error of cubic interpolation goes with the fourth power of
+//! the step), so a cell whose surplus is below the tolerance predicts its
+//! finer points better still; along the kinks of an index (class boundaries
+//! for the area ratio, switches of the maximising configuration for max
+//! K⁻¹) the surplus stays large and the lattice is computed down to the
+//! pixel. For the area ratio, whose kinks are on the class boundaries, cells
+//! crossing a boundary of the (cheap, analytic) classification stay active
+//! too: at a coarse lattice a thin class region can lie between the
+//! samples, invisible to the surplus (a 48×40 map was 1.5e-2 off). Pixels that are not valid manipulators are `NaN`: cells touching
+//! them stay active. Accuracy and savings are checked against direct maps
+//! in the tests below.
+//!
+//! A caller (a web worker pool, a rayon loop) hands out the pixels of
+//! [`Progressive::order`] in chunks up to [`Progressive::available`] and
+//! stores the answers with [`Progressive::set`]; when the last pixel of a
+//! level arrives, the next level is planned and `available` grows. The
+//! picture is complete (interpolated) after the first level and sharpens
+//! level by level; cancelling is simply not asking for more.
+
+use crate::classify::{classify, Topology};
+use crate::error::{Error, Result};
+use crate::maps::{Grid, MapIndex};
+
+/// Largest surplus (computed minus predicted value) of a cell that stops
+/// its refinement (the maps' tolerance is 1e-3).
+pub const SURPLUS_TOL: f64 = 3e-4;
+
+/// Cells of this stride or more that cross a class boundary are refined
+/// (area ratio); finer cells rely on the surplus alone. (Refining every
+/// boundary down to the pixel computed 9150 of the 200×162 pixels instead
+/// of 6500, for errors 1.7e-4 instead of 2.4e-4.)
+const CLASS_STRIDE: usize = 8;
+
+/// Stride of the first level (pixels).
+const FIRST_STRIDE: usize = 16;
+
+/// State of one pixel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Px {
+    /// Nothing final yet.
+    Unknown,
+    /// In the order, value not arrived yet.
+    Requested,
+    /// Computed exactly.
+    Computed,
+    /// Predicted (final).
+    Predicted,
+}
+
+/// The lattice positions of stride `s` on `0..n`: multiples of `s` and the
+/// last index.
+fn lattice(n: usize, s: usize) -> Vec<usize> {
+    let mut v: Vec<usize> = (0..n).step_by(s).collect();
+    if *v.last().unwrap_or(&0) != n - 1 {
+        v.push(n - 1);
+    }
+    v
+}
+
+/// Lagrange interpolation at `x` through the finite points among `pts`
+/// (abscissa, value); `NaN` when fewer than two are finite.
+fn lagrange(pts: &[(f64, f64)], x: f64) -> f64 {
+    let finite: Vec<(f64, f64)> = pts.iter().copied().filter(|p| p.1.is_finite()).collect();
+    if finite.len() < 2 {
+        return f64::NAN;
+    }
+    let mut sum = 0.0;
+    for (k, &(xk, yk)) in finite.iter().enumerate() {
+        let mut w = 1.0;
+        for (l, &(xl, _)) in finite.iter().enumerate() {
+            if l != k {
+                w *= (x - xl) / (xk - xl);
+            }
+        }
+        sum += w * yk;
+    }
+    sum
+}
+
+/// Up to four lattice indices around the interval `[a, a + 1]` of a lattice
+/// of `len` positions: `a − 1 ..= a + 2`, clipped.
+fn stencil(a: usize, len: usize) -> std::ops::Range<usize> {
+    a.saturating_sub(1)..(a + 3).min(len)
+}
+
+/// An iso-value map filled adaptively (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct Progressive {
+    /// The grid.
+    pub grid: Grid,
+    /// Index computed.
+    pub index: MapIndex,
+    /// `r2` of the map.
+    pub r2: f64,
+    /// Values, row-major from the top-left: computed, predicted, or (before
+    /// the end) provisional; `NaN` = not a valid manipulator.
+    pub values: Vec<f64>,
+    state: Vec<Px>,
+    /// The pixel is a valid manipulator.
+    valid: Vec<bool>,
+    /// Topology class per pixel, for the area ratio: its kinks lie on the
+    /// class boundaries, which are refined down to the pixel.
+    classes: Option<Vec<Option<Topology>>>,
+    order: Vec<(u32, u32)>,
+    /// Pixels of `order` whose value has arrived.
+    arrived: usize,
+    /// The current level `k` (its lattice `L_k` is final once the level's
+    /// requests have arrived).
+    level: usize,
+    /// Strides of the levels, `S, S/2, …, 1`.
+    strides: Vec<usize>,
+    /// Active cells of `L_level`, row-major over its cells.
+    active: Vec<bool>,
+    first_level: usize,
+    resolved: usize,
+}
+
+impl Progressive {
+    /// Prepares the map and requests the first two levels; nothing is
+    /// computed yet.
+    pub fn new(grid: Grid, index: MapIndex, r2: f64) -> Result<Progressive> {
+        if !r2.is_finite() || r2 < 0.0 {
+            return Err(Error::Negative {
+                name: "r2",
+                value: r2,
+            });
+        }
+        let (w, h) = (grid.w, grid.h);
+        let mut strides = vec![FIRST_STRIDE];
+        while *strides.last().unwrap_or(&1) > 1 {
+            let s = strides[strides.len() - 1] / 2;
+            strides.push(s);
+        }
+        let valid = (0..w * h)
+            .map(|k| {
+                let (d3, d4) = grid.at(k % w, k / w);
+                crate::params::Manipulator::new(d3, d4, r2).is_ok()
+            })
+            .collect();
+        let classes = (index == MapIndex::Prop4).then(|| {
+            (0..w * h)
+                .map(|k| {
+                    let (d3, d4) = grid.at(k % w, k / w);
+                    crate::params::Manipulator::new(d3, d4, r2)
+                        .ok()
+                        .map(|m| classify(&m).wt)
+                })
+                .collect()
+        });
+        let mut p = Progressive {
+            grid,
+            index,
+            r2,
+            values: vec![f64::NAN; w * h],
+            state: vec![Px::Unknown; w * h],
+            valid,
+            classes,
+            order: Vec::new(),
+            arrived: 0,
+            level: 0,
+            strides,
+            active: Vec::new(),
+            first_level: 0,
+            resolved: 0,
+        };
+        // L_0, then every cell of L_0 active: L_1 is computed too
+        let (xs, ys) = p.lattices(0);
+        for &j in &ys {
+            for &i in &xs {
+                p.request(i, j);
+            }
+        }
+        p.first_level = p.order.len();
+        p.active = vec![true; (xs.len().max(2) - 1) * (ys.len().max(2) - 1)];
+        p.request_level();
+        Ok(p)
+    }
+
+    /// Every pixel requested so far, `(i, j)`, in order; grows when a level
+    /// completes.
+    pub fn order(&self) -> &[(u32, u32)] {
+        &self.order
+    }
+
+    /// How many pixels of [`Progressive::order`] may be handed out now.
+    pub fn available(&self) -> usize {
+        self.order.len()
+    }
+
+    /// Number of pixels of the first level (the coarse picture).
+    pub fn coarse_len(&self) -> usize {
+        self.first_level
+    }
+
+    /// Values arrived so far (exact evaluations).
+    pub fn computed(&self) -> usize {
+        self.arrived
+    }
+
+    /// `true` once every pixel is computed or predicted.
+    pub fn is_done(&self) -> bool {
+        self.resolved == self.state.len()
+    }
+
+    /// Fraction of the pixels final (computed or predicted), in `[0, 1]`.
+    pub fn progress(&self) -> f64 {
+        self.resolved as f64 / self.state.len().max(1) as f64
+    }
+
+    /// Stores the value of `order()[k]`. Returns `true` when this completed
+    /// a level (the next one is planned, or the map is done). Values for
+    /// unknown positions, or twice for one pixel, are refused.
+    pub fn set(&mut self, k: usize, v: f64) -> Result<bool> {
+        let Some(&(i, j)) = self.order.get(k) else {
+            return Err(Error::InvalidGrid(format!(
+                "value for pixel {k} of a {}-pixel plan",
+                self.order.len()
+            )));
+        };
+        let at = j as usize * self.grid.w + i as usize;
+        if self.state[at] != Px::Requested {
+            return Err(Error::InvalidGrid(format!("pixel ({i}, {j}) set twice")));
+        }
+        self.state[at] = Px::Computed;
+        self.values[at] = v;
+        self.arrived += 1;
+        self.resolved += 1;
+        if self.arrived == self.first_level && self.level == 0 {
+            // the coarse lattice is complete: a complete (rough) picture
+            self.paint_provisional();
+        }
+        if self.arrived < self.order.len() {
+            return Ok(false);
+        }
+        self.advance_levels();
+        Ok(true)
+    }
+
+    /// Lattice positions `(columns, rows)` of level `k`.
+    fn lattices(&self, k: usize) -> (Vec<usize>, Vec<usize>) {
+        let s = self.strides[k];
+        (lattice(self.grid.w, s), lattice(self.grid.h, s))
+    }
+
+    fn at(&self, i: usize, j: usize) -> usize {
+        j * self.grid.w + i
+    }
+
+    fn request(&mut self, i: usize, j: usize) {
+        let at = self.at(i, j);
+        if self.state[at] == Px::Unknown {
+            self.state[at] = Px::Requested;
+            self.order.push((i as u32, j as u32));
+        }
+    }
+
+    /// The new points of level `level + 1` inside cell `(a, b)` of
+    /// `L_level`: edge midpoints and centre, those that exist.
+    fn new_points(&self, xs: &[usize], ys: &[usize], a: usize, b: usize) -> Vec<(usize, usize)> {
+        let s = self.strides[self.level + 1];
+        let mid = |lo: usize, hi: usize| {
+            let m = lo + s;
+            (m < hi).then_some(m)
+        };
+        let (x0, x1) = (xs[a], xs[(a + 1).min(xs.len() - 1)]);
+        let (y0, y1) = (ys[b], ys[(b + 1).min(ys.len() - 1)]);
+        let (xm, ym) = (mid(x0, x1), mid(y0, y1));
+        let mut out = Vec::with_capacity(5);
+        if let Some(xm) = xm {
+            out.extend([(xm, y0), (xm, y1)]);
+        }
+        if let Some(ym) = ym {
+            out.extend([(x0, ym), (x1, ym)]);
+        }
+        if let (Some(xm), Some(ym)) = (xm, ym) {
+            out.push((xm, ym));
+        }
+        out
+    }
+
+    /// Requests the new points of the active cells of the current level.
+    fn request_level(&mut self) {
+        if self.level + 1 >= self.strides.len() {
+            return;
+        }
+        let (xs, ys) = self.lattices(self.level);
+        let ncols = xs.len().max(2) - 1;
+        for b in 0..ys.len().max(2) - 1 {
+            for a in 0..ncols {
+                if self.active[b * ncols + a] {
+                    for (i, j) in self.new_points(&xs, &ys, a, b) {
+                        self.request(i, j);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The cubic prediction of a point `(i, j)` new at level `level + 1`
+    /// from the lattice of the current level.
+    fn predict(&self, xs: &[usize], ys: &[usize], i: usize, j: usize) -> f64 {
+        let col = xs.binary_search(&i);
+        let row = ys.binary_search(&j);
+        let along_row = |j: usize, i: usize| {
+            // i between xs[a] and xs[a + 1]
+            let a = xs.partition_point(|&x| x < i) - 1;
+            let pts: Vec<(f64, f64)> = stencil(a, xs.len())
+                .map(|q| (xs[q] as f64, self.values[self.at(xs[q], j)]))
+                .collect();
+            lagrange(&pts, i as f64)
+        };
+        match (col, row) {
+            // on a lattice row, between two columns
+            (Err(_), Ok(_)) => along_row(j, i),
+            // on a lattice column, between two rows
+            (Ok(_), Err(_)) => {
+                let b = ys.partition_point(|&y| y < j) - 1;
+                let pts: Vec<(f64, f64)> = stencil(b, ys.len())
+                    .map(|q| (ys[q] as f64, self.values[self.at(i, ys[q])]))
+                    .collect();
+                lagrange(&pts, j as f64)
+            }
+            // a centre: along the rows, then across them
+            (Err(_), Err(_)) => {
+                let b = ys.partition_point(|&y| y < j) - 1;
+                let pts: Vec<(f64, f64)> = stencil(b, ys.len())
+                    .map(|q| (ys[q] as f64, along_row(ys[q], i)))
+                    .collect();
+                lagrange(&pts, j as f64)
+            }
+            (Ok(_), Ok(_)) => self.values[self.at(i, j)],
+        }
+    }
+
+    /// After a level's requests have all arrived: predicts the points of
+    /// the inactive cells, decides the next level's active cells from the
+    /// surpluses, and requests the next level — repeating while a level
+    /// needs no computation, until the map is done or pixels are pending.
+    fn advance_levels(&mut self) {
+        while self.level + 1 < self.strides.len() && self.arrived == self.order.len() {
+            let (xs, ys) = self.lattices(self.level);
+            let ncols = xs.len().max(2) - 1;
+            let nrows = ys.len().max(2) - 1;
+            let (nxs, nys) = self.lattices(self.level + 1);
+            let ncols_next = nxs.len().max(2) - 1;
+            let nrows_next = nys.len().max(2) - 1;
+            let mut next_active = vec![false; ncols_next * nrows_next];
+            let mut predicted: Vec<(usize, f64)> = Vec::new();
+            for b in 0..nrows {
+                for a in 0..ncols {
+                    let pts = self.new_points(&xs, &ys, a, b);
+                    let mut surplus = 0.0f64;
+                    for &(i, j) in &pts {
+                        let at = self.at(i, j);
+                        let guess = self.predict(&xs, &ys, i, j);
+                        match self.state[at] {
+                            Px::Computed => {
+                                let v = self.values[at];
+                                let d = if v.is_finite() && guess.is_finite() {
+                                    (v - guess).abs()
+                                } else if v.is_nan() && guess.is_nan() {
+                                    0.0
+                                } else {
+                                    f64::INFINITY
+                                };
+                                surplus = surplus.max(d);
+                            }
+                            Px::Unknown => {
+                                predicted.push((at, if self.valid[at] { guess } else { f64::NAN }))
+                            }
+                            Px::Requested | Px::Predicted => {}
+                        }
+                    }
+                    let (x0, x1) = (xs[a], xs[(a + 1).min(xs.len() - 1)]);
+                    let (y0, y1) = (ys[b], ys[(b + 1).min(ys.len() - 1)]);
+                    // invalid pixels are never predicted across
+                    let touches_invalid = self.active[b * ncols + a]
+                        && (y0..=y1).any(|j| (x0..=x1).any(|i| !self.valid[self.at(i, j)]));
+                    let crosses_class = self.active[b * ncols + a]
+                        && self.strides[self.level] >= CLASS_STRIDE
+                        && self.classes.as_ref().is_some_and(|cls| {
+                            let first = cls[self.at(x0, y0)];
+                            (y0..=y1).any(|j| (x0..=x1).any(|i| cls[self.at(i, j)] != first))
+                        });
+                    // an edge cell narrower than the new stride has no new
+                    // points to test yet: it stays active until it has
+                    let untested = pts.is_empty() && (x1 > x0 + 1 || y1 > y0 + 1);
+                    let refine = self.active[b * ncols + a]
+                        && (surplus > SURPLUS_TOL || touches_invalid || crosses_class || untested);
+                    if refine {
+                        // the children: cells of the next lattice inside this one
+                        for (bb, w) in nys.windows(2).enumerate() {
+                            if w[0] < y0 || w[1] > y1 {
+                                continue;
+                            }
+                            for (aa, v) in nxs.windows(2).enumerate() {
+                                if v[0] >= x0 && v[1] <= x1 {
+                                    next_active[bb * ncols_next + aa] = true;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            for (at, v) in predicted {
+                if self.state[at] == Px::Unknown {
+                    self.state[at] = Px::Predicted;
+                    self.values[at] = v;
+                    self.resolved += 1;
+                }
+            }
+            self.level += 1;
+            self.active = next_active;
+            self.request_level();
+            self.paint_provisional();
+        }
+    }
+
+    /// Fills the pixels not final yet by bilinear interpolation of the
+    /// current lattice (the picture until the finer levels arrive).
+    fn paint_provisional(&mut self) {
+        if self.is_done() {
+            return;
+        }
+        let (xs, ys) = self.lattices(self.level);
+        let (w, h) = (self.grid.w, self.grid.h);
+        for j in 0..h {
+            let b = ys
+                .partition_point(|&y| y <= j)
+                .saturating_sub(1)
+                .min(ys.len() - 1);
+            let (y0, y1) = (ys[b], ys[(b + 1).min(ys.len() - 1)]);
+            for i in 0..w {
+                let at = j * w + i;
+                if matches!(self.state[at], Px::Computed | Px::Predicted) {
+                    continue;
+                }
+                let a = xs
+                    .partition_point(|&x| x <= i)
+                    .saturating_sub(1)
+                    .min(xs.len() - 1);
+                let (x0, x1) = (xs[a], xs[(a + 1).min(xs.len() - 1)]);
+                let u = if x1 > x0 {
+                    (i - x0) as f64 / (x1 - x0) as f64
+                } else {
+                    0.0
+                };
+                let v = if y1 > y0 {
+                    (j - y0) as f64 / (y1 - y0) as f64
+                } else {
+                    0.0
+                };
+                let val = |x: usize, y: usize| self.values[y * w + x];
+                self.values[at] = (1.0 - v) * ((1.0 - u) * val(x0, y0) + u * val(x1, y0))
+                    + v * ((1.0 - u) * val(x0, y1) + u * val(x1, y1));
+            }
+        }
+    }
+
+    /// Computes every pending pixel in order on this thread (tests, small
+    /// maps).
+    pub fn run(&mut self) {
+        while !self.is_done() && self.arrived < self.order.len() {
+            let k = self.arrived;
+            let (i, j) = self.order[k];
+            let (d3, d4) = self.grid.at(i as usize, j as usize);
+            let v = self.index.value(d3, d4, self.r2);
+            if self.set(k, v).is_err() {
+                return;
+            }
+        }
+    }
+}
+
+#[cfg(feature = "parallel")]
+impl Progressive {
+    /// Computes the whole map on all cores (rayon), level by level, calling
+    /// `progress(resolved, total)` after each chunk and stopping early
+    /// (returning `false`) when `cancel` becomes true.
+    pub fn run_parallel(
+        &mut self,
+        cancel: &std::sync::atomic::AtomicBool,
+        mut progress: impl FnMut(usize, usize),
+    ) -> bool {
+        use rayon::prelude::*;
+        let total = self.state.len();
+        while !self.is_done() && self.arrived < self.order.len() {
+            if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+                return false;
+            }
+            let start = self.arrived;
+            let end = self.available().min(start + 1024);
+            let (grid, index, r2) = (self.grid, self.index, self.r2);
+            let vals: Vec<f64> = self.order[start..end]
+                .par_iter()
+                .map(|&(i, j)| {
+                    let (d3, d4) = grid.at(i as usize, j as usize);
+                    index.value(d3, d4, r2)
+                })
+                .collect();
+            for (k, v) in (start..end).zip(vals) {
+                if self.set(k, v).is_err() {
+                    return false;
+                }
+            }
+            progress(self.resolved, total);
+        }
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn direct(grid: &Grid, index: MapIndex, r2: f64) -> Vec<f64> {
+        (0..grid.w * grid.h)
+            .map(|k| {
+                let (d3, d4) = grid.at(k % grid.w, k / grid.w);
+                index.value(d3, d4, r2)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn lagrange_is_exact_on_cubics_and_skips_nan() {
+        let f = |x: f64| 2.0 - x + 0.5 * x * x - 0.25 * x * x * x;
+        let pts: Vec<(f64, f64)> = [0.0, 2.0, 4.0, 7.0].iter().map(|&x| (x, f(x))).collect();
+        assert!((lagrange(&pts, 3.0) - f(3.0)).abs() < 1e-12);
+        let with_nan = [(0.0, 1.0), (1.0, f64::NAN), (2.0, 3.0)];
+        assert!((lagrange(&with_nan, 1.0) - 2.0).abs() < 1e-12);
+        assert!(lagrange(&[(0.0, 1.0), (1.0, f64::NAN)], 0.5).is_nan());
+        assert_eq!(lattice(37, 16), vec![0, 16, 32, 36]);
+        assert_eq!(lattice(1, 16), vec![0]);
+    }
+
+    /// The adaptive map against the direct map of every pixel: within the
+    /// maps' tolerance everywhere, with fewer evaluations.
+    #[test]
+    fn adaptive_maps_match_direct_maps() {
+        for (index, r2, w, h, window) in [
+            (MapIndex::KinvMean, 1.0, 100, 81, (0.05, 5.0)),
+            (MapIndex::KinvMax, 0.5, 64, 52, (0.05, 5.0)),
+            (MapIndex::Prop4, 1.0, 48, 40, (0.05, 5.0)),
+            (MapIndex::KinvMean, 0.0, 48, 40, (0.05, 5.0)),
+            (MapIndex::KinvMax, 1.0, 50, 40, (1.0, 3.0)),
+            // invalid pixels (d3 or d4 below the minimum length) are NaN
+            (MapIndex::KinvMean, 1.0, 33, 17, (-0.5, 2.0)),
+        ] {
+            let grid = Grid::new(window, window, w, h).unwrap();
+            let mut p = Progressive::new(grid, index, r2).unwrap();
+            p.run();
+            assert!(p.is_done() && (p.progress() - 1.0).abs() < 1e-12);
+            let d = direct(&grid, index, r2);
+            let mut worst = 0.0f64;
+            for (a, b) in p.values.iter().zip(&d) {
+                assert_eq!(a.is_nan(), b.is_nan(), "{index:?}: {a} vs {b}");
+                if b.is_finite() {
+                    worst = worst.max((a - b).abs());
+                }
+            }
+            eprintln!(
+                "{index:?} r2={r2} {w}x{h}: {} of {} computed, worst {worst:.1e}",
+                p.computed(),
+                w * h
+            );
+            assert!(worst < 1e-3, "{index:?}: worst {worst}");
+            if window.0 > 0.0 {
+                assert!(p.computed() < w * h, "{index:?}: nothing saved");
+            }
+        }
+    }
+
+    #[test]
+    fn levels_grow_the_order_and_refuse_bad_values() {
+        let grid = Grid::new((1.0, 4.0), (0.5, 3.0), 37, 23).unwrap();
+        let mut p = Progressive::new(grid, MapIndex::KinvMax, 1.0).unwrap();
+        let first = p.coarse_len();
+        assert!(first < p.available() && p.available() < 37 * 23);
+        assert!(p.set(p.available(), 0.5).is_err());
+        let mut levels = 0;
+        let mut seen_first = false;
+        while !p.is_done() {
+            let k = p.computed();
+            let (i, j) = p.order()[k];
+            let (d3, d4) = grid.at(i as usize, j as usize);
+            if p.set(k, MapIndex::KinvMax.value(d3, d4, 1.0)).unwrap() {
+                levels += 1;
+                seen_first = true;
+                // after a level the picture is complete
+                assert!(p.values.iter().all(|v| v.is_finite()));
+            }
+        }
+        assert!(seen_first && levels >= 1);
+        assert!(p.set(0, 0.1).is_err(), "a pixel set twice");
+        let mut seen = vec![0u8; 37 * 23];
+        for &(i, j) in p.order() {
+            seen[j as usize * 37 + i as usize] += 1;
+        }
+        assert!(seen.iter().all(|&s| s <= 1));
+    }
+
+    #[test]
+    fn tiny_maps_are_complete() {
+        for (w, h) in [(1, 1), (1, 5), (3, 2), (17, 1)] {
+            let grid = Grid::new((1.0, 2.0), (1.0, 2.0), w, h).unwrap();
+            let mut p = Progressive::new(grid, MapIndex::KinvMean, 1.0).unwrap();
+            p.run();
+            assert!(p.is_done(), "{w}x{h}");
+            assert!(p.values.iter().all(|v| v.is_finite()), "{w}x{h}");
+        }
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn parallel_run_equals_sequential_and_can_cancel() {
+        use std::sync::atomic::AtomicBool;
+        let g = Grid::new((1.0, 4.0), (0.5, 3.0), 30, 20).unwrap();
+        let mut a = Progressive::new(g, MapIndex::KinvMean, 1.0).unwrap();
+        let mut b = a.clone();
+        a.run();
+        let mut calls = 0;
+        assert!(b.run_parallel(&AtomicBool::new(false), |_, _| calls += 1));
+        assert_eq!(a.values, b.values);
+        assert!(calls >= 1);
+        let mut c = Progressive::new(g, MapIndex::KinvMean, 1.0).unwrap();
+        assert!(!c.run_parallel(&AtomicBool::new(true), |_, _| {}));
+        assert!(!c.is_done());
+    }
+}
