@@ -7,8 +7,9 @@
 #
 # Everything is idempotent and fast when already installed. Tools that would
 # download binaries on their own (trunk's wasm-bindgen / wasm-opt, playwright's
-# browsers) are pointed at what this script installs; wasm-opt is disabled in
-# index.html (Debian's wasm-opt 108 breaks externref tables).
+# browsers) are pointed at what this script installs; wasm-opt is npm's
+# binaryen 132 (tests/e2e/package.json; Debian's wasm-opt 108 breaks externref
+# tables).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -45,10 +46,12 @@ setup() {
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium chromium-driver >/dev/null
   fi
-  if [ ! -d tests/e2e/node_modules/playwright-core ]; then
-    log "installing playwright-core (npm; the browser is Debian's chromium)"
+  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -x tests/e2e/node_modules/.bin/wasm-opt ]; then
+    log "installing playwright-core and binaryen (npm; the browser is Debian's chromium)"
     (cd tests/e2e && npm ci --no-audit --no-fund --silent)
   fi
+  # trunk finds wasm-opt (binaryen 132, pinned in Trunk.toml) on PATH
+  export PATH="$ROOT/tests/e2e/node_modules/.bin:$PATH"
   # trunk builds offline: make sure every crate is in the local registry.
   cargo fetch --locked -q
   export TRUNK_TOOLS_WASM_BINDGEN="$wbg"

@@ -2,7 +2,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ortho3r_core::classify::classify;
 use ortho3r_core::ik::solve;
-use ortho3r_core::indices::{kinv_stats, proportions};
+use ortho3r_core::indices::{indices, kinv_stats, proportions};
 use ortho3r_core::maps::{classification_map, Grid};
 use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;
@@ -29,6 +29,28 @@ fn benches(c: &mut Criterion) {
     let a = Analysis::new(&m317);
     c.bench_function("proportions area+volume (sweep given)", |b| {
         b.iter(|| proportions(black_box(&a)))
+    });
+    c.bench_function("full evaluation (geometry + K^-1 + proportions) WT3", |b| {
+        b.iter(|| indices(black_box(&man)))
+    });
+    c.bench_function("full evaluation (geometry + K^-1 + proportions) WT7", |b| {
+        b.iter(|| indices(black_box(&wt7)))
+    });
+    // what `ortho3r indices` does per row, over a spread of the default box
+    let mut rng = 0x2545_f491_4f6c_dd1du64;
+    let mut unit = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let spread: Vec<Manipulator> = (0..32)
+        .map(|_| {
+            Manipulator::new(0.05 + 4.95 * unit(), 0.05 + 4.95 * unit(), 4.0 * unit()).unwrap()
+        })
+        .collect();
+    c.bench_function("full evaluation, 32 manipulators of the default box", |b| {
+        b.iter(|| spread.iter().map(indices).count())
     });
     let grid = Grid::new((0.0, 5.0), (0.0, 5.0), 800, 600).unwrap();
     c.bench_function("classification map 800x600", |b| {

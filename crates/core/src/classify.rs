@@ -155,6 +155,7 @@ pub struct Class {
 /// belongs to the cell above it (`d4 >= C` counts as above); at `d3 = 1`
 /// neither C3 nor C4 exists (both go to infinity), so every `d4 >= C2` is
 /// domain 3.
+#[inline]
 pub fn domain(d3: f64, d4: f64, r2: f64) -> Domain {
     let c1 = Surface::C1.d4(d3, r2).unwrap_or(0.0);
     let c2 = Surface::C2.d4(d3, r2).unwrap_or(0.0);
@@ -185,6 +186,7 @@ pub fn domain(d3: f64, d4: f64, r2: f64) -> Domain {
 /// `r2 → 0⁺`, like the geometry ([`crate::singular::R2_FLOOR`]): at r2 = 0
 /// exactly the surfaces degenerate (C1, C2, C3/C4 and E2 all become d4 = d3,
 /// and at d3 = 1 C1 is undefined while its limit is 1/√2).
+#[inline]
 pub fn classify(man: &Manipulator) -> Class {
     let (d3, d4, r2) = (man.d3, man.d4, crate::singular::engine_manipulator(man).r2);
     let dom = domain(d3, d4, r2);

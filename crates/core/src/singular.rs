@@ -82,6 +82,7 @@ impl Branch {
 pub const R2_FLOOR: f64 = 1.0e-4;
 
 /// The manipulator as seen by the geometric engine (see [`R2_FLOOR`]).
+#[inline]
 pub fn engine_manipulator(man: &Manipulator) -> Manipulator {
     let l = 1.0 + man.d3 + man.d4;
     let floor = (R2_FLOOR * l)

@@ -59,6 +59,7 @@ impl Surface {
 
     /// `d4` on this surface at `(d3, r2)`, or `None` where it is not defined
     /// (C3 for `d3 <= 1`, C4 for `d3 >= 1`, C1 where its radicand is negative).
+    #[inline]
     pub fn d4(self, d3: f64, r2: f64) -> Option<f64> {
         let a = ((d3 + 1.0).powi(2) + r2 * r2).sqrt();
         let b = ((d3 - 1.0).powi(2) + r2 * r2).sqrt();
