@@ -4,6 +4,7 @@
 
 mod batch;
 mod commands;
+mod design;
 mod figures;
 mod paper;
 
@@ -114,6 +115,9 @@ enum Cmd {
         #[arg(long, requires = "d3", allow_negative_numbers = true)]
         d4: Option<f64>,
     },
+    /// The Pareto front of 1–3 objectives under constraints, over a box of
+    /// (d3, d4, r2): `--maximize kinv_mean,prop4` by default.
+    Design(design::DesignArgs),
     /// Prints every number the paper gives next to ours, with the difference.
     Paper {
         /// Print JSON.
@@ -174,6 +178,7 @@ fn main() -> ExitCode {
         }
         .and_then(|sz| figures::render(name.into(), &out, sz, r2, d3.zip(d4)))
         .map(|_| format!("wrote {}\n", out.display())),
+        Cmd::Design(a) => design::run(a),
         Cmd::Paper { json } => Ok(paper::table(json)),
     };
     match res {

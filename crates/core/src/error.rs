@@ -49,6 +49,12 @@ pub enum Error {
     /// A grid or map request that makes no sense (empty, inverted bounds, too large).
     #[error("invalid grid: {0}")]
     InvalidGrid(String),
+    /// A design query that makes no sense (unknown name, bad box, …).
+    #[error("invalid design query: {0}")]
+    InvalidQuery(String),
+    /// No design of the box satisfies the constraints.
+    #[error("no design satisfies {0}")]
+    NoFeasibleDesign(String),
 }
 
 /// A number as people write it: the shortest decimals that read back the

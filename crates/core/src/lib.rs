@@ -21,6 +21,7 @@
 pub mod aspects;
 pub mod branches;
 pub mod classify;
+pub mod design;
 pub mod eigen;
 pub mod error;
 pub mod ik;

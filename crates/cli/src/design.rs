@@ -1,0 +1,365 @@
+//! `ortho3r design`: the Pareto front of a design question (core
+//! `design::Search`), evaluated round by round on all cores.
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use ortho3r_core::classify::Topology;
+use ortho3r_core::design::{
+    evaluate, Bound, Goal, Objective, Query, Reported, Search, Sense, TaskDisc, DEFAULT_BOX,
+};
+use rayon::prelude::*;
+use std::io::IsTerminal;
+use std::time::Instant;
+
+/// The flags of `ortho3r design` (the contract of issue #11).
+#[derive(Args)]
+pub struct DesignArgs {
+    /// Objectives to maximise, comma-separated (kinv_mean, kinv_max, prop4,
+    /// prop2, prop_reachable, vol4, vol2, vol_reachable, margin, length).
+    /// Without --maximize and --minimize: kinv_mean,prop4.
+    #[arg(long, value_name = "LIST")]
+    maximize: Option<String>,
+    /// Objectives to minimise, comma-separated (same names).
+    #[arg(long, value_name = "LIST")]
+    minimize: Option<String>,
+    /// Allowed topologies, comma-separated (WT1 … WT9).
+    #[arg(long, value_name = "LIST")]
+    wt: Option<String>,
+    /// Cuspidal (yes) or non-cuspidal (no) designs only.
+    #[arg(long, value_name = "yes|no")]
+    cuspidal: Option<String>,
+    /// No toroidal cavity.
+    #[arg(long)]
+    no_cavity: bool,
+    /// No enclosed void on the axis.
+    #[arg(long)]
+    no_axial_void: bool,
+    /// A lower bound on an objective, NAME=VALUE (repeatable).
+    #[arg(long, value_name = "NAME=VALUE", allow_negative_numbers = true)]
+    min: Vec<String>,
+    /// An upper bound on an objective, NAME=VALUE (repeatable).
+    #[arg(long, value_name = "NAME=VALUE", allow_negative_numbers = true)]
+    max: Vec<String>,
+    /// A task disc of the section, RHO,Z,RADIUS (units of d2), optionally
+    /// `,four` for the 4-solution region: it must lie in one region with no
+    /// singular curve crossing it.
+    #[arg(long, value_name = "RHO,Z,RADIUS[,four]", allow_hyphen_values = true)]
+    task: Option<String>,
+    /// Range of d3, A:B (default 0.001:5).
+    #[arg(long, value_name = "A:B")]
+    d3: Option<String>,
+    /// Range of d4, A:B (default 0.001:5).
+    #[arg(long, value_name = "A:B")]
+    d4: Option<String>,
+    /// Range of r2, A:B (default 0:4; `1:1` fixes r2).
+    #[arg(long, value_name = "A:B")]
+    r2: Option<String>,
+    /// Objective tolerance of the front (default 0.005).
+    #[arg(long, value_name = "T")]
+    tolerance: Option<f64>,
+    /// Print JSON.
+    #[arg(long, conflicts_with = "csv")]
+    json: bool,
+    /// Print CSV, one row per design.
+    #[arg(long)]
+    csv: bool,
+}
+
+fn objectives(list: &str) -> Result<Vec<Objective>, String> {
+    list.split(',')
+        .filter(|s| !s.trim().is_empty())
+        .map(|s| Objective::from_name(s).map_err(|e| e.to_string()))
+        .collect()
+}
+
+fn range(name: &str, s: &Option<String>, default: (f64, f64)) -> Result<(f64, f64), String> {
+    let Some(s) = s else { return Ok(default) };
+    let (a, b) = s
+        .split_once(':')
+        .ok_or(format!("--{name} {s}: expected A:B"))?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("--{name} {s}: '{v}' is not a number"))
+    };
+    Ok((num(a)?, num(b)?))
+}
+
+fn bound(s: &str, at_least: bool) -> Result<Bound, String> {
+    let flag = if at_least { "--min" } else { "--max" };
+    let (n, v) = s
+        .split_once('=')
+        .ok_or(format!("{flag} {s}: expected NAME=VALUE"))?;
+    let objective = Objective::from_name(n).map_err(|e| e.to_string())?;
+    let limit = v
+        .trim()
+        .parse::<f64>()
+        .map_err(|_| format!("{flag} {s}: '{v}' is not a number"))?;
+    Ok(Bound {
+        objective,
+        at_least,
+        limit,
+    })
+}
+
+fn task(s: &str) -> Result<TaskDisc, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let four = match parts.len() {
+        3 => false,
+        4 if parts[3] == "four" => true,
+        _ => {
+            return Err(format!(
+                "--task {s}: expected RHO,Z,RADIUS or RHO,Z,RADIUS,four"
+            ))
+        }
+    };
+    let num = |v: &str| {
+        v.parse::<f64>()
+            .map_err(|_| format!("--task {s}: '{v}' is not a number"))
+    };
+    Ok(TaskDisc {
+        rho: num(parts[0])?,
+        z: num(parts[1])?,
+        radius: num(parts[2])?,
+        four,
+    })
+}
+
+impl DesignArgs {
+    /// The core query of these flags.
+    pub fn query(&self) -> Result<Query, String> {
+        let mut goals = Vec::new();
+        for (list, sense) in [
+            (&self.maximize, Sense::Maximize),
+            (&self.minimize, Sense::Minimize),
+        ] {
+            if let Some(l) = list {
+                goals.extend(
+                    objectives(l)?
+                        .into_iter()
+                        .map(|objective| Goal { objective, sense }),
+                );
+            }
+        }
+        if self.maximize.is_none() && self.minimize.is_none() {
+            goals = [Objective::KinvMean, Objective::Prop4]
+                .map(|objective| Goal {
+                    objective,
+                    sense: Sense::Maximize,
+                })
+                .to_vec();
+        }
+        let mut q = Query::new(goals);
+        if let Some(w) = &self.wt {
+            q.wt = Some(
+                w.split(',')
+                    .filter(|s| !s.trim().is_empty())
+                    .map(|s| {
+                        let s = s.trim().to_ascii_uppercase();
+                        Topology::from_label(&s)
+                            .ok_or(format!("--wt: unknown topology '{s}' (WT1 … WT9)"))
+                    })
+                    .collect::<Result<_, _>>()?,
+            );
+        }
+        q.cuspidal = match self.cuspidal.as_deref() {
+            None => None,
+            Some("yes") => Some(true),
+            Some("no") => Some(false),
+            Some(o) => return Err(format!("--cuspidal {o}: expected yes or no")),
+        };
+        q.no_cavity = self.no_cavity;
+        q.no_axial_void = self.no_axial_void;
+        for m in &self.min {
+            q.bounds.push(bound(m, true)?);
+        }
+        for m in &self.max {
+            q.bounds.push(bound(m, false)?);
+        }
+        q.task = self.task.as_deref().map(task).transpose()?;
+        q.boxes = [
+            range("d3", &self.d3, DEFAULT_BOX[0])?,
+            range("d4", &self.d4, DEFAULT_BOX[1])?,
+            range("r2", &self.r2, DEFAULT_BOX[2])?,
+        ];
+        if let Some(t) = self.tolerance {
+            q.tolerance = t;
+        }
+        q.validate().map_err(|e| e.to_string())?;
+        Ok(q)
+    }
+}
+
+/// Runs the search on all cores, a progress bar on a terminal.
+pub fn search(q: Query) -> Result<(Search, Vec<Reported>, f64), String> {
+    let t0 = Instant::now();
+    let mut s = Search::new(q).map_err(|e| e.to_string())?;
+    let bar = if std::io::stderr().is_terminal() {
+        let b = ProgressBar::new(s.level().1 as u64);
+        b.set_style(
+            ProgressStyle::with_template("design search [{bar:30}] round {pos}/{len} {msg}")
+                .map_err(|e| e.to_string())?,
+        );
+        b
+    } else {
+        ProgressBar::hidden()
+    };
+    while !s.is_done() {
+        bar.set_position(s.level().0 as u64);
+        bar.set_message(format!("{} evaluated", s.evals.len()));
+        let query = s.query.clone();
+        let evals = s
+            .pending()
+            .par_iter()
+            .map(|&p| evaluate(&query, p, false))
+            .collect();
+        s.submit(evals).map_err(|e| e.to_string())?;
+    }
+    bar.finish_and_clear();
+    // the reported designs, every index at full accuracy, in parallel
+    let query = s.query.clone();
+    let front: Vec<[f64; 3]> = s.front().iter().map(|e| [e.d3, e.d4, e.r2]).collect();
+    if front.is_empty() {
+        return Err(
+            ortho3r_core::Error::NoFeasibleDesign(query.describe_constraints()).to_string(),
+        );
+    }
+    let full: Vec<_> = front
+        .par_iter()
+        .map(|&p| evaluate(&query, p, true))
+        .collect();
+    let reported = full.into_iter().map(|e| s.reported(e)).collect();
+    Ok((s, reported, t0.elapsed().as_secs_f64() * 1e3))
+}
+
+/// The command: text, JSON or CSV.
+pub fn run(args: DesignArgs) -> Result<String, String> {
+    let q = args.query()?;
+    let (s, front, ms) = search(q)?;
+    if args.json {
+        let rows: Vec<serde_json::Value> = front.iter().map(row_json).collect();
+        let v = serde_json::json!({
+            "front": rows,
+            "evaluated": s.evals.len(),
+            "tolerance": s.query.tolerance,
+            "ms": ms.round(),
+            "query": s.query,
+        });
+        return Ok(format!(
+            "{}\n",
+            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+        ));
+    }
+    if args.csv {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        let mut head = vec!["d3", "d4", "r2", "wt", "cuspidal"];
+        head.extend(Objective::ALL.map(|o| o.name()));
+        head.push("on_bound");
+        w.write_record(&head).map_err(|e| e.to_string())?;
+        for r in &front {
+            let e = &r.eval;
+            let mut rec = vec![
+                num(e.d3),
+                num(e.d4),
+                num(e.r2),
+                e.wt.label().to_string(),
+                e.cuspidal.to_string(),
+            ];
+            rec.extend(Objective::ALL.map(|o| num(e.value(o))));
+            rec.push(r.on_bound.join(";"));
+            w.write_record(&rec).map_err(|e| e.to_string())?;
+        }
+        let bytes = w.into_inner().map_err(|e| e.to_string())?;
+        return String::from_utf8(bytes).map_err(|e| e.to_string());
+    }
+    Ok(text(&s, &front, ms))
+}
+
+fn num(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v}")
+    } else {
+        String::new()
+    }
+}
+
+fn row_json(r: &Reported) -> serde_json::Value {
+    let e = &r.eval;
+    let mut m = serde_json::Map::new();
+    m.insert("d3".into(), e.d3.into());
+    m.insert("d4".into(), e.d4.into());
+    m.insert("r2".into(), e.r2.into());
+    m.insert("wt".into(), e.wt.label().into());
+    m.insert("cuspidal".into(), e.cuspidal.into());
+    for o in Objective::ALL {
+        m.insert(o.name().into(), e.value(o).into());
+    }
+    m.insert("on_bound".into(), r.on_bound.clone().into());
+    serde_json::Value::Object(m)
+}
+
+fn text(s: &Search, front: &[Reported], ms: f64) -> String {
+    let goals: Vec<String> = s
+        .query
+        .goals
+        .iter()
+        .map(|g| {
+            format!(
+                "{} {}",
+                match g.sense {
+                    Sense::Maximize => "max",
+                    Sense::Minimize => "min",
+                },
+                g.objective.name()
+            )
+        })
+        .collect();
+    let mut out = format!(
+        "Pareto front of {} under {}: {} designs ({} evaluated in {:.1} s, tolerance {})\n",
+        goals.join(", "),
+        s.query.describe_constraints(),
+        front.len(),
+        s.evals.len(),
+        ms / 1e3,
+        s.query.tolerance
+    );
+    out += &format!(
+        "{:>8} {:>8} {:>8}  {:<4} {:<5} {}  on a face of the box\n",
+        "d3",
+        "d4",
+        "r2",
+        "WT",
+        "cusp",
+        s.query
+            .goals
+            .iter()
+            .map(|g| format!("{:>14}", g.objective.name()))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    let mut bound_hit = false;
+    for r in front {
+        let e = &r.eval;
+        bound_hit |= !r.on_bound.is_empty();
+        out += &format!(
+            "{:>8.4} {:>8.4} {:>8.4}  {:<4} {:<5} {}  {}\n",
+            e.d3,
+            e.d4,
+            e.r2,
+            e.wt.label(),
+            if e.cuspidal { "yes" } else { "no" },
+            s.query
+                .goals
+                .iter()
+                .map(|g| format!("{:>14.4}", e.value(g.objective)))
+                .collect::<Vec<_>>()
+                .join(" "),
+            r.on_bound.join(",")
+        );
+    }
+    if bound_hit {
+        out += "Designs on a face of the box may be an edge of the search, not an optimum: widen \
+                the box (--d3, --d4, --r2) to see whether they move.\n";
+    }
+    out
+}
