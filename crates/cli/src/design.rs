@@ -57,6 +57,10 @@ pub struct DesignArgs {
     /// Objective tolerance of the front (default 0.005).
     #[arg(long, value_name = "T")]
     tolerance: Option<f64>,
+    /// Also draw the front (first two objectives, a third as colour) to
+    /// FILE, `.svg` or `.png`.
+    #[arg(long, value_name = "FILE")]
+    plot: Option<std::path::PathBuf>,
     /// Print JSON.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
@@ -235,7 +239,13 @@ pub fn search(q: Query) -> Result<(Search, Vec<Reported>, f64), String> {
 /// The command: text, JSON or CSV.
 pub fn run(args: DesignArgs) -> Result<String, String> {
     let q = args.query()?;
+    if let Some(p) = &args.plot {
+        plot_format(p)?;
+    }
     let (s, front, ms) = search(q)?;
+    if let Some(p) = &args.plot {
+        plot(&s, &front, p)?;
+    }
     if args.json {
         let rows: Vec<serde_json::Value> = front.iter().map(row_json).collect();
         let v = serde_json::json!({
@@ -362,4 +372,92 @@ fn text(s: &Search, front: &[Reported], ms: f64) -> String {
                 the box (--d3, --d4, --r2) to see whether they move.\n";
     }
     out
+}
+
+/// `true` for `.svg`, `false` for `.png`; an error otherwise.
+fn plot_format(p: &std::path::Path) -> Result<bool, String> {
+    match p
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase())
+        .as_deref()
+    {
+        Some("svg") => Ok(true),
+        Some("png") => Ok(false),
+        _ => Err(format!(
+            "{}: the plot must end in .svg or .png",
+            p.display()
+        )),
+    }
+}
+
+/// The axes of the front: the first two goals (a single one against
+/// `length`), the third as colour.
+pub fn plot_axes(q: &Query) -> (Objective, Objective, Option<Objective>) {
+    let g = &q.goals;
+    let x = g[0].objective;
+    let y = g.get(1).map_or(
+        if x == Objective::Length {
+            Objective::KinvMean
+        } else {
+            Objective::Length
+        },
+        |g| g.objective,
+    );
+    (x, y, g.get(2).map(|g| g.objective))
+}
+
+fn plot(s: &Search, front: &[Reported], out: &std::path::Path) -> Result<(), String> {
+    use ortho3r_plot::chart::FrameStyle;
+    use ortho3r_plot::front::{draw, FrontPoint, FrontScene};
+    use plotters::prelude::*;
+    let (x, y, c) = plot_axes(&s.query);
+    let points: Vec<FrontPoint> = front
+        .iter()
+        .map(|r| FrontPoint {
+            x: r.eval.value(x),
+            y: r.eval.value(y),
+            c: c.map(|c| r.eval.value(c)),
+            wt: r.eval.wt,
+            on_bound: !r.on_bound.is_empty(),
+        })
+        .collect();
+    let cloud: Vec<(f64, f64)> = s
+        .evals
+        .iter()
+        .filter(|e| e.feasible)
+        .map(|e| (e.value(x), e.value(y)))
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .collect();
+    let c_range = points
+        .iter()
+        .filter_map(|p| p.c)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    let scene = FrontScene {
+        points: &points,
+        cloud: &cloud,
+        selected: None,
+        labels: (x.name(), y.name()),
+        c_range,
+        style: FrameStyle::PANEL.scaled(1.3),
+    };
+    ortho3r_plot::register_system_font()?;
+    std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let size = (820, 600);
+    let e = |e: ortho3r_plot::PlotError| e.to_string();
+    if plot_format(out)? {
+        let root = SVGBackend::new(out, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|x| x.to_string())?;
+        draw(&root, &scene).map_err(e)?;
+        root.present()
+            .map_err(|x| format!("cannot write {}: {x}", out.display()))
+    } else {
+        let root = BitMapBackend::new(out, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|x| x.to_string())?;
+        draw(&root, &scene).map_err(e)?;
+        root.present()
+            .map_err(|x| format!("cannot write {}: {x}", out.display()))
+    }
 }

@@ -11,7 +11,7 @@
 //!   means) and the visible window of the parameter plane;
 //! * [`raster`] the raster backgrounds (topology cells, solution counts,
 //!   aspects, colour maps) and the three ways they reach a backend;
-//! * one module per panel: [`param_map`], [`section`], [`joint_space`],
+//! * one module per panel: [`param_map`], [`section`], [`joint_space`], [`front`],
 //!   [`arm`]; the paper's figures in [`figures`], composed from them.
 //!
 //! Numbers come from `ortho3r-core`; this crate only draws. Degrees appear
@@ -22,6 +22,7 @@
 pub mod arm;
 pub mod chart;
 pub mod figures;
+pub mod front;
 pub mod iso;
 pub mod joint_space;
 pub mod labels;

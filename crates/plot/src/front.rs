@@ -1,0 +1,234 @@
+//! The Pareto front of a design search: two objectives on the axes, a third
+//! (if any) as colour, every evaluated feasible design as a faint dot
+//! behind.
+
+use crate::chart::{frame, FrameStyle};
+use crate::palette::{self, rgb};
+use crate::view::View;
+use crate::{pe, PlotResult};
+use ortho3r_core::classify::Topology;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// One reported design in objective space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrontPoint {
+    /// First objective (x).
+    pub x: f64,
+    /// Second objective (y; the first again for a single objective).
+    pub y: f64,
+    /// Third objective (colour), if any.
+    pub c: Option<f64>,
+    /// Its topology (the colour without a third objective).
+    pub wt: Topology,
+    /// On a face of the parameter box: drawn hollow.
+    pub on_bound: bool,
+}
+
+/// What the panel shows.
+#[derive(Debug, Clone, Copy)]
+pub struct FrontScene<'a> {
+    /// The front.
+    pub points: &'a [FrontPoint],
+    /// Every feasible evaluated design `(x, y)`, drawn faint.
+    pub cloud: &'a [(f64, f64)],
+    /// Index of the selected design.
+    pub selected: Option<usize>,
+    /// Axis descriptions.
+    pub labels: (&'a str, &'a str),
+    /// Range of the colour objective (when `c` is set).
+    pub c_range: (f64, f64),
+    /// Frame sizes.
+    pub style: FrameStyle,
+}
+
+/// A padded range of values (a point range gets a unit-free ±5 %).
+fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = v
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.06).max(1e-3 * (1.0 + lo.abs()));
+    (lo - pad, hi + pad)
+}
+
+/// Draws the panel on `root`; returns the plot area's transform (for
+/// hit-testing a click).
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &FrontScene,
+) -> PlotResult<View> {
+    let xs = scene
+        .points
+        .iter()
+        .map(|p| p.x)
+        .chain(scene.cloud.iter().map(|p| p.0));
+    let ys = scene
+        .points
+        .iter()
+        .map(|p| p.y)
+        .chain(scene.cloud.iter().map(|p| p.1));
+    let (x, y) = (range(xs), range(ys));
+    let (mut chart, view) = frame(root, x, y, scene.labels, scene.style)?;
+    chart
+        .draw_series(
+            scene
+                .cloud
+                .iter()
+                .map(|&p| Circle::new(p, 1, rgb(palette::light(palette::GUIDE, 0.5)).filled())),
+        )
+        .map_err(pe)?;
+    let mut line: Vec<(f64, f64)> = scene.points.iter().map(|p| (p.x, p.y)).collect();
+    line.sort_by(|a, b| a.0.total_cmp(&b.0));
+    chart
+        .draw_series(LineSeries::new(line, rgb(palette::INK).stroke_width(1)))
+        .map_err(pe)?;
+    let (c0, c1) = scene.c_range;
+    let r = (scene.style.font as i32 / 3).max(3);
+    for p in scene.points {
+        let col = match p.c {
+            Some(c) => palette::scale(((c - c0) / (c1 - c0).max(1e-12)).clamp(0.0, 1.0)),
+            None => palette::topology(p.wt),
+        };
+        // filled in its colour; a thick black outline when on a face of
+        // the box, a thin grey one otherwise
+        let outline = if p.on_bound {
+            rgb(palette::INK).stroke_width(2)
+        } else {
+            rgb(palette::GUIDE).stroke_width(1)
+        };
+        chart
+            .draw_series([
+                Circle::new((p.x, p.y), r, rgb(col).filled()),
+                Circle::new((p.x, p.y), r, outline),
+            ])
+            .map_err(pe)?;
+    }
+    // legend: the topologies on the front (without a colour objective), and
+    // what a ring means
+    let mut wts: Vec<Topology> = scene.points.iter().map(|p| p.wt).collect();
+    wts.sort();
+    wts.dedup();
+    let font = scene.style.font as i32;
+    // bottom left of the plot area (fronts of maximised objectives sit top
+    // right)
+    let (x0, y1) = (view.px.0, view.py.1);
+    let mut row = 0;
+    let mut entry = |fill: RGBColor, outline: ShapeStyle, text: String| -> PlotResult<()> {
+        let y = y1 - 8 - row * (font + 4) - font / 2;
+        let x = x0 + 14;
+        root.draw(&Circle::new((x, y), r, fill.filled()))
+            .map_err(pe)?;
+        root.draw(&Circle::new((x, y), r, outline)).map_err(pe)?;
+        root.draw(&Text::new(
+            text,
+            (x + 10, y - font / 2),
+            ("sans-serif", font),
+        ))
+        .map_err(pe)?;
+        row += 1;
+        Ok(())
+    };
+    if scene.points.iter().all(|p| p.c.is_none()) {
+        for wt in wts.into_iter().rev() {
+            entry(
+                rgb(palette::topology(wt)),
+                rgb(palette::GUIDE).stroke_width(1),
+                wt.label().to_string(),
+            )?;
+        }
+    }
+    if scene.points.iter().any(|p| p.on_bound) {
+        entry(
+            WHITE,
+            rgb(palette::INK).stroke_width(2),
+            "on a face of the box".into(),
+        )?;
+    }
+    if let Some(p) = scene.selected.and_then(|k| scene.points.get(k)) {
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                (p.x, p.y),
+                r + 4,
+                rgb(palette::INK).stroke_width(2),
+            )))
+            .map_err(pe)?;
+    }
+    root.present().map_err(pe)?;
+    Ok(view)
+}
+
+/// The front point nearest to the pixel `(px, py)` within `radius` pixels.
+pub fn hit(view: &View, points: &[FrontPoint], px: f64, py: f64, radius: f64) -> Option<usize> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let (qx, qy) = view.to_pixel(p.x, p.y);
+            (k, (qx - px).hypot(qy - py))
+        })
+        .filter(|&(_, d)| d <= radius)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(k, _)| k)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testing::{bitmap, pixel};
+
+    #[test]
+    fn front_points_are_drawn_where_the_view_says_and_hit_back() {
+        let pts = [
+            FrontPoint {
+                x: 0.1,
+                y: 0.5,
+                c: None,
+                wt: Topology::WT3,
+                on_bound: false,
+            },
+            FrontPoint {
+                x: 0.2,
+                y: 0.3,
+                c: None,
+                wt: Topology::WT8,
+                on_bound: true,
+            },
+        ];
+        let mut view = None;
+        let buf = bitmap(400, 300, |root| {
+            view = Some(
+                draw(
+                    root,
+                    &FrontScene {
+                        points: &pts,
+                        cloud: &[(0.15, 0.2)],
+                        selected: Some(0),
+                        labels: ("kinv_mean", "prop4"),
+                        c_range: (0.0, 1.0),
+                        style: FrameStyle::PANEL,
+                    },
+                )
+                .unwrap(),
+            )
+        });
+        let v = view.unwrap();
+        let (x, y) = v.to_pixel(0.1, 0.5);
+        assert_eq!(pixel(&buf, 400, x, y), palette::topology(Topology::WT3));
+        // the design on a face of the box has a black outline
+        let (x, y) = v.to_pixel(0.2, 0.3);
+        assert_eq!(pixel(&buf, 400, x, y), palette::topology(Topology::WT8));
+        let r = (FrameStyle::PANEL.font as f64 / 3.0).max(3.0);
+        let ring = [(x + r, y), (x - r, y), (x, y + r), (x, y - r)]
+            .iter()
+            .filter(|&&(a, b)| pixel(&buf, 400, a, b) == palette::INK)
+            .count();
+        assert!(ring >= 2, "outline of the design on a face: {ring}");
+        assert_eq!(hit(&v, &pts, x + 2.0, y - 1.0, 8.0), Some(1));
+        assert_eq!(hit(&v, &pts, x + 60.0, y, 8.0), None);
+    }
+}
