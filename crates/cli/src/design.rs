@@ -3,10 +3,8 @@
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use ortho3r_core::classify::Topology;
-use ortho3r_core::design::{
-    evaluate, Bound, Goal, Objective, Query, Reported, Search, Sense, TaskDisc, DEFAULT_BOX,
-};
+use ortho3r_core::design::{evaluate, Objective, Query, Reported, Search, Sense};
+use ortho3r_core::design_query::QueryText;
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::time::Instant;
@@ -69,128 +67,29 @@ pub struct DesignArgs {
     csv: bool,
 }
 
-fn objectives(list: &str) -> Result<Vec<Objective>, String> {
-    list.split(',')
-        .filter(|s| !s.trim().is_empty())
-        .map(|s| Objective::from_name(s).map_err(|e| e.to_string()))
-        .collect()
-}
-
-fn range(name: &str, s: &Option<String>, default: (f64, f64)) -> Result<(f64, f64), String> {
-    let Some(s) = s else { return Ok(default) };
-    let (a, b) = s
-        .split_once(':')
-        .ok_or(format!("--{name} {s}: expected A:B"))?;
-    let num = |v: &str| {
-        v.trim()
-            .parse::<f64>()
-            .map_err(|_| format!("--{name} {s}: '{v}' is not a number"))
-    };
-    Ok((num(a)?, num(b)?))
-}
-
-fn bound(s: &str, at_least: bool) -> Result<Bound, String> {
-    let flag = if at_least { "--min" } else { "--max" };
-    let (n, v) = s
-        .split_once('=')
-        .ok_or(format!("{flag} {s}: expected NAME=VALUE"))?;
-    let objective = Objective::from_name(n).map_err(|e| e.to_string())?;
-    let limit = v
-        .trim()
-        .parse::<f64>()
-        .map_err(|_| format!("{flag} {s}: '{v}' is not a number"))?;
-    Ok(Bound {
-        objective,
-        at_least,
-        limit,
-    })
-}
-
-fn task(s: &str) -> Result<TaskDisc, String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    let four = match parts.len() {
-        3 => false,
-        4 if parts[3] == "four" => true,
-        _ => {
-            return Err(format!(
-                "--task {s}: expected RHO,Z,RADIUS or RHO,Z,RADIUS,four"
-            ))
-        }
-    };
-    let num = |v: &str| {
-        v.parse::<f64>()
-            .map_err(|_| format!("--task {s}: '{v}' is not a number"))
-    };
-    Ok(TaskDisc {
-        rho: num(parts[0])?,
-        z: num(parts[1])?,
-        radius: num(parts[2])?,
-        four,
-    })
-}
-
 impl DesignArgs {
-    /// The core query of these flags.
+    /// The core query of these flags (the syntax of
+    /// `ortho3r_core::design_query`).
     pub fn query(&self) -> Result<Query, String> {
-        let mut goals = Vec::new();
-        for (list, sense) in [
-            (&self.maximize, Sense::Maximize),
-            (&self.minimize, Sense::Minimize),
-        ] {
-            if let Some(l) = list {
-                goals.extend(
-                    objectives(l)?
-                        .into_iter()
-                        .map(|objective| Goal { objective, sense }),
-                );
-            }
-        }
-        if self.maximize.is_none() && self.minimize.is_none() {
-            goals = [Objective::KinvMean, Objective::Prop4]
-                .map(|objective| Goal {
-                    objective,
-                    sense: Sense::Maximize,
-                })
-                .to_vec();
-        }
-        let mut q = Query::new(goals);
-        if let Some(w) = &self.wt {
-            q.wt = Some(
-                w.split(',')
-                    .filter(|s| !s.trim().is_empty())
-                    .map(|s| {
-                        let s = s.trim().to_ascii_uppercase();
-                        Topology::from_label(&s)
-                            .ok_or(format!("--wt: unknown topology '{s}' (WT1 … WT9)"))
-                    })
-                    .collect::<Result<_, _>>()?,
-            );
-        }
-        q.cuspidal = match self.cuspidal.as_deref() {
-            None => None,
-            Some("yes") => Some(true),
-            Some("no") => Some(false),
-            Some(o) => return Err(format!("--cuspidal {o}: expected yes or no")),
+        let text = QueryText {
+            maximize: self.maximize.clone().unwrap_or_default(),
+            minimize: self.minimize.clone().unwrap_or_default(),
+            wt: self.wt.clone().unwrap_or_default(),
+            cuspidal: self.cuspidal.clone().unwrap_or_default(),
+            no_cavity: self.no_cavity,
+            no_axial_void: self.no_axial_void,
+            min: self.min.clone(),
+            max: self.max.clone(),
+            task: self.task.clone().unwrap_or_default(),
+            d3: self.d3.clone().unwrap_or_default(),
+            d4: self.d4.clone().unwrap_or_default(),
+            r2: self.r2.clone().unwrap_or_default(),
+            tolerance: self.tolerance.map(|t| t.to_string()).unwrap_or_default(),
         };
-        q.no_cavity = self.no_cavity;
-        q.no_axial_void = self.no_axial_void;
-        for m in &self.min {
-            q.bounds.push(bound(m, true)?);
+        if self.cuspidal.as_deref() == Some("") {
+            return Err("--cuspidal: expected yes or no".into());
         }
-        for m in &self.max {
-            q.bounds.push(bound(m, false)?);
-        }
-        q.task = self.task.as_deref().map(task).transpose()?;
-        q.boxes = [
-            range("d3", &self.d3, DEFAULT_BOX[0])?,
-            range("d4", &self.d4, DEFAULT_BOX[1])?,
-            range("r2", &self.r2, DEFAULT_BOX[2])?,
-        ];
-        if let Some(t) = self.tolerance {
-            q.tolerance = t;
-        }
-        q.validate().map_err(|e| e.to_string())?;
-        Ok(q)
+        text.query().map_err(|e| e.to_string())
     }
 }
 

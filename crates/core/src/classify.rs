@@ -12,7 +12,9 @@ use crate::surfaces::Surface;
 use serde::Serialize;
 
 /// The workspace topology WT1 … WT9.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, PartialOrd, Ord)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize, PartialOrd, Ord,
+)]
 pub enum Topology {
     /// Domain 1: 0 cusps, 0 nodes.
     WT1,

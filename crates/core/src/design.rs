@@ -33,11 +33,11 @@ use crate::indices::{kinv_max_map, kinv_mean_tol, kinv_stats, proportions};
 use crate::maps::MAP_KINV_TOL;
 use crate::params::{Manipulator, MAX_LENGTH, MIN_LENGTH};
 use crate::topology::Analysis;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 
 /// A quantity a design can be judged by.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Objective {
     /// Mean K⁻¹ over the joint torus.
@@ -121,7 +121,7 @@ impl Objective {
 }
 
 /// Maximise or minimise.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Sense {
     /// Larger is better.
@@ -140,7 +140,7 @@ impl Sense {
 }
 
 /// One objective with its sense.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Goal {
     /// The objective.
     pub objective: Objective,
@@ -149,7 +149,7 @@ pub struct Goal {
 }
 
 /// A lower or upper bound on an objective.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Bound {
     /// The objective bounded.
     pub objective: Objective,
@@ -162,7 +162,7 @@ pub struct Bound {
 /// A disc of the section `(ρ, z)` (units of d2) that must lie in one region
 /// of the workspace crossed by no singular curve: a reachable one, or with
 /// `four` a 4-solution one.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TaskDisc {
     /// Centre ρ.
     pub rho: f64,
@@ -175,7 +175,7 @@ pub struct TaskDisc {
 }
 
 /// A design question: objectives, constraints and the parameter box.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Query {
     /// 1 to 3 objectives.
     pub goals: Vec<Goal>,
@@ -321,7 +321,7 @@ impl Query {
 }
 
 /// One evaluated design.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Evaluation {
     /// d3.
     pub d3: f64,

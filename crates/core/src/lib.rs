@@ -22,6 +22,7 @@ pub mod aspects;
 pub mod branches;
 pub mod classify;
 pub mod design;
+pub mod design_query;
 pub mod eigen;
 pub mod error;
 pub mod ik;
