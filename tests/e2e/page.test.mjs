@@ -366,6 +366,102 @@ test('every overlay at full resolution: coarse and full times (reported)', async
   await done(page);
 });
 
+/** Waits for the design search to finish; returns its timings and front size. */
+async function designDone(page, timeout = 60000) {
+  await page.waitForFunction(() => document.getElementById('design-status').dataset.fullMs !== undefined, null, { timeout });
+  return page.evaluate(() => {
+    const d = document.getElementById('design-status').dataset;
+    return { first: Number(d.firstMs), full: Number(d.fullMs), front: Number(d.front) };
+  });
+}
+
+test('design study: typed query runs, the front appears, a click selects, the hash round-trips', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  // a designer fills the form: max mean K^-1, min length, r2 fixed, a box
+  await page.selectOption('#design-obj-1', 'kinv_mean');
+  await page.selectOption('#design-sense-1', 'max');
+  await page.selectOption('#design-obj-2', 'length');
+  await page.selectOption('#design-sense-2', 'min');
+  await page.fill('#design-d3', '0.5:4');
+  await page.fill('#design-d4', '0.5:4');
+  await page.fill('#design-r2', '1:1');
+  await page.press('#design-r2', 'Enter');
+  const t = await designDone(page);
+  assert.ok(t.front >= 3, `front of ${t.front}`);
+  assert.equal(await text(page, 'design-error'), '');
+  const hash = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
+  assert.equal(hash.get('dmax'), 'kinv_mean');
+  assert.equal(hash.get('dmin'), 'length');
+  assert.equal(hash.get('dr2'), '1:1');
+  assert.equal(hash.get('dd3'), '0.5:4');
+  // the table has a row per design, sorted by the first objective
+  const rows = await page.locator('#design-rows tr').count();
+  assert.equal(rows, t.front);
+  const col = (name) => page.evaluate(n => {
+    const k = [...document.querySelectorAll('#design-table th')].findIndex(th => th.dataset.sort === n);
+    return [...document.querySelectorAll('#design-rows tr')].map(tr => Number(tr.children[k].textContent));
+  }, name);
+  const means = await col('kinv_mean');
+  assert.ok(means.every((v, i) => i === 0 || means[i - 1] >= v), 'sorted by mean K^-1');
+  // sorting by length (click the header) reverses the trade-off
+  await page.click('#design-table th[data-sort="length"]');
+  const lengths = await col('length');
+  assert.ok(lengths.every((v, i) => i === 0 || lengths[i - 1] <= v), 'sorted by length, shortest first');
+  // a click on a design of the front plot selects it in every panel
+  const [d3, d4, m, len] = await page.evaluate(() => {
+    const head = [...document.querySelectorAll('#design-table th')].map(th => th.dataset.sort);
+    const tr = document.querySelectorAll('#design-rows tr')[1];
+    const v = n => Number(tr.children[head.indexOf(n)].textContent);
+    return [v('d3'), v('d4'), v('kinv_mean'), v('length')];
+  });
+  const p = await toClient(page, 'design-front', m, len);
+  await page.mouse.move(p.x, p.y);
+  assert.match(await text(page, 'design-hover'), /^d3 = /);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  const h2 = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
+  assert.ok(Math.abs(Number(h2.get('d3')) - d3) < 1e-3 && Math.abs(Number(h2.get('d4')) - d4) < 1e-3,
+    `selected (${h2.get('d3')}, ${h2.get('d4')}) vs (${d3}, ${d4})`);
+  assert.equal(h2.get('dmax'), 'kinv_mean', 'the study stays in the hash');
+  assert.ok(Math.abs(Number(await text(page, 'val-d3')) - d3) < 1e-3);
+  assert.equal(await page.locator('#design-rows tr.selected').count(), 1);
+  // the shared URL runs the same study in a new page, form filled in
+  const url = await page.evaluate(() => location.hash);
+  const other = await newPage();
+  await load(other, url);
+  const t2 = await designDone(other);
+  assert.equal(t2.front, t.front);
+  assert.equal(await other.inputValue('#design-r2'), '1:1');
+  assert.equal(await other.inputValue('#design-obj-2'), 'length');
+  assert.equal(await other.inputValue('#design-sense-2'), 'min');
+  await page.locator('#design').screenshot({ path: path.join(SHOTS, 'design-study.png') });
+  await done(other);
+  await done(page);
+});
+
+test('design study: bad input is explained, the default search is timed (reported)', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  await page.fill('#design-d3', '4:1');
+  await page.click('#design-run');
+  assert.match(await text(page, 'design-error'), /d3 range/);
+  // an empty feasible set says so
+  await page.fill('#design-d3', '0.1:0.3');
+  await page.fill('#design-d4', '0.1:0.3');
+  await page.fill('#design-r2', '1:1');
+  for (let k = 1; k <= 9; k++) await page.setChecked(`#design-wt-WT${k}`, k === 7);
+  await page.click('#design-run');
+  await page.waitForFunction(() => document.getElementById('design-error').textContent.includes('no design satisfies'), null, { timeout: 30000 });
+  // the default study (max mean K^-1 and prop4 over the whole box), from the URL
+  await load(page, '#d3=2&d4=1.5&r2=1&dmax=');
+  const t = await designDone(page, 120000);
+  console.log(`design search in the page (2 workers, max kinv_mean & prop4, whole box): first front ${t.first} ms, refined ${t.full} ms, ${t.front} designs`);
+  assert.ok(t.front > 5 && t.first <= t.full);
+  assert.equal(await text(page, 'design-error'), '');
+  await done(page);
+});
+
 test('panels export as SVG and PNG files', async () => {
   const page = await newPage();
   await load(page, '#d3=2.491&d4=4.781&r2=1');

@@ -71,6 +71,8 @@ pub const GUIDE: Rgb = (150, 150, 150);
 pub const INK: Rgb = (30, 30, 30);
 /// Overlay pixels not computed yet.
 pub const PENDING: Rgb = (235, 235, 235);
+/// The task disc of a design study.
+pub const TASK: Rgb = (204, 0, 204);
 
 /// Fill of a section region by its number of inverse solutions.
 pub fn solutions(count: usize) -> Rgb {

@@ -21,6 +21,8 @@ pub struct SectionScene<'a> {
     pub picked: Option<(f64, f64)>,
     /// An end-point trail (the posture-change animation, a path).
     pub trail: &'a [[f64; 2]],
+    /// A task disc `(ρ, z, radius)` of a design study, drawn as a circle.
+    pub disc: Option<(f64, f64, f64)>,
     /// Frame sizes.
     pub style: FrameStyle,
 }
@@ -32,6 +34,7 @@ impl<'a> SectionScene<'a> {
             analysis,
             picked: None,
             trail: &[],
+            disc: None,
             style: FrameStyle::PANEL,
         }
     }
@@ -116,6 +119,22 @@ pub fn draw<DB: DrawingBackend>(
                 scene.trail.iter().map(|p| (p[0], p[1])),
                 rgb(palette::INK).stroke_width(1),
             ))
+            .map_err(pe)?;
+    }
+    if let Some((rho, z, r)) = scene.disc {
+        let circle: Vec<[f64; 2]> = (0..=96)
+            .map(|k| {
+                let t = 2.0 * std::f64::consts::PI * k as f64 / 96.0;
+                [rho + r * t.cos(), z + r * t.sin()]
+            })
+            .collect();
+        for piece in clip_polyline(&circle, x, y) {
+            chart
+                .draw_series(LineSeries::new(piece, rgb(palette::TASK).stroke_width(2)))
+                .map_err(pe)?;
+        }
+        chart
+            .draw_series([Cross::new((rho, z), 4, rgb(palette::TASK).stroke_width(1))])
             .map_err(pe)?;
     }
     if let Some(p) = scene.picked {

@@ -28,6 +28,10 @@ pub struct App {
     pub(crate) workers: Vec<Worker>,
     pub(crate) listeners: Vec<EventListener>,
     timer: Option<Interval>,
+    /// The centre of the task disc being dragged on the section.
+    pub(crate) task_anchor: Option<(f64, f64)>,
+    /// The design form shows this text of the state.
+    form: ortho3r_core::design_query::QueryText,
 }
 
 pub(crate) fn by_id<T: JsCast>(doc: &Document, id: &str) -> Result<T, String> {
@@ -65,6 +69,8 @@ pub fn install() -> Result<(), String> {
         workers,
         listeners: Vec::new(),
         timer: None,
+        task_anchor: None,
+        form: Default::default(),
     }));
     crate::events::wire(&app)?;
     let h = win.location().hash().unwrap_or_default();
@@ -155,6 +161,12 @@ fn effect(app: &Shared, e: Effect) {
                 let _ = w.post_message(&v);
             }
         }
+        Effect::PostDesign { worker, job } => {
+            let a = app.borrow();
+            if let (Some(w), Ok(v)) = (a.workers.get(worker), serde_wasm_bindgen::to_value(&job)) {
+                let _ = w.post_message(&v);
+            }
+        }
         Effect::StartTimer => {
             let app2 = app.clone();
             let t = Interval::new(30, move || dispatch(&app2, Msg::AnimTick));
@@ -177,6 +189,7 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
             Panel::Section => r.section,
             Panel::Joint => r.joint,
             Panel::Arm => r.arm,
+            Panel::Front => r.front,
         };
         if !want {
             continue;
@@ -233,6 +246,15 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
                     }
                 }
             }
+        }
+    }
+    if r.front {
+        crate::design_dom::render(&a.doc, &a.state);
+        // the form shows the study when the state's text changed (a run,
+        // the URL, the disc dragged on the section)
+        if a.form != a.state.design_text {
+            crate::design_dom::fill_form(&a.doc, &a.state.design_text);
+            a.form = a.state.design_text.clone();
         }
     }
     // a new selection: the inputs show it, and the timings

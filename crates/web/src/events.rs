@@ -1,9 +1,19 @@
 //! The page's events, each turned into a [`Msg`] and dispatched.
 
 use crate::canvas::js_err;
+use crate::design::DesignReply;
 use crate::dom::{by_id, dispatch, render, Shared};
 use crate::export::{export_png, export_svg};
 use crate::overlay::Reply;
+
+/// What a worker sends back: a map chunk's values or a design chunk's
+/// evaluations (told apart by their fields).
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum WorkerReply {
+    Design(DesignReply),
+    Map(Reply),
+}
 use crate::panels::Panel;
 use crate::state::{Msg, Redraw};
 use gloo_events::{EventListener, EventListenerOptions};
@@ -25,7 +35,7 @@ fn value_at(app: &Shared, p: Panel, x: f64, y: f64) -> Option<(f64, f64)> {
     a.view(p)?.to_value((x - r.left()) * sx, (y - r.top()) * sy)
 }
 
-fn listen(
+pub(crate) fn listen(
     app: &Shared,
     target: &web_sys::EventTarget,
     name: &'static str,
@@ -123,11 +133,37 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         });
     }
     if let Some(sec) = canvas(Panel::Section) {
+        let s2 = sec.clone();
         let t: web_sys::EventTarget = sec.into();
+        // with "place the task disc" ticked: a press sets its centre, a drag
+        // its radius
+        listen(app, &t, "pointerdown", true, move |app, e| {
+            let Some(p) = as_pointer(e) else { return };
+            if !crate::design_dom::placing(&app.borrow().doc) {
+                return;
+            }
+            let _ = s2.set_pointer_capture(p.pointer_id());
+            if let Some((rho, z)) = value_at(
+                app,
+                Panel::Section,
+                p.client_x() as f64,
+                p.client_y() as f64,
+            ) {
+                app.borrow_mut().task_anchor = Some((rho, z));
+                let r = app.borrow().state.task_disc().map(|d| d.2).unwrap_or(0.1);
+                dispatch(app, Msg::TaskDisc(Some((rho, z, r))));
+            }
+        });
+        listen(app, &t, "pointerup", true, |app, _| {
+            app.borrow_mut().task_anchor = None;
+        });
         listen(app, &t, "click", true, |app, e| {
             let Some(m) = e.dyn_ref::<web_sys::MouseEvent>() else {
                 return;
             };
+            if crate::design_dom::placing(&app.borrow().doc) {
+                return;
+            }
             if let Some((rho, z)) = value_at(
                 app,
                 Panel::Section,
@@ -145,6 +181,14 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
                 p.client_x() as f64,
                 p.client_y() as f64,
             );
+            let anchor = app.borrow().task_anchor;
+            if let (Some((rho, z)), Some((a, b))) = (anchor, v) {
+                let r = (a - rho).hypot(b - z);
+                if r > 1e-3 {
+                    dispatch(app, Msg::TaskDisc(Some((rho, z, r))));
+                }
+                return;
+            }
             dispatch(app, Msg::SectionHover(v));
         });
         listen(app, &t, "pointerleave", true, |app, _| {
@@ -240,6 +284,7 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             }
         });
     }
+    crate::design_dom::wire(app)?;
     // worker replies
     let workers = app.borrow().workers.clone();
     for (k, w) in workers.iter().enumerate() {
@@ -247,8 +292,9 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             let Some(m) = e.dyn_ref::<MessageEvent>() else {
                 return;
             };
-            match serde_wasm_bindgen::from_value::<Reply>(m.data()) {
-                Ok(r) => dispatch(app, Msg::Worker(k, r)),
+            match serde_wasm_bindgen::from_value::<WorkerReply>(m.data()) {
+                Ok(WorkerReply::Map(r)) => dispatch(app, Msg::Worker(k, r)),
+                Ok(WorkerReply::Design(r)) => dispatch(app, Msg::DesignWorker(k, r)),
                 Err(e) => web_sys::console::error_1(&format!("worker reply: {e}").into()),
             }
         });

@@ -10,6 +10,7 @@
 //! `ortho3r-core`, pictures from `ortho3r-plot`. Degrees appear only in
 //! labels.
 
+pub mod design;
 pub mod hash;
 pub mod overlay;
 pub mod readouts;
@@ -17,6 +18,7 @@ pub mod selection;
 pub mod state;
 
 pub mod canvas;
+mod design_dom;
 pub mod dom;
 mod events;
 mod export;
@@ -46,6 +48,13 @@ pub fn start() -> Result<(), JsValue> {
         dom::install().map_err(|e| JsValue::from_str(&e))?;
     }
     Ok(())
+}
+
+/// Worker entry: the [`design::DesignReply`] to a [`design::DesignJob`].
+#[wasm_bindgen]
+pub fn design_chunk(job: JsValue) -> Result<JsValue, JsValue> {
+    let job: design::DesignJob = serde_wasm_bindgen::from_value(job)?;
+    Ok(serde_wasm_bindgen::to_value(&design::answer(&job))?)
 }
 
 /// Worker entry: the [`overlay::Reply`] to an [`overlay::Job`].

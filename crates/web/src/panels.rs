@@ -6,6 +6,7 @@ use crate::canvas::{blit, clear};
 use crate::state::PageState;
 use ortho3r_plot::arm::{self, ArmScene};
 use ortho3r_plot::chart::FrameStyle;
+use ortho3r_plot::front::{self, FrontPoint, FrontScene};
 use ortho3r_plot::joint_space::{self, JointScene};
 use ortho3r_plot::param_map::{self, MapScene, Overlay};
 use ortho3r_plot::raster::{Background, Raster};
@@ -27,11 +28,19 @@ pub enum Panel {
     Joint,
     /// `#arm`.
     Arm,
+    /// `#design-front`: the Pareto front of the design study.
+    Front,
 }
 
 impl Panel {
-    /// All four.
-    pub const ALL: [Panel; 4] = [Panel::Map, Panel::Section, Panel::Joint, Panel::Arm];
+    /// All five.
+    pub const ALL: [Panel; 5] = [
+        Panel::Map,
+        Panel::Section,
+        Panel::Joint,
+        Panel::Arm,
+        Panel::Front,
+    ];
 
     /// The canvas id.
     pub fn id(self) -> &'static str {
@@ -40,6 +49,7 @@ impl Panel {
             Panel::Section => "section",
             Panel::Joint => "joint-space",
             Panel::Arm => "arm",
+            Panel::Front => "design-front",
         }
     }
 
@@ -56,7 +66,11 @@ pub struct ClassCache {
     raster: Raster,
 }
 
-fn map_scene<'a>(s: &'a PageState, cached: Option<&'a Raster>) -> MapScene<'a> {
+fn map_scene<'a>(
+    s: &'a PageState,
+    cached: Option<&'a Raster>,
+    markers: &'a [(f64, f64)],
+) -> MapScene<'a> {
     let m = s.man();
     MapScene {
         overlay: s.overlay.as_ref().map(|o| Overlay {
@@ -65,8 +79,27 @@ fn map_scene<'a>(s: &'a PageState, cached: Option<&'a Raster>) -> MapScene<'a> {
             range: o.range(),
         }),
         cached,
+        markers,
         ..MapScene::page(m.r2(), s.window, Some((m.d3(), m.d4())))
     }
+}
+
+/// The front plot's points (objective space) of the design study.
+pub fn front_points(s: &PageState) -> Vec<FrontPoint> {
+    let Some(d) = &s.design else {
+        return Vec::new();
+    };
+    let (x, y, c) = crate::design::axes(&d.search.query);
+    d.front
+        .iter()
+        .map(|r| FrontPoint {
+            x: r.eval.value(x),
+            y: r.eval.value(y),
+            c: c.map(|c| r.eval.value(c)),
+            wt: r.eval.wt,
+            on_bound: !r.on_bound.is_empty(),
+        })
+        .collect()
 }
 
 /// Draws a panel on any backend; `bg` says how rasters reach it.
@@ -79,14 +112,52 @@ pub fn draw_on<DB: DrawingBackend>(
 ) -> Result<Option<View>, String> {
     let e = |e: ortho3r_plot::PlotError| e.to_string();
     match panel {
-        Panel::Map => param_map::draw(root, &map_scene(s, cached), bg)
-            .map(Some)
-            .map_err(e),
+        Panel::Map => {
+            let markers = s.design_markers();
+            param_map::draw(root, &map_scene(s, cached, &markers), bg)
+                .map(Some)
+                .map_err(e)
+        }
+        Panel::Front => {
+            let points = front_points(s);
+            let Some(d) = &s.design else {
+                root.fill(&WHITE).map_err(|x| x.to_string())?;
+                return Ok(None);
+            };
+            let (x, y, _) = crate::design::axes(&d.search.query);
+            // the evaluated feasible designs, faint (at most 4,000)
+            let feasible: Vec<(f64, f64)> = d
+                .search
+                .evals
+                .iter()
+                .filter(|e| e.feasible)
+                .map(|e| (e.value(x), e.value(y)))
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect();
+            let step = feasible.len().div_ceil(4000).max(1);
+            let cloud: Vec<(f64, f64)> = feasible.into_iter().step_by(step).collect();
+            let c_range = points
+                .iter()
+                .filter_map(|p| p.c)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+            let scene = FrontScene {
+                points: &points,
+                cloud: &cloud,
+                selected: s.design_selected.or(s.design_hover),
+                labels: (x.name(), y.name()),
+                c_range,
+                style: FrameStyle::PANEL,
+            };
+            front::draw(root, &scene).map(Some).map_err(e)
+        }
         Panel::Section => {
             let trail = s.trail();
             let scene = SectionScene {
                 picked: s.section_mark(),
                 trail: &trail,
+                disc: s.task_disc(),
                 ..SectionScene::of(&s.sel.analysis)
             };
             section::draw(root, &scene, bg).map(Some).map_err(e)

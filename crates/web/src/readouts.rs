@@ -126,7 +126,49 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         ("hover", s.hover[0].clone()),
         ("section-hover", s.hover[1].clone()),
         ("joint-hover", s.hover[2].clone()),
+        (
+            "design-status",
+            s.design.as_ref().map(|d| d.status()).unwrap_or_default(),
+        ),
+        ("design-error", s.design_error.clone()),
+        ("design-hover", design_hover(s)),
     ]
+}
+
+/// The values of the front design under the pointer (or selected).
+fn design_hover(s: &PageState) -> String {
+    let Some(d) = &s.design else {
+        return String::new();
+    };
+    let Some(r) = s
+        .design_hover
+        .or(s.design_selected)
+        .and_then(|k| d.front.get(k))
+    else {
+        return "Hover over the front to read a design; click to select it.".into();
+    };
+    let e = &r.eval;
+    let goals: Vec<String> = d
+        .search
+        .query
+        .goals
+        .iter()
+        .map(|g| format!("{} = {:.4}", g.objective.name(), e.value(g.objective)))
+        .collect();
+    format!(
+        "d3 = {:.4}, d4 = {:.4}, r2 = {:.4}: {}{}, {}{}",
+        e.d3,
+        e.d4,
+        e.r2,
+        e.wt.label(),
+        if e.cuspidal { " (cuspidal)" } else { "" },
+        goals.join(", "),
+        if r.on_bound.is_empty() {
+            String::new()
+        } else {
+            format!(" — on the box's {} (widen the box?)", r.on_bound.join(", "))
+        }
+    )
 }
 
 /// Ids that carry the `near-boundary` class when the manipulator is closer

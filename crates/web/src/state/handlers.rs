@@ -14,7 +14,7 @@ pub(super) fn reject(s: &mut PageState, e: String) -> Update {
 pub(super) fn write_hash(s: &PageState) -> Update {
     Update {
         redraw: Redraw::default(),
-        effects: vec![Effect::WriteHash(hash::format(&s.sel.man))],
+        effects: vec![Effect::WriteHash(s.hash())],
     }
 }
 
@@ -88,10 +88,14 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
         effects.extend(u.effects);
     }
     if hash {
-        effects.push(Effect::WriteHash(hash::format(&man)));
+        effects.push(Effect::WriteHash(s.hash()));
     }
     Update {
-        redraw: Redraw::ALL,
+        // the design panel does not depend on the selection (a pick redraws it)
+        redraw: Redraw {
+            front: false,
+            ..Redraw::ALL
+        },
         effects,
     }
 }

@@ -3,9 +3,11 @@
 //! which effects to run (write the URL hash, post worker jobs, start or
 //! stop the animation timer). No DOM here: it is unit-tested natively.
 
+use crate::design::{DesignJob, DesignReply, DesignRun};
 use crate::hash;
 use crate::overlay::{Job, Overlay, Reply};
 use crate::selection::Selection;
+use ortho3r_core::design_query::QueryText;
 use ortho3r_core::ik::{self, IkSolutions};
 use ortho3r_core::kinematics::Joints;
 use ortho3r_core::maps::{Grid, MapIndex};
@@ -81,6 +83,20 @@ pub struct PageState {
     pub posture_msg: String,
     /// Hover read-outs: map, section, joint space.
     pub hover: [String; 3],
+    /// The design search (running or done).
+    pub design: Option<DesignRun>,
+    /// Generation of the design search (bumped on every run or cancel).
+    pub design_gen: u32,
+    /// The design form as last run (or read from the hash).
+    pub design_text: QueryText,
+    /// The front design selected (index into the run's front).
+    pub design_selected: Option<usize>,
+    /// The table's sort: column and reversed.
+    pub design_sort: (String, bool),
+    /// The front design under the pointer.
+    pub design_hover: Option<usize>,
+    /// The message of the design panel ("" = none).
+    pub design_error: String,
 }
 
 /// Every event of the page, from a person or from a worker.
@@ -136,6 +152,20 @@ pub enum Msg {
     PostureChange,
     /// A tick of the animation timer.
     AnimTick,
+    /// Run the design search of the form.
+    DesignRun(QueryText),
+    /// Cancel the design search.
+    DesignCancel,
+    /// Worker `k` answered a design job.
+    DesignWorker(usize, DesignReply),
+    /// A front design picked (the plot or the table): select it.
+    DesignPick(usize),
+    /// Sort the table by a column (again: reverse).
+    DesignSort(String),
+    /// The front design under the pointer (`None`: none).
+    DesignHover(Option<usize>),
+    /// The task disc placed or dragged on the section (`None`: cleared).
+    TaskDisc(Option<(f64, f64, f64)>),
 }
 
 /// Panels and texts to redraw.
@@ -151,6 +181,8 @@ pub struct Redraw {
     pub arm: bool,
     /// The read-outs, inputs and messages.
     pub texts: bool,
+    /// `#design-front`, the table and the design form.
+    pub front: bool,
 }
 
 impl Redraw {
@@ -161,6 +193,7 @@ impl Redraw {
         joint: true,
         arm: true,
         texts: true,
+        front: true,
     };
     /// Texts only.
     pub const TEXTS: Redraw = Redraw {
@@ -169,6 +202,7 @@ impl Redraw {
         joint: false,
         arm: false,
         texts: true,
+        front: false,
     };
     /// The panels of one manipulator (not the map) and the texts.
     pub const MANIPULATOR: Redraw = Redraw {
@@ -177,15 +211,17 @@ impl Redraw {
         joint: true,
         arm: true,
         texts: true,
+        front: false,
     };
 
-    fn or(self, o: Redraw) -> Redraw {
+    pub(crate) fn or(self, o: Redraw) -> Redraw {
         Redraw {
             map: self.map || o.map,
             section: self.section || o.section,
             joint: self.joint || o.joint,
             arm: self.arm || o.arm,
             texts: self.texts || o.texts,
+            front: self.front || o.front,
         }
     }
 }
@@ -201,6 +237,13 @@ pub enum Effect {
         worker: usize,
         /// The job.
         job: Job,
+    },
+    /// Post a design job to worker `worker`.
+    PostDesign {
+        /// Worker index.
+        worker: usize,
+        /// The job.
+        job: DesignJob,
     },
     /// Start the animation timer (ticks send [`Msg::AnimTick`]).
     StartTimer,
@@ -251,7 +294,44 @@ impl PageState {
             error: String::new(),
             posture_msg: String::new(),
             hover: Default::default(),
+            design: None,
+            design_gen: 0,
+            design_text: QueryText::default(),
+            design_selected: None,
+            design_sort: (String::new(), false),
+            design_hover: None,
+            design_error: String::new(),
         }
+    }
+
+    /// The URL hash of the page: the manipulator and, during a design
+    /// study, its query.
+    pub fn hash(&self) -> String {
+        let mut h = hash::format(&self.sel.man);
+        if let Some(d) = &self.design {
+            h.push('&');
+            h.push_str(&ortho3r_core::design_query::to_hash(&d.search.query));
+        }
+        h
+    }
+
+    /// The `(d3, d4)` of the front designs at the current r2 (markers on
+    /// the map).
+    pub fn design_markers(&self) -> Vec<(f64, f64)> {
+        let r2 = self.man().r2();
+        self.design
+            .iter()
+            .flat_map(|d| d.front.iter())
+            .filter(|r| (r.eval.r2 - r2).abs() < 1e-6)
+            .map(|r| (r.eval.d3, r.eval.d4))
+            .collect()
+    }
+
+    /// The task disc of the design query `(ρ, z, radius)`, if any.
+    pub fn task_disc(&self) -> Option<(f64, f64, f64)> {
+        ortho3r_core::design_query::parse_task(&self.design_text.task)
+            .ok()
+            .map(|t| (t.rho, t.z, t.radius))
     }
 
     /// The selected manipulator.
@@ -297,6 +377,7 @@ impl PageState {
     }
 }
 
+mod design_handlers;
 mod handlers;
 mod update;
 pub use update::update;

@@ -203,3 +203,117 @@ fn reselecting_the_same_manipulator_only_writes_the_hash() {
     assert_eq!(u.redraw, Redraw::TEXTS);
     assert!(u.effects.is_empty());
 }
+
+#[test]
+fn a_design_study_runs_in_workers_selects_and_lives_in_the_hash() {
+    use crate::design::answer;
+    let mut s = PageState::new(2);
+    let text = QueryText {
+        maximize: "kinv_mean".into(),
+        minimize: "length".into(),
+        d3: "0.5:3".into(),
+        d4: "0.5:3".into(),
+        r2: "1:1".into(),
+        ..QueryText::default()
+    };
+    // a bad query is explained in the panel, nothing runs
+    let bad = QueryText {
+        d3: "3:1".into(),
+        ..text.clone()
+    };
+    let u = update(&mut s, Msg::DesignRun(bad), 0.0);
+    assert!(s.design_error.contains("d3 range") && s.design.is_none());
+    assert!(u.effects.is_empty());
+    // the real one posts a job to each worker and writes the hash
+    let u = update(&mut s, Msg::DesignRun(text), 0.0);
+    assert!(s.design_error.is_empty());
+    let hash = u
+        .effects
+        .iter()
+        .find_map(|e| match e {
+            Effect::WriteHash(h) => Some(h.clone()),
+            _ => None,
+        })
+        .unwrap();
+    assert!(
+        hash.contains("&dmax=kinv_mean&dmin=length") && hash.contains("dr2=1:1"),
+        "{hash}"
+    );
+    let mut pending: Vec<(usize, DesignJob)> = u
+        .effects
+        .into_iter()
+        .filter_map(|e| match e {
+            Effect::PostDesign { worker, job } => Some((worker, job)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(pending.len(), 2);
+    // a reply of an older generation is dropped
+    let mut stale = answer(&pending[0].1);
+    stale.gen = stale.gen.wrapping_sub(1);
+    assert_eq!(
+        update(&mut s, Msg::DesignWorker(0, stale), 1.0),
+        Update::default()
+    );
+    let mut t = 1.0;
+    while let Some((k, job)) = pending.pop() {
+        t += 1.0;
+        let u = update(&mut s, Msg::DesignWorker(k, answer(&job)), t);
+        pending.extend(u.effects.into_iter().filter_map(|e| match e {
+            Effect::PostDesign { worker, job } => Some((worker, job)),
+            _ => None,
+        }));
+    }
+    let d = s.design.as_ref().unwrap();
+    assert!(d.done() && d.front.len() >= 3);
+    // picking a design selects it (and keeps the study in the hash)
+    let (d3, d4) = (d.front[2].eval.d3, d.front[2].eval.d4);
+    let u = update(&mut s, Msg::DesignPick(2), t);
+    assert!((s.man().d3() - d3).abs() < 1e-4 && (s.man().d4() - d4).abs() < 1e-4);
+    assert_eq!(s.design_selected, Some(2));
+    assert!(u.redraw.front && u.redraw.section);
+    assert!(u
+        .effects
+        .iter()
+        .any(|e| matches!(e, Effect::WriteHash(h) if h.contains("dmax=kinv_mean"))));
+    // the map marks the front's designs at this r2
+    assert_eq!(
+        s.design_markers().len(),
+        s.design.as_ref().unwrap().front.len()
+    );
+    // the same hash in a fresh page runs the same study
+    let mut other = PageState::new(1);
+    let h = s.hash();
+    let u = update(&mut other, Msg::Hash(h.clone()), 0.0);
+    assert!(other.design.is_some());
+    assert_eq!(
+        other.design.as_ref().unwrap().search.query,
+        s.design.as_ref().unwrap().search.query
+    );
+    assert!(u
+        .effects
+        .iter()
+        .any(|e| matches!(e, Effect::PostDesign { .. })));
+    // and the same hash again does not restart it
+    let u = update(&mut other, Msg::Hash(h), 1.0);
+    assert!(!u
+        .effects
+        .iter()
+        .any(|e| matches!(e, Effect::PostDesign { .. })));
+    // the task disc from the section lands in the query text
+    update(&mut s, Msg::TaskDisc(Some((2.0, 0.2, 0.15))), t);
+    assert_eq!(s.design_text.task, "2,0.2,0.15");
+    assert_eq!(s.task_disc(), Some((2.0, 0.2, 0.15)));
+    // cancel: later replies are dropped
+    update(&mut other, Msg::DesignCancel, 2.0);
+    let job = DesignJob {
+        gen: other.design.as_ref().unwrap().gen.wrapping_sub(1),
+        start: 0,
+        query: other.design.as_ref().unwrap().search.query.clone(),
+        points: vec![[1.0, 1.0, 1.0]],
+    };
+    assert_eq!(
+        update(&mut other, Msg::DesignWorker(0, answer(&job)), 3.0),
+        Update::default()
+    );
+}

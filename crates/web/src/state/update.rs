@@ -1,24 +1,31 @@
 //! [`update`]: one arm per message.
 
+use super::design_handlers::*;
 use super::handlers::*;
 use super::*;
 
 /// Applies `msg` at time `now` (ms).
 pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
     match msg {
-        Msg::Hash(h) => match hash::parse(&h) {
-            Ok(man) => {
-                s.error.clear();
-                select(s, man, false, now)
-            }
-            Err(e) => {
-                let empty = h.trim_start_matches('#').is_empty();
-                if !empty {
-                    s.error = format!("{e} — showing the last valid manipulator");
+        Msg::Hash(h) => {
+            let mut u = match hash::parse(&h) {
+                Ok(man) => {
+                    s.error.clear();
+                    select(s, man, false, now)
                 }
-                Update::texts()
-            }
-        },
+                Err(e) => {
+                    let empty = h.trim_start_matches('#').is_empty();
+                    if !empty {
+                        s.error = format!("{e} — showing the last valid manipulator");
+                    }
+                    Update::texts()
+                }
+            };
+            let d = design_from_hash(s, &h, now);
+            u.redraw = u.redraw.or(d.redraw);
+            u.effects.extend(d.effects);
+            u
+        }
         Msg::Apply { d3, d4, r2 } => {
             let vals = (
                 hash::parse_number("d3", &d3),
@@ -166,5 +173,12 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         }
         Msg::PostureChange => start_posture_change(s),
         Msg::AnimTick => anim_tick(s),
+        Msg::DesignRun(text) => design_run(s, text, now),
+        Msg::DesignCancel => design_cancel(s),
+        Msg::DesignWorker(k, r) => on_design_reply(s, k, r, now),
+        Msg::DesignPick(k) => design_pick(s, k, now),
+        Msg::DesignSort(col) => design_sort(s, col),
+        Msg::DesignHover(k) => design_hover(s, k),
+        Msg::TaskDisc(d) => task_disc(s, d),
     }
 }

@@ -1,0 +1,337 @@
+//! The design panel's DOM: the form ↔ [`QueryText`], the front table, the
+//! CSV download, and its events (run, cancel, sort, pick, hover, the task
+//! disc dragged on the section).
+
+use crate::canvas::js_err;
+use crate::dom::{by_id, dispatch, Shared};
+use crate::events::listen;
+use crate::panels::Panel;
+use crate::state::{Msg, PageState};
+use ortho3r_core::classify::Topology;
+use ortho3r_core::design_query::QueryText;
+use wasm_bindgen::JsCast;
+use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
+
+/// The objective selects of the form (up to three).
+const GOALS: [(&str, &str); 3] = [
+    ("design-obj-1", "design-sense-1"),
+    ("design-obj-2", "design-sense-2"),
+    ("design-obj-3", "design-sense-3"),
+];
+
+fn select_value(doc: &Document, id: &str) -> String {
+    by_id::<HtmlSelectElement>(doc, id)
+        .map(|s| s.value())
+        .unwrap_or_default()
+}
+
+fn input_value(doc: &Document, id: &str) -> String {
+    by_id::<HtmlInputElement>(doc, id)
+        .map(|i| i.value())
+        .unwrap_or_default()
+}
+
+fn checked(doc: &Document, id: &str) -> bool {
+    by_id::<HtmlInputElement>(doc, id)
+        .map(|i| i.checked())
+        .unwrap_or(false)
+}
+
+/// The form as typed.
+pub fn read_form(doc: &Document) -> QueryText {
+    let mut max = Vec::new();
+    let mut min = Vec::new();
+    for (obj, sense) in GOALS {
+        let o = select_value(doc, obj);
+        if o.is_empty() {
+            continue;
+        }
+        if select_value(doc, sense) == "min" {
+            min.push(o);
+        } else {
+            max.push(o);
+        }
+    }
+    let wt: Vec<&str> = Topology::ALL
+        .iter()
+        .map(|t| t.label())
+        .filter(|l| checked(doc, &format!("design-wt-{l}")))
+        .collect();
+    let bound_obj = select_value(doc, "design-bound-obj");
+    let (lo, hi) = (
+        input_value(doc, "design-bound-min"),
+        input_value(doc, "design-bound-max"),
+    );
+    let bound = |v: &str| {
+        if bound_obj.is_empty() || v.trim().is_empty() {
+            vec![]
+        } else {
+            vec![format!("{bound_obj}={}", v.trim())]
+        }
+    };
+    let mut task = input_value(doc, "design-task").trim().to_string();
+    if !task.is_empty() && checked(doc, "design-task-four") && !task.ends_with(",four") {
+        task.push_str(",four");
+    }
+    QueryText {
+        maximize: max.join(","),
+        minimize: min.join(","),
+        // all nine ticked is no constraint
+        wt: if wt.len() == 9 {
+            String::new()
+        } else {
+            wt.join(",")
+        },
+        cuspidal: select_value(doc, "design-cuspidal"),
+        no_cavity: checked(doc, "design-no-cavity"),
+        no_axial_void: checked(doc, "design-no-axial-void"),
+        min: bound(&lo),
+        max: bound(&hi),
+        task,
+        d3: input_value(doc, "design-d3"),
+        d4: input_value(doc, "design-d4"),
+        r2: input_value(doc, "design-r2"),
+        tolerance: String::new(),
+    }
+}
+
+fn set_select(doc: &Document, id: &str, v: &str) {
+    if let Ok(s) = by_id::<HtmlSelectElement>(doc, id) {
+        s.set_value(v);
+    }
+}
+
+fn set_input(doc: &Document, id: &str, v: &str) {
+    if let Ok(i) = by_id::<HtmlInputElement>(doc, id) {
+        if i.value() != v {
+            i.set_value(v);
+        }
+    }
+}
+
+fn set_checked(doc: &Document, id: &str, v: bool) {
+    if let Ok(i) = by_id::<HtmlInputElement>(doc, id) {
+        i.set_checked(v);
+    }
+}
+
+/// Shows `t` in the form (a study from the URL, the disc from a drag).
+pub fn fill_form(doc: &Document, t: &QueryText) {
+    let goals: Vec<(String, &str)> = t
+        .maximize
+        .split(',')
+        .filter(|s| !s.is_empty())
+        .map(|s| (s.to_string(), "max"))
+        .chain(
+            t.minimize
+                .split(',')
+                .filter(|s| !s.is_empty())
+                .map(|s| (s.to_string(), "min")),
+        )
+        .collect();
+    let defaults = [("kinv_mean", "max"), ("prop4", "max")];
+    for (k, (obj, sense)) in GOALS.iter().enumerate() {
+        let (o, s) = match goals.get(k) {
+            Some((o, s)) => (o.as_str(), *s),
+            None if goals.is_empty() && k < 2 => defaults[k],
+            None => ("", "max"),
+        };
+        set_select(doc, obj, o);
+        set_select(doc, sense, s);
+    }
+    let wts: Vec<&str> = t.wt.split(',').map(str::trim).collect();
+    for l in Topology::ALL.map(|x| x.label()) {
+        set_checked(
+            doc,
+            &format!("design-wt-{l}"),
+            t.wt.is_empty() || wts.contains(&l),
+        );
+    }
+    set_select(doc, "design-cuspidal", &t.cuspidal);
+    set_checked(doc, "design-no-cavity", t.no_cavity);
+    set_checked(doc, "design-no-axial-void", t.no_axial_void);
+    let bound = t
+        .min
+        .first()
+        .or(t.max.first())
+        .and_then(|b| b.split_once('='));
+    set_select(doc, "design-bound-obj", bound.map(|b| b.0).unwrap_or(""));
+    let value = |list: &Vec<String>| {
+        list.first()
+            .and_then(|b| b.split_once('='))
+            .map(|b| b.1.to_string())
+            .unwrap_or_default()
+    };
+    set_input(doc, "design-bound-min", &value(&t.min));
+    set_input(doc, "design-bound-max", &value(&t.max));
+    let four = t.task.ends_with(",four");
+    set_input(doc, "design-task", t.task.trim_end_matches(",four"));
+    set_checked(doc, "design-task-four", four);
+    set_input(doc, "design-d3", &t.d3);
+    set_input(doc, "design-d4", &t.d4);
+    set_input(doc, "design-r2", &t.r2);
+}
+
+/// Redraws the table of the front (sorted) and the status attributes.
+pub fn render(doc: &Document, s: &PageState) {
+    if let Some(el) = doc.get_element_by_id("design-status") {
+        let d = s.design.as_ref();
+        for (k, v) in [
+            ("data-first-ms", d.and_then(|d| d.first_ms)),
+            ("data-full-ms", d.and_then(|d| d.full_ms)),
+        ] {
+            match v {
+                Some(v) => {
+                    let _ = el.set_attribute(k, &format!("{v:.0}"));
+                }
+                None => {
+                    let _ = el.remove_attribute(k);
+                }
+            }
+        }
+        let n = d.map(|d| d.front.len()).unwrap_or(0);
+        let _ = el.set_attribute("data-front", &n.to_string());
+    }
+    let Some(body) = doc.get_element_by_id("design-rows") else {
+        return;
+    };
+    let Some(d) = &s.design else {
+        body.set_inner_html("");
+        return;
+    };
+    let col = if s.design_sort.0.is_empty() {
+        d.search.query.goals[0].objective.name().to_string()
+    } else {
+        s.design_sort.0.clone()
+    };
+    let order = crate::design::order(&d.front, &d.search.query, &col, s.design_sort.1);
+    let mut html = String::new();
+    for (k, cells) in crate::design::rows(&d.front, &order) {
+        let class = if Some(k) == s.design_selected {
+            " class=\"selected\""
+        } else {
+            ""
+        };
+        html += &format!("<tr data-index=\"{k}\"{class}>");
+        for c in cells {
+            html += &format!("<td>{c}</td>");
+        }
+        html += "</tr>";
+    }
+    body.set_inner_html(&html);
+}
+
+/// Downloads the front as `design-front.csv`.
+fn download_csv(app: &Shared) -> Result<(), String> {
+    let a = app.borrow();
+    let Some(d) = &a.state.design else {
+        return Err("no design front to export yet: run a search".into());
+    };
+    let text = crate::design::csv(&d.front);
+    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(&text));
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type("text/csv");
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(js_err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_err)?;
+    let link: web_sys::HtmlAnchorElement = a
+        .doc
+        .create_element("a")
+        .map_err(js_err)?
+        .dyn_into()
+        .map_err(|_| "not an anchor".to_string())?;
+    link.set_href(&url);
+    link.set_download("design-front.csv");
+    link.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}
+
+/// The front design under a pointer at client `(x, y)`.
+fn front_hit(app: &Shared, x: f64, y: f64) -> Option<usize> {
+    let a = app.borrow();
+    let c = a.canvas(Panel::Front)?;
+    let r = c.get_bounding_client_rect();
+    let sx = c.width() as f64 / r.width().max(1.0);
+    let sy = c.height() as f64 / r.height().max(1.0);
+    let v = a.view(Panel::Front)?;
+    let pts = crate::panels::front_points(&a.state);
+    ortho3r_plot::front::hit(&v, &pts, (x - r.left()) * sx, (y - r.top()) * sy, 10.0)
+}
+
+/// The events of the design panel.
+pub(crate) fn wire(app: &Shared) -> Result<(), String> {
+    let doc = app.borrow().doc.clone();
+    let el =
+        |id: &str| -> Option<web_sys::EventTarget> { doc.get_element_by_id(id).map(Into::into) };
+    if let Some(t) = el("design-form") {
+        // Run (a submit button) and Enter in any field run the search; the
+        // form itself never submits
+        listen(app, &t, "submit", false, |app, e| {
+            e.prevent_default();
+            let text = read_form(&app.borrow().doc);
+            dispatch(app, Msg::DesignRun(text));
+        });
+    }
+    if let Some(t) = el("design-cancel") {
+        listen(app, &t, "click", true, |app, _| {
+            dispatch(app, Msg::DesignCancel)
+        });
+    }
+    if let Some(t) = el("design-csv") {
+        listen(app, &t, "click", true, |app, _| {
+            if let Err(e) = download_csv(app) {
+                app.borrow_mut().state.design_error = e;
+                crate::dom::render(app, crate::state::Redraw::TEXTS, 0.0, 0.0);
+            }
+        });
+    }
+    if let Some(t) = el("design-table") {
+        listen(app, &t, "click", true, |app, e| {
+            let Some(target) = e
+                .target()
+                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+            else {
+                return;
+            };
+            if let Some(col) = target.get_attribute("data-sort") {
+                dispatch(app, Msg::DesignSort(col));
+                return;
+            }
+            let row = target.closest("tr[data-index]").ok().flatten();
+            if let Some(k) = row
+                .and_then(|r| r.get_attribute("data-index"))
+                .and_then(|v| v.parse::<usize>().ok())
+            {
+                dispatch(app, Msg::DesignPick(k));
+            }
+        });
+    }
+    let front = app.borrow().canvas(Panel::Front);
+    if let Some(c) = front {
+        let t: web_sys::EventTarget = c.into();
+        listen(app, &t, "click", true, |app, e| {
+            let Some(m) = e.dyn_ref::<web_sys::MouseEvent>() else {
+                return;
+            };
+            if let Some(k) = front_hit(app, m.client_x() as f64, m.client_y() as f64) {
+                dispatch(app, Msg::DesignPick(k));
+            }
+        });
+        listen(app, &t, "pointermove", true, |app, e| {
+            let Some(m) = e.dyn_ref::<web_sys::MouseEvent>() else {
+                return;
+            };
+            let k = front_hit(app, m.client_x() as f64, m.client_y() as f64);
+            dispatch(app, Msg::DesignHover(k));
+        });
+        listen(app, &t, "pointerleave", true, |app, _| {
+            dispatch(app, Msg::DesignHover(None))
+        });
+    }
+    Ok(())
+}
+
+/// Placing the task disc on the section is on (the checkbox).
+pub(crate) fn placing(doc: &Document) -> bool {
+    checked(doc, "design-place-task")
+}
