@@ -30,6 +30,21 @@ fn benches(c: &mut Criterion) {
     c.bench_function("proportions area+volume (sweep given)", |b| {
         b.iter(|| proportions(black_box(&a)))
     });
+    {
+        // issue #12: a 200-waypoint loop around a cusp, every branch
+        use ortho3r_core::path::{track, Path};
+        let an = Analysis::new(&man);
+        let cusp = an.cusps[1].point;
+        let path = Path::circle(cusp[0] + 0.04, cusp[1] + 0.015, 0.1, 200).unwrap();
+        c.bench_function("path: 200-waypoint loop around a cusp, all branches", |b| {
+            b.iter(|| track(black_box(&man), &an.aspect_map, black_box(&path)))
+        });
+        let line = Path::line(0.5, -2.0, 3.0, 2.0, 200).unwrap();
+        c.bench_function(
+            "path: 200-waypoint line across the section, all branches",
+            |b| b.iter(|| track(black_box(&man), &an.aspect_map, black_box(&line))),
+        );
+    }
     c.bench_function("full evaluation (geometry + K^-1 + proportions) WT3", |b| {
         b.iter(|| indices(black_box(&man)))
     });

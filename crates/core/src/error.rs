@@ -52,6 +52,10 @@ pub enum Error {
     /// A design query that makes no sense (unknown name, bad box, …).
     #[error("invalid design query: {0}")]
     InvalidQuery(String),
+    /// A path that cannot be tracked (too few or too many waypoints, a
+    /// preset outside the half-plane ρ >= 0).
+    #[error("invalid path: {0}")]
+    InvalidPath(String),
     /// No design of the box satisfies the constraints.
     #[error("no design satisfies {0}")]
     NoFeasibleDesign(String),

@@ -30,6 +30,7 @@ pub mod indices;
 pub mod kinematics;
 pub mod maps;
 pub mod params;
+pub mod path;
 pub mod posture;
 pub mod progressive;
 pub mod quadrature;

@@ -96,7 +96,7 @@ pub fn posture_change_in(analysis: &Analysis) -> Result<PostureChange, NoPosture
 }
 
 /// BFS on an `n × n` torus grid restricted to `aspect`, then verification.
-fn joint_path(
+pub(crate) fn joint_path(
     man: &Manipulator,
     asp: &AspectMap,
     aspect: usize,

@@ -1,0 +1,459 @@
+//! Path tracking (issue #12) against independent computations: the full IK
+//! at every waypoint, forward kinematics, a dense nearest-neighbour
+//! continuation, the aspects, and the meaning of cuspidality.
+use ortho3r_core::classify::classify;
+use ortho3r_core::ik::{angle_dist, solution_count, solve};
+use ortho3r_core::kinematics::{det_j, forward, Joints};
+use ortho3r_core::params::Manipulator;
+use ortho3r_core::path::{joint_distance, plan, track, Event, NoPlan, Path, Tracking, DET_TOL};
+use ortho3r_core::topology::Analysis;
+use ortho3r_testkit::rng as new_rng;
+
+fn len(man: &Manipulator) -> f64 {
+    1.0 + man.d3() + man.d4() + man.r2()
+}
+
+/// Every waypoint's branch postures are exactly the full IK's regular
+/// solutions there (counts and values), and reproduce the waypoint.
+fn check_against_ik(man: &Manipulator, path: &Path, t: &Tracking) {
+    let tol = DET_TOL * man.d4() * len(man).powi(2);
+    for (i, p) in path.points().iter().enumerate() {
+        let sol = solve(man, *p).unwrap();
+        let regular: Vec<Joints> = sol
+            .solutions
+            .iter()
+            .copied()
+            .filter(|q| sol.degenerate.is_empty() && det_j(man, q[1], q[2]).abs() > tol)
+            .collect();
+        let here: Vec<Joints> = t
+            .branches
+            .iter()
+            .flat_map(|b| b.samples.iter())
+            .filter(|s| s.i == i)
+            .map(|s| s.joints)
+            .collect();
+        assert_eq!(
+            here.len(),
+            regular.len(),
+            "waypoint {i} {p:?}: {here:?} vs {regular:?}"
+        );
+        for q in &regular {
+            let k = here
+                .iter()
+                .filter(|h| joint_distance(**h, *q) < 1e-9)
+                .count();
+            assert_eq!(k, 1, "waypoint {i}: IK solution {q:?} tracked {k} times");
+        }
+        for h in &here {
+            let f = forward(man, *h);
+            let e = ((f[0] - p[0]).powi(2) + (f[1] - p[1]).powi(2) + (f[2] - p[2]).powi(2)).sqrt();
+            assert!(e < 1e-8 * len(man), "waypoint {i}: FK residual {e}");
+        }
+    }
+}
+
+/// A branch keeps its aspect and its sign of det J, its samples are at
+/// consecutive waypoints, and it ends (or is born) only on a singular curve:
+/// |det J| there is small, so no branch is lost and found again.
+fn check_branches(man: &Manipulator, t: &Tracking) {
+    let small = 1e-3 * man.d4() * len(man).powi(2);
+    for b in &t.branches {
+        if b.singular_at.is_some() {
+            let d = det_j(man, b.end[1], b.end[2]).abs();
+            assert!(d < small, "branch {} ends with |det J| = {d}", b.branch);
+        }
+        if b.samples[0].event == Event::Appear {
+            assert!(
+                b.born_at.is_some(),
+                "branch {} appears from nowhere",
+                b.branch
+            );
+            let q = b.trace[0];
+            let d = det_j(man, q[1], q[2]).abs();
+            assert!(d < small, "branch {} is born with |det J| = {d}", b.branch);
+        }
+        assert_eq!(b.samples.len(), b.end_i - b.start_i + 1);
+        for w in b.samples.windows(2) {
+            assert_eq!(w[1].i, w[0].i + 1);
+            assert_eq!(
+                w[0].aspect, w[1].aspect,
+                "branch {} changes aspect",
+                b.branch
+            );
+            assert_eq!(w[0].det_j.signum(), w[1].det_j.signum());
+        }
+        let last = b.samples.last().unwrap();
+        assert_eq!(last.event == Event::Singular, b.singular_at.is_some());
+        assert_eq!(
+            b.completes,
+            b.end_i == t.waypoints - 1 && b.singular_at.is_none()
+        );
+    }
+}
+
+/// Independent continuation: many small steps, nearest neighbour in joint
+/// space. Where the nearest neighbour is clear (second nearest ≥ 4× farther
+/// at every sub-step), it must land on the tracked posture of the next
+/// waypoint. Returns (segments checked, segments skipped as ambiguous).
+fn dense_check(man: &Manipulator, path: &Path, t: &Tracking) -> (usize, usize) {
+    let pts = path.points();
+    let (mut checked, mut skipped) = (0, 0);
+    for b in &t.branches {
+        for w in b.samples.windows(2) {
+            let (a, c) = (pts[w[0].i], pts[w[1].i]);
+            let mut q = w[0].joints;
+            let mut clear = true;
+            let steps = 400;
+            for k in 1..=steps {
+                let s = k as f64 / steps as f64;
+                let p = [
+                    a[0] + s * (c[0] - a[0]),
+                    a[1] + s * (c[1] - a[1]),
+                    a[2] + s * (c[2] - a[2]),
+                ];
+                let sol = solve(man, p).unwrap().solutions;
+                let mut d: Vec<(f64, Joints)> =
+                    sol.iter().map(|x| (joint_distance(q, *x), *x)).collect();
+                d.sort_by(|x, y| x.0.total_cmp(&y.0));
+                if d.is_empty() || (d.len() > 1 && d[1].0 < 4.0 * d[0].0) {
+                    clear = false;
+                    break;
+                }
+                q = d[0].1;
+            }
+            if clear {
+                checked += 1;
+                assert!(
+                    joint_distance(q, w[1].joints) < 1e-9,
+                    "branch {} between waypoints {} and {}: tracked {:?}, dense {:?}",
+                    b.branch,
+                    w[0].i,
+                    w[1].i,
+                    w[1].joints,
+                    q
+                );
+            } else {
+                skipped += 1;
+            }
+        }
+    }
+    (checked, skipped)
+}
+
+fn random_circle(rng: &mut ortho3r_testkit::TestRng, man: &Manipulator, samples: usize) -> Path {
+    let rmax = man.rho_max();
+    loop {
+        let rho = rng.uniform(0.1, rmax);
+        let z = rng.uniform(-rmax, rmax);
+        let r = rng.uniform(0.02, 0.5) * rmax;
+        if let Ok(p) = Path::circle(rho, z, r.min(rho * 0.99), samples) {
+            return p;
+        }
+    }
+}
+
+#[test]
+fn every_waypoint_matches_the_full_ik_and_a_dense_continuation() {
+    let mut rng = new_rng(12);
+    let (mut checked, mut skipped, mut events) = (0, 0, 0);
+    let mut mans = vec![
+        Manipulator::new(2.0, 1.5, 1.0).unwrap(),
+        Manipulator::new(0.5, 2.0, 0.5).unwrap(),
+        Manipulator::new(2.491, 4.781, 1.0).unwrap(),
+        Manipulator::new(1.5, 0.8, 0.0).unwrap(),
+    ];
+    for _ in 0..4 {
+        mans.push(
+            Manipulator::new(
+                rng.uniform(0.2, 4.0),
+                rng.uniform(0.2, 4.0),
+                rng.uniform(0.0, 3.0),
+            )
+            .unwrap(),
+        );
+    }
+    for man in &mans {
+        let a = Analysis::new(man);
+        for k in 0..4 {
+            let path = if k % 2 == 0 {
+                random_circle(&mut rng, man, 60)
+            } else {
+                let r = man.rho_max();
+                Path::line(
+                    rng.uniform(0.05, r),
+                    rng.uniform(-r, r),
+                    rng.uniform(0.05, r),
+                    rng.uniform(-r, r),
+                    60,
+                )
+                .unwrap()
+            };
+            let t = track(man, &a.aspect_map, &path);
+            check_against_ik(man, &path, &t);
+            check_branches(man, &t);
+            events += t
+                .branches
+                .iter()
+                .filter(|b| b.singular_at.is_some())
+                .count();
+            let (c, s) = dense_check(man, &path, &t);
+            checked += c;
+            skipped += s;
+        }
+    }
+    // the paths do cross singular curves, and most segments are checkable
+    assert!(events > 10, "only {events} singular events");
+    assert!(
+        checked > 5 * skipped,
+        "checked {checked}, skipped {skipped}"
+    );
+    eprintln!("dense continuation: {checked} segments checked, {skipped} ambiguous, {events} singular events");
+}
+
+fn cusp_loop(man: &Manipulator) -> (Analysis, Path) {
+    let a = Analysis::new(man);
+    let c = a
+        .cusps
+        .iter()
+        .find(|c| c.point[1] < 0.0 && c.point[0] < 2.0)
+        .expect("a cusp")
+        .point;
+    // centred near the cusp, on the 4-solution side
+    (
+        a,
+        Path::circle(c[0] + 0.04, c[1] + 0.015, 0.1, 200).unwrap(),
+    )
+}
+
+#[test]
+fn a_loop_around_a_cusp_returns_in_another_posture() {
+    let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+    let (a, path) = cusp_loop(&man);
+    let t = track(&man, &a.aspect_map, &path);
+    check_against_ik(&man, &path, &t);
+    assert!(t.closed);
+    assert!(t.changes_posture(), "{:?}\n{}", t.permutation, t.verdict());
+    let start = t.start_postures();
+    let b = t
+        .branches
+        .iter()
+        .find(|b| b.start_i == 0 && matches!(t.permutation[b.branch], Some(j) if j != b.branch))
+        .unwrap();
+    let j = t.permutation[b.branch].unwrap();
+    // same point, another posture, the same aspect, never singular
+    assert!(b.completes);
+    assert!(joint_distance(b.end, start[b.branch]) > 0.1);
+    assert!(joint_distance(b.end, start[j]) < 1e-9);
+    assert_eq!(a.aspect_map.label(b.end[1], b.end[2]), b.samples[0].aspect);
+    let sign = det_j(&man, b.start[1], b.start[2]).signum();
+    for q in &b.trace {
+        assert_eq!(det_j(&man, q[1], q[2]).signum(), sign);
+    }
+    // the dense trace follows the path: each of its postures is near the circle
+    let c = [path.points()[0][0] - 0.1, path.points()[0][2]];
+    for q in &b.trace {
+        let f = forward(&man, *q);
+        let r = (f[0].hypot(f[1]) - c[0]).hypot(f[2] - c[1]);
+        assert!((r - 0.1).abs() < 2e-3, "trace off the circle: {r}");
+    }
+    assert!(t.verdict().contains("changes posture"), "{}", t.verdict());
+}
+
+/// A circle is inside one region when the solution count is constant on a
+/// dense sampling of the disc it bounds (so it crosses no singular curve
+/// and encloses no cusp).
+fn disc_in_one_region(man: &Manipulator, c: [f64; 2], r: f64) -> bool {
+    let n0 = solution_count(man, c[0], c[1]);
+    for i in 0..24 {
+        for k in 0..=64 {
+            let rr = r * (i as f64 + 1.0) / 24.0;
+            let a = std::f64::consts::TAU * k as f64 / 64.0;
+            if solution_count(man, c[0] + rr * a.cos(), c[1] + rr * a.sin()) != n0 {
+                return false;
+            }
+        }
+    }
+    n0 > 0
+}
+
+#[test]
+fn a_loop_inside_one_region_gives_the_identity() {
+    let mut rng = new_rng(7);
+    let mut tried = 0;
+    for man in [
+        Manipulator::new(2.0, 1.5, 1.0).unwrap(),
+        Manipulator::new(0.5, 2.0, 0.5).unwrap(),
+        Manipulator::new(3.0, 1.7, 1.0).unwrap(),
+    ] {
+        let a = Analysis::new(&man);
+        let mut found = 0;
+        while found < 6 {
+            let rmax = man.rho_max();
+            let c = [rng.uniform(0.1, rmax), rng.uniform(-rmax, rmax)];
+            let r = rng.uniform(0.02, 0.3) * rmax;
+            if c[0] - r <= 0.0 || !disc_in_one_region(&man, c, r) {
+                continue;
+            }
+            found += 1;
+            let path = Path::circle(c[0], c[1], r, 80).unwrap();
+            let t = track(&man, &a.aspect_map, &path);
+            check_against_ik(&man, &path, &t);
+            assert!(t.branches.iter().all(|b| b.completes && b.start_i == 0));
+            let id: Vec<Option<usize>> = (0..t.branches.len()).map(Some).collect();
+            assert_eq!(t.permutation, id, "{man:?} circle {c:?} {r}");
+            assert!(!t.changes_posture());
+            tried += 1;
+        }
+    }
+    assert_eq!(tried, 18);
+}
+
+#[test]
+fn a_non_cuspidal_manipulator_never_changes_posture_on_a_loop() {
+    let mut rng = new_rng(3);
+    let mut loops_with_events = 0;
+    for man in [
+        Manipulator::new(0.5, 2.0, 0.5).unwrap(),
+        Manipulator::new(0.3, 3.0, 3.0).unwrap(),
+        Manipulator::new(1.0, 0.3, 0.5).unwrap(),
+    ] {
+        assert_eq!(classify(&man).wt.cusps_nodes().0, 0, "{man:?}");
+        let a = Analysis::new(&man);
+        for _ in 0..10 {
+            let path = random_circle(&mut rng, &man, 120);
+            let t = track(&man, &a.aspect_map, &path);
+            check_against_ik(&man, &path, &t);
+            check_branches(&man, &t);
+            for b in &t.branches {
+                if let Some(j) = t.permutation[b.branch] {
+                    // returns as the start posture of its own aspect
+                    let s = t.branches[j].start;
+                    assert_eq!(a.aspect_map.label(s[1], s[2]), b.samples[0].aspect);
+                    if b.start_i == 0 {
+                        assert_eq!(j, b.branch, "{man:?}: {}", t.verdict());
+                    }
+                }
+            }
+            assert!(!t.changes_posture());
+            if t.branches.iter().any(|b| b.singular_at.is_some()) {
+                loops_with_events += 1;
+            }
+        }
+    }
+    assert!(loops_with_events > 3);
+}
+
+#[test]
+fn appearing_branches_are_born_on_a_singular_curve() {
+    let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+    let (a, path) = cusp_loop(&man);
+    let t = track(&man, &a.aspect_map, &path);
+    let tol = 1e-4;
+    let mut born = 0;
+    for b in t
+        .branches
+        .iter()
+        .filter(|b| b.samples[0].event == Event::Appear)
+    {
+        let p = b.born_at.expect("born on the way");
+        // the first posture of its trace is nearly singular, and the birth
+        // point is where the solution count changes
+        let q = b.trace[0];
+        let f = forward(&man, q);
+        assert!((f[0] - p[0]).hypot(f[2] - p[2]) < tol);
+        let d = det_j(&man, q[1], q[2]).abs();
+        assert!(d < 1e-3, "|det J| = {d} at birth");
+        born += 1;
+    }
+    for b in t.branches.iter().filter(|b| b.singular_at.is_some()) {
+        let d = det_j(&man, b.end[1], b.end[2]).abs();
+        assert!(d < 1e-3, "branch {} ends with |det J| = {d}", b.branch);
+    }
+    assert!(born >= 2);
+}
+
+#[test]
+fn the_planner_joins_postures_of_one_aspect_and_explains_otherwise() {
+    let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+    let a = Analysis::new(&man);
+    let (rho, z) = (1.45, -0.49);
+    let sol = solve(&man, [rho, 0.0, z]).unwrap().solutions;
+    assert_eq!(sol.len(), 4);
+    let mut joined = 0;
+    let mut refused = 0;
+    for i in 0..4 {
+        for j in 0..4 {
+            if i == j {
+                continue;
+            }
+            let (s, g) = (sol[i], sol[j]);
+            let same = a.aspect_map.label(s[1], s[2]) == a.aspect_map.label(g[1], g[2]);
+            match plan(&man, &a.aspect_map, s, g) {
+                Ok(p) => {
+                    assert!(same);
+                    assert!(joint_distance(p[0], s) < 1e-9);
+                    assert!(joint_distance(*p.last().unwrap(), g) < 1e-9);
+                    let sign = det_j(&man, s[1], s[2]).signum();
+                    for w in p.windows(2) {
+                        for k in 0..=20 {
+                            let t = k as f64 / 20.0;
+                            let q2 = w[0][1] + t * (w[1][1] - w[0][1]);
+                            let q3 = w[0][2] + t * (w[1][2] - w[0][2]);
+                            assert_eq!(det_j(&man, q2, q3).signum(), sign);
+                        }
+                    }
+                    joined += 1;
+                }
+                Err(NoPlan::DifferentAspects { .. }) => {
+                    assert!(!same);
+                    refused += 1;
+                }
+                Err(e) => panic!("{e}"),
+            }
+        }
+    }
+    // WT3 is cuspidal: two postures of this point share each aspect
+    assert_eq!(joined, 4);
+    assert_eq!(refused, 8);
+    // a non-cuspidal manipulator: one posture per aspect, never joined
+    let man = Manipulator::new(0.5, 2.0, 0.5).unwrap();
+    let a = Analysis::new(&man);
+    let sol = solve(&man, [1.5, 0.0, 0.3]).unwrap().solutions;
+    for i in 0..sol.len() {
+        for j in 0..sol.len() {
+            if i != j {
+                assert!(matches!(
+                    plan(&man, &a.aspect_map, sol[i], sol[j]),
+                    Err(NoPlan::DifferentAspects { .. })
+                ));
+            }
+        }
+    }
+    let _ = angle_dist;
+}
+
+#[test]
+fn bad_paths_are_typed_errors() {
+    assert!(Path::polyline(vec![[1.0, 0.0, 0.0]]).is_err());
+    assert!(Path::polyline(vec![[1.0, 0.0, 0.0], [f64::NAN, 0.0, 0.0]]).is_err());
+    assert!(Path::polyline(vec![[1.0, 0.0, 0.0], [1e9, 0.0, 0.0]]).is_err());
+    assert!(Path::circle(0.1, 0.0, 0.2, 100).is_err());
+    assert!(Path::circle(1.0, 0.0, 0.0, 100).is_err());
+    assert!(Path::circle(1.0, 0.0, 0.1, 3).is_err());
+    assert!(Path::line(-1.0, 0.0, 1.0, 0.0, 10).is_err());
+    assert!(Path::line(1.0, 0.0, 1.0, 0.0, 1).is_err());
+    let p = Path::polyline(vec![[1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [1.0, 0.0, 0.0]]).unwrap();
+    assert!(p.is_closed());
+    assert!(!Path::line(1.0, 0.0, 2.0, 0.0, 5).unwrap().is_closed());
+    assert!(Path::circle(1.0, 0.0, 0.5, 5).unwrap().is_closed());
+    // an unreachable path: nothing starts, nothing panics
+    let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+    let far = Path::line(50.0, 0.0, 60.0, 0.0, 10).unwrap();
+    let t = ortho3r_core::path::track_path(&man, &far);
+    assert!(t.branches.is_empty());
+    assert!(t.verdict().contains("unreachable"));
+    // through axis 1 and through the axis-2 point: branches end there, no panic
+    let t = ortho3r_core::path::track_path(&man, &Path::line(0.0, -3.0, 0.0, 3.0, 50).unwrap());
+    assert_eq!(t.waypoints, 50);
+    let _ = (solution_count(&man, 0.5, 0.0), angle_dist(0.0, 1.0));
+}
