@@ -7,6 +7,7 @@ mod commands;
 mod design;
 mod figures;
 mod paper;
+mod path;
 
 use clap::{Args, Parser, Subcommand};
 use std::process::ExitCode;
@@ -118,6 +119,11 @@ enum Cmd {
     /// The Pareto front of 1–3 objectives under constraints, over a box of
     /// (d3, d4, r2): `--maximize kinv_mean,prop4` by default.
     Design(design::DesignArgs),
+    /// Follows every inverse-kinematic branch along a path: D3 D4 R2 and
+    /// `--csv FILE|-` (header x,y,z), `--circle RHO,Z,RADIUS` or
+    /// `--line RHO0,Z0,RHO1,Z1`; CSV rows per waypoint and branch, or
+    /// `--json` for the summary (branches, loop permutation, verdict).
+    Path(path::PathArgs),
     /// Prints every number the paper gives next to ours, with the difference.
     Paper {
         /// Print JSON.
@@ -154,8 +160,18 @@ fn main() -> ExitCode {
             }
             // one sentence, like every other error
             let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("").trim();
-            let first = first.strip_prefix("error: ").unwrap_or(first);
+            let mut lines = text.lines();
+            let first = lines.next().unwrap_or("").trim();
+            let mut first = first.strip_prefix("error: ").unwrap_or(first).to_string();
+            // "the following required arguments were not provided:" names
+            // them on the next, indented lines
+            if first.ends_with(':') {
+                let named: Vec<&str> = lines
+                    .take_while(|l| l.starts_with(' '))
+                    .map(str::trim)
+                    .collect();
+                first = format!("{} {}", first, named.join(", "));
+            }
             eprintln!("ortho3r: {first} (see ortho3r --help)");
             return ExitCode::from(2);
         }
@@ -179,6 +195,7 @@ fn main() -> ExitCode {
         .and_then(|sz| figures::render(name.into(), &out, sz, r2, d3.zip(d4)))
         .map(|_| format!("wrote {}\n", out.display())),
         Cmd::Design(a) => design::run(a),
+        Cmd::Path(a) => path::run(a),
         Cmd::Paper { json } => Ok(paper::table(json)),
     };
     match res {

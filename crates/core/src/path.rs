@@ -339,7 +339,12 @@ impl Tracking {
                 .map(|b| format!("#{}", b.branch + 1))
                 .collect();
             s += &format!(
-                "; {} {} a singularity",
+                "; {} {} {} a singularity",
+                if stopped.len() == 1 {
+                    "posture"
+                } else {
+                    "postures"
+                },
                 list(&stopped),
                 if stopped.len() == 1 { "meets" } else { "meet" }
             );
