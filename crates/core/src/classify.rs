@@ -305,6 +305,40 @@ pub fn nearest_surface(man: &Manipulator) -> SurfaceOffset {
     best
 }
 
+/// The nearest non-cuspidal manipulator with the same `r2`: rings of radius
+/// 0.02, 0.04, … 5 around `(d3, d4)` in the (d3, d4) plane, 72 directions
+/// each; the first ring with a non-cuspidal manipulator at least 2 % from
+/// every classification surface gives the closest one of that ring (a
+/// robust example, not a boundary case). `None` if the domain has none
+/// within 5.
+pub fn nearest_non_cuspidal(man: &Manipulator) -> Option<Manipulator> {
+    if classify(man).wt.cusps_nodes().0 == 0 {
+        return Some(*man);
+    }
+    for ring in 1..=250 {
+        let r = 0.02 * ring as f64;
+        let mut best: Option<(f64, Manipulator)> = None;
+        for k in 0..72 {
+            let a = std::f64::consts::TAU * k as f64 / 72.0;
+            let (d3, d4) = (man.d3() + r * a.cos(), man.d4() + r * a.sin());
+            let Ok(m) = Manipulator::new(d3, d4, man.r2()) else {
+                continue;
+            };
+            if classify(&m).wt.cusps_nodes().0 == 0 && nearest_surface(&m).distance() > 0.02 {
+                // prefer directions that change d3, d4 least in relative terms
+                let cost = ((d3 - man.d3()) / man.d3()).hypot((d4 - man.d4()) / man.d4());
+                if best.is_none_or(|b| cost < b.0) {
+                    best = Some((cost, m));
+                }
+            }
+        }
+        if let Some((_, m)) = best {
+            return Some(m);
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

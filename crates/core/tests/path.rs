@@ -262,7 +262,7 @@ fn a_loop_around_a_cusp_returns_in_another_posture() {
 /// A circle is inside one region when the solution count is constant on a
 /// dense sampling of the disc it bounds (so it crosses no singular curve
 /// and encloses no cusp).
-fn disc_in_one_region(man: &Manipulator, c: [f64; 2], r: f64) -> bool {
+fn disc_in_one_region_dense(man: &Manipulator, c: [f64; 2], r: f64) -> bool {
     let n0 = solution_count(man, c[0], c[1]);
     for i in 0..24 {
         for k in 0..=64 {
@@ -291,7 +291,7 @@ fn a_loop_inside_one_region_gives_the_identity() {
             let rmax = man.rho_max();
             let c = [rng.uniform(0.1, rmax), rng.uniform(-rmax, rmax)];
             let r = rng.uniform(0.02, 0.3) * rmax;
-            if c[0] - r <= 0.0 || !disc_in_one_region(&man, c, r) {
+            if c[0] - r <= 0.0 || !disc_in_one_region_dense(&man, c, r) {
                 continue;
             }
             found += 1;
@@ -451,9 +451,97 @@ fn bad_paths_are_typed_errors() {
     let far = Path::line(50.0, 0.0, 60.0, 0.0, 10).unwrap();
     let t = ortho3r_core::path::track_path(&man, &far);
     assert!(t.branches.is_empty());
-    assert!(t.verdict().contains("unreachable"));
+    assert!(t.verdict().contains("unreachable"), "{}", t.verdict());
     // through axis 1 and through the axis-2 point: branches end there, no panic
     let t = ortho3r_core::path::track_path(&man, &Path::line(0.0, -3.0, 0.0, 3.0, 50).unwrap());
     assert_eq!(t.waypoints, 50);
     let _ = (solution_count(&man, 0.5, 0.0), angle_dist(0.0, 1.0));
+}
+
+#[test]
+fn the_presets_show_what_they_promise() {
+    use ortho3r_core::path::{preset, Preset};
+    let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+    let a = Analysis::new(&man);
+    // around a cusp: encloses one, and the loop changes posture
+    let p = preset(&a, Preset::AroundCusp).unwrap();
+    assert!(p.closed);
+    let c = p
+        .vertices
+        .iter()
+        .fold([0.0, 0.0], |s, v| [s[0] + v[0] / 32.0, s[1] + v[1] / 32.0]);
+    assert!(a
+        .cusps
+        .iter()
+        .any(|k| (k.point[0] - c[0]).hypot(k.point[1] - c[1]) < 1e-9));
+    let path = p.path(200).unwrap();
+    assert!(path.is_closed());
+    let t = track(&man, &a.aspect_map, &path);
+    check_against_ik(&man, &path, &t);
+    assert!(t.changes_posture(), "{}", t.verdict());
+    // no cusp: inside one region (independent dense check), the identity
+    let p = preset(&a, Preset::NoCusp).unwrap();
+    let c = p
+        .vertices
+        .iter()
+        .fold([0.0, 0.0], |s, v| [s[0] + v[0] / 32.0, s[1] + v[1] / 32.0]);
+    let r = (p.vertices[0][0] - c[0]).hypot(p.vertices[0][1] - c[1]);
+    assert!(disc_in_one_region_dense(&man, c, r));
+    assert_eq!(
+        solution_count(&man, c[0], c[1]),
+        4,
+        "WT3 has a 4-solution region"
+    );
+    let t = track(&man, &a.aspect_map, &p.path(200).unwrap());
+    assert_eq!(t.permutation, vec![Some(0), Some(1), Some(2), Some(3)]);
+    // WT3 has no node; WT7 has
+    assert!(preset(&a, Preset::ThroughNode)
+        .unwrap_err()
+        .contains("no node"));
+    let wt7 = Manipulator::new(2.491, 4.781, 1.0).unwrap();
+    let a7 = Analysis::new(&wt7);
+    let n = a7.nodes[0].point;
+    let p = preset(&a7, Preset::ThroughNode).unwrap();
+    assert!(!p.closed);
+    assert!(p.vertices.iter().all(|v| (v[0] - n[0]).abs() < 1e-12));
+    let path = p.path(200).unwrap();
+    let t = track(&wt7, &a7.aspect_map, &path);
+    check_against_ik(&wt7, &path, &t);
+    // at a node two pairs of postures merge: at least 4 branches end there
+    let ends = t
+        .branches
+        .iter()
+        .filter(|b| {
+            b.singular_at
+                .is_some_and(|s| (s[0] - n[0]).hypot(s[2] - n[1]) < 1e-3)
+        })
+        .count();
+    assert!(
+        ends >= 4,
+        "{ends} branches end at the node: {}",
+        t.verdict()
+    );
+    assert!(
+        t.branches.iter().any(|b| b.start_i == 0),
+        "the segment starts in the workspace"
+    );
+}
+
+#[test]
+fn the_nearest_non_cuspidal_manipulator_is_one() {
+    use ortho3r_core::classify::nearest_non_cuspidal;
+    use ortho3r_core::topology::geometry;
+    for (d3, d4, r2) in [
+        (2.0, 1.5, 1.0),
+        (3.0, 1.7, 1.0),
+        (2.491, 4.781, 1.0),
+        (1.2, 0.9, 0.3),
+    ] {
+        let man = Manipulator::new(d3, d4, r2).unwrap();
+        let m = nearest_non_cuspidal(&man).unwrap();
+        assert_eq!(m.r2(), r2);
+        // independent: the computed geometry has no cusp
+        assert_eq!(geometry(&m).cusps, 0, "{m:?}");
+        assert!((m.d3() - d3).hypot(m.d4() - d4) < 3.0);
+    }
 }
