@@ -274,7 +274,7 @@ fn text(s: &Search, front: &[Reported], ms: f64) -> String {
 }
 
 /// `true` for `.svg`, `false` for `.png`; an error otherwise.
-fn plot_format(p: &std::path::Path) -> Result<bool, String> {
+pub fn plot_format(p: &std::path::Path) -> Result<bool, String> {
     match p
         .extension()
         .and_then(|e| e.to_str())

@@ -4,7 +4,7 @@
 
 use crate::commands::{manipulator, number, numbers};
 use clap::Args;
-use ortho3r_core::path::{track_path, Path, Tracking, DEFAULT_SAMPLES};
+use ortho3r_core::path::{Path, Tracking, DEFAULT_SAMPLES};
 use serde_json::json;
 use std::io::Read;
 
@@ -32,6 +32,10 @@ pub struct PathArgs {
     /// Print the JSON summary instead of the CSV rows.
     #[arg(long)]
     json: bool,
+    /// Also draw the section with the path and the branches in joint space
+    /// to FILE, `.svg` or `.png`.
+    #[arg(long, value_name = "FILE")]
+    plot: Option<std::path::PathBuf>,
 }
 
 fn list(flag: &str, text: &str, names: &[&str]) -> Result<Vec<f64>, String> {
@@ -156,7 +160,14 @@ pub fn run(a: PathArgs) -> Result<String, String> {
     let v = numbers(&a.params, &["D3", "D4", "R2"])?;
     let man = manipulator(&v)?;
     let path = path(&a)?;
-    let t = track_path(&man, &path);
+    if let Some(out) = &a.plot {
+        crate::design::plot_format(out)?;
+    }
+    let analysis = ortho3r_core::topology::Analysis::new(&man);
+    let t = ortho3r_core::path::track(&man, &analysis.aspect_map, &path);
+    if let Some(out) = &a.plot {
+        plot(&analysis, &path, &t, out)?;
+    }
     Ok(if a.json {
         summary(&t).to_string() + "\n"
     } else {
@@ -235,4 +246,32 @@ fn rows(path: &Path, t: &Tracking) -> Result<String, String> {
         .into_inner()
         .map_err(|e| format!("writing the output failed: {e}"))?;
     String::from_utf8(bytes).map_err(|e| e.to_string())
+}
+
+/// The path figure (section and joint space) to `out`.
+fn plot(
+    analysis: &ortho3r_core::topology::Analysis,
+    path: &Path,
+    t: &Tracking,
+    out: &std::path::Path,
+) -> Result<(), String> {
+    use ortho3r_plot::path_lab::figure;
+    use ortho3r_plot::raster::Background;
+    use plotters::prelude::*;
+    ortho3r_plot::register_system_font()?;
+    std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let size = (1100, 620);
+    let e = |e: ortho3r_plot::PlotError| e.to_string();
+    let w = |x: plotters::drawing::DrawingAreaErrorKind<_>| {
+        format!("cannot write {}: {x}", out.display())
+    };
+    if crate::design::plot_format(out)? {
+        let root = SVGBackend::new(out, size).into_drawing_area();
+        root.fill(&WHITE).map_err(w)?;
+        figure(&root, analysis, path, t, || Background::Cells(240)).map_err(e)
+    } else {
+        let root = BitMapBackend::new(out, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|x| x.to_string())?;
+        figure(&root, analysis, path, t, || Background::Pixels).map_err(e)
+    }
 }

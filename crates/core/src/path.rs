@@ -888,7 +888,10 @@ impl Polyline {
                 v.len()
             )));
         }
-        if let Some(p) = v.iter().find(|p| p[0].is_nan() || p[0] < 0.0 || !p[0].is_finite() || !p[1].is_finite()) {
+        if let Some(p) = v
+            .iter()
+            .find(|p| p[0].is_nan() || p[0] < 0.0 || !p[0].is_finite() || !p[1].is_finite())
+        {
             return Err(Error::InvalidPath(format!(
                 "every point must lie in ρ >= 0 (got ρ = {})",
                 crate::error::short(p[0])
@@ -955,8 +958,8 @@ pub fn disc_in_one_region(man: &Manipulator, c: [f64; 2], r: f64) -> bool {
 /// sentence).
 ///
 /// * [`Preset::AroundCusp`]: a 32-gon centred on a cusp, of radius
-///   2–8 % of ρmax, the first (by radius, then cusp) along which a branch
-///   returns as another posture;
+///   8 %, 5 %, 3 % or 2 % of ρmax (the largest enclosing no other cusp and
+///   no node), the first along which a branch returns as another posture;
 /// * [`Preset::ThroughNode`]: a vertical segment of length 0.3·ρmax
 ///   through the first node;
 /// * [`Preset::NoCusp`]: a 32-gon of radius 5 % of ρmax (or less) in one
@@ -969,10 +972,20 @@ pub fn preset(a: &crate::topology::Analysis, p: Preset) -> std::result::Result<P
             if a.cusps.is_empty() {
                 return Err("this manipulator has no cusp (it is not cuspidal)".into());
             }
-            for f in [0.03, 0.02, 0.05, 0.08] {
+            // the largest radius that encloses one cusp and no node
+            let near = |p: [f64; 2], q: [f64; 2], r: f64| (p[0] - q[0]).hypot(p[1] - q[1]) < r;
+            for f in [0.08, 0.05, 0.03, 0.02] {
                 for c in &a.cusps {
                     let r = (f * rm).min(0.9 * c.point[0]);
-                    if r <= 0.0 {
+                    let others = a
+                        .cusps
+                        .iter()
+                        .filter(|k| near(k.point, c.point, 1.2 * r))
+                        .count();
+                    if r <= 0.0
+                        || others > 1
+                        || a.nodes.iter().any(|n| near(n.point, c.point, 1.2 * r))
+                    {
                         continue;
                     }
                     let poly = Polyline::circle(c.point, r, 32);

@@ -27,12 +27,55 @@ pub struct JointScene<'a> {
     pub marks: &'a [[f64; 2]],
     /// A joint path (radians, unwrapped), drawn folded into the square.
     pub path: &'a [[f64; 2]],
+    /// The branches of the path lab.
+    pub branches: &'a [BranchCurve],
     /// K⁻¹ heat map instead of the aspects.
     pub heat: bool,
     /// A legend of the curves inside the plot (the figures).
     pub legend: bool,
     /// Frame sizes.
     pub style: FrameStyle,
+}
+
+/// One inverse branch along a path: its joint curve `[θ2, θ3]` (radians,
+/// wrapped), its colour, where it was born (○) and where it met a
+/// singularity (■).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BranchCurve {
+    /// The joint curve.
+    pub curve: Vec<[f64; 2]>,
+    /// Its colour (the starting posture's).
+    pub color: palette::Rgb,
+    /// Drawn thicker (the chosen posture).
+    pub chosen: bool,
+    /// Born on the way at its first point.
+    pub born: bool,
+    /// Ends singular at its last point.
+    pub ends: bool,
+}
+
+/// Draws a wrapped polyline on the torus, broken where it jumps across
+/// the square (radians in, degrees drawn).
+fn torus_line<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
+    chart: &mut ChartContext<DB, CT>,
+    pts: &[[f64; 2]],
+    style: ShapeStyle,
+) -> PlotResult<()> {
+    let fold = |v: f64| wrap(v).to_degrees();
+    let mut run: Vec<(f64, f64)> = Vec::new();
+    for p in pts {
+        let q = (fold(p[0]), fold(p[1]));
+        if let Some(l) = run.last() {
+            if (l.0 - q.0).abs() > 180.0 || (l.1 - q.1).abs() > 180.0 {
+                chart
+                    .draw_series(LineSeries::new(std::mem::take(&mut run), style))
+                    .map_err(pe)?;
+            }
+        }
+        run.push(q);
+    }
+    chart.draw_series(LineSeries::new(run, style)).map_err(pe)?;
+    Ok(())
 }
 
 impl<'a> JointScene<'a> {
@@ -43,6 +86,7 @@ impl<'a> JointScene<'a> {
             max_at: None,
             marks: &[],
             path: &[],
+            branches: &[],
             heat: false,
             legend: false,
             style: FrameStyle::PANEL,
@@ -125,26 +169,33 @@ pub fn draw<DB: DrawingBackend>(
             )])
             .map_err(pe)?;
     }
-    if scene.path.len() > 1 {
-        let fold = |v: f64| wrap(v).to_degrees();
-        let mut run: Vec<(f64, f64)> = Vec::new();
-        for p in scene.path {
-            let q = (fold(p[0]), fold(p[1]));
-            if let Some(l) = run.last() {
-                if (l.0 - q.0).abs() > 180.0 || (l.1 - q.1).abs() > 180.0 {
-                    chart
-                        .draw_series(LineSeries::new(
-                            std::mem::take(&mut run),
-                            BLACK.stroke_width(1),
-                        ))
-                        .map_err(pe)?;
-                }
-            }
-            run.push(q);
+    for b in scene.branches {
+        let c = rgb(b.color);
+        let w = if b.chosen { 4 } else { 2 };
+        torus_line(&mut chart, &b.curve, ShapeStyle::from(&c).stroke_width(w))?;
+        let deg = |p: &[f64; 2]| (wrap(p[0]).to_degrees(), wrap(p[1]).to_degrees());
+        if let (true, Some(p)) = (b.born, b.curve.first()) {
+            chart
+                .draw_series([Circle::new(
+                    deg(p),
+                    5,
+                    ShapeStyle::from(&BLACK).stroke_width(2),
+                )])
+                .map_err(pe)?;
         }
-        chart
-            .draw_series(LineSeries::new(run, BLACK.stroke_width(1)))
-            .map_err(pe)?;
+        if let (true, Some(p)) = (b.ends, b.curve.last()) {
+            chart
+                .draw_series([EmptyElement::at(deg(p))
+                    + Rectangle::new([(-4, -4), (4, 4)], ShapeStyle::from(&BLACK).filled())])
+                .map_err(pe)?;
+        }
+    }
+    if scene.path.len() > 1 {
+        torus_line(
+            &mut chart,
+            scene.path,
+            ShapeStyle::from(&BLACK).stroke_width(1),
+        )?;
     }
     for (k, m) in scene.marks.iter().enumerate() {
         let c = rgb(palette::posture(k));

@@ -28,6 +28,7 @@ pub mod joint_space;
 pub mod labels;
 pub mod palette;
 pub mod param_map;
+pub mod path_lab;
 pub mod raster;
 pub mod section;
 pub mod view;

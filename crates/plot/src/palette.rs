@@ -104,6 +104,9 @@ pub fn aspect(k: usize) -> Rgb {
 /// list), in the order `ortho3r ik` lists them.
 pub const POSTURES: [Rgb; 4] = [(0, 114, 178), (213, 94, 0), (0, 158, 115), (204, 121, 167)];
 
+/// A path of the path lab, and the branches that appear on the way.
+pub const PATH: Rgb = (60, 60, 60);
+
 /// The colour of posture `k`.
 pub fn posture(k: usize) -> Rgb {
     POSTURES[k % POSTURES.len()]

@@ -23,8 +23,27 @@ pub struct SectionScene<'a> {
     pub trail: &'a [[f64; 2]],
     /// A task disc `(ρ, z, radius)` of a design study, drawn as a circle.
     pub disc: Option<(f64, f64, f64)>,
+    /// The path of the path lab.
+    pub path: PathMarks<'a>,
+    /// The window `(ρ range, z range)` shown (`None`: [`ranges`]).
+    pub window: Option<((f64, f64), (f64, f64))>,
     /// Frame sizes.
     pub style: FrameStyle,
+}
+
+/// A path drawn on the section: its line (the waypoints), the vertices a
+/// person placed (squares, the first one larger), where branches end (✕)
+/// and where new ones are born (○).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PathMarks<'a> {
+    /// The waypoints `[ρ, z]`.
+    pub line: &'a [[f64; 2]],
+    /// Editable vertices `[ρ, z]`.
+    pub vertices: &'a [[f64; 2]],
+    /// Points where a branch meets a singularity.
+    pub ends: &'a [[f64; 2]],
+    /// Points where a branch is born.
+    pub births: &'a [[f64; 2]],
 }
 
 impl<'a> SectionScene<'a> {
@@ -35,6 +54,8 @@ impl<'a> SectionScene<'a> {
             picked: None,
             trail: &[],
             disc: None,
+            path: PathMarks::default(),
+            window: None,
             style: FrameStyle::PANEL,
         }
     }
@@ -54,7 +75,7 @@ pub fn draw<DB: DrawingBackend>(
 ) -> PlotResult<View> {
     let a = scene.analysis;
     let rm = a.manipulator.rho_max();
-    let (x, y) = ranges(a);
+    let (x, y) = scene.window.unwrap_or_else(|| ranges(a));
     let (mut chart, view) = frame(root, x, y, ("ρ / d2", "z / d2"), scene.style)?;
     let (w, h) = lattice(&bg, &view);
     let regions = Raster::sample(w, h, x, y, |xs, ys| {
@@ -137,6 +158,36 @@ pub fn draw<DB: DrawingBackend>(
             .draw_series([Cross::new((rho, z), 4, rgb(palette::TASK).stroke_width(1))])
             .map_err(pe)?;
     }
+    let pm = scene.path;
+    let ink = rgb(palette::PATH);
+    if pm.line.len() > 1 {
+        for piece in clip_polyline(pm.line, x, y) {
+            chart
+                .draw_series(LineSeries::new(piece, ink.stroke_width(2)))
+                .map_err(pe)?;
+        }
+    }
+    chart
+        .draw_series(pm.vertices.iter().enumerate().map(|(k, v)| {
+            let r = if k == 0 { 5 } else { 3 };
+            EmptyElement::at((v[0], v[1]))
+                + Rectangle::new([(-r, -r), (r, r)], ShapeStyle::from(&ink).filled())
+        }))
+        .map_err(pe)?;
+    chart
+        .draw_series(
+            pm.ends
+                .iter()
+                .map(|p| Cross::new((p[0], p[1]), 5, ShapeStyle::from(&BLACK).stroke_width(2))),
+        )
+        .map_err(pe)?;
+    chart
+        .draw_series(
+            pm.births
+                .iter()
+                .map(|p| Circle::new((p[0], p[1]), 5, ShapeStyle::from(&BLACK).stroke_width(2))),
+        )
+        .map_err(pe)?;
     if let Some(p) = scene.picked {
         chart
             .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])
