@@ -868,7 +868,7 @@ impl Preset {
 }
 
 /// A polyline of the half-plane `y = 0`, `x = ρ >= 0`: vertices `(ρ, z)`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Polyline {
     /// The vertices `[ρ, z]` (units of d2).
     pub vertices: Vec<[f64; 2]>,

@@ -22,8 +22,12 @@ pub fn project(p: [f64; 3]) -> (f64, f64) {
 pub struct ArmScene<'a> {
     /// The manipulator.
     pub manipulator: &'a Manipulator,
-    /// Its postures, in the colours [`palette::posture`] by index.
+    /// Its postures, in the colours [`palette::posture`] by index (plus
+    /// `color_offset`).
     pub postures: &'a [Joints],
+    /// Added to the index of each posture's colour (an animated posture
+    /// keeps the colour of its number).
+    pub color_offset: usize,
     /// The caption.
     pub caption: &'a str,
     /// Caption font size.
@@ -47,7 +51,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, scene: &ArmScene)
         .map_err(pe)?;
     for (k, q) in scene.postures.iter().enumerate() {
         let pts: Vec<(f64, f64)> = arm_points(man, *q).iter().map(|p| project(*p)).collect();
-        let col = rgb(palette::posture(k));
+        let col = rgb(palette::posture(k + scene.color_offset));
         chart
             .draw_series(LineSeries::new(pts.clone(), col.stroke_width(3)))
             .map_err(pe)?;
@@ -77,6 +81,7 @@ mod tests {
                 &ArmScene {
                     manipulator: &man,
                     postures: &qs,
+                    color_offset: 0,
                     caption: "t",
                     font: 13,
                 },

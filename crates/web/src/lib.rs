@@ -13,6 +13,7 @@
 pub mod design;
 pub mod hash;
 pub mod overlay;
+pub mod path_lab;
 pub mod readouts;
 pub mod selection;
 pub mod state;

@@ -10,7 +10,7 @@ use ortho3r_plot::front::{self, FrontPoint, FrontScene};
 use ortho3r_plot::joint_space::{self, JointScene};
 use ortho3r_plot::param_map::{self, MapScene, Overlay};
 use ortho3r_plot::raster::{Background, Raster};
-use ortho3r_plot::section::{self, SectionScene};
+use ortho3r_plot::section::{self, PathMarks, SectionScene};
 use ortho3r_plot::view::{View, Window};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -154,10 +154,28 @@ pub fn draw_on<DB: DrawingBackend>(
         }
         Panel::Section => {
             let trail = s.trail();
+            let line = s
+                .lab
+                .tracked
+                .as_ref()
+                .map(|(p, _)| ortho3r_plot::path_lab::section_line(p))
+                .unwrap_or_default();
+            let (ends, births) = s
+                .lab
+                .tracked
+                .as_ref()
+                .map(|(_, t)| ortho3r_plot::path_lab::event_points(t))
+                .unwrap_or_default();
             let scene = SectionScene {
                 picked: s.section_mark(),
                 trail: &trail,
                 disc: s.task_disc(),
+                path: PathMarks {
+                    line: &line,
+                    vertices: &s.lab.poly.vertices,
+                    ends: &ends,
+                    births: &births,
+                },
                 ..SectionScene::of(&s.sel.analysis)
             };
             section::draw(root, &scene, bg).map(Some).map_err(e)
@@ -165,10 +183,17 @@ pub fn draw_on<DB: DrawingBackend>(
         Panel::Joint => {
             let marks: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
             let path = s.joint_path();
+            let branches = s
+                .lab
+                .tracked
+                .as_ref()
+                .map(|(_, t)| ortho3r_plot::path_lab::branch_curves(t, Some(s.lab.chosen)))
+                .unwrap_or_default();
             let scene = JointScene {
                 max_at: Some(s.sel.kinv.max_at),
                 marks: &marks,
                 path: &path,
+                branches: &branches,
                 heat: s.heat,
                 ..JointScene::of(&s.sel.analysis)
             };
@@ -181,8 +206,16 @@ pub fn draw_on<DB: DrawingBackend>(
                 let m = s.sel.kinv.max_at;
                 postures = vec![[0.0, m[0], m[1]]];
                 "the posture of max K⁻¹ (click the section for others)".to_string()
-            } else if s.anim.is_some() {
-                "changing posture without meeting a singularity".to_string()
+            } else if let Some(a) = &s.anim {
+                a.caption
+                    .clone()
+                    .unwrap_or_else(|| "changing posture without meeting a singularity".into())
+            } else if s.picked.is_none() && s.posture_pair.is_empty() && s.lab.tracked.is_some() {
+                format!(
+                    "{} posture{} of the path's first point",
+                    postures.len(),
+                    if postures.len() == 1 { "" } else { "s" }
+                )
             } else {
                 format!(
                     "{} posture{} of the point",
@@ -195,6 +228,7 @@ pub fn draw_on<DB: DrawingBackend>(
                 &ArmScene {
                     manipulator: &s.sel.man,
                     postures: &postures,
+                    color_offset: s.lab.animated.unwrap_or(0),
                     caption: &caption,
                     font: FrameStyle::PANEL.font,
                 },

@@ -83,6 +83,9 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
     s.posture_pair.clear();
     s.posture_msg.clear();
     s.sel = Selection::compute(man);
+    if let Err(e) = s.lab.retrack(&s.sel.analysis) {
+        s.lab.message = e;
+    }
     if !same_r2 {
         let u = restart_overlay(s, now);
         effects.extend(u.effects);
@@ -101,6 +104,7 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
 }
 
 pub(super) fn stop_anim(s: &mut PageState) -> Vec<Effect> {
+    s.lab.animated = None;
     if s.anim.take().is_some() {
         vec![Effect::StopTimer]
     } else {
@@ -200,6 +204,7 @@ pub(super) fn start_posture_change(s: &mut PageState) -> Update {
                 path: pc.path,
                 trajectory,
                 frame: 0,
+                caption: None,
             });
             effects.push(Effect::StartTimer);
         }
@@ -232,9 +237,13 @@ pub(super) fn anim_tick(s: &mut PageState) -> Update {
     a.frame = (a.frame + step).min(a.last());
     let mut effects = vec![];
     if a.frame >= a.last() {
-        // keep the two final postures on screen
+        // keep the two final postures on screen (a path's: its last one)
         let a = s.anim.take().expect("animating");
-        s.posture_pair = vec![a.path[0], a.path[a.last()]];
+        s.posture_pair = if s.lab.animated.is_some() {
+            vec![a.path[a.last()]]
+        } else {
+            vec![a.path[0], a.path[a.last()]]
+        };
         effects.push(Effect::StopTimer);
     }
     Update {

@@ -6,6 +6,7 @@
 use crate::design::{DesignJob, DesignReply, DesignRun};
 use crate::hash;
 use crate::overlay::{Job, Overlay, Reply};
+use crate::path_lab::PathLab;
 use crate::selection::Selection;
 use ortho3r_core::design_query::QueryText;
 use ortho3r_core::ik::{self, IkSolutions};
@@ -39,6 +40,8 @@ pub struct Anim {
     pub trajectory: Vec<[f64; 2]>,
     /// The frame shown.
     pub frame: usize,
+    /// The arm view's caption while it runs (`None`: the posture change's).
+    pub caption: Option<String>,
 }
 
 impl Anim {
@@ -97,6 +100,8 @@ pub struct PageState {
     pub design_hover: Option<usize>,
     /// The message of the design panel ("" = none).
     pub design_error: String,
+    /// The path lab.
+    pub lab: PathLab,
 }
 
 /// Every event of the page, from a person or from a worker.
@@ -166,6 +171,63 @@ pub enum Msg {
     DesignHover(Option<usize>),
     /// The task disc placed or dragged on the section (`None`: cleared).
     TaskDisc(Option<(f64, f64, f64)>),
+    /// The path lab's drawing mode (its checkbox).
+    PathDraw(bool),
+    /// A press on the section in drawing mode at `(ρ, z)`; `tol` is the
+    /// radius (section units) within which a vertex is picked.
+    PathPress {
+        /// ρ.
+        rho: f64,
+        /// z.
+        z: f64,
+        /// Pick radius.
+        tol: f64,
+    },
+    /// The pointer moved while pressed (drags the picked vertex).
+    PathDrag(f64, f64),
+    /// The press ended.
+    PathRelease,
+    /// A double-click on the section: ends the path, closing it when on
+    /// the first vertex.
+    PathEnd {
+        /// ρ.
+        rho: f64,
+        /// z.
+        z: f64,
+        /// Pick radius.
+        tol: f64,
+    },
+    /// The "closed" checkbox.
+    PathClosed(bool),
+    /// A preset by name (`cusp`, `node`, `free`).
+    PathPreset(String),
+    /// Points typed as `ρ,z; ρ,z; …` (Enter or Apply).
+    PathText(String),
+    /// Clear the path.
+    PathClear,
+    /// The posture (branch index) chosen for the animation.
+    PathPosture(usize),
+    /// Animate the chosen posture along the path.
+    PathAnimate,
+    /// Compare with the nearest non-cuspidal manipulator (again: back).
+    PathCompare,
+}
+
+impl Msg {
+    /// A message of the path lab (the page reports its redraw time).
+    pub fn is_path(&self) -> bool {
+        matches!(
+            self,
+            Msg::PathPress { .. }
+                | Msg::PathDrag(..)
+                | Msg::PathEnd { .. }
+                | Msg::PathClosed(_)
+                | Msg::PathPreset(_)
+                | Msg::PathText(_)
+                | Msg::PathClear
+                | Msg::PathCompare
+        )
+    }
 }
 
 /// Panels and texts to redraw.
@@ -201,6 +263,15 @@ impl Redraw {
         section: false,
         joint: false,
         arm: false,
+        texts: true,
+        front: false,
+    };
+    /// The path lab's panels: section, joint space, arm, texts.
+    pub const LAB: Redraw = Redraw {
+        map: false,
+        section: true,
+        joint: true,
+        arm: true,
         texts: true,
         front: false,
     };
@@ -301,6 +372,7 @@ impl PageState {
             design_sort: (String::new(), false),
             design_hover: None,
             design_error: String::new(),
+            lab: PathLab::default(),
         }
     }
 
@@ -311,6 +383,11 @@ impl PageState {
         if let Some(d) = &self.design {
             h.push('&');
             h.push_str(&ortho3r_core::design_query::to_hash(&d.search.query));
+        }
+        let lab = self.lab.hash();
+        if !lab.is_empty() {
+            h.push('&');
+            h.push_str(&lab);
         }
         h
     }
@@ -348,6 +425,11 @@ impl PageState {
         if let Some(p) = &self.picked {
             return p.solutions.solutions.clone();
         }
+        if self.posture_pair.is_empty() {
+            if let Some((_, t)) = &self.lab.tracked {
+                return t.start_postures();
+            }
+        }
         self.posture_pair.clone()
     }
 
@@ -379,6 +461,7 @@ impl PageState {
 
 mod design_handlers;
 mod handlers;
+mod path_handlers;
 mod update;
 pub use update::update;
 

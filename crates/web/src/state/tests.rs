@@ -317,3 +317,199 @@ fn a_design_study_runs_in_workers_selects_and_lives_in_the_hash() {
         Update::default()
     );
 }
+
+fn hash_of(u: &Update) -> Option<String> {
+    u.effects.iter().find_map(|e| match e {
+        Effect::WriteHash(h) => Some(h.clone()),
+        _ => None,
+    })
+}
+
+#[test]
+fn a_path_is_drawn_by_clicks_and_closed_by_a_double_click_on_its_first_point() {
+    let mut s = PageState::new(0);
+    // without the drawing mode a press does nothing
+    let u = update(
+        &mut s,
+        Msg::PathPress {
+            rho: 1.2,
+            z: -0.6,
+            tol: 0.05,
+        },
+        0.0,
+    );
+    assert_eq!(u, Update::default());
+    update(&mut s, Msg::PathDraw(true), 0.0);
+    // a loop around the cusp at (1.355, -0.505): four clicks
+    let pts = [(1.75, -0.5), (1.355, -0.1), (0.95, -0.5), (1.355, -0.9)];
+    for (k, &(rho, z)) in pts.iter().enumerate() {
+        let u = update(&mut s, Msg::PathPress { rho, z, tol: 0.05 }, 0.0);
+        update(&mut s, Msg::PathRelease, 0.0);
+        assert_eq!(s.lab.poly.vertices.len(), k + 1);
+        assert!(u.redraw.section && u.redraw.joint);
+    }
+    assert!(s.lab.tracked.is_some(), "tracked from two points on");
+    // a double-click on the first point: its presses pick that vertex, then
+    // the loop closes
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 1.751,
+            z: -0.5,
+            tol: 0.05,
+        },
+        0.0,
+    );
+    update(&mut s, Msg::PathRelease, 0.0);
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 1.751,
+            z: -0.5,
+            tol: 0.05,
+        },
+        0.0,
+    );
+    update(&mut s, Msg::PathRelease, 0.0);
+    let u = update(
+        &mut s,
+        Msg::PathEnd {
+            rho: 1.751,
+            z: -0.5,
+            tol: 0.05,
+        },
+        0.0,
+    );
+    assert_eq!(s.lab.poly.vertices.len(), 4);
+    assert!(s.lab.poly.closed && s.lab.finished);
+    let (_, t) = s.lab.tracked.as_ref().unwrap();
+    assert!(t.closed);
+    assert!(t.changes_posture(), "{}", t.verdict());
+    let h = hash_of(&u).unwrap();
+    assert!(
+        h.contains("path=1.75,-0.5;1.355,-0.1;0.95,-0.5;1.355,-0.9&pclosed=1"),
+        "{h}"
+    );
+    let texts: std::collections::HashMap<_, _> = crate::readouts::texts(&s).into_iter().collect();
+    assert!(
+        texts["path-verdict"].contains("changes posture"),
+        "{}",
+        texts["path-verdict"]
+    );
+    assert!(texts["path-branches"].contains("returns as posture #"));
+    // the arm view and joint space show the start postures
+    assert_eq!(s.postures().len(), 4);
+    // a finished path: presses away from it add nothing
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 3.0,
+            z: 1.0,
+            tol: 0.05,
+        },
+        0.0,
+    );
+    assert_eq!(s.lab.poly.vertices.len(), 4);
+    assert!(s.lab.message.contains("finished"));
+}
+
+#[test]
+fn dragging_a_vertex_retracks_and_the_hash_restores_the_path() {
+    let mut s = PageState::new(0);
+    update(
+        &mut s,
+        Msg::PathText("2,0.5; 2.05,0.55; 1.97,0.56".into()),
+        0.0,
+    );
+    update(&mut s, Msg::PathClosed(true), 0.0);
+    let before = s.lab.tracked.clone().unwrap().1;
+    assert_eq!(before.permutation, vec![Some(0), Some(1), Some(2), Some(3)]);
+    update(&mut s, Msg::PathDraw(true), 0.0);
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 2.05,
+            z: 0.55,
+            tol: 0.01,
+        },
+        0.0,
+    );
+    assert_eq!(s.lab.drag, Some(1));
+    let u = update(&mut s, Msg::PathDrag(2.1, 0.6), 0.0);
+    assert!(u.redraw.section && u.redraw.joint && u.redraw.arm);
+    assert_eq!(s.lab.poly.vertices[1], [2.1, 0.6]);
+    let after = s.lab.tracked.clone().unwrap();
+    assert_ne!(after.1, before);
+    let u = update(&mut s, Msg::PathRelease, 0.0);
+    let h = hash_of(&u).unwrap();
+    // a fresh page from that hash has the same path and tracking
+    let mut t = PageState::new(0);
+    update(&mut t, Msg::Hash(h.clone()), 0.0);
+    assert_eq!(t.lab.poly, s.lab.poly);
+    assert_eq!(t.lab.tracked.as_ref().unwrap().1, after.1);
+    // the back button to a hash without a path clears it
+    update(&mut t, Msg::Hash("#d3=2&d4=1.5&r2=1".into()), 0.0);
+    assert!(t.lab.tracked.is_none() && t.lab.poly.vertices.is_empty());
+    // a bad typed path keeps the last one, with a message
+    let kept = s.lab.poly.clone();
+    update(&mut s, Msg::PathText("1,2; x,3".into()), 0.0);
+    assert_eq!(s.lab.poly, kept);
+    assert!(s.lab.message.contains("ρ = \"x\""), "{}", s.lab.message);
+    update(&mut s, Msg::PathText("-1,0; 2,0".into()), 0.0);
+    assert!(s.lab.message.contains("ρ must be >= 0"));
+    assert_eq!(s.lab.poly, kept);
+}
+
+#[test]
+fn presets_animation_and_the_non_cuspidal_comparison() {
+    let mut s = PageState::new(0);
+    let u = update(&mut s, Msg::PathPreset("cusp".into()), 0.0);
+    assert!(hash_of(&u).unwrap().contains("pclosed=1"));
+    let t = s.lab.tracked.clone().unwrap().1;
+    assert!(t.changes_posture());
+    // a preset this manipulator lacks: a message, the path kept
+    update(&mut s, Msg::PathPreset("node".into()), 0.0);
+    assert!(s.lab.message.contains("no node"));
+    assert_eq!(s.lab.tracked.as_ref().unwrap().1, t);
+    // choose the posture that changes and animate it
+    let k = t
+        .branches
+        .iter()
+        .find(|b| matches!(t.permutation[b.branch], Some(j) if j != b.branch && b.start_i == 0))
+        .unwrap()
+        .branch;
+    let u = update(&mut s, Msg::PathPosture(k), 0.0);
+    assert!(hash_of(&u)
+        .unwrap()
+        .contains(&format!("pposture={}", k + 1)));
+    let u = update(&mut s, Msg::PathAnimate, 0.0);
+    assert!(u.effects.contains(&Effect::StartTimer));
+    let frames = s.anim.as_ref().unwrap().path.len();
+    assert_eq!(frames, t.branches[k].trace.len());
+    assert_eq!(s.lab.animated, Some(k));
+    for _ in 0..400 {
+        update(&mut s, Msg::AnimTick, 0.0);
+    }
+    assert!(s.anim.is_none());
+    // the last posture shown is the posture it returns as
+    let j = t.permutation[k].unwrap();
+    let last = s.posture_pair[0];
+    assert!(ortho3r_core::path::joint_distance(last, t.start_postures()[j]) < 1e-9);
+    // compare: a non-cuspidal manipulator, the same path, no posture change
+    let (d3, d4, r2) = (s.man().d3(), s.man().d4(), s.man().r2());
+    let path = s.lab.poly.clone();
+    update(&mut s, Msg::PathCompare, 0.0);
+    assert_eq!(s.sel.geometry.cusps, 0);
+    assert_eq!(s.lab.poly, path);
+    let t2 = &s.lab.tracked.as_ref().unwrap().1;
+    assert!(!t2.changes_posture(), "{}", t2.verdict());
+    let texts: std::collections::HashMap<_, _> = crate::readouts::texts(&s).into_iter().collect();
+    assert!(texts["path-compare"].starts_with("Back to (2, 1.5, 1)"));
+    // again: back
+    update(&mut s, Msg::PathCompare, 0.0);
+    assert_eq!((s.man().d3(), s.man().d4(), s.man().r2()), (d3, d4, r2));
+    assert!(s.lab.tracked.as_ref().unwrap().1.changes_posture());
+    // clear
+    update(&mut s, Msg::PathClear, 0.0);
+    assert!(s.lab.tracked.is_none());
+}

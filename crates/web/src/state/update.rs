@@ -2,6 +2,7 @@
 
 use super::design_handlers::*;
 use super::handlers::*;
+use super::path_handlers::*;
 use super::*;
 
 /// Applies `msg` at time `now` (ms).
@@ -24,6 +25,9 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             let d = design_from_hash(s, &h, now);
             u.redraw = u.redraw.or(d.redraw);
             u.effects.extend(d.effects);
+            let p = path_from_hash(s, &h);
+            u.redraw = u.redraw.or(p.redraw);
+            u.effects.extend(p.effects);
             u
         }
         Msg::Apply { d3, d4, r2 } => {
@@ -180,5 +184,17 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::DesignSort(col) => design_sort(s, col),
         Msg::DesignHover(k) => design_hover(s, k),
         Msg::TaskDisc(d) => task_disc(s, d),
+        Msg::PathDraw(on) => path_draw(s, on),
+        Msg::PathPress { rho, z, tol } => path_press(s, rho, z, tol),
+        Msg::PathDrag(rho, z) => path_drag(s, rho, z),
+        Msg::PathRelease => path_release(s),
+        Msg::PathEnd { rho, z, tol } => path_end(s, rho, z, tol),
+        Msg::PathClosed(c) => path_closed(s, c),
+        Msg::PathPreset(name) => path_preset(s, &name),
+        Msg::PathText(t) => path_text(s, &t),
+        Msg::PathClear => path_clear(s),
+        Msg::PathPosture(k) => path_posture(s, k),
+        Msg::PathAnimate => path_animate(s),
+        Msg::PathCompare => path_compare(s, now),
     }
 }

@@ -1,0 +1,216 @@
+//! The path lab's part of the page state: the polyline a person draws (or a
+//! preset), its tracking by the core, the chosen posture, and its URL hash
+//! keys `path=ρ,z;ρ,z;…`, `pclosed=1`, `pposture=K` (K from 1, as the page
+//! numbers postures).
+
+use ortho3r_core::path::{track, Path, Polyline, Preset, Tracking};
+use ortho3r_core::topology::Analysis;
+
+/// Waypoints of the resampled path (the CLI presets' default).
+pub const SAMPLES: usize = ortho3r_core::path::DEFAULT_SAMPLES;
+/// Most vertices a person may place.
+pub const MAX_VERTICES: usize = 64;
+
+/// The lab.
+#[derive(Debug, Clone, Default)]
+pub struct PathLab {
+    /// Drawing mode: presses on the section edit the path.
+    pub drawing: bool,
+    /// The vertices `[ρ, z]` and whether the path is closed.
+    pub poly: Polyline,
+    /// The path is finished (a double-click ended it): presses no longer
+    /// add vertices, they only move them.
+    pub finished: bool,
+    /// The vertex being dragged.
+    pub drag: Option<usize>,
+    /// The resampled path and every branch along it.
+    pub tracked: Option<(Path, Tracking)>,
+    /// The branch chosen for the animation.
+    pub chosen: usize,
+    /// The branch being animated (its colour in the arm view).
+    pub animated: Option<usize>,
+    /// A comparison: the manipulator it came from and the non-cuspidal
+    /// one it went to, `(d3, d4, r2)` each.
+    pub compared_from: Option<((f64, f64, f64), (f64, f64, f64))>,
+    /// The lab's message ("" = none).
+    pub message: String,
+}
+
+impl PathLab {
+    /// Follows the path's branches for the analysed manipulator (clears the
+    /// tracking below two vertices). Returns the error of a bad path.
+    pub fn retrack(&mut self, a: &Analysis) -> Result<(), String> {
+        if self.poly.vertices.len() < 2 {
+            self.tracked = None;
+            return Ok(());
+        }
+        let path = self.poly.path(SAMPLES).map_err(|e| e.to_string())?;
+        let t = track(&a.manipulator, &a.aspect_map, &path);
+        if self.chosen >= t.branches.len() {
+            self.chosen = 0;
+        }
+        self.tracked = Some((path, t));
+        Ok(())
+    }
+
+    /// The vertex within `tol` of `(ρ, z)`, the nearest.
+    pub fn vertex_near(&self, rho: f64, z: f64, tol: f64) -> Option<usize> {
+        self.poly
+            .vertices
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (k, (v[0] - rho).hypot(v[1] - z)))
+            .filter(|&(_, d)| d <= tol)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(k, _)| k)
+    }
+
+    /// Sets a preset of the analysed manipulator.
+    pub fn set_preset(&mut self, a: &Analysis, p: Preset) -> Result<(), String> {
+        let poly = ortho3r_core::path::preset(a, p)?;
+        self.poly = poly;
+        self.finished = true;
+        self.drag = None;
+        self.chosen = 0;
+        self.retrack(a)
+    }
+
+    /// The hash keys of the path (empty without one).
+    pub fn hash(&self) -> String {
+        if self.poly.vertices.len() < 2 {
+            return String::new();
+        }
+        let pts: Vec<String> = self
+            .poly
+            .vertices
+            .iter()
+            .map(|v| format!("{},{}", short(v[0]), short(v[1])))
+            .collect();
+        let mut h = format!("path={}", pts.join(";"));
+        if self.poly.closed {
+            h.push_str("&pclosed=1");
+        }
+        if self.chosen > 0 {
+            h.push_str(&format!("&pposture={}", self.chosen + 1));
+        }
+        h
+    }
+
+    /// The vertices as the text field shows them (`ρ,z; ρ,z; …`).
+    pub fn text(&self) -> String {
+        self.poly
+            .vertices
+            .iter()
+            .map(|v| format!("{},{}", short(v[0]), short(v[1])))
+            .collect::<Vec<_>>()
+            .join("; ")
+    }
+}
+
+fn short(v: f64) -> String {
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s.is_empty() || s == "-" || s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
+}
+
+/// Parses typed or hashed points `ρ,z; ρ,z; …` (a decimal comma is not
+/// possible here: the comma separates ρ from z; spaces are free).
+pub fn parse_points(text: &str) -> Result<Vec<[f64; 2]>, String> {
+    let mut out = Vec::new();
+    for (k, part) in text
+        .split(';')
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .enumerate()
+    {
+        let Some((a, b)) = part.split_once(',') else {
+            return Err(format!("point {} \"{part}\" must be ρ,z", k + 1));
+        };
+        let num = |name: &str, t: &str| {
+            t.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    format!("point {}: {name} = \"{}\" is not a number", k + 1, t.trim())
+                })
+        };
+        let (rho, z) = (num("ρ", a)?, num("z", b)?);
+        if rho < 0.0 {
+            return Err(format!("point {}: ρ must be >= 0 (got {rho})", k + 1));
+        }
+        if rho.abs() > 1e4 || z.abs() > 1e4 {
+            return Err(format!("point {} is too far (|ρ|, |z| <= 10000)", k + 1));
+        }
+        out.push([rho, z]);
+    }
+    if out.len() > MAX_VERTICES {
+        return Err(format!("at most {MAX_VERTICES} points (got {})", out.len()));
+    }
+    Ok(out)
+}
+
+/// The lab's keys of a URL hash: `Some((points, closed, posture index))`
+/// when it has a `path`.
+pub fn from_hash(h: &str) -> Option<Result<(Vec<[f64; 2]>, bool, usize), String>> {
+    let body = h.trim_start_matches('#');
+    let mut path = None;
+    let mut closed = false;
+    let mut posture = 0usize;
+    for part in body.split('&') {
+        let (k, v) = part.split_once('=').unwrap_or((part, ""));
+        match k {
+            "path" => path = Some(v.to_string()),
+            "pclosed" => closed = v == "1",
+            "pposture" => posture = v.parse::<usize>().unwrap_or(1).max(1) - 1,
+            _ => {}
+        }
+    }
+    let path = path?;
+    let decoded = path
+        .replace("%20", " ")
+        .replace("%3B", ";")
+        .replace("%2C", ",");
+    Some(
+        parse_points(&decoded)
+            .map_err(|e| format!("path in the URL: {e}"))
+            .map(|p| (p, closed, posture)),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points_parse_and_round_trip_through_the_hash() {
+        let p = parse_points(" 1.5,-0.5; 2, 0.25 ;3,1").unwrap();
+        assert_eq!(p, vec![[1.5, -0.5], [2.0, 0.25], [3.0, 1.0]]);
+        let mut lab = PathLab::default();
+        lab.poly.vertices = p.clone();
+        lab.poly.closed = true;
+        lab.chosen = 2;
+        let h = lab.hash();
+        assert_eq!(h, "path=1.5,-0.5;2,0.25;3,1&pclosed=1&pposture=3");
+        let (q, closed, k) = from_hash(&format!("#d3=2&d4=1.5&r2=1&{h}"))
+            .unwrap()
+            .unwrap();
+        assert_eq!((q, closed, k), (p, true, 2));
+        assert!(from_hash("#d3=2&d4=1.5&r2=1").is_none());
+    }
+
+    #[test]
+    fn bad_points_are_sentences() {
+        assert!(parse_points("1").unwrap_err().contains("must be ρ,z"));
+        assert!(parse_points("1,x").unwrap_err().contains("z = \"x\""));
+        assert!(parse_points("-1,0").unwrap_err().contains("ρ must be >= 0"));
+        assert!(parse_points("1,1e9").unwrap_err().contains("too far"));
+        assert!(parse_points("1,NaN").is_err());
+        let many = vec!["1,1"; 65].join(";");
+        assert!(parse_points(&many).unwrap_err().contains("at most"));
+    }
+}
