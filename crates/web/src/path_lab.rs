@@ -11,6 +11,12 @@ pub const SAMPLES: usize = ortho3r_core::path::DEFAULT_SAMPLES;
 /// Most vertices a person may place.
 pub const MAX_VERTICES: usize = 64;
 
+/// A manipulator as `(d3, d4, r2)`.
+pub type Lengths = (f64, f64, f64);
+
+/// A path from the URL: its points, closed, the chosen posture's index.
+pub type HashPath = (Vec<[f64; 2]>, bool, usize);
+
 /// The lab.
 #[derive(Debug, Clone, Default)]
 pub struct PathLab {
@@ -31,7 +37,7 @@ pub struct PathLab {
     pub animated: Option<usize>,
     /// A comparison: the manipulator it came from and the non-cuspidal
     /// one it went to, `(d3, d4, r2)` each.
-    pub compared_from: Option<((f64, f64, f64), (f64, f64, f64))>,
+    pub compared_from: Option<(Lengths, Lengths)>,
     /// The lab's message ("" = none).
     pub message: String,
 }
@@ -156,7 +162,7 @@ pub fn parse_points(text: &str) -> Result<Vec<[f64; 2]>, String> {
 
 /// The lab's keys of a URL hash: `Some((points, closed, posture index))`
 /// when it has a `path`.
-pub fn from_hash(h: &str) -> Option<Result<(Vec<[f64; 2]>, bool, usize), String>> {
+pub fn from_hash(h: &str) -> Option<Result<HashPath, String>> {
     let body = h.trim_start_matches('#');
     let mut path = None;
     let mut closed = false;
