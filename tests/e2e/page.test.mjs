@@ -484,3 +484,114 @@ test('panels export as SVG and PNG files', async () => {
   await done(page);
 });
 
+
+// ---- the path lab (issue #12) ----
+
+const sectionPoint = (page, rho, z) => toClient(page, 'section', rho, z);
+
+test('path lab: a loop drawn by clicks around a cusp changes posture; drag, hash, redraw time', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  await page.check('#path-draw');
+  // four clicks around the cusp at (1.355, -0.505), then a double-click on the first
+  const pts = [[1.75, -0.5], [1.355, -0.1], [0.95, -0.5], [1.355, -0.9]];
+  for (const [rho, z] of pts) {
+    const p = await sectionPoint(page, rho, z);
+    await page.mouse.click(p.x, p.y);
+  }
+  assert.equal((await page.inputValue('#path-points')).split(';').length, 4);
+  const first = await sectionPoint(page, ...pts[0]);
+  await page.mouse.dblclick(first.x, first.y);
+  await page.waitForFunction(() => location.hash.includes('pclosed=1'));
+  assert.ok(await page.isChecked('#path-closed'), 'the loop is closed');
+  const verdict = await text(page, 'path-verdict');
+  assert.match(verdict, /repeating this loop changes posture/, verdict);
+  assert.match(verdict, /closed path, \d+ waypoints/);
+  // the same loop through the CLI (its vertices as CSV waypoints, closed by
+  // repeating the first): the same posture exchange
+  const csv = 'x,y,z\n' + [...pts, pts[0]].map(([r, z]) => `${r},0,${z}`).join('\n') + '\n';
+  const fromCli = JSON.parse(execFileSync(CLI, ['path', '2', '1.5', '1', '--csv', '-', '--json'], { input: csv, encoding: 'utf8' }));
+  const exchange = fromCli.verdict.match(/after one turn (.*): repeating/)[1];
+  assert.ok(verdict.includes(exchange), `page: ${verdict}\nCLI: ${fromCli.verdict}`);
+  assert.match(await text(page, 'path-branches'), /returns as posture #/);
+  // the posture list offers every branch
+  const options = await page.locator('#path-posture option').count();
+  assert.ok(options >= 4, `${options} posture options`);
+  // drag the second point outwards: the path is retracked, the hash follows
+  const hash0 = await page.evaluate(() => location.hash);
+  const a = await sectionPoint(page, ...pts[1]);
+  const b = await sectionPoint(page, 1.355, 0.05);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  const times = [];
+  for (let k = 1; k <= 5; k++) {
+    await page.mouse.move(a.x + (b.x - a.x) * k / 5, a.y + (b.y - a.y) * k / 5);
+    times.push(Number(await page.locator('#path-status').getAttribute('data-ms')));
+  }
+  await page.mouse.up();
+  await page.waitForFunction(h => location.hash !== h, hash0);
+  // the dragged point is where the pointer left it (to the section's pixel)
+  const moved = (await page.inputValue('#path-points')).split(';')[1].split(',').map(Number);
+  assert.ok(Math.abs(moved[0] - 1.355) < 0.03 && Math.abs(moved[1] - 0.05) < 0.03, `moved to ${moved}`);
+  const edit = Math.max(...times);
+  console.log(`# path lab: redraw after a path edit (drag), ms: ${times.map(t => t.toFixed(1)).join(', ')} (max ${edit.toFixed(1)}; tracking ${await page.locator('#path-status').getAttribute('data-track-ms')} ms)`);
+  assert.ok(times.every(t => t > 0), 'every drag step reported its time');
+  // the hash restores the path in a fresh page
+  const h = await page.evaluate(() => location.hash);
+  const page2 = await newPage();
+  await load(page2, h);
+  assert.equal(await page2.inputValue('#path-points'), await page.inputValue('#path-points'));
+  assert.equal(await text(page2, 'path-verdict'), await text(page, 'path-verdict'));
+  await page.screenshot({ path: path.join(SHOTS, 'path-lab.png'), fullPage: true });
+  await done(page2);
+  await done(page);
+});
+
+test('path lab: preset, typed points with Enter, posture and animation, the non-cuspidal comparison', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  await page.selectOption('#path-preset', 'cusp');
+  await page.waitForFunction(() => location.hash.includes('path='));
+  assert.match(await text(page, 'path-verdict'), /changes posture/);
+  // a preset the manipulator lacks: a message, the path kept
+  const kept = await page.inputValue('#path-points');
+  await page.selectOption('#path-preset', 'node');
+  assert.match(await text(page, 'path-msg'), /no node/);
+  assert.equal(await page.inputValue('#path-points'), kept);
+  // choose the posture that comes back as another one and animate it
+  const branches = await text(page, 'path-branches');
+  const m = branches.match(/posture #(\d+) \([^)]*\): goes round and returns as posture #(\d+)/g)
+    .map(s => s.match(/#(\d+).*#(\d+)/)).find(x => x[1] !== x[2]);
+  assert.ok(m, branches);
+  await page.selectOption('#path-posture', String(Number(m[1]) - 1));
+  await page.waitForFunction(k => location.hash.includes(`pposture=${k}`), m[1]);
+  await page.click('#path-animate');
+  await page.waitForTimeout(300);
+  const mid = await page.screenshot({ clip: await page.locator('#arm').boundingBox() });
+  await page.waitForTimeout(5000);
+  const end = await page.screenshot({ clip: await page.locator('#arm').boundingBox() });
+  assert.notDeepEqual(mid, end, 'the arm moved');
+  // typed points and Enter: a small loop inside the 4-solution region
+  await page.fill('#path-points', '2,0.5; 2.05,0.55; 1.97,0.56');
+  await page.check('#path-closed');
+  await page.press('#path-points', 'Enter');
+  await page.waitForFunction(() => location.hash.includes('path=2,0.5;2.05,0.55;1.97,0.56&pclosed=1'));
+  assert.match(await text(page, 'path-verdict'), /all 4 postures can follow the whole path/i);
+  assert.match(await text(page, 'path-verdict'), /returns as itself/);
+  // bad typed points: a message, the last path kept
+  await page.fill('#path-points', '2,0.5; banana');
+  await page.click('#path-apply');
+  assert.match(await text(page, 'path-msg'), /must be ρ,z/);
+  assert.match(page.url(), /path=2,0.5;2.05,0.55;1.97,0.56/);
+  // back to the cusp loop, then compare with a non-cuspidal manipulator
+  await page.selectOption('#path-preset', 'cusp');
+  await page.click('#path-compare');
+  await page.waitForFunction(() => !location.hash.startsWith('#d3=2&d4=1.5&'));
+  assert.equal(await text(page, 'val-cusps'), '0');
+  assert.doesNotMatch(await text(page, 'path-verdict'), /changes posture/);
+  assert.match(await text(page, 'path-compare'), /Back to \(2, 1.5, 1\)/);
+  await page.click('#path-compare');
+  await page.waitForFunction(() => location.hash.startsWith('#d3=2&d4=1.5&r2=1'));
+  assert.match(await text(page, 'path-verdict'), /changes posture/);
+  await done(page);
+});

@@ -121,6 +121,7 @@ fn legends(doc: &Document) -> Result<(), String> {
 /// Runs `msg` through the state and applies the result.
 pub fn dispatch(app: &Shared, msg: Msg) {
     let t0 = now();
+    let path_edit = msg.is_path();
     let u = {
         let Ok(mut a) = app.try_borrow_mut() else {
             return; // re-entrant event (a handler's own effect): dropped
@@ -140,6 +141,20 @@ pub fn dispatch(app: &Shared, msg: Msg) {
     render(app, u.redraw, t0, t1);
     for e in u.effects {
         effect(app, e);
+    }
+    // the path lab reports how long an edit took, tracking and redraw
+    if path_edit && u.redraw.section {
+        if let Ok(a) = app.try_borrow() {
+            if let Some(el) = a.doc.get_element_by_id("path-status") {
+                let ms = now() - t0;
+                let _ = el.set_attribute("data-ms", &format!("{ms:.1}"));
+                let _ = el.set_attribute("data-track-ms", &format!("{:.2}", t1 - t0));
+                el.set_text_content(Some(&format!(
+                    "tracked and redrawn in {ms:.0} ms (tracking {:.1} ms)",
+                    t1 - t0
+                )));
+            }
+        }
     }
     if let Ok(a) = app.try_borrow() {
         if let Some(b) = a.doc.body() {
@@ -248,6 +263,9 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
             }
         }
     }
+    if r.section {
+        sync_lab(&a.doc, &a.state);
+    }
     if r.front {
         crate::design_dom::render(&a.doc, &a.state);
         // the form shows the study when the state's text changed (a run,
@@ -283,4 +301,59 @@ impl App {
             .find(|(q, _)| *q == p)
             .map(|(_, c)| c.clone())
     }
+}
+
+/// The path lab's controls show the state: the points field (unless a
+/// person is typing in it), the checkboxes, the posture choices.
+fn sync_lab(doc: &Document, s: &PageState) {
+    let lab = &s.lab;
+    let focused = doc.active_element().map(|e| e.id());
+    if let Ok(i) = by_id::<HtmlInputElement>(doc, "path-points") {
+        if focused.as_deref() != Some("path-points") {
+            i.set_value(&lab.text());
+        }
+    }
+    if let Ok(i) = by_id::<HtmlInputElement>(doc, "path-closed") {
+        i.set_checked(lab.poly.closed);
+    }
+    if let Ok(i) = by_id::<HtmlInputElement>(doc, "path-draw") {
+        i.set_checked(lab.drawing);
+    }
+    let Ok(sel) = by_id::<web_sys::HtmlSelectElement>(doc, "path-posture") else {
+        return;
+    };
+    let options: Vec<(String, String)> = match &lab.tracked {
+        Some((_, t)) => t
+            .branches
+            .iter()
+            .map(|b| {
+                let what = if b.start_i == 0 {
+                    format!("posture #{}", b.branch + 1)
+                } else {
+                    format!("branch #{} (appears on the way)", b.branch + 1)
+                };
+                let end = if b.completes {
+                    "completes"
+                } else {
+                    "meets a singularity"
+                };
+                (b.branch.to_string(), format!("{what}: {end}"))
+            })
+            .collect(),
+        None => Vec::new(),
+    };
+    let current: Vec<(String, String)> = (0..sel.length())
+        .filter_map(|k| sel.item(k))
+        .filter_map(|e| e.dyn_into::<web_sys::HtmlOptionElement>().ok())
+        .map(|o| (o.value(), o.text()))
+        .collect();
+    if current != options {
+        sel.set_inner_html("");
+        for (v, t) in &options {
+            if let Ok(o) = web_sys::HtmlOptionElement::new_with_text_and_value(t, v) {
+                let _ = sel.add_with_html_option_element(&o);
+            }
+        }
+    }
+    sel.set_value(&lab.chosen.to_string());
 }

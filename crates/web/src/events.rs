@@ -66,6 +66,35 @@ fn apply_msg(doc: &Document) -> Msg {
     }
 }
 
+fn checked(doc: &Document, id: &str) -> bool {
+    by_id::<HtmlInputElement>(doc, id)
+        .map(|i| i.checked())
+        .unwrap_or(false)
+}
+
+/// The path lab's drawing mode is on.
+fn drawing_path(doc: &Document) -> bool {
+    checked(doc, "path-draw")
+}
+
+fn path_text_msg(doc: &Document) -> Msg {
+    Msg::PathText {
+        text: field(doc, "path-points"),
+        closed: checked(doc, "path-closed"),
+    }
+}
+
+/// The section point under the pointer and the pick radius of a vertex
+/// (8 canvas pixels, in section units).
+fn pick_at(app: &Shared, x: f64, y: f64) -> Option<(f64, f64, f64)> {
+    let (rho, z) = value_at(app, Panel::Section, x, y)?;
+    let tol = value_at(app, Panel::Section, x + 8.0, y)
+        .map(|(r2, _)| (r2 - rho).abs())
+        .filter(|t| *t > 0.0)
+        .unwrap_or(0.05);
+    Some((rho, z, tol))
+}
+
 fn as_pointer(e: &web_sys::Event) -> Option<PointerEvent> {
     e.dyn_ref::<PointerEvent>().cloned()
 }
@@ -137,8 +166,17 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         let t: web_sys::EventTarget = sec.into();
         // with "place the task disc" ticked: a press sets its centre, a drag
         // its radius
+        let s3 = s2.clone();
         listen(app, &t, "pointerdown", true, move |app, e| {
             let Some(p) = as_pointer(e) else { return };
+            if drawing_path(&app.borrow().doc) && !crate::design_dom::placing(&app.borrow().doc) {
+                let _ = s3.set_pointer_capture(p.pointer_id());
+                let (x, y) = (p.client_x() as f64, p.client_y() as f64);
+                if let Some((rho, z, tol)) = pick_at(app, x, y) {
+                    dispatch(app, Msg::PathPress { rho, z, tol });
+                }
+                return;
+            }
             if !crate::design_dom::placing(&app.borrow().doc) {
                 return;
             }
@@ -156,12 +194,26 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         });
         listen(app, &t, "pointerup", true, |app, _| {
             app.borrow_mut().task_anchor = None;
+            if app.borrow().state.lab.drag.is_some() {
+                dispatch(app, Msg::PathRelease);
+            }
+        });
+        listen(app, &t, "dblclick", true, |app, e| {
+            let Some(m) = e.dyn_ref::<web_sys::MouseEvent>() else {
+                return;
+            };
+            if !drawing_path(&app.borrow().doc) {
+                return;
+            }
+            if let Some((rho, z, tol)) = pick_at(app, m.client_x() as f64, m.client_y() as f64) {
+                dispatch(app, Msg::PathEnd { rho, z, tol });
+            }
         });
         listen(app, &t, "click", true, |app, e| {
             let Some(m) = e.dyn_ref::<web_sys::MouseEvent>() else {
                 return;
             };
-            if crate::design_dom::placing(&app.borrow().doc) {
+            if crate::design_dom::placing(&app.borrow().doc) || drawing_path(&app.borrow().doc) {
                 return;
             }
             if let Some((rho, z)) = value_at(
@@ -181,6 +233,12 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
                 p.client_x() as f64,
                 p.client_y() as f64,
             );
+            if app.borrow().state.lab.drag.is_some() {
+                if let Some((rho, z)) = v {
+                    dispatch(app, Msg::PathDrag(rho, z));
+                }
+                return;
+            }
             let anchor = app.borrow().task_anchor;
             if let (Some((rho, z)), Some((a, b))) = (anchor, v) {
                 let r = (a - rho).hypot(b - z);
@@ -252,6 +310,53 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
     });
     on("posture", "click", |app, _| {
         dispatch(app, Msg::PostureChange)
+    });
+    // the path lab
+    on("path-draw", "change", |app, _| {
+        let on = drawing_path(&app.borrow().doc);
+        dispatch(app, Msg::PathDraw(on));
+    });
+    on("path-preset", "change", |app, _| {
+        let doc = app.borrow().doc.clone();
+        let Ok(sel) = by_id::<HtmlSelectElement>(&doc, "path-preset") else {
+            return;
+        };
+        let v = sel.value();
+        sel.set_value("");
+        if !v.is_empty() {
+            dispatch(app, Msg::PathPreset(v));
+        }
+    });
+    on("path-apply", "click", |app, _| {
+        let m = path_text_msg(&app.borrow().doc);
+        dispatch(app, m);
+    });
+    on("path-points", "keydown", |app, e| {
+        if e.dyn_ref::<KeyboardEvent>().map(|k| k.key()) == Some("Enter".into()) {
+            let m = path_text_msg(&app.borrow().doc);
+            dispatch(app, m);
+        }
+    });
+    on("path-closed", "change", |app, _| {
+        let c = checked(&app.borrow().doc, "path-closed");
+        dispatch(app, Msg::PathClosed(c));
+    });
+    on("path-clear", "click", |app, _| {
+        dispatch(app, Msg::PathClear)
+    });
+    on("path-animate", "click", |app, _| {
+        dispatch(app, Msg::PathAnimate)
+    });
+    on("path-compare", "click", |app, _| {
+        dispatch(app, Msg::PathCompare)
+    });
+    on("path-posture", "change", |app, _| {
+        let v = by_id::<HtmlSelectElement>(&app.borrow().doc, "path-posture")
+            .map(|s| s.value())
+            .unwrap_or_default();
+        if let Ok(k) = v.parse::<usize>() {
+            dispatch(app, Msg::PathPosture(k));
+        }
     });
     // exports
     let buttons = doc

@@ -29,6 +29,9 @@ pub struct PathLab {
     pub finished: bool,
     /// The vertex being dragged.
     pub drag: Option<usize>,
+    /// The last press added a vertex (so a double-click whose second press
+    /// added one was two clicks at two places, not a double-click).
+    pub last_press_added: bool,
     /// The resampled path and every branch along it.
     pub tracked: Option<(Path, Tracking)>,
     /// The branch chosen for the animation.

@@ -201,8 +201,13 @@ pub enum Msg {
     PathClosed(bool),
     /// A preset by name (`cusp`, `node`, `free`).
     PathPreset(String),
-    /// Points typed as `ρ,z; ρ,z; …` (Enter or Apply).
-    PathText(String),
+    /// Points typed as `ρ,z; ρ,z; …` and the "closed" box (Enter or Apply).
+    PathText {
+        /// The points field.
+        text: String,
+        /// The "closed" checkbox.
+        closed: bool,
+    },
     /// Clear the path.
     PathClear,
     /// The posture (branch index) chosen for the animation.
@@ -223,7 +228,7 @@ impl Msg {
                 | Msg::PathEnd { .. }
                 | Msg::PathClosed(_)
                 | Msg::PathPreset(_)
-                | Msg::PathText(_)
+                | Msg::PathText { .. }
                 | Msg::PathClear
                 | Msg::PathCompare
         )

@@ -5,6 +5,11 @@ use super::*;
 use crate::path_lab::{parse_points, MAX_VERTICES};
 use ortho3r_core::path::Preset;
 
+/// A point with the page's 4 decimals (the URL's).
+fn r4(p: [f64; 2]) -> [f64; 2] {
+    [(p[0] * 1e4).round() / 1e4, (p[1] * 1e4).round() / 1e4]
+}
+
 /// Redraws the lab's panels; with `hash`, writes the URL.
 fn lab_update(s: &PageState, hash: bool) -> Update {
     Update {
@@ -51,6 +56,7 @@ pub(super) fn path_press(s: &mut PageState, rho: f64, z: f64, tol: f64) -> Updat
     }
     if let Some(k) = s.lab.vertex_near(rho, z, tol) {
         s.lab.drag = Some(k);
+        s.lab.last_press_added = false;
         return Update::default();
     }
     if s.lab.finished {
@@ -62,7 +68,8 @@ pub(super) fn path_press(s: &mut PageState, rho: f64, z: f64, tol: f64) -> Updat
         return Update::texts();
     }
     let mut effects = edit(s);
-    s.lab.poly.vertices.push([rho.max(0.0), z]);
+    s.lab.last_press_added = true;
+    s.lab.poly.vertices.push(r4([rho.max(0.0), z]));
     s.lab.drag = Some(s.lab.poly.vertices.len() - 1);
     retrack(s);
     let mut u = lab_update(s, false);
@@ -77,7 +84,7 @@ pub(super) fn path_drag(s: &mut PageState, rho: f64, z: f64) -> Update {
     let Some(v) = s.lab.poly.vertices.get_mut(k) else {
         return Update::default();
     };
-    let p = [rho.max(0.0), z];
+    let p = r4([rho.max(0.0), z]);
     if *v == p {
         return Update::default();
     }
@@ -98,7 +105,10 @@ pub(super) fn path_release(s: &mut PageState) -> Update {
 }
 
 pub(super) fn path_end(s: &mut PageState, rho: f64, z: f64, tol: f64) -> Update {
-    if !s.lab.drawing || s.lab.finished {
+    // a double-click presses twice on one point: the second press picked
+    // the vertex the first one placed (quick clicks at two places are not
+    // a double-click)
+    if !s.lab.drawing || s.lab.finished || s.lab.last_press_added {
         return Update::default();
     }
     let v = &mut s.lab.poly.vertices;
@@ -153,11 +163,12 @@ pub(super) fn path_preset(s: &mut PageState, name: &str) -> Update {
     }
 }
 
-pub(super) fn path_text(s: &mut PageState, text: &str) -> Update {
+pub(super) fn path_text(s: &mut PageState, text: &str, closed: bool) -> Update {
     match parse_points(text) {
         Ok(p) if p.len() >= 2 => {
             let mut effects = edit(s);
             s.lab.poly.vertices = p;
+            s.lab.poly.closed = closed;
             s.lab.finished = true;
             s.lab.drag = None;
             retrack(s);
@@ -255,6 +266,9 @@ pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
             Update::texts()
         }
         Some(m) => {
+            // the page's lengths have 4 decimals (the URL's)
+            let r4 = |v: f64| (v * 1e4).round() / 1e4;
+            let m = Manipulator::new(r4(m.d3()), r4(m.d4()), m.r2()).unwrap_or(m);
             let mut u = select(s, m, true, now);
             s.lab.compared_from = Some(((man.d3(), man.d4(), man.r2()), (m.d3(), m.d4(), m.r2())));
             u.redraw.texts = true;
@@ -286,7 +300,9 @@ pub(super) fn path_from_hash(s: &mut PageState, h: &str) -> Update {
             u
         }
         Some(Ok((pts, closed, k))) => {
-            if pts == s.lab.poly.vertices && closed == s.lab.poly.closed && k == s.lab.chosen {
+            // our own hash coming back (its numbers have 4 decimals): no change
+            let ours = crate::path_lab::from_hash(&s.lab.hash()).and_then(Result::ok);
+            if ours == Some((pts.clone(), closed, k)) {
                 return Update::default();
             }
             let mut effects = edit(s);

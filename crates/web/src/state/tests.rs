@@ -418,7 +418,10 @@ fn dragging_a_vertex_retracks_and_the_hash_restores_the_path() {
     let mut s = PageState::new(0);
     update(
         &mut s,
-        Msg::PathText("2,0.5; 2.05,0.55; 1.97,0.56".into()),
+        Msg::PathText {
+            text: "2,0.5; 2.05,0.55; 1.97,0.56".into(),
+            closed: false,
+        },
         0.0,
     );
     update(&mut s, Msg::PathClosed(true), 0.0);
@@ -442,6 +445,11 @@ fn dragging_a_vertex_retracks_and_the_hash_restores_the_path() {
     assert_ne!(after.1, before);
     let u = update(&mut s, Msg::PathRelease, 0.0);
     let h = hash_of(&u).unwrap();
+    // our own hash coming back changes nothing (the drawing goes on)
+    let finished = s.lab.finished;
+    let u = update(&mut s, Msg::Hash(h.clone()), 0.0);
+    assert_eq!(s.lab.finished, finished);
+    assert!(!u.redraw.section);
     // a fresh page from that hash has the same path and tracking
     let mut t = PageState::new(0);
     update(&mut t, Msg::Hash(h.clone()), 0.0);
@@ -452,10 +460,24 @@ fn dragging_a_vertex_retracks_and_the_hash_restores_the_path() {
     assert!(t.lab.tracked.is_none() && t.lab.poly.vertices.is_empty());
     // a bad typed path keeps the last one, with a message
     let kept = s.lab.poly.clone();
-    update(&mut s, Msg::PathText("1,2; x,3".into()), 0.0);
+    update(
+        &mut s,
+        Msg::PathText {
+            text: "1,2; x,3".into(),
+            closed: false,
+        },
+        0.0,
+    );
     assert_eq!(s.lab.poly, kept);
     assert!(s.lab.message.contains("ρ = \"x\""), "{}", s.lab.message);
-    update(&mut s, Msg::PathText("-1,0; 2,0".into()), 0.0);
+    update(
+        &mut s,
+        Msg::PathText {
+            text: "-1,0; 2,0".into(),
+            closed: false,
+        },
+        0.0,
+    );
     assert!(s.lab.message.contains("ρ must be >= 0"));
     assert_eq!(s.lab.poly, kept);
 }
@@ -512,4 +534,74 @@ fn presets_animation_and_the_non_cuspidal_comparison() {
     // clear
     update(&mut s, Msg::PathClear, 0.0);
     assert!(s.lab.tracked.is_none());
+}
+
+#[test]
+fn two_quick_clicks_at_two_places_are_not_a_double_click() {
+    let mut s = PageState::new(0);
+    update(&mut s, Msg::PathDraw(true), 0.0);
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 1.7,
+            z: -0.5,
+            tol: 0.02,
+        },
+        0.0,
+    );
+    update(&mut s, Msg::PathRelease, 0.0);
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 1.3,
+            z: -0.1,
+            tol: 0.02,
+        },
+        0.0,
+    );
+    update(&mut s, Msg::PathRelease, 0.0);
+    // the browser's dblclick after two presses at two places: ignored
+    update(
+        &mut s,
+        Msg::PathEnd {
+            rho: 1.3,
+            z: -0.1,
+            tol: 0.02,
+        },
+        0.0,
+    );
+    assert!(!s.lab.finished);
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 1.0,
+            z: -0.5,
+            tol: 0.02,
+        },
+        0.0,
+    );
+    assert_eq!(s.lab.poly.vertices.len(), 3);
+    // a real double-click: the second press picks the vertex just placed
+    update(&mut s, Msg::PathRelease, 0.0);
+    update(
+        &mut s,
+        Msg::PathPress {
+            rho: 1.001,
+            z: -0.5,
+            tol: 0.02,
+        },
+        0.0,
+    );
+    update(&mut s, Msg::PathRelease, 0.0);
+    update(
+        &mut s,
+        Msg::PathEnd {
+            rho: 1.001,
+            z: -0.5,
+            tol: 0.02,
+        },
+        0.0,
+    );
+    assert!(s.lab.finished && !s.lab.poly.closed);
+    assert_eq!(s.lab.poly.vertices.len(), 3);
 }

@@ -191,7 +191,7 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::PathEnd { rho, z, tol } => path_end(s, rho, z, tol),
         Msg::PathClosed(c) => path_closed(s, c),
         Msg::PathPreset(name) => path_preset(s, &name),
-        Msg::PathText(t) => path_text(s, &t),
+        Msg::PathText { text, closed } => path_text(s, &text, closed),
         Msg::PathClear => path_clear(s),
         Msg::PathPosture(k) => path_posture(s, k),
         Msg::PathAnimate => path_animate(s),
