@@ -186,14 +186,69 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
     }
 }
 
+/// A posture change between two postures of the clicked point, when two
+/// of them share an aspect: `(i, j, aspect, joint path)`.
+fn clicked_pair(s: &PageState) -> Option<(usize, usize, usize, Vec<Joints>)> {
+    let p = s.picked.as_ref()?;
+    let a = &s.sel.analysis.aspect_map;
+    let q = &p.solutions.solutions;
+    if !p.solutions.degenerate.is_empty() {
+        return None;
+    }
+    for i in 0..q.len() {
+        for j in i + 1..q.len() {
+            if a.label(q[i][1], q[i][2]) != a.label(q[j][1], q[j][2]) {
+                continue;
+            }
+            if let Ok(path) = ortho3r_core::path::plan(&s.sel.man, a, q[i], q[j]) {
+                return Some((i, j, a.label(q[i][1], q[i][2]), path));
+            }
+        }
+    }
+    None
+}
+
 pub(super) fn start_posture_change(s: &mut PageState) -> Update {
     let mut effects = stop_anim(s);
+    // the clicked point first, as the help text promises
+    if let Some((i, j, aspect, path)) = clicked_pair(s) {
+        let (rho, z) = s.picked.as_ref().map(|p| p.point).unwrap_or_default();
+        let trajectory = section_trajectory(&s.sel.man, &path);
+        s.posture_msg = format!(
+            "Cuspidal: postures #{} and #{} of the clicked point (ρ, z) = ({rho:.3}, {z:.3}) \
+             lie in aspect {}; the joint path joins them without meeting det J = 0.",
+            i + 1,
+            j + 1,
+            aspect + 1
+        );
+        s.picked = None;
+        s.posture_pair.clear();
+        s.anim = Some(Anim {
+            path,
+            trajectory,
+            frame: 0,
+            caption: None,
+        });
+        effects.push(Effect::StartTimer);
+        return Update {
+            redraw: Redraw::MANIPULATOR,
+            effects,
+        };
+    }
+    let note = match &s.picked {
+        Some(p) if !s.sel.analysis.cusps.is_empty() => format!(
+            "The clicked point ({:.3}, {:.3}) has no two postures in one aspect (changing \
+             posture there needs a singularity); here is a point near a cusp instead. ",
+            p.point.0, p.point.1
+        ),
+        _ => String::new(),
+    };
     match posture_change_in(&s.sel.analysis) {
         Ok(pc) => {
             let trajectory = section_trajectory(&s.sel.man, &pc.path);
             s.posture_msg = format!(
-                "Cuspidal: two postures of (ρ, z) = ({:.3}, {:.3}) lie in aspect {}; the path \
-                 joins them without meeting det J = 0 (the end point loops around a cusp).",
+                "{note}Cuspidal: two postures of (ρ, z) = ({:.3}, {:.3}) lie in aspect {}; the \
+                 path joins them without meeting det J = 0 (the end point loops around a cusp).",
                 pc.target[0],
                 pc.target[1],
                 pc.aspect + 1

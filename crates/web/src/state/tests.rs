@@ -605,3 +605,37 @@ fn two_quick_clicks_at_two_places_are_not_a_double_click() {
     assert!(s.lab.finished && !s.lab.poly.closed);
     assert_eq!(s.lab.poly.vertices.len(), 3);
 }
+
+#[test]
+fn the_posture_button_uses_the_clicked_point() {
+    use ortho3r_core::kinematics::forward;
+    let mut s = PageState::new(0);
+    // a point of the 4-solution region of (2, 1.5, 1), well away from the cusps
+    update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+    assert_eq!(s.picked.as_ref().unwrap().solutions.count(), 4);
+    update(&mut s, Msg::PostureChange, 0.0);
+    assert!(
+        s.posture_msg
+            .contains("of the clicked point (ρ, z) = (2.200, 0.300)"),
+        "{}",
+        s.posture_msg
+    );
+    let a = s.anim.as_ref().unwrap();
+    // both ends reach the clicked point (an independent forward check)
+    for q in [a.path[0], *a.path.last().unwrap()] {
+        let p = forward(&s.man(), q);
+        assert!((p[0].hypot(p[1]) - 2.2).abs() < 1e-9 && (p[2] - 0.3).abs() < 1e-9);
+    }
+    // a point with only 2 solutions (one per aspect): said so, then a point near a cusp
+    let mut s = PageState::new(0);
+    update(&mut s, Msg::SectionClick(1.0, 2.5), 0.0);
+    assert_eq!(s.picked.as_ref().unwrap().solutions.count(), 2);
+    update(&mut s, Msg::PostureChange, 0.0);
+    assert!(
+        s.posture_msg
+            .starts_with("The clicked point (1.000, 2.500) has no two postures in one aspect"),
+        "{}",
+        s.posture_msg
+    );
+    assert!(s.anim.is_some());
+}
