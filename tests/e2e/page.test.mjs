@@ -595,3 +595,36 @@ test('path lab: preset, typed points with Enter, posture and animation, the non-
   assert.match(await text(page, 'path-verdict'), /changes posture/);
   await done(page);
 });
+
+test('the URL keeps the view; arrowing through the overlay list starts one computation; off-map notes', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const gen0 = Number(await page.locator('#overlay-status').getAttribute('data-gen'));
+  await page.focus('#overlay');
+  await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('ArrowDown');
+  await page.waitForFunction(() => location.hash.includes('ov=kinv-max'), null, { timeout: 5000 });
+  const gen1 = Number(await page.locator('#overlay-status').getAttribute('data-gen'));
+  assert.equal(gen1 - gen0, 1, 'one computation for two steps of the keyboard');
+  await page.check('#kinv-heat');
+  const p = await toClient(page, 'section', 2.2, 0.3);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => location.hash.includes('pick='));
+  const h = await page.evaluate(() => location.hash);
+  assert.match(h, /ov=kinv-max&heat=1&pick=/);
+  // a fresh page from the link: the same overlay, heat map and clicked point
+  const page2 = await newPage();
+  await load(page2, h);
+  assert.equal(await page2.inputValue('#overlay'), 'kinv-max');
+  assert.ok(await page2.isChecked('#kinv-heat'));
+  assert.equal(await text(page2, 'ik-out'), await text(page, 'ik-out'));
+  await done(page2);
+  // a selection off the map, an r2 beyond the slider: said under the map
+  await page.fill('#d3-input', '2');
+  await page.fill('#d4-input', '50');
+  await page.fill('#r2-input', '10');
+  await page.press('#r2-input', 'Enter');
+  await page.waitForFunction(() => location.hash.startsWith('#d3=2&d4=50&r2=10'));
+  assert.match(await text(page, 'map-note'), /outside the map's window.*r2 = 10 is beyond the slider/);
+  await done(page);
+});

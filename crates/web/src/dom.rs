@@ -28,6 +28,9 @@ pub struct App {
     pub(crate) workers: Vec<Worker>,
     pub(crate) listeners: Vec<EventListener>,
     timer: Option<Interval>,
+    /// The overlay choice waits for the keyboard to settle (arrowing
+    /// through the list must not start a computation at each step).
+    pub(crate) overlay_timer: Option<gloo_timers::callback::Timeout>,
     /// The centre of the task disc being dragged on the section.
     pub(crate) task_anchor: Option<(f64, f64)>,
     /// The design form shows this text of the state.
@@ -69,6 +72,7 @@ pub fn install() -> Result<(), String> {
         workers,
         listeners: Vec::new(),
         timer: None,
+        overlay_timer: None,
         task_anchor: None,
         form: Default::default(),
     }));
@@ -248,6 +252,20 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
             } else {
                 let _ = el.set_attribute("hidden", "");
             }
+        }
+        // the controls show the state (a shared link sets them)
+        if let Ok(sel) = by_id::<web_sys::HtmlSelectElement>(doc, "overlay") {
+            let want = a.state.overlay_choice.map_or("none", |i| i.name());
+            if sel.value() != want && a.overlay_timer.is_none() {
+                sel.set_value(want);
+            }
+        }
+        if let Ok(i) = by_id::<HtmlInputElement>(doc, "kinv-heat") {
+            i.set_checked(a.state.heat);
+        }
+        if let Some(el) = doc.get_element_by_id("overlay-status") {
+            // how many overlay computations were started (a test counts them)
+            let _ = el.set_attribute("data-gen", &a.state.gen.to_string());
         }
         if let (Some(el), Some(o)) = (doc.get_element_by_id("overlay-status"), &a.state.overlay) {
             let _ = el.set_attribute("data-index", o.plan.index.name());

@@ -300,7 +300,14 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         let v = by_id::<HtmlSelectElement>(&app.borrow().doc, "overlay")
             .map(|s| s.value())
             .unwrap_or_default();
-        dispatch(app, Msg::Overlay(MapIndex::from_name(&v)));
+        // arrowing through the list fires a change per step: the choice is
+        // applied once the keyboard has rested 300 ms
+        let app2 = app.clone();
+        let t = gloo_timers::callback::Timeout::new(300, move || {
+            app2.borrow_mut().overlay_timer = None;
+            dispatch(&app2, Msg::Overlay(MapIndex::from_name(&v)));
+        });
+        app.borrow_mut().overlay_timer = Some(t);
     });
     on("kinv-heat", "change", |app, _| {
         let on = by_id::<HtmlInputElement>(&app.borrow().doc, "kinv-heat")

@@ -63,9 +63,94 @@ fn trim(v: f64) -> String {
     }
 }
 
+/// The page's view keys of a hash: the overlay (`ov=kinv-mean`), the map
+/// window when zoomed (`win=d3a,d3b,d4a,d4b`), the K⁻¹ heat map (`heat=1`)
+/// and the clicked section point (`pick=ρ,z`). Unknown or malformed values
+/// are ignored (the view is a convenience, the manipulator is the state).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ViewKeys {
+    /// The overlay index name.
+    pub overlay: Option<String>,
+    /// The window `(d3 range, d4 range)`.
+    pub window: Option<((f64, f64), (f64, f64))>,
+    /// The heat map.
+    pub heat: bool,
+    /// The clicked point `(ρ, z)`.
+    pub pick: Option<(f64, f64)>,
+}
+
+fn nums(v: &str) -> Option<Vec<f64>> {
+    v.split(',')
+        .map(|t| t.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect()
+}
+
+/// Reads the view keys of a hash.
+pub fn view_keys(hash: &str) -> ViewKeys {
+    let mut k = ViewKeys::default();
+    for part in hash.trim_start_matches('#').split('&') {
+        let (key, v) = part.split_once('=').unwrap_or((part, ""));
+        match key {
+            "ov" => k.overlay = Some(v.to_string()),
+            "heat" => k.heat = v == "1",
+            "win" => {
+                if let Some(n) = nums(v).filter(|n| n.len() == 4 && n[0] < n[1] && n[2] < n[3]) {
+                    k.window = Some(((n[0], n[1]), (n[2], n[3])));
+                }
+            }
+            "pick" => {
+                if let Some(n) = nums(v).filter(|n| n.len() == 2 && n[0] >= 0.0) {
+                    k.pick = Some((n[0], n[1]));
+                }
+            }
+            _ => {}
+        }
+    }
+    k
+}
+
+/// Formats the view keys (`&`-joined, empty when all default).
+pub fn format_view(k: &ViewKeys) -> String {
+    let mut parts = Vec::new();
+    if let Some(o) = &k.overlay {
+        parts.push(format!("ov={o}"));
+    }
+    if let Some((a, b)) = k.window {
+        parts.push(format!(
+            "win={},{},{},{}",
+            trim(a.0),
+            trim(a.1),
+            trim(b.0),
+            trim(b.1)
+        ));
+    }
+    if k.heat {
+        parts.push("heat=1".into());
+    }
+    if let Some((r, z)) = k.pick {
+        parts.push(format!("pick={},{}", trim(r), trim(z)));
+    }
+    parts.join("&")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn view_keys_round_trip_and_ignore_nonsense() {
+        let k = ViewKeys {
+            overlay: Some("kinv-max".into()),
+            window: Some(((1.0, 2.5), (0.5, 2.0))),
+            heat: true,
+            pick: Some((2.2, -0.3)),
+        };
+        let h = format_view(&k);
+        assert_eq!(h, "ov=kinv-max&win=1,2.5,0.5,2&heat=1&pick=2.2,-0.3");
+        assert_eq!(view_keys(&format!("#d3=2&d4=1.5&r2=1&{h}")), k);
+        let bad = view_keys("#win=3,1,0,1&pick=-1,0&heat=yes");
+        assert_eq!(bad, ViewKeys::default());
+    }
 
     #[test]
     fn round_trip() {

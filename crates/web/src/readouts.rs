@@ -133,6 +133,7 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         ("design-error", s.design_error.clone()),
         ("design-hover", design_hover(s)),
         ("path-verdict", path_verdict(s)),
+        ("map-note", s.map_note()),
         ("path-branches", path_branches(s)),
         ("path-msg", s.lab.message.clone()),
         ("path-compare", path_compare_label(s)),

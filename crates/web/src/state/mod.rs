@@ -389,12 +389,49 @@ impl PageState {
             h.push('&');
             h.push_str(&ortho3r_core::design_query::to_hash(&d.search.query));
         }
+        let view = hash::format_view(&self.view_keys());
+        if !view.is_empty() {
+            h.push('&');
+            h.push_str(&view);
+        }
         let lab = self.lab.hash();
         if !lab.is_empty() {
             h.push('&');
             h.push_str(&lab);
         }
         h
+    }
+
+    /// The view as URL keys: overlay, zoomed window, heat map, clicked point.
+    pub fn view_keys(&self) -> hash::ViewKeys {
+        hash::ViewKeys {
+            overlay: self.overlay_choice.map(|i| i.name().to_string()),
+            window: (self.window != Window::DEFAULT).then_some((self.window.d3, self.window.d4)),
+            heat: self.heat,
+            pick: self.picked.as_ref().map(|p| p.point),
+        }
+    }
+
+    /// Notes under the map: a selection outside the window, an r2 beyond
+    /// the slider.
+    pub fn map_note(&self) -> String {
+        let m = self.man();
+        let w = self.window;
+        let mut notes = Vec::new();
+        if !(w.d3.0..=w.d3.1).contains(&m.d3()) || !(w.d4.0..=w.d4.1).contains(&m.d4()) {
+            notes.push(format!(
+                "(d3, d4) = ({}, {}) is outside the map's window: zoom out (wheel) or Reset view",
+                m.d3(),
+                m.d4()
+            ));
+        }
+        if m.r2() > 4.0 {
+            notes.push(format!(
+                "r2 = {} is beyond the slider's range 0–4 (the slider shows 4)",
+                m.r2()
+            ));
+        }
+        notes.join("; ")
     }
 
     /// The `(d3, d4)` of the front designs at the current r2 (markers on

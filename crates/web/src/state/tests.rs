@@ -639,3 +639,46 @@ fn the_posture_button_uses_the_clicked_point() {
     );
     assert!(s.anim.is_some());
 }
+
+#[test]
+fn the_hash_keeps_the_overlay_the_zoom_the_heat_map_and_the_clicked_point() {
+    let mut s = PageState::new(2);
+    update(&mut s, Msg::Overlay(Some(MapIndex::KinvMax)), 0.0);
+    update(&mut s, Msg::Zoom(2.0, 1.5, 0.5), 0.0);
+    update(&mut s, Msg::Heat(true), 0.0);
+    let u = update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+    let h = hash_of(&u).unwrap();
+    assert!(
+        h.starts_with("#d3=2&d4=1.5&r2=1&ov=kinv-max&win=1,3.5,0.75,3.25&heat=1&pick=2.2,0.3"),
+        "{h}"
+    );
+    // our own hash coming back changes nothing
+    let gen = s.gen;
+    let u = update(&mut s, Msg::Hash(h.clone()), 0.0);
+    assert_eq!(s.gen, gen, "no overlay restart");
+    assert!(!u.redraw.map && !u.redraw.section);
+    // a fresh page from the link shows the same view
+    let mut t = PageState::new(2);
+    update(&mut t, Msg::Hash(h.clone()), 0.0);
+    assert_eq!(t.overlay_choice, Some(MapIndex::KinvMax));
+    assert_eq!(t.window, s.window);
+    assert!(t.heat);
+    assert_eq!(t.picked.as_ref().unwrap().solutions.count(), 4);
+    assert_eq!(t.hash(), h);
+    // the back button to the plain manipulator restores the default view
+    update(&mut t, Msg::Hash("#d3=2&d4=1.5&r2=1".into()), 0.0);
+    assert_eq!(t.window, Window::DEFAULT);
+    assert!(t.overlay_choice.is_none() && !t.heat && t.picked.is_none());
+}
+
+#[test]
+fn a_selection_off_the_map_or_beyond_the_slider_is_noted() {
+    let mut s = PageState::new(0);
+    assert_eq!(s.map_note(), "");
+    update(&mut s, apply("2", "50", "10"), 0.0);
+    let n = s.map_note();
+    assert!(
+        n.contains("outside the map's window") && n.contains("r2 = 10 is beyond the slider"),
+        "{n}"
+    );
+}

@@ -28,6 +28,9 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             let p = path_from_hash(s, &h);
             u.redraw = u.redraw.or(p.redraw);
             u.effects.extend(p.effects);
+            let v = view_from_hash(s, &h, now);
+            u.redraw = u.redraw.or(v.redraw);
+            u.effects.extend(v.effects);
             u
         }
         Msg::Apply { d3, d4, r2 } => {
@@ -104,18 +107,24 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             s.window = s.window.zoom(cx, cy, f);
             let mut u = restart_overlay(s, now);
             u.redraw.map = true;
+            u.effects.push(Effect::WriteHash(s.hash()));
             u
         }
         Msg::ResetView => {
             s.window = Window::DEFAULT;
             let mut u = restart_overlay(s, now);
             u.redraw.map = true;
+            u.effects.push(Effect::WriteHash(s.hash()));
             u
         }
         Msg::Overlay(choice) => {
+            if choice == s.overlay_choice && (choice.is_none() || s.overlay.is_some()) {
+                return Update::default();
+            }
             s.overlay_choice = choice;
             let mut u = restart_overlay(s, now);
             u.redraw.map = true;
+            u.effects.push(Effect::WriteHash(s.hash()));
             u
         }
         Msg::Worker(k, r) => on_reply(s, k, r, now),
@@ -126,18 +135,19 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
                     joint: true,
                     ..Redraw::default()
                 },
-                effects: vec![],
+                effects: vec![Effect::WriteHash(s.hash())],
             }
         }
-        Msg::SectionClick(rho, z) => match ik::solve(&s.sel.man, [rho, 0.0, z]) {
+        Msg::SectionClick(rho, z) => match ik::solve(&s.sel.man, [round4(rho), 0.0, round4(z)]) {
             Ok(solutions) => {
                 let mut effects = stop_anim(s);
                 effects.retain(|e| *e == Effect::StopTimer);
                 s.posture_pair.clear();
                 s.picked = Some(Picked {
-                    point: (rho, z),
+                    point: (round4(rho), round4(z)),
                     solutions,
                 });
+                effects.push(Effect::WriteHash(s.hash()));
                 Update {
                     redraw: Redraw::MANIPULATOR,
                     effects,
@@ -197,4 +207,43 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::PathAnimate => path_animate(s),
         Msg::PathCompare => path_compare(s, now),
     }
+}
+
+/// The view keys of a hash (overlay, window, heat map, clicked point):
+/// applied when they differ from the page's, so our own hash coming back
+/// changes nothing.
+fn view_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
+    let k = hash::view_keys(h);
+    let mut u = Update::default();
+    let overlay = k.overlay.as_deref().and_then(MapIndex::from_name);
+    let window = k
+        .window
+        .map(|(d3, d4)| Window { d3, d4 })
+        .unwrap_or(Window::DEFAULT);
+    if overlay != s.overlay_choice || window != s.window {
+        s.overlay_choice = overlay;
+        s.window = window;
+        u = restart_overlay(s, now);
+        u.redraw.map = true;
+    }
+    if k.heat != s.heat {
+        s.heat = k.heat;
+        u.redraw.joint = true;
+    }
+    let picked = s.picked.as_ref().map(|p| p.point);
+    if k.pick != picked {
+        match k.pick {
+            Some((rho, z)) => {
+                if let Ok(solutions) = ik::solve(&s.sel.man, [rho, 0.0, z]) {
+                    s.picked = Some(Picked {
+                        point: (rho, z),
+                        solutions,
+                    });
+                }
+            }
+            None => s.picked = None,
+        }
+        u.redraw = u.redraw.or(Redraw::MANIPULATOR);
+    }
+    u
 }
