@@ -628,3 +628,44 @@ test('the URL keeps the view; arrowing through the overlay list starts one compu
   assert.match(await text(page, 'map-note'), /outside the map's window.*r2 = 10 is beyond the slider/);
   await done(page);
 });
+
+test('the guided tour: ten steps with next/previous, a deep link, leave anywhere; the glossary', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  assert.ok(await page.locator('#tour').isHidden());
+  await page.click('#tour-start');
+  assert.ok(await page.locator('#tour').isVisible());
+  const titles = [];
+  for (let k = 1; k <= 10; k++) {
+    assert.equal(await text(page, 'tour-count'), `step ${k} of 10`);
+    titles.push(await text(page, 'tour-title'));
+    assert.ok(await page.locator('.tour-look').count() >= 1, `step ${k} points at something`);
+    await page.waitForFunction(k => location.hash.endsWith(`tour=${k}`), k);
+    if (k === 3) assert.match(await text(page, 'ik-out'), /4 solutions/);
+    if (k === 5) assert.equal(await text(page, 'val-cavity'), 'yes');
+    if (k < 10) await page.click('#tour-next');
+  }
+  assert.equal(new Set(titles).size, 10);
+  assert.ok(await page.isDisabled('#tour-next'));
+  await page.click('#tour-prev');
+  assert.equal(await text(page, 'tour-count'), 'step 9 of 10');
+  // leave: the step's state stays, the panel goes
+  await page.click('#tour-leave');
+  assert.ok(await page.locator('#tour').isHidden());
+  await page.waitForFunction(() => !location.hash.includes('tour='));
+  // a deep link to the posture-change step animates at the clicked point
+  const page2 = await newPage();
+  await load(page2, '#tour=4');
+  assert.equal(await text(page2, 'tour-count'), 'step 4 of 10');
+  assert.match(await text(page2, 'posture-msg'), /of the clicked point \(ρ, z\) = \(2\.200, 0\.300\)/);
+  await page2.screenshot({ path: path.join(SHOTS, 'tour-step4.png') });
+  await done(page2);
+  // the glossary: a click on a read-out's name opens it at that term
+  await page.click('th[data-term="kinv-mean"]');
+  assert.ok(await page.locator('#glossary').isVisible());
+  assert.match(await page.locator('#glossary dt.current').textContent(), /mean K⁻¹/);
+  assert.match(await page.locator('th[data-term="kinv-mean"]').getAttribute('title'), /higher is better/);
+  await page.click('#glossary button');
+  assert.ok(await page.locator('#glossary').isHidden());
+  await done(page);
+});

@@ -62,6 +62,7 @@ pub fn install() -> Result<(), String> {
         }
     }
     legends(&doc)?;
+    glossary(&doc)?;
     let workers = start_workers();
     let app: Shared = Rc::new(RefCell::new(App {
         state: PageState::new(workers.len()),
@@ -101,6 +102,39 @@ fn start_workers() -> Vec<Worker> {
 }
 
 /// The legends, built from the palette (one source of the colours).
+/// Fills the glossary and gives every `data-term` element its sentence as
+/// a tooltip.
+fn glossary(doc: &Document) -> Result<(), String> {
+    if let Some(dl) = doc.get_element_by_id("glossary-list") {
+        dl.set_inner_html("");
+        for (key, term, def) in crate::glossary::TERMS {
+            let dt = doc.create_element("dt").map_err(js_err)?;
+            dt.set_id(&format!("term-{key}"));
+            dt.set_text_content(Some(term));
+            let dd = doc.create_element("dd").map_err(js_err)?;
+            dd.set_text_content(Some(def));
+            dl.append_child(&dt).map_err(js_err)?;
+            dl.append_child(&dd).map_err(js_err)?;
+        }
+    }
+    let els = doc.query_selector_all("[data-term]").map_err(js_err)?;
+    for k in 0..els.length() {
+        let Some(e) = els
+            .item(k)
+            .and_then(|n| n.dyn_into::<web_sys::Element>().ok())
+        else {
+            continue;
+        };
+        if let Some(d) = e
+            .get_attribute("data-term")
+            .and_then(|t| crate::glossary::definition(&t))
+        {
+            let _ = e.set_attribute("title", d);
+        }
+    }
+    Ok(())
+}
+
 fn legends(doc: &Document) -> Result<(), String> {
     for (id, entries) in palette::legend() {
         let Some(ul) = doc.get_element_by_id(id) else {
@@ -251,6 +285,38 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
                 let _ = el.remove_attribute("hidden");
             } else {
                 let _ = el.set_attribute("hidden", "");
+            }
+        }
+        // the tour: its panel and the elements it points at
+        if let Some(el) = doc.get_element_by_id("tour") {
+            if a.state.tour.is_some() {
+                let _ = el.remove_attribute("hidden");
+            } else {
+                let _ = el.set_attribute("hidden", "");
+            }
+        }
+        if let Ok(old) = doc.query_selector_all(".tour-look") {
+            for k in 0..old.length() {
+                if let Some(e) = old
+                    .item(k)
+                    .and_then(|n| n.dyn_into::<web_sys::Element>().ok())
+                {
+                    let _ = e.class_list().remove_1("tour-look");
+                }
+            }
+        }
+        if let Some(k) = a.state.tour {
+            for id in crate::tour::STEPS[k].look_at {
+                if let Some(e) = doc.get_element_by_id(id) {
+                    let _ = e.class_list().add_1("tour-look");
+                }
+            }
+            let last = k + 1 == crate::tour::STEPS.len();
+            if let Ok(b) = by_id::<web_sys::HtmlButtonElement>(doc, "tour-next") {
+                b.set_disabled(last);
+            }
+            if let Ok(b) = by_id::<web_sys::HtmlButtonElement>(doc, "tour-prev") {
+                b.set_disabled(k == 0);
             }
         }
         // the controls show the state (a shared link sets them)

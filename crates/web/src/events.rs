@@ -66,6 +66,29 @@ fn apply_msg(doc: &Document) -> Msg {
     }
 }
 
+/// Opens the glossary, scrolled to `key`'s term (highlighted).
+fn open_glossary(doc: &Document, key: Option<&str>) {
+    if let Ok(d) = by_id::<web_sys::HtmlDialogElement>(doc, "glossary") {
+        if !d.open() {
+            let _ = d.show_modal();
+        }
+        if let Ok(old) = doc.query_selector_all("#glossary-list .current") {
+            for k in 0..old.length() {
+                if let Some(e) = old
+                    .item(k)
+                    .and_then(|n| n.dyn_into::<web_sys::Element>().ok())
+                {
+                    let _ = e.class_list().remove_1("current");
+                }
+            }
+        }
+        if let Some(t) = key.and_then(|k| doc.get_element_by_id(&format!("term-{k}"))) {
+            let _ = t.class_list().add_1("current");
+            t.scroll_into_view();
+        }
+    }
+}
+
 fn checked(doc: &Document, id: &str) -> bool {
     by_id::<HtmlInputElement>(doc, id)
         .map(|i| i.checked())
@@ -317,6 +340,55 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
     });
     on("posture", "click", |app, _| {
         dispatch(app, Msg::PostureChange)
+    });
+    // the glossary: the button, and a click (or Enter) on a defined term
+    on("glossary-open", "click", |app, _| {
+        open_glossary(&app.borrow().doc, None)
+    });
+    if let Ok(terms) = doc.query_selector_all("[data-term]") {
+        for k in 0..terms.length() {
+            let Some(el) = terms
+                .item(k)
+                .and_then(|n| n.dyn_into::<web_sys::Element>().ok())
+            else {
+                continue;
+            };
+            let key = el.get_attribute("data-term").unwrap_or_default();
+            let key2 = key.clone();
+            listen(app, &el.clone().into(), "click", true, move |app, e| {
+                // the heat-map label's click belongs to its checkbox
+                if e.target()
+                    .and_then(|t| t.dyn_into::<HtmlInputElement>().ok())
+                    .is_some()
+                {
+                    return;
+                }
+                if key == "heat" {
+                    return;
+                }
+                open_glossary(&app.borrow().doc, Some(&key));
+            });
+            listen(app, &el.into(), "keydown", true, move |app, e| {
+                if e.dyn_ref::<KeyboardEvent>().map(|k| k.key()) == Some("Enter".into()) {
+                    open_glossary(&app.borrow().doc, Some(&key2));
+                }
+            });
+        }
+    }
+    // the tour
+    on("tour-start", "click", |app, _| {
+        dispatch(app, Msg::Tour(Some(0)))
+    });
+    on("tour-next", "click", |app, _| {
+        let k = app.borrow().state.tour.map_or(0, |k| k + 1);
+        dispatch(app, Msg::Tour(Some(k)));
+    });
+    on("tour-prev", "click", |app, _| {
+        let k = app.borrow().state.tour.map_or(0, |k| k.saturating_sub(1));
+        dispatch(app, Msg::Tour(Some(k)));
+    });
+    on("tour-leave", "click", |app, _| {
+        dispatch(app, Msg::Tour(None))
     });
     // the path lab
     on("path-draw", "change", |app, _| {

@@ -11,12 +11,14 @@
 //! labels.
 
 pub mod design;
+pub mod glossary;
 pub mod hash;
 pub mod overlay;
 pub mod path_lab;
 pub mod readouts;
 pub mod selection;
 pub mod state;
+pub mod tour;
 
 pub mod canvas;
 mod design_dom;

@@ -134,6 +134,24 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         ("design-hover", design_hover(s)),
         ("path-verdict", path_verdict(s)),
         ("map-note", s.map_note()),
+        (
+            "tour-title",
+            s.tour
+                .map(|k| crate::tour::STEPS[k].title.to_string())
+                .unwrap_or_default(),
+        ),
+        (
+            "tour-text",
+            s.tour
+                .map(|k| crate::tour::STEPS[k].text.to_string())
+                .unwrap_or_default(),
+        ),
+        (
+            "tour-count",
+            s.tour
+                .map(|k| format!("step {} of {}", k + 1, crate::tour::STEPS.len()))
+                .unwrap_or_default(),
+        ),
         ("path-branches", path_branches(s)),
         ("path-msg", s.lab.message.clone()),
         ("path-compare", path_compare_label(s)),

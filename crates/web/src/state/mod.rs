@@ -102,6 +102,8 @@ pub struct PageState {
     pub design_error: String,
     /// The path lab.
     pub lab: PathLab,
+    /// The tour step shown (`None`: no tour).
+    pub tour: Option<usize>,
 }
 
 /// Every event of the page, from a person or from a worker.
@@ -216,6 +218,8 @@ pub enum Msg {
     PathAnimate,
     /// Compare with the nearest non-cuspidal manipulator (again: back).
     PathCompare,
+    /// Go to a tour step (from 0), or leave the tour (`None`).
+    Tour(Option<usize>),
 }
 
 impl Msg {
@@ -378,6 +382,7 @@ impl PageState {
             design_hover: None,
             design_error: String::new(),
             lab: PathLab::default(),
+            tour: None,
         }
     }
 
@@ -398,6 +403,9 @@ impl PageState {
         if !lab.is_empty() {
             h.push('&');
             h.push_str(&lab);
+        }
+        if let Some(k) = self.tour {
+            h.push_str(&format!("&tour={}", k + 1));
         }
         h
     }

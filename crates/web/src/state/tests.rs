@@ -682,3 +682,51 @@ fn a_selection_off_the_map_or_beyond_the_slider_is_noted() {
         "{n}"
     );
 }
+
+#[test]
+fn the_tour_sets_each_step_and_can_be_left_anywhere() {
+    let mut s = PageState::new(2);
+    let u = update(&mut s, Msg::Tour(Some(0)), 0.0);
+    assert_eq!(s.tour, Some(0));
+    assert!(hash_of(&u).unwrap().ends_with("&tour=1"));
+    for k in 1..crate::tour::STEPS.len() {
+        let u = update(&mut s, Msg::Tour(Some(k)), 0.0);
+        let h = hash_of(&u).unwrap();
+        assert!(h.ends_with(&format!("tour={}", k + 1)), "{h}");
+        // the hash coming back changes nothing
+        let again = update(&mut s, Msg::Hash(h), 0.0);
+        assert!(!again.redraw.map || k == 7, "step {k}");
+        assert_eq!(s.tour, Some(k));
+        match k {
+            2 => assert_eq!(s.picked.as_ref().unwrap().solutions.count(), 4),
+            3 => {
+                assert!(s.anim.is_some(), "step 4 animates");
+                assert!(
+                    s.posture_msg.contains("of the clicked point"),
+                    "{}",
+                    s.posture_msg
+                );
+            }
+            4 => {
+                assert!(s.sel.geometry.cavity && s.sel.geometry.nodes == 2);
+                assert_eq!(s.sel.class.wt.label(), "WT2");
+            }
+            7 => assert_eq!(s.overlay_choice, Some(MapIndex::KinvMean)),
+            9 => assert!(s.lab.tracked.as_ref().unwrap().1.changes_posture()),
+            _ => {}
+        }
+    }
+    // leaving keeps the step's state
+    let man = s.man();
+    let u = update(&mut s, Msg::Tour(None), 0.0);
+    assert_eq!(s.tour, None);
+    assert!(!hash_of(&u).unwrap().contains("tour="));
+    assert_eq!(s.man(), man);
+    assert!(s.lab.tracked.is_some());
+    // a deep link to a step
+    let mut t = PageState::new(2);
+    update(&mut t, Msg::Hash("#tour=5".into()), 0.0);
+    assert_eq!(t.tour, Some(4));
+    assert_eq!((t.man().d3(), t.man().d4()), (3.0, 0.5));
+    assert_eq!(t.error, "");
+}

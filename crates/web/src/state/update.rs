@@ -9,6 +9,12 @@ use super::*;
 pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
     match msg {
         Msg::Hash(h) => {
+            // a deep link to a tour step (`#tour=N` alone) sets the step's state
+            let step = crate::tour::from_hash(&h);
+            if let (Some(k), false) = (step, h.contains("d3=")) {
+                return tour_step(s, Some(k), now);
+            }
+            s.tour = step;
             let mut u = match hash::parse(&h) {
                 Ok(man) => {
                     s.error.clear();
@@ -206,6 +212,7 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::PathPosture(k) => path_posture(s, k),
         Msg::PathAnimate => path_animate(s),
         Msg::PathCompare => path_compare(s, now),
+        Msg::Tour(k) => tour_step(s, k, now),
     }
 }
 
@@ -245,5 +252,29 @@ fn view_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
         }
         u.redraw = u.redraw.or(Redraw::MANIPULATOR);
     }
+    u
+}
+
+/// Goes to tour step `k` (its state, its animation) or leaves the tour
+/// (the state stays).
+fn tour_step(s: &mut PageState, k: Option<usize>, now: f64) -> Update {
+    let Some(k) = k.filter(|k| *k < crate::tour::STEPS.len()) else {
+        s.tour = None;
+        return Update {
+            redraw: Redraw::TEXTS,
+            effects: vec![Effect::WriteHash(s.hash())],
+        };
+    };
+    let step = crate::tour::STEPS[k];
+    let h = format!("#{}&tour={}", step.hash, k + 1);
+    let mut u = update(s, Msg::Hash(h), now);
+    s.tour = Some(k);
+    if step.animate {
+        let a = start_posture_change(s);
+        u.redraw = u.redraw.or(a.redraw);
+        u.effects.extend(a.effects);
+    }
+    u.redraw = u.redraw.or(Redraw::TEXTS);
+    u.effects.push(Effect::WriteHash(s.hash()));
     u
 }
