@@ -669,3 +669,46 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
   assert.ok(await page.locator('#glossary').isHidden());
   await done(page);
 });
+
+/** The boxes of every panel and canvas, rounded to the pixel. */
+async function boxes(page) {
+  return page.evaluate(() => [...document.querySelectorAll('main > .panel, canvas')].map(e => {
+    const r = e.getBoundingClientRect();
+    return `${e.id || e.querySelector('h2')?.textContent}: ${Math.round(r.x)},${Math.round(r.y + scrollY)} ${Math.round(r.width)}x${Math.round(r.height)}`;
+  }));
+}
+
+for (const [w, h] of [[1280, 720], [1920, 1080]]) {
+  test(`a stable layout at ${w}x${h}: no panel moves or resizes when texts change`, async () => {
+    const page = await browser.newPage({ viewport: { width: w, height: h } });
+    page.consoleErrors = [];
+    page.on('pageerror', e => page.consoleErrors.push(String(e)));
+    await load(page, '#d3=2&d4=1.5&r2=1');
+    const before = await boxes(page);
+    const steps = [];
+    // hovers over the three panels
+    for (const [id, x, y] of [['param-map', 2.5, 2.5], ['section', 2.2, 0.3], ['joint-space', 20, 40]]) {
+      await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+      const p = await toClient(page, id, x, y);
+      await page.mouse.move(p.x, p.y);
+      steps.push(`hover ${id}`);
+      assert.deepEqual(await boxes(page), before, `after hover on ${id}`);
+    }
+    // a click on the section lists four solutions
+    await page.locator('#section').scrollIntoViewIfNeeded();
+    const p = await toClient(page, 'section', 2.2, 0.3);
+    await page.mouse.click(p.x, p.y);
+    assert.match(await text(page, 'ik-out'), /4 solutions/);
+    assert.deepEqual(await boxes(page), before, 'after the IK list');
+    await page.click('#posture');
+    assert.deepEqual(await boxes(page), before, 'after the posture message');
+    await page.click('details summary');
+    // a help text may make its panel taller, never wider or moved
+    const noHeight = b => b.replace(/x\d+$/, '');
+    assert.equal(noHeight((await boxes(page))[0]), noHeight(before[0]), 'the map panel after opening its help');
+    await page.evaluate(() => scrollTo(0, 0));
+    await page.screenshot({ path: path.join(SHOTS, `layout-${w}x${h}.png`) });
+    void steps;
+    await done(page);
+  });
+}
