@@ -467,13 +467,13 @@ test('panels export as SVG and PNG files', async () => {
   await load(page, '#d3=2.491&d4=4.781&r2=1');
   for (const id of ['param-map', 'section', 'joint-space']) {
     const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`button[data-export-svg="${id}"]`)]);
-    assert.equal(dl.suggestedFilename(), `${id}.svg`);
+    assert.equal(dl.suggestedFilename(), `ortho3r-${id}-d3_2.491-d4_4.781-r2_1.svg`, 'the parameters in the name');
     const file = path.join(SHOTS, `${id}.svg`);
     await dl.saveAs(file);
     const svg = (await import('node:fs')).readFileSync(file, 'utf8');
     assert.ok(svg.startsWith('<svg') && svg.includes('<polyline'), `${id}.svg is a vector drawing`);
     const [png] = await Promise.all([page.waitForEvent('download'), page.click(`button[data-export="${id}"]`)]);
-    assert.equal(png.suggestedFilename(), `${id}.png`);
+    assert.equal(png.suggestedFilename(), `ortho3r-${id}-d3_2.491-d4_4.781-r2_1.png`);
   }
   assert.equal(await text(page, 'error'), '');
   // the exported section renders in the browser like the page's own panel
@@ -712,3 +712,59 @@ for (const [w, h] of [[1280, 720], [1920, 1080]]) {
     await done(page);
   });
 }
+
+test('offline: after the first visit the page works without the network', async () => {
+  const page = await newPage();
+  await load(page, '#d3=3&d4=1.7&r2=1');
+  await page.evaluate(() => navigator.serviceWorker.ready);
+  await page.waitForFunction(() => caches.has('ortho3r-v1'));
+  await page.context().setOffline(true);
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 20000 });
+  assert.equal(await text(page, 'val-kinv-mean'), '0.2289', 'computed offline');
+  // the workers load offline too: an overlay fills
+  await page.selectOption('#overlay', 'kinv-mean');
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 20000 });
+  await page.context().setOffline(false);
+  await done(page);
+});
+
+test('embeddable: ?embed=section shows that panel alone at the frame size, with a link', async () => {
+  const page = await browser.newPage({ viewport: { width: 480, height: 360 } });
+  page.consoleErrors = [];
+  await page.goto(`${base}/?embed=section#d3=2&d4=1.5&r2=1`);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.equal(await page.locator('body').getAttribute('data-embed'), 'section');
+  const box = await page.locator('#section').boundingBox();
+  assert.ok(box.width >= 470 && box.height >= 350, `canvas ${box.width}x${box.height}`);
+  for (const id of ['param-map', 'joint-space', 'arm', 'd3-input']) assert.ok(await page.locator(`#${id}`).isHidden(), `${id} hidden`);
+  assert.match(await page.locator('#embed-link').getAttribute('href'), /^\.\/#d3=2&d4=1.5&r2=1/);
+  // the embedded panel still answers a click
+  const p = await toClient(page, 'section', 2.2, 0.3);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => location.hash.includes('pick='));
+  await page.screenshot({ path: path.join(SHOTS, 'embed-section.png') });
+  await page.close();
+});
+
+test('a report of the design: one HTML file with the panels, every read-out, the link and the date', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1&pick=2.2,0.3');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#report')]);
+  assert.equal(dl.suggestedFilename(), 'ortho3r-report-d3_2-d4_1.5-r2_1.html');
+  const file = path.join(SHOTS, 'report.html');
+  await dl.saveAs(file);
+  const html = (await import('node:fs')).readFileSync(file, 'utf8');
+  assert.equal((html.match(/<svg/g) || []).length, 3, 'map, section, joint space as SVG');
+  assert.match(html, /<img alt="the arm" src="data:image\/png;base64,/);
+  assert.match(html, /<td id="val-wt">WT3<\/td>/);
+  assert.match(html, /<td id="val-kinv-mean">0.2094<\/td>/);
+  assert.match(html, /href="http:\/\/127.0.0.1:\d+\/#d3=2&amp;d4=1.5&amp;r2=1&amp;pick=2.2,0.3"/);
+  assert.match(html, /Made on \d{4}-\d\d-\d\dT/);
+  // it renders on its own
+  const view = await newPage();
+  await view.goto('file://' + file);
+  assert.equal(await view.locator('svg').count(), 3);
+  await done(view);
+  await done(page);
+});

@@ -63,6 +63,7 @@ pub fn install() -> Result<(), String> {
     }
     legends(&doc)?;
     glossary(&doc)?;
+    embed(&win, &doc, &canvases);
     let workers = start_workers();
     let app: Shared = Rc::new(RefCell::new(App {
         state: PageState::new(workers.len()),
@@ -102,6 +103,51 @@ fn start_workers() -> Vec<Worker> {
 }
 
 /// The legends, built from the palette (one source of the colours).
+/// `?embed=map|section|joint|arm`: that panel alone, its canvas at the
+/// frame's size, with a link to the full app.
+fn embed(win: &web_sys::Window, doc: &Document, canvases: &[(Panel, HtmlCanvasElement)]) {
+    let search = win.location().search().unwrap_or_default();
+    let Some(name) = search
+        .trim_start_matches('?')
+        .split('&')
+        .find_map(|p| p.strip_prefix("embed="))
+    else {
+        return;
+    };
+    let panel = match name {
+        "map" | "param-map" => Panel::Map,
+        "section" => Panel::Section,
+        "joint" | "joint-space" => Panel::Joint,
+        "arm" => Panel::Arm,
+        _ => return,
+    };
+    let Some((_, c)) = canvases.iter().find(|(p, _)| *p == panel) else {
+        return;
+    };
+    let (w, h) = (
+        win.inner_width()
+            .ok()
+            .and_then(|v| v.as_f64())
+            .unwrap_or(600.0),
+        win.inner_height()
+            .ok()
+            .and_then(|v| v.as_f64())
+            .unwrap_or(400.0),
+    );
+    c.set_width(w.max(200.0) as u32);
+    c.set_height(h.max(150.0) as u32);
+    if let Some(b) = doc.body() {
+        let _ = b.class_list().add_1("embed");
+        let _ = b.set_attribute("data-embed", panel.id());
+    }
+    if let Some(p) = c.parent_element() {
+        let _ = p.class_list().add_1("embed-panel");
+    }
+    if let Some(a) = doc.get_element_by_id("embed-link") {
+        let _ = a.remove_attribute("hidden");
+    }
+}
+
 /// Fills the glossary and gives every `data-term` element its sentence as
 /// a tooltip.
 fn glossary(doc: &Document) -> Result<(), String> {
@@ -286,6 +332,10 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
             } else {
                 let _ = el.set_attribute("hidden", "");
             }
+        }
+        // an embedded panel links to the full app in the same state
+        if let Some(l) = doc.get_element_by_id("embed-link") {
+            let _ = l.set_attribute("href", &format!("./{}", a.state.hash()));
         }
         // the tour: its panel and the elements it points at
         if let Some(el) = doc.get_element_by_id("tour") {

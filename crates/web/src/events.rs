@@ -375,6 +375,12 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             });
         }
     }
+    on("report", "click", |app, _| {
+        if let Err(e) = crate::export::export_report(app) {
+            app.borrow_mut().state.error = e;
+            render(app, Redraw::TEXTS, 0.0, 0.0);
+        }
+    });
     // the tour
     on("tour-start", "click", |app, _| {
         dispatch(app, Msg::Tour(Some(0)))

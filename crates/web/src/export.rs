@@ -19,6 +19,58 @@ fn download(doc: &Document, url: &str, name: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// The file name of an export: what it shows and the manipulator,
+/// `ortho3r-section-d3_2-d4_1.5-r2_1.svg`.
+pub fn file_name(what: &str, s: &crate::state::PageState, ext: &str) -> String {
+    let m = s.man();
+    let n = |v: f64| {
+        let t = format!("{v:.4}");
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
+    format!(
+        "ortho3r-{what}-d3_{}-d4_{}-r2_{}.{ext}",
+        n(m.d3()),
+        n(m.d4()),
+        n(m.r2())
+    )
+}
+
+fn blob_download(doc: &Document, text: &str, mime: &str, name: &str) -> Result<(), String> {
+    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type(mime);
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(js_err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_err)?;
+    download(doc, &url, name)?;
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}
+
+/// Downloads the report of the current state: one self-contained HTML
+/// file (panels as SVG, the arm as PNG, every read-out, the URL, the date).
+pub(crate) fn export_report(app: &Shared) -> Result<(), String> {
+    let a = app.borrow();
+    let s = &a.state;
+    let mut panels_svg = Vec::new();
+    for p in [Panel::Map, Panel::Section, Panel::Joint] {
+        let c = a.canvas(p).ok_or(format!("#{} missing", p.id()))?;
+        panels_svg.push((p, panels::svg(p, s, c.width(), c.height())?));
+    }
+    let arm = a
+        .canvas(Panel::Arm)
+        .and_then(|c| c.to_data_url_with_type("image/png").ok())
+        .unwrap_or_default();
+    let url = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .unwrap_or_default();
+    let date = String::from(js_sys::Date::new_0().to_iso_string());
+    let html = crate::readouts::report_html(s, &panels_svg, &arm, &url, &date);
+    if let Some(el) = a.doc.get_element_by_id("report") {
+        let _ = el.set_attribute("data-bytes", &html.len().to_string());
+    }
+    blob_download(&a.doc, &html, "text/html", &file_name("report", s, "html"))
+}
+
 pub(crate) fn export_svg(app: &Shared, id: &str) -> Result<(), String> {
     let a = app.borrow();
     let p = Panel::from_id(id).ok_or(format!("no panel {id}"))?;
@@ -28,14 +80,12 @@ pub(crate) fn export_svg(app: &Shared, id: &str) -> Result<(), String> {
         let _ = el.set_attribute("data-bytes", &svg.len().to_string());
         let _ = el.set_attribute("data-panel", id);
     }
-    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(&svg));
-    let opts = web_sys::BlobPropertyBag::new();
-    opts.set_type("image/svg+xml");
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(js_err)?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_err)?;
-    download(&a.doc, &url, &format!("{id}.svg"))?;
-    let _ = web_sys::Url::revoke_object_url(&url);
-    Ok(())
+    blob_download(
+        &a.doc,
+        &svg,
+        "image/svg+xml",
+        &file_name(id, &a.state, "svg"),
+    )
 }
 
 pub(crate) fn export_png(app: &Shared, id: &str) -> Result<(), String> {
@@ -43,5 +93,5 @@ pub(crate) fn export_png(app: &Shared, id: &str) -> Result<(), String> {
     let p = Panel::from_id(id).ok_or(format!("no panel {id}"))?;
     let c = a.canvas(p).ok_or(format!("#{id} missing"))?;
     let url = c.to_data_url_with_type("image/png").map_err(js_err)?;
-    download(&a.doc, &url, &format!("{id}.png"))
+    download(&a.doc, &url, &file_name(id, &a.state, "png"))
 }

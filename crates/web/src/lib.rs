@@ -24,7 +24,7 @@ pub mod canvas;
 mod design_dom;
 pub mod dom;
 mod events;
-mod export;
+pub(crate) mod export;
 pub mod panels;
 
 use wasm_bindgen::prelude::*;

@@ -274,6 +274,113 @@ fn design_hover(s: &PageState) -> String {
     )
 }
 
+/// The read-outs of the report: `(id, label)`.
+pub const REPORT_ROWS: [(&str, &str); 22] = [
+    ("val-d3", "d3"),
+    ("val-d4", "d4"),
+    ("val-r2", "r2"),
+    ("val-wt", "topology"),
+    ("val-domain", "domain"),
+    ("val-generic", "generic"),
+    ("val-surface", "nearest surface"),
+    ("val-cusps", "cusps"),
+    ("val-nodes", "nodes"),
+    ("val-aspects", "aspects"),
+    ("val-cavity", "toroidal cavity"),
+    ("val-quaternary", "solutions"),
+    ("val-triplet", "regions (cav, 2, 4)"),
+    ("val-kinv-mean", "mean K⁻¹"),
+    ("val-kinv-max", "max K⁻¹"),
+    ("val-axial-void", "axial void"),
+    ("val-prop4", "area 4 sol. (paper)"),
+    ("val-prop2", "area 2 sol. (paper)"),
+    ("val-prop-reach", "area reachable"),
+    ("val-vol4", "volume 4 sol."),
+    ("val-vol2", "volume 2 sol."),
+    ("val-vol-reach", "volume reachable"),
+];
+
+fn escape(t: &str) -> String {
+    t.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The report of a state as one self-contained HTML document: every
+/// read-out, the panels (SVG documents given), the arm (a PNG data URL),
+/// the URL of the state and the date.
+pub fn report_html(
+    s: &PageState,
+    panels: &[(crate::panels::Panel, String)],
+    arm_png: &str,
+    url: &str,
+    date: &str,
+) -> String {
+    let m = s.man();
+    let t: std::collections::HashMap<_, _> = texts(s).into_iter().collect();
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">");
+    h.push_str(&format!(
+        "<title>ortho3r report ({}, {}, {})</title>",
+        m.d3(),
+        m.d4(),
+        m.r2()
+    ));
+    h.push_str("<style>body{font-family:system-ui,sans-serif;margin:1.5rem;color:#222}table{border-collapse:collapse}th{text-align:right;font-weight:normal;color:#555;padding:2px 8px}td{font-weight:600;padding:2px 8px}figure{display:inline-block;margin:0 1rem 1rem 0;vertical-align:top}figcaption{font-size:0.9rem;color:#555}</style></head><body>");
+    h.push_str(&format!(
+        "<h1>ortho3r report: (d3, d4, r2) = ({}, {}, {})</h1>",
+        m.d3(),
+        m.d4(),
+        m.r2()
+    ));
+    h.push_str(&format!(
+        "<p>Made on {} from <a href=\"{}\">{}</a> (the link restores this state).</p>",
+        escape(date),
+        escape(url),
+        escape(url)
+    ));
+    h.push_str("<h2>Read-outs</h2><table>");
+    for (id, label) in REPORT_ROWS {
+        h.push_str(&format!(
+            "<tr><th>{}</th><td id=\"{id}\">{}</td></tr>",
+            escape(label),
+            escape(t.get(id).map(String::as_str).unwrap_or(""))
+        ));
+    }
+    h.push_str("</table>");
+    h.push_str(&format!("<p>{}.</p>", escape(&t["val-agree"])));
+    if s.picked.is_some() {
+        h.push_str(&format!("<p>{}</p>", escape(&t["ik-out"])));
+    }
+    if s.lab.tracked.is_some() {
+        h.push_str(&format!(
+            "<h2>Path lab</h2><p>{}</p><p style=\"white-space:pre-line\">{}</p>",
+            escape(&t["path-verdict"]),
+            escape(&t["path-branches"])
+        ));
+    }
+    h.push_str("<h2>Panels</h2>");
+    for (p, svg) in panels {
+        let caption = match p {
+            crate::panels::Panel::Map => "Parameter plane (d3, d4) for the current r2",
+            crate::panels::Panel::Section => "Workspace half-section (ρ, z)",
+            crate::panels::Panel::Joint => "Joint space (θ2, θ3)",
+            _ => "",
+        };
+        h.push_str(&format!(
+            "<figure>{svg}<figcaption>{caption}</figcaption></figure>"
+        ));
+    }
+    if !arm_png.is_empty() {
+        h.push_str(&format!(
+            "<figure><img alt=\"the arm\" src=\"{arm_png}\"><figcaption>The arm</figcaption></figure>"
+        ));
+    }
+    h.push_str("</body></html>\n");
+    h
+}
+
 /// Ids that carry the `near-boundary` class when the manipulator is closer
 /// than the certain-count margin to a surface.
 pub const NEAR_BOUNDARY_IDS: [&str; 4] = ["val-cusps", "val-nodes", "val-wt", "val-surface"];
@@ -304,6 +411,30 @@ mod tests {
         assert_eq!(t["val-agree"], "surfaces and geometry agree");
         assert_eq!(t["error"], "");
         assert!(t["ik-out"].starts_with("Click inside"));
+    }
+
+    #[test]
+    fn the_report_holds_every_read_out_the_link_and_the_panels() {
+        let mut s = PageState::new(0);
+        update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+        let svg = crate::panels::svg(crate::panels::Panel::Section, &s, 340, 620).unwrap();
+        let h = report_html(
+            &s,
+            &[(crate::panels::Panel::Section, svg)],
+            "data:image/png;base64,AAAA",
+            "http://x/#d3=2&d4=1.5&r2=1",
+            "2026-12-15",
+        );
+        assert!(h.starts_with("<!DOCTYPE html>"));
+        assert!(h.contains("<td id=\"val-wt\">WT3</td>"));
+        assert!(
+            h.contains("<td id=\"val-kinv-mean\">0.2094</td>"),
+            "{}",
+            &h[..2000]
+        );
+        assert!(h.contains("href=\"http://x/#d3=2&amp;d4=1.5&amp;r2=1\""));
+        assert!(h.contains("<svg") && h.contains("4 solutions"));
+        assert_eq!(h.matches("<tr>").count(), REPORT_ROWS.len());
     }
 
     #[test]
