@@ -120,6 +120,18 @@ fn read_csv(file: &str) -> Result<Vec<[f64; 3]>, String> {
             .map(|(c, n)| number(n, c.trim_matches('"')))
             .collect();
         let v = v.map_err(|e| format!("row {row}: {e}"))?;
+        for (k, name) in ["x", "y", "z"].iter().enumerate() {
+            if !v[k].is_finite() {
+                return Err(format!("row {row}: {name} is not a finite number"));
+            }
+            if v[k].abs() > ortho3r_core::ik::MAX_COORD {
+                return Err(format!(
+                    "row {row}: {name} = {} is beyond ±{}",
+                    crate::commands::short(v[k]),
+                    ortho3r_core::ik::MAX_COORD
+                ));
+            }
+        }
         out.push([v[0], v[1], v[2]]);
     }
     if header {
@@ -137,7 +149,7 @@ fn path(a: &PathArgs) -> Result<Path, String> {
     let p = if let Some(f) = &a.csv {
         Path::polyline(read_csv(f)?)
     } else if let Some(c) = &a.circle {
-        let v = list("--circle", c, &["RHO", "Z", "RADIUS"])?;
+        let v = list("--circle", c, &["rho", "z", "radius"])?;
         if n < 4 {
             return Err(format!(
                 "--samples of a circle must be at least 4 (got {n})"
@@ -145,7 +157,7 @@ fn path(a: &PathArgs) -> Result<Path, String> {
         }
         Path::circle(v[0], v[1], v[2], n)
     } else if let Some(l) = &a.line {
-        let v = list("--line", l, &["RHO0", "Z0", "RHO1", "Z1"])?;
+        let v = list("--line", l, &["rho0", "z0", "rho1", "z1"])?;
         Path::line(v[0], v[1], v[2], v[3], n)
     } else {
         return Err(
@@ -178,6 +190,8 @@ pub fn run(a: PathArgs) -> Result<String, String> {
 /// The JSON summary (issue #12's keys, plus `verdict`, `singular_at` and
 /// `born_at`).
 pub fn summary(t: &Tracking) -> serde_json::Value {
+    // no "-0.0" in the output (CSV writes "0" too)
+    let z = |q: [f64; 3]| q.map(|v| if v == 0.0 { 0.0 } else { v });
     let branches: Vec<serde_json::Value> = t
         .branches
         .iter()
@@ -187,8 +201,8 @@ pub fn summary(t: &Tracking) -> serde_json::Value {
                 "start_i": b.start_i,
                 "end_i": b.end_i,
                 "completes": b.completes,
-                "start": b.start,
-                "end": b.end,
+                "start": z(b.start),
+                "end": z(b.end),
             });
             if let Some(p) = b.singular_at {
                 v["singular_at"] = json!(p);

@@ -218,7 +218,7 @@ fn bad_input_is_one_sentence_and_exit_2() {
         (
             &["path", "2", "1.5", "1", "--line", "1,0,x,1"],
             "",
-            "RHO1 = \"x\" is not a number",
+            "rho1 = \"x\" is not a number",
         ),
         (
             &[
@@ -269,6 +269,16 @@ fn bad_input_is_one_sentence_and_exit_2() {
             "at least 2 waypoints",
         ),
         (&["path", "2", "1.5", "1", "--csv", "-"], "", "empty"),
+        (
+            &["path", "2", "1.5", "1", "--csv", "-"],
+            "x,y,z\n1,0,0\n1,0,inf\n",
+            "row 2: z is not a finite number",
+        ),
+        (
+            &["path", "2", "1.5", "1", "--csv", "-"],
+            "x,y,z\n1,0,0\n1e9,0,0\n",
+            "row 2: x = 1e9 is beyond",
+        ),
         (
             &["path", "2", "1.5", "1", "--csv", "-", "--samples", "5"],
             "x,y,z\n",

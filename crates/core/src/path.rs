@@ -193,7 +193,9 @@ pub enum Event {
     /// The branch goes on.
     Ok,
     /// The branch meets a singularity after this waypoint (before the next)
-    /// and ends: its last waypoint.
+    /// and ends: its last waypoint. (A branch with a single row keeps its
+    /// `start` or `appear` event; a posture of the first waypoint that is
+    /// itself singular is `singular` there.)
     Singular,
     /// The branch appears here: the path entered a region with more
     /// solutions since the previous waypoint.
@@ -239,7 +241,9 @@ pub struct Branch {
     /// Last waypoint reached.
     pub end_i: usize,
     /// Whether the branch reaches the last waypoint without a singularity
-    /// (for a closed path: goes all the way round).
+    /// (for a closed path and a branch of the first waypoint: goes all the
+    /// way round; a branch born on the way completes when it reaches the
+    /// end).
     pub completes: bool,
     /// Posture at the first waypoint.
     pub start: Joints,
@@ -273,12 +277,17 @@ pub struct Tracking {
     pub branches: Vec<Branch>,
     /// For a closed path, per branch: the index (in the first waypoint's
     /// list of postures, ordered as [`crate::ik::solve`] orders them) of the
-    /// posture it returns as, `None` if it does not complete. Empty for an
-    /// open path.
+    /// posture it ends as at the last waypoint (the first one again), `None`
+    /// if it does not complete. For a branch of the first waypoint that is
+    /// the posture it returns as after one turn. Empty for an open path.
     pub permutation: Vec<Option<usize>>,
     /// Continuation steps taken (each one a full IK).
     #[serde(skip)]
     pub steps: usize,
+    /// The first waypoint is on a continuum (axis 1 or axis 2): its
+    /// continuum's postures are singular and start no branch.
+    #[serde(skip)]
+    pub start_on_continuum: bool,
 }
 
 impl Tracking {
@@ -319,6 +328,12 @@ impl Tracking {
         if n == 0 {
             let appeared = self.branches.len();
             let done = self.branches.iter().filter(|b| b.completes).count();
+            if self.start_on_continuum {
+                return format!(
+                    "the path starts on an axis, where the postures form a continuum with det J = 0: \
+                     no posture starts there; {appeared} appear on the way, {done} of them reach the end"
+                );
+            }
             return if appeared == 0 {
                 "the path is unreachable: no posture reaches any of its points".into()
             } else {
@@ -362,11 +377,7 @@ impl Tracking {
                 if stopped.len() == 1 { "meets" } else { "meet" }
             );
         }
-        let appeared = self
-            .branches
-            .iter()
-            .filter(|b| b.samples[0].event == Event::Appear)
-            .count();
+        let appeared = self.branches.iter().filter(|b| b.start_i > 0).count();
         if appeared > 0 {
             s += &format!(
                 "; {} on the way (the path enters a region with more solutions)",
@@ -434,6 +445,22 @@ pub fn joint_distance(a: Joints, b: Joints) -> f64 {
     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
 }
 
+/// The isolated solutions of an IK answer: without the representatives of
+/// its continua.
+pub fn isolated(s: &crate::ik::IkSolutions) -> Vec<Joints> {
+    let reps: Vec<usize> = s
+        .degenerate
+        .iter()
+        .flat_map(|d| d.representatives.iter().copied())
+        .collect();
+    s.solutions
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !reps.contains(k))
+        .map(|(_, q)| *q)
+        .collect()
+}
+
 /// Solves `J(q)·dq = dp` (`None` when `J` is singular).
 fn joint_step(man: &Manipulator, q: Joints, dp: [f64; 3]) -> Option<[f64; 3]> {
     let a = jacobian(man, q);
@@ -490,12 +517,14 @@ impl Tracker<'_> {
         }
     }
 
-    /// The isolated solutions of `p` (none at a continuum: `det J = 0`).
+    /// The isolated solutions of `p`: a continuum's representatives (on
+    /// axis 1 or axis 2, where `det J = 0`) are left out, the other
+    /// solutions of the point kept.
     fn solutions(&mut self, p: [f64; 3]) -> Vec<Joints> {
         self.steps += 1;
         match solve(self.man, p) {
-            Ok(s) if s.degenerate.is_empty() => s.solutions,
-            _ => Vec::new(),
+            Ok(s) => isolated(&s),
+            Err(_) => Vec::new(),
         }
     }
 
@@ -628,6 +657,7 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
     let mut branches: Vec<Branch> = Vec::new();
     let mut live: Vec<Cursor> = Vec::new();
     let first = tr.solutions(pts[0]);
+    let start_on_continuum = solve(man, pts[0]).is_ok_and(|s| !s.degenerate.is_empty());
     for q in &first {
         let id = branches.len();
         let det = det_j(man, q[1], q[2]);
@@ -670,8 +700,12 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
             br.trace.extend(stop.cursor.trace);
             br.end = stop.cursor.q;
             br.singular_at = Some(stop.at);
-            if let Some(s) = br.samples.last_mut() {
-                s.event = Event::Singular;
+            // a branch's only row keeps its `start` or `appear` event (its
+            // end is in `singular_at`)
+            if br.samples.len() > 1 {
+                if let Some(s) = br.samples.last_mut() {
+                    s.event = Event::Singular;
+                }
             }
         }
         for c in live.iter_mut() {
@@ -766,6 +800,7 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
         branches,
         permutation,
         steps: tr.steps,
+        start_on_continuum,
     }
 }
 
@@ -903,6 +938,12 @@ impl Polyline {
         }
         let seg = |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
         let total: f64 = ring.windows(2).map(|w| seg(w[0], w[1])).sum();
+        if ring.len() > MAX_WAYPOINTS {
+            return Err(Error::InvalidPath(format!(
+                "a path has at most {MAX_WAYPOINTS} points (got {})",
+                ring.len()
+            )));
+        }
         let n = n.clamp(ring.len(), MAX_WAYPOINTS);
         let step = if total > 0.0 {
             total / (n - 1) as f64
@@ -920,6 +961,10 @@ impl Polyline {
                     w[0][1] + t * (w[1][1] - w[0][1]),
                 ]);
             }
+        }
+        // rounding per segment may overshoot the cap: then the vertices only
+        if pts.len() > MAX_WAYPOINTS {
+            pts = ring.iter().map(|v| [v[0], 0.0, v[1]]).collect();
         }
         let mut p = Path::polyline(pts)?;
         p.closed = self.closed;

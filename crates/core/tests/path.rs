@@ -19,11 +19,17 @@ fn check_against_ik(man: &Manipulator, path: &Path, t: &Tracking) {
     let tol = DET_TOL * man.d4() * len(man).powi(2);
     for (i, p) in path.points().iter().enumerate() {
         let sol = solve(man, *p).unwrap();
+        // the continua's representatives (det J = 0) are not postures to follow
+        let reps: Vec<Joints> = sol
+            .degenerate
+            .iter()
+            .flat_map(|d| d.representatives.iter().map(|&k| sol.solutions[k]))
+            .collect();
         let regular: Vec<Joints> = sol
             .solutions
             .iter()
             .copied()
-            .filter(|q| sol.degenerate.is_empty() && det_j(man, q[1], q[2]).abs() > tol)
+            .filter(|q| !reps.contains(q) && det_j(man, q[1], q[2]).abs() > tol)
             .collect();
         let here: Vec<Joints> = t
             .branches
@@ -83,7 +89,10 @@ fn check_branches(man: &Manipulator, t: &Tracking) {
             assert_eq!(w[0].det_j.signum(), w[1].det_j.signum());
         }
         let last = b.samples.last().unwrap();
-        assert_eq!(last.event == Event::Singular, b.singular_at.is_some());
+        if b.samples.len() > 1 {
+            assert_eq!(last.event == Event::Singular, b.singular_at.is_some());
+        }
+        assert_eq!(b.samples[0].event == Event::Appear, b.start_i > 0);
         assert_eq!(
             b.completes,
             b.end_i == t.waypoints - 1 && b.singular_at.is_none()
@@ -544,4 +553,54 @@ fn the_nearest_non_cuspidal_manipulator_is_one() {
         assert_eq!(geometry(&m).cusps, 0, "{m:?}");
         assert!((m.d3() - d3).hypot(m.d4() - d4) < 3.0);
     }
+}
+
+#[test]
+fn regular_postures_pass_through_the_axis_2_point() {
+    // (1.5, 2, 0.5): the end point on axis 2 (a node of the section on
+    // z = 0) is a continuum (θ2 free) and two isolated, regular postures
+    let man = Manipulator::new(1.5, 2.0, 0.5).unwrap();
+    let a = Analysis::new(&man);
+    let q = 2.0791526292055362;
+    let sol = solve(&man, [q, 0.0, 0.0]).unwrap();
+    assert!(!sol.degenerate.is_empty());
+    let path = Path::line(q, -0.3, q, 0.3, 61).unwrap();
+    let t = track(&man, &a.aspect_map, &path);
+    check_against_ik(&man, &path, &t);
+    check_branches(&man, &t);
+    let regular_through: Vec<_> = t
+        .branches
+        .iter()
+        .filter(|b| b.start_i == 0 && b.completes)
+        .collect();
+    assert!(regular_through.len() >= 2, "{}", t.verdict());
+    // the waypoint on the point itself has rows (its isolated postures)
+    assert!(t
+        .branches
+        .iter()
+        .any(|b| b.samples.iter().any(|s| s.i == 30)));
+}
+
+#[test]
+fn a_branch_born_and_ended_in_one_segment_keeps_its_appear_event() {
+    let man = Manipulator::new(0.5, 2.0, 0.2).unwrap();
+    let a = Analysis::new(&man);
+    let path = Path::line(
+        2.126032986998411,
+        1.3708300673791047,
+        2.685051702017867,
+        -1.6356860767991832,
+        4,
+    )
+    .unwrap();
+    let t = track(&man, &a.aspect_map, &path);
+    check_branches(&man, &t);
+    let born = t.branches.iter().filter(|b| b.start_i > 0).count();
+    assert!(born >= 2);
+    assert!(t
+        .branches
+        .iter()
+        .filter(|b| b.start_i > 0)
+        .all(|b| b.samples[0].event == Event::Appear));
+    assert!(t.verdict().contains("appear"), "{}", t.verdict());
 }
