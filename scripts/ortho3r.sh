@@ -46,8 +46,9 @@ setup() {
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium chromium-driver >/dev/null
   fi
-  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -x tests/e2e/node_modules/.bin/wasm-opt ]; then
-    log "installing playwright-core and binaryen (npm; the browser is Debian's chromium)"
+  if [ ! -d tests/e2e/node_modules/playwright-core ] || [ ! -x tests/e2e/node_modules/.bin/wasm-opt ] \
+    || [ ! -f tests/e2e/node_modules/axe-core/axe.min.js ]; then
+    log "installing playwright-core, binaryen and axe-core (npm; the browser is Debian's chromium)"
     (cd tests/e2e && npm ci --no-audit --no-fund --silent)
   fi
   # trunk finds wasm-opt (binaryen 132, pinned in Trunk.toml) on PATH

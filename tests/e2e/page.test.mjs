@@ -768,3 +768,39 @@ test('a report of the design: one HTML file with the panels, every read-out, the
   await done(view);
   await done(page);
 });
+
+async function axe(page) {
+  await page.addScriptTag({ path: path.join(ROOT, 'tests/e2e/node_modules/axe-core/axe.min.js') });
+  const r = await page.evaluate(() => axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21aa'] } }));
+  return r.violations.filter(v => v.impact === 'serious' || v.impact === 'critical')
+    .map(v => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map(n => n.target.join(' ')).join(', ')}`);
+}
+
+test('accessible: axe-core finds no serious or critical violation; canvases are described; keyboard picking', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  assert.deepEqual(await axe(page), []);
+  // every canvas says what it shows
+  for (const id of ['param-map', 'section', 'joint-space', 'arm']) {
+    const c = page.locator(`#${id}`);
+    assert.equal(await c.getAttribute('role'), 'img');
+    assert.ok((await c.getAttribute('aria-label')).length > 40, `${id} has a text alternative`);
+  }
+  assert.match(await page.locator('#section').getAttribute('aria-label'), /4 cusps/);
+  // the section takes the keyboard: focus, arrows move the picked point, its solutions are listed
+  await page.focus('#section');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => location.hash.includes('pick='));
+  const first = await text(page, 'ik-out');
+  assert.match(first, /solution/);
+  await page.keyboard.press('Shift+ArrowUp');
+  await page.waitForFunction(f => document.getElementById('ik-out').textContent.trim() !== f, first);
+  // joint space: arrows move a read-out cursor
+  await page.focus('#joint-space');
+  await page.keyboard.press('ArrowLeft');
+  assert.match(await text(page, 'joint-hover'), /θ2 = .*aspect \d of 2/);
+  // with the tour and the glossary open, still clean
+  await page.click('#tour-start');
+  assert.deepEqual(await axe(page), []);
+  await done(page);
+});

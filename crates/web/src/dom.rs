@@ -333,6 +333,14 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
                 let _ = el.set_attribute("hidden", "");
             }
         }
+        // each canvas says what it shows
+        for (id, label) in readouts::canvas_labels(&a.state) {
+            if let Some(c) = doc.get_element_by_id(id) {
+                if c.get_attribute("aria-label").as_deref() != Some(label.as_str()) {
+                    let _ = c.set_attribute("aria-label", &label);
+                }
+            }
+        }
         // an embedded panel links to the full app in the same state
         if let Some(l) = doc.get_element_by_id("embed-link") {
             let _ = l.set_attribute("href", &format!("./{}", a.state.hash()));

@@ -89,6 +89,17 @@ fn open_glossary(doc: &Document, key: Option<&str>) {
     }
 }
 
+/// The steps of an arrow key `(right, up)`.
+fn arrows(key: &str) -> Option<(i32, i32)> {
+    match key {
+        "ArrowLeft" => Some((-1, 0)),
+        "ArrowRight" => Some((1, 0)),
+        "ArrowUp" => Some((0, 1)),
+        "ArrowDown" => Some((0, -1)),
+        _ => None,
+    }
+}
+
 fn checked(doc: &Document, id: &str) -> bool {
     by_id::<HtmlInputElement>(doc, id)
         .map(|i| i.checked())
@@ -275,6 +286,23 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         listen(app, &t, "pointerleave", true, |app, _| {
             dispatch(app, Msg::SectionHover(None))
         });
+        listen(app, &t, "keydown", false, |app, e| {
+            let Some(k) = e.dyn_ref::<KeyboardEvent>() else {
+                return;
+            };
+            let Some((dx, dy)) = arrows(&k.key()) else {
+                return;
+            };
+            e.prevent_default();
+            dispatch(
+                app,
+                Msg::SectionNudge {
+                    dx,
+                    dy,
+                    big: k.shift_key(),
+                },
+            );
+        });
     }
     if let Some(j) = canvas(Panel::Joint) {
         let t: web_sys::EventTarget = j.into();
@@ -286,6 +314,23 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         });
         listen(app, &t, "pointerleave", true, |app, _| {
             dispatch(app, Msg::JointHover(None))
+        });
+        listen(app, &t, "keydown", false, |app, e| {
+            let Some(k) = e.dyn_ref::<KeyboardEvent>() else {
+                return;
+            };
+            let Some((dx, dy)) = arrows(&k.key()) else {
+                return;
+            };
+            e.prevent_default();
+            dispatch(
+                app,
+                Msg::JointNudge {
+                    dx,
+                    dy,
+                    big: k.shift_key(),
+                },
+            );
         });
     }
     let win: web_sys::EventTarget = web_sys::window().ok_or("no window")?.into();

@@ -104,6 +104,8 @@ pub struct PageState {
     pub lab: PathLab,
     /// The tour step shown (`None`: no tour).
     pub tour: Option<usize>,
+    /// The keyboard's read-out cursor in joint space `(θ2, θ3)`, radians.
+    pub joint_cursor: (f64, f64),
 }
 
 /// Every event of the page, from a person or from a worker.
@@ -220,6 +222,26 @@ pub enum Msg {
     PathCompare,
     /// Go to a tour step (from 0), or leave the tour (`None`).
     Tour(Option<usize>),
+    /// Arrow keys on the section: move the picked point by 1 % of ρmax
+    /// (10 % with Shift) and list its solutions.
+    SectionNudge {
+        /// Steps in ρ.
+        dx: i32,
+        /// Steps in z.
+        dy: i32,
+        /// Shift held.
+        big: bool,
+    },
+    /// Arrow keys on the joint space: move the read-out cursor by 1° (10°
+    /// with Shift).
+    JointNudge {
+        /// Steps in θ2.
+        dx: i32,
+        /// Steps in θ3.
+        dy: i32,
+        /// Shift held.
+        big: bool,
+    },
 }
 
 impl Msg {
@@ -383,6 +405,7 @@ impl PageState {
             design_error: String::new(),
             lab: PathLab::default(),
             tour: None,
+            joint_cursor: (0.0, 0.0),
         }
     }
 

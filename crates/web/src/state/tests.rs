@@ -730,3 +730,59 @@ fn the_tour_sets_each_step_and_can_be_left_anywhere() {
     assert_eq!((t.man().d3(), t.man().d4()), (3.0, 0.5));
     assert_eq!(t.error, "");
 }
+
+#[test]
+fn the_keyboard_picks_section_points_and_reads_joint_space() {
+    let mut s = PageState::new(0);
+    let rm = s.man().rho_max();
+    update(
+        &mut s,
+        Msg::SectionNudge {
+            dx: 1,
+            dy: 0,
+            big: false,
+        },
+        0.0,
+    );
+    let p = s.picked.as_ref().unwrap().point;
+    assert!((p.0 - 0.51 * rm).abs() < 1e-3 && p.1 == 0.0, "{p:?}");
+    update(
+        &mut s,
+        Msg::SectionNudge {
+            dx: 0,
+            dy: 1,
+            big: true,
+        },
+        0.0,
+    );
+    let q = s.picked.as_ref().unwrap().point;
+    assert!((q.1 - 0.1 * rm).abs() < 1e-3);
+    update(
+        &mut s,
+        Msg::JointNudge {
+            dx: -1,
+            dy: 0,
+            big: true,
+        },
+        0.0,
+    );
+    assert!(
+        s.hover[2].starts_with("θ2 = -10.0°, θ3 = 0.0°: aspect"),
+        "{}",
+        s.hover[2]
+    );
+}
+
+#[test]
+fn every_canvas_is_described() {
+    let mut s = PageState::new(0);
+    update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+    let l: std::collections::HashMap<_, _> =
+        crate::readouts::canvas_labels(&s).into_iter().collect();
+    assert!(
+        l["section"].contains("4 cusps, 0 nodes") && l["section"].contains("4 inverse solutions")
+    );
+    assert!(l["param-map"].contains("topology WT3"));
+    assert!(l["joint-space"].contains("2 aspects"));
+    assert!(l["arm"].contains("4 postures"));
+}

@@ -213,6 +213,26 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::PathAnimate => path_animate(s),
         Msg::PathCompare => path_compare(s, now),
         Msg::Tour(k) => tour_step(s, k, now),
+        Msg::SectionNudge { dx, dy, big } => {
+            let rm = s.man().rho_max();
+            let (rho, z) = s
+                .picked
+                .as_ref()
+                .map(|p| p.point)
+                .unwrap_or((0.5 * rm, 0.0));
+            let step = if big { 0.1 } else { 0.01 } * rm;
+            let rho = (rho + dx as f64 * step).clamp(0.0, 1.08 * rm);
+            let z = (z + dy as f64 * step).clamp(-1.08 * rm, 1.08 * rm);
+            update(s, Msg::SectionClick(rho, z), now)
+        }
+        Msg::JointNudge { dx, dy, big } => {
+            let step = if big { 10f64 } else { 1.0 }.to_radians();
+            let (a, b) = s.joint_cursor;
+            let w = ortho3r_core::ik::wrap;
+            s.joint_cursor = (w(a + dx as f64 * step), w(b + dy as f64 * step));
+            let c = s.joint_cursor;
+            update(s, Msg::JointHover(Some(c)), now)
+        }
     }
 }
 
