@@ -804,3 +804,31 @@ test('accessible: axe-core finds no serious or critical violation; canvases are 
   assert.deepEqual(await axe(page), []);
   await done(page);
 });
+
+test('HiDPI: canvases carry the device pixel ratio and clicks still land on their values', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: 2 });
+  const page = await ctx.newPage();
+  page.consoleErrors = [];
+  page.on('pageerror', e => page.consoleErrors.push(String(e)));
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  for (const id of ['param-map', 'section', 'joint-space', 'arm']) {
+    const [w, css] = await page.evaluate(id => { const c = document.getElementById(id); return [c.width, c.getBoundingClientRect().width]; }, id);
+    assert.ok(Math.abs(w - 2 * css) < 2, `${id}: ${w} canvas px for ${css} CSS px`);
+  }
+  await page.locator('#section').scrollIntoViewIfNeeded();
+  const p = await toClient(page, 'section', 2.2, 0.3);
+  await page.mouse.click(p.x, p.y);
+  // (rAF polling is throttled in this second browser context: poll by time)
+  await page.waitForFunction(() => location.hash.includes('pick='), null, { polling: 100 });
+  const pick = (await page.evaluate(() => location.hash)).match(/pick=([\d.-]+),([\d.-]+)/).slice(1).map(Number);
+  assert.ok(Math.abs(pick[0] - 2.2) < 0.02 && Math.abs(pick[1] - 0.3) < 0.02, `picked ${pick}`);
+  await page.locator('#param-map').scrollIntoViewIfNeeded();
+  const m = await toClient(page, 'param-map', 3.0, 1.7);
+  await page.mouse.click(m.x, m.y);
+  await page.waitForFunction(() => !location.hash.startsWith('#d3=2&'), null, { polling: 100 });
+  const d = (await page.evaluate(() => location.hash)).match(/d3=([\d.]+)&d4=([\d.]+)/).slice(1).map(Number);
+  assert.ok(Math.abs(d[0] - 3.0) < 0.02 && Math.abs(d[1] - 1.7) < 0.02, `selected ${d}`);
+  await page.screenshot({ path: path.join(SHOTS, 'hidpi.png') });
+  assert.deepEqual(page.consoleErrors, []);
+  await ctx.close();
+});

@@ -64,9 +64,21 @@ pub fn install() -> Result<(), String> {
     legends(&doc)?;
     glossary(&doc)?;
     embed(&win, &doc, &canvases);
+    // crisp on HiDPI screens and projectors: canvas pixels = CSS pixels × ratio
+    let dpr = win.device_pixel_ratio().clamp(1.0, 2.0);
+    if dpr > 1.0 {
+        for (_, c) in &canvases {
+            let (w, h) = (c.width(), c.height());
+            let _ = c.set_attribute("style", &format!("width:{w}px;height:{h}px"));
+            c.set_width((w as f64 * dpr).round() as u32);
+            c.set_height((h as f64 * dpr).round() as u32);
+        }
+    }
     let workers = start_workers();
+    let mut state = PageState::new(workers.len());
+    state.dpr = dpr;
     let app: Shared = Rc::new(RefCell::new(App {
-        state: PageState::new(workers.len()),
+        state,
         doc,
         canvases,
         views: Vec::new(),

@@ -5,7 +5,6 @@
 use crate::canvas::{blit, clear};
 use crate::state::PageState;
 use ortho3r_plot::arm::{self, ArmScene};
-use ortho3r_plot::chart::FrameStyle;
 use ortho3r_plot::front::{self, FrontPoint, FrontScene};
 use ortho3r_plot::joint_space::{self, JointScene};
 use ortho3r_plot::param_map::{self, MapScene, Overlay};
@@ -80,6 +79,7 @@ fn map_scene<'a>(
         }),
         cached,
         markers,
+        style: s.style(),
         ..MapScene::page(m.r2(), s.window, Some((m.d3(), m.d4())))
     }
 }
@@ -148,7 +148,7 @@ pub fn draw_on<DB: DrawingBackend>(
                 selected: s.design_selected.or(s.design_hover),
                 labels: (x.name(), y.name()),
                 c_range,
-                style: FrameStyle::PANEL,
+                style: s.style(),
             };
             front::draw(root, &scene).map(Some).map_err(e)
         }
@@ -176,6 +176,7 @@ pub fn draw_on<DB: DrawingBackend>(
                     ends: &ends,
                     births: &births,
                 },
+                style: s.style(),
                 ..SectionScene::of(&s.sel.analysis)
             };
             section::draw(root, &scene, bg).map(Some).map_err(e)
@@ -195,6 +196,7 @@ pub fn draw_on<DB: DrawingBackend>(
                 path: &path,
                 branches: &branches,
                 heat: s.heat,
+                style: s.style(),
                 ..JointScene::of(&s.sel.analysis)
             };
             joint_space::draw(root, &scene, bg).map(Some).map_err(e)
@@ -230,7 +232,7 @@ pub fn draw_on<DB: DrawingBackend>(
                     postures: &postures,
                     color_offset: s.lab.animated.unwrap_or(0),
                     caption: &caption,
-                    font: FrameStyle::PANEL.font,
+                    font: s.style().font,
                 },
             )
             .map(|()| None)
@@ -251,7 +253,7 @@ pub fn draw_canvas(
     let root = backend.into_drawing_area();
     let mut painter = |r: &Raster, at: (i32, i32)| blit(canvas, r, at);
     let cached = if panel == Panel::Map && s.overlay.is_none() {
-        let (w, h) = param_map::plot_size(canvas.width(), canvas.height(), FrameStyle::PANEL);
+        let (w, h) = param_map::plot_size(canvas.width(), canvas.height(), s.style());
         let key = (s.man().r2().to_bits(), s.window, w, h);
         if cache.as_ref().map(|c| c.key) != Some(key) {
             *cache = Some(ClassCache {

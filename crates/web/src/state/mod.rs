@@ -106,6 +106,9 @@ pub struct PageState {
     pub tour: Option<usize>,
     /// The keyboard's read-out cursor in joint space `(θ2, θ3)`, radians.
     pub joint_cursor: (f64, f64),
+    /// Canvas pixels per CSS pixel (the device pixel ratio, 1 to 2): the
+    /// panels' frames and fonts scale by it.
+    pub dpr: f64,
 }
 
 /// Every event of the page, from a person or from a worker.
@@ -406,7 +409,13 @@ impl PageState {
             lab: PathLab::default(),
             tour: None,
             joint_cursor: (0.0, 0.0),
+            dpr: 1.0,
         }
+    }
+
+    /// The panels' frame style at this device pixel ratio.
+    pub fn style(&self) -> ortho3r_plot::chart::FrameStyle {
+        ortho3r_plot::chart::FrameStyle::PANEL.scaled(self.dpr)
     }
 
     /// The URL hash of the page: the manipulator and, during a design
