@@ -66,6 +66,7 @@ async function text(page, id) {
 /** The client position of the value (x, y) on a panel, from the transform
  * the page publishes on the canvas (`data-view`: x0,x1,y0,y1,px0,px1,py0,py1). */
 async function toClient(page, id, x, y) {
+  await page.locator(`#${id}`).scrollIntoViewIfNeeded();
   const [view, w, h] = await page.evaluate(id => {
     const c = document.getElementById(id); return [c.dataset.view, c.width, c.height];
   }, id);
@@ -292,6 +293,7 @@ test('section click lists every inverse solution and draws the postures', async 
   assert.match(await text(page, 'section-hover'), /4 inverse solutions$/);
   await page.mouse.click(p.x, p.y);
   await page.waitForFunction(() => document.getElementById('ik-out').textContent.includes('solutions'));
+  await page.locator('#joint-space').scrollIntoViewIfNeeded();
   const jb = await page.locator('#joint-space').boundingBox();
   await page.mouse.move(jb.x + jb.width / 2, jb.y + jb.height / 2);
   assert.match(await text(page, 'joint-hover'), /aspect [12] of 2, K⁻¹ = 0\.\d{4}$/);
@@ -829,6 +831,50 @@ test('HiDPI: canvases carry the device pixel ratio and clicks still land on thei
   const d = (await page.evaluate(() => location.hash)).match(/d3=([\d.]+)&d4=([\d.]+)/).slice(1).map(Number);
   assert.ok(Math.abs(d[0] - 3.0) < 0.02 && Math.abs(d[1] - 1.7) < 0.02, `selected ${d}`);
   await page.screenshot({ path: path.join(SHOTS, 'hidpi.png') });
+  assert.deepEqual(page.consoleErrors, []);
+  await ctx.close();
+});
+
+test('a phone (390x844): no sideways scrolling, a tap selects, a pinch zooms the map', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 1 });
+  const page = await ctx.newPage();
+  page.consoleErrors = [];
+  page.on('pageerror', e => page.consoleErrors.push(String(e)));
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const sw = await page.evaluate(() => document.scrollingElement.scrollWidth);
+  assert.ok(sw <= 390, `the page is ${sw} px wide`);
+  const box = await page.locator('#param-map').boundingBox();
+  assert.ok(box.width <= 390 && box.width > 300, `map ${box.width} px wide`);
+  // a tap on the (scaled) map selects that manipulator
+  const p = await toClient(page, 'param-map', 3.0, 1.7);
+  await page.touchscreen.tap(p.x, p.y);
+  await page.waitForFunction(() => !location.hash.startsWith('#d3=2&'), null, { polling: 100 });
+  const d = (await page.evaluate(() => location.hash)).match(/d3=([\d.]+)&d4=([\d.]+)/).slice(1).map(Number);
+  assert.ok(Math.abs(d[0] - 3) < 0.05 && Math.abs(d[1] - 1.7) < 0.05, `tapped ${d}`);
+  // a pinch (two touch pointers moving apart) zooms in about their middle
+  await page.evaluate(({ x, y }) => {
+    const c = document.getElementById('param-map');
+    const ev = (type, id, px) => c.dispatchEvent(new PointerEvent(type, { pointerId: id, clientX: px, clientY: y, pointerType: 'touch', isPrimary: id === 11, bubbles: true }));
+    ev('pointerdown', 11, x - 20); ev('pointerdown', 12, x + 20);
+    for (let k = 1; k <= 6; k++) { ev('pointermove', 11, x - 20 - 8 * k); ev('pointermove', 12, x + 20 + 8 * k); }
+    ev('pointerup', 11, x - 68); ev('pointerup', 12, x + 68);
+  }, { x: box.x + box.width / 2, y: box.y + box.height / 2 });
+  await page.waitForFunction(() => location.hash.includes('win='), null, { polling: 100 });
+  // the pinch selected nothing: the tapped manipulator stays
+  const after = (await page.evaluate(() => location.hash)).match(/d3=([\d.]+)&d4=([\d.]+)/).slice(1).map(Number);
+  assert.deepEqual(after, d, 'a pinch does not select');
+  // a one-finger drag moves the selection
+  const a0 = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  const beforeDrag = await page.evaluate(() => location.hash);
+  await page.evaluate(({ x, y }) => {
+    const c = document.getElementById('param-map');
+    const ev = (type, px) => c.dispatchEvent(new PointerEvent(type, { pointerId: 21, clientX: px, clientY: y, pointerType: 'touch', isPrimary: true, bubbles: true }));
+    ev('pointerdown', x); for (let k = 1; k <= 5; k++) ev('pointermove', x + 6 * k); ev('pointerup', x + 30);
+  }, a0);
+  await page.waitForFunction(h => location.hash !== h, beforeDrag, { polling: 100 });
+  const win = (await page.evaluate(() => location.hash)).match(/win=([^&]+)/)[1].split(',').map(Number);
+  assert.ok(win[1] - win[0] < 4, `zoomed in: d3 span ${win[1] - win[0]}`);
+  await page.screenshot({ path: path.join(SHOTS, 'phone.png'), fullPage: false });
   assert.deepEqual(page.consoleErrors, []);
   await ctx.close();
 });

@@ -33,6 +33,10 @@ pub struct App {
     pub(crate) overlay_timer: Option<gloo_timers::callback::Timeout>,
     /// The centre of the task disc being dragged on the section.
     pub(crate) task_anchor: Option<(f64, f64)>,
+    /// Pointers down on the map `(id, x, y)` (client px): two make a pinch.
+    pub(crate) pointers: Vec<(i32, f64, f64)>,
+    /// A touch on the map not yet a tap, a drag or a pinch: where it began.
+    pub(crate) touch_start: Option<(f64, f64)>,
     /// The design form shows this text of the state.
     form: ortho3r_core::design_query::QueryText,
 }
@@ -88,6 +92,8 @@ pub fn install() -> Result<(), String> {
         timer: None,
         overlay_timer: None,
         task_anchor: None,
+        pointers: Vec::new(),
+        touch_start: None,
         form: Default::default(),
     }));
     crate::events::wire(&app)?;

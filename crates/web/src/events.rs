@@ -142,21 +142,98 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         listen(app, &t, "pointerdown", false, move |app, e| {
             let Some(p) = as_pointer(e) else { return };
             let _ = m2.set_pointer_capture(p.pointer_id());
-            if let Some((d3, d4)) =
-                value_at(app, Panel::Map, p.client_x() as f64, p.client_y() as f64)
-            {
-                dispatch(app, Msg::MapDown(d3, d4));
+            let (x, y) = (p.client_x() as f64, p.client_y() as f64);
+            let n = {
+                let mut a = app.borrow_mut();
+                a.pointers.retain(|q| q.0 != p.pointer_id());
+                a.pointers.push((p.pointer_id(), x, y));
+                a.pointers.len()
+            };
+            // a second finger starts a pinch, not a selection; a finger
+            // selects only once it is a tap or a drag (it may become a pinch)
+            if n == 1 && p.pointer_type() == "touch" {
+                app.borrow_mut().touch_start = Some((x, y));
+            } else if n == 1 {
+                if let Some((d3, d4)) = value_at(app, Panel::Map, x, y) {
+                    dispatch(app, Msg::MapDown(d3, d4));
+                }
+            } else {
+                app.borrow_mut().touch_start = None;
             }
         });
         listen(app, &t, "pointermove", true, move |app, e| {
             let Some(p) = as_pointer(e) else { return };
-            let v = value_at(app, Panel::Map, p.client_x() as f64, p.client_y() as f64);
+            let (x, y) = (p.client_x() as f64, p.client_y() as f64);
+            // two fingers: zoom by the change of their distance, about their
+            // middle (the reference moves only when a zoom is applied)
+            let pinch = {
+                let a = app.borrow();
+                if a.pointers.len() == 2 && a.pointers.iter().any(|q| q.0 == p.pointer_id()) {
+                    let mut moved = a.pointers.clone();
+                    for q in moved.iter_mut().filter(|q| q.0 == p.pointer_id()) {
+                        (q.1, q.2) = (x, y);
+                    }
+                    let d = |v: &[(i32, f64, f64)]| (v[0].1 - v[1].1).hypot(v[0].2 - v[1].2);
+                    let f = d(&a.pointers) / d(&moved).max(1.0);
+                    let mid = (
+                        0.5 * (moved[0].1 + moved[1].1),
+                        0.5 * (moved[0].2 + moved[1].2),
+                    );
+                    Some((f, mid, moved))
+                } else {
+                    None
+                }
+            };
+            if let Some((f, mid, moved)) = pinch {
+                if (f - 1.0).abs() > 0.02 {
+                    app.borrow_mut().pointers = moved;
+                    if let Some((cx, cy)) = value_at(app, Panel::Map, mid.0, mid.1) {
+                        dispatch(app, Msg::Zoom(cx, cy, f.clamp(0.5, 2.0)));
+                    }
+                }
+                return;
+            }
+            // a single finger that moved: a drag begins where it touched
+            let start = app.borrow().touch_start;
+            if let Some((sx, sy)) = start {
+                if (x - sx).hypot(y - sy) < 6.0 {
+                    return;
+                }
+                app.borrow_mut().touch_start = None;
+                if let Some((d3, d4)) = value_at(app, Panel::Map, sx, sy) {
+                    dispatch(app, Msg::MapDown(d3, d4));
+                }
+            }
+            let v = value_at(app, Panel::Map, x, y);
             dispatch(app, Msg::MapMove(v));
         });
         listen(app, &t, "pointerup", true, move |app, e| {
             let Some(p) = as_pointer(e) else { return };
-            let v = value_at(app, Panel::Map, p.client_x() as f64, p.client_y() as f64);
+            let n = {
+                let mut a = app.borrow_mut();
+                let before = a.pointers.len();
+                a.pointers.retain(|q| q.0 != p.pointer_id());
+                before
+            };
+            if n >= 2 {
+                return; // the end of a pinch
+            }
+            let (x, y) = (p.client_x() as f64, p.client_y() as f64);
+            // a tap: select where it touched
+            let tap = app.borrow_mut().touch_start.take();
+            if let Some((sx, sy)) = tap {
+                if let Some((d3, d4)) = value_at(app, Panel::Map, sx, sy) {
+                    dispatch(app, Msg::MapDown(d3, d4));
+                }
+            }
+            let v = value_at(app, Panel::Map, x, y);
             dispatch(app, Msg::MapUp(v));
+        });
+        listen(app, &t, "pointercancel", true, move |app, e| {
+            let Some(p) = as_pointer(e) else { return };
+            let mut a = app.borrow_mut();
+            a.pointers.retain(|q| q.0 != p.pointer_id());
+            a.touch_start = None;
         });
         listen(app, &t, "pointerleave", true, |app, _| {
             dispatch(app, Msg::MapLeave)
