@@ -40,10 +40,30 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, scene: &ArmScene)
     let r = man.rho_max() * 1.05;
     let (w, h) = root.dim_in_pixel();
     let aspect = w as f64 / h.max(1) as f64;
+    // the view fits the drawn postures (and the base), not the whole
+    // workspace: the arms fill the panel
+    let mut lo = (f64::INFINITY, f64::INFINITY);
+    let mut hi = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for q in scene.postures {
+        for p in arm_points(man, *q) {
+            let (x, y) = project(p);
+            lo = (lo.0.min(x), lo.1.min(y));
+            hi = (hi.0.max(x), hi.1.max(y));
+        }
+    }
+    let (cx, cy, half) = if lo.0.is_finite() {
+        let half = (0.5 * (hi.1 - lo.1))
+            .max(0.5 * (hi.0 - lo.0) / aspect)
+            .max(0.25 * r)
+            * 1.15;
+        (0.5 * (lo.0 + hi.0), 0.5 * (lo.1 + hi.1), half)
+    } else {
+        (0.0, 0.0, r)
+    };
     let mut chart = ChartBuilder::on(root)
         .caption(scene.caption, ("sans-serif", scene.font))
         .margin(8)
-        .build_cartesian_2d(-r * aspect..r * aspect, -r..r)
+        .build_cartesian_2d(cx - half * aspect..cx + half * aspect, cy - half..cy + half)
         .map_err(pe)?;
     let axis = [project([0.0, 0.0, -r]), project([0.0, 0.0, r])];
     chart
@@ -93,5 +113,38 @@ mod tests {
             let n = buf.chunks(3).filter(|p| (p[0], p[1], p[2]) == c).count();
             assert!(n > 50, "posture {k}: {n} pixels");
         }
+    }
+
+    #[test]
+    fn the_postures_fill_the_panel() {
+        let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let qs = [[0.0, 0.3, 0.5]];
+        let (w, h) = (420u32, 360u32);
+        let buf = bitmap(w, h, |root| {
+            draw(
+                root,
+                &ArmScene {
+                    manipulator: &man,
+                    postures: &qs,
+                    color_offset: 0,
+                    caption: "",
+                    font: 13,
+                },
+            )
+            .unwrap()
+        });
+        let c = palette::posture(0);
+        let rows: Vec<u32> = (0..h)
+            .filter(|&y| (0..w).any(|x| crate::testing::pixel(&buf, w, x as f64, y as f64) == c))
+            .collect();
+        let cols: Vec<u32> = (0..w)
+            .filter(|&x| (0..h).any(|y| crate::testing::pixel(&buf, w, x as f64, y as f64) == c))
+            .collect();
+        let tall = rows.last().unwrap() - rows[0];
+        let wide = cols.last().unwrap() - cols[0];
+        assert!(
+            tall.max(wide * h / w) > h / 2,
+            "the arm is {wide} x {tall} px in {w} x {h}"
+        );
     }
 }

@@ -141,7 +141,17 @@ pub fn legend() -> Vec<(&'static str, Vec<(String, Rgb)>)> {
         .iter()
         .map(|&t| {
             let (c, n) = t.cusps_nodes();
-            (format!("{} ({c} cusps, {n} nodes)", t.label()), topology(t))
+            // what tells apart topologies of equal counts (WT2/WT4, WT1/WT8)
+            let p = t.properties();
+            let extra = match (p.cavity, p.four_solution_region) {
+                (true, false) => "; cavity, no 4-solution region",
+                (true, true) => "; cavity",
+                _ => "",
+            };
+            (
+                format!("{} ({c} cusps, {n} nodes{extra})", t.label()),
+                topology(t),
+            )
         })
         .collect();
     let section = vec![
@@ -156,6 +166,12 @@ pub fn legend() -> Vec<(&'static str, Vec<(String, Rgb)>)> {
         (Branch::S1.label().to_string(), branch(Branch::S1)),
         (Branch::S2.label().to_string(), branch(Branch::S2)),
         ("m = 0 lines".to_string(), AXIS2_LINES),
+        ("aspect 1".to_string(), aspect(0)),
+        ("aspect 2".to_string(), aspect(1)),
+        ("aspect 3".to_string(), aspect(2)),
+        ("heat map: K⁻¹ = 0".to_string(), scale(0.0)),
+        ("0.5".to_string(), scale(0.5)),
+        ("1 (isotropic)".to_string(), scale(1.0)),
     ];
     let postures = (0..4)
         .map(|k| (format!("posture {}", k + 1), posture(k)))

@@ -405,6 +405,9 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
         if let Ok(i) = by_id::<HtmlInputElement>(doc, "kinv-heat") {
             i.set_checked(a.state.heat);
         }
+        if let Ok(i) = by_id::<HtmlInputElement>(doc, "overlay-fixed") {
+            i.set_checked(a.state.fixed_scale);
+        }
         if let Some(el) = doc.get_element_by_id("overlay-status") {
             // how many overlay computations were started (a test counts them)
             let _ = el.set_attribute("data-gen", &a.state.gen.to_string());

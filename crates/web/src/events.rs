@@ -454,6 +454,10 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         });
         app.borrow_mut().overlay_timer = Some(t);
     });
+    on("overlay-fixed", "change", |app, _| {
+        let on = checked(&app.borrow().doc, "overlay-fixed");
+        dispatch(app, Msg::FixedScale(on));
+    });
     on("kinv-heat", "change", |app, _| {
         let on = by_id::<HtmlInputElement>(&app.borrow().doc, "kinv-heat")
             .map(|i| i.checked())

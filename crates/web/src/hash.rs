@@ -77,6 +77,8 @@ pub struct ViewKeys {
     pub heat: bool,
     /// The clicked point `(ρ, z)`.
     pub pick: Option<(f64, f64)>,
+    /// The overlay's absolute colour scale (`scale=fixed`).
+    pub fixed: bool,
 }
 
 fn nums(v: &str) -> Option<Vec<f64>> {
@@ -93,6 +95,7 @@ pub fn view_keys(hash: &str) -> ViewKeys {
         match key {
             "ov" => k.overlay = Some(v.to_string()),
             "heat" => k.heat = v == "1",
+            "scale" => k.fixed = v == "fixed",
             "win" => {
                 if let Some(n) = nums(v).filter(|n| n.len() == 4 && n[0] < n[1] && n[2] < n[3]) {
                     k.window = Some(((n[0], n[1]), (n[2], n[3])));
@@ -127,6 +130,9 @@ pub fn format_view(k: &ViewKeys) -> String {
     if k.heat {
         parts.push("heat=1".into());
     }
+    if k.fixed {
+        parts.push("scale=fixed".into());
+    }
     if let Some((r, z)) = k.pick {
         parts.push(format!("pick={},{}", trim(r), trim(z)));
     }
@@ -144,9 +150,13 @@ mod tests {
             window: Some(((1.0, 2.5), (0.5, 2.0))),
             heat: true,
             pick: Some((2.2, -0.3)),
+            fixed: true,
         };
         let h = format_view(&k);
-        assert_eq!(h, "ov=kinv-max&win=1,2.5,0.5,2&heat=1&pick=2.2,-0.3");
+        assert_eq!(
+            h,
+            "ov=kinv-max&win=1,2.5,0.5,2&heat=1&scale=fixed&pick=2.2,-0.3"
+        );
         assert_eq!(view_keys(&format!("#d3=2&d4=1.5&r2=1&{h}")), k);
         let bad = view_keys("#win=3,1,0,1&pick=-1,0&heat=yes");
         assert_eq!(bad, ViewKeys::default());

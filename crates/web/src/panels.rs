@@ -75,7 +75,7 @@ fn map_scene<'a>(
         overlay: s.overlay.as_ref().map(|o| Overlay {
             grid: &o.plan.grid,
             values: &o.plan.values,
-            range: o.range(),
+            range: s.overlay_range(),
         }),
         cached,
         markers,

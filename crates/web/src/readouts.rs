@@ -75,7 +75,7 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
     let (overlay_name, overlay_max) = match &s.overlay {
         Some(o) => (
             o.plan.index.label().to_string(),
-            format!("{:.3}", o.range().1),
+            format!("{:.3}", s.overlay_range().1),
         ),
         None => (String::new(), String::new()),
     };

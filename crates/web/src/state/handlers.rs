@@ -27,7 +27,7 @@ pub(super) fn hover_map(s: &mut PageState, p: Option<(f64, f64)>) -> Update {
                     let ov = ortho3r_plot::param_map::Overlay {
                         grid: &o.plan.grid,
                         values: &o.plan.values,
-                        range: o.range(),
+                        range: s.overlay_range(),
                     };
                     ov.value_at(d3, d4).map(|v| (o.plan.index.label(), v))
                 });

@@ -106,6 +106,9 @@ pub struct PageState {
     pub tour: Option<usize>,
     /// The keyboard's read-out cursor in joint space `(θ2, θ3)`, radians.
     pub joint_cursor: (f64, f64),
+    /// The overlay's colour scale is the absolute 0–1 (comparable between
+    /// r2 and views) instead of 0 to the largest value shown.
+    pub fixed_scale: bool,
     /// Canvas pixels per CSS pixel (the device pixel ratio, 1 to 2): the
     /// panels' frames and fonts scale by it.
     pub dpr: f64,
@@ -225,6 +228,8 @@ pub enum Msg {
     PathCompare,
     /// Go to a tour step (from 0), or leave the tour (`None`).
     Tour(Option<usize>),
+    /// The overlay's fixed-scale checkbox.
+    FixedScale(bool),
     /// Arrow keys on the section: move the picked point by 1 % of ρmax
     /// (10 % with Shift) and list its solutions.
     SectionNudge {
@@ -410,6 +415,16 @@ impl PageState {
             tour: None,
             joint_cursor: (0.0, 0.0),
             dpr: 1.0,
+            fixed_scale: false,
+        }
+    }
+
+    /// The overlay's colour range.
+    pub fn overlay_range(&self) -> (f64, f64) {
+        match (&self.overlay, self.fixed_scale) {
+            (_, true) => (0.0, 1.0),
+            (Some(o), false) => o.range(),
+            (None, false) => (0.0, 1.0),
         }
     }
 
@@ -449,6 +464,7 @@ impl PageState {
             window: (self.window != Window::DEFAULT).then_some((self.window.d3, self.window.d4)),
             heat: self.heat,
             pick: self.picked.as_ref().map(|p| p.point),
+            fixed: self.fixed_scale,
         }
     }
 

@@ -786,3 +786,16 @@ fn every_canvas_is_described() {
     assert!(l["joint-space"].contains("2 aspects"));
     assert!(l["arm"].contains("4 postures"));
 }
+
+#[test]
+fn a_fixed_colour_scale_compares_r2_and_lives_in_the_hash() {
+    let mut s = PageState::new(2);
+    update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0);
+    let u = update(&mut s, Msg::FixedScale(true), 0.0);
+    assert!(u.redraw.map);
+    assert_eq!(s.overlay_range(), (0.0, 1.0));
+    assert!(hash_of(&u).unwrap().contains("scale=fixed"));
+    update(&mut s, Msg::FixedScale(false), 0.0);
+    // without values yet the relative scale is its floor, never 0–0
+    assert!(s.overlay_range().1 > 0.0);
+}

@@ -213,6 +213,17 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::PathAnimate => path_animate(s),
         Msg::PathCompare => path_compare(s, now),
         Msg::Tour(k) => tour_step(s, k, now),
+        Msg::FixedScale(on) => {
+            s.fixed_scale = on;
+            Update {
+                redraw: Redraw {
+                    map: true,
+                    texts: true,
+                    ..Redraw::default()
+                },
+                effects: vec![Effect::WriteHash(s.hash())],
+            }
+        }
         Msg::SectionNudge { dx, dy, big } => {
             let rm = s.man().rho_max();
             let (rho, z) = s
@@ -256,6 +267,10 @@ fn view_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
     if k.heat != s.heat {
         s.heat = k.heat;
         u.redraw.joint = true;
+    }
+    if k.fixed != s.fixed_scale {
+        s.fixed_scale = k.fixed;
+        u.redraw.map = true;
     }
     let picked = s.picked.as_ref().map(|p| p.point);
     if k.pick != picked {
