@@ -58,6 +58,24 @@ setup() {
   export TRUNK_TOOLS_WASM_BINDGEN="$wbg"
 }
 
+# The Python package: a virtual environment in target/py-venv with the
+# package built from crates/py (maturin, the PEP 517 backend, from PyPI),
+# pytest and matplotlib; rebuilt only when the Rust or Python sources change.
+PY_VENV="$ROOT/target/py-venv"
+setup_python() {
+  if [ ! -x "$PY_VENV/bin/python" ]; then
+    log "creating the Python virtual environment target/py-venv"
+    python3 -m venv "$PY_VENV"
+  fi
+  local stamp; stamp="$(cat crates/py/Cargo.toml crates/py/pyproject.toml crates/py/src/*.rs \
+    crates/py/python/ortho3r/* crates/core/Cargo.toml crates/core/src/*.rs | sha1sum | cut -c1-16)"
+  if [ "$(cat "$PY_VENV/.ortho3r-stamp" 2>/dev/null)" != "$stamp" ]; then
+    log "building and installing the Python package (pip install ./crates/py, ~1 min)"
+    "$PY_VENV/bin/pip" install -q --disable-pip-version-check ./crates/py pytest matplotlib
+    echo "$stamp" > "$PY_VENV/.ortho3r-stamp"
+  fi
+}
+
 build_page() {
   log "building the page (trunk, release)"
   trunk build --release
@@ -84,6 +102,11 @@ run_tests() {
   log "wasm-bindgen tests of ortho3r-web in headless Chromium"
   CHROMEDRIVER="$(command -v chromedriver)" \
     cargo test -p ortho3r-web --target wasm32-unknown-unknown --locked
+  log "the Python package: rustfmt, clippy, pytest against the CLI"
+  (cd crates/py && cargo fmt -- --check && cargo clippy -q -- -D warnings)
+  cargo build --release --locked -p ortho3r-cli
+  setup_python
+  (cd crates/py && ORTHO3R_CLI="$ROOT/target/release/ortho3r" "$PY_VENV/bin/python" -m pytest -q tests)
   log "end-to-end browser test"
   cargo build --release --locked -p ortho3r-cli
   build_page
@@ -92,7 +115,7 @@ run_tests() {
 }
 
 case "${1:-}" in
-  setup) setup ;;
+  setup) setup; setup_python ;;
   serve) serve ;;
   test) run_tests ;;
   *) echo "usage: $0 {serve|test|setup}" >&2; exit 2 ;;
