@@ -16,6 +16,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 export PATH="$HOME/.cargo/bin:$PATH"
 TRUNK_VERSION="0.21.14"
+WASM_PACK_VERSION="0.15.1"
 log() { printf '\033[1m[ortho3r]\033[0m %s\n' "$*" >&2; }
 
 wasm_bindgen_version() {
@@ -39,6 +40,11 @@ setup() {
     log "installing trunk $TRUNK_VERSION (once, ~8 min)"
     CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
       cargo install --locked --force trunk@"$TRUNK_VERSION"
+  fi
+  if [ "$(wasm-pack --version 2>/dev/null | awk '{print $2}')" != "$WASM_PACK_VERSION" ]; then
+    log "installing wasm-pack $WASM_PACK_VERSION (once, ~3 min)"
+    CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+      cargo install --locked --force wasm-pack@"$WASM_PACK_VERSION"
   fi
   if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
     log "installing chromium and chromium-driver from Debian"
@@ -76,6 +82,13 @@ setup_python() {
   fi
 }
 
+# The npm package: wasm-pack with the wasm-bindgen on PATH (no downloads).
+build_npm() {
+  log "building the npm package (wasm-pack, target/npm/ortho3r)"
+  wasm-pack --quiet build crates/js --release --target web --mode no-install \
+    --out-dir ../../target/npm/ortho3r --out-name ortho3r
+}
+
 build_page() {
   log "building the page (trunk, release)"
   trunk build --release
@@ -99,6 +112,9 @@ run_tests() {
   cargo clippy -p ortho3r-web --target wasm32-unknown-unknown --all-targets --locked -q -- -D warnings
   log "native tests"
   cargo test --workspace --locked --release
+  log "the core's nalgebra types and its documentation (no warnings)"
+  cargo test -p ortho3r-core --features nalgebra --locked --release --doc -q
+  RUSTDOCFLAGS="-D warnings" cargo doc -p ortho3r-core --features nalgebra,parallel --no-deps --locked -q
   log "wasm-bindgen tests of ortho3r-web in headless Chromium"
   CHROMEDRIVER="$(command -v chromedriver)" \
     cargo test -p ortho3r-web --target wasm32-unknown-unknown --locked
@@ -107,6 +123,9 @@ run_tests() {
   cargo build --release --locked -p ortho3r-cli
   setup_python
   (cd crates/py && ORTHO3R_CLI="$ROOT/target/release/ortho3r" "$PY_VENV/bin/python" -m pytest -q tests)
+  log "the npm package: node tests against the CLI"
+  build_npm
+  (cd tests/js && ORTHO3R_ROOT="$ROOT" node --test --test-reporter=spec)
   log "end-to-end browser test"
   cargo build --release --locked -p ortho3r-cli
   build_page

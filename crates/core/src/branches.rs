@@ -13,7 +13,7 @@
 //!
 //! Both are smooth functions of θ2 (through the trigonometric coefficients
 //! of `F` at `γ(θ2)` and θ0), so cusps and nodes are found as their zeros
-//! ([`crate::roots`]: sign changes and refined extrema of a sampling that
+//! (`roots`: sign changes and refined extrema of a sampling that
 //! resolves the branch), polished to machine precision — not as events that
 //! a polyline happens to show. Each node is met once per pass: the zeros of
 //! `Δ` over both branches come in pairs with a common image point.

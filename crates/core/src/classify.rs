@@ -312,7 +312,16 @@ pub fn nearest_surface(man: &Manipulator) -> SurfaceOffset {
 /// robust example, not a boundary case). `None` if the domain has none
 /// within 5.
 pub fn nearest_non_cuspidal(man: &Manipulator) -> Option<Manipulator> {
-    if classify(man).wt.cusps_nodes().0 == 0 {
+    nearest_non_cuspidal_with(man, |_| true)
+}
+
+/// [`nearest_non_cuspidal`] among the manipulators `accept` takes (say,
+/// those that reach every waypoint of a path).
+pub fn nearest_non_cuspidal_with(
+    man: &Manipulator,
+    accept: impl Fn(&Manipulator) -> bool,
+) -> Option<Manipulator> {
+    if classify(man).wt.cusps_nodes().0 == 0 && accept(man) {
         return Some(*man);
     }
     for ring in 1..=250 {
@@ -324,7 +333,10 @@ pub fn nearest_non_cuspidal(man: &Manipulator) -> Option<Manipulator> {
             let Ok(m) = Manipulator::new(d3, d4, man.r2()) else {
                 continue;
             };
-            if classify(&m).wt.cusps_nodes().0 == 0 && nearest_surface(&m).distance() > 0.02 {
+            if classify(&m).wt.cusps_nodes().0 == 0
+                && nearest_surface(&m).distance() > 0.02
+                && accept(&m)
+            {
                 // prefer directions that change d3, d4 least in relative terms
                 let cost = ((d3 - man.d3()) / man.d3()).hypot((d4 - man.d4()) / man.d4());
                 if best.is_none_or(|b| cost < b.0) {

@@ -43,7 +43,7 @@
 //! are of order `L⁴`) cannot separate. There the roots are found on
 //! `h_σ(θ3) = X² + Y² − ρ²` along `s2 = −z/m`, `c2 = σ·sqrt(1 − s2²)`, whose
 //! small terms are computed without cancellation (sampled, sign changes and
-//! refined extrema, see [`crate::roots`]).
+//! refined extrema, see the crate-private `roots` module).
 //!
 //! Every returned solution reproduces the target through forward kinematics
 //! to `1e-9·L`.
@@ -596,6 +596,17 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
 }
 
 /// Every inverse-kinematic solution of the point `(x, y, z)`.
+///
+/// ```
+/// use ortho3r_core::{ik::solve, kinematics::forward, Manipulator};
+/// let m = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+/// let s = solve(&m, [2.2, 0.0, 0.3]).unwrap();
+/// assert_eq!(s.count(), 4); // a point of the 4-solution region
+/// for q in &s.solutions {
+///     let p = forward(&m, *q);
+///     assert!((p[0] - 2.2).abs() + p[1].abs() + (p[2] - 0.3).abs() < 1e-9);
+/// }
+/// ```
 ///
 /// Errors: non-finite coordinates or `|coordinate| > MAX_COORD`.
 /// Degenerate continua are listed through representatives and described in

@@ -307,7 +307,7 @@ pub struct Kinv {
 
 /// Mean and maximum of K⁻¹, both to [`KINV_TOL`].
 ///
-/// The mean is the kink-corrected trapezoidal rule (see [`KGrid::mean`]) on
+/// The mean is the kink-corrected trapezoidal rule (see `KGrid::mean`) on
 /// a 64×64 grid, compared with its nested 32×32 subgrid; while halving the
 /// step changes it by `KINV_TOL` or more, the next grid of the sequence
 /// 96, 192, 384, 768 is tried (each against its own nested half). The
@@ -504,6 +504,13 @@ pub struct Indices {
 }
 
 /// Computes every index of a manipulator.
+///
+/// ```
+/// use ortho3r_core::{indices::indices, Manipulator};
+/// let i = indices(&Manipulator::new(3.0, 1.7, 1.0).unwrap());
+/// assert!((i.kinv.mean - 0.2289).abs() < 1e-4); // the paper: 0.23
+/// assert!((i.kinv.max - 0.8043).abs() < 1e-4); // the paper: 0.81
+/// ```
 pub fn indices(man: &Manipulator) -> Indices {
     let a = Analysis::new(man);
     Indices {

@@ -29,6 +29,8 @@ pub mod ik;
 pub mod indices;
 pub mod kinematics;
 pub mod maps;
+#[cfg(feature = "nalgebra")]
+pub mod na;
 pub mod params;
 pub mod path;
 pub mod posture;

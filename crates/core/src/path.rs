@@ -805,6 +805,15 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
 }
 
 /// [`track`] with the manipulator's aspect map built here.
+///
+/// ```
+/// use ortho3r_core::{path::{track_path, Path}, Manipulator};
+/// let m = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+/// // a loop around the cusp at (1.355, -0.505)
+/// let t = track_path(&m, &Path::circle(1.3555, -0.5047, 0.4, 200).unwrap());
+/// assert!(t.closed && t.changes_posture());
+/// println!("{}", t.verdict());
+/// ```
 pub fn track_path(man: &Manipulator, path: &Path) -> Tracking {
     track(man, &AspectMap::new(man), path)
 }

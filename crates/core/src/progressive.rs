@@ -3,7 +3,7 @@
 //!
 //! Level `k` of the map is the lattice `L_k` of the pixels whose column is
 //! a multiple of the stride `s_k = S/2^k` (or the last column), and likewise
-//! for rows; `L_0` has stride [`FIRST_STRIDE`], the last level stride 1 (every
+//! for rows; `L_0` has stride `FIRST_STRIDE`, the last level stride 1 (every
 //! pixel). A pixel new at level `k + 1` is *predicted* from `L_k` by cubic
 //! Lagrange interpolation (4 lattice points along its row or column, 4×4
 //! around a cell centre; fewer at the edges of the map). `L_0` and `L_1` are

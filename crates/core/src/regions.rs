@@ -469,7 +469,7 @@ impl Sweep {
     /// The area between two pieces over a slab is `∫ (ρ_r − ρ_l) dz`. Each
     /// piece is integrated once along θ2 (`∫ ρ z' dθ2`), cut at every
     /// critical height it crosses and at its fast stretches
-    /// ([`Piece::breaks`]); every segment is integrated by adaptive
+    /// (`Piece::breaks`); every segment is integrated by adaptive
     /// Gauss–Kronrod 7/15 to `tol·ρmax²`. The cumulative values at the
     /// critical heights give each slab's `∫ ρ dz` by a difference, and the
     /// intervals of the slab add and subtract those.

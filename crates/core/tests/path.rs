@@ -604,3 +604,28 @@ fn a_branch_born_and_ended_in_one_segment_keeps_its_appear_event() {
         .all(|b| b.samples[0].event == Event::Appear));
     assert!(t.verdict().contains("appear"), "{}", t.verdict());
 }
+
+#[test]
+fn the_comparison_manipulator_reaches_the_loop_and_keeps_every_posture() {
+    use ortho3r_core::classify::nearest_non_cuspidal_with;
+    use ortho3r_core::topology::geometry;
+    let m = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+    let path = Path::circle(1.3555, -0.5047, 0.4, 200).unwrap();
+    let reaches = |n: &Manipulator| {
+        path.points()
+            .iter()
+            .all(|p| solution_count(n, p[0].hypot(p[1]), p[2]) > 0)
+    };
+    let n = nearest_non_cuspidal_with(&m, reaches).unwrap();
+    assert_eq!(geometry(&n).cusps, 0);
+    assert!(reaches(&n));
+    let a = Analysis::new(&n);
+    let t = track(&n, &a.aspect_map, &path);
+    check_against_ik(&n, &path, &t);
+    assert!(!t.changes_posture(), "{}", t.verdict());
+    assert!(t
+        .branches
+        .iter()
+        .filter(|b| b.start_i == 0)
+        .all(|b| b.completes || b.singular_at.is_some()));
+}

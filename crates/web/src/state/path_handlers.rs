@@ -260,7 +260,18 @@ pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
             }
         }
     }
-    match ortho3r_core::classify::nearest_non_cuspidal(&man) {
+    // the nearest non-cuspidal manipulator that reaches the whole path (else
+    // the nearest at all)
+    let reaches = |n: &Manipulator| {
+        s.lab.tracked.as_ref().is_none_or(|(p, _)| {
+            p.points()
+                .iter()
+                .all(|q| ortho3r_core::ik::solution_count(n, q[0].hypot(q[1]), q[2]) > 0)
+        })
+    };
+    let found = ortho3r_core::classify::nearest_non_cuspidal_with(&man, reaches)
+        .or_else(|| ortho3r_core::classify::nearest_non_cuspidal(&man));
+    match found {
         Some(m) if m == man => {
             s.lab.message = "this manipulator is already non-cuspidal".into();
             Update::texts()
