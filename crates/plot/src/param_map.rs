@@ -4,7 +4,7 @@
 
 use crate::chart::{frame, Chart, FrameStyle};
 use crate::iso::iso_segments;
-use crate::labels::{label_points, surface_label_fraction};
+use crate::labels::{fitting_label_points, label_points, surface_label_fraction};
 use crate::palette::{self, rgb, Rgb};
 use crate::raster::{lattice, paint, Background, Raster};
 use crate::view::{View, Window};
@@ -60,8 +60,13 @@ impl Overlay<'_> {
 pub enum CellLabels {
     /// None.
     None,
-    /// `WTi(cusps, nodes)`.
+    /// `WTi(cusps, nodes)` at the deepest point of every cell (the paper's
+    /// figures: all nine, even on a thin band).
     Topologies,
+    /// `WTi(cusps, nodes)` only where the label fits inside its cell (the
+    /// page: never on a curve; thin bands are named by the legend and the
+    /// hover, and labelled once zoomed in).
+    FittingTopologies,
     /// `domain k (c cusps)` (the figure of the five domains).
     Domains,
 }
@@ -102,7 +107,7 @@ impl<'a> MapScene<'a> {
             overlay: None,
             fill: true,
             node_surfaces: true,
-            labels: CellLabels::Topologies,
+            labels: CellLabels::FittingTopologies,
             markers: &[],
             cached: None,
             style: FrameStyle::PANEL,
@@ -130,6 +135,18 @@ pub fn plot_size(w: u32, h: u32, style: FrameStyle) -> (usize, usize) {
     let pw = w as i64 - 2 * style.margin as i64 - style.y_label_area as i64;
     let ph = h as i64 - 2 * style.margin as i64 - style.x_label_area as i64;
     (pw.max(1) as usize, ph.max(1) as usize)
+}
+
+/// Topology labels that fit for `window` and `r2` on the page's map (a
+/// 580 × 470 px plot, 11 px text): `(topology, d3, d4)`.
+pub fn topology_labels(window: Window, r2: f64) -> Vec<(Topology, f64, f64)> {
+    let Some(grid) = label_grid(window) else {
+        return Vec::new();
+    };
+    let (cw, ch) = (580.0 / grid.w as f64, 470.0 / grid.h as f64);
+    let half_h = (5.5 / ch).ceil() as usize;
+    let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * 11.0) / cw).ceil() as usize;
+    fitting_label_points(&grid, &classification_map(&grid, r2), half_w, half_h)
 }
 
 fn label_grid(window: Window) -> Option<Grid> {
@@ -300,6 +317,9 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
     };
     let texts: Vec<(String, f64, f64)> = match scene.labels {
         CellLabels::None => return Ok(()),
+        // a cell too thin for its label (a sliver like WT4 at the default
+        // zoom) gets none: it would sit on the curves; the legend and the
+        // hover name it, and zooming in brings it back
         CellLabels::Topologies => label_points(&grid, &classification_map(&grid, scene.r2))
             .into_iter()
             .map(|(t, x, y): (Topology, f64, f64)| {
@@ -307,6 +327,21 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
                 (format!("{}({c},{n})", t.label()), x, y)
             })
             .collect(),
+        CellLabels::FittingTopologies => {
+            // the label's size in label-grid cells (text ~0.6 em per char)
+            let (pw, ph) = chart.plotting_area().dim_in_pixel();
+            let font = scene.style.font.saturating_sub(2).max(8) as f64;
+            let (cw, chh) = (pw as f64 / grid.w as f64, ph as f64 / grid.h as f64);
+            let half_h = ((0.5 * font) / chh).ceil() as usize;
+            let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * font) / cw).ceil() as usize;
+            fitting_label_points(&grid, &classification_map(&grid, scene.r2), half_w, half_h)
+                .into_iter()
+                .map(|(t, x, y): (Topology, f64, f64)| {
+                    let (c, n) = t.cusps_nodes();
+                    (format!("{}({c},{n})", t.label()), x, y)
+                })
+                .collect()
+        }
         CellLabels::Domains => {
             let doms: Vec<Option<Domain>> = (0..grid.w * grid.h)
                 .map(|k| {
@@ -338,6 +373,24 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_sliver_too_thin_for_its_label_gets_none_until_zoomed_in() {
+        let wt4 = |w: Window| topology_labels(w, 1.0).iter().any(|l| l.0 == Topology::WT4);
+        let all = topology_labels(Window::DEFAULT, 1.0);
+        assert!(all.iter().any(|l| l.0 == Topology::WT3) && all.len() >= 6);
+        assert!(
+            !wt4(Window::DEFAULT),
+            "the thin WT4 band at r2 = 1 is not labelled"
+        );
+        // zoomed on the band it is wide enough
+        let zoom = Window {
+            d3: (3.0, 3.4),
+            d4: (3.0, 3.4),
+        };
+        let c = classify(&Manipulator::new(3.2, 3.2, 1.0).unwrap()).wt;
+        assert!(wt4(zoom) || c != Topology::WT4, "{c:?}");
+    }
+
     use super::*;
     use crate::testing::{bitmap, pixel};
 
