@@ -686,6 +686,13 @@ for (const [w, h] of [[1280, 720], [1920, 1080]]) {
     page.consoleErrors = [];
     page.on('pageerror', e => page.consoleErrors.push(String(e)));
     await load(page, '#d3=2&d4=1.5&r2=1');
+    if (w === 1280) {
+      // a projector: the map, the section and the main read-outs on the first screen
+      for (const id of ['param-map', 'section', 'val-wt', 'val-kinv-mean', 'val-prop4']) {
+        const b = await page.locator(`#${id}`).boundingBox();
+        assert.ok(b.x >= 0 && b.x + b.width <= w && b.y >= 0 && b.y + b.height <= h, `${id} at ${JSON.stringify(b)}`);
+      }
+    }
     const before = await boxes(page);
     const steps = [];
     // hovers over the three panels

@@ -59,9 +59,17 @@ pub fn frame<'a, DB: DrawingBackend>(
         .y_label_area_size(style.y_label_area)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)
         .map_err(pe)?;
+    // as many tick labels as fit: one per ~3.5 em of width (a narrow panel
+    // gets fewer, never overlapping)
+    let (pw, ph) = chart.plotting_area().dim_in_pixel();
+    let em = style.font.max(1) as f64;
+    let x_labels = ((pw as f64 / (3.5 * em)) as usize).clamp(2, 11);
+    let y_labels = ((ph as f64 / (2.2 * em)) as usize).clamp(2, 11);
     chart
         .configure_mesh()
         .disable_mesh()
+        .x_labels(x_labels)
+        .y_labels(y_labels)
         .x_desc(desc.0)
         .y_desc(desc.1)
         .label_style(("sans-serif", style.font))

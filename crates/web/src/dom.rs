@@ -68,6 +68,7 @@ pub fn install() -> Result<(), String> {
     legends(&doc)?;
     glossary(&doc)?;
     embed(&win, &doc, &canvases);
+    compact(&win, &doc, &canvases);
     // crisp on HiDPI screens and projectors: canvas pixels = CSS pixels × ratio
     let dpr = win.device_pixel_ratio().clamp(1.0, 2.0);
     if dpr > 1.0 {
@@ -121,6 +122,36 @@ fn start_workers() -> Vec<Worker> {
 }
 
 /// The legends, built from the palette (one source of the colours).
+/// A projector-sized window (at most 1400 × 820 CSS px, e.g. 1280 × 720):
+/// the map, the section and joint space at 70 % so that the map, the
+/// section and the read-outs share the first screen (the canvases' text
+/// keeps its pixel size); `body.compact` narrows the read-outs.
+fn compact(win: &web_sys::Window, doc: &Document, canvases: &[(Panel, HtmlCanvasElement)]) {
+    let w = win
+        .inner_width()
+        .ok()
+        .and_then(|v| v.as_f64())
+        .unwrap_or(1920.0);
+    let h = win
+        .inner_height()
+        .ok()
+        .and_then(|v| v.as_f64())
+        .unwrap_or(1080.0);
+    let embedded = doc.body().is_some_and(|b| b.class_list().contains("embed"));
+    if embedded || w > 1400.0 || h > 820.0 || w < 700.0 {
+        return;
+    }
+    for (p, c) in canvases {
+        if matches!(p, Panel::Map | Panel::Section | Panel::Joint) {
+            c.set_width((c.width() as f64 * 0.7).round() as u32);
+            c.set_height((c.height() as f64 * 0.7).round() as u32);
+        }
+    }
+    if let Some(b) = doc.body() {
+        let _ = b.class_list().add_1("compact");
+    }
+}
+
 /// `?embed=map|section|joint|arm`: that panel alone, its canvas at the
 /// frame's size, with a link to the full app.
 fn embed(win: &web_sys::Window, doc: &Document, canvases: &[(Panel, HtmlCanvasElement)]) {
