@@ -474,14 +474,20 @@ test('panels export as SVG and PNG files', async () => {
     await dl.saveAs(file);
     const svg = (await import('node:fs')).readFileSync(file, 'utf8');
     assert.ok(svg.startsWith('<svg') && svg.includes('<polyline'), `${id}.svg is a vector drawing`);
+    assert.ok(svg.includes('(d3, d4, r2) = (2.491, 4.781, 1), WT7'), `${id}.svg names its manipulator`);
     const [png] = await Promise.all([page.waitForEvent('download'), page.click(`button[data-export="${id}"]`)]);
     assert.equal(png.suggestedFilename(), `ortho3r-${id}-d3_2.491-d4_4.781-r2_1.png`);
+    const [ph, ch] = await page.evaluate(id => [Number(document.getElementById('last-svg').dataset.pngHeight), document.getElementById(id).height], id);
+    assert.ok(ph > ch, `the PNG (${ph} px) has a legend strip below the panel (${ch} px)`);
   }
   assert.equal(await text(page, 'error'), '');
   // the exported section renders in the browser like the page's own panel
   const svgPage = await newPage();
-  await svgPage.goto('file://' + path.join(SHOTS, 'section.svg'));
-  await svgPage.screenshot({ path: path.join(SHOTS, 'section-svg.png') });
+  for (const id of ['section', 'param-map', 'joint-space']) {
+    await svgPage.goto('file://' + path.join(SHOTS, `${id}.svg`));
+    assert.equal(await svgPage.locator('parsererror').count(), 0, `${id}.svg is well-formed`);
+    await svgPage.screenshot({ path: path.join(SHOTS, `${id}-svg.png`) });
+  }
   await done(svgPage);
   await done(page);
 });

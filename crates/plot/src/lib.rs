@@ -26,6 +26,7 @@ pub mod front;
 pub mod iso;
 pub mod joint_space;
 pub mod labels;
+pub mod legend;
 pub mod palette;
 pub mod param_map;
 pub mod path_lab;

@@ -75,7 +75,7 @@ pub(crate) fn export_svg(app: &Shared, id: &str) -> Result<(), String> {
     let a = app.borrow();
     let p = Panel::from_id(id).ok_or(format!("no panel {id}"))?;
     let c = a.canvas(p).ok_or(format!("#{id} missing"))?;
-    let svg = panels::svg(p, &a.state, c.width(), c.height())?;
+    let svg = panels::svg_with_legend(p, &a.state, c.width(), c.height())?;
     if let Some(el) = a.doc.get_element_by_id("last-svg") {
         let _ = el.set_attribute("data-bytes", &svg.len().to_string());
         let _ = el.set_attribute("data-panel", id);
@@ -92,6 +92,17 @@ pub(crate) fn export_png(app: &Shared, id: &str) -> Result<(), String> {
     let a = app.borrow();
     let p = Panel::from_id(id).ok_or(format!("no panel {id}"))?;
     let c = a.canvas(p).ok_or(format!("#{id} missing"))?;
-    let url = c.to_data_url_with_type("image/png").map_err(js_err)?;
+    // an offscreen copy of the panel with its legend strip below
+    let tmp: web_sys::HtmlCanvasElement = a
+        .doc
+        .create_element("canvas")
+        .map_err(js_err)?
+        .dyn_into()
+        .map_err(|_| "not a canvas".to_string())?;
+    panels::draw_with_legend(&tmp, p, &a.state, c.width(), c.height())?;
+    if let Some(el) = a.doc.get_element_by_id("last-svg") {
+        let _ = el.set_attribute("data-png-height", &tmp.height().to_string());
+    }
+    let url = tmp.to_data_url_with_type("image/png").map_err(js_err)?;
     download(&a.doc, &url, &file_name(id, &a.state, "png"))
 }

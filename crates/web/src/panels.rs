@@ -284,3 +284,101 @@ pub fn svg(panel: Panel, s: &PageState, w: u32, h: u32) -> Result<String, String
     }
     Ok(out)
 }
+
+/// The legend strip of an exported panel: a title (the panel, the
+/// manipulator, its topology) and the panel's colour keys.
+pub fn export_legend(
+    panel: Panel,
+    s: &PageState,
+) -> (String, Vec<(String, ortho3r_plot::palette::Rgb)>) {
+    use ortho3r_plot::palette;
+    let m = s.man();
+    let what = match panel {
+        Panel::Map => "parameter plane (d3, d4)",
+        Panel::Section => "workspace half-section (ρ, z)",
+        Panel::Joint => "joint space (θ2, θ3)",
+        Panel::Arm => "arm",
+        Panel::Front => "design study: Pareto front",
+    };
+    let title = format!(
+        "ortho3r — {what} — (d3, d4, r2) = ({}, {}, {}), {}",
+        m.d3(),
+        m.d4(),
+        m.r2(),
+        s.sel.class.wt.label()
+    );
+    let id = match panel {
+        Panel::Map => "wt-legend",
+        Panel::Section => "section-legend",
+        Panel::Joint => "joint-legend",
+        Panel::Arm => "posture-legend",
+        Panel::Front => "",
+    };
+    let mut entries: Vec<(String, palette::Rgb)> = palette::legend()
+        .into_iter()
+        .find(|(k, _)| *k == id)
+        .map(|(_, e)| e)
+        .unwrap_or_default();
+    if let (Panel::Map, Some(o)) = (panel, &s.overlay) {
+        let (lo, hi) = s.overlay_range();
+        entries = vec![
+            (
+                format!("{} = {lo:.3}", o.plan.index.label()),
+                palette::scale(0.0),
+            ),
+            (format!("{:.3}", 0.5 * (lo + hi)), palette::scale(0.5)),
+            (format!("{hi:.3}"), palette::scale(1.0)),
+        ];
+    }
+    (title, entries)
+}
+
+/// A panel as an SVG document of `w × h` pixels with its legend strip
+/// below (the export: the parameters and the colour keys in the image).
+pub fn svg_with_legend(panel: Panel, s: &PageState, w: u32, h: u32) -> Result<String, String> {
+    let (title, entries) = export_legend(panel, s);
+    let font = s.style().font;
+    let strip = ortho3r_plot::legend::strip_height(&entries, w, font);
+    let cells = match panel {
+        Panel::Map => 160,
+        Panel::Section => 240,
+        _ => 180,
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h + strip)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (top, bottom) = root.split_vertically(h);
+        // the strip first: the panel's drawing ends by presenting the
+        // document (the SVG backend writes it once)
+        ortho3r_plot::legend::draw_strip(&bottom, &title, &entries, font)
+            .map_err(|e| e.to_string())?;
+        draw_on(&top, panel, s, None, Background::Cells(cells))?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}
+
+/// Draws a panel with its legend strip on `canvas` (sized here to the
+/// panel's `w × h` plus the strip): the PNG export.
+pub fn draw_with_legend(
+    canvas: &HtmlCanvasElement,
+    panel: Panel,
+    s: &PageState,
+    w: u32,
+    h: u32,
+) -> Result<(), String> {
+    let (title, entries) = export_legend(panel, s);
+    let font = s.style().font;
+    let strip = ortho3r_plot::legend::strip_height(&entries, w, font);
+    canvas.set_width(w);
+    canvas.set_height(h + strip);
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let (top, bottom) = root.split_vertically(h);
+    let mut painter = |r: &Raster, at: (i32, i32)| blit(canvas, r, at);
+    draw_on(&top, panel, s, None, Background::Painter(&mut painter))?;
+    ortho3r_plot::legend::draw_strip(&bottom, &title, &entries, font).map_err(|e| e.to_string())?;
+    root.present().map_err(|e| e.to_string())
+}

@@ -799,3 +799,32 @@ fn a_fixed_colour_scale_compares_r2_and_lives_in_the_hash() {
     // without values yet the relative scale is its floor, never 0–0
     assert!(s.overlay_range().1 > 0.0);
 }
+
+#[test]
+fn exported_panels_carry_their_parameters_and_legend() {
+    let mut s = PageState::new(0);
+    let svg = crate::panels::svg_with_legend(crate::panels::Panel::Map, &s, 640, 520).unwrap();
+    assert!(svg.contains("(d3, d4, r2) = (2, 1.5, 1), WT3"));
+    assert!(
+        svg.contains("WT9 (0 cusps, 2 nodes)") && svg.contains("WT2 (4 cusps, 2 nodes; cavity)")
+    );
+    update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+    let svg = crate::panels::svg_with_legend(crate::panels::Panel::Section, &s, 340, 620).unwrap();
+    assert!(svg.contains("workspace half-section") && svg.contains("4 solutions"));
+    // one well-formed document (a single root element)
+    assert_eq!(
+        svg.matches("<svg").count(),
+        1,
+        "{}",
+        &svg[svg.len() - 200..]
+    );
+    assert!(svg.trim_end().ends_with("</svg>"));
+    // the strip is below the panel: the document is taller than the panel
+    let h: u32 = svg
+        .split("height=\"")
+        .nth(1)
+        .and_then(|t| t.split('"').next())
+        .and_then(|t| t.parse().ok())
+        .unwrap();
+    assert!(h > 620, "{h}");
+}
