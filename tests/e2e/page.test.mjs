@@ -776,6 +776,13 @@ test('a report of the design: one HTML file with the panels, every read-out, the
   assert.match(html, /<td id="val-kinv-mean">0.2094<\/td>/);
   assert.match(html, /href="http:\/\/127.0.0.1:\d+\/#d3=2&amp;d4=1.5&amp;r2=1&amp;pick=2.2,0.3"/);
   assert.match(html, /Made on \d{4}-\d\d-\d\dT/);
+  // the read-outs alone, as CSV
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#readouts-csv')]);
+  assert.equal(csv.suggestedFilename(), 'ortho3r-readouts-d3_2-d4_1.5-r2_1.csv');
+  await csv.saveAs(path.join(SHOTS, 'readouts.csv'));
+  const rows = (await import('node:fs')).readFileSync(path.join(SHOTS, 'readouts.csv'), 'utf8');
+  assert.match(rows, /^quantity,value\n/);
+  assert.match(rows, /\ntopology,WT3\n/);
   // it renders on its own
   const view = await newPage();
   await view.goto('file://' + file);

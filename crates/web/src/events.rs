@@ -501,6 +501,12 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             });
         }
     }
+    on("readouts-csv", "click", |app, _| {
+        if let Err(e) = crate::export::export_readouts(app) {
+            app.borrow_mut().state.error = e;
+            render(app, Redraw::TEXTS, 0.0, 0.0);
+        }
+    });
     on("report", "click", |app, _| {
         if let Err(e) = crate::export::export_report(app) {
             app.borrow_mut().state.error = e;

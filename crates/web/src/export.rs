@@ -71,6 +71,18 @@ pub(crate) fn export_report(app: &Shared) -> Result<(), String> {
     blob_download(&a.doc, &html, "text/html", &file_name("report", s, "html"))
 }
 
+/// Downloads the read-outs as CSV.
+pub(crate) fn export_readouts(app: &Shared) -> Result<(), String> {
+    let a = app.borrow();
+    let csv = crate::readouts::readouts_csv(&a.state);
+    blob_download(
+        &a.doc,
+        &csv,
+        "text/csv",
+        &file_name("readouts", &a.state, "csv"),
+    )
+}
+
 pub(crate) fn export_svg(app: &Shared, id: &str) -> Result<(), String> {
     let a = app.borrow();
     let p = Panel::from_id(id).ok_or(format!("no panel {id}"))?;

@@ -464,6 +464,48 @@ pub fn report_html(
     h
 }
 
+/// The read-outs as CSV (`quantity,value`, one row each, the manipulator's
+/// lengths first, then the clicked point's solutions and the URL state),
+/// for a spreadsheet.
+pub fn readouts_csv(s: &PageState) -> String {
+    let t: std::collections::HashMap<_, _> = texts(s).into_iter().collect();
+    let q = |v: &str| {
+        if v.contains([',', '"', '\n']) {
+            format!("\"{}\"", v.replace('"', "\"\""))
+        } else {
+            v.to_string()
+        }
+    };
+    let mut out = String::from("quantity,value\n");
+    for (id, label) in REPORT_ROWS {
+        out.push_str(&format!(
+            "{},{}\n",
+            q(label),
+            q(t.get(id).map(String::as_str).unwrap_or(""))
+        ));
+    }
+    if let Some(p) = &s.picked {
+        out.push_str(&format!(
+            "picked rho,{}\npicked z,{}\n",
+            p.point.0, p.point.1
+        ));
+        for (k, sol) in p.solutions.solutions.iter().enumerate() {
+            out.push_str(&format!(
+                "{},{}\n",
+                q(&format!("posture {} (theta1 theta2 theta3, deg)", k + 1)),
+                q(&format!(
+                    "{:.4} {:.4} {:.4}",
+                    sol[0].to_degrees(),
+                    sol[1].to_degrees(),
+                    sol[2].to_degrees()
+                ))
+            ));
+        }
+    }
+    out.push_str(&format!("state,{}\n", q(&s.hash())));
+    out
+}
+
 /// Ids that carry the `near-boundary` class when the manipulator is closer
 /// than the certain-count margin to a surface.
 pub const NEAR_BOUNDARY_IDS: [&str; 4] = ["val-cusps", "val-nodes", "val-wt", "val-surface"];
@@ -518,6 +560,38 @@ mod tests {
         assert!(h.contains("href=\"http://x/#d3=2&amp;d4=1.5&amp;r2=1\""));
         assert!(h.contains("<svg") && h.contains("4 solutions"));
         assert_eq!(h.matches("<tr>").count(), REPORT_ROWS.len());
+    }
+
+    #[test]
+    fn the_read_outs_export_as_csv() {
+        let mut s = PageState::new(0);
+        update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
+        let csv = readouts_csv(&s);
+        let mut rd = csv.lines();
+        assert_eq!(rd.next(), Some("quantity,value"));
+        assert!(csv.contains("\ntopology,WT3\n") && csv.contains("\nmean K⁻¹,0.2094\n"));
+        assert!(
+            csv.contains("\"regions (cav, 2, 4)\",\"(0, 1, 1)\"\n"),
+            "{csv}"
+        );
+        assert!(csv.contains("posture 4 (theta1 theta2 theta3, deg)"));
+        assert!(csv
+            .trim_end()
+            .ends_with("state,\"#d3=2&d4=1.5&r2=1&pick=2.2,0.3\""));
+        // every row has two fields (quoted commas stay inside their field)
+        for l in csv.lines() {
+            let mut inq = false;
+            let commas = l
+                .chars()
+                .filter(|&c| {
+                    if c == '"' {
+                        inq = !inq;
+                    }
+                    c == ',' && !inq
+                })
+                .count();
+            assert_eq!(commas, 1, "{l}");
+        }
     }
 
     #[test]
