@@ -394,8 +394,58 @@ fn refine_max_to(man: &Manipulator, grid: &KGrid, stop: f64) -> (f64, [f64; 2]) 
             best = (v, p);
         }
     }
+    // The symmetry lines θ2 = 0 and θ2 = π (∂K⁻¹/∂θ2 = 0 there by the
+    // θ2 → −θ2 symmetry) can hold a sharp conical maximum (an eigenvalue
+    // crossing) narrower than the grid step, whose elongated flanks lead a
+    // compass search astray: search the line itself, by golden section
+    // between the neighbours of each of its two highest nodes.
+    for i in [0isize, grid.n as isize / 2] {
+        let t2 = i as f64 * h;
+        let mut tops: Vec<(f64, isize)> = (0..grid.n as isize)
+            .filter(|&j| grid.at(i, j) >= grid.at(i, j - 1) && grid.at(i, j) >= grid.at(i, j + 1))
+            .map(|j| (grid.at(i, j), j))
+            .filter(|t| t.0 >= floor)
+            .collect();
+        tops.sort_by(|a, b| b.0.total_cmp(&a.0));
+        for &(_, j) in tops.iter().take(2) {
+            let c = -PI + j as f64 * h;
+            let (v, t3) = golden_max(|t3| kinv(man, t2, t3), c - h, c + h, stop.max(1e-9));
+            if v > best.0 {
+                best = (v, [t2, t3]);
+            }
+        }
+    }
     let p = best.1;
     (best.0, [crate::ik::wrap(p[0]), crate::ik::wrap(p[1])])
+}
+
+/// Golden-section search for the maximum of `f` on `[a, b]` (unimodal
+/// there), down to a bracket of `tol`: `(f(x), x)`.
+fn golden_max(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> (f64, f64) {
+    const R: f64 = 0.618_033_988_749_894_8;
+    let mut x1 = b - R * (b - a);
+    let mut x2 = a + R * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    while b - a > tol {
+        if f1 < f2 {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + R * (b - a);
+            f2 = f(x2);
+        } else {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - R * (b - a);
+            f1 = f(x1);
+        }
+    }
+    if f1 > f2 {
+        (f1, x1)
+    } else {
+        (f2, x2)
+    }
 }
 
 /// Compass search for a local maximum of K⁻¹ from `p` (value `v`): poll the
