@@ -256,6 +256,9 @@ fn iso_lines<DB: DrawingBackend>(
 fn surfaces<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> PlotResult<()> {
     let win = scene.window;
     let (sx, sy) = (win.d3.1 - win.d3.0, win.d4.1 - win.d4.0);
+    // labels already placed (window fractions): a label that would land on
+    // one slides along its curve (at r2 = 0 the curves share lines)
+    let mut placed: Vec<(f64, f64)> = Vec::new();
     for s in Surface::ALL {
         if !s.is_cusp() && !scene.node_surfaces {
             continue;
@@ -282,10 +285,26 @@ fn surfaces<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> Plot
                     continue;
                 }
                 labelled = true;
-                let k = ((piece.len() - 1) as f64 * surface_label_fraction(s)) as usize;
-                let (x, y) = piece[k];
-                let x = x.clamp(win.d3.0 + 0.02 * sx, win.d3.1 - 0.06 * sx);
-                let y = y.clamp(win.d4.0 + 0.04 * sy, win.d4.1 - 0.02 * sy);
+                let at = |f: f64| {
+                    let k = ((piece.len() - 1) as f64 * f.clamp(0.0, 1.0)) as usize;
+                    let (x, y) = piece[k];
+                    (
+                        x.clamp(win.d3.0 + 0.02 * sx, win.d3.1 - 0.06 * sx),
+                        y.clamp(win.d4.0 + 0.04 * sy, win.d4.1 - 0.02 * sy),
+                    )
+                };
+                let free = |(x, y): (f64, f64)| {
+                    placed
+                        .iter()
+                        .all(|&(u, v)| ((x - u) / sx).abs() > 0.06 || ((y - v) / sy).abs() > 0.035)
+                };
+                let f0 = surface_label_fraction(s);
+                let (x, y) = [0.0, -0.08, 0.08, -0.16, 0.16, -0.24, 0.24, -0.32, 0.32]
+                    .iter()
+                    .map(|d| at(f0 + d))
+                    .find(|&p| free(p))
+                    .unwrap_or_else(|| at(f0));
+                placed.push((x, y));
                 chart
                     .draw_series([Text::new(
                         s.label(),
