@@ -474,7 +474,8 @@ test('panels export as SVG and PNG files', async () => {
     await dl.saveAs(file);
     const svg = (await import('node:fs')).readFileSync(file, 'utf8');
     assert.ok(svg.startsWith('<svg') && svg.includes('<polyline'), `${id}.svg is a vector drawing`);
-    assert.ok(svg.includes('(d3, d4, r2) = (2.491, 4.781, 1), WT7'), `${id}.svg names its manipulator`);
+    // (the title may wrap over lines in a narrow panel)
+    assert.ok(svg.includes('(2.491,') && svg.includes('4.781,') && svg.includes('WT7'), `${id}.svg names its manipulator`);
     const [png] = await Promise.all([page.waitForEvent('download'), page.click(`button[data-export="${id}"]`)]);
     assert.equal(png.suggestedFilename(), `ortho3r-${id}-d3_2.491-d4_4.781-r2_1.png`);
     const [ph, ch] = await page.evaluate(id => [Number(document.getElementById('last-svg').dataset.pngHeight), document.getElementById(id).height], id);
@@ -648,6 +649,13 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
     assert.equal(await text(page, 'tour-count'), `step ${k} of 10`);
     titles.push(await text(page, 'tour-title'));
     assert.ok(await page.locator('.tour-look').count() >= 1, `step ${k} points at something`);
+    // what the step points at is on screen (the page scrolls to it)
+    await page.waitForTimeout(150);
+    const seen = await page.evaluate(() => [...document.querySelectorAll('.tour-look')].some(e => {
+      const r = e.getBoundingClientRect();
+      return r.width > 0 && r.bottom > 0 && r.top < innerHeight;
+    }));
+    assert.ok(seen, `step ${k}: its outlined element is on screen`);
     await page.waitForFunction(k => location.hash.endsWith(`tour=${k}`), k);
     if (k === 3) assert.match(await text(page, 'ik-out'), /4 solutions/);
     if (k === 5) assert.equal(await text(page, 'val-cavity'), 'yes');
@@ -675,6 +683,12 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
   assert.match(await page.locator('th[data-term="kinv-mean"]').getAttribute('title'), /higher is better/);
   await page.click('#glossary button');
   assert.ok(await page.locator('#glossary').isHidden());
+  // from the keyboard: focus a term, Enter
+  await page.focus('th[data-term="cavity"]');
+  await page.keyboard.press('Enter');
+  assert.ok(await page.locator('#glossary').isVisible(), 'Enter on a term opens the glossary');
+  assert.match(await page.locator('#glossary dt.current').textContent(), /toroidal cavity/);
+  await page.keyboard.press('Escape');
   await done(page);
 });
 

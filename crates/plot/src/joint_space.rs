@@ -25,6 +25,9 @@ pub struct JointScene<'a> {
     pub max_at: Option<[f64; 2]>,
     /// Postures to mark `[θ2, θ3]` (radians), × in the posture colours.
     pub marks: &'a [[f64; 2]],
+    /// Added to each mark's colour index (an animated posture keeps the
+    /// colour of its number).
+    pub mark_offset: usize,
     /// A joint path (radians, unwrapped), drawn folded into the square.
     pub path: &'a [[f64; 2]],
     /// The branches of the path lab.
@@ -85,6 +88,7 @@ impl<'a> JointScene<'a> {
             analysis,
             max_at: None,
             marks: &[],
+            mark_offset: 0,
             path: &[],
             branches: &[],
             heat: false,
@@ -174,11 +178,12 @@ pub fn draw<DB: DrawingBackend>(
         let w = if b.chosen { 4 } else { 2 };
         torus_line(&mut chart, &b.curve, ShapeStyle::from(&c).stroke_width(w))?;
         let deg = |p: &[f64; 2]| (wrap(p[0]).to_degrees(), wrap(p[1]).to_degrees());
+        // a birth: a hollow triangle (○ is the max of K⁻¹ in this panel)
         if let (true, Some(p)) = (b.born, b.curve.first()) {
             chart
-                .draw_series([Circle::new(
+                .draw_series([TriangleMarker::new(
                     deg(p),
-                    5,
+                    6,
                     ShapeStyle::from(&BLACK).stroke_width(2),
                 )])
                 .map_err(pe)?;
@@ -198,7 +203,7 @@ pub fn draw<DB: DrawingBackend>(
         )?;
     }
     for (k, m) in scene.marks.iter().enumerate() {
-        let c = rgb(palette::posture(k));
+        let c = rgb(palette::posture(k + scene.mark_offset));
         chart
             .draw_series([Cross::new(
                 (wrap(m[0]).to_degrees(), wrap(m[1]).to_degrees()),

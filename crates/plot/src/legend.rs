@@ -29,10 +29,29 @@ fn layout(entries: &[(String, Rgb)], width: u32, font: u32) -> Vec<(u32, u32)> {
         .collect()
 }
 
-/// The height the strip needs for `entries` at `width` px.
-pub fn strip_height(entries: &[(String, Rgb)], width: u32, font: u32) -> u32 {
+/// The title broken into lines that fit `width` px (at word boundaries).
+pub fn title_lines(title: &str, width: u32, font: u32) -> Vec<String> {
+    let max = ((width.saturating_sub(16)) as f64 / (0.56 * font as f64)).max(8.0) as usize;
+    let mut lines: Vec<String> = vec![String::new()];
+    for word in title.split(' ') {
+        let last = lines.last_mut().expect("a line");
+        if !last.is_empty() && last.chars().count() + 1 + word.chars().count() > max {
+            lines.push(word.to_string());
+        } else {
+            if !last.is_empty() {
+                last.push(' ');
+            }
+            last.push_str(word);
+        }
+    }
+    lines
+}
+
+/// The height the strip needs for `title` and `entries` at `width` px.
+pub fn strip_height(title: &str, entries: &[(String, Rgb)], width: u32, font: u32) -> u32 {
     let rows = layout(entries, width, font).last().map_or(0, |l| l.0 + 1);
-    row(font) * (rows + 1) + 6
+    let t = title_lines(title, width, font).len() as u32;
+    row(font) * (rows + t) + 6
 }
 
 /// Draws the strip on `area`.
@@ -45,10 +64,15 @@ pub fn draw_strip<DB: DrawingBackend>(
     let (w, _) = area.dim_in_pixel();
     area.fill(&WHITE).map_err(pe)?;
     let style = ("sans-serif", font).into_font().color(&BLACK);
-    area.draw(&Text::new(title.to_string(), (8, 3), style.clone()))
-        .map_err(pe)?;
+    let lines = title_lines(title, w, font);
+    for (k, l) in lines.iter().enumerate() {
+        let y = 3 + (row(font) * k as u32) as i32;
+        area.draw(&Text::new(l.clone(), (8, y), style.clone()))
+            .map_err(pe)?;
+    }
+    let t = lines.len() as u32;
     for ((label, c), (r, x)) in entries.iter().zip(layout(entries, w, font)) {
-        let y = (row(font) * (r + 1) + 3) as i32;
+        let y = (row(font) * (r + t) + 3) as i32;
         let (x, s) = (x as i32, font as i32);
         area.draw(&Rectangle::new(
             [(x, y), (x + s, y + s)],
@@ -81,7 +105,13 @@ mod tests {
                 )
             })
             .collect();
-        let h = strip_height(&e, 420, 12);
+        let h = strip_height("title", &e, 420, 12);
+        let long = "ortho3r — workspace half-section (ρ, z) — (d3, d4, r2) = (2, 1.5, 1), WT3";
+        let lines = title_lines(long, 238, 12);
+        assert!(
+            lines.len() >= 2 && lines.concat().contains("WT3"),
+            "{lines:?}"
+        );
         assert!(h > 3 * row(12), "rows wrap: {h}");
         let buf = bitmap(420, h, |root| draw_strip(root, "title", &e, 12).unwrap());
         let at = layout(&e, 420, 12);

@@ -166,10 +166,8 @@ pub fn legend() -> Vec<(&'static str, Vec<(String, Rgb)>)> {
         (Branch::S1.label().to_string(), branch(Branch::S1)),
         (Branch::S2.label().to_string(), branch(Branch::S2)),
         ("m = 0 lines".to_string(), AXIS2_LINES),
-        ("aspect 1".to_string(), aspect(0)),
-        ("aspect 2".to_string(), aspect(1)),
-        ("aspect 3".to_string(), aspect(2)),
-        ("heat map: K⁻¹ = 0".to_string(), scale(0.0)),
+        ("aspects: one pastel each".to_string(), aspect(0)),
+        ("with the heat map ticked: K⁻¹ = 0".to_string(), scale(0.0)),
         ("0.5".to_string(), scale(0.5)),
         ("1 (isotropic)".to_string(), scale(1.0)),
     ];

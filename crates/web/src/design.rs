@@ -73,6 +73,8 @@ pub struct DesignRun {
     pub front: Vec<Reported>,
     /// Evaluations done.
     pub evaluated: usize,
+    /// Cancelled by the person (the front is the search's so far).
+    pub cancelled: bool,
     chunk: usize,
 }
 
@@ -92,6 +94,7 @@ impl DesignRun {
             full_ms: None,
             front: Vec::new(),
             evaluated: 0,
+            cancelled: false,
             chunk: 24,
         })
     }
@@ -183,6 +186,13 @@ impl DesignRun {
     /// The status line.
     pub fn status(&self) -> String {
         let (round, rounds) = self.search.level();
+        if self.cancelled && self.full_ms.is_none() {
+            return format!(
+                "cancelled after {} evaluations: {} designs on the front so far",
+                self.evaluated,
+                self.front.len()
+            );
+        }
         match self.full_ms {
             Some(f) => format!(
                 "{} designs on the front ({} evaluated in {:.1} s, tolerance {})",

@@ -221,7 +221,7 @@ pub fn render(doc: &Document, s: &PageState) {
     body.set_inner_html(&html);
 }
 
-/// Downloads the front as `design-front.csv`.
+/// Downloads the front as `ortho3r-design-front-d3_…-d4_…-r2_….csv`.
 fn download_csv(app: &Shared) -> Result<(), String> {
     let a = app.borrow();
     let Some(d) = &a.state.design else {
@@ -240,7 +240,7 @@ fn download_csv(app: &Shared) -> Result<(), String> {
         .dyn_into()
         .map_err(|_| "not an anchor".to_string())?;
     link.set_href(&url);
-    link.set_download("design-front.csv");
+    link.set_download(&crate::export::file_name("design-front", &a.state, "csv"));
     link.click();
     let _ = web_sys::Url::revoke_object_url(&url);
     Ok(())

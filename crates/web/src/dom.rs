@@ -37,6 +37,8 @@ pub struct App {
     pub(crate) pointers: Vec<(i32, f64, f64)>,
     /// A touch on the map not yet a tap, a drag or a pinch: where it began.
     pub(crate) touch_start: Option<(f64, f64)>,
+    /// The tour step last brought into view.
+    tour_shown: Option<usize>,
     /// The design form shows this text of the state.
     form: ortho3r_core::design_query::QueryText,
 }
@@ -95,6 +97,7 @@ pub fn install() -> Result<(), String> {
         task_anchor: None,
         pointers: Vec::new(),
         touch_start: None,
+        tour_shown: None,
         form: Default::default(),
     }));
     crate::events::wire(&app)?;
@@ -395,6 +398,9 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
             let _ = l.set_attribute("href", &format!("./{}", a.state.hash()));
         }
         // the tour: its panel and the elements it points at
+        if a.state.tour.is_none() {
+            a.tour_shown = None;
+        }
         if let Some(el) = doc.get_element_by_id("tour") {
             if a.state.tour.is_some() {
                 let _ = el.remove_attribute("hidden");
@@ -416,6 +422,32 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
             for id in crate::tour::STEPS[k].look_at {
                 if let Some(e) = doc.get_element_by_id(id) {
                     let _ = e.class_list().add_1("tour-look");
+                }
+            }
+            // a new step: bring what it points at into view, and keep the
+            // tour box on the other side of the screen
+            if a.tour_shown != Some(k) {
+                a.tour_shown = Some(k);
+                let target = crate::tour::STEPS[k]
+                    .look_at
+                    .iter()
+                    .filter_map(|id| doc.get_element_by_id(id))
+                    .find(|e| e.get_bounding_client_rect().width() > 0.0);
+                if let Some(t) = target {
+                    let opts = web_sys::ScrollIntoViewOptions::new();
+                    opts.set_block(web_sys::ScrollLogicalPosition::Center);
+                    opts.set_inline(web_sys::ScrollLogicalPosition::Nearest);
+                    t.scroll_into_view_with_scroll_into_view_options(&opts);
+                    let r = t.get_bounding_client_rect();
+                    let w = web_sys::window()
+                        .and_then(|w| w.inner_width().ok())
+                        .and_then(|v| v.as_f64())
+                        .unwrap_or(1280.0);
+                    if let Some(b) = doc.get_element_by_id("tour") {
+                        let _ = b
+                            .class_list()
+                            .toggle_with_force("tour-left", r.left() + 0.5 * r.width() > 0.5 * w);
+                    }
                 }
             }
             let last = k + 1 == crate::tour::STEPS.len();

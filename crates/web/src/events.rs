@@ -494,8 +494,14 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
                 }
                 open_glossary(&app.borrow().doc, Some(&key));
             });
-            listen(app, &el.into(), "keydown", true, move |app, e| {
-                if e.dyn_ref::<KeyboardEvent>().map(|k| k.key()) == Some("Enter".into()) {
+            listen(app, &el.into(), "keydown", false, move |app, e| {
+                let k = e
+                    .dyn_ref::<KeyboardEvent>()
+                    .map(|k| k.key())
+                    .unwrap_or_default();
+                if k == "Enter" || k == " " {
+                    // else the key's default would press the dialog's Close
+                    e.prevent_default();
                     open_glossary(&app.borrow().doc, Some(&key2));
                 }
             });
@@ -555,8 +561,17 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         }
     });
     on("path-closed", "change", |app, _| {
-        let c = checked(&app.borrow().doc, "path-closed");
-        dispatch(app, Msg::PathClosed(c));
+        // points typed but not applied yet go with the new closure
+        let (typed, shown) = {
+            let a = app.borrow();
+            (field(&a.doc, "path-points"), a.state.lab.text())
+        };
+        let m = if typed.trim() != shown.trim() && !typed.trim().is_empty() {
+            path_text_msg(&app.borrow().doc)
+        } else {
+            Msg::PathClosed(checked(&app.borrow().doc, "path-closed"))
+        };
+        dispatch(app, m);
     });
     on("path-clear", "click", |app, _| {
         dispatch(app, Msg::PathClear)

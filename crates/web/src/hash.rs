@@ -8,7 +8,9 @@ pub const DEFAULT: (f64, f64, f64) = (2.0, 1.5, 1.0);
 /// A number typed by a person: a decimal comma is read as a point
 /// (`1,5` = 1.5) when there is no point already.
 pub fn parse_number(name: &str, text: &str) -> Result<f64, String> {
-    let t = text.trim();
+    // a minus sign pasted from a paper (U+2212) is a minus
+    let t = text.trim().replace('\u{2212}', "-");
+    let t = t.as_str();
     let t = if t.contains(',') && !t.contains('.') {
         t.replace(',', ".")
     } else {
@@ -185,6 +187,7 @@ mod tests {
     fn typed_numbers_accept_a_decimal_comma() {
         assert_eq!(parse_number("d3", " 1,5 ").unwrap(), 1.5);
         assert_eq!(parse_number("d3", "2.5").unwrap(), 2.5);
+        assert_eq!(parse_number("r2", "\u{2212}1").unwrap(), -1.0);
         assert!(parse_number("d3", "1,5.2")
             .unwrap_err()
             .contains("not a number"));

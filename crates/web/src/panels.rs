@@ -193,6 +193,7 @@ pub fn draw_on<DB: DrawingBackend>(
             let scene = JointScene {
                 max_at: Some(s.sel.kinv.max_at),
                 marks: &marks,
+                mark_offset: s.lab.animated.unwrap_or(0),
                 path: &path,
                 branches: &branches,
                 heat: s.heat,
@@ -338,7 +339,7 @@ pub fn export_legend(
 pub fn svg_with_legend(panel: Panel, s: &PageState, w: u32, h: u32) -> Result<String, String> {
     let (title, entries) = export_legend(panel, s);
     let font = s.style().font;
-    let strip = ortho3r_plot::legend::strip_height(&entries, w, font);
+    let strip = ortho3r_plot::legend::strip_height(&title, &entries, w, font);
     let cells = match panel {
         Panel::Map => 160,
         Panel::Section => 240,
@@ -370,7 +371,7 @@ pub fn draw_with_legend(
 ) -> Result<(), String> {
     let (title, entries) = export_legend(panel, s);
     let font = s.style().font;
-    let strip = ortho3r_plot::legend::strip_height(&entries, w, font);
+    let strip = ortho3r_plot::legend::strip_height(&title, &entries, w, font);
     canvas.set_width(w);
     canvas.set_height(h + strip);
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;

@@ -75,6 +75,7 @@ pub(super) fn design_cancel(s: &mut PageState) -> Update {
     if let Some(d) = &mut s.design {
         if !d.done() {
             d.gen = s.design_gen;
+            d.cancelled = true;
             s.design_error = "cancelled: the front shown is the search's so far".into();
         }
     }

@@ -221,8 +221,10 @@ pub(super) fn start_posture_change(s: &mut PageState) -> Update {
             j + 1,
             aspect + 1
         );
-        s.picked = None;
+        // the clicked point stays (its postures come back when the
+        // animation ends); the moving arm has posture #i's colour
         s.posture_pair.clear();
+        s.lab.animated = Some(i);
         s.anim = Some(Anim {
             path,
             trajectory,
@@ -294,11 +296,16 @@ pub(super) fn anim_tick(s: &mut PageState) -> Update {
     if a.frame >= a.last() {
         // keep the two final postures on screen (a path's: its last one)
         let a = s.anim.take().expect("animating");
-        s.posture_pair = if s.lab.animated.is_some() {
-            vec![a.path[a.last()]]
+        if s.picked.is_some() {
+            // a change between postures of the clicked point: its postures
+            // are shown again, in their own colours
+            s.posture_pair.clear();
+            s.lab.animated = None;
+        } else if s.lab.animated.is_some() {
+            s.posture_pair = vec![a.path[a.last()]];
         } else {
-            vec![a.path[0], a.path[a.last()]]
-        };
+            s.posture_pair = vec![a.path[0], a.path[a.last()]];
+        }
         effects.push(Effect::StopTimer);
     }
     Update {

@@ -520,7 +520,7 @@ impl PageState {
         if let Some(a) = &self.anim {
             return vec![a.path[a.frame.min(a.last())]];
         }
-        if let Some(p) = &self.picked {
+        if let (Some(p), true) = (&self.picked, self.posture_pair.is_empty()) {
             return p.solutions.solutions.clone();
         }
         if self.posture_pair.is_empty() {

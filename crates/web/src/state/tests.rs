@@ -626,6 +626,16 @@ fn the_posture_button_uses_the_clicked_point() {
         let p = forward(&s.man(), q);
         assert!((p[0].hypot(p[1]) - 2.2).abs() < 1e-9 && (p[2] - 0.3).abs() < 1e-9);
     }
+    // the moving arm has the colour of the posture it starts from; at the
+    // end the clicked point's postures are back, the hash keeps the point
+    let first = s.lab.animated.expect("coloured");
+    assert!(s.posture_msg.contains(&format!("postures #{}", first + 1)));
+    for _ in 0..400 {
+        update(&mut s, Msg::AnimTick, 0.0);
+    }
+    assert!(s.anim.is_none() && s.lab.animated.is_none());
+    assert_eq!(s.postures().len(), 4);
+    assert!(s.hash().contains("pick=2.2,0.3"));
     // a point with only 2 solutions (one per aspect): said so, then a point near a cusp
     let mut s = PageState::new(0);
     update(&mut s, Msg::SectionClick(1.0, 2.5), 0.0);

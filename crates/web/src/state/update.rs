@@ -11,6 +11,19 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::Hash(h) => {
             // a deep link to a tour step (`#tour=N` alone) sets the step's state
             let step = crate::tour::from_hash(&h);
+            let asks_tour = h
+                .trim_start_matches('#')
+                .split('&')
+                .any(|p| p.starts_with("tour="));
+            if asks_tour && step.is_none() {
+                s.error = format!(
+                    "the tour has steps 1 to {} (the URL asks for another)",
+                    crate::tour::STEPS.len()
+                );
+                if !h.contains("d3=") {
+                    return Update::texts();
+                }
+            }
             if let (Some(k), false) = (step, h.contains("d3=")) {
                 return tour_step(s, Some(k), now);
             }
