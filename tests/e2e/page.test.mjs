@@ -231,6 +231,13 @@ test('bad hashes and bad input show an error and keep a valid state', async () =
   assert.match(await text(page, 'error'), /d3 must be > 0/);
   assert.equal(await text(page, 'val-d3'), '3.0000');
   await page.screenshot({ path: path.join(SHOTS, 'page-error.png') });
+  // the rejected field is marked for the eye and for assistive technology
+  await page.fill('#d3-input', 'abc');
+  await page.press('#d3-input', 'Enter');
+  assert.equal(await page.getAttribute('#d3-input', 'aria-invalid'), 'true');
+  await page.fill('#d3-input', '2');
+  await page.press('#d3-input', 'Enter');
+  assert.equal(await page.getAttribute('#d3-input', 'aria-invalid'), 'false');
   await done(page);
 });
 

@@ -458,6 +458,13 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
                 b.set_disabled(k == 0);
             }
         }
+        // a rejected length field is marked until a valid Apply
+        for f in ["d3", "d4", "r2"] {
+            if let Some(e) = doc.get_element_by_id(&format!("{f}-input")) {
+                let bad = a.state.invalid == Some(f);
+                let _ = e.set_attribute("aria-invalid", if bad { "true" } else { "false" });
+            }
+        }
         // the controls show the state (a shared link sets them)
         if let Ok(sel) = by_id::<web_sys::HtmlSelectElement>(doc, "overlay") {
             let want = a.state.overlay_choice.map_or("none", |i| i.name());

@@ -82,6 +82,9 @@ pub struct PageState {
     pub drag_moved: bool,
     /// The message of the last rejected input ("" = none).
     pub error: String,
+    /// The length field the last rejected input came from (`d3`, `d4`,
+    /// `r2`), marked invalid on the page until a valid Apply.
+    pub invalid: Option<&'static str>,
     /// The posture-change explanation.
     pub posture_msg: String,
     /// Hover read-outs: map, section, joint space.
@@ -402,6 +405,7 @@ impl PageState {
             dragging: false,
             drag_moved: false,
             error: String::new(),
+            invalid: None,
             posture_msg: String::new(),
             hover: Default::default(),
             design: None,

@@ -838,3 +838,15 @@ fn exported_panels_carry_their_parameters_and_legend() {
         .unwrap();
     assert!(h > 620, "{h}");
 }
+
+#[test]
+fn a_rejected_length_field_is_marked_until_a_valid_apply() {
+    let mut s = PageState::new(0);
+    update(&mut s, apply("abc", "1.5", "1"), 0.0);
+    assert_eq!(s.invalid, Some("d3"));
+    update(&mut s, apply("2", "-1", "1"), 0.0);
+    assert_eq!(s.invalid, Some("d4"), "{}", s.error);
+    update(&mut s, apply("2", "1.5", "1"), 0.0);
+    assert_eq!(s.invalid, None);
+    assert_eq!(s.error, "");
+}

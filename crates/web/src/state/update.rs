@@ -58,10 +58,22 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
                 hash::parse_number("d4", &d4),
                 hash::parse_number("r2", &r2),
             );
-            match vals {
+            // the field at fault is marked until a valid Apply
+            let field = |e: &str| {
+                ["d3", "d4", "r2"]
+                    .into_iter()
+                    .find(|f| e.starts_with(&format!("{f} ")))
+            };
+            let u = match vals {
                 (Ok(d3), Ok(d4), Ok(r2)) => try_select(s, d3, d4, r2, true, now),
                 (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => reject(s, e),
-            }
+            };
+            s.invalid = if s.error.is_empty() {
+                None
+            } else {
+                field(&s.error)
+            };
+            u
         }
         Msg::R2Slider(v) => match hash::parse_number("r2", &v) {
             Ok(r2) => {
