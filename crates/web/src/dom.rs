@@ -306,6 +306,11 @@ fn effect(app: &Shared, e: Effect) {
                 let _ = w.location().set_hash(&h[1..]);
             }
         }
+        Effect::ReplaceHash(h) => {
+            if let Some(hist) = web_sys::window().and_then(|w| w.history().ok()) {
+                let _ = hist.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&h));
+            }
+        }
         Effect::Post { worker, job } => {
             let a = app.borrow();
             if let (Some(w), Ok(v)) = (a.workers.get(worker), serde_wasm_bindgen::to_value(&job)) {

@@ -82,6 +82,9 @@ pub struct PageState {
     pub drag_moved: bool,
     /// The message of the last rejected input ("" = none).
     pub error: String,
+    /// When a slider step or a nudge last wrote the hash (ms): steps within
+    /// a second of it replace the history entry instead of adding one.
+    pub last_step_hash: f64,
     /// The length field the last rejected input came from (`d3`, `d4`,
     /// `r2`), marked invalid on the page until a valid Apply.
     pub invalid: Option<&'static str>,
@@ -344,6 +347,10 @@ impl Redraw {
 pub enum Effect {
     /// Write the URL hash (a history entry).
     WriteHash(String),
+    /// Replace the URL hash without a new history entry: the later steps
+    /// of a slider drag or of a run of arrow presses (the back button
+    /// skips them).
+    ReplaceHash(String),
     /// Post a job to worker `worker`.
     Post {
         /// Worker index.
@@ -406,6 +413,7 @@ impl PageState {
             drag_moved: false,
             error: String::new(),
             invalid: None,
+            last_step_hash: f64::NEG_INFINITY,
             posture_msg: String::new(),
             hover: Default::default(),
             design: None,

@@ -850,3 +850,35 @@ fn a_rejected_length_field_is_marked_until_a_valid_apply() {
     assert_eq!(s.invalid, None);
     assert_eq!(s.error, "");
 }
+
+#[test]
+fn a_slider_drag_is_one_history_entry() {
+    let mut s = PageState::new(0);
+    let u1 = update(&mut s, Msg::R2Slider("1.1".into()), 10_000.0);
+    assert!(
+        u1.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))),
+        "the first step adds an entry"
+    );
+    let u2 = update(&mut s, Msg::R2Slider("1.2".into()), 10_050.0);
+    assert!(u2
+        .effects
+        .iter()
+        .any(|e| matches!(e, Effect::ReplaceHash(h) if h.contains("r2=1.2"))));
+    assert!(!u2.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))));
+    let u3 = update(
+        &mut s,
+        Msg::Nudge {
+            dx: 1,
+            dy: 0,
+            big: false,
+        },
+        10_900.0,
+    );
+    assert!(u3
+        .effects
+        .iter()
+        .any(|e| matches!(e, Effect::ReplaceHash(_))));
+    // a pause: the next step is a new entry
+    let u4 = update(&mut s, Msg::R2Slider("1.3".into()), 13_000.0);
+    assert!(u4.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))));
+}

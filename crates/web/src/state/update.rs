@@ -78,7 +78,8 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::R2Slider(v) => match hash::parse_number("r2", &v) {
             Ok(r2) => {
                 let m = s.man();
-                try_select(s, m.d3(), m.d4(), r2, true, now)
+                let u = try_select(s, m.d3(), m.d4(), r2, true, now);
+                step_hash(s, u, now)
             }
             Err(e) => reject(s, e),
         },
@@ -125,14 +126,15 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::Nudge { dx, dy, big } => {
             let m = s.man();
             let step = (if big { 0.1 } else { 0.01 }) * (s.window.d3.1 - s.window.d3.0);
-            try_select(
+            let u = try_select(
                 s,
                 round4(m.d3() + dx as f64 * step),
                 round4(m.d4() + dy as f64 * step),
                 m.r2(),
                 true,
                 now,
-            )
+            );
+            step_hash(s, u, now)
         }
         Msg::Zoom(cx, cy, f) => {
             s.window = s.window.zoom(cx, cy, f);
@@ -336,5 +338,23 @@ fn tour_step(s: &mut PageState, k: Option<usize>, now: f64) -> Update {
     }
     u.redraw = u.redraw.or(Redraw::TEXTS);
     u.effects.push(Effect::WriteHash(s.hash()));
+    u
+}
+
+/// A slider step or a nudge: the first of a run adds a history entry, the
+/// next ones within a second replace it (the back button returns to before
+/// the run, not through its every step).
+fn step_hash(s: &mut PageState, mut u: Update, now: f64) -> Update {
+    let within = now - s.last_step_hash < 1000.0;
+    if u.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))) {
+        s.last_step_hash = now;
+        if within {
+            for e in u.effects.iter_mut() {
+                if let Effect::WriteHash(h) = e {
+                    *e = Effect::ReplaceHash(std::mem::take(h));
+                }
+            }
+        }
+    }
     u
 }
