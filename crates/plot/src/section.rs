@@ -67,6 +67,31 @@ pub fn ranges(a: &Analysis) -> ((f64, f64), (f64, f64)) {
     ((0.0, 1.08 * rm), (-1.08 * rm, 1.08 * rm))
 }
 
+/// The ranges widened so that one unit of ρ and of z take the same number
+/// of pixels in the plot area of a `dims` panel (circles stay round): the
+/// axis with room to spare grows (ρ to the right, z symmetrically).
+pub fn equal_scale(
+    (x, y): ((f64, f64), (f64, f64)),
+    dims: (u32, u32),
+    style: FrameStyle,
+) -> ((f64, f64), (f64, f64)) {
+    let pw = dims.0 as f64 - 2.0 * style.margin as f64 - style.y_label_area as f64;
+    let ph = dims.1 as f64 - 2.0 * style.margin as f64 - style.x_label_area as f64;
+    if pw <= 0.0 || ph <= 0.0 {
+        return (x, y);
+    }
+    let (wx, wy) = (x.1 - x.0, y.1 - y.0);
+    if wx / pw > wy / ph {
+        // ρ needs more units per pixel: z grows
+        let half = 0.5 * wx / pw * ph;
+        let c = 0.5 * (y.0 + y.1);
+        (x, (c - half, c + half))
+    } else {
+        // z needs more: ρ grows to the right
+        ((x.0, x.0 + wy / ph * pw), y)
+    }
+}
+
 /// Draws the panel on `root`; returns the transform of its plot area.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -75,7 +100,9 @@ pub fn draw<DB: DrawingBackend>(
 ) -> PlotResult<View> {
     let a = scene.analysis;
     let rm = a.manipulator.rho_max();
-    let (x, y) = scene.window.unwrap_or_else(|| ranges(a));
+    let (x, y) = scene
+        .window
+        .unwrap_or_else(|| equal_scale(ranges(a), root.dim_in_pixel(), scene.style));
     let (mut chart, view) = frame(root, x, y, ("ρ / d2", "z / d2"), scene.style)?;
     let (w, h) = lattice(&bg, &view);
     let regions = Raster::sample(w, h, x, y, |xs, ys| {
@@ -202,6 +229,37 @@ mod tests {
     use super::*;
     use crate::testing::{bitmap, pixel};
     use ortho3r_core::Manipulator;
+
+    #[test]
+    fn one_unit_takes_as_many_pixels_along_both_axes() {
+        let a = Analysis::new(&Manipulator::new(2.0, 1.5, 1.0).unwrap());
+        for (w, h) in [(340u32, 620u32), (238, 434), (600, 400)] {
+            let mut view = None;
+            bitmap(w, h, |root| {
+                view = Some(draw(root, &SectionScene::of(&a), Background::Pixels).unwrap());
+            });
+            let v = view.unwrap();
+            let (x0, y0) = v.to_pixel(1.0, 0.0);
+            let (x1, y1) = v.to_pixel(2.0, 1.0);
+            let (sx, sy) = ((x1 - x0).abs(), (y1 - y0).abs());
+            assert!(
+                (sx - sy).abs() < 0.02 * sx,
+                "{w}x{h}: {sx} px per unit in ρ, {sy} in z"
+            );
+            // the whole section stays in view
+            let (r0, r1) = ranges(&a);
+            assert!(
+                v.x.0 <= r0.0 && v.x.1 >= r0.1 - 1e-9,
+                "{w}x{h}: ρ {:?}",
+                v.x
+            );
+            assert!(
+                v.y.0 <= r1.0 + 1e-9 && v.y.1 >= r1.1 - 1e-9,
+                "{w}x{h}: z {:?}",
+                v.y
+            );
+        }
+    }
 
     #[test]
     fn regions_are_shaded_by_their_solution_count() {
