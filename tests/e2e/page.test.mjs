@@ -435,6 +435,15 @@ test('design study: typed query runs, the front appears, a click selects, the ha
   assert.equal(h2.get('dmax'), 'kinv_mean', 'the study stays in the hash');
   assert.ok(Math.abs(Number(await text(page, 'val-d3')) - d3) < 1e-3);
   assert.equal(await page.locator('#design-rows tr.selected').count(), 1);
+  // the keyboard: focus the third row, Enter selects that design
+  const third = await page.evaluate(() => {
+    const tr = document.querySelectorAll('#design-rows tr')[2];
+    return [Number(tr.children[0].textContent), Number(tr.children[1].textContent)];
+  });
+  await page.focus('#design-rows tr:nth-child(3)');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(d => Math.abs(Number(document.getElementById('val-d3').textContent) - d) < 1e-3, third[0]);
+  assert.ok(Math.abs(Number(await text(page, 'val-d4')) - third[1]) < 1e-3);
   // the shared URL runs the same study in a new page, form filled in
   const url = await page.evaluate(() => location.hash);
   const other = await newPage();

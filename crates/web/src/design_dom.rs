@@ -212,7 +212,7 @@ pub fn render(doc: &Document, s: &PageState) {
         } else {
             ""
         };
-        html += &format!("<tr data-index=\"{k}\"{class}>");
+        html += &format!("<tr data-index=\"{k}\" tabindex=\"0\"{class}>");
         for c in cells {
             html += &format!("<td>{c}</td>");
         }
@@ -302,7 +302,33 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
                 .and_then(|r| r.get_attribute("data-index"))
                 .and_then(|v| v.parse::<usize>().ok())
             {
-                dispatch(app, Msg::DesignPick(k));
+                pick_from_table(app, k);
+            }
+        });
+        // the keyboard: Enter or Space on a focused row selects it, on a
+        // column head sorts by it
+        listen(app, &t, "keydown", false, |app, e| {
+            let Some(k) = e.dyn_ref::<web_sys::KeyboardEvent>() else {
+                return;
+            };
+            if k.key() != "Enter" && k.key() != " " {
+                return;
+            }
+            let Some(target) = e
+                .target()
+                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+            else {
+                return;
+            };
+            if let Some(col) = target.get_attribute("data-sort") {
+                e.prevent_default();
+                dispatch(app, Msg::DesignSort(col));
+            } else if let Some(i) = target
+                .get_attribute("data-index")
+                .and_then(|v| v.parse::<usize>().ok())
+            {
+                e.prevent_default();
+                pick_from_table(app, i);
             }
         });
     }
@@ -329,6 +355,18 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         });
     }
     Ok(())
+}
+
+/// Selects front design `k` from the table, and shows the map it moved.
+fn pick_from_table(app: &Shared, k: usize) {
+    dispatch(app, Msg::DesignPick(k));
+    let doc = app.borrow().doc.clone();
+    if let Some(m) = doc.get_element_by_id("param-map") {
+        let opts = web_sys::ScrollIntoViewOptions::new();
+        opts.set_block(web_sys::ScrollLogicalPosition::Nearest);
+        opts.set_behavior(web_sys::ScrollBehavior::Smooth);
+        m.scroll_into_view_with_scroll_into_view_options(&opts);
+    }
 }
 
 /// Placing the task disc on the section is on (the checkbox).
