@@ -209,6 +209,12 @@ fn path_branches(s: &PageState) -> String {
                     p[0].hypot(p[1]),
                     p[2]
                 )
+            } else if t.closed && b.start_i > 0 {
+                // born on the way: it does not go all the way round
+                match t.permutation.get(b.branch).copied().flatten() {
+                    Some(j) => format!("reaches the start point again as posture #{}", j + 1),
+                    None => "reaches the end".to_string(),
+                }
             } else if t.closed {
                 match t.permutation.get(b.branch).copied().flatten() {
                     Some(j) if j == b.branch => "goes round and returns as itself".to_string(),
