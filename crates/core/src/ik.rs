@@ -574,7 +574,7 @@ fn polish(man: &Manipulator, target: [f64; 3], mut q: Joints, mut r: f64) -> (Jo
 }
 
 /// Solves the 3×3 system `a·x = b` by Cramer's rule (`None` if singular).
-fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+pub(crate) fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
     let det = |m: [[f64; 3]; 3]| {
         m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
             - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])

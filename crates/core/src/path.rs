@@ -463,25 +463,12 @@ pub fn isolated(s: &crate::ik::IkSolutions) -> Vec<Joints> {
 
 /// Solves `J(q)·dq = dp` (`None` when `J` is singular).
 fn joint_step(man: &Manipulator, q: Joints, dp: [f64; 3]) -> Option<[f64; 3]> {
-    let a = jacobian(man, q);
-    let det = |m: [[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    };
-    let d = det(a);
-    if d == 0.0 || !d.is_finite() {
-        return None;
-    }
-    let mut x = [0.0; 3];
-    for (c, xc) in x.iter_mut().enumerate() {
-        let mut m = a;
-        for r in 0..3 {
-            m[r][c] = dp[r];
-        }
-        *xc = det(m) / d;
-    }
-    Some(x)
+    crate::ik::solve3(jacobian(man, q), dp)
+}
+
+/// The singular tolerance of `man`: `DET_TOL·d4·L²`, `L = 1 + d3 + d4 + r2`.
+fn det_tol(man: &Manipulator) -> f64 {
+    DET_TOL * man.d4 * (1.0 + man.d3 + man.d4 + man.r2).powi(2)
 }
 
 /// A branch being followed.
@@ -512,7 +499,7 @@ impl Tracker<'_> {
         Tracker {
             man,
             len,
-            det_tol: DET_TOL * man.d4 * len * len,
+            det_tol: det_tol(man),
             steps: 0,
         }
     }
@@ -656,8 +643,10 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
     let aspect = |q: Joints| aspects.label(q[1], q[2]);
     let mut branches: Vec<Branch> = Vec::new();
     let mut live: Vec<Cursor> = Vec::new();
-    let first = tr.solutions(pts[0]);
-    let start_on_continuum = solve(man, pts[0]).is_ok_and(|s| !s.degenerate.is_empty());
+    let s0 = solve(man, pts[0]);
+    tr.steps += 1;
+    let start_on_continuum = s0.as_ref().is_ok_and(|s| !s.degenerate.is_empty());
+    let first = s0.map(|s| isolated(&s)).unwrap_or_default();
     for q in &first {
         let id = branches.len();
         let det = det_j(man, q[1], q[2]);
@@ -861,7 +850,7 @@ pub fn plan(
     start: Joints,
     goal: Joints,
 ) -> std::result::Result<Vec<Joints>, NoPlan> {
-    let tol = DET_TOL * man.d4 * (1.0 + man.d3 + man.d4 + man.r2).powi(2);
+    let tol = det_tol(man);
     if det_j(man, start[1], start[2]).abs() <= tol || det_j(man, goal[1], goal[2]).abs() <= tol {
         return Err(NoPlan::Singular);
     }
