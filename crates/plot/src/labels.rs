@@ -40,42 +40,7 @@ pub fn label_points_with_depth<T: Copy + PartialEq + Ord>(
     classes: &[Option<T>],
 ) -> Vec<(T, f64, f64, u32)> {
     let (w, h) = (grid.w, grid.h);
-    let mut dist = vec![u32::MAX; w * h];
-    let mut queue = std::collections::VecDeque::new();
-    for j in 0..h {
-        for i in 0..w {
-            let k = j * w + i;
-            let me = classes[k];
-            let border = i == 0
-                || j == 0
-                || i + 1 == w
-                || j + 1 == h
-                || [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)]
-                    .iter()
-                    .any(|&(a, b)| {
-                        let (x, y) = (i as i64 + a, j as i64 + b);
-                        classes[(y as usize) * w + x as usize] != me
-                    });
-            if border {
-                dist[k] = 0;
-                queue.push_back(k);
-            }
-        }
-    }
-    while let Some(k) = queue.pop_front() {
-        let (i, j) = (k % w, k / w);
-        for (a, b) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
-            let (x, y) = (i as i64 + a, j as i64 + b);
-            if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
-                continue;
-            }
-            let n = y as usize * w + x as usize;
-            if classes[n] == classes[k] && dist[n] == u32::MAX {
-                dist[n] = dist[k] + 1;
-                queue.push_back(n);
-            }
-        }
-    }
+    let dist = depths(w, h, classes);
     let mut best: Vec<(T, u32, usize)> = Vec::new();
     for (k, c) in classes.iter().enumerate() {
         let Some(t) = c else { continue };
