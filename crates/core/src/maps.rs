@@ -74,6 +74,66 @@ impl Grid {
     }
 }
 
+/// What a plane map of the packages shows: the topology number, or an index.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlaneIndex {
+    /// The topology number 1–9 (0 where the parameters are invalid).
+    Wt,
+    /// An iso-value index (NaN where invalid).
+    Index(MapIndex),
+}
+
+impl PlaneIndex {
+    /// Parses `wt`, `kinv_mean`, `kinv_max`, `prop4` (or the `-` spellings).
+    pub fn from_name(s: &str) -> Result<PlaneIndex> {
+        match s {
+            "wt" => Ok(PlaneIndex::Wt),
+            other => MapIndex::from_name(other)
+                .map(PlaneIndex::Index)
+                .ok_or_else(|| {
+                    Error::InvalidGrid(format!(
+                        "unknown map index '{other}' (wt, kinv_mean, kinv_max, prop4)"
+                    ))
+                }),
+        }
+    }
+
+    /// Its value at `(d3, d4, r2)`.
+    pub fn value(self, d3: f64, d4: f64, r2: f64) -> f64 {
+        match self {
+            PlaneIndex::Index(i) => i.value(d3, d4, r2),
+            PlaneIndex::Wt => Manipulator::new(d3, d4, r2)
+                .map(|m| classify(&m).wt.index() as f64)
+                .unwrap_or(0.0),
+        }
+    }
+}
+
+/// The cell centres of a `w × h` plane map over `d3 × d4` (both
+/// increasing: `values[j·w + i]` at `(d3[i], d4[j])`, rows by increasing
+/// d4, as plotting libraries expect). Errors: non-finite or empty ranges, no
+/// cell, more than `max_cells` cells.
+pub fn plane_cells(
+    d3: (f64, f64),
+    d4: (f64, f64),
+    w: usize,
+    h: usize,
+    max_cells: usize,
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let ok = [d3.0, d3.1, d4.0, d4.1].iter().all(|v| v.is_finite());
+    if !ok || d3.1 <= d3.0 || d4.1 <= d4.0 || w == 0 || h == 0 || w.saturating_mul(h) > max_cells {
+        return Err(Error::InvalidGrid(format!(
+            "a map needs finite ranges min < max and 1 <= w·h <= {max_cells} cells"
+        )));
+    }
+    let centres = |(a, b): (f64, f64), n: usize| -> Vec<f64> {
+        (0..n)
+            .map(|i| a + (i as f64 + 0.5) * (b - a) / n as f64)
+            .collect()
+    };
+    Ok((centres(d3, w), centres(d4, h)))
+}
+
 /// Topology of every pixel of `grid` for `r2`, row-major from the top-left:
 /// `Some(WT)` or `None` where the parameters are not a valid manipulator.
 pub fn classification_map(grid: &Grid, r2: f64) -> Vec<Option<Topology>> {
@@ -89,6 +149,32 @@ pub fn classification_map(grid: &Grid, r2: f64) -> Vec<Option<Topology>> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn plane_maps_have_increasing_cell_centres_and_name_their_index() {
+        let (d3, d4) = plane_cells((0.0, 4.0), (1.0, 2.0), 4, 2, 100).unwrap();
+        assert_eq!(d3, vec![0.5, 1.5, 2.5, 3.5]);
+        assert_eq!(d4, vec![1.25, 1.75]);
+        assert!(plane_cells((0.0, 4.0), (1.0, 2.0), 20, 10, 100).is_err());
+        assert!(plane_cells((1.0, 1.0), (1.0, 2.0), 2, 2, 100).is_err());
+        assert!(plane_cells((0.0, f64::NAN), (1.0, 2.0), 2, 2, 100).is_err());
+        assert_eq!(
+            PlaneIndex::from_name("wt").unwrap().value(2.0, 1.5, 1.0),
+            3.0
+        );
+        assert_eq!(
+            PlaneIndex::from_name("wt").unwrap().value(-1.0, 1.5, 1.0),
+            0.0
+        );
+        assert!(PlaneIndex::from_name("kinv-mean")
+            .unwrap()
+            .value(-1.0, 1.5, 1.0)
+            .is_nan());
+        assert!(PlaneIndex::from_name("banana")
+            .unwrap_err()
+            .to_string()
+            .contains("unknown map index"));
+    }
+
     use super::*;
 
     #[test]

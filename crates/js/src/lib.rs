@@ -9,7 +9,7 @@
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
 use ortho3r_core::ik::solve;
 use ortho3r_core::indices::indices as compute_indices;
-use ortho3r_core::maps::MapIndex;
+use ortho3r_core::maps::{plane_cells, PlaneIndex};
 use ortho3r_core::path::{track, Path};
 use ortho3r_core::singular::{joint_polylines, Branch};
 use ortho3r_core::topology::Analysis;
@@ -277,39 +277,16 @@ pub fn map(
     w: usize,
     h: usize,
 ) -> Result<JsValue, JsError> {
-    let ok = [r2, d3_min, d3_max, d4_min, d4_max]
+    if !r2.is_finite() {
+        return Err(err("r2 is not a finite number"));
+    }
+    let idx = PlaneIndex::from_name(index).map_err(err)?;
+    let (d3, d4) = plane_cells((d3_min, d3_max), (d4_min, d4_max), w, h, 1_000_000).map_err(err)?;
+    let values: Vec<f64> = d4
         .iter()
-        .all(|v| v.is_finite());
-    if !ok || d3_max <= d3_min || d4_max <= d4_min || w == 0 || h == 0 || w * h > 1_000_000 {
-        return Err(err(
-            "a map needs finite ranges min < max and 1 <= w·h <= 1,000,000 cells",
-        ));
-    }
-    let idx = match index {
-        "wt" => None,
-        other => Some(MapIndex::from_name(other).ok_or_else(|| {
-            err(format!(
-                "unknown map index '{other}' (wt, kinv_mean, kinv_max, prop4)"
-            ))
-        })?),
-    };
-    let d3: Vec<f64> = (0..w)
-        .map(|i| d3_min + (i as f64 + 0.5) * (d3_max - d3_min) / w as f64)
+        .flat_map(|&b| d3.iter().map(move |&a| (a, b)))
+        .map(|(a, b)| idx.value(a, b, r2))
         .collect();
-    let d4: Vec<f64> = (0..h)
-        .map(|j| d4_min + (j as f64 + 0.5) * (d4_max - d4_min) / h as f64)
-        .collect();
-    let mut values = Vec::with_capacity(w * h);
-    for &b in &d4 {
-        for &a in &d3 {
-            values.push(match idx {
-                Some(i) => i.value(a, b, r2),
-                None => Manipulator::new(a, b, r2)
-                    .map(|m| analytic(&m).wt.index() as f64)
-                    .unwrap_or(0.0),
-            });
-        }
-    }
     to_js(&MapOut {
         index: index.to_string(),
         w,

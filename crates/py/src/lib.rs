@@ -11,7 +11,7 @@ use ortho3r_core::classify::{classify as analytic, nearest_surface};
 use ortho3r_core::design_query::QueryText;
 use ortho3r_core::ik::solve;
 use ortho3r_core::indices::indices as compute_indices;
-use ortho3r_core::maps::MapIndex;
+use ortho3r_core::maps::{plane_cells, PlaneIndex};
 use ortho3r_core::path::{track, Path};
 use ortho3r_core::singular::{joint_polylines, Branch};
 use ortho3r_core::topology::Analysis;
@@ -321,41 +321,20 @@ fn map<'py>(
     w: usize,
     h: usize,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let ok = [r2, d3_min, d3_max, d4_min, d4_max]
-        .iter()
-        .all(|v| v.is_finite());
-    if !ok || d3_max <= d3_min || d4_max <= d4_min || w == 0 || h == 0 || w * h > 4_000_000 {
-        return Err(value_error(
-            "a map needs finite ranges min < max and 1 <= w·h <= 4,000,000 cells",
-        ));
+    if !r2.is_finite() {
+        return Err(value_error("r2 is not a finite number"));
     }
-    let idx = match index {
-        "wt" => None,
-        other => Some(MapIndex::from_name(other).ok_or_else(|| {
-            value_error(format!(
-                "unknown map index '{other}' (wt, kinv_mean, kinv_max, prop4)"
-            ))
-        })?),
-    };
-    let cells: Vec<(f64, f64)> = (0..h)
-        .flat_map(|j| {
-            (0..w).map(move |i| {
-                (
-                    d3_min + (i as f64 + 0.5) * (d3_max - d3_min) / w as f64,
-                    d4_min + (j as f64 + 0.5) * (d4_max - d4_min) / h as f64,
-                )
-            })
-        })
+    let idx = PlaneIndex::from_name(index).map_err(value_error)?;
+    let (d3, d4) =
+        plane_cells((d3_min, d3_max), (d4_min, d4_max), w, h, 4_000_000).map_err(value_error)?;
+    let cells: Vec<(f64, f64)> = d4
+        .iter()
+        .flat_map(|&b| d3.iter().map(move |&a| (a, b)))
         .collect();
     let v: Vec<f64> = py.detach(|| {
         cells
             .par_iter()
-            .map(|&(a, b)| match idx {
-                Some(i) => i.value(a, b, r2),
-                None => Manipulator::new(a, b, r2)
-                    .map(|m| analytic(&m).wt.index() as f64)
-                    .unwrap_or(0.0),
-            })
+            .map(|&(a, b)| idx.value(a, b, r2))
             .collect()
     });
     let a = Array2::from_shape_vec((h, w), v).map_err(value_error)?;
