@@ -444,6 +444,17 @@ test('design study: typed query runs, the front appears, a click selects, the ha
   await page.keyboard.press('Enter');
   await page.waitForFunction(d => Math.abs(Number(document.getElementById('val-d3').textContent) - d) < 1e-3, third[0]);
   assert.ok(Math.abs(Number(await text(page, 'val-d4')) - third[1]) < 1e-3);
+  // the keyboard on the plot itself: Tab reaches it, an arrow highlights the
+  // neighbouring design (its values read out), Enter selects it
+  await page.focus('#design-front');
+  await page.keyboard.press('ArrowRight');
+  const read = await text(page, 'design-hover');
+  const got = read.match(/^d3 = ([\d.]+), d4 = ([\d.]+)/);
+  assert.ok(got, read);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(d => Math.abs(Number(document.getElementById('val-d3').textContent) - d) < 1e-3, Number(got[1]));
+  assert.ok(Math.abs(Number(await text(page, 'val-d4')) - Number(got[2])) < 1e-3);
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'design-front', 'the focus stays on the plot');
   // the shared URL runs the same study in a new page, form filled in
   const url = await page.evaluate(() => location.hash);
   const other = await newPage();
@@ -615,6 +626,7 @@ test('path lab: preset, typed points with Enter, posture and animation, the non-
   assert.equal(await text(page, 'val-cusps'), '0');
   assert.doesNotMatch(await text(page, 'path-verdict'), /changes posture/);
   assert.match(await text(page, 'path-compare'), /Back to \(2, 1.5, 1\)/);
+  assert.match(await text(page, 'path-msg'), /nearest non-cuspidal manipulator with the same r2 = 1, [\d.]+ away .* reaches every point of the path/);
   await page.click('#path-compare');
   await page.waitForFunction(() => location.hash.startsWith('#d3=2&d4=1.5&r2=1'));
   assert.match(await text(page, 'path-verdict'), /changes posture/);
@@ -705,6 +717,17 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
   assert.ok(await page.locator('#glossary').isVisible(), 'Enter on a term opens the glossary');
   assert.match(await page.locator('#glossary dt.current').textContent(), /toroidal cavity/);
   await page.keyboard.press('Escape');
+  assert.ok(await page.locator('#glossary').isHidden());
+  // Escape leaves the tour, but not while the glossary is open over it
+  await page.click('#tour-start');
+  assert.ok(await page.locator('#tour').isVisible());
+  await page.click('th[data-term="cavity"]');
+  await page.keyboard.press('Escape');
+  assert.ok(await page.locator('#glossary').isHidden());
+  assert.ok(await page.locator('#tour').isVisible(), 'the first Escape only closes the glossary');
+  await page.keyboard.press('Escape');
+  assert.ok(await page.locator('#tour').isHidden(), 'Escape leaves the tour');
+  await page.waitForFunction(() => !location.hash.includes('tour='));
   await done(page);
 });
 
@@ -801,6 +824,9 @@ test('a report of the design: one HTML file with the panels, every read-out, the
   await dl.saveAs(file);
   const html = (await import('node:fs')).readFileSync(file, 'utf8');
   assert.equal((html.match(/<svg/g) || []).length, 3, 'map, section, joint space as SVG');
+  for (const what of ['parameter plane', 'workspace half-section', 'joint space']) {
+    assert.ok(html.includes(`ortho3r — ${what}`), `the ${what} carries its legend strip`);
+  }
   assert.match(html, /<img alt="the arm" src="data:image\/png;base64,/);
   assert.match(html, /<td id="val-wt">WT3<\/td>/);
   assert.match(html, /<td id="val-kinv-mean">0.2094<\/td>/);
@@ -880,6 +906,16 @@ test('HiDPI: canvases carry the device pixel ratio and clicks still land on thei
   await page.waitForFunction(() => !location.hash.startsWith('#d3=2&'), null, { polling: 100 });
   const d = (await page.evaluate(() => location.hash)).match(/d3=([\d.]+)&d4=([\d.]+)/).slice(1).map(Number);
   assert.ok(Math.abs(d[0] - 3.0) < 0.02 && Math.abs(d[1] - 1.7) < 0.02, `selected ${d}`);
+  // a new r2 re-classifies the map (at CSS pixels, enlarged to the device's)
+  const r2ms = [];
+  for (const r2 of ['0.7', '1.3', '0.9']) {
+    await page.fill('#r2-input', r2);
+    const t0 = await page.evaluate(() => performance.now());
+    await page.press('#r2-input', 'Enter');
+    await page.waitForFunction(r => location.hash.includes(`r2=${r}`) && document.body.dataset.state === 'ready', r2, { polling: 10 });
+    r2ms.push(await page.evaluate(t => performance.now() - t, t0));
+  }
+  console.log(`  [timing] DPR 2, a new r2 (map re-classified, every panel redrawn): ${r2ms.map(t => t.toFixed(0)).join(', ')} ms`);
   await page.screenshot({ path: path.join(SHOTS, 'hidpi.png') });
   assert.deepEqual(page.consoleErrors, []);
   await ctx.close();
@@ -925,6 +961,21 @@ test('a phone (390x844): no sideways scrolling, a tap selects, a pinch zooms the
   const win = (await page.evaluate(() => location.hash)).match(/win=([^&]+)/)[1].split(',').map(Number);
   assert.ok(win[1] - win[0] < 4, `zoomed in: d3 span ${win[1] - win[0]}`);
   await page.screenshot({ path: path.join(SHOTS, 'phone.png'), fullPage: false });
+  // the tour on a phone: its text folds away, leaving a strip with the buttons
+  await page.click('#tour-start');
+  const open = await page.locator('#tour').boundingBox();
+  assert.ok(open.height <= 0.36 * 844, `tour box ${open.height} px high`);
+  await page.click('#tour-fold');
+  const folded = await page.locator('#tour').boundingBox();
+  assert.ok(folded.height < 0.15 * 844 && folded.height < open.height, `folded tour box ${folded.height} px high`);
+  assert.equal(await page.getAttribute('#tour-fold', 'aria-expanded'), 'false');
+  await page.click('#tour-next');
+  assert.equal(await text(page, 'tour-count'), 'step 2 of 10');
+  assert.ok(await page.locator('#tour-text').isHidden(), 'it stays folded from step to step');
+  await page.screenshot({ path: path.join(SHOTS, 'phone-tour-folded.png'), fullPage: false });
+  await page.click('#tour-fold');
+  assert.ok(await page.locator('#tour-text').isVisible());
+  await page.click('#tour-leave');
   assert.deepEqual(page.consoleErrors, []);
   await ctx.close();
 });

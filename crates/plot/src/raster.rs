@@ -40,6 +40,25 @@ impl Raster {
         Raster { w, h, pixels }
     }
 
+    /// The raster resampled to `w × h` by nearest neighbour: the target
+    /// pixel centre `(i + ½, j + ½)` takes the source pixel it falls in.
+    /// (The page samples the topology map at CSS pixels and enlarges it to
+    /// the device pixels of a HiDPI canvas: a quarter of the classifications
+    /// at a device pixel ratio of 2, the curves drawn crisp on top.)
+    pub fn resized(&self, w: usize, h: usize) -> Raster {
+        let (w, h) = (w.max(1), h.max(1));
+        let cols: Vec<usize> = (0..w)
+            .map(|i| (((i as f64 + 0.5) * self.w as f64 / w as f64) as usize).min(self.w - 1))
+            .collect();
+        let mut pixels = Vec::with_capacity(w * h);
+        for j in 0..h {
+            let sj = (((j as f64 + 0.5) * self.h as f64 / h as f64) as usize).min(self.h - 1);
+            let row = &self.pixels[sj * self.w..(sj + 1) * self.w];
+            pixels.extend(cols.iter().map(|&si| row[si]));
+        }
+        Raster { w, h, pixels }
+    }
+
     /// RGBA bytes (opaque), e.g. for a canvas `ImageData`.
     pub fn rgba(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.pixels.len() * 4);
@@ -121,5 +140,41 @@ pub fn paint<DB: DrawingBackend>(
             chart.draw_series(rects).map_err(pe)?;
             Ok(())
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn numbered(w: usize, h: usize) -> Raster {
+        let pixels = (0..w * h).map(|k| (k as u8, (k / w) as u8, 7)).collect();
+        Raster { w, h, pixels }
+    }
+
+    #[test]
+    fn doubling_repeats_every_pixel_in_a_two_by_two_block() {
+        let r = numbered(3, 2);
+        let d = r.resized(6, 4);
+        assert_eq!((d.w, d.h), (6, 4));
+        for j in 0..4 {
+            for i in 0..6 {
+                assert_eq!(
+                    d.pixels[j * 6 + i],
+                    r.pixels[(j / 2) * 3 + i / 2],
+                    "({i}, {j})"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn resizing_to_an_odd_size_keeps_the_corners_and_the_same_size_is_identity() {
+        let r = numbered(5, 4);
+        assert_eq!(r.resized(5, 4), r);
+        let d = r.resized(11, 9);
+        assert_eq!(d.pixels[0], r.pixels[0]);
+        assert_eq!(d.pixels[11 * 9 - 1], r.pixels[5 * 4 - 1]);
+        assert_eq!(d.pixels[10], r.pixels[4], "top-right");
     }
 }

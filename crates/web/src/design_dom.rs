@@ -353,6 +353,29 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         listen(app, &t, "pointerleave", true, |app, _| {
             dispatch(app, Msg::DesignHover(None))
         });
+        // the keyboard: arrows move between designs, Enter or Space selects
+        listen(app, &t, "keydown", false, |app, e| {
+            let Some(k) = e.dyn_ref::<web_sys::KeyboardEvent>() else {
+                return;
+            };
+            let step = |vertical, forward| Msg::DesignStep { vertical, forward };
+            let msg = match k.key().as_str() {
+                "ArrowRight" => step(false, true),
+                "ArrowLeft" => step(false, false),
+                "ArrowUp" => step(true, true),
+                "ArrowDown" => step(true, false),
+                "Enter" | " " => {
+                    let s = &app.borrow().state;
+                    match s.design_hover.or(s.design_selected) {
+                        Some(i) => Msg::DesignPick(i),
+                        None => return,
+                    }
+                }
+                _ => return,
+            };
+            e.prevent_default();
+            dispatch(app, msg);
+        });
     }
     Ok(())
 }

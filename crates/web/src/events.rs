@@ -534,6 +534,28 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
     on("tour-leave", "click", |app, _| {
         dispatch(app, Msg::Tour(None))
     });
+    // the explanation folds away (a small screen: the step and its buttons stay)
+    on("tour-fold", "click", |app, _| {
+        let doc = app.borrow().doc.clone();
+        if let (Some(t), Some(b)) = (
+            doc.get_element_by_id("tour"),
+            doc.get_element_by_id("tour-fold"),
+        ) {
+            let folded = t.class_list().toggle("folded").unwrap_or(false);
+            let _ = b.set_attribute("aria-expanded", if folded { "false" } else { "true" });
+            b.set_text_content(Some(if folded { "Show text" } else { "Hide text" }));
+        }
+    });
+    // Escape leaves the tour (the glossary, a modal dialog, closes itself first)
+    let page: web_sys::EventTarget = app.borrow().doc.clone().into();
+    listen(app, &page, "keydown", true, |app, e| {
+        let escape = e.dyn_ref::<KeyboardEvent>().map(|k| k.key()) == Some("Escape".into());
+        let glossary_open = by_id::<web_sys::HtmlDialogElement>(&app.borrow().doc, "glossary")
+            .is_ok_and(|d| d.open());
+        if escape && !glossary_open && app.borrow().state.tour.is_some() {
+            dispatch(app, Msg::Tour(None));
+        }
+    });
     // the path lab
     on("path-draw", "change", |app, _| {
         let on = drawing_path(&app.borrow().doc);

@@ -54,12 +54,12 @@ pub(crate) fn export_report(app: &Shared) -> Result<(), String> {
     let mut panels_svg = Vec::new();
     for p in [Panel::Map, Panel::Section, Panel::Joint] {
         let c = a.canvas(p).ok_or(format!("#{} missing", p.id()))?;
-        panels_svg.push((p, panels::svg(p, s, c.width(), c.height())?));
+        panels_svg.push((p, panels::svg_with_legend(p, s, c.width(), c.height())?));
     }
-    let arm = a
-        .canvas(Panel::Arm)
-        .and_then(|c| c.to_data_url_with_type("image/png").ok())
-        .unwrap_or_default();
+    let arm = match a.canvas(Panel::Arm) {
+        Some(c) => legend_png(&a, Panel::Arm, c.width(), c.height())?,
+        None => String::new(),
+    };
     let url = web_sys::window()
         .and_then(|w| w.location().href().ok())
         .unwrap_or_default();
@@ -104,17 +104,22 @@ pub(crate) fn export_png(app: &Shared, id: &str) -> Result<(), String> {
     let a = app.borrow();
     let p = Panel::from_id(id).ok_or(format!("no panel {id}"))?;
     let c = a.canvas(p).ok_or(format!("#{id} missing"))?;
-    // an offscreen copy of the panel with its legend strip below
+    let url = legend_png(&a, p, c.width(), c.height())?;
+    download(&a.doc, &url, &file_name(id, &a.state, "png"))
+}
+
+/// A panel drawn on an offscreen canvas of `w × h` with its legend strip
+/// below, as a PNG data URL (the PNG export and the report's arm).
+fn legend_png(a: &crate::dom::App, p: Panel, w: u32, h: u32) -> Result<String, String> {
     let tmp: web_sys::HtmlCanvasElement = a
         .doc
         .create_element("canvas")
         .map_err(js_err)?
         .dyn_into()
         .map_err(|_| "not a canvas".to_string())?;
-    panels::draw_with_legend(&tmp, p, &a.state, c.width(), c.height())?;
+    panels::draw_with_legend(&tmp, p, &a.state, w, h)?;
     if let Some(el) = a.doc.get_element_by_id("last-svg") {
         let _ = el.set_attribute("data-png-height", &tmp.height().to_string());
     }
-    let url = tmp.to_data_url_with_type("image/png").map_err(js_err)?;
-    download(&a.doc, &url, &file_name(id, &a.state, "png"))
+    tmp.to_data_url_with_type("image/png").map_err(js_err)
 }

@@ -259,7 +259,13 @@ pub fn draw_canvas(
         if cache.as_ref().map(|c| c.key) != Some(key) {
             *cache = Some(ClassCache {
                 key,
-                raster: param_map::class_raster(s.window, s.man().r2(), w, h),
+                // classified at CSS pixels, enlarged to the device pixels
+                raster: if s.dpr > 1.0 {
+                    let css = |v: usize| ((v as f64 / s.dpr).ceil() as usize).max(1);
+                    param_map::class_raster(s.window, s.man().r2(), css(w), css(h)).resized(w, h)
+                } else {
+                    param_map::class_raster(s.window, s.man().r2(), w, h)
+                },
             });
         }
         cache.as_ref().map(|c| &c.raster)
@@ -267,23 +273,6 @@ pub fn draw_canvas(
         None
     };
     draw_on(&root, panel, s, cached, Background::Painter(&mut painter))
-}
-
-/// A panel as an SVG document of `w × h` pixels (the same drawing).
-pub fn svg(panel: Panel, s: &PageState, w: u32, h: u32) -> Result<String, String> {
-    let cells = match panel {
-        Panel::Map => 160,
-        Panel::Section => 240,
-        _ => 180,
-    };
-    let mut out = String::new();
-    {
-        let root = SVGBackend::with_string(&mut out, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        draw_on(&root, panel, s, None, Background::Cells(cells))?;
-        root.present().map_err(|e| e.to_string())?;
-    }
-    Ok(out)
 }
 
 /// The legend strip of an exported panel: a title (the panel, the

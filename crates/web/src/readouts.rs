@@ -548,7 +548,8 @@ mod tests {
     fn the_report_holds_every_read_out_the_link_and_the_panels() {
         let mut s = PageState::new(0);
         update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
-        let svg = crate::panels::svg(crate::panels::Panel::Section, &s, 340, 620).unwrap();
+        let svg =
+            crate::panels::svg_with_legend(crate::panels::Panel::Section, &s, 340, 620).unwrap();
         let h = report_html(
             &s,
             &[(crate::panels::Panel::Section, svg)],
@@ -565,6 +566,12 @@ mod tests {
         );
         assert!(h.contains("href=\"http://x/#d3=2&amp;d4=1.5&amp;r2=1\""));
         assert!(h.contains("<svg") && h.contains("4 solutions"));
+        // the panel carries its legend strip: the manipulator and its topology
+        assert!(
+            h.contains("ortho3r — workspace half-section")
+                && h.contains("(d3, d4, r2) = (2, 1.5, 1), WT3"),
+            "{h}"
+        );
         assert_eq!(h.matches("<tr>").count(), REPORT_ROWS.len());
     }
 

@@ -180,6 +180,30 @@ pub(super) fn design_hover(s: &mut PageState, k: Option<usize>) -> Update {
     }
 }
 
+/// The arrow keys on the front plot: the highlighted design (else the
+/// selected one) moves to its neighbour in the order of the plot's x
+/// (or y) values; from none, the first (or last) in that order.
+pub(super) fn design_step(s: &mut PageState, vertical: bool, forward: bool) -> Update {
+    let pts = crate::panels::front_points(s);
+    if pts.is_empty() {
+        return Update::default();
+    }
+    let key = |k: usize| if vertical { pts[k].y } else { pts[k].x };
+    let mut order: Vec<usize> = (0..pts.len()).collect();
+    order.sort_by(|&a, &b| key(a).total_cmp(&key(b)).then(a.cmp(&b)));
+    let at = s
+        .design_hover
+        .or(s.design_selected)
+        .and_then(|k| order.iter().position(|&o| o == k));
+    let next = match (at, forward) {
+        (None, true) => 0,
+        (None, false) => order.len() - 1,
+        (Some(i), true) => (i + 1).min(order.len() - 1),
+        (Some(i), false) => i.saturating_sub(1),
+    };
+    design_hover(s, Some(order[next]))
+}
+
 /// The task disc from the section (placed by a press, sized by a drag).
 pub(super) fn task_disc(s: &mut PageState, disc: Option<(f64, f64, f64)>) -> Update {
     s.design_text.task = match disc {

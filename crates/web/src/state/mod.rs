@@ -185,6 +185,10 @@ pub enum Msg {
     DesignSort(String),
     /// The front design under the pointer (`None`: none).
     DesignHover(Option<usize>),
+    /// The keyboard on the front plot: move the highlighted design to the
+    /// next one along the plot's x axis (`vertical`: its y axis), forwards
+    /// (towards larger values) or backwards.
+    DesignStep { vertical: bool, forward: bool },
     /// The task disc placed or dragged on the section (`None`: cleared).
     TaskDisc(Option<(f64, f64, f64)>),
     /// The path lab's drawing mode (its checkbox).

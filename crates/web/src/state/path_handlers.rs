@@ -253,6 +253,7 @@ pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
     if let Some((from, to)) = s.lab.compared_from {
         if to == (man.d3(), man.d4(), man.r2()) {
             s.lab.compared_from = None;
+            s.lab.message.clear();
             if let Ok(m) = Manipulator::new(from.0, from.1, from.2) {
                 let mut u = select(s, m, true, now);
                 u.redraw.texts = true;
@@ -269,8 +270,10 @@ pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
                 .all(|q| ortho3r_core::ik::solution_count(n, q[0].hypot(q[1]), q[2]) > 0)
         })
     };
-    let found = ortho3r_core::classify::nearest_non_cuspidal_with(&man, reaches)
-        .or_else(|| ortho3r_core::classify::nearest_non_cuspidal(&man));
+    let has_path = s.lab.tracked.is_some();
+    let with_path = ortho3r_core::classify::nearest_non_cuspidal_with(&man, reaches);
+    let reaches_all = with_path.is_some();
+    let found = with_path.or_else(|| ortho3r_core::classify::nearest_non_cuspidal(&man));
     match found {
         Some(m) if m == man => {
             s.lab.message = "this manipulator is already non-cuspidal".into();
@@ -282,6 +285,7 @@ pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
             let m = Manipulator::new(r4(m.d3()), r4(m.d4()), m.r2()).unwrap_or(m);
             let mut u = select(s, m, true, now);
             s.lab.compared_from = Some(((man.d3(), man.d4(), man.r2()), (m.d3(), m.d4(), m.r2())));
+            s.lab.message = compare_reason(&man, &m, has_path, reaches_all);
             u.redraw.texts = true;
             u
         }
@@ -290,6 +294,24 @@ pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
             Update::texts()
         }
     }
+}
+
+/// Why Compare chose `to` for `from`: the rule of
+/// [`ortho3r_core::classify::nearest_non_cuspidal`] in one sentence, with
+/// the distance in the (d3, d4) plane.
+fn compare_reason(from: &Manipulator, to: &Manipulator, has_path: bool, reaches: bool) -> String {
+    let dist = (to.d3() - from.d3()).hypot(to.d4() - from.d4());
+    let which = match (has_path, reaches) {
+        (true, true) => "that reaches every point of the path",
+        (true, false) => "(none nearby reaches the whole path: some points are out of its reach)",
+        (false, _) => "(draw a path to see how each posture follows it)",
+    };
+    format!(
+        "Compared with the nearest non-cuspidal manipulator with the same r2 = {}, \
+         {:.2} away in the (d3, d4) plane and at least 2 % from every surface, {which}",
+        (to.r2() * 1e4).round() / 1e4,
+        dist
+    )
 }
 
 /// The lab's part of a URL hash: sets the path it names, clears the path

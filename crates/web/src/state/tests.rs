@@ -276,6 +276,55 @@ fn a_design_study_runs_in_workers_selects_and_lives_in_the_hash() {
         .effects
         .iter()
         .any(|e| matches!(e, Effect::WriteHash(h) if h.contains("dmax=kinv_mean"))));
+    // the keyboard on the plot: from the selected design, right goes to the
+    // next larger x, left back; the ends stay put; Up orders by y
+    let pts = crate::panels::front_points(&s);
+    let xs: Vec<f64> = pts.iter().map(|p| p.x).collect();
+    update(
+        &mut s,
+        Msg::DesignStep {
+            vertical: false,
+            forward: true,
+        },
+        t,
+    );
+    let k = s.design_hover.unwrap();
+    let larger: Vec<f64> = xs.iter().copied().filter(|&x| x > xs[2]).collect();
+    if larger.is_empty() {
+        assert_eq!(k, 2);
+    } else {
+        let next = larger.iter().copied().fold(f64::INFINITY, f64::min);
+        assert_eq!(xs[k], next, "the next design to the right");
+    }
+    update(
+        &mut s,
+        Msg::DesignStep {
+            vertical: false,
+            forward: false,
+        },
+        t,
+    );
+    assert_eq!(s.design_hover, Some(2), "left returns");
+    for _ in 0..pts.len() + 2 {
+        update(
+            &mut s,
+            Msg::DesignStep {
+                vertical: true,
+                forward: true,
+            },
+            t,
+        );
+    }
+    let top = s.design_hover.unwrap();
+    assert!(
+        pts.iter().all(|p| p.y <= pts[top].y),
+        "Up ends at the largest y"
+    );
+    let texts: std::collections::HashMap<_, _> = crate::readouts::texts(&s).into_iter().collect();
+    assert!(texts["design-hover"].starts_with(&format!(
+        "d3 = {:.4}",
+        s.design.as_ref().unwrap().front[top].eval.d3
+    )));
     // the map marks the front's designs at this r2
     assert_eq!(
         s.design_markers().len(),
@@ -527,10 +576,20 @@ fn presets_animation_and_the_non_cuspidal_comparison() {
     assert!(!t2.changes_posture(), "{}", t2.verdict());
     let texts: std::collections::HashMap<_, _> = crate::readouts::texts(&s).into_iter().collect();
     assert!(texts["path-compare"].starts_with("Back to (2, 1.5, 1)"));
+    // the message says why this one
+    let msg = &texts["path-msg"];
+    assert!(
+        msg.contains("nearest non-cuspidal") && msg.contains("r2 = 1"),
+        "{msg}"
+    );
+    assert!(msg.contains("reaches every point of the path"), "{msg}");
+    let dist = (s.man().d3() - d3).hypot(s.man().d4() - d4);
+    assert!(msg.contains(&format!("{dist:.2} away")), "{msg}");
     // again: back
     update(&mut s, Msg::PathCompare, 0.0);
     assert_eq!((s.man().d3(), s.man().d4(), s.man().r2()), (d3, d4, r2));
     assert!(s.lab.tracked.as_ref().unwrap().1.changes_posture());
+    assert!(s.lab.message.is_empty(), "{}", s.lab.message);
     // clear
     update(&mut s, Msg::PathClear, 0.0);
     assert!(s.lab.tracked.is_none());
@@ -881,4 +940,16 @@ fn a_slider_drag_is_one_history_entry() {
     // a pause: the next step is a new entry
     let u4 = update(&mut s, Msg::R2Slider("1.3".into()), 13_000.0);
     assert!(u4.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))));
+}
+
+#[test]
+fn compare_without_a_path_says_why_that_manipulator() {
+    let mut s = PageState::new(0);
+    update(&mut s, Msg::PathCompare, 0.0);
+    assert_eq!(s.sel.geometry.cusps, 0);
+    let msg = &s.lab.message;
+    assert!(
+        msg.contains("nearest non-cuspidal") && msg.contains("draw a path"),
+        "{msg}"
+    );
 }

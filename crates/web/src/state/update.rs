@@ -226,6 +226,7 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::DesignPick(k) => design_pick(s, k, now),
         Msg::DesignSort(col) => design_sort(s, col),
         Msg::DesignHover(k) => design_hover(s, k),
+        Msg::DesignStep { vertical, forward } => design_step(s, vertical, forward),
         Msg::TaskDisc(d) => task_disc(s, d),
         Msg::PathDraw(on) => path_draw(s, on),
         Msg::PathPress { rho, z, tol } => path_press(s, rho, z, tol),
