@@ -4,7 +4,9 @@
 
 use crate::chart::{frame, Chart, FrameStyle};
 use crate::iso::iso_segments;
-use crate::labels::{fitting_label_points, label_points, surface_label_fraction};
+use crate::labels::{
+    fitting_label_points, label_points, labels_with_leaders, surface_label_fraction, Leader,
+};
 use crate::palette::{self, rgb, Rgb};
 use crate::raster::{lattice, paint, Background, Raster};
 use crate::view::{View, Window};
@@ -147,6 +149,18 @@ pub fn topology_labels(window: Window, r2: f64) -> Vec<(Topology, f64, f64)> {
     let half_h = (5.5 / ch).ceil() as usize;
     let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * 11.0) / cw).ceil() as usize;
     fitting_label_points(&grid, &classification_map(&grid, r2), half_w, half_h)
+}
+
+/// The leader labels of the thin bands on the same map (see
+/// [`labels_with_leaders`]).
+pub fn topology_leaders(window: Window, r2: f64) -> Vec<Leader<Topology>> {
+    let Some(grid) = label_grid(window) else {
+        return Vec::new();
+    };
+    let (cw, ch) = (580.0 / grid.w as f64, 470.0 / grid.h as f64);
+    let half_h = (5.5 / ch).ceil() as usize;
+    let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * 11.0) / cw).ceil() as usize;
+    labels_with_leaders(&grid, &classification_map(&grid, r2), half_w, half_h).1
 }
 
 fn label_grid(window: Window) -> Option<Grid> {
@@ -318,6 +332,12 @@ fn surfaces<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> Plot
     Ok(())
 }
 
+/// `WTi(cusps,nodes)`.
+fn wt_label(t: Topology) -> String {
+    let (c, n) = t.cusps_nodes();
+    format!("{}({c},{n})", t.label())
+}
+
 fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> PlotResult<()> {
     let win = scene.window;
     let Some(grid) = label_grid(win) else {
@@ -334,6 +354,7 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
         };
         (hpos, y.clamp(win.d4.0 + 0.03 * sy, win.d4.1 - 0.03 * sy))
     };
+    let mut leaders: Vec<Leader<Topology>> = Vec::new();
     let texts: Vec<(String, f64, f64)> = match scene.labels {
         CellLabels::None => return Ok(()),
         // a cell too thin for its label (a sliver like WT4 at the default
@@ -353,12 +374,12 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
             let (cw, chh) = (pw as f64 / grid.w as f64, ph as f64 / grid.h as f64);
             let half_h = ((0.5 * font) / chh).ceil() as usize;
             let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * font) / cw).ceil() as usize;
-            fitting_label_points(&grid, &classification_map(&grid, scene.r2), half_w, half_h)
+            let (fitted, thin) =
+                labels_with_leaders(&grid, &classification_map(&grid, scene.r2), half_w, half_h);
+            leaders = thin;
+            fitted
                 .into_iter()
-                .map(|(t, x, y): (Topology, f64, f64)| {
-                    let (c, n) = t.cusps_nodes();
-                    (format!("{}({c},{n})", t.label()), x, y)
-                })
+                .map(|(t, x, y): (Topology, f64, f64)| (wt_label(t), x, y))
                 .collect()
         }
         CellLabels::Domains => {
@@ -374,6 +395,55 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
                 .collect()
         }
     };
+    let font = ("sans-serif", scene.style.font.saturating_sub(2).max(8)).into_font();
+    // a thin band's label beside it on a light box, a line to the band
+    for l in &leaders {
+        let text = wt_label(l.class);
+        let (tw, th) = chart
+            .plotting_area()
+            .estimate_text_size(&text, &TextStyle::from(font.clone()))
+            .map_err(pe)?;
+        let (pw, ph) = chart.plotting_area().dim_in_pixel();
+        let (hx, hy) = (
+            0.5 * (tw as f64 + 6.0) * sx / pw.max(1) as f64,
+            0.5 * (th as f64 + 4.0) * sy / ph.max(1) as f64,
+        );
+        let (x, y) = l.at;
+        chart
+            .draw_series([PathElement::new(
+                vec![l.anchor, (x, y)],
+                rgb(palette::INK).stroke_width(1),
+            )])
+            .map_err(pe)?;
+        chart
+            .draw_series([Circle::new(
+                l.anchor,
+                2,
+                ShapeStyle::from(&rgb(palette::INK)).filled(),
+            )])
+            .map_err(pe)?;
+        chart
+            .draw_series([Rectangle::new(
+                [(x - hx, y - hy), (x + hx, y + hy)],
+                ShapeStyle::from(&WHITE.mix(0.9)).filled(),
+            )])
+            .map_err(pe)?;
+        chart
+            .draw_series([Rectangle::new(
+                [(x - hx, y - hy), (x + hx, y + hy)],
+                rgb(palette::INK).stroke_width(1),
+            )])
+            .map_err(pe)?;
+        chart
+            .draw_series([Text::new(
+                text,
+                (x, y),
+                font.clone()
+                    .color(&rgb(palette::INK))
+                    .pos(Pos::new(HPos::Center, VPos::Center)),
+            )])
+            .map_err(pe)?;
+    }
     for (text, x, y) in texts {
         let (hpos, y) = place(x, y);
         chart
@@ -412,6 +482,54 @@ mod tests {
 
     use super::*;
     use crate::testing::{bitmap, pixel};
+
+    #[test]
+    fn a_thin_band_is_named_beside_it_with_a_leader_line() {
+        for r2 in [1.0, 0.0, 0.5, 2.0] {
+            let win = Window::DEFAULT;
+            let fitted = topology_labels(win, r2);
+            let leaders = topology_leaders(win, r2);
+            // every topology of the label grid is named once, one way or the other
+            let grid = label_grid(win).unwrap();
+            let mut present: Vec<Topology> = classification_map(&grid, r2)
+                .into_iter()
+                .flatten()
+                .collect();
+            present.sort();
+            present.dedup();
+            let mut named: Vec<Topology> = fitted
+                .iter()
+                .map(|f| f.0)
+                .chain(leaders.iter().map(|l| l.class))
+                .collect();
+            named.sort();
+            assert_eq!(named, present, "r2 = {r2}");
+            for l in &leaders {
+                // the line ends on the band it names (an independent classify)
+                let m = Manipulator::new(l.anchor.0, l.anchor.1, r2).unwrap();
+                assert_eq!(classify(&m).wt, l.class, "r2 = {r2}: {l:?}");
+                // the label is away from its anchor and from the other labels
+                let (sx, sy) = (win.d3.1 - win.d3.0, win.d4.1 - win.d4.0);
+                let (bw, bh) = (0.09 * sx, 0.025 * sy); // half a label, generously
+                assert!(
+                    (l.at.0 - l.anchor.0).abs() > bw || (l.at.1 - l.anchor.1).abs() > bh,
+                    "{l:?}"
+                );
+                for f in &fitted {
+                    assert!(
+                        (l.at.0 - f.1).abs() > bw || (l.at.1 - f.2).abs() > bh,
+                        "r2 = {r2}: {l:?} on {f:?}"
+                    );
+                }
+            }
+        }
+        // the thin WT4 band at r2 = 1 gets a leader at the default zoom
+        let leaders = topology_leaders(Window::DEFAULT, 1.0);
+        assert!(
+            leaders.iter().any(|l| l.class == Topology::WT4),
+            "{leaders:?}"
+        );
+    }
 
     #[test]
     fn the_cell_under_a_point_has_its_topology_colour() {
