@@ -98,6 +98,9 @@ pub fn fitting_label_points<T: Copy + PartialEq + Ord>(
     out
 }
 
+/// A label inside its cell: `(class, d3, d4)` of its centre.
+pub type Placed<T> = (T, f64, f64);
+
 /// A label too big for its cell, set beside it with a leader line: the
 /// label's centre `at` and the point of the cell it names, `anchor`, both
 /// `(d3, d4)`.
@@ -125,7 +128,7 @@ pub fn labels_with_leaders<T: Copy + PartialEq + Ord>(
     classes: &[Option<T>],
     half_w: impl Fn(&T) -> usize,
     half_h: usize,
-) -> (Vec<(T, f64, f64)>, Vec<Leader<T>>) {
+) -> (Vec<Placed<T>>, Vec<Leader<T>>) {
     let (w, h) = (grid.w, grid.h);
     let fitted = fitting_label_points(grid, classes, &half_w, half_h);
     // boxes taken, in cells: (i0, i1, j0, j1) inclusive
