@@ -132,6 +132,12 @@ pub enum Feature {
 
 /// Samples branch `b` (see [`half_samples`]) and evaluates the features.
 pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
+    half_branch_with(man, b, MAX_IMAGE_CHORD, MAX_JOINT_STEP)
+}
+
+/// [`half_branch`] with image chords up to `chord·ρmax` and joint steps
+/// (|Δθ2| + |Δθ3|) up to `joint_step` (the turn limit unchanged).
+pub fn half_branch_with(man: &Manipulator, b: Branch, chord: f64, joint_step: f64) -> HalfBranch {
     let rm = man.rho_max();
     let n0 = 64;
     // (θ2, joint point, branch point); new samples are computed once
@@ -150,7 +156,7 @@ pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
         let dot = a[0] * c[0] + a[1] * c[1];
         dot <= 0.0 || cross.abs() > tan_max_turn * dot
     };
-    let chord_max2 = (MAX_IMAGE_CHORD * rm).powi(2);
+    let chord_max2 = (chord * rm).powi(2);
     for _pass in 0..40 {
         let n = samples.len();
         let mut next = Vec::with_capacity(n * 2);
@@ -163,7 +169,7 @@ pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
             let step = dj[0].abs() + dj[1].abs();
             let (p0, p1) = (p0.point, p1.point);
             let chord2 = (p1[0] - p0[0]).powi(2) + (p1[1] - p0[1]).powi(2);
-            let mut split = step > MAX_JOINT_STEP || chord2 > chord_max2;
+            let mut split = step > joint_step || chord2 > chord_max2;
             if !split && step > 1e-9 {
                 // turning of the joint polyline at either end of the step
                 if i > 0 {

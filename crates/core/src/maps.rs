@@ -204,6 +204,10 @@ pub enum MapIndex {
 /// Tolerance of the mean K⁻¹ in maps (SPEC §7: 1e-3).
 pub const MAP_KINV_TOL: f64 = 1e-3;
 
+/// Quadrature tolerance of the area-ratio maps (per segment, relative to
+/// `ρmax²`; single values use [`crate::indices::QUAD_TOL`]).
+pub const MAP_QUAD_TOL: f64 = 1e-6;
+
 impl MapIndex {
     /// All map indices.
     pub const ALL: [MapIndex; 3] = [MapIndex::KinvMean, MapIndex::KinvMax, MapIndex::Prop4];
@@ -244,9 +248,7 @@ impl MapIndex {
         match self {
             MapIndex::KinvMean => crate::indices::kinv_mean_tol(&man, MAP_KINV_TOL),
             MapIndex::KinvMax => crate::indices::kinv_max_map(&man),
-            MapIndex::Prop4 => {
-                crate::indices::proportions(&crate::topology::Analysis::new(&man)).prop4
-            }
+            MapIndex::Prop4 => crate::topology::Analysis::prop4_only(&man, MAP_QUAD_TOL),
         }
     }
 }

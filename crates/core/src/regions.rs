@@ -60,7 +60,8 @@ impl Piece {
 
     /// Cut points θ2 (ascending, inside the piece) for quadrature along
     /// the piece:
-    /// - where z crosses 7 equally spaced heights of the piece: a piece can
+    /// - where z crosses the `parts − 1` heights that cut the piece's
+    ///   z-range into equal parts (8 for single values): a piece can
     ///   cover most of its z-range in a short stretch of θ2 (z' grows like
     ///   1/r2 near the axis when r2 is small);
     /// - where the curve crosses or comes closest to the plane `x = 0` of
@@ -68,14 +69,15 @@ impl Piece {
     ///   turns within a θ2-width of order |y|, a kink when `r2 → 0`.
     ///
     /// Quadrature in θ2 resolves such stretches only when they are cut out.
-    fn breaks(&self, man: &Manipulator) -> Vec<f64> {
-        let equal_z: Vec<f64> = (1..8)
-            .map(|k| self.t_at(man, self.z0 + (self.z1 - self.z0) * k as f64 / 8.0))
+    fn breaks(&self, man: &Manipulator, parts: usize) -> Vec<f64> {
+        let equal_z: Vec<f64> = (1..parts)
+            .map(|k| self.t_at(man, self.z0 + (self.z1 - self.z0) * k as f64 / parts as f64))
             .collect();
+        let uniform = 2 * parts;
         let mut t: Vec<f64> = equal_z
             .iter()
             .copied()
-            .chain((0..=16).map(|k| self.t0 + (self.t1 - self.t0) * k as f64 / 16.0))
+            .chain((0..=uniform).map(|k| self.t0 + (self.t1 - self.t0) * k as f64 / uniform as f64))
             .collect();
         t.sort_by(f64::total_cmp);
         t.dedup();
@@ -251,10 +253,31 @@ impl Sweep {
     /// Builds the sweep from the pieces and the extra critical heights
     /// (node heights).
     pub fn new(man: &Manipulator, pieces: Vec<Piece>, extra_heights: &[f64]) -> Sweep {
+        let mut sweep = Sweep::slabs_only(man, pieces, extra_heights, false);
+        sweep.connect();
+        sweep
+    }
+
+    /// The slabs in `z >= 0` only, without regions (`regions` is empty):
+    /// enough for [`Sweep::integrals`], which covers the quarter section,
+    /// at about half the cost (the section is symmetric in z).
+    pub fn upper_half(man: &Manipulator, pieces: Vec<Piece>, extra_heights: &[f64]) -> Sweep {
+        Sweep::slabs_only(man, pieces, extra_heights, true)
+    }
+
+    fn slabs_only(
+        man: &Manipulator,
+        pieces: Vec<Piece>,
+        extra_heights: &[f64],
+        upper: bool,
+    ) -> Sweep {
         let scale = man.rho_max();
         let mut heights: Vec<f64> = pieces.iter().flat_map(|p| [p.z0, p.z1]).collect();
         heights.extend_from_slice(extra_heights);
         heights.push(0.0);
+        if upper {
+            heights.retain(|&z| z >= 0.0);
+        }
         heights.sort_by(f64::total_cmp);
         heights.dedup_by(|a, b| (*a - *b).abs() < 1e-11 * scale);
         let mut slabs = Vec::with_capacity(heights.len());
@@ -306,15 +329,13 @@ impl Sweep {
             }
             slabs.push(Slab { lo, hi, intervals });
         }
-        let mut sweep = Sweep {
+        Sweep {
             man: *man,
             pieces,
             slabs,
             regions: Vec::new(),
             inconsistencies: 0,
-        };
-        sweep.connect();
-        sweep
+        }
     }
 
     fn extent(&self, iv: &Interval, z: f64) -> (f64, f64) {
@@ -474,6 +495,15 @@ impl Sweep {
     /// critical heights give each slab's `∫ ρ dz` by a difference, and the
     /// intervals of the slab add and subtract those.
     pub fn integrals(&self, tol: f64) -> (Integrals, f64) {
+        self.integrals_from(tol, 1, 8)
+    }
+
+    /// [`Sweep::integrals`] of the intervals with at least `min_count`
+    /// solutions only (the others read 0), each piece cut into `parts`
+    /// equal z-parts (see `Piece::breaks`; 8 in `integrals`): `min_count
+    /// = 4` integrates only the pieces that bound 4-solution intervals (the
+    /// area-ratio maps).
+    pub fn integrals_from(&self, tol: f64, min_count: usize, parts: usize) -> (Integrals, f64) {
         let rm = self.man.rho_max();
         let abs_tol = tol * rm * rm;
         // every slab boundary in z >= 0, ascending
@@ -495,7 +525,7 @@ impl Sweep {
             // [∫ ρ dz, ∫ ρ²/2 dz] over [lo, hi] of the piece p
             let mut over_slab = |p: usize| -> [f64; 2] {
                 let prof = profiles[p].get_or_insert_with(|| {
-                    let (prof, e) = self.profile(&self.pieces[p], &heights, abs_tol);
+                    let (prof, e) = self.profile(&self.pieces[p], &heights, abs_tol, parts);
                     err += e;
                     prof
                 });
@@ -507,7 +537,7 @@ impl Sweep {
                 [b[0] - a[0], b[1] - a[1]]
             };
             for iv in &slab.intervals {
-                if iv.count == 0 {
+                if iv.count == 0 || iv.count < min_count {
                     continue;
                 }
                 let Some(right) = iv.right else { continue };
@@ -541,7 +571,13 @@ impl Sweep {
     /// (ascending) inside its z-range, as `(z, G(z))` ascending in z; and
     /// the summed error estimate. The piece is integrated once along θ2,
     /// cut at those heights and at its [`Piece::breaks`].
-    fn profile(&self, piece: &Piece, heights: &[f64], tol: f64) -> (Vec<(f64, [f64; 2])>, f64) {
+    fn profile(
+        &self,
+        piece: &Piece,
+        heights: &[f64],
+        tol: f64,
+        parts: usize,
+    ) -> (Vec<(f64, [f64; 2])>, f64) {
         let (zlo, zhi) = (piece.zmin().max(0.0), piece.zmax());
         let mut out = Vec::new();
         if zhi < zlo {
@@ -561,7 +597,7 @@ impl Sweep {
         let (t_lo, t_hi) = (t_first.min(t_last), t_first.max(t_last));
         cuts.extend(
             piece
-                .breaks(&self.man)
+                .breaks(&self.man, parts)
                 .into_iter()
                 .filter(|&t| t > t_lo && t < t_hi)
                 .map(|t| (t, None)),

@@ -15,7 +15,7 @@
 //! [`crate::singular::R2_FLOOR`]); such a manipulator is reported non-generic.
 
 use crate::aspects::AspectMap;
-use crate::branches::{half_branch, Feature, HalfBranch};
+use crate::branches::{half_branch, half_branch_with, Feature, HalfBranch};
 use crate::kinematics::planar;
 use crate::params::Manipulator;
 use crate::regions::{pieces, Region, Sweep};
@@ -24,6 +24,18 @@ use crate::singular::{
 };
 use serde::Serialize;
 use std::f64::consts::PI;
+
+/// Image chord limit (× ρmax) of the branch sampling for
+/// [`Analysis::prop4_only`] (the full analysis samples at 0.01; the joint
+/// step limit, which brackets the cusps and nodes, is the same).
+const PROP4_CHORD: f64 = 0.02;
+
+/// Equal-z parts of a piece's quadrature for [`Analysis::prop4_only`] (the
+/// full analysis: 8).
+const PROP4_PARTS: usize = 4;
+
+/// Joint step limit (rad) of the same sampling (the full analysis: 0.05).
+const PROP4_JOINT_STEP: f64 = 0.05;
 
 /// A cusp of an image curve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -128,6 +140,24 @@ impl Analysis {
             curves,
             sweep,
         }
+    }
+
+    /// The 4-solution area ratio alone, `prop4` of
+    /// [`crate::indices::Proportions`] (what the area-ratio maps need): the
+    /// same cusps, nodes and z-monotone pieces as [`Analysis::new`], but the
+    /// sweep of `z >= 0` only (the section is symmetric in z), no aspects,
+    /// no regions, and only the pieces that bound 4-solution intervals
+    /// integrated, each segment to `tol·ρmax²`.
+    pub fn prop4_only(man: &Manipulator, tol: f64) -> f64 {
+        let rm = man.rho_max(); // of the manipulator given, as in `proportions`
+        let man = engine_manipulator(man);
+        let half = Branch::ALL.map(|b| half_branch_with(&man, b, PROP4_CHORD, PROP4_JOINT_STEP));
+        let cusps = find_cusps(&man, &half);
+        let crit = Branch::ALL.map(|b| z_critical(&man, &half[b.index()], &cusps));
+        let nodes = find_nodes(&man, &half);
+        let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
+        let sweep = Sweep::upper_half(&man, pieces(&man, &crit), &heights);
+        sweep.integrals_from(tol, 4, PROP4_PARTS).0.area4 / (PI * rm * rm / 4.0)
     }
 
     /// Regions of the sweep.

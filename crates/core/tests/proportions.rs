@@ -184,3 +184,70 @@ fn quadrature_along_the_curves_matches_an_independent_integration() {
     eprintln!("worst difference {:e} at {}", worst.0, worst.1);
     assert!(bad.is_empty(), "{} of 240: {bad:#?}", bad.len());
 }
+
+/// The maps' area ratio (`Analysis::prop4_only`: half sweep, 4-solution
+/// pieces only, map tolerance) against the full analysis, on random
+/// manipulators over the default box and the whole domain.
+#[test]
+fn the_maps_area_ratio_equals_the_full_analysis() {
+    let mut r = rng(10_003);
+    let mut worst = (0.0f64, None);
+    for k in 0..1500 {
+        let man = if k % 4 == 3 {
+            let l = |r: &mut ortho3r_testkit::TestRng| r.log_uniform(MIN_LENGTH, MAX_LENGTH);
+            Manipulator::new(
+                l(&mut r),
+                l(&mut r),
+                if r.chance(0.1) { 0.0 } else { l(&mut r) },
+            )
+        } else {
+            Manipulator::new(
+                r.uniform(0.01, 5.0),
+                r.uniform(0.01, 5.0),
+                if r.chance(0.1) {
+                    0.0
+                } else {
+                    r.uniform(0.0, 4.0)
+                },
+            )
+        }
+        .unwrap();
+        let full = proportions(&Analysis::new(&man)).prop4;
+        let fast = Analysis::prop4_only(&man, ortho3r_core::maps::MAP_QUAD_TOL);
+        let d = (full - fast).abs();
+        if d > worst.0 {
+            worst = (d, Some(man));
+        }
+    }
+    // and right next to every surface (1e-4 to 2e-2 relative)
+    for s in ortho3r_core::surfaces::Surface::ALL {
+        for r2 in [0.0, 0.01, 0.5, 1.0, 2.0, 4.0] {
+            let mut n = 0;
+            while n < 15 {
+                let d3 = match s {
+                    ortho3r_core::surfaces::Surface::C3 => r.uniform(1.0, 5.0),
+                    ortho3r_core::surfaces::Surface::C4 => r.uniform(0.0, 1.0),
+                    _ => r.log_uniform(0.01, 5.0),
+                };
+                let Some(v) = s.d4(d3, r2) else { continue };
+                let side = if r.chance(0.5) { 1.0 } else { -1.0 };
+                let d4 = v * (1.0 + side * r.log_uniform(1e-4, 2e-2));
+                let Ok(man) = Manipulator::new(d3, d4, r2) else {
+                    continue;
+                };
+                if d4 > 20.0 {
+                    continue;
+                }
+                n += 1;
+                let full = proportions(&Analysis::new(&man)).prop4;
+                let fast = Analysis::prop4_only(&man, ortho3r_core::maps::MAP_QUAD_TOL);
+                let d = (full - fast).abs();
+                if d > worst.0 {
+                    worst = (d, Some(man));
+                }
+            }
+        }
+    }
+    // the maps' tolerance is 1e-3
+    assert!(worst.0 < 1e-5, "{worst:?}");
+}
