@@ -169,6 +169,16 @@ fn bernoulli2(phi: f64) -> f64 {
 
 impl KGrid {
     fn new(man: &Manipulator, n: usize) -> KGrid {
+        KGrid::build(man, n, true)
+    }
+
+    /// The values only, without the kink corrections of the mean (the
+    /// maximum needs none).
+    fn values_only(man: &Manipulator, n: usize) -> KGrid {
+        KGrid::build(man, n, false)
+    }
+
+    fn build(man: &Manipulator, n: usize, with_kinks: bool) -> KGrid {
         let n = (n.max(8) + 3) & !3; // divisible by 4, so the half-grid is nested
         let h = 2.0 * PI / n as f64;
         let cols: Vec<(f64, f64)> = (0..n).map(|j| (-PI + j as f64 * h).sin_cos()).collect();
@@ -183,9 +193,15 @@ impl KGrid {
                 guess = l;
                 v
             }));
-            kinks.push(row_kinks(man, s2, c2));
+            if with_kinks {
+                kinks.push(row_kinks(man, s2, c2));
+            }
         }
-        let row_kink = singular_row_kink(man, n);
+        let row_kink = if with_kinks {
+            singular_row_kink(man, n)
+        } else {
+            None
+        };
         KGrid {
             n,
             vals,
@@ -263,18 +279,41 @@ impl KGrid {
         self.vals[i as usize * self.n + j as usize]
     }
 
-    /// Local maxima `(value, θ2, θ3)`, best first.
+    /// Local maxima `(value, θ2, θ3)`, best first: nodes no lower than
+    /// their 8 neighbours (θ2 reflected through 0 and π, θ3 wrapped).
     fn peaks(&self) -> Vec<(f64, f64, f64)> {
-        let h = 2.0 * PI / self.n as f64;
+        let (n, rows) = (self.n, self.rows());
+        let h = 2.0 * PI / n as f64;
+        // row indices of the neighbours above and below, reflected
+        let reflect = |i: isize| -> usize {
+            if i < 0 {
+                (-i) as usize
+            } else if i as usize >= rows {
+                2 * (rows - 1) - i as usize
+            } else {
+                i as usize
+            }
+        };
         let mut peaks = Vec::new();
-        for i in 0..self.rows() as isize {
-            for j in 0..self.n as isize {
-                let v = self.at(i, j);
-                let is_peak = (-1..=1)
-                    .flat_map(|a| (-1..=1).map(move |b| (a, b)))
-                    .filter(|&(a, b)| (a, b) != (0, 0))
-                    .all(|(a, b)| self.at(i + a, j + b) <= v);
-                if is_peak {
+        for i in 0..rows {
+            let row = |r: usize| &self.vals[r * n..(r + 1) * n];
+            let (up, mid, down) = (
+                row(reflect(i as isize - 1)),
+                row(i),
+                row(reflect(i as isize + 1)),
+            );
+            for j in 0..n {
+                let v = mid[j];
+                let (l, r) = ((j + n - 1) % n, (j + 1) % n);
+                if mid[l] <= v
+                    && mid[r] <= v
+                    && up[l] <= v
+                    && up[j] <= v
+                    && up[r] <= v
+                    && down[l] <= v
+                    && down[j] <= v
+                    && down[r] <= v
+                {
                     peaks.push((v, i as f64 * h, -PI + j as f64 * h));
                 }
             }
@@ -372,7 +411,7 @@ pub fn kinv_max(man: &Manipulator, n: usize) -> (f64, [f64; 2]) {
 /// missed on one pixel of the 200×162 map; seeding from the highest samples
 /// as well did not find it — the apex is narrower than the grid step.)
 pub fn kinv_max_map(man: &Manipulator) -> f64 {
-    refine_max_to(man, &KGrid::new(man, 48), 1e-5).0
+    refine_max_to(man, &KGrid::values_only(man, 48), 1e-5).0
 }
 
 fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {

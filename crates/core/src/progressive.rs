@@ -46,6 +46,10 @@ pub const SURPLUS_TOL: f64 = 3e-4;
 /// of 6500, for errors 1.7e-4 instead of 2.4e-4.)
 const CLASS_STRIDE: usize = 8;
 
+/// Cells of this stride or less may be filled linearly beside a kink (see
+/// `Progressive::linear_fill`).
+const LINEAR_STRIDE: usize = 4;
+
 /// Stride of the first level (pixels).
 const FIRST_STRIDE: usize = 16;
 
@@ -400,8 +404,20 @@ impl Progressive {
                     // an edge cell narrower than the new stride has no new
                     // points to test yet: it stays active until it has
                     let untested = pts.is_empty() && (x1 > x0 + 1 || y1 > y0 + 1);
-                    let refine = self.active[b * ncols + a]
+                    let mut refine = self.active[b * ncols + a]
                         && (surplus > SURPLUS_TOL || touches_invalid || crosses_class || untested);
+                    // a fine cell beside a kink (its cubic stencil reaches
+                    // across it) but linear inside: filled from its 3×3
+                    // points, not refined
+                    if refine
+                        && !touches_invalid
+                        && !crosses_class
+                        && !untested
+                        && self.strides[self.level] <= LINEAR_STRIDE
+                        && self.linear_fill(&pts, (x0, x1), (y0, y1))
+                    {
+                        refine = false;
+                    }
                     if refine {
                         // the children: cells of the next lattice inside this one
                         for (bb, w) in nys.windows(2).enumerate() {
@@ -429,6 +445,93 @@ impl Progressive {
             self.request_level();
             self.paint_provisional();
         }
+    }
+
+    /// For an active cell `[x0, x1] × [y0, y1]` whose new points `pts` (edge
+    /// midpoints, centre) are computed: when each is within
+    /// [`SURPLUS_TOL`] of the linear interpolation of the cell's corners
+    /// (the mean of its edge's two ends, of the four corners for the
+    /// centre), fills the cell's pixels not final yet by bilinear
+    /// interpolation on the 3×3 points and returns `true`.
+    ///
+    /// Along a kink of an index (max K⁻¹ switching between two maxima of
+    /// the joint torus; the area ratio at a class boundary) the cubic
+    /// prediction of the cells beside it, whose 4-point stencils reach
+    /// across, errs although the index is smooth inside them: without this
+    /// test they were all computed to the pixel, a band some 16 pixels
+    /// wide. Only at the fine strides ([`LINEAR_STRIDE`]), where the linear
+    /// error of a smooth index is below the tolerance and odd (cubic) terms
+    /// cannot hide from the midpoint test.
+    fn linear_fill(
+        &mut self,
+        pts: &[(usize, usize)],
+        x: (usize, usize),
+        y: (usize, usize),
+    ) -> bool {
+        let (x0, x1) = x;
+        let (y0, y1) = y;
+        if pts.len() != 5 {
+            return false;
+        }
+        let v = |p: &Self, i: usize, j: usize| p.values[p.at(i, j)];
+        let corners = [
+            v(self, x0, y0),
+            v(self, x1, y0),
+            v(self, x0, y1),
+            v(self, x1, y1),
+        ];
+        if corners.iter().any(|c| !c.is_finite()) {
+            return false;
+        }
+        let (xm, ym) = (pts[4].0, pts[4].1);
+        for &(i, j) in pts {
+            if self.state[self.at(i, j)] != Px::Computed {
+                return false;
+            }
+            let lin = match (i == xm, j == ym) {
+                (true, true) => 0.25 * corners.iter().sum::<f64>(),
+                (true, false) if j == y0 => 0.5 * (corners[0] + corners[1]),
+                (true, false) => 0.5 * (corners[2] + corners[3]),
+                (false, _) if i == x0 => 0.5 * (corners[0] + corners[2]),
+                (false, _) => 0.5 * (corners[1] + corners[3]),
+            };
+            let got = v(self, i, j);
+            if !got.is_finite() || (got - lin).abs() > SURPLUS_TOL {
+                return false;
+            }
+        }
+        // bilinear on the 3×3 points
+        let xs = [x0, xm, x1];
+        let ys = [y0, ym, y1];
+        let grid: Vec<f64> = ys
+            .iter()
+            .flat_map(|&j| xs.iter().map(move |&i| (i, j)))
+            .map(|(i, j)| v(self, i, j))
+            .collect();
+        for j in y0..=y1 {
+            let (b, t) = if j <= ym {
+                (0, (j - y0) as f64 / (ym - y0).max(1) as f64)
+            } else {
+                (1, (j - ym) as f64 / (y1 - ym).max(1) as f64)
+            };
+            for i in x0..=x1 {
+                let at = self.at(i, j);
+                if self.state[at] != Px::Unknown {
+                    continue;
+                }
+                let (a, u) = if i <= xm {
+                    (0, (i - x0) as f64 / (xm - x0).max(1) as f64)
+                } else {
+                    (1, (i - xm) as f64 / (x1 - xm).max(1) as f64)
+                };
+                let g = |r: usize, c: usize| grid[(b + r) * 3 + a + c];
+                self.values[at] = (1.0 - t) * ((1.0 - u) * g(0, 0) + u * g(0, 1))
+                    + t * ((1.0 - u) * g(1, 0) + u * g(1, 1));
+                self.state[at] = Px::Predicted;
+                self.resolved += 1;
+            }
+        }
+        true
     }
 
     /// Fills the pixels not final yet by bilinear interpolation of the
@@ -584,6 +687,32 @@ mod tests {
                 assert!(p.computed() < w * h, "{index:?}: nothing saved");
             }
         }
+    }
+
+    /// A synthetic index with a straight kink (any values can be fed
+    /// through `order`/`set`): the cells beside the kink are filled
+    /// linearly, only a narrow band along it is computed, and the map stays
+    /// within the tolerance.
+    #[test]
+    fn a_kink_is_computed_in_a_narrow_band_only() {
+        let f = |d3: f64, d4: f64| 0.3 * (d3 - 2.5).abs() + 0.02 * d4 * d4 + 0.02 * d3;
+        let grid = Grid::new((0.05, 5.0), (0.05, 5.0), 200, 120).unwrap();
+        let mut p = Progressive::new(grid, MapIndex::KinvMax, 1.0).unwrap();
+        while !p.is_done() {
+            let k = p.computed();
+            let (i, j) = p.order()[k];
+            let (d3, d4) = grid.at(i as usize, j as usize);
+            p.set(k, f(d3, d4)).unwrap();
+        }
+        let mut worst = 0.0f64;
+        for k in 0..200 * 120 {
+            let (d3, d4) = grid.at(k % 200, k / 200);
+            worst = worst.max((p.values[k] - f(d3, d4)).abs());
+        }
+        assert!(worst < 1e-3, "worst {worst}");
+        // the coarse levels (stride 16 and 8: ~ 400 pixels) and a band a few
+        // pixels wide along the 120 rows of the kink
+        assert!(p.computed() < 1700, "{} computed", p.computed());
     }
 
     #[test]
