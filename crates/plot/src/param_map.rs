@@ -399,10 +399,10 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
     // a thin band's label beside it on a light box, a line to the band
     for l in &leaders {
         let text = wt_label(l.class);
-        let (tw, th) = chart
-            .plotting_area()
-            .estimate_text_size(&text, &TextStyle::from(font.clone()))
-            .map_err(pe)?;
+        // the text's size from its length (no font metrics: the same box on
+        // every backend, and no font lookup that can fail)
+        let px = scene.style.font.saturating_sub(2).max(8);
+        let (tw, th) = ((0.6 * px as f64 * text.chars().count() as f64) as u32, px);
         let (pw, ph) = chart.plotting_area().dim_in_pixel();
         let (hx, hy) = (
             0.5 * (tw as f64 + 6.0) * sx / pw.max(1) as f64,
