@@ -411,24 +411,134 @@ pub fn kinv_max(man: &Manipulator, n: usize) -> (f64, [f64; 2]) {
 /// missed on one pixel of the 200×162 map; seeding from the highest samples
 /// as well did not find it — the apex is narrower than the grid step.)
 pub fn kinv_max_map(man: &Manipulator) -> f64 {
-    refine_max_to(man, &KGrid::values_only(man, 48), 1e-5).0
+    kinv_max_map_peaks(man).0
+}
+
+/// [`kinv_max_map`] and the local maxima it refined, `(θ2, θ3)` with
+/// `θ2 ∈ [0, π]` (the θ2 → −θ2 symmetry), as hints for the neighbouring
+/// pixels of a map (see [`kinv_max_map_from`]).
+pub fn kinv_max_map_peaks(man: &Manipulator) -> (f64, Vec<[f64; 2]>) {
+    let mut found = Vec::new();
+    let (v, _) = refine_max_collect(man, &KGrid::values_only(man, 48), MAP_STOP, &mut found);
+    (v, best_peaks(found, v))
+}
+
+/// Final compass step of the maps' maximum (rad).
+const MAP_STOP: f64 = 1e-5;
+
+/// First compass step from a hint (rad): the maxima of neighbouring pixels
+/// of a map are this close to each other's (a pixel is 0.025 of d2 at
+/// most apart in the page's 200-pixel map).
+const HINT_STEP: f64 = 0.02;
+
+/// Local maxima lower than the best by more than this are not passed on as
+/// hints: between neighbouring pixels (≤ 0.1 of d2 apart) the heights of two
+/// maxima change by a few 1e-2 at most, so such a peak cannot become the
+/// highest there (one that rises on a symmetry line is found by the line
+/// scans every pixel does).
+const HINT_MARGIN: f64 = 0.05;
+
+/// At most this many hints per pixel.
+const MAX_HINTS: usize = 3;
+
+/// The maximum of K⁻¹ for a map pixel from the local maxima `hints` of its
+/// computed neighbours (positions move little from pixel to pixel), instead
+/// of the 48×48 grid of [`kinv_max_map`]: a compass search from each hint
+/// (first step [`HINT_STEP`]; a golden-section search along the line for a
+/// hint on θ2 = 0 or π), and both symmetry lines scanned (48 nodes each,
+/// golden section at their two highest local maxima), where the sharp conical maxima
+/// sit that a compass search can miss. With no hints: [`kinv_max_map_peaks`].
+/// Returns the maximum and the maxima found (the next hints).
+pub fn kinv_max_map_from(man: &Manipulator, hints: &[[f64; 2]]) -> (f64, Vec<[f64; 2]>) {
+    if hints.is_empty() {
+        return kinv_max_map_peaks(man);
+    }
+    let mut found: Vec<(f64, [f64; 2])> = Vec::new();
+    let mut best = 0.0f64;
+    for &[t2, t3] in hints {
+        let on_line = t2.sin().abs() < 1e-9;
+        let (v, p) = if on_line {
+            // (on a line a maximum can move fast: 0.2 rad per 0.1 of d3)
+            let (v, t3) = golden_max(
+                |t| kinv(man, t2, t),
+                t3 - 8.0 * HINT_STEP,
+                t3 + 8.0 * HINT_STEP,
+                MAP_STOP,
+            );
+            (v, [t2, t3])
+        } else {
+            let v0 = kinv(man, t2, t3);
+            compass(man, v0, [t2, t3], HINT_STEP, MAP_STOP)
+        };
+        best = best.max(v);
+        found.push((v, p));
+    }
+    // the symmetry lines: their own scan, a new conical peak may rise there
+    let n = 48;
+    let h = 2.0 * PI / n as f64;
+    for t2 in [0.0, PI] {
+        let vals: Vec<f64> = (0..n).map(|j| kinv(man, t2, -PI + j as f64 * h)).collect();
+        // its two highest local maxima (as in the full search)
+        let mut tops: Vec<usize> = (0..n)
+            .filter(|&j| vals[j] >= vals[(j + n - 1) % n] && vals[j] >= vals[(j + 1) % n])
+            .filter(|&j| vals[j] + 2.0 * h >= best)
+            .collect();
+        tops.sort_by(|&a, &b| vals[b].total_cmp(&vals[a]));
+        for &top in tops.iter().take(2) {
+            let c = -PI + top as f64 * h;
+            let (v, t3) = golden_max(|t| kinv(man, t2, t), c - h, c + h, MAP_STOP);
+            best = best.max(v);
+            found.push((v, [t2, t3]));
+        }
+    }
+    (best, best_peaks(found, best))
+}
+
+/// The hints passed on: the maxima within [`HINT_MARGIN`] of `best`,
+/// highest first, at most [`MAX_HINTS`], folded to `θ2 ∈ [0, π]`,
+/// `θ3 ∈ (−π, π]`, without near-duplicates (within 1e-3 rad).
+fn best_peaks(mut found: Vec<(f64, [f64; 2])>, best: f64) -> Vec<[f64; 2]> {
+    found.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut out: Vec<[f64; 2]> = Vec::with_capacity(MAX_HINTS);
+    for (v, [t2, t3]) in found {
+        if v < best - HINT_MARGIN || out.len() == MAX_HINTS {
+            break;
+        }
+        let p = [crate::ik::wrap(t2).abs(), crate::ik::wrap(t3)];
+        let near =
+            |q: &[f64; 2]| (q[0] - p[0]).abs() < 1e-3 && crate::ik::wrap(q[1] - p[1]).abs() < 1e-3;
+        if !out.iter().any(near) {
+            out.push(p);
+        }
+    }
+    out
 }
 
 fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
     refine_max_to(man, grid, COMPASS_STOP)
 }
 
+fn refine_max_to(man: &Manipulator, grid: &KGrid, stop: f64) -> (f64, [f64; 2]) {
+    refine_max_collect(man, grid, stop, &mut Vec::new())
+}
+
 /// Compass searches from the grid's local maxima (at most 4) whose value is
 /// within `2h` of the best one — K⁻¹ changes by less than one per radian
 /// near its maxima, so a peak sampled lower than that cannot be the
 /// highest — down to a step of `stop`.
-fn refine_max_to(man: &Manipulator, grid: &KGrid, stop: f64) -> (f64, [f64; 2]) {
+fn refine_max_collect(
+    man: &Manipulator,
+    grid: &KGrid,
+    stop: f64,
+    found: &mut Vec<(f64, [f64; 2])>,
+) -> (f64, [f64; 2]) {
     let h = 2.0 * PI / grid.n as f64;
     let peaks = grid.peaks();
     let mut best = (peaks[0].0, [peaks[0].1, peaks[0].2]);
     let floor = peaks[0].0 - 2.0 * h;
     for &(v0, t2, t3) in peaks.iter().take(4).filter(|p| p.0 >= floor) {
         let (v, p) = compass(man, v0, [t2, t3], 0.5 * h, stop);
+        found.push((v, p));
         if v > best.0 {
             best = (v, p);
         }
@@ -449,6 +559,7 @@ fn refine_max_to(man: &Manipulator, grid: &KGrid, stop: f64) -> (f64, [f64; 2]) 
         for &(_, j) in tops.iter().take(2) {
             let c = -PI + j as f64 * h;
             let (v, t3) = golden_max(|t3| kinv(man, t2, t3), c - h, c + h, stop.max(1e-9));
+            found.push((v, [t2, t3]));
             if v > best.0 {
                 best = (v, [t2, t3]);
             }

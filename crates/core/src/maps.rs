@@ -240,6 +240,19 @@ impl MapIndex {
         }
     }
 
+    /// [`MapIndex::value`] from `hints` (max K⁻¹: the local maxima of
+    /// neighbouring pixels, see [`crate::indices::kinv_max_map_from`];
+    /// ignored by the other indices), with the maxima found (max K⁻¹ only).
+    pub fn value_from(self, d3: f64, d4: f64, r2: f64, hints: &[[f64; 2]]) -> (f64, Vec<[f64; 2]>) {
+        match self {
+            MapIndex::KinvMax => match Manipulator::new(d3, d4, r2) {
+                Ok(man) => crate::indices::kinv_max_map_from(&man, hints),
+                Err(_) => (f64::NAN, Vec::new()),
+            },
+            _ => (self.value(d3, d4, r2), Vec::new()),
+        }
+    }
+
     /// Value of the index for one manipulator (`NaN` when invalid).
     pub fn value(self, d3: f64, d4: f64, r2: f64) -> f64 {
         let Ok(man) = Manipulator::new(d3, d4, r2) else {

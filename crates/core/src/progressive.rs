@@ -46,6 +46,10 @@ pub const SURPLUS_TOL: f64 = 3e-4;
 /// of 6500, for errors 1.7e-4 instead of 2.4e-4.)
 const CLASS_STRIDE: usize = 8;
 
+/// Pixels new inside cells of this stride or less start max K⁻¹ from
+/// their cell corners' maxima (see [`Progressive::hints`]).
+pub const HINT_STRIDE: usize = 4;
+
 /// Cells of this stride or less may be filled linearly beside a kink (see
 /// `Progressive::linear_fill`).
 const LINEAR_STRIDE: usize = 4;
@@ -120,6 +124,9 @@ pub struct Progressive {
     /// Topology class per pixel, for the area ratio: its kinks lie on the
     /// class boundaries, which are refined down to the pixel.
     classes: Option<Vec<Option<Topology>>>,
+    /// Per pixel, the local maxima of K⁻¹ on the joint torus found there
+    /// (max K⁻¹ only): the hints of the finer pixels around it.
+    peaks: Option<Vec<Vec<[f64; 2]>>>,
     order: Vec<(u32, u32)>,
     /// Pixels of `order` whose value has arrived.
     arrived: usize,
@@ -166,6 +173,7 @@ impl Progressive {
                 })
                 .collect()
         });
+        let peaks = (index == MapIndex::KinvMax).then(|| vec![Vec::new(); w * h]);
         let mut p = Progressive {
             grid,
             index,
@@ -174,6 +182,7 @@ impl Progressive {
             state: vec![Px::Unknown; w * h],
             valid,
             classes,
+            peaks,
             order: Vec::new(),
             arrived: 0,
             level: 0,
@@ -224,6 +233,65 @@ impl Progressive {
     /// Fraction of the pixels final (computed or predicted), in `[0, 1]`.
     pub fn progress(&self) -> f64 {
         self.resolved as f64 / self.state.len().max(1) as f64
+    }
+
+    /// What the evaluation of `order()[k]` may start from: for max K⁻¹ at
+    /// the fine levels (stride ≤ [`HINT_STRIDE`]), the local maxima found
+    /// at the computed corners of the lattice cell it lies in (see
+    /// [`crate::indices::kinv_max_map_from`]); empty otherwise (a full
+    /// search).
+    pub fn hints(&self, k: usize) -> Vec<[f64; 2]> {
+        let (Some(peaks), Some(&(i, j))) = (&self.peaks, self.order.get(k)) else {
+            return Vec::new();
+        };
+        if k < self.first_level || self.strides[self.level] > HINT_STRIDE {
+            return Vec::new();
+        }
+        let (i, j) = (i as usize, j as usize);
+        let (xs, ys) = self.lattices(self.level);
+        let a = xs.partition_point(|&x| x <= i).saturating_sub(1);
+        let b = ys.partition_point(|&y| y <= j).saturating_sub(1);
+        let mut out: Vec<[f64; 2]> = Vec::new();
+        for &y in &ys[b..(b + 2).min(ys.len())] {
+            for &x in &xs[a..(a + 2).min(xs.len())] {
+                let at = self.at(x, y);
+                if self.state[at] != Px::Computed || peaks[at].is_empty() {
+                    // a corner without its maxima: search afresh
+                    return Vec::new();
+                }
+                for p in &peaks[at] {
+                    let near =
+                        |q: &[f64; 2]| (q[0] - p[0]).abs() < 1e-3 && (q[1] - p[1]).abs() < 1e-3;
+                    if !out.iter().any(near) {
+                        out.push(*p);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// [`Progressive::set`] with the local maxima found at the pixel (the
+    /// hints of its finer neighbours; ignored for indices other than max
+    /// K⁻¹).
+    pub fn set_with_peaks(&mut self, k: usize, v: f64, found: Vec<[f64; 2]>) -> Result<bool> {
+        if let (Some(peaks), Some(&(i, j))) = (&mut self.peaks, self.order.get(k)) {
+            let at = j as usize * self.grid.w + i as usize;
+            if self.state[at] == Px::Requested {
+                peaks[at] = found;
+            }
+        }
+        self.set(k, v)
+    }
+
+    /// Evaluates `order()[k]` from its [`Progressive::hints`]: the value
+    /// and the maxima found (max K⁻¹), or the value alone.
+    pub fn evaluate(&self, k: usize) -> (f64, Vec<[f64; 2]>) {
+        let Some(&(i, j)) = self.order.get(k) else {
+            return (f64::NAN, Vec::new());
+        };
+        let (d3, d4) = self.grid.at(i as usize, j as usize);
+        self.index.value_from(d3, d4, self.r2, &self.hints(k))
     }
 
     /// Stores the value of `order()[k]`. Returns `true` when this completed
@@ -580,10 +648,8 @@ impl Progressive {
     pub fn run(&mut self) {
         while !self.is_done() && self.arrived < self.order.len() {
             let k = self.arrived;
-            let (i, j) = self.order[k];
-            let (d3, d4) = self.grid.at(i as usize, j as usize);
-            let v = self.index.value(d3, d4, self.r2);
-            if self.set(k, v).is_err() {
+            let (v, found) = self.evaluate(k);
+            if self.set_with_peaks(k, v, found).is_err() {
                 return;
             }
         }
@@ -608,16 +674,13 @@ impl Progressive {
             }
             let start = self.arrived;
             let end = self.available().min(start + 1024);
-            let (grid, index, r2) = (self.grid, self.index, self.r2);
-            let vals: Vec<f64> = self.order[start..end]
-                .par_iter()
-                .map(|&(i, j)| {
-                    let (d3, d4) = grid.at(i as usize, j as usize);
-                    index.value(d3, d4, r2)
-                })
+            let this = &*self;
+            let vals: Vec<(f64, Vec<[f64; 2]>)> = (start..end)
+                .into_par_iter()
+                .map(|k| this.evaluate(k))
                 .collect();
-            for (k, v) in (start..end).zip(vals) {
-                if self.set(k, v).is_err() {
+            for (k, (v, found)) in (start..end).zip(vals) {
+                if self.set_with_peaks(k, v, found).is_err() {
                     return false;
                 }
             }
@@ -713,6 +776,47 @@ mod tests {
         // the coarse levels (stride 16 and 8: ~ 400 pixels) and a band a few
         // pixels wide along the 120 rows of the kink
         assert!(p.computed() < 1700, "{} computed", p.computed());
+    }
+
+    /// Max K⁻¹ from the neighbours' maxima (the fine levels) is as faithful
+    /// as the full 48-grid search it replaces: against an independent finer
+    /// search (96×96 grid, compass to 1e-7) of every such pixel, its worst
+    /// shortfall is no larger and it falls short by more than 3e-4 no more
+    /// often. (On four 200×162 maps, 41,500 such pixels: the full search is
+    /// short by up to 1.8e-3, on 15 pixels by more than 3e-4 — narrow or
+    /// nearly level maxima beside a symmetry line; the hinted one by 8e-4 on
+    /// one pixel.)
+    #[test]
+    fn max_kinv_from_the_neighbours_maxima_is_as_faithful_as_the_full_search() {
+        for r2 in [0.0, 0.5, 2.0] {
+            let grid = Grid::new((0.05, 5.0), (0.05, 5.0), 120, 96).unwrap();
+            let mut p = Progressive::new(grid, MapIndex::KinvMax, r2).unwrap();
+            let mut hinted = 0;
+            let (mut worst_h, mut worst_f, mut over_h, mut over_f) = (0.0f64, 0.0f64, 0, 0);
+            while !p.is_done() {
+                let k = p.computed();
+                let from_hints = !p.hints(k).is_empty();
+                let (v, found) = p.evaluate(k);
+                if from_hints {
+                    hinted += 1;
+                    let (i, j) = p.order()[k];
+                    let (d3, d4) = grid.at(i as usize, j as usize);
+                    let m = crate::params::Manipulator::new(d3, d4, r2).unwrap();
+                    let reference = crate::indices::kinv_max(&m, 96).0;
+                    let full = crate::indices::kinv_max_map(&m);
+                    worst_h = worst_h.max(reference - v);
+                    worst_f = worst_f.max(reference - full);
+                    over_h += usize::from(reference - v > 3e-4);
+                    over_f += usize::from(reference - full > 3e-4);
+                }
+                p.set_with_peaks(k, v, found).unwrap();
+            }
+            assert!(hinted > 1000, "r2 = {r2}: {hinted} pixels from hints");
+            assert!(
+                worst_h <= worst_f + 1e-4 && over_h <= over_f,
+                "r2 = {r2}: hinted short by {worst_h} ({over_h} > 3e-4), full by {worst_f} ({over_f})"
+            );
+        }
     }
 
     #[test]

@@ -11,6 +11,10 @@
 use ortho3r_core::maps::{Grid, MapIndex, Progressive};
 use serde::{Deserialize, Serialize};
 
+/// Local maxima of K⁻¹ on the joint torus, `(θ2, θ3)` (the hints that pass
+/// between neighbouring pixels).
+pub type Maxima = Vec<[f64; 2]>;
+
 /// A job for a worker.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Job {
@@ -27,6 +31,10 @@ pub struct Job {
     pub start: usize,
     /// The chunk's pixels as flattened `(i, j)` pairs.
     pub pixels: Vec<u32>,
+    /// Per pixel, where its evaluation may start (max K⁻¹: the maxima of
+    /// its computed neighbours, see [`Progressive::hints`]); empty: none.
+    #[serde(default)]
+    pub hints: Vec<Vec<[f64; 2]>>,
 }
 
 /// A worker's answer.
@@ -38,6 +46,9 @@ pub struct Reply {
     pub start: usize,
     /// The values, or why there are none.
     pub values: Result<Vec<f64>, String>,
+    /// Per pixel, the maxima found (max K⁻¹; the hints of the next level).
+    #[serde(default)]
+    pub peaks: Vec<Vec<[f64; 2]>>,
 }
 
 /// The state of one overlay map.
@@ -131,6 +142,9 @@ impl Overlay {
             .iter()
             .flat_map(|&(i, j)| [i, j])
             .collect();
+        let hints: Vec<Vec<[f64; 2]>> = (self.next..self.next + n)
+            .map(|k| self.plan.hints(k))
+            .collect();
         let job = Job {
             gen: self.gen,
             index: self.plan.index,
@@ -138,6 +152,11 @@ impl Overlay {
             grid: self.plan.grid,
             start: self.next,
             pixels,
+            hints: if hints.iter().all(Vec::is_empty) {
+                Vec::new()
+            } else {
+                hints
+            },
         };
         self.next += n;
         Some(job)
@@ -152,6 +171,7 @@ impl Overlay {
         worker: usize,
         start: usize,
         values: &[f64],
+        peaks: Vec<Vec<[f64; 2]>>,
         now: f64,
     ) -> Result<bool, String> {
         if let Some(b) = self.busy.get_mut(worker) {
@@ -164,8 +184,12 @@ impl Overlay {
                 self.next
             ));
         }
+        let mut peaks = peaks.into_iter();
         for (k, &v) in values.iter().enumerate() {
-            self.plan.set(start + k, v).map_err(|e| e.to_string())?;
+            let found = peaks.next().unwrap_or_default();
+            self.plan
+                .set_with_peaks(start + k, v, found)
+                .map_err(|e| e.to_string())?;
         }
         self.received += values.len();
         let mut milestone = false;
@@ -223,12 +247,14 @@ impl Overlay {
     }
 }
 
-/// Values of a job's pixels, in order (the worker side).
-pub fn chunk_values(job: &Job) -> Result<Vec<f64>, String> {
+/// Values of a job's pixels, in order, each from its hints, with the
+/// maxima found (the worker side).
+pub fn chunk_values(job: &Job) -> Result<Vec<(f64, Maxima)>, String> {
     let (w, h) = (job.grid.w as u32, job.grid.h as u32);
     job.pixels
         .chunks_exact(2)
-        .map(|p| {
+        .enumerate()
+        .map(|(k, p)| {
             if p[0] >= w || p[1] >= h {
                 return Err(format!(
                     "pixel ({}, {}) outside the {w}x{h} map",
@@ -236,17 +262,31 @@ pub fn chunk_values(job: &Job) -> Result<Vec<f64>, String> {
                 ));
             }
             let (d3, d4) = job.grid.at(p[0] as usize, p[1] as usize);
-            Ok(job.index.value(d3, d4, job.r2))
+            let hints = job.hints.get(k).map_or(&[][..], |v| &v[..]);
+            Ok(job.index.value_from(d3, d4, job.r2, hints))
         })
         .collect()
 }
 
 /// The worker's answer to a job.
 pub fn answer(job: &Job) -> Reply {
+    let (values, peaks) = match chunk_values(job) {
+        Ok(v) => {
+            let (values, peaks): (Vec<f64>, Vec<Vec<[f64; 2]>>) = v.into_iter().unzip();
+            let peaks = if peaks.iter().all(Vec::is_empty) {
+                Vec::new()
+            } else {
+                peaks
+            };
+            (Ok(values), peaks)
+        }
+        Err(e) => (Err(e), Vec::new()),
+    };
     Reply {
         gen: job.gen,
         start: job.start,
-        values: chunk_values(job),
+        values,
+        peaks,
     }
 }
 
@@ -260,6 +300,7 @@ mod tests {
         let mut o = Overlay::new(MapIndex::KinvMax, 1.0, g, 1, 0.0, 2).unwrap();
         let mut handed = 0;
         let mut rounds = 0;
+        let mut hinted = false;
         // two workers answering in turn, in reverse order of dispatch
         let mut out = o.dispatch();
         assert_eq!(out.len(), 2);
@@ -270,7 +311,8 @@ mod tests {
                 let r = answer(&job);
                 let v = r.values.unwrap();
                 assert_eq!(v.len(), job.pixels.len() / 2);
-                o.receive(k, job.start, &v, 1.0).unwrap();
+                hinted |= !job.hints.is_empty();
+                o.receive(k, job.start, &v, r.peaks, 1.0).unwrap();
             }
             out = o.dispatch();
         }
@@ -278,6 +320,15 @@ mod tests {
         assert_eq!(handed, o.plan.computed());
         assert!(handed < 40 * 30);
         assert!(o.plan.values.iter().all(|v| v.is_finite()));
+        // the maxima travel with the jobs: the same map as the plan run in
+        // one thread, hints and all
+        assert!(
+            hinted,
+            "the fine levels start from their neighbours' maxima"
+        );
+        let mut alone = Progressive::new(g, MapIndex::KinvMax, 1.0).unwrap();
+        alone.run();
+        assert_eq!(alone.values, o.plan.values);
         // a computed pixel equals the direct value
         let (i, j) = o.plan.order()[3];
         let (d3, d4) = g.at(i as usize, j as usize);
@@ -292,9 +343,10 @@ mod tests {
             grid: g,
             start: 0,
             pixels: vec![40, 0],
+            hints: Vec::new(),
         };
         assert!(chunk_values(&bad).is_err());
         bad.pixels = vec![0, 0];
-        assert!(o.receive(0, o.next, &[0.0, 1.0], 2.0).is_err());
+        assert!(o.receive(0, o.next, &[0.0, 1.0], Vec::new(), 2.0).is_err());
     }
 }

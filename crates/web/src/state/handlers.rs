@@ -161,7 +161,7 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
         Ok(v) => v,
         Err(e) => return reject(s, format!("worker: {e}")),
     };
-    let milestone = match o.receive(worker, r.start, &values, now) {
+    let milestone = match o.receive(worker, r.start, &values, r.peaks, now) {
         Ok(m) => m,
         Err(e) => return reject(s, format!("worker: {e}")),
     };

@@ -885,7 +885,7 @@ fn exported_panels_carry_their_parameters_and_legend() {
         svg.matches("<svg").count(),
         1,
         "{}",
-        &svg[svg.len() - 200..]
+        svg.chars().rev().take(200).collect::<String>()
     );
     assert!(svg.trim_end().ends_with("</svg>"));
     // the strip is below the panel: the document is taller than the panel
