@@ -31,8 +31,9 @@ use std::f64::consts::PI;
 const PROP4_CHORD: f64 = 0.02;
 
 /// Equal-z parts of a piece's quadrature for [`Analysis::prop4_only`] (the
-/// full analysis: 8).
-const PROP4_PARTS: usize = 4;
+/// full analysis: 8; with 2 the area ratio stays within 3.4e-6 of the full
+/// analysis on the test manipulators, r2 = 0 included — the same as with 4).
+const PROP4_PARTS: usize = 2;
 
 /// Joint step limit (rad) of the same sampling (the full analysis: 0.05).
 const PROP4_JOINT_STEP: f64 = 0.05;
@@ -147,7 +148,9 @@ impl Analysis {
     /// same cusps, nodes and z-monotone pieces as [`Analysis::new`], but the
     /// sweep of `z >= 0` only (the section is symmetric in z), no aspects,
     /// no regions, and only the pieces that bound 4-solution intervals
-    /// integrated, each segment to `tol·ρmax²`.
+    /// integrated, each segment to `tol·ρmax²`; the branches sampled with
+    /// image chords of 0.02·ρmax (the joint-step limit that brackets the
+    /// cusps and nodes unchanged) and each piece cut into 2 equal z-parts.
     pub fn prop4_only(man: &Manipulator, tol: f64) -> f64 {
         let rm = man.rho_max(); // of the manipulator given, as in `proportions`
         let man = engine_manipulator(man);
@@ -351,3 +354,4 @@ fn full_curve(b: Branch, half: &HalfBranch) -> SampledBranch {
 pub fn geometry(man: &Manipulator) -> Geometry {
     Analysis::new(man).geometry()
 }
+
