@@ -678,11 +678,21 @@ pub struct Proportions {
 /// of the accepted segments, normalised like the ratios (an error bound in
 /// practice).
 pub fn proportions(analysis: &Analysis) -> Proportions {
-    let man = analysis.manipulator;
+    proportions_from(&analysis.manipulator, &analysis.sweep)
+}
+
+/// [`proportions`] without the rest of the analysis: from the sweep of
+/// `z >= 0` alone ([`Analysis::upper_sweep`]; the same numbers, in about
+/// two thirds of the time).
+pub fn proportions_of(man: &Manipulator) -> Proportions {
+    proportions_from(man, &Analysis::upper_sweep(man))
+}
+
+fn proportions_from(man: &Manipulator, sweep: &crate::regions::Sweep) -> Proportions {
     let rm = man.rho_max();
     let quarter = PI * rm * rm / 4.0;
     let half_ball_moment = rm * rm * rm / 3.0; // (2/3 π ρ³) / (2π)
-    let (i, err) = analysis.sweep.integrals(QUAD_TOL);
+    let (i, err) = sweep.integrals(QUAD_TOL);
     Proportions {
         prop4: i.area4 / quarter,
         prop2: i.area2 / quarter,
@@ -712,10 +722,9 @@ pub struct Indices {
 /// assert!((i.kinv.max - 0.8043).abs() < 1e-4); // the paper: 0.81
 /// ```
 pub fn indices(man: &Manipulator) -> Indices {
-    let a = Analysis::new(man);
     Indices {
         kinv: kinv_stats(man),
-        proportions: proportions(&a),
+        proportions: proportions_of(man),
     }
 }
 

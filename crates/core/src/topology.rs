@@ -143,6 +143,19 @@ impl Analysis {
         }
     }
 
+    /// The sweep of `z >= 0` of the manipulator (the full analysis's
+    /// cusps, nodes and pieces, no aspects or regions): what the
+    /// proportions integrate (see [`crate::indices::proportions_of`]).
+    pub fn upper_sweep(man: &Manipulator) -> Sweep {
+        let man = engine_manipulator(man);
+        let half = Branch::ALL.map(|b| half_branch(&man, b));
+        let cusps = find_cusps(&man, &half);
+        let crit = Branch::ALL.map(|b| z_critical(&man, &half[b.index()], &cusps));
+        let nodes = find_nodes(&man, &half);
+        let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
+        Sweep::upper_half(&man, pieces(&man, &crit), &heights)
+    }
+
     /// The 4-solution area ratio alone, `prop4` of
     /// [`crate::indices::Proportions`] (what the area-ratio maps need): the
     /// same cusps, nodes and z-monotone pieces as [`Analysis::new`], but the
@@ -354,4 +367,3 @@ fn full_curve(b: Branch, half: &HalfBranch) -> SampledBranch {
 pub fn geometry(man: &Manipulator) -> Geometry {
     Analysis::new(man).geometry()
 }
-

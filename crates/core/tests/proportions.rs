@@ -251,3 +251,39 @@ fn the_maps_area_ratio_equals_the_full_analysis() {
     // the maps' tolerance is 1e-3
     assert!(worst.0 < 1e-5, "{worst:?}");
 }
+
+/// The proportions from the upper half sweep alone (what `indices` uses)
+/// are the full analysis's, to rounding.
+#[test]
+fn proportions_from_the_upper_sweep_equal_the_full_analysis() {
+    let mut r = rng(10_005);
+    for k in 0..400 {
+        let man = if k % 4 == 3 {
+            let l = |r: &mut ortho3r_testkit::TestRng| r.log_uniform(MIN_LENGTH, MAX_LENGTH);
+            Manipulator::new(
+                l(&mut r),
+                l(&mut r),
+                if r.chance(0.1) { 0.0 } else { l(&mut r) },
+            )
+        } else {
+            Manipulator::new(
+                r.uniform(0.01, 5.0),
+                r.uniform(0.01, 5.0),
+                r.uniform(0.0, 4.0),
+            )
+        }
+        .unwrap();
+        let a = proportions(&Analysis::new(&man));
+        let b = ortho3r_core::indices::proportions_of(&man);
+        for (x, y) in [
+            (a.prop4, b.prop4),
+            (a.prop2, b.prop2),
+            (a.prop_reachable, b.prop_reachable),
+            (a.vol4, b.vol4),
+            (a.vol2, b.vol2),
+            (a.vol_reachable, b.vol_reachable),
+        ] {
+            assert!((x - y).abs() < 1e-12, "{man:?}: {a:?} vs {b:?}");
+        }
+    }
+}
