@@ -476,8 +476,19 @@ pub fn kinv_max_map_from(man: &Manipulator, hints: &[[f64; 2]]) -> (f64, Vec<[f6
     // the symmetry lines: their own scan, a new conical peak may rise there
     let n = 48;
     let h = 2.0 * PI / n as f64;
-    for t2 in [0.0, PI] {
-        let vals: Vec<f64> = (0..n).map(|j| kinv(man, t2, -PI + j as f64 * h)).collect();
+    // sin/cos of the nodes θ3 = −π + j·h by rotation from one sin_cos
+    let (sh, ch) = h.sin_cos();
+    let mut nodes = Vec::with_capacity(n);
+    let (mut s3, mut c3) = (0.0f64, -1.0f64);
+    for _ in 0..n {
+        nodes.push((s3, c3));
+        (s3, c3) = (s3 * ch + c3 * sh, c3 * ch - s3 * sh);
+    }
+    for (t2, c2) in [(0.0, 1.0), (PI, -1.0)] {
+        let vals: Vec<f64> = nodes
+            .iter()
+            .map(|&(s3, c3)| kinv_sc(man, 0.0, c2, s3, c3))
+            .collect();
         // its two highest local maxima (as in the full search)
         let mut tops: Vec<usize> = (0..n)
             .filter(|&j| vals[j] >= vals[(j + n - 1) % n] && vals[j] >= vals[(j + 1) % n])
@@ -486,7 +497,11 @@ pub fn kinv_max_map_from(man: &Manipulator, hints: &[[f64; 2]]) -> (f64, Vec<[f6
         tops.sort_by(|&a, &b| vals[b].total_cmp(&vals[a]));
         for &top in tops.iter().take(2) {
             let c = -PI + top as f64 * h;
-            let (v, t3) = golden_max(|t| kinv(man, t2, t), c - h, c + h, MAP_STOP);
+            let line = |t: f64| {
+                let (s3, c3) = t.sin_cos();
+                kinv_sc(man, 0.0, c2, s3, c3)
+            };
+            let (v, t3) = golden_max(line, c - h, c + h, MAP_STOP);
             best = best.max(v);
             found.push((v, [t2, t3]));
         }
@@ -610,29 +625,53 @@ fn compass(
     stop: f64,
 ) -> (f64, [f64; 2]) {
     const H: f64 = std::f64::consts::FRAC_1_SQRT_2;
-    let dirs = [
-        [1.0, 0.0],
-        [-1.0, 0.0],
-        [0.0, 1.0],
-        [0.0, -1.0],
-        [H, H],
-        [-H, H],
-        [H, -H],
-        [-H, -H],
+    // (sign of the θ2 offset, of the θ3 offset, diagonal)
+    let dirs: [(f64, f64, bool); 8] = [
+        (1.0, 0.0, false),
+        (-1.0, 0.0, false),
+        (0.0, 1.0, false),
+        (0.0, -1.0, false),
+        (1.0, 1.0, true),
+        (-1.0, 1.0, true),
+        (1.0, -1.0, true),
+        (-1.0, -1.0, true),
     ];
+    // sin/cos of the current point, moved by the angle-addition formulas
+    // (no sin/cos per poll: in wasm they are the larger part of a poll)
+    let (mut s2, mut c2) = p[0].sin_cos();
+    let (mut s3, mut c3) = p[1].sin_cos();
+    let rotate = |s: f64, c: f64, sign: f64, (sa, ca): (f64, f64)| {
+        (s * ca + sign * c * sa, c * ca - sign * s * sa)
+    };
     let mut last = 0;
     let mut iter = 0;
+    let mut trig = (step.sin_cos(), (step * H).sin_cos());
     while step > stop && iter < 2000 {
         iter += 1;
         let mut moved = false;
         for k in 0..dirs.len() {
             let i = (last + k) % dirs.len();
-            let d = dirs[i];
-            let q = [p[0] + step * d[0], p[1] + step * d[1]];
-            let w = kinv(man, q[0], q[1]);
+            let (a, b, diag) = dirs[i];
+            let (off, t) = if diag {
+                (step * H, trig.1)
+            } else {
+                (step, trig.0)
+            };
+            let (ns2, nc2) = if a == 0.0 {
+                (s2, c2)
+            } else {
+                rotate(s2, c2, a, t)
+            };
+            let (ns3, nc3) = if b == 0.0 {
+                (s3, c3)
+            } else {
+                rotate(s3, c3, b, t)
+            };
+            let w = kinv_sc(man, ns2, nc2, ns3, nc3);
             if w > v {
                 v = w;
-                p = q;
+                p = [p[0] + off * a, p[1] + off * b];
+                (s2, c2, s3, c3) = (ns2, nc2, ns3, nc3);
                 last = i;
                 moved = true;
                 break;
@@ -640,6 +679,7 @@ fn compass(
         }
         if !moved {
             step *= 0.5;
+            trig = (step.sin_cos(), (step * H).sin_cos());
         }
     }
     (v, p)

@@ -15,6 +15,11 @@ use serde::{Deserialize, Serialize};
 /// between neighbouring pixels).
 pub type Maxima = Vec<[f64; 2]>;
 
+/// Jobs a worker may have out at once: the second waits in its queue, so
+/// the worker never idles while the main thread (drawing, planning the
+/// next level) answers the first.
+pub const IN_FLIGHT: u8 = 2;
+
 /// A job for a worker.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Job {
@@ -72,8 +77,8 @@ pub struct Overlay {
     pub full_ms: Option<f64>,
     /// Chunk size.
     pub chunk: usize,
-    /// Workers with a job out.
-    busy: Vec<bool>,
+    /// Jobs out per worker (at most [`IN_FLIGHT`]).
+    busy: Vec<u8>,
 }
 
 impl Overlay {
@@ -102,24 +107,26 @@ impl Overlay {
             coarse_ms: None,
             full_ms: None,
             chunk,
-            busy: vec![false; workers],
+            busy: vec![0; workers],
         })
     }
 
-    /// Jobs for every idle worker, as far as the plan has pixels to hand
-    /// out: `(worker, job)`.
+    /// Jobs for every worker with fewer than [`IN_FLIGHT`] out, as far as
+    /// the plan has pixels to hand out: `(worker, job)`, round robin.
     pub fn dispatch(&mut self) -> Vec<(usize, Job)> {
         let mut out = Vec::new();
-        for k in 0..self.busy.len() {
-            if self.busy[k] {
-                continue;
-            }
-            match self.next_job() {
-                Some(job) => {
-                    self.busy[k] = true;
-                    out.push((k, job));
+        for _ in 0..IN_FLIGHT {
+            for k in 0..self.busy.len() {
+                if self.busy[k] >= IN_FLIGHT {
+                    continue;
                 }
-                None => break,
+                match self.next_job() {
+                    Some(job) => {
+                        self.busy[k] += 1;
+                        out.push((k, job));
+                    }
+                    None => return out,
+                }
             }
         }
         out
@@ -163,7 +170,7 @@ impl Overlay {
     }
 
     /// Stores the values of worker `worker`'s job starting at `start` (the
-    /// worker is idle again); returns `true` when the coarse picture or the
+    /// worker has one job less out); returns `true` when the coarse picture or the
     /// whole map just completed. Values that do not fit the plan are
     /// refused.
     pub fn receive(
@@ -175,7 +182,7 @@ impl Overlay {
         now: f64,
     ) -> Result<bool, String> {
         if let Some(b) = self.busy.get_mut(worker) {
-            *b = false;
+            *b = b.saturating_sub(1);
         }
         if start + values.len() > self.next {
             return Err(format!(
@@ -303,7 +310,7 @@ mod tests {
         let mut hinted = false;
         // two workers answering in turn, in reverse order of dispatch
         let mut out = o.dispatch();
-        assert_eq!(out.len(), 2);
+        assert!(out.len() >= 2, "a job for each worker");
         while !out.is_empty() {
             rounds += 1;
             while let Some((k, job)) = out.pop() {

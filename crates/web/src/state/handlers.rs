@@ -165,7 +165,7 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
         Ok(m) => m,
         Err(e) => return reject(s, format!("worker: {e}")),
     };
-    // a worker has one job at a time; a completed level gives work to every
+    // a worker has at most IN_FLIGHT jobs out; a completed level gives work to every
     // idle worker
     let effects: Vec<Effect> = o
         .dispatch()

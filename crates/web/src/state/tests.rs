@@ -92,26 +92,32 @@ fn nudges_step_by_one_or_ten_percent_of_the_window() {
 fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     let mut s = PageState::new(2);
     let u = update(&mut s, Msg::Overlay(Some(MapIndex::KinvMax)), 0.0);
-    let jobs: Vec<Job> = u
+    let jobs: Vec<(usize, Job)> = u
         .effects
         .iter()
         .filter_map(|e| match e {
-            Effect::Post { job, .. } => Some(job.clone()),
+            Effect::Post { worker, job } => Some((*worker, job.clone())),
             _ => None,
         })
         .collect();
-    assert_eq!(jobs.len(), 2);
+    let in_flight = crate::overlay::IN_FLIGHT as usize;
+    assert_eq!(
+        jobs.len(),
+        2 * in_flight,
+        "each worker gets its jobs in flight"
+    );
     assert!(u.redraw.map);
     // a stale generation is ignored
-    let mut stale = crate::overlay::answer(&jobs[0]);
-    stale.gen = jobs[0].gen.wrapping_sub(1);
+    let mut stale = crate::overlay::answer(&jobs[0].1);
+    stale.gen = jobs[0].1.gen.wrapping_sub(1);
     assert_eq!(
         update(&mut s, Msg::Worker(0, stale), 10.0),
         Update::default()
     );
-    // the real answers fill the map; each answer posts the next job to an
-    // idle worker (the one that answered, or both when a level completes)
-    let mut pending: Vec<(usize, Job)> = jobs.into_iter().enumerate().collect();
+    // the real answers fill the map; each answer posts the next job to the
+    // worker that answered (or to both when a level completes), never more
+    // than IN_FLIGHT at a time
+    let mut pending: Vec<(usize, Job)> = jobs;
     let mut t = 10.0;
     let mut both = 0;
     while let Some((k, job)) = pending.pop() {
@@ -125,14 +131,14 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
                 _ => None,
             })
             .collect();
+        pending.extend(posted.iter().cloned());
         for (worker, _) in &posted {
             assert!(
-                pending.iter().all(|(w, _)| w != worker),
-                "worker {worker} already has a job"
+                pending.iter().filter(|(w, _)| w == worker).count() <= in_flight,
+                "worker {worker} has more than {in_flight} jobs"
             );
         }
-        both += usize::from(posted.len() == 2);
-        pending.extend(posted);
+        both += usize::from(posted.len() >= 2);
     }
     assert!(both >= 1, "a completed level wakes the idle worker");
     let o = s.overlay.as_ref().unwrap();
@@ -147,7 +153,7 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
             .iter()
             .filter(|e| matches!(e, Effect::Post { .. }))
             .count(),
-        2
+        2 * in_flight
     );
     assert!(!s.overlay.as_ref().unwrap().done());
     // the hover shows the value where it is computed
