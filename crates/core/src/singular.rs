@@ -22,7 +22,6 @@
 //! Their velocity is `γ' = D·(1, f')` with `D = ∂(ρ, z)/∂(θ2, θ3)`; it vanishes
 //! exactly at the cusps.
 
-use crate::kinematics::planar;
 use crate::params::Manipulator;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -110,8 +109,9 @@ pub fn dtheta3(man: &Manipulator, theta2: f64) -> f64 {
 
 /// Image point `(ρ, z)` of branch `b` at θ2.
 pub fn image(man: &Manipulator, b: Branch, theta2: f64) -> [f64; 2] {
-    let p = planar(man, theta2, theta3_on(man, b, theta2));
-    [p.rho(), p.z]
+    // (the branch's cos/sin θ3 come from a square root: no atan2 and one
+    // sin_cos fewer than forward kinematics at `theta3_on`)
+    branch_point(man, b, theta2).point
 }
 
 /// Image velocity `(dρ/dθ2, dz/dθ2)` along branch `b` at θ2.
@@ -319,7 +319,12 @@ mod tests {
                 let t2 = -7.0 + 0.035 * i as f64;
                 for b in Branch::ALL {
                     let (p, v) = image_and_velocity(&man, b, t2);
-                    let (p0, v0) = (image(&man, b, t2), image_velocity(&man, b, t2));
+                    // forward kinematics at θ3 = theta3_on (atan2)
+                    let fk = crate::kinematics::planar(&man, t2, theta3_on(&man, b, t2));
+                    let p0 = [fk.rho(), fk.z];
+                    let v0 = image_velocity(&man, b, t2);
+                    assert!((image(&man, b, t2)[0] - p0[0]).abs() < 1e-12);
+                    assert!((image(&man, b, t2)[1] - p0[1]).abs() < 1e-12);
                     for k in 0..2 {
                         assert!((p[k] - p0[k]).abs() < 1e-12, "{man:?} {b:?} {t2}");
                         assert!((v[k] - v0[k]).abs() < 1e-10 * (1.0 + v0[k].abs()));

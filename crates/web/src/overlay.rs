@@ -94,7 +94,7 @@ impl Overlay {
         let plan = Progressive::new(grid, index, r2).map_err(|e| e.to_string())?;
         let coarse = plan.coarse_len();
         let chunk = match index {
-            MapIndex::Prop4 => 8,
+            MapIndex::Prop4 => 16,
             _ => 32,
         };
         Ok(Overlay {
@@ -140,7 +140,7 @@ impl Overlay {
         }
         // the coarse level goes out in small pieces so it arrives early
         let n = if self.next < self.coarse {
-            (self.coarse - self.next).min(self.chunk.max(8) / 2 + 1)
+            (self.coarse - self.next).min(self.chunk.clamp(8, 32) / 4 + 1)
         } else {
             self.chunk
         }
