@@ -444,7 +444,7 @@ const MAX_HINTS: usize = 3;
 /// The maximum of K⁻¹ for a map pixel from the local maxima `hints` of its
 /// computed neighbours (positions move little from pixel to pixel), instead
 /// of the 48×48 grid of [`kinv_max_map`]: a compass search from each hint
-/// (first step [`HINT_STEP`]; a golden-section search along the line for a
+/// (first step 0.02 rad; a golden-section search along the line for a
 /// hint on θ2 = 0 or π), and both symmetry lines scanned (48 nodes each,
 /// golden section at their two highest local maxima), where the sharp conical maxima
 /// sit that a compass search can miss. With no hints: [`kinv_max_map_peaks`].

@@ -118,7 +118,7 @@ fn the_worker_entry_answers_a_typed_job() {
 fn panels_export_as_svg_documents() {
     let mut s = PageState::new(0);
     update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
-    let sec = panels::svg(Panel::Section, &s, 340, 620).unwrap();
+    let sec = panels::svg_with_legend(Panel::Section, &s, 340, 620).unwrap();
     assert!(sec.starts_with("<svg") && sec.contains("<polyline") && sec.contains("<rect"));
     let f = palette::solutions(4);
     assert!(
@@ -126,8 +126,8 @@ fn panels_export_as_svg_documents() {
             || sec.to_lowercase().contains(&palette::hex(f)),
         "no 4-solution fill"
     );
-    let j = panels::svg(Panel::Joint, &s, 460, 520).unwrap();
+    let j = panels::svg_with_legend(Panel::Joint, &s, 460, 520).unwrap();
     assert!(j.contains("<polyline"));
-    let m = panels::svg(Panel::Map, &s, 640, 520).unwrap();
+    let m = panels::svg_with_legend(Panel::Map, &s, 640, 520).unwrap();
     assert!(m.contains("<polyline") && m.matches("<rect").count() > 50 && m.contains("WT3(4,0)"));
 }
