@@ -50,6 +50,11 @@ const CLASS_STRIDE: usize = 8;
 /// their cell corners' maxima (see [`Progressive::hints`]).
 pub const HINT_STRIDE: usize = 4;
 
+/// At most this many hints for one pixel: all of its cell's four corners'
+/// (3 each). Capping at 6, best ranks first, was tried: at r2 = 0 a pixel
+/// then missed a maximum by 2.5e-3 (worse than the full search).
+const MAX_CELL_HINTS: usize = 12;
+
 /// Cells of this stride or less may be filled linearly beside a kink (see
 /// `Progressive::linear_fill`).
 const LINEAR_STRIDE: usize = 4;
@@ -251,7 +256,7 @@ impl Progressive {
         let (xs, ys) = self.lattices(self.level);
         let a = xs.partition_point(|&x| x <= i).saturating_sub(1);
         let b = ys.partition_point(|&y| y <= j).saturating_sub(1);
-        let mut out: Vec<[f64; 2]> = Vec::new();
+        let mut corners: Vec<&[[f64; 2]]> = Vec::with_capacity(4);
         for &y in &ys[b..(b + 2).min(ys.len())] {
             for &x in &xs[a..(a + 2).min(xs.len())] {
                 let at = self.at(x, y);
@@ -259,12 +264,22 @@ impl Progressive {
                     // a corner without its maxima: search afresh
                     return Vec::new();
                 }
-                for p in &peaks[at] {
-                    let near =
-                        |q: &[f64; 2]| (q[0] - p[0]).abs() < 1e-3 && (q[1] - p[1]).abs() < 1e-3;
-                    if !out.iter().any(near) {
-                        out.push(*p);
-                    }
+                corners.push(&peaks[at]);
+            }
+        }
+        // each corner's best first, then their second best, …, without
+        // duplicates (θ3 wrapped), at most MAX_CELL_HINTS
+        let tau = 2.0 * std::f64::consts::PI;
+        let mut out: Vec<[f64; 2]> = Vec::new();
+        let deepest = corners.iter().map(|c| c.len()).max().unwrap_or(0);
+        for rank in 0..deepest {
+            for p in corners.iter().filter_map(|c| c.get(rank)) {
+                let near = |q: &[f64; 2]| {
+                    let d = (q[1] - p[1]).rem_euclid(tau);
+                    (q[0] - p[0]).abs() < 1e-3 && d.min(tau - d) < 1e-3
+                };
+                if out.len() < MAX_CELL_HINTS && !out.iter().any(near) {
+                    out.push(*p);
                 }
             }
         }
@@ -517,9 +532,8 @@ impl Progressive {
 
     /// For an active cell `[x0, x1] × [y0, y1]` whose new points `pts` (edge
     /// midpoints, centre) are computed: when each is within
-    /// [`SURPLUS_TOL`] of the linear interpolation of the cell's corners
-    /// (the mean of its edge's two ends, of the four corners for the
-    /// centre), fills the cell's pixels not final yet by bilinear
+    /// [`SURPLUS_TOL`] of the (bi)linear interpolation of the cell's corners
+    /// at its position, fills the cell's pixels not final yet by bilinear
     /// interpolation on the 3×3 points and returns `true`.
     ///
     /// Along a kink of an index (max K⁻¹ switching between two maxima of
@@ -556,12 +570,21 @@ impl Progressive {
             if self.state[self.at(i, j)] != Px::Computed {
                 return false;
             }
+            // at the map's last column or row the new point need not be the
+            // cell's midpoint: weigh the corners by its true position
+            let u = (xm - x0) as f64 / (x1 - x0).max(1) as f64;
+            let t = (ym - y0) as f64 / (y1 - y0).max(1) as f64;
+            let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
             let lin = match (i == xm, j == ym) {
-                (true, true) => 0.25 * corners.iter().sum::<f64>(),
-                (true, false) if j == y0 => 0.5 * (corners[0] + corners[1]),
-                (true, false) => 0.5 * (corners[2] + corners[3]),
-                (false, _) if i == x0 => 0.5 * (corners[0] + corners[2]),
-                (false, _) => 0.5 * (corners[1] + corners[3]),
+                (true, true) => lerp(
+                    lerp(corners[0], corners[1], u),
+                    lerp(corners[2], corners[3], u),
+                    t,
+                ),
+                (true, false) if j == y0 => lerp(corners[0], corners[1], u),
+                (true, false) => lerp(corners[2], corners[3], u),
+                (false, _) if i == x0 => lerp(corners[0], corners[2], t),
+                (false, _) => lerp(corners[1], corners[3], t),
             };
             let got = v(self, i, j);
             if !got.is_finite() || (got - lin).abs() > SURPLUS_TOL {

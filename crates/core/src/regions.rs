@@ -499,7 +499,8 @@ impl Sweep {
     }
 
     /// [`Sweep::integrals`] of the intervals with at least `min_count`
-    /// solutions only (the others read 0), each piece cut into `parts`
+    /// solutions only (the others are left out of every sum: with
+    /// `min_count = 4`, `area_reachable` is `area4`), each piece cut into `parts`
     /// equal z-parts (see `Piece::breaks`; 8 in `integrals`): `min_count
     /// = 4` integrates only the pieces that bound 4-solution intervals (the
     /// area-ratio maps).

@@ -958,4 +958,16 @@ fn compare_without_a_path_says_why_that_manipulator() {
         msg.contains("nearest non-cuspidal") && msg.contains("draw a path"),
         "{msg}"
     );
+    // another manipulator, chosen otherwise: the message was about the last one
+    update(
+        &mut s,
+        Msg::Apply {
+            d3: "3".into(),
+            d4: "1.7".into(),
+            r2: "1".into(),
+        },
+        0.0,
+    );
+    assert_eq!(s.man().d3(), 3.0);
+    assert!(s.lab.message.is_empty(), "{}", s.lab.message);
 }
