@@ -174,7 +174,7 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
         .into_iter()
         .map(|(worker, job)| Effect::Post { worker, job })
         .collect();
-    let redraw_map = milestone || o.done() || now - s.last_overlay_draw > 200.0;
+    let redraw_map = milestone || o.done() || now - s.last_overlay_draw > 400.0;
     if redraw_map {
         s.last_overlay_draw = now;
     }
