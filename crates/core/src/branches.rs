@@ -25,7 +25,7 @@
 
 use crate::ik::trig_coefficients;
 use crate::params::Manipulator;
-use crate::singular::{branch_point, image_velocity, theta3_on, Branch, BranchPoint};
+use crate::singular::{branch_point, theta3_on, Branch, BranchPoint};
 use std::f64::consts::PI;
 
 /// Largest joint-space step between samples (radians, `|Δθ2| + |Δθ3|`).
@@ -88,7 +88,7 @@ fn node_of(r: &[f64; 5]) -> f64 {
 
 /// `dz/dθ2` along branch `b`: zero at the horizontal tangents and cusps.
 pub fn dz_function(man: &Manipulator, b: Branch, theta2: f64) -> f64 {
-    image_velocity(man, b, theta2)[1]
+    branch_point(man, b, theta2).velocity[1]
 }
 
 /// Increasing θ2 samples of branch `b` over `[0, π]` (both ends included),

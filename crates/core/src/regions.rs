@@ -307,6 +307,26 @@ impl Sweep {
                 } else {
                     (None, left_rho + 1.0 + scale)
                 };
+                // the upper half sweep (no regions to check the counts
+                // against) takes the count of the same pair of pieces in the
+                // slab below: the interval continues across their common
+                // height, one region
+                let known = if upper {
+                    slabs.last().and_then(|s: &Slab| {
+                        s.intervals
+                            .iter()
+                            .find(|iv| iv.left == left && iv.right == right)
+                            .map(|iv| iv.count)
+                    })
+                } else {
+                    None
+                };
+                if let Some(count) = known {
+                    intervals.push(Interval { left, right, count });
+                    left = right;
+                    left_rho = right_rho;
+                    continue;
+                }
                 let mut count = solution_count(man, 0.5 * (left_rho + right_rho), zm);
                 if right.is_some()
                     && (right_rho - left_rho < 0.05 * scale || !count.is_multiple_of(2))
