@@ -274,8 +274,17 @@ pub fn dispatch(app: &Shared, msg: Msg) {
         update(&mut a.state, msg, t0)
     };
     let t1 = now();
+    // work for the workers goes out first: they compute while this thread
+    // draws (an overlay's first jobs waited for the redraw, 30–60 ms)
+    let (posts, rest): (Vec<Effect>, Vec<Effect>) = u
+        .effects
+        .into_iter()
+        .partition(|e| matches!(e, Effect::Post { .. } | Effect::PostDesign { .. }));
+    for e in posts {
+        effect(app, e);
+    }
     render(app, u.redraw, t0, t1);
-    for e in u.effects {
+    for e in rest {
         effect(app, e);
     }
     // the path lab reports how long an edit took, tracking and redraw
