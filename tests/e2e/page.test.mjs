@@ -725,6 +725,11 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
   await page.keyboard.press('Escape');
   assert.ok(await page.locator('#glossary').isHidden());
   assert.ok(await page.locator('#tour').isVisible(), 'the first Escape only closes the glossary');
+  // an Escape typed in a field stays the field's
+  await page.focus('#d3-input');
+  await page.keyboard.press('Escape');
+  assert.ok(await page.locator('#tour').isVisible(), 'Escape in a field keeps the tour');
+  await page.focus('#tour-next');
   await page.keyboard.press('Escape');
   assert.ok(await page.locator('#tour').isHidden(), 'Escape leaves the tour');
   await page.waitForFunction(() => !location.hash.includes('tour='));

@@ -351,7 +351,16 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             dispatch(app, Msg::DesignHover(k));
         });
         listen(app, &t, "pointerleave", true, |app, _| {
-            dispatch(app, Msg::DesignHover(None))
+            // a design highlighted from the keyboard stays while the plot
+            // has the focus
+            let focused = {
+                let a = app.borrow();
+                let active = a.doc.active_element().map(|e| e.id());
+                active.as_deref() == Some("design-front")
+            };
+            if !focused {
+                dispatch(app, Msg::DesignHover(None))
+            }
         });
         // the keyboard: arrows move between designs, Enter or Space selects
         listen(app, &t, "keydown", false, |app, e| {

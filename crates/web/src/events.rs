@@ -552,7 +552,12 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         let escape = e.dyn_ref::<KeyboardEvent>().map(|k| k.key()) == Some("Escape".into());
         let glossary_open = by_id::<web_sys::HtmlDialogElement>(&app.borrow().doc, "glossary")
             .is_ok_and(|d| d.open());
-        if escape && !glossary_open && app.borrow().state.tour.is_some() {
+        // (an Escape typed in a field is the field's, not the tour's)
+        let in_field = e
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+            .is_some_and(|el| matches!(el.tag_name().as_str(), "INPUT" | "TEXTAREA" | "SELECT"));
+        if escape && !glossary_open && !in_field && app.borrow().state.tour.is_some() {
             dispatch(app, Msg::Tour(None));
         }
     });
