@@ -132,12 +132,12 @@ pub enum Feature {
 
 /// Samples branch `b` (see [`half_samples`]) and evaluates the features.
 pub fn half_branch(man: &Manipulator, b: Branch) -> HalfBranch {
-    half_branch_with(man, b, MAX_IMAGE_CHORD, MAX_JOINT_STEP)
+    half_branch_with(man, b, MAX_IMAGE_CHORD)
 }
 
-/// [`half_branch`] with image chords up to `chord·ρmax` and joint steps
-/// (|Δθ2| + |Δθ3|) up to `joint_step` (the turn limit unchanged).
-pub fn half_branch_with(man: &Manipulator, b: Branch, chord: f64, joint_step: f64) -> HalfBranch {
+/// [`half_branch`] with image chords up to `chord·ρmax` (the joint-step
+/// and turn limits, which bracket the cusps and nodes, unchanged).
+pub fn half_branch_with(man: &Manipulator, b: Branch, chord: f64) -> HalfBranch {
     let rm = man.rho_max();
     let n0 = 64;
     // (θ2, joint point, branch point); new samples are computed once
@@ -169,7 +169,7 @@ pub fn half_branch_with(man: &Manipulator, b: Branch, chord: f64, joint_step: f6
             let step = dj[0].abs() + dj[1].abs();
             let (p0, p1) = (p0.point, p1.point);
             let chord2 = (p1[0] - p0[0]).powi(2) + (p1[1] - p0[1]).powi(2);
-            let mut split = step > joint_step || chord2 > chord_max2;
+            let mut split = step > MAX_JOINT_STEP || chord2 > chord_max2;
             if !split && step > 1e-9 {
                 // turning of the joint polyline at either end of the step
                 if i > 0 {

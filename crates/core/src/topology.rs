@@ -35,9 +35,6 @@ const PROP4_CHORD: f64 = 0.02;
 /// analysis on the test manipulators, r2 = 0 included — the same as with 4).
 const PROP4_PARTS: usize = 2;
 
-/// Joint step limit (rad) of the same sampling (the full analysis: 0.05).
-const PROP4_JOINT_STEP: f64 = 0.05;
-
 /// A cusp of an image curve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Cusp {
@@ -123,14 +120,11 @@ impl Analysis {
         let given = *man;
         let man = engine_manipulator(man);
         let half = Branch::ALL.map(|b| half_branch(&man, b));
-        let cusps = find_cusps(&man, &half);
-        let crit = Branch::ALL.map(|b| z_critical(&man, &half[b.index()], &cusps));
-        let nodes = find_nodes(&man, &half);
+        let (cusps, crit, nodes) = features(&man, &half);
         let curves = Branch::ALL.map(|b| full_curve(b, &half[b.index()]));
         let aspect_map = AspectMap::new(&given);
         let (aspects, generic) = (aspect_map.count(), aspect_map.generic);
-        let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
-        let sweep = Sweep::new(&man, pieces(&man, &crit), &heights);
+        let sweep = Sweep::new(&man, pieces(&man, &crit), &node_heights(&nodes));
         Analysis {
             manipulator: given,
             cusps,
@@ -148,12 +142,7 @@ impl Analysis {
     /// proportions integrate (see [`crate::indices::proportions_of`]).
     pub fn upper_sweep(man: &Manipulator) -> Sweep {
         let man = engine_manipulator(man);
-        let half = Branch::ALL.map(|b| half_branch(&man, b));
-        let cusps = find_cusps(&man, &half);
-        let crit = Branch::ALL.map(|b| z_critical(&man, &half[b.index()], &cusps));
-        let nodes = find_nodes(&man, &half);
-        let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
-        Sweep::upper_half(&man, pieces(&man, &crit), &heights)
+        upper_sweep_of(&man, &Branch::ALL.map(|b| half_branch(&man, b)))
     }
 
     /// The 4-solution area ratio alone, `prop4` of
@@ -167,13 +156,9 @@ impl Analysis {
     pub fn prop4_only(man: &Manipulator, tol: f64) -> f64 {
         let rm = man.rho_max(); // of the manipulator given, as in `proportions`
         let man = engine_manipulator(man);
-        let half = Branch::ALL.map(|b| half_branch_with(&man, b, PROP4_CHORD, PROP4_JOINT_STEP));
-        let cusps = find_cusps(&man, &half);
-        let crit = Branch::ALL.map(|b| z_critical(&man, &half[b.index()], &cusps));
-        let nodes = find_nodes(&man, &half);
-        let heights: Vec<f64> = nodes.iter().map(|n| n.point[1]).collect();
-        let sweep = Sweep::upper_half(&man, pieces(&man, &crit), &heights);
-        sweep.integrals_from(tol, 4, PROP4_PARTS).0.area4 / (PI * rm * rm / 4.0)
+        let half = Branch::ALL.map(|b| half_branch_with(&man, b, PROP4_CHORD));
+        let (integrals, _) = upper_sweep_of(&man, &half).integrals_from(tol, 4, PROP4_PARTS);
+        integrals.area4 / (PI * rm * rm / 4.0)
     }
 
     /// Regions of the sweep.
@@ -202,6 +187,27 @@ impl Analysis {
             node_points: self.nodes.iter().map(|n| n.point).collect(),
         }
     }
+}
+
+/// The features of the sampled half branches: cusps, the z-critical
+/// parameters of each branch (the ends of the sweep's pieces) and nodes.
+fn features(man: &Manipulator, half: &[HalfBranch; 2]) -> (Vec<Cusp>, [Vec<f64>; 2], Vec<Node>) {
+    let cusps = find_cusps(man, half);
+    let crit = Branch::ALL.map(|b| z_critical(man, &half[b.index()], &cusps));
+    let nodes = find_nodes(man, half);
+    (cusps, crit, nodes)
+}
+
+/// The heights of the nodes (extra critical heights of the sweep).
+fn node_heights(nodes: &[Node]) -> Vec<f64> {
+    nodes.iter().map(|n| n.point[1]).collect()
+}
+
+/// The sweep of `z >= 0` from the sampled half branches of the engine's
+/// manipulator.
+fn upper_sweep_of(man: &Manipulator, half: &[HalfBranch; 2]) -> Sweep {
+    let (_, crit, nodes) = features(man, half);
+    Sweep::upper_half(man, pieces(man, &crit), &node_heights(&nodes))
 }
 
 /// Cusps: zeros of `F''` along each branch in `(0, π)` and their mirrors.
