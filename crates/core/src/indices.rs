@@ -265,20 +265,6 @@ impl KGrid {
         (c1.clamp(0.0, 1.0), (c1 - c2).abs())
     }
 
-    /// Grid value with θ2 reflected through 0 and π and θ3 wrapped.
-    fn at(&self, i: isize, j: isize) -> f64 {
-        let rows = self.rows() as isize;
-        let i = if i < 0 {
-            -i
-        } else if i >= rows {
-            2 * (rows - 1) - i
-        } else {
-            i
-        };
-        let j = j.rem_euclid(self.n as isize);
-        self.vals[i as usize * self.n + j as usize]
-    }
-
     /// Local maxima `(value, θ2, θ3)`, best first: nodes no lower than
     /// their 8 neighbours (θ2 reflected through 0 and π, θ3 wrapped).
     fn peaks(&self) -> Vec<(f64, f64, f64)> {
@@ -484,29 +470,23 @@ pub fn kinv_max_map_from(man: &Manipulator, hints: &[[f64; 2]]) -> (f64, Vec<[f6
         nodes.push((s3, c3));
         (s3, c3) = (s3 * ch + c3 * sh, c3 * ch - s3 * sh);
     }
-    for (t2, c2) in [(0.0, 1.0), (PI, -1.0)] {
+    for t2 in [0.0, PI] {
+        let (s2, c2) = t2.sin_cos();
         let vals: Vec<f64> = nodes
             .iter()
-            .map(|&(s3, c3)| kinv_sc(man, 0.0, c2, s3, c3))
+            .map(|&(s3, c3)| kinv_sc(man, s2, c2, s3, c3))
             .collect();
-        // its two highest local maxima (as in the full search)
-        let mut tops: Vec<usize> = (0..n)
-            .filter(|&j| vals[j] >= vals[(j + n - 1) % n] && vals[j] >= vals[(j + 1) % n])
-            .filter(|&j| vals[j] + 2.0 * h >= best)
-            .collect();
-        tops.sort_by(|&a, &b| vals[b].total_cmp(&vals[a]));
-        for &top in tops.iter().take(2) {
-            let c = -PI + top as f64 * h;
-            let line = |t: f64| {
-                let (s3, c3) = t.sin_cos();
-                kinv_sc(man, 0.0, c2, s3, c3)
-            };
-            let (v, t3) = golden_max(line, c - h, c + h, MAP_STOP);
+        if let Some((v, _)) = line_maxima(man, t2, &vals, best - 2.0 * h, MAP_STOP, &mut found) {
             best = best.max(v);
-            found.push((v, [t2, t3]));
         }
     }
     (best, best_peaks(found, best))
+}
+
+/// Two local maxima `(θ2, θ3)` (θ2 folded to `[0, π]`) within 1e-3 rad of
+/// each other, θ3 on the circle: the same one.
+pub(crate) fn same_maximum(a: &[f64; 2], b: &[f64; 2]) -> bool {
+    (a[0] - b[0]).abs() < 1e-3 && crate::ik::wrap(a[1] - b[1]).abs() < 1e-3
 }
 
 /// The hints passed on: the maxima within [`HINT_MARGIN`] of `best`,
@@ -520,9 +500,7 @@ fn best_peaks(mut found: Vec<(f64, [f64; 2])>, best: f64) -> Vec<[f64; 2]> {
             break;
         }
         let p = [crate::ik::wrap(t2).abs(), crate::ik::wrap(t3)];
-        let near =
-            |q: &[f64; 2]| (q[0] - p[0]).abs() < 1e-3 && crate::ik::wrap(q[1] - p[1]).abs() < 1e-3;
-        if !out.iter().any(near) {
+        if !out.iter().any(|q| same_maximum(q, &p)) {
             out.push(p);
         }
     }
@@ -530,11 +508,7 @@ fn best_peaks(mut found: Vec<(f64, [f64; 2])>, best: f64) -> Vec<[f64; 2]> {
 }
 
 fn refine_max(man: &Manipulator, grid: &KGrid) -> (f64, [f64; 2]) {
-    refine_max_to(man, grid, COMPASS_STOP)
-}
-
-fn refine_max_to(man: &Manipulator, grid: &KGrid, stop: f64) -> (f64, [f64; 2]) {
-    refine_max_collect(man, grid, stop, &mut Vec::new())
+    refine_max_collect(man, grid, COMPASS_STOP, &mut Vec::new())
 }
 
 /// Compass searches from the grid's local maxima (at most 4) whose value is
@@ -558,23 +532,11 @@ fn refine_max_collect(
             best = (v, p);
         }
     }
-    // The symmetry lines θ2 = 0 and θ2 = π (∂K⁻¹/∂θ2 = 0 there by the
-    // θ2 → −θ2 symmetry) can hold a sharp conical maximum (an eigenvalue
-    // crossing) narrower than the grid step, whose elongated flanks lead a
-    // compass search astray: search the line itself, by golden section
-    // between the neighbours of each of its two highest nodes.
-    for i in [0isize, grid.n as isize / 2] {
+    // the symmetry lines, from the grid's rows θ2 = 0 and θ2 = π
+    for i in [0, grid.n / 2] {
         let t2 = i as f64 * h;
-        let mut tops: Vec<(f64, isize)> = (0..grid.n as isize)
-            .filter(|&j| grid.at(i, j) >= grid.at(i, j - 1) && grid.at(i, j) >= grid.at(i, j + 1))
-            .map(|j| (grid.at(i, j), j))
-            .filter(|t| t.0 >= floor)
-            .collect();
-        tops.sort_by(|a, b| b.0.total_cmp(&a.0));
-        for &(_, j) in tops.iter().take(2) {
-            let c = -PI + j as f64 * h;
-            let (v, t3) = golden_max(|t3| kinv(man, t2, t3), c - h, c + h, stop.max(1e-9));
-            found.push((v, [t2, t3]));
+        let row = &grid.vals[i * grid.n..(i + 1) * grid.n];
+        if let Some((v, t3)) = line_maxima(man, t2, row, floor, stop, found) {
             if v > best.0 {
                 best = (v, [t2, t3]);
             }
@@ -582,6 +544,46 @@ fn refine_max_collect(
     }
     let p = best.1;
     (best.0, [crate::ik::wrap(p[0]), crate::ik::wrap(p[1])])
+}
+
+/// The symmetry lines θ2 = 0 and θ2 = π (∂K⁻¹/∂θ2 = 0 there by the
+/// θ2 → −θ2 symmetry) can hold a sharp conical maximum (an eigenvalue
+/// crossing) narrower than a grid step, whose elongated flanks lead a
+/// compass search astray: search the line itself. `vals` are K⁻¹ on the
+/// line at `θ3 = −π + j·h` (`h = 2π/vals.len()`); each of its two highest
+/// local maxima at or above `floor` is refined by golden section between
+/// its neighbours, down to `stop`, and pushed to `found`. Returns the
+/// highest `(K⁻¹, θ3)`.
+fn line_maxima(
+    man: &Manipulator,
+    t2: f64,
+    vals: &[f64],
+    floor: f64,
+    stop: f64,
+    found: &mut Vec<(f64, [f64; 2])>,
+) -> Option<(f64, f64)> {
+    let n = vals.len();
+    let h = 2.0 * PI / n as f64;
+    let mut tops: Vec<usize> = (0..n)
+        .filter(|&j| vals[j] >= vals[(j + n - 1) % n] && vals[j] >= vals[(j + 1) % n])
+        .filter(|&j| vals[j] >= floor)
+        .collect();
+    tops.sort_by(|&a, &b| vals[b].total_cmp(&vals[a]));
+    let (s2, c2) = t2.sin_cos();
+    let line = |t: f64| {
+        let (s3, c3) = t.sin_cos();
+        kinv_sc(man, s2, c2, s3, c3)
+    };
+    let mut best: Option<(f64, f64)> = None;
+    for &j in tops.iter().take(2) {
+        let c = -PI + j as f64 * h;
+        let (v, t3) = golden_max(line, c - h, c + h, stop.max(1e-9));
+        found.push((v, [t2, t3]));
+        if best.is_none_or(|b| v > b.0) {
+            best = Some((v, t3));
+        }
+    }
+    best
 }
 
 /// Golden-section search for the maximum of `f` on `[a, b]` (unimodal

@@ -271,16 +271,12 @@ impl Progressive {
         }
         // each corner's best first, then their second best, …, without
         // duplicates (θ3 wrapped), at most MAX_CELL_HINTS
-        let tau = 2.0 * std::f64::consts::PI;
         let mut out: Vec<[f64; 2]> = Vec::new();
         let deepest = corners.iter().map(|c| c.len()).max().unwrap_or(0);
         for rank in 0..deepest {
             for p in corners.iter().filter_map(|c| c.get(rank)) {
-                let near = |q: &[f64; 2]| {
-                    let d = (q[1] - p[1]).rem_euclid(tau);
-                    (q[0] - p[0]).abs() < 1e-3 && d.min(tau - d) < 1e-3
-                };
-                if out.len() < MAX_CELL_HINTS && !out.iter().any(near) {
+                let seen = out.iter().any(|q| crate::indices::same_maximum(q, p));
+                if out.len() < MAX_CELL_HINTS && !seen {
                     out.push(*p);
                 }
             }
@@ -568,15 +564,15 @@ impl Progressive {
             return false;
         }
         let (xm, ym) = (pts[4].0, pts[4].1);
+        // at the map's last column or row the new points need not be the
+        // cell's midpoints: weigh the corners by their true position
+        let u = (xm - x0) as f64 / (x1 - x0).max(1) as f64;
+        let t = (ym - y0) as f64 / (y1 - y0).max(1) as f64;
+        let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
         for &(i, j) in pts {
             if self.state[self.at(i, j)] != Px::Computed {
                 return false;
             }
-            // at the map's last column or row the new point need not be the
-            // cell's midpoint: weigh the corners by its true position
-            let u = (xm - x0) as f64 / (x1 - x0).max(1) as f64;
-            let t = (ym - y0) as f64 / (y1 - y0).max(1) as f64;
-            let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
             let lin = match (i == xm, j == ym) {
                 (true, true) => lerp(
                     lerp(corners[0], corners[1], u),
