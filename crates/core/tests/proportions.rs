@@ -13,7 +13,28 @@ use ortho3r_core::indices::proportions;
 use ortho3r_core::params::{MAX_LENGTH, MIN_LENGTH};
 use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;
-use ortho3r_testkit::rng;
+use ortho3r_testkit::{rng, TestRng};
+
+/// Anywhere in the accepted domain: log-uniform lengths, r2 = 0 one time in
+/// ten.
+fn whole_domain(r: &mut TestRng) -> Manipulator {
+    let l = |r: &mut TestRng| r.log_uniform(MIN_LENGTH, MAX_LENGTH);
+    let (d3, d4) = (l(r), l(r));
+    let r2 = if r.chance(0.1) { 0.0 } else { l(r) };
+    Manipulator::new(d3, d4, r2).unwrap()
+}
+
+/// The default box of the page and the paper (d3, d4 in [0.01, 5], r2 in
+/// [0, 4]), r2 = 0 with probability `zero_r2` (no draw for it when 0).
+fn default_box(r: &mut TestRng, zero_r2: f64) -> Manipulator {
+    let (d3, d4) = (r.uniform(0.01, 5.0), r.uniform(0.01, 5.0));
+    let r2 = if zero_r2 > 0.0 && r.chance(zero_r2) {
+        0.0
+    } else {
+        r.uniform(0.0, 4.0)
+    };
+    Manipulator::new(d3, d4, r2).unwrap()
+}
 
 fn check(man: &Manipulator, strict: bool) -> Option<String> {
     let a = Analysis::new(man);
@@ -63,22 +84,10 @@ fn reachable_is_two_plus_four_on_random_manipulators() {
         // resolution of the inverse kinematics; the sums must hold everywhere
         let strict = k % 5 != 4;
         let man = if k % 5 == 4 {
-            // the whole accepted range
-            let l = |r: &mut ortho3r_testkit::TestRng| r.log_uniform(MIN_LENGTH, MAX_LENGTH);
-            Manipulator::new(
-                l(&mut r),
-                l(&mut r),
-                if r.chance(0.1) { 0.0 } else { l(&mut r) },
-            )
+            whole_domain(&mut r)
         } else {
-            // the default box of the page and the paper
-            Manipulator::new(
-                r.uniform(0.01, 5.0),
-                r.uniform(0.01, 5.0),
-                r.uniform(0.0, 4.0),
-            )
-        }
-        .unwrap();
+            default_box(&mut r, 0.0)
+        };
         if let Some(e) = check(&man, strict) {
             bad.push(e);
         }
@@ -194,24 +203,10 @@ fn the_maps_area_ratio_equals_the_full_analysis() {
     let mut worst = (0.0f64, None);
     for k in 0..1500 {
         let man = if k % 4 == 3 {
-            let l = |r: &mut ortho3r_testkit::TestRng| r.log_uniform(MIN_LENGTH, MAX_LENGTH);
-            Manipulator::new(
-                l(&mut r),
-                l(&mut r),
-                if r.chance(0.1) { 0.0 } else { l(&mut r) },
-            )
+            whole_domain(&mut r)
         } else {
-            Manipulator::new(
-                r.uniform(0.01, 5.0),
-                r.uniform(0.01, 5.0),
-                if r.chance(0.1) {
-                    0.0
-                } else {
-                    r.uniform(0.0, 4.0)
-                },
-            )
-        }
-        .unwrap();
+            default_box(&mut r, 0.1)
+        };
         let full = proportions(&Analysis::new(&man)).prop4;
         let fast = Analysis::prop4_only(&man, ortho3r_core::maps::MAP_QUAD_TOL);
         let d = (full - fast).abs();
@@ -259,20 +254,10 @@ fn proportions_from_the_upper_sweep_equal_the_full_analysis() {
     let mut r = rng(10_005);
     for k in 0..400 {
         let man = if k % 4 == 3 {
-            let l = |r: &mut ortho3r_testkit::TestRng| r.log_uniform(MIN_LENGTH, MAX_LENGTH);
-            Manipulator::new(
-                l(&mut r),
-                l(&mut r),
-                if r.chance(0.1) { 0.0 } else { l(&mut r) },
-            )
+            whole_domain(&mut r)
         } else {
-            Manipulator::new(
-                r.uniform(0.01, 5.0),
-                r.uniform(0.01, 5.0),
-                r.uniform(0.0, 4.0),
-            )
-        }
-        .unwrap();
+            default_box(&mut r, 0.0)
+        };
         let a = proportions(&Analysis::new(&man));
         let b = ortho3r_core::indices::proportions_of(&man);
         for (x, y) in [
