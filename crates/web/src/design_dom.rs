@@ -2,7 +2,6 @@
 //! CSV download, and its events (run, cancel, sort, pick, hover, the task
 //! disc dragged on the section).
 
-use crate::canvas::js_err;
 use crate::dom::{by_id, dispatch, Shared};
 use crate::events::listen;
 use crate::panels::Panel;
@@ -228,22 +227,12 @@ fn download_csv(app: &Shared) -> Result<(), String> {
         return Err("no design front to export yet: run a search".into());
     };
     let text = crate::design::csv(&d.front);
-    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(&text));
-    let opts = web_sys::BlobPropertyBag::new();
-    opts.set_type("text/csv");
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(js_err)?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_err)?;
-    let link: web_sys::HtmlAnchorElement = a
-        .doc
-        .create_element("a")
-        .map_err(js_err)?
-        .dyn_into()
-        .map_err(|_| "not an anchor".to_string())?;
-    link.set_href(&url);
-    link.set_download(&crate::export::file_name("design-front", &a.state, "csv"));
-    link.click();
-    let _ = web_sys::Url::revoke_object_url(&url);
-    Ok(())
+    crate::export::blob_download(
+        &a.doc,
+        &text,
+        "text/csv",
+        &crate::export::file_name("design-front", &a.state, "csv"),
+    )
 }
 
 /// The front design under a pointer at client `(x, y)`.
@@ -286,24 +275,10 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         });
     }
     if let Some(t) = el("design-table") {
-        listen(app, &t, "click", true, |app, e| {
-            let Some(target) = e
-                .target()
-                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-            else {
-                return;
-            };
-            if let Some(col) = target.get_attribute("data-sort") {
-                dispatch(app, Msg::DesignSort(col));
-                return;
-            }
-            let row = target.closest("tr[data-index]").ok().flatten();
-            if let Some(k) = row
-                .and_then(|r| r.get_attribute("data-index"))
-                .and_then(|v| v.parse::<usize>().ok())
-            {
-                pick_from_table(app, k);
-            }
+        listen(app, &t, "click", true, |app, e| match table_action(e) {
+            Some(TableAction::Sort(col)) => dispatch(app, Msg::DesignSort(col)),
+            Some(TableAction::Pick(k)) => pick_from_table(app, k),
+            None => {}
         });
         // the keyboard: Enter or Space on a focused row selects it, on a
         // column head sorts by it
@@ -314,21 +289,16 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             if k.key() != "Enter" && k.key() != " " {
                 return;
             }
-            let Some(target) = e
-                .target()
-                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-            else {
-                return;
-            };
-            if let Some(col) = target.get_attribute("data-sort") {
-                e.prevent_default();
-                dispatch(app, Msg::DesignSort(col));
-            } else if let Some(i) = target
-                .get_attribute("data-index")
-                .and_then(|v| v.parse::<usize>().ok())
-            {
-                e.prevent_default();
-                pick_from_table(app, i);
+            match table_action(e) {
+                Some(TableAction::Sort(col)) => {
+                    e.prevent_default();
+                    dispatch(app, Msg::DesignSort(col));
+                }
+                Some(TableAction::Pick(i)) => {
+                    e.prevent_default();
+                    pick_from_table(app, i);
+                }
+                None => {}
             }
         });
     }
@@ -387,6 +357,27 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
         });
     }
     Ok(())
+}
+
+/// What a click or Enter on the design table asks for.
+enum TableAction {
+    /// Sort by this column (a head with `data-sort`).
+    Sort(String),
+    /// Select front design `k` (the row with `data-index`, or a cell of it).
+    Pick(usize),
+}
+
+/// The table action of an event's target.
+fn table_action(e: &web_sys::Event) -> Option<TableAction> {
+    let target = e.target()?.dyn_into::<web_sys::Element>().ok()?;
+    if let Some(col) = target.get_attribute("data-sort") {
+        return Some(TableAction::Sort(col));
+    }
+    let row = target.closest("tr[data-index]").ok().flatten()?;
+    row.get_attribute("data-index")?
+        .parse::<usize>()
+        .ok()
+        .map(TableAction::Pick)
 }
 
 /// Selects front design `k` from the table, and shows the map it moved.

@@ -35,7 +35,12 @@ pub fn file_name(what: &str, s: &crate::state::PageState, ext: &str) -> String {
     )
 }
 
-fn blob_download(doc: &Document, text: &str, mime: &str, name: &str) -> Result<(), String> {
+pub(crate) fn blob_download(
+    doc: &Document,
+    text: &str,
+    mime: &str,
+    name: &str,
+) -> Result<(), String> {
     let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
     let opts = web_sys::BlobPropertyBag::new();
     opts.set_type(mime);

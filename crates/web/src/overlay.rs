@@ -39,7 +39,7 @@ pub struct Job {
     /// Per pixel, where its evaluation may start (max K⁻¹: the maxima of
     /// its computed neighbours, see [`Progressive::hints`]); empty: none.
     #[serde(default)]
-    pub hints: Vec<Vec<[f64; 2]>>,
+    pub hints: Vec<Maxima>,
 }
 
 /// A worker's answer.
@@ -53,7 +53,7 @@ pub struct Reply {
     pub values: Result<Vec<f64>, String>,
     /// Per pixel, the maxima found (max K⁻¹; the hints of the next level).
     #[serde(default)]
-    pub peaks: Vec<Vec<[f64; 2]>>,
+    pub peaks: Vec<Maxima>,
 }
 
 /// The state of one overlay map.
@@ -149,9 +149,11 @@ impl Overlay {
             .iter()
             .flat_map(|&(i, j)| [i, j])
             .collect();
-        let hints: Vec<Vec<[f64; 2]>> = (self.next..self.next + n)
-            .map(|k| self.plan.hints(k))
-            .collect();
+        let hints = none_if_empty(
+            (self.next..self.next + n)
+                .map(|k| self.plan.hints(k))
+                .collect(),
+        );
         let job = Job {
             gen: self.gen,
             index: self.plan.index,
@@ -159,11 +161,7 @@ impl Overlay {
             grid: self.plan.grid,
             start: self.next,
             pixels,
-            hints: if hints.iter().all(Vec::is_empty) {
-                Vec::new()
-            } else {
-                hints
-            },
+            hints,
         };
         self.next += n;
         Some(job)
@@ -178,7 +176,7 @@ impl Overlay {
         worker: usize,
         start: usize,
         values: &[f64],
-        peaks: Vec<Vec<[f64; 2]>>,
+        peaks: Vec<Maxima>,
         now: f64,
     ) -> Result<bool, String> {
         if let Some(b) = self.busy.get_mut(worker) {
@@ -275,17 +273,22 @@ pub fn chunk_values(job: &Job) -> Result<Vec<(f64, Maxima)>, String> {
         .collect()
 }
 
+/// Per-pixel maxima as sent: nothing at all when every pixel has none
+/// (the mean K⁻¹ and area-ratio maps, the coarse levels).
+fn none_if_empty(per_pixel: Vec<Maxima>) -> Vec<Maxima> {
+    if per_pixel.iter().all(Vec::is_empty) {
+        Vec::new()
+    } else {
+        per_pixel
+    }
+}
+
 /// The worker's answer to a job.
 pub fn answer(job: &Job) -> Reply {
     let (values, peaks) = match chunk_values(job) {
         Ok(v) => {
-            let (values, peaks): (Vec<f64>, Vec<Vec<[f64; 2]>>) = v.into_iter().unzip();
-            let peaks = if peaks.iter().all(Vec::is_empty) {
-                Vec::new()
-            } else {
-                peaks
-            };
-            (Ok(values), peaks)
+            let (values, peaks): (Vec<f64>, Vec<Maxima>) = v.into_iter().unzip();
+            (Ok(values), none_if_empty(peaks))
         }
         Err(e) => (Err(e), Vec::new()),
     };
