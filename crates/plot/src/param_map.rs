@@ -3,7 +3,7 @@
 //! with their labels, the `WTi(cusps, nodes)` labels, and the selection.
 
 use crate::chart::{frame, Chart, FrameStyle};
-use crate::iso::iso_segments;
+use crate::iso::iso_polylines;
 use crate::labels::{
     fitting_label_points, label_points, labels_with_leaders, surface_label_fraction, Leader,
 };
@@ -31,29 +31,70 @@ pub struct Overlay<'a> {
 }
 
 impl Overlay<'_> {
-    /// The value under `(d3, d4)` (nearest grid cell), if computed.
-    pub fn value_at(&self, d3: f64, d4: f64) -> Option<f64> {
+    /// The grid column under `d3`, if on the grid.
+    fn column(&self, d3: f64) -> Option<usize> {
         let g = self.grid;
         let gi = ((d3 - g.d3_min) / (g.d3_max - g.d3_min) * g.w as f64).floor();
+        (gi >= 0.0 && gi < g.w as f64).then_some(gi as usize)
+    }
+
+    /// The grid row under `d4` (row 0 at the top, `d4_max`), if on the grid.
+    fn row(&self, d4: f64) -> Option<usize> {
+        let g = self.grid;
         let gj = ((g.d4_max - d4) / (g.d4_max - g.d4_min) * g.h as f64).floor();
-        if gi < 0.0 || gj < 0.0 || gi >= g.w as f64 || gj >= g.h as f64 {
-            return None;
-        }
-        let v = self.values[gj as usize * g.w + gi as usize];
+        (gj >= 0.0 && gj < g.h as f64).then_some(gj as usize)
+    }
+
+    /// The grid cell (row-major index) under `(d3, d4)`, if on the grid.
+    fn cell(&self, d3: f64, d4: f64) -> Option<usize> {
+        Some(self.row(d4)? * self.grid.w + self.column(d3)?)
+    }
+
+    /// The value under `(d3, d4)` (nearest grid cell), if computed.
+    pub fn value_at(&self, d3: f64, d4: f64) -> Option<f64> {
+        let v = self.values[self.cell(d3, d4)?];
         v.is_finite().then_some(v)
     }
 
-    fn color_at(&self, d3: f64, d4: f64) -> Rgb {
-        let g = self.grid;
-        let inside = d3 >= g.d3_min && d3 <= g.d3_max && d4 >= g.d4_min && d4 <= g.d4_max;
-        match self.value_at(d3, d4) {
-            Some(v) => {
-                let (lo, hi) = self.range;
-                palette::scale((v - lo) / (hi - lo).max(1e-12))
-            }
-            None if inside => palette::PENDING,
-            None => palette::INVALID,
+    /// The colour of a value: the scale, or "pending" when not computed.
+    fn color_of(&self, v: f64) -> Rgb {
+        if v.is_finite() {
+            let (lo, hi) = self.range;
+            palette::scale((v - lo) / (hi - lo).max(1e-12))
+        } else {
+            palette::PENDING
         }
+    }
+
+    /// The colours of the lattice `xs × ys` (rows from the top), from
+    /// `colors` (one per grid cell, see [`Overlay::color_of`]): off the
+    /// grid, pending inside its bounds and invalid outside. Each lattice
+    /// column and row finds its grid column and row once.
+    fn colors_on(&self, colors: &[Rgb], xs: &[f64], ys: &[f64]) -> Vec<Rgb> {
+        let g = self.grid;
+        let within = |v: f64, (lo, hi): (f64, f64)| v >= lo && v <= hi;
+        let cols: Vec<(Option<usize>, bool)> = xs
+            .iter()
+            .map(|&x| (self.column(x), within(x, (g.d3_min, g.d3_max))))
+            .collect();
+        let mut out = Vec::with_capacity(xs.len() * ys.len());
+        for &y in ys {
+            let row = self.row(y);
+            let y_in = within(y, (g.d4_min, g.d4_max));
+            out.extend(cols.iter().map(|&(col, x_in)| match (row, col) {
+                (Some(j), Some(i)) => colors[j * g.w + i],
+                _ if x_in && y_in => palette::PENDING,
+                _ => palette::INVALID,
+            }));
+        }
+        out
+    }
+
+    /// The colour under `(d3, d4)`.
+    #[cfg(test)]
+    fn color_at(&self, d3: f64, d4: f64) -> Rgb {
+        let colors: Vec<Rgb> = self.values.iter().map(|&v| self.color_of(v)).collect();
+        self.colors_on(&colors, &[d3], &[d4])[0]
     }
 }
 
@@ -177,13 +218,9 @@ pub fn draw<DB: DrawingBackend>(
     let (mut chart, view) = frame(root, win.d3, win.d4, ("d3 / d2", "d4 / d2"), scene.style)?;
     let (w, h) = lattice(&bg, &view);
     if let Some(o) = &scene.overlay {
-        let r = Raster::sample(w, h, win.d3, win.d4, |xs, ys| {
-            let mut c = Vec::with_capacity(xs.len() * ys.len());
-            for &d4 in ys {
-                c.extend(xs.iter().map(|&d3| o.color_at(d3, d4)));
-            }
-            c
-        });
+        // one colour per grid cell (the canvas has ~8 pixels a cell)
+        let colors: Vec<Rgb> = o.values.iter().map(|&v| o.color_of(v)).collect();
+        let r = Raster::sample(w, h, win.d3, win.d4, |xs, ys| o.colors_on(&colors, xs, ys));
         paint(&mut bg, &mut chart, &view, &r)?;
         iso_lines(&mut chart, o, win, scene.style)?;
     } else if scene.fill {
@@ -236,26 +273,30 @@ fn iso_lines<DB: DrawingBackend>(
     let step = if hi - lo > 0.5 { 0.1 } else { 0.05 };
     let mut level = (lo / step).floor() * step + step;
     while level < hi {
-        let segs = iso_segments(o.grid, o.values, level);
-        let inside: Vec<&[(f64, f64); 2]> = segs
+        let lines: Vec<Vec<[f64; 2]>> = iso_polylines(o.grid, o.values, level)
+            .into_iter()
+            .map(|l| l.into_iter().map(|(x, y)| [x, y]).collect())
+            .collect();
+        let pieces: Vec<Vec<(f64, f64)>> = lines
             .iter()
-            .filter(|s| win.contains(s[0].0, s[0].1) && win.contains(s[1].0, s[1].1))
+            .flat_map(|l| clip_polyline(l, win.d3, win.d4))
+            .filter(|p| p.len() >= 2)
             .collect();
         chart
             .draw_series(
-                inside
+                pieces
                     .iter()
-                    .map(|s| PathElement::new(vec![s[0], s[1]], WHITE.stroke_width(1))),
+                    .map(|p| PathElement::new(p.clone(), WHITE.stroke_width(1))),
             )
             .map_err(pe)?;
-        // the label at the segment nearest to the middle of the window
+        // the label at the point nearest to the middle of the window
         let mid = (0.5 * (win.d3.0 + win.d3.1), 0.5 * (win.d4.0 + win.d4.1));
         let d = |p: &(f64, f64)| (p.0 - mid.0).powi(2) + (p.1 - mid.1).powi(2);
-        if let Some(s) = inside.iter().min_by(|a, b| d(&a[0]).total_cmp(&d(&b[0]))) {
+        if let Some(p) = pieces.iter().flatten().min_by(|a, b| d(a).total_cmp(&d(b))) {
             chart
                 .draw_series([Text::new(
                     format!("{level:.2}"),
-                    s[0],
+                    *p,
                     ("sans-serif", style.font.saturating_sub(2).max(8))
                         .into_font()
                         .color(&WHITE),
@@ -571,5 +612,48 @@ mod tests {
         assert_eq!(o.color_at(0.2, 0.2), palette::PENDING);
         assert_eq!(o.value_at(0.2, 0.2), None);
         assert_eq!(o.color_at(6.0, 1.0), palette::INVALID);
+        // drawn: each canvas pixel takes its grid cell's colour (two
+        // blocks, so that the iso-lines run only between them)
+        let values: Vec<f64> = (0..100)
+            .map(|k| match (k % 10 < 5, k < 50) {
+                (_, false) => f64::NAN,
+                (true, true) => 0.25,
+                (false, true) => 0.75,
+            })
+            .collect();
+        let o = Overlay {
+            values: &values,
+            ..o
+        };
+        let (w, h) = (640, 520);
+        let win = Window {
+            d3: (0.0, 5.0),
+            d4: (0.0, 5.0),
+        };
+        let mut view = None;
+        let buf = bitmap(w, h, |root| {
+            let scene = MapScene {
+                overlay: Some(o),
+                ..MapScene::page(1.0, win, None)
+            };
+            view = Some(draw(root, &scene, Background::Pixels).unwrap());
+        });
+        let v = view.unwrap();
+        let cases = [
+            (0.6, 4.6, 0.25),
+            (1.8, 2.8, 0.25),
+            (3.6, 4.8, 0.75),
+            (4.4, 3.2, 0.75),
+            (1.1, 0.4, f64::NAN),
+        ];
+        for (k, (d3, d4, value)) in cases.into_iter().enumerate() {
+            let (u, y) = v.to_pixel(d3, d4);
+            let want = if value.is_nan() {
+                palette::PENDING
+            } else {
+                palette::scale(value)
+            };
+            assert_eq!(pixel(&buf, w, u, y), want, "point {k}: ({d3}, {d4})");
+        }
     }
 }

@@ -61,9 +61,9 @@ impl Raster {
 
     /// RGBA bytes (opaque), e.g. for a canvas `ImageData`.
     pub fn rgba(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.pixels.len() * 4);
-        for &(r, g, b) in &self.pixels {
-            out.extend_from_slice(&[r, g, b, 255]);
+        let mut out = vec![255; self.pixels.len() * 4];
+        for (px, &(r, g, b)) in out.chunks_exact_mut(4).zip(&self.pixels) {
+            px[..3].copy_from_slice(&[r, g, b]);
         }
         out
     }
