@@ -284,6 +284,16 @@ pub fn dispatch(app: &Shared, msg: Msg) {
         effect(app, e);
     }
     render(app, u.redraw, t0, t1);
+    if u.redraw.map {
+        // an overlay's coarse picture or full map is timed to its drawing
+        if let Ok(mut a) = app.try_borrow_mut() {
+            let t = now();
+            let a = &mut *a;
+            if a.state.overlay.as_mut().is_some_and(|o| o.drawn(t)) {
+                render_status(&a.doc, &a.state);
+            }
+        }
+    }
     for e in rest {
         effect(app, e);
     }
@@ -322,8 +332,8 @@ fn effect(app: &Shared, e: Effect) {
         }
         Effect::Post { worker, job } => {
             let a = app.borrow();
-            if let (Some(w), Ok(v)) = (a.workers.get(worker), serde_wasm_bindgen::to_value(&job)) {
-                let _ = w.post_message(&v);
+            if let Some(w) = a.workers.get(worker) {
+                let _ = w.post_message(&job.to_wire().into());
             }
         }
         Effect::PostDesign { worker, job } => {
@@ -339,6 +349,33 @@ fn effect(app: &Shared, e: Effect) {
         }
         Effect::StopTimer => {
             app.borrow_mut().timer = None;
+        }
+    }
+}
+
+/// The overlay's status line, its timings and generation as attributes
+/// (the e2e test reads them; a test counts the computations started).
+fn render_status(doc: &Document, s: &PageState) {
+    let Some(el) = doc.get_element_by_id("overlay-status") else {
+        return;
+    };
+    let _ = el.set_attribute("data-gen", &s.gen.to_string());
+    let Some(o) = &s.overlay else {
+        return;
+    };
+    let text = o.status();
+    if el.text_content().as_deref() != Some(text.as_str()) {
+        el.set_text_content(Some(&text));
+    }
+    let _ = el.set_attribute("data-index", o.plan.index.name());
+    for (k, v) in [("data-coarse-ms", o.coarse_ms), ("data-full-ms", o.full_ms)] {
+        match v {
+            Some(v) => {
+                let _ = el.set_attribute(k, &format!("{v:.0}"));
+            }
+            None => {
+                let _ = el.remove_attribute(k);
+            }
         }
     }
 }
@@ -492,23 +529,9 @@ pub(crate) fn render(app: &Shared, r: Redraw, t0: f64, t1: f64) {
         if let Ok(i) = by_id::<HtmlInputElement>(doc, "overlay-fixed") {
             i.set_checked(a.state.fixed_scale);
         }
-        if let Some(el) = doc.get_element_by_id("overlay-status") {
-            // how many overlay computations were started (a test counts them)
-            let _ = el.set_attribute("data-gen", &a.state.gen.to_string());
-        }
-        if let (Some(el), Some(o)) = (doc.get_element_by_id("overlay-status"), &a.state.overlay) {
-            let _ = el.set_attribute("data-index", o.plan.index.name());
-            for (k, v) in [("data-coarse-ms", o.coarse_ms), ("data-full-ms", o.full_ms)] {
-                match v {
-                    Some(v) => {
-                        let _ = el.set_attribute(k, &format!("{v:.0}"));
-                    }
-                    None => {
-                        let _ = el.remove_attribute(k);
-                    }
-                }
-            }
-        }
+    }
+    if r.texts || r.status {
+        render_status(&a.doc, &a.state);
     }
     if r.section {
         sync_lab(&a.doc, &a.state);

@@ -6,14 +6,6 @@ use crate::dom::{by_id, dispatch, render, Shared};
 use crate::export::{export_png, export_svg};
 use crate::overlay::Reply;
 
-/// What a worker sends back: a map chunk's values or a design chunk's
-/// evaluations (told apart by their fields).
-#[derive(serde::Deserialize)]
-#[serde(untagged)]
-enum WorkerReply {
-    Design(DesignReply),
-    Map(Reply),
-}
 use crate::panels::Panel;
 use crate::state::{Msg, Redraw};
 use gloo_events::{EventListener, EventListenerOptions};
@@ -656,9 +648,16 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             let Some(m) = e.dyn_ref::<MessageEvent>() else {
                 return;
             };
-            match serde_wasm_bindgen::from_value::<WorkerReply>(m.data()) {
-                Ok(WorkerReply::Map(r)) => dispatch(app, Msg::Worker(k, r)),
-                Ok(WorkerReply::Design(r)) => dispatch(app, Msg::DesignWorker(k, r)),
+            // a map reply is a JSON string (see `overlay`), a design reply an object
+            let data = m.data();
+            let msg = match data.as_string() {
+                Some(s) => Reply::from_wire(&s).map(|r| Msg::Worker(k, r)),
+                None => serde_wasm_bindgen::from_value::<DesignReply>(data)
+                    .map(|r| Msg::DesignWorker(k, r))
+                    .map_err(|e| e.to_string()),
+            };
+            match msg {
+                Ok(msg) => dispatch(app, msg),
                 Err(e) => web_sys::console::error_1(&format!("worker reply: {e}").into()),
             }
         });

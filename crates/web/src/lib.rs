@@ -60,9 +60,24 @@ pub fn design_chunk(job: JsValue) -> Result<JsValue, JsValue> {
     Ok(serde_wasm_bindgen::to_value(&design::answer(&job))?)
 }
 
-/// Worker entry: the [`overlay::Reply`] to an [`overlay::Job`].
+/// Worker start-up: a few evaluations of every map index, so that the
+/// engine's JIT has its optimised code before the first overlay (the
+/// first jobs ran 2–3× slower without); the values are thrown away.
 #[wasm_bindgen]
-pub fn map_chunk(job: JsValue) -> Result<JsValue, JsValue> {
-    let job: overlay::Job = serde_wasm_bindgen::from_value(job)?;
-    Ok(serde_wasm_bindgen::to_value(&overlay::answer(&job))?)
+pub fn warm_up(rounds: u32) {
+    for k in 0..rounds {
+        let t = k as f64 / rounds.max(1) as f64;
+        let (d3, d4) = (0.3 + 4.4 * t, 4.7 - 4.2 * (t * 7.0).fract());
+        for index in ortho3r_core::maps::MapIndex::ALL {
+            let _ = index.value_from(d3, d4, 1.0, &[]);
+        }
+    }
+}
+
+/// Worker entry: the [`overlay::Reply`] to an [`overlay::Job`], both as
+/// their JSON wire strings.
+#[wasm_bindgen]
+pub fn map_chunk(job: &str) -> Result<String, JsValue> {
+    let job = overlay::Job::from_wire(job).map_err(|e| JsValue::from_str(&e))?;
+    Ok(overlay::answer(&job).to_wire())
 }

@@ -7,6 +7,11 @@
 //! arrives the plan grows and every idle worker gets work again. A
 //! generation number drops the answers of a cancelled map (r2 or the window
 //! changed).
+//!
+//! On the way to and from a worker a job and its reply travel as one JSON
+//! string ([`Job::to_wire`], [`Reply::from_wire`]): a single crossing of
+//! the wasm boundary instead of one per number (2–8 ms a message on the
+//! main thread with `serde_wasm_bindgen`, which delayed every reply).
 
 use ortho3r_core::maps::{Grid, MapIndex, Progressive};
 use serde::{Deserialize, Serialize};
@@ -19,6 +24,9 @@ pub type Maxima = Vec<[f64; 2]>;
 /// the worker never idles while the main thread (drawing, planning the
 /// next level) answers the first.
 pub const IN_FLIGHT: u8 = 2;
+
+/// Jobs a worker gets of the coarse level, all at the start.
+pub const COARSE_JOBS: u8 = 4;
 
 /// A job for a worker.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,11 +57,57 @@ pub struct Reply {
     pub gen: u32,
     /// Position of the chunk in the plan's order.
     pub start: usize,
-    /// The values, or why there are none.
+    /// The values, or why there are none (`NaN`: outside the domain; `null`
+    /// on the wire).
+    #[serde(with = "nan_as_null")]
     pub values: Result<Vec<f64>, String>,
     /// Per pixel, the maxima found (max K⁻¹; the hints of the next level).
     #[serde(default)]
     pub peaks: Vec<Maxima>,
+}
+
+impl Job {
+    /// The job as sent to a worker (JSON).
+    pub fn to_wire(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// A job as received by a worker.
+    pub fn from_wire(s: &str) -> Result<Job, String> {
+        serde_json::from_str(s).map_err(|e| format!("a map job: {e}"))
+    }
+}
+
+impl Reply {
+    /// The reply as sent back by a worker (JSON).
+    pub fn to_wire(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// A reply as received by the page.
+    pub fn from_wire(s: &str) -> Result<Reply, String> {
+        serde_json::from_str(s).map_err(|e| format!("a map reply: {e}"))
+    }
+}
+
+/// JSON has no `NaN`: a value outside the domain travels as `null`.
+mod nan_as_null {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &Result<Vec<f64>, String>, s: S) -> Result<S::Ok, S::Error> {
+        let wire: Result<Vec<Option<f64>>, &String> = match v {
+            Ok(v) => Ok(v.iter().map(|x| x.is_finite().then_some(*x)).collect()),
+            Err(e) => Err(e),
+        };
+        wire.serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> Result<Result<Vec<f64>, String>, D::Error> {
+        let wire = Result::<Vec<Option<f64>>, String>::deserialize(d)?;
+        Ok(wire.map(|v| v.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect()))
+    }
 }
 
 /// The state of one overlay map.
@@ -71,10 +125,13 @@ pub struct Overlay {
     pub coarse: usize,
     /// Start time (ms).
     pub t0: f64,
-    /// Time to the complete coarse picture (ms).
+    /// Time to the complete coarse picture (ms): its last value received,
+    /// then (see [`Overlay::drawn`]) its drawing done.
     pub coarse_ms: Option<f64>,
-    /// Time to the full map (ms).
+    /// Time to the full map (ms), likewise.
     pub full_ms: Option<f64>,
+    /// The coarse picture and the full map drawn (their times final).
+    drawn: (bool, bool),
     /// Chunk size.
     pub chunk: usize,
     /// Jobs out per worker (at most [`IN_FLIGHT`]).
@@ -106,30 +163,41 @@ impl Overlay {
             t0,
             coarse_ms: None,
             full_ms: None,
+            drawn: (false, false),
             chunk,
             busy: vec![0; workers],
         })
     }
 
-    /// Jobs for every worker with fewer than [`IN_FLIGHT`] out, as far as
-    /// the plan has pixels to hand out: `(worker, job)`, round robin.
+    /// Jobs for every worker with fewer than [`IN_FLIGHT`] out (the
+    /// coarse level: [`COARSE_JOBS`]), as far as the plan has pixels to
+    /// hand out: `(worker, job)`, round robin.
     pub fn dispatch(&mut self) -> Vec<(usize, Job)> {
         let mut out = Vec::new();
-        for _ in 0..IN_FLIGHT {
+        loop {
+            let mut gave = false;
             for k in 0..self.busy.len() {
-                if self.busy[k] >= IN_FLIGHT {
+                let limit = if self.next < self.coarse {
+                    COARSE_JOBS
+                } else {
+                    IN_FLIGHT
+                };
+                if self.busy[k] >= limit {
                     continue;
                 }
                 match self.next_job() {
                     Some(job) => {
                         self.busy[k] += 1;
                         out.push((k, job));
+                        gave = true;
                     }
                     None => return out,
                 }
             }
+            if !gave {
+                return out;
+            }
         }
-        out
     }
 
     /// The next job, if a pixel of the plan is left to hand out now.
@@ -138,9 +206,13 @@ impl Overlay {
         if self.next >= total {
             return None;
         }
-        // the coarse level goes out in small pieces so it arrives early
+        // the coarse level goes out whole at the start, COARSE_JOBS pieces
+        // a worker: the workers compute it while the main thread redraws
+        // the map (a reply waits for that redraw anyway); pieces small
+        // enough that the costly corners of the plane spread over both
         let n = if self.next < self.coarse {
-            (self.coarse - self.next).min(self.chunk.clamp(8, 32) / 4 + 1)
+            let jobs = COARSE_JOBS as usize * self.busy.len().max(1);
+            (self.coarse - self.next).min(self.coarse.div_ceil(jobs))
         } else {
             self.chunk
         }
@@ -207,6 +279,24 @@ impl Overlay {
             milestone = true;
         }
         Ok(milestone)
+    }
+
+    /// The map was just drawn at `now`: a coarse picture or full map
+    /// completed but not drawn yet takes its time from now (what a person
+    /// sees); returns `true` when a time changed.
+    pub fn drawn(&mut self, now: f64) -> bool {
+        let mut changed = false;
+        if self.coarse_ms.is_some() && !self.drawn.0 {
+            self.coarse_ms = Some(now - self.t0);
+            self.drawn.0 = true;
+            changed = true;
+        }
+        if self.full_ms.is_some() && !self.drawn.1 {
+            self.full_ms = Some(now - self.t0);
+            self.drawn.1 = true;
+            changed = true;
+        }
+        changed
     }
 
     /// `true` when every pixel is final.
@@ -327,6 +417,12 @@ mod tests {
             out = o.dispatch();
         }
         assert!(o.done() && o.coarse_ms.is_some(), "after {rounds} rounds");
+        // the times count to the drawing of the picture, once
+        assert_eq!((o.coarse_ms, o.full_ms), (Some(1.0), Some(1.0)));
+        assert!(o.drawn(5.0));
+        assert_eq!((o.coarse_ms, o.full_ms), (Some(5.0), Some(5.0)));
+        assert!(!o.drawn(9.0));
+        assert_eq!(o.full_ms, Some(5.0));
         assert_eq!(handed, o.plan.computed());
         assert!(handed < 40 * 30);
         assert!(o.plan.values.iter().all(|v| v.is_finite()));
@@ -358,5 +454,50 @@ mod tests {
         assert!(chunk_values(&bad).is_err());
         bad.pixels = vec![0, 0];
         assert!(o.receive(0, o.next, &[0.0, 1.0], Vec::new(), 2.0).is_err());
+    }
+
+    #[test]
+    fn jobs_and_replies_cross_the_wire_unchanged() {
+        let g = Grid::new((0.5, 4.5), (0.5, 4.5), 40, 30).unwrap();
+        let mut o = Overlay::new(MapIndex::KinvMax, 1.0, g, 7, 0.0, 2).unwrap();
+        // run to a level with hints, the numbers of which must come back bit for bit
+        let mut hinted = None;
+        while hinted.is_none() {
+            let out = o.dispatch();
+            assert!(!out.is_empty(), "the map ended before a hinted job");
+            for (k, job) in out {
+                let r = answer(&job);
+                if !job.hints.is_empty() && hinted.is_none() {
+                    hinted = Some((job.clone(), r.clone()));
+                }
+                o.receive(k, job.start, r.values.as_ref().unwrap(), r.peaks, 1.0)
+                    .unwrap();
+            }
+        }
+        let (job, reply) = hinted.unwrap();
+        assert_eq!(Job::from_wire(&job.to_wire()).unwrap(), job);
+        assert_eq!(Reply::from_wire(&reply.to_wire()).unwrap(), reply);
+        // NaN (outside the domain) travels as null and comes back NaN
+        let r = Reply {
+            gen: 3,
+            start: 5,
+            values: Ok(vec![0.25, f64::NAN, f64::INFINITY]),
+            peaks: Vec::new(),
+        };
+        let wire = r.to_wire();
+        assert!(wire.contains("null"), "{wire}");
+        let back = Reply::from_wire(&wire).unwrap().values.unwrap();
+        assert_eq!(back[0], 0.25);
+        assert!(back[1].is_nan() && back[2].is_nan());
+        let e = Reply {
+            values: Err("pixel (40, 0) outside the 40x30 map".into()),
+            ..r
+        };
+        assert_eq!(Reply::from_wire(&e.to_wire()).unwrap(), e);
+        // what worker.js sends when a job is not understood
+        let fallback = r#"{"gen":0,"start":0,"values":{"Err":"a map job: EOF"}}"#;
+        assert!(Reply::from_wire(fallback).unwrap().values.is_err());
+        assert!(Job::from_wire("{\"gen\": 1}").is_err());
+        assert!(Reply::from_wire("not json").is_err());
     }
 }

@@ -102,14 +102,15 @@ fn the_arm_draws_each_posture_in_its_colour() {
 
 #[wasm_bindgen_test]
 fn the_worker_entry_answers_a_typed_job() {
+    // the start-up warm-up runs (its values are thrown away)
+    ortho3r_web::warm_up(2);
     let grid = Grid::new((0.5, 4.5), (0.5, 4.5), 16, 16).unwrap();
     let (_, job) = Overlay::new(MapIndex::KinvMax, 1.0, grid, 1, 0.0, 1)
         .unwrap()
         .dispatch()
         .pop()
         .unwrap();
-    let js = serde_wasm_bindgen::to_value(&job).unwrap();
-    let reply: Reply = serde_wasm_bindgen::from_value(ortho3r_web::map_chunk(js).unwrap()).unwrap();
+    let reply = Reply::from_wire(&ortho3r_web::map_chunk(&job.to_wire()).unwrap()).unwrap();
     assert_eq!(reply, answer(&job));
     assert_eq!(reply.values.unwrap().len(), job.pixels.len() / 2);
 }

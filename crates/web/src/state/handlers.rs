@@ -178,10 +178,13 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
     if redraw_map {
         s.last_overlay_draw = now;
     }
+    // the texts (the colour scale's range) with the map; between two map
+    // redraws only the status line (the read-outs cost 1–6 ms a reply)
     Update {
         redraw: Redraw {
             map: redraw_map,
-            texts: true,
+            texts: redraw_map,
+            status: true,
             ..Redraw::default()
         },
         effects,

@@ -294,6 +294,9 @@ pub struct Redraw {
     pub texts: bool,
     /// `#design-front`, the table and the design form.
     pub front: bool,
+    /// Only the overlay's status line (an overlay's progress; `texts`
+    /// includes it).
+    pub status: bool,
 }
 
 impl Redraw {
@@ -305,6 +308,7 @@ impl Redraw {
         arm: true,
         texts: true,
         front: true,
+        status: false,
     };
     /// Texts only.
     pub const TEXTS: Redraw = Redraw {
@@ -314,6 +318,7 @@ impl Redraw {
         arm: false,
         texts: true,
         front: false,
+        status: false,
     };
     /// The path lab's panels: section, joint space, arm, texts.
     pub const LAB: Redraw = Redraw {
@@ -323,6 +328,7 @@ impl Redraw {
         arm: true,
         texts: true,
         front: false,
+        status: false,
     };
     /// The panels of one manipulator (not the map) and the texts.
     pub const MANIPULATOR: Redraw = Redraw {
@@ -332,6 +338,7 @@ impl Redraw {
         arm: true,
         texts: true,
         front: false,
+        status: false,
     };
 
     pub(crate) fn or(self, o: Redraw) -> Redraw {
@@ -342,6 +349,7 @@ impl Redraw {
             arm: self.arm || o.arm,
             texts: self.texts || o.texts,
             front: self.front || o.front,
+            status: self.status || o.status,
         }
     }
 }

@@ -101,11 +101,21 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
         })
         .collect();
     let in_flight = crate::overlay::IN_FLIGHT as usize;
+    let coarse_jobs = crate::overlay::COARSE_JOBS as usize;
+    let coarse = s.overlay.as_ref().unwrap().coarse;
     assert_eq!(
         jobs.len(),
-        2 * in_flight,
-        "each worker gets its jobs in flight"
+        2 * coarse_jobs,
+        "each worker gets its share of the coarse level at once"
     );
+    assert_eq!(
+        jobs.iter().map(|(_, j)| j.pixels.len() / 2).sum::<usize>(),
+        coarse,
+        "the whole coarse level"
+    );
+    for k in 0..2 {
+        assert_eq!(jobs.iter().filter(|(w, _)| *w == k).count(), coarse_jobs);
+    }
     assert!(u.redraw.map);
     // a stale generation is ignored
     let mut stale = crate::overlay::answer(&jobs[0].1);
@@ -132,7 +142,11 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
             })
             .collect();
         pending.extend(posted.iter().cloned());
-        for (worker, _) in &posted {
+        for (worker, job) in &posted {
+            assert!(
+                job.start >= coarse,
+                "the coarse level went out at the start"
+            );
             assert!(
                 pending.iter().filter(|(w, _)| w == worker).count() <= in_flight,
                 "worker {worker} has more than {in_flight} jobs"
@@ -153,7 +167,7 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
             .iter()
             .filter(|e| matches!(e, Effect::Post { .. }))
             .count(),
-        2 * in_flight
+        2 * coarse_jobs
     );
     assert!(!s.overlay.as_ref().unwrap().done());
     // the hover shows the value where it is computed
