@@ -651,15 +651,21 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             // a map reply is a JSON string (see `overlay`), a design reply an object
             let data = m.data();
             let msg = match data.as_string() {
-                Some(s) => Reply::from_wire(&s).map(|r| Msg::Worker(k, r)),
+                Some(s) => Reply::from_wire(&s)
+                    .map(|r| Msg::Worker(k, r))
+                    .map_err(|e| (true, e)),
                 None => serde_wasm_bindgen::from_value::<DesignReply>(data)
                     .map(|r| Msg::DesignWorker(k, r))
-                    .map_err(|e| e.to_string()),
+                    .map_err(|e| (false, e.to_string())),
             };
-            match msg {
-                Ok(msg) => dispatch(app, msg),
-                Err(e) => web_sys::console::error_1(&format!("worker reply: {e}").into()),
-            }
+            // an unreadable reply stops its computation with a message
+            // (its values would never arrive)
+            let msg = msg.unwrap_or_else(|(map, error)| Msg::WorkerGarbled {
+                worker: k,
+                map,
+                error,
+            });
+            dispatch(app, msg);
         });
     }
     Ok(())

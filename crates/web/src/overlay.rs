@@ -53,12 +53,13 @@ pub struct Job {
 /// A worker's answer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Reply {
-    /// Generation of the job.
+    /// Generation of the job (0 with an error: a job the worker could not
+    /// read; generations start at 1).
     pub gen: u32,
     /// Position of the chunk in the plan's order.
     pub start: usize,
     /// The values, or why there are none (`NaN`: outside the domain; `null`
-    /// on the wire).
+    /// on the wire, and so is an infinity, which comes back as `NaN`).
     #[serde(with = "nan_as_null")]
     pub values: Result<Vec<f64>, String>,
     /// Per pixel, the maxima found (max K⁻¹; the hints of the next level).
@@ -134,8 +135,10 @@ pub struct Overlay {
     drawn: (bool, bool),
     /// Chunk size.
     pub chunk: usize,
-    /// Jobs out per worker (at most [`IN_FLIGHT`]).
-    busy: Vec<u8>,
+    /// Workers the coarse level is split over.
+    workers: usize,
+    /// Why the map stopped (a worker's error), if it did.
+    pub failed: Option<String>,
 }
 
 impl Overlay {
@@ -165,29 +168,36 @@ impl Overlay {
             full_ms: None,
             drawn: (false, false),
             chunk,
-            busy: vec![0; workers],
+            workers: workers.max(1),
+            failed: None,
         })
     }
 
-    /// Jobs for every worker with fewer than [`IN_FLIGHT`] out (the
-    /// coarse level: [`COARSE_JOBS`]), as far as the plan has pixels to
-    /// hand out: `(worker, job)`, round robin.
-    pub fn dispatch(&mut self) -> Vec<(usize, Job)> {
+    /// Jobs for every worker with fewer than [`IN_FLIGHT`] map jobs out
+    /// (while the coarse level lasts: [`COARSE_JOBS`]), as far as the plan
+    /// has pixels to hand out: `(worker, job)`, round robin. `load` counts
+    /// each worker's map jobs out, of any generation (a cancelled map's jobs
+    /// still occupy the worker until answered); it is raised here and
+    /// lowered by the page for every reply.
+    pub fn dispatch(&mut self, load: &mut [u8]) -> Vec<(usize, Job)> {
         let mut out = Vec::new();
+        if self.failed.is_some() {
+            return out;
+        }
         loop {
             let mut gave = false;
-            for k in 0..self.busy.len() {
+            for (k, l) in load.iter_mut().enumerate() {
                 let limit = if self.next < self.coarse {
                     COARSE_JOBS
                 } else {
                     IN_FLIGHT
                 };
-                if self.busy[k] >= limit {
+                if *l >= limit {
                     continue;
                 }
                 match self.next_job() {
                     Some(job) => {
-                        self.busy[k] += 1;
+                        *l += 1;
                         out.push((k, job));
                         gave = true;
                     }
@@ -198,6 +208,12 @@ impl Overlay {
                 return out;
             }
         }
+    }
+
+    /// Stops the map: a worker failed on one of its jobs (the values so far
+    /// stay; the status says why).
+    pub fn fail(&mut self, why: String) {
+        self.failed.get_or_insert(why);
     }
 
     /// The next job, if a pixel of the plan is left to hand out now.
@@ -211,7 +227,7 @@ impl Overlay {
         // the map (a reply waits for that redraw anyway); pieces small
         // enough that the costly corners of the plane spread over both
         let n = if self.next < self.coarse {
-            let jobs = COARSE_JOBS as usize * self.busy.len().max(1);
+            let jobs = COARSE_JOBS as usize * self.workers;
             (self.coarse - self.next).min(self.coarse.div_ceil(jobs))
         } else {
             self.chunk
@@ -223,7 +239,7 @@ impl Overlay {
             .collect();
         let hints = none_if_empty(
             (self.next..self.next + n)
-                .map(|k| self.plan.hints(k))
+                .map(|k| finite(self.plan.hints(k)))
                 .collect(),
         );
         let job = Job {
@@ -239,21 +255,16 @@ impl Overlay {
         Some(job)
     }
 
-    /// Stores the values of worker `worker`'s job starting at `start` (the
-    /// worker has one job less out); returns `true` when the coarse picture or the
-    /// whole map just completed. Values that do not fit the plan are
-    /// refused.
+    /// Stores the values of the job starting at `start`; returns `true`
+    /// when the coarse picture or the whole map just completed. Values that
+    /// do not fit the plan are refused.
     pub fn receive(
         &mut self,
-        worker: usize,
         start: usize,
         values: &[f64],
         peaks: Vec<Maxima>,
         now: f64,
     ) -> Result<bool, String> {
-        if let Some(b) = self.busy.get_mut(worker) {
-            *b = b.saturating_sub(1);
-        }
         if start + values.len() > self.next {
             return Err(format!(
                 "a reply for pixels {start}..{} of {} handed out",
@@ -325,6 +336,9 @@ impl Overlay {
     /// The status line: progress, timings and the evaluations saved.
     pub fn status(&self) -> String {
         let total = self.plan.grid.w * self.plan.grid.h;
+        if let Some(why) = &self.failed {
+            return format!("stopped at {:.0} %: {why}", 100.0 * self.progress());
+        }
         match (self.coarse_ms, self.full_ms) {
             (_, Some(f)) => format!(
                 "done in {:.1} s (coarse picture after {:.0} ms; {} of {total} pixels computed, \
@@ -363,6 +377,13 @@ pub fn chunk_values(job: &Job) -> Result<Vec<(f64, Maxima)>, String> {
         .collect()
 }
 
+/// The maxima with finite coordinates (JSON has no `NaN`; a maximum
+/// that is not a number is no help to a neighbour).
+fn finite(mut m: Maxima) -> Maxima {
+    m.retain(|p| p.iter().all(|x| x.is_finite()));
+    m
+}
+
 /// Per-pixel maxima as sent: nothing at all when every pixel has none
 /// (the mean K⁻¹ and area-ratio maps, the coarse levels).
 fn none_if_empty(per_pixel: Vec<Maxima>) -> Vec<Maxima> {
@@ -377,7 +398,8 @@ fn none_if_empty(per_pixel: Vec<Maxima>) -> Vec<Maxima> {
 pub fn answer(job: &Job) -> Reply {
     let (values, peaks) = match chunk_values(job) {
         Ok(v) => {
-            let (values, peaks): (Vec<f64>, Vec<Maxima>) = v.into_iter().unzip();
+            let (values, peaks): (Vec<f64>, Vec<Maxima>) =
+                v.into_iter().map(|(v, m)| (v, finite(m))).unzip();
             (Ok(values), none_if_empty(peaks))
         }
         Err(e) => (Err(e), Vec::new()),
@@ -402,7 +424,8 @@ mod tests {
         let mut rounds = 0;
         let mut hinted = false;
         // two workers answering in turn, in reverse order of dispatch
-        let mut out = o.dispatch();
+        let mut load = [0u8; 2];
+        let mut out = o.dispatch(&mut load);
         assert!(out.len() >= 2, "a job for each worker");
         while !out.is_empty() {
             rounds += 1;
@@ -412,10 +435,12 @@ mod tests {
                 let v = r.values.unwrap();
                 assert_eq!(v.len(), job.pixels.len() / 2);
                 hinted |= !job.hints.is_empty();
-                o.receive(k, job.start, &v, r.peaks, 1.0).unwrap();
+                load[k] -= 1;
+                o.receive(job.start, &v, r.peaks, 1.0).unwrap();
             }
-            out = o.dispatch();
+            out = o.dispatch(&mut load);
         }
+        assert_eq!(load, [0, 0], "every job answered");
         assert!(o.done() && o.coarse_ms.is_some(), "after {rounds} rounds");
         // the times count to the drawing of the picture, once
         assert_eq!((o.coarse_ms, o.full_ms), (Some(1.0), Some(1.0)));
@@ -453,7 +478,37 @@ mod tests {
         };
         assert!(chunk_values(&bad).is_err());
         bad.pixels = vec![0, 0];
-        assert!(o.receive(0, o.next, &[0.0, 1.0], Vec::new(), 2.0).is_err());
+        assert!(o.receive(o.next, &[0.0, 1.0], Vec::new(), 2.0).is_err());
+    }
+
+    #[test]
+    fn a_cancelled_maps_jobs_still_count_and_a_failure_stops_the_map() {
+        let g = Grid::new((0.0, 5.0), (0.0, 5.0), 200, 162).unwrap();
+        let mut load = [0u8; 2];
+        let mut old = Overlay::new(MapIndex::KinvMean, 1.0, g, 1, 0.0, 2).unwrap();
+        let first = old.dispatch(&mut load);
+        assert_eq!(first.len(), 2 * COARSE_JOBS as usize);
+        assert_eq!(load, [COARSE_JOBS; 2]);
+        // a restart while the workers hold the old jobs: nothing more is
+        // queued behind them until they answer
+        let mut o = Overlay::new(MapIndex::KinvMean, 1.0, g, 2, 0.0, 2).unwrap();
+        assert!(o.dispatch(&mut load).is_empty(), "the workers are full");
+        load[1] -= 1; // an old job answered
+        let next = o.dispatch(&mut load);
+        assert_eq!(next.len(), 1);
+        assert_eq!(next[0].0, 1, "to the worker that answered");
+        // a failed job stops the map: no more jobs, the status says why
+        o.fail("a worker failed".into());
+        load = [0, 0];
+        assert!(o.dispatch(&mut load).is_empty());
+        assert!(
+            o.status().starts_with("stopped at 0 %: a worker failed"),
+            "{}",
+            o.status()
+        );
+        assert!(!o.done());
+        // maxima that are not numbers are not sent
+        assert_eq!(finite(vec![[0.1, f64::NAN], [0.2, 0.3]]), vec![[0.2, 0.3]]);
     }
 
     #[test]
@@ -463,14 +518,15 @@ mod tests {
         // run to a level with hints, the numbers of which must come back bit for bit
         let mut hinted = None;
         while hinted.is_none() {
-            let out = o.dispatch();
+            let mut load = [0u8; 2];
+            let out = o.dispatch(&mut load);
             assert!(!out.is_empty(), "the map ended before a hinted job");
-            for (k, job) in out {
+            for (_, job) in out {
                 let r = answer(&job);
                 if !job.hints.is_empty() && hinted.is_none() {
                     hinted = Some((job.clone(), r.clone()));
                 }
-                o.receive(k, job.start, r.values.as_ref().unwrap(), r.peaks, 1.0)
+                o.receive(job.start, r.values.as_ref().unwrap(), r.peaks, 1.0)
                     .unwrap();
             }
         }

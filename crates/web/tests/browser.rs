@@ -107,7 +107,7 @@ fn the_worker_entry_answers_a_typed_job() {
     let grid = Grid::new((0.5, 4.5), (0.5, 4.5), 16, 16).unwrap();
     let (_, job) = Overlay::new(MapIndex::KinvMax, 1.0, grid, 1, 0.0, 1)
         .unwrap()
-        .dispatch()
+        .dispatch(&mut [0])
         .pop()
         .unwrap();
     let reply = Reply::from_wire(&ortho3r_web::map_chunk(&job.to_wire()).unwrap()).unwrap();

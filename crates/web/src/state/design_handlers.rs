@@ -85,6 +85,18 @@ pub(super) fn design_cancel(s: &mut PageState) -> Update {
     }
 }
 
+/// A worker failed on a job of the run (or its reply was unreadable): the
+/// run ends with the message (its jobs would never all arrive).
+pub(super) fn design_failed(s: &mut PageState, why: String) -> Update {
+    if s.design.take().is_some() {
+        s.design_error = format!("the design study stopped: {why}");
+    }
+    Update {
+        redraw: front_redraw(),
+        effects: vec![],
+    }
+}
+
 /// A worker's design answer: store it, hand out more work.
 pub(super) fn on_design_reply(
     s: &mut PageState,
@@ -101,13 +113,7 @@ pub(super) fn on_design_reply(
     }
     let evals = match r.evals {
         Ok(v) => v,
-        Err(e) => {
-            s.design_error = format!("worker: {e}");
-            return Update {
-                redraw: Redraw::TEXTS,
-                effects: vec![],
-            };
-        }
+        Err(e) => return design_failed(s, format!("a worker failed ({e})")),
     };
     let changed = match run.receive(worker, r.start, evals, now) {
         Ok(c) => c,

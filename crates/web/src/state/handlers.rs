@@ -136,7 +136,7 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     match Overlay::new(index, s.man().r2(), grid, s.gen, now, s.workers) {
         Ok(mut o) => {
             let effects = o
-                .dispatch()
+                .dispatch(&mut s.map_load)
                 .into_iter()
                 .map(|(worker, job)| Effect::Post { worker, job })
                 .collect();
@@ -151,29 +151,40 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     }
 }
 
-/// The worker that answered gets the next job.
+/// The worker that answered gets the next job (a cancelled map's reply
+/// frees its slot for the current map).
 pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> Update {
+    if let Some(l) = s.map_load.get_mut(worker) {
+        *l = l.saturating_sub(1);
+    }
     let Some(o) = s.overlay.as_mut() else {
         return Update::default();
     };
-    if r.gen != o.gen {
-        return Update::default(); // a cancelled map
+    let post = |jobs: Vec<(usize, Job)>| -> Vec<Effect> {
+        jobs.into_iter()
+            .map(|(worker, job)| Effect::Post { worker, job })
+            .collect()
+    };
+    // (generation 0: a job the worker could not even read, see worker.js)
+    let unknown_failure = r.gen == 0 && r.values.is_err();
+    if r.gen != o.gen && !unknown_failure {
+        // a cancelled map
+        return Update {
+            redraw: Redraw::default(),
+            effects: post(o.dispatch(&mut s.map_load)),
+        };
     }
     let values = match r.values {
         Ok(v) => v,
-        Err(e) => return reject(s, format!("worker: {e}")),
+        Err(e) => return overlay_failed(s, e),
     };
-    let milestone = match o.receive(worker, r.start, &values, r.peaks, now) {
+    let milestone = match o.receive(r.start, &values, r.peaks, now) {
         Ok(m) => m,
-        Err(e) => return reject(s, format!("worker: {e}")),
+        Err(e) => return overlay_failed(s, e),
     };
     // a worker has at most IN_FLIGHT jobs out; a completed level gives work to every
     // idle worker
-    let effects: Vec<Effect> = o
-        .dispatch()
-        .into_iter()
-        .map(|(worker, job)| Effect::Post { worker, job })
-        .collect();
+    let effects = post(o.dispatch(&mut s.map_load));
     let redraw_map = milestone || o.done() || now - s.last_overlay_draw > 400.0;
     if redraw_map {
         s.last_overlay_draw = now;
@@ -188,6 +199,23 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
             ..Redraw::default()
         },
         effects,
+    }
+}
+
+/// A worker could not compute (or the page could not read) one of the
+/// current map's jobs: the map stops where it is, the message says why
+/// (the selection is untouched).
+pub(super) fn overlay_failed(s: &mut PageState, why: String) -> Update {
+    if let Some(o) = s.overlay.as_mut() {
+        o.fail(format!("a worker failed ({why})"));
+        s.error = format!("the iso-value map stopped: a worker failed ({why})");
+    }
+    Update {
+        redraw: Redraw {
+            map: true,
+            ..Redraw::TEXTS
+        },
+        effects: Vec::new(),
     }
 }
 

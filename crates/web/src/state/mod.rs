@@ -65,6 +65,8 @@ pub struct PageState {
     pub gen: u32,
     /// Number of web workers.
     pub workers: usize,
+    /// Map jobs each worker has not answered yet, of any generation.
+    pub map_load: Vec<u8>,
     /// When the map was last redrawn for overlay progress (ms).
     pub last_overlay_draw: f64,
     /// K⁻¹ heat map in joint space.
@@ -161,6 +163,16 @@ pub enum Msg {
     Overlay(Option<MapIndex>),
     /// Worker `k` answered.
     Worker(usize, Reply),
+    /// Worker `k` sent something the page could not read: a map reply
+    /// (`map`) or a design reply, and why.
+    WorkerGarbled {
+        /// The worker.
+        worker: usize,
+        /// A map reply (else a design reply).
+        map: bool,
+        /// The decoding error.
+        error: String,
+    },
     /// The heat-map checkbox.
     Heat(bool),
     /// A click on the section at `(ρ, z)`.
@@ -416,6 +428,7 @@ impl PageState {
             overlay: None,
             gen: 0,
             workers,
+            map_load: vec![0; workers],
             last_overlay_draw: 0.0,
             heat: false,
             picked: None,

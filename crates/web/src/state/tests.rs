@@ -117,13 +117,7 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
         assert_eq!(jobs.iter().filter(|(w, _)| *w == k).count(), coarse_jobs);
     }
     assert!(u.redraw.map);
-    // a stale generation is ignored
-    let mut stale = crate::overlay::answer(&jobs[0].1);
-    stale.gen = jobs[0].1.gen.wrapping_sub(1);
-    assert_eq!(
-        update(&mut s, Msg::Worker(0, stale), 10.0),
-        Update::default()
-    );
+    // (a cancelled map's replies: see the next test)
     // the real answers fill the map; each answer posts the next job to the
     // worker that answered (or to both when a level completes), never more
     // than IN_FLIGHT at a time
@@ -173,6 +167,79 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     // the hover shows the value where it is computed
     update(&mut s, Msg::Overlay(None), t);
     assert!(s.overlay.is_none());
+}
+
+#[test]
+fn a_restart_waits_for_the_workers_and_a_failed_job_stops_the_map_with_a_message() {
+    let posts = |u: &Update| -> Vec<(usize, Job)> {
+        u.effects
+            .iter()
+            .filter_map(|e| match e {
+                Effect::Post { worker, job } => Some((*worker, job.clone())),
+                _ => None,
+            })
+            .collect()
+    };
+    let coarse_jobs = crate::overlay::COARSE_JOBS as usize;
+    let mut s = PageState::new(2);
+    let first = posts(&update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0));
+    assert_eq!(first.len(), 2 * coarse_jobs);
+    // another index at once: the workers still hold the first map's jobs,
+    // so the new map's jobs wait for their answers instead of piling up
+    let u = update(&mut s, Msg::Overlay(Some(MapIndex::Prop4)), 1.0);
+    assert!(
+        posts(&u).is_empty(),
+        "nothing queued behind the cancelled jobs"
+    );
+    let (k, old) = &first[0];
+    let u = update(&mut s, Msg::Worker(*k, crate::overlay::answer(old)), 2.0);
+    let next = posts(&u);
+    assert_eq!(next.len(), 1, "the freed slot goes to the new map");
+    assert_eq!(next[0].0, *k);
+    assert_eq!(next[0].1.index, MapIndex::Prop4);
+    assert_eq!(
+        s.overlay.as_ref().unwrap().received,
+        0,
+        "the stale values are dropped"
+    );
+    assert!(!u.redraw.map && !u.redraw.texts);
+    // the new map's job fails in the worker: the map stops, the page says
+    // why, the selection stays
+    let man = s.man();
+    let mut r = crate::overlay::answer(&next[0].1);
+    r.values = Err("unreachable executed".into());
+    let u = update(&mut s, Msg::Worker(*k, r), 3.0);
+    assert!(u.redraw.texts && u.redraw.map && posts(&u).is_empty());
+    let o = s.overlay.as_ref().unwrap();
+    assert!(o.status().starts_with("stopped at"), "{}", o.status());
+    assert!(s.error.contains("unreachable executed"), "{}", s.error);
+    assert_eq!(s.man(), man);
+    // later replies give the stopped map no more work
+    let (k2, old2) = &first[1];
+    let u = update(&mut s, Msg::Worker(*k2, crate::overlay::answer(old2)), 4.0);
+    assert!(posts(&u).is_empty());
+    // choosing the overlay again starts afresh (with the slots still free)
+    update(&mut s, Msg::Overlay(None), 5.0);
+    let u = update(&mut s, Msg::Overlay(Some(MapIndex::Prop4)), 6.0);
+    assert!(!posts(&u).is_empty());
+    assert!(!s.overlay.as_ref().unwrap().status().starts_with("stopped"));
+    // an unreadable reply stops the map too
+    let u = update(
+        &mut s,
+        Msg::WorkerGarbled {
+            worker: 0,
+            map: true,
+            error: "a map reply: expected value".into(),
+        },
+        7.0,
+    );
+    assert!(u.redraw.texts);
+    assert!(s
+        .overlay
+        .as_ref()
+        .unwrap()
+        .status()
+        .contains("expected value"));
 }
 
 #[test]

@@ -161,6 +161,16 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             u
         }
         Msg::Worker(k, r) => on_reply(s, k, r, now),
+        Msg::WorkerGarbled { worker, map, error } => {
+            if map {
+                if let Some(l) = s.map_load.get_mut(worker) {
+                    *l = l.saturating_sub(1);
+                }
+                overlay_failed(s, error)
+            } else {
+                design_failed(s, format!("a worker's reply could not be read ({error})"))
+            }
+        }
         Msg::Heat(on) => {
             s.heat = on;
             Update {
