@@ -8,7 +8,7 @@ of the page's default box).
 Usage (not part of CI; needs `pip install numpy`):
     python3 tests/peers/batch_peer.py [path/to/ortho3r] [count]
 
-Prints the wall time of each side, the ratio, and the largest difference of
+Prints the wall time of each side (the median of 3 runs), the ratio, and the largest difference of
 the K^-1 means (numpy's 128^2 grid is itself only good to ~1e-4).
 """
 import csv
@@ -51,20 +51,31 @@ def numpy_kinv(d3, d4, r2, n=128):
     return float(k.mean()), float(k.max())
 
 
+RUNS = 3
+
+
 def main():
     rows = cases(COUNT)
     text = "d3,d4,r2\n" + "".join(f"{a},{b},{c}\n" for a, b, c in rows)
-    t0 = time.perf_counter()
-    out = subprocess.run([CLI, "indices", "--csv", "-"], input=text, capture_output=True, text=True, check=True).stdout
-    t_cli = time.perf_counter() - t0
+    # each side run RUNS times, the median reported (one run of 43 rows is
+    # ~25 ms: the VM's noise would decide a single comparison)
+    times, out = [], None
+    for _ in range(RUNS):
+        t0 = time.perf_counter()
+        out = subprocess.run([CLI, "indices", "--csv", "-"], input=text, capture_output=True, text=True, check=True).stdout
+        times.append(time.perf_counter() - t0)
+    t_cli = sorted(times)[RUNS // 2]
     ours = list(csv.DictReader(io.StringIO(out)))
-    t0 = time.perf_counter()
-    peer = [numpy_kinv(*r) for r in rows]
-    t_np = time.perf_counter() - t0
+    times, peer = [], None
+    for _ in range(RUNS):
+        t0 = time.perf_counter()
+        peer = [numpy_kinv(*r) for r in rows]
+        times.append(time.perf_counter() - t0)
+    t_np = sorted(times)[RUNS // 2]
     worst = max(abs(float(o["kinv_mean"]) - p[0]) for o, p in zip(ours, peer))
-    print(f"{len(rows)} manipulators: ortho3r indices (everything, to 1e-4) {t_cli * 1e3:.0f} ms "
-          f"= {t_cli / len(rows) * 1e3:.2f} ms each; numpy K^-1 only at 128^2 {t_np * 1e3:.0f} ms "
-          f"= {t_np / len(rows) * 1e3:.2f} ms each; ratio {t_np / t_cli:.1f}x; "
+    print(f"{len(rows)} manipulators (median of {RUNS} runs each): ortho3r indices (everything, to 1e-4) "
+          f"{t_cli * 1e3:.0f} ms = {t_cli / len(rows) * 1e3:.2f} ms each; numpy K^-1 only at 128^2 "
+          f"{t_np * 1e3:.0f} ms = {t_np / len(rows) * 1e3:.2f} ms each; ratio {t_np / t_cli:.1f}x; "
           f"largest mean difference {worst:.1e}")
 
 
