@@ -372,6 +372,12 @@ test('every overlay at full resolution: coarse and full times (reported)', async
     lines.push(`${index}: coarse ${coarse} ms, full ${full} ms (${msg.match(/(\d+) of 32400/)[1]} computed)`);
   }
   console.log(`overlays 200x162 in 2 workers: ${lines.join('; ')}`);
+  // switched off: no timings left behind for a script to mistake for a map
+  await page.selectOption('#overlay', 'none');
+  await page.waitForFunction(() => !location.hash.includes('ov='), null, { timeout: 5000 });
+  assert.equal(await status.getAttribute('data-full-ms'), null);
+  assert.equal(await status.getAttribute('data-index'), null);
+  assert.equal(await text(page, 'overlay-status'), '');
   await done(page);
 });
 
@@ -643,6 +649,17 @@ test('the URL keeps the view; arrowing through the overlay list starts one compu
   await page.waitForFunction(() => location.hash.includes('ov=kinv-max'), null, { timeout: 5000 });
   const gen1 = Number(await page.locator('#overlay-status').getAttribute('data-gen'));
   assert.equal(gen1 - gen0, 1, 'one computation for two steps of the keyboard');
+  // one notch of the wheel over the map: one new computation, even after the
+  // browser hands the written hash back
+  const c = await mapPoint(page, 2.1234, 1.6543);
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.wheel(0, 120);
+  await page.waitForFunction(() => location.hash.includes('win='), null, { timeout: 5000 });
+  await page.waitForTimeout(300);
+  const gen2 = Number(await page.locator('#overlay-status').getAttribute('data-gen'));
+  assert.equal(gen2 - gen1, 1, 'one computation for one wheel step');
+  await page.click('#reset-view');
+  await page.waitForFunction(() => !location.hash.includes('win='), null, { timeout: 5000 });
   await page.check('#kinv-heat');
   const p = await toClient(page, 'section', 2.2, 0.3);
   await page.mouse.click(p.x, p.y);

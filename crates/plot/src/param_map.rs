@@ -222,7 +222,7 @@ pub fn draw<DB: DrawingBackend>(
         let colors: Vec<Rgb> = o.values.iter().map(|&v| o.color_of(v)).collect();
         let r = Raster::sample(w, h, win.d3, win.d4, |xs, ys| o.colors_on(&colors, xs, ys));
         paint(&mut bg, &mut chart, &view, &r)?;
-        iso_lines(&mut chart, o, win, scene.style)?;
+        iso_lines(&mut chart, o, win, scene.selected, scene.style)?;
     } else if scene.fill {
         match scene.cached.filter(|r| (r.w, r.h) == (w, h)) {
             Some(r) => paint(&mut bg, &mut chart, &view, r)?,
@@ -267,11 +267,13 @@ fn iso_lines<DB: DrawingBackend>(
     chart: &mut Chart<DB>,
     o: &Overlay,
     win: Window,
+    selected: Option<(f64, f64)>,
     style: FrameStyle,
 ) -> PlotResult<()> {
     let (lo, hi) = o.range;
     let step = if hi - lo > 0.5 { 0.1 } else { 0.05 };
     let mut level = (lo / step).floor() * step + step;
+    let mut levels = Vec::new();
     while level < hi {
         let lines: Vec<Vec<[f64; 2]>> = iso_polylines(o.grid, o.values, level)
             .into_iter()
@@ -289,23 +291,63 @@ fn iso_lines<DB: DrawingBackend>(
                     .map(|p| PathElement::new(p.clone(), WHITE.stroke_width(1))),
             )
             .map_err(pe)?;
-        // the label at the point nearest to the middle of the window
-        let mid = (0.5 * (win.d3.0 + win.d3.1), 0.5 * (win.d4.0 + win.d4.1));
-        let d = |p: &(f64, f64)| (p.0 - mid.0).powi(2) + (p.1 - mid.1).powi(2);
-        if let Some(p) = pieces.iter().flatten().min_by(|a, b| d(a).total_cmp(&d(b))) {
+        levels.push((level, pieces.concat()));
+        level += step;
+    }
+    let points: Vec<Vec<(f64, f64)>> = levels.iter().map(|(_, p)| p.clone()).collect();
+    let avoid: Vec<(f64, f64)> = selected.into_iter().collect();
+    for ((level, _), at) in levels.iter().zip(iso_label_points(&points, win, &avoid)) {
+        if let Some(p) = at {
             chart
                 .draw_series([Text::new(
                     format!("{level:.2}"),
-                    *p,
+                    p,
                     ("sans-serif", style.font.saturating_sub(2).max(8))
                         .into_font()
                         .color(&WHITE),
                 )])
                 .map_err(pe)?;
         }
-        level += step;
     }
     Ok(())
+}
+
+/// Where the value labels of the iso-lines go: per level (its lines'
+/// points), the point nearest to the middle of the window that leaves room
+/// for the text inside the plot (its top-left corner in the window's left
+/// 92 % and upper 94 %) and keeps clear of the labels already placed (a
+/// tenth of the window) and of the points in `avoid` (the selection
+/// marker); `None` when no point does.
+fn iso_label_points(
+    levels: &[Vec<(f64, f64)>],
+    win: Window,
+    avoid: &[(f64, f64)],
+) -> Vec<Option<(f64, f64)>> {
+    let frac = |p: &(f64, f64)| {
+        (
+            (p.0 - win.d3.0) / (win.d3.1 - win.d3.0),
+            (p.1 - win.d4.0) / (win.d4.1 - win.d4.0),
+        )
+    };
+    let dist = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1);
+    let marks: Vec<(f64, f64)> = avoid.iter().map(frac).collect();
+    let mut placed: Vec<(f64, f64)> = Vec::new();
+    levels
+        .iter()
+        .map(|pts| {
+            let best = pts
+                .iter()
+                .map(|p| (*p, frac(p)))
+                .filter(|&(_, f)| (0.02..=0.92).contains(&f.0) && (0.06..=0.98).contains(&f.1))
+                .filter(|&(_, f)| placed.iter().all(|&q| dist(f, q) >= 0.1))
+                .filter(|&(_, f)| marks.iter().all(|&q| dist(f, q) >= 0.06))
+                .min_by(|a, b| dist(a.1, (0.5, 0.5)).total_cmp(&dist(b.1, (0.5, 0.5))));
+            best.map(|(p, f)| {
+                placed.push(f);
+                p
+            })
+        })
+        .collect()
 }
 
 fn surfaces<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> PlotResult<()> {
@@ -655,5 +697,40 @@ mod tests {
             };
             assert_eq!(pixel(&buf, w, u, y), want, "point {k}: ({d3}, {d4})");
         }
+    }
+
+    #[test]
+    fn iso_labels_keep_apart_clear_of_the_marker_and_inside_the_plot() {
+        let win = Window::DEFAULT;
+        // three nearly coincident vertical lines through the middle, and one
+        // far to the left; the marker sits on the middle
+        let line = |x: f64| (0..=50).map(|k| (x, 0.1 * k as f64)).collect::<Vec<_>>();
+        let levels = vec![line(2.5), line(2.55), line(2.6), line(0.3)];
+        let marker = (2.5, 2.5);
+        let at = iso_label_points(&levels, win, &[marker]);
+        let placed: Vec<(f64, f64)> = at.iter().flatten().copied().collect();
+        assert_eq!(placed.len(), 4, "{at:?}");
+        for (k, p) in placed.iter().enumerate() {
+            let (fx, fy) = (p.0 / 5.0, p.1 / 5.0);
+            assert!(
+                (0.02..=0.92).contains(&fx) && (0.06..=0.98).contains(&fy),
+                "{p:?}"
+            );
+            assert!(
+                ((fx - 0.5).hypot(fy - 0.5)) >= 0.06,
+                "label {k} on the marker: {p:?}"
+            );
+            for q in &placed[..k] {
+                assert!(
+                    ((p.0 - q.0) / 5.0).hypot((p.1 - q.1) / 5.0) >= 0.1,
+                    "{p:?} on {q:?}"
+                );
+            }
+        }
+        // the first label as near the middle as the marker allows
+        assert!((placed[0].1 - 2.5).abs() <= 0.35, "{:?}", placed[0]);
+        // a line wholly at the bottom edge has no room for its text
+        let bottom = vec![(0..50).map(|k| (0.1 * k as f64, 0.05)).collect::<Vec<_>>()];
+        assert_eq!(iso_label_points(&bottom, win, &[]), vec![None]);
     }
 }

@@ -73,7 +73,7 @@ impl Window {
     };
 
     /// Zooms by `factor` (< 1 zooms in) about `(cx, cy)`; spans stay within
-    /// `[0.01, 100]`.
+    /// `[0.01, 100]` and the window does not reach below 0 (it slides back).
     pub fn zoom(&self, cx: f64, cy: f64, factor: f64) -> Window {
         let f = factor.clamp(0.1, 10.0);
         let sc = |(a, b): (f64, f64), c: f64| (c - (c - a) * f, c + (b - c) * f);
@@ -83,9 +83,13 @@ impl Window {
         };
         let span = w.d3.1 - w.d3.0;
         if !(0.01..=100.0).contains(&span) {
-            *self
-        } else {
-            w
+            return *self;
+        }
+        // no negative lengths in view: a window past 0 slides back
+        let up = |(a, b): (f64, f64)| if a < 0.0 { (0.0, b - a) } else { (a, b) };
+        Window {
+            d3: up(w.d3),
+            d4: up(w.d4),
         }
     }
 
@@ -125,5 +129,11 @@ mod tests {
         assert!((z.d3.1 - z.d3.0 - 0.05).abs() < 1e-12);
         assert_eq!(z.zoom(1.0, 1.0, 0.1), z);
         assert!(w.contains(2.0, 2.0) && !w.contains(0.5, 2.0));
+        // zooming out about a point near the axes never shows negative
+        // lengths: the window slides, its span is kept
+        let out = Window::DEFAULT.zoom(0.5, 1.0, 4.0);
+        assert_eq!(out.d3.0, 0.0);
+        assert_eq!(out.d4.0, 0.0);
+        assert!((out.d3.1 - 20.0).abs() < 1e-12 && (out.d4.1 - 20.0).abs() < 1e-12);
     }
 }

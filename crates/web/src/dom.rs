@@ -361,6 +361,10 @@ fn render_status(doc: &Document, s: &PageState) {
     };
     let _ = el.set_attribute("data-gen", &s.gen.to_string());
     let Some(o) = &s.overlay else {
+        // no overlay: nothing is computed, nothing is done
+        for k in ["data-index", "data-coarse-ms", "data-full-ms"] {
+            let _ = el.remove_attribute(k);
+        }
         return;
     };
     let text = o.status();

@@ -319,6 +319,16 @@ pub fn export_legend(
             (format!("{:.3}", 0.5 * (lo + hi)), palette::scale(0.5)),
             (format!("{hi:.3}"), palette::scale(1.0)),
         ];
+        // an image of a map still being computed says so
+        if !o.done() {
+            entries.push((
+                format!(
+                    "map in progress: {:.0} % (grey: not computed yet)",
+                    100.0 * o.progress()
+                ),
+                palette::PENDING,
+            ));
+        }
     }
     (title, entries)
 }

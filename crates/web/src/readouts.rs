@@ -75,7 +75,13 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
     let (overlay_name, overlay_max) = match &s.overlay {
         Some(o) => (
             o.plan.index.label().to_string(),
-            format!("{:.3}", s.overlay_range().1),
+            // the top of the scale is the largest value so far: none yet
+            // before the first values arrive
+            if s.fixed_scale || o.plan.values.iter().any(|v| v.is_finite()) {
+                format!("{:.3}", s.overlay_range().1)
+            } else {
+                "…".to_string()
+            },
         ),
         None => (String::new(), String::new()),
     };

@@ -1,6 +1,6 @@
 //! The design study's messages (the bodies of [`super::update`]).
 
-use super::handlers::try_select;
+use super::handlers::{round4, try_select};
 use super::*;
 
 fn front_redraw() -> Redraw {
@@ -233,10 +233,6 @@ pub(super) fn task_disc(s: &mut PageState, disc: Option<(f64, f64, f64)>) -> Upd
         },
         effects: vec![],
     }
-}
-
-fn round4(v: f64) -> f64 {
-    (v * 1e4).round() / 1e4
 }
 
 /// The design part of a hash: a study different from the current one is

@@ -33,7 +33,9 @@ pub(super) fn hover_map(s: &mut PageState, p: Option<(f64, f64)>) -> Update {
                 });
                 match value {
                     Some((label, v)) => {
-                        format!("d3 = {d3:.3}, d4 = {d4:.3}: {wt}, {label} = {v:.4}")
+                        // the map's value at the pixel (nearest cell; the
+                        // read-outs give the selection's exact value)
+                        format!("d3 = {d3:.3}, d4 = {d4:.3}: {wt}, {label} ≈ {v:.3} (map)")
                     }
                     None => format!("d3 = {d3:.3}, d4 = {d4:.3}: {wt}"),
                 }

@@ -118,6 +118,14 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     }
     assert!(u.redraw.map);
     // (a cancelled map's replies: see the next test)
+    // an export of the map now would say it is not finished
+    let progress_note = |s: &PageState| {
+        crate::panels::export_legend(crate::panels::Panel::Map, s)
+            .1
+            .iter()
+            .any(|(t, _)| t.starts_with("map in progress: 0 %"))
+    };
+    assert!(progress_note(&s));
     // the real answers fill the map; each answer posts the next job to the
     // worker that answered (or to both when a level completes), never more
     // than IN_FLIGHT at a time
@@ -152,6 +160,25 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     let o = s.overlay.as_ref().unwrap();
     assert!(o.done() && o.plan.values.iter().all(|v| v.is_finite()));
     assert!(o.status().starts_with("done in"));
+    assert!(
+        !progress_note(&s),
+        "a finished map exports without the note"
+    );
+    // the hover shows the map's value at the pixel, to the map's accuracy
+    let (d3, d4) = (2.0, 1.5);
+    let direct = MapIndex::KinvMax.value(d3, d4, s.man().r2());
+    update(&mut s, Msg::MapMove(Some((d3, d4))), t);
+    let shown: f64 = s.hover[0]
+        .split("≈ ")
+        .nth(1)
+        .and_then(|v| v.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no map value in {:?}", s.hover[0]));
+    assert!(s.hover[0].ends_with("(map)"), "{}", s.hover[0]);
+    assert!(
+        (shown - direct).abs() < 0.03,
+        "{shown} vs {direct} (one pixel away at most)"
+    );
     // changing r2 restarts it with a new generation
     let gen = s.gen;
     let u = update(&mut s, Msg::R2Slider("2".into()), t);
@@ -167,6 +194,37 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     // the hover shows the value where it is computed
     update(&mut s, Msg::Overlay(None), t);
     assert!(s.overlay.is_none());
+}
+
+#[test]
+fn a_wheel_step_restarts_the_overlay_once_and_the_status_clears_when_off() {
+    let mut s = PageState::new(2);
+    update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0);
+    let gen = s.gen;
+    // an awkward zoom factor: the window has more decimals than the hash
+    let u = update(&mut s, Msg::Zoom(2.123456, 1.654321, 0.8123), 1.0);
+    assert_eq!(s.gen, gen + 1);
+    let hash = u
+        .effects
+        .iter()
+        .find_map(|e| match e {
+            Effect::WriteHash(h) => Some(h.clone()),
+            _ => None,
+        })
+        .expect("the zoom is written to the hash");
+    // the browser's hashchange brings the written hash back: the same view
+    update(&mut s, Msg::Hash(hash), 2.0);
+    assert_eq!(s.gen, gen + 1, "no second restart for the same window");
+    assert!(s.overlay.is_some());
+    // the legend's top before any value arrived
+    let texts = crate::readouts::texts(&s);
+    let top = texts.iter().find(|(id, _)| *id == "overlay-max").unwrap();
+    assert_eq!(top.1, "…");
+    update(&mut s, Msg::Overlay(None), 3.0);
+    let texts = crate::readouts::texts(&s);
+    assert!(texts
+        .iter()
+        .any(|(id, t)| *id == "overlay-status" && t.is_empty()));
 }
 
 #[test]
