@@ -30,7 +30,7 @@
 use crate::classify::{classify, nearest_surface, Topology};
 use crate::error::{Error, Result};
 use crate::indices::{kinv_max_map, kinv_mean_tol, kinv_stats, proportions};
-use crate::maps::MAP_KINV_TOL;
+use crate::maps::{MAP_KINV_TOL, MAP_QUAD_TOL};
 use crate::params::{Manipulator, MAX_LENGTH, MIN_LENGTH};
 use crate::topology::Analysis;
 use serde::{Deserialize, Serialize};
@@ -270,6 +270,21 @@ impl Query {
             || self.task.is_some()
     }
 
+    /// Of the analysis, the query uses the 4-solution area ratio alone (no
+    /// other proportion, no axial-void or task constraint).
+    fn needs_prop4_only(&self) -> bool {
+        let objectives = || {
+            self.goals
+                .iter()
+                .map(|g| g.objective)
+                .chain(self.bounds.iter().map(|b| b.objective))
+        };
+        objectives().any(|o| o == Objective::Prop4)
+            && objectives().all(|o| o == Objective::Prop4 || !o.needs_analysis())
+            && !self.no_axial_void
+            && self.task.is_none()
+    }
+
     /// A short description of the constraints (for "no design satisfies …").
     pub fn describe_constraints(&self) -> String {
         let mut parts = Vec::new();
@@ -391,7 +406,11 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
                 values[Objective::KinvMax.index()] = kinv_max_map(&man);
             }
         }
-        if all || query.needs_analysis() {
+        if !all && query.needs_prop4_only() {
+            // the area-ratio maps' sweep (z ≥ 0, 4-solution pieces only):
+            // within 1e-5 of the full analysis, 2× cheaper
+            values[Objective::Prop4.index()] = Analysis::prop4_only(&man, MAP_QUAD_TOL);
+        } else if all || query.needs_analysis() {
             let a = Analysis::new(&man);
             let pr = proportions(&a);
             for (o, v) in [
@@ -910,6 +929,44 @@ mod tests {
             objective: o,
             sense: s,
         }
+    }
+
+    #[test]
+    fn the_search_takes_prop4_from_the_maps_sweep_when_nothing_else_needs_the_analysis() {
+        let q = Query::new(vec![
+            goal(Objective::KinvMean, Sense::Maximize),
+            goal(Objective::Prop4, Sense::Maximize),
+        ]);
+        assert!(q.needs_prop4_only());
+        let mut rng = ortho3r_testkit::rng(11);
+        for _ in 0..60 {
+            let p = [
+                rng.uniform(0.05, 5.0),
+                rng.uniform(0.05, 5.0),
+                rng.uniform(0.0, 4.0),
+            ];
+            let fast = evaluate(&q, p, false);
+            let full = evaluate(&q, p, true);
+            let (a, b) = (fast.value(Objective::Prop4), full.value(Objective::Prop4));
+            assert!((a - b).abs() < 1e-5, "{p:?}: {a} vs {b}");
+            assert!(
+                fast.value(Objective::Prop2).is_nan(),
+                "only what the query uses"
+            );
+            assert_eq!(fast.feasible, full.feasible);
+        }
+        // any other use of the analysis takes the full one
+        let mut other = q.clone();
+        other.bounds.push(Bound {
+            objective: Objective::Prop2,
+            at_least: true,
+            limit: 0.1,
+        });
+        assert!(!other.needs_prop4_only());
+        let mut void = q.clone();
+        void.no_axial_void = true;
+        assert!(!void.needs_prop4_only());
+        assert!(!Query::new(vec![goal(Objective::KinvMean, Sense::Maximize)]).needs_prop4_only());
     }
 
     #[test]
