@@ -296,15 +296,21 @@ fn iso_lines<DB: DrawingBackend>(
     }
     let points: Vec<Vec<(f64, f64)>> = levels.iter().map(|(_, p)| p.clone()).collect();
     let avoid: Vec<(f64, f64)> = selected.into_iter().collect();
-    for ((level, _), at) in levels.iter().zip(iso_label_points(&points, win, &avoid)) {
+    let font = style.font.saturating_sub(2).max(8);
+    let (pw, ph) = chart.plotting_area().dim_in_pixel();
+    // "0.40": four glyphs of about 0.6 em
+    let text = (2.4 * f64::from(font), f64::from(font));
+    let plot = (f64::from(pw), f64::from(ph));
+    for ((level, _), at) in levels
+        .iter()
+        .zip(iso_label_points(&points, win, &avoid, plot, text))
+    {
         if let Some(p) = at {
             chart
                 .draw_series([Text::new(
                     format!("{level:.2}"),
                     p,
-                    ("sans-serif", style.font.saturating_sub(2).max(8))
-                        .into_font()
-                        .color(&WHITE),
+                    ("sans-serif", font).into_font().color(&WHITE),
                 )])
                 .map_err(pe)?;
         }
@@ -313,37 +319,56 @@ fn iso_lines<DB: DrawingBackend>(
 }
 
 /// Where the value labels of the iso-lines go: per level (its lines'
-/// points), the point nearest to the middle of the window that leaves room
-/// for the text inside the plot (its top-left corner in the window's left
-/// 92 % and upper 94 %) and keeps clear of the labels already placed (a
-/// tenth of the window) and of the points in `avoid` (the selection
-/// marker); `None` when no point does.
+/// points), the point whose text box (`text` pixels, hanging right and
+/// down from the point, plotters' default anchor) lies inside the plot
+/// (`plot` pixels), overlaps no label already placed (6 px apart) and keeps
+/// 12 px from each point of `avoid` (the selection marker, a 7 px disc),
+/// the one nearest to the plot's middle; `None` when no point does.
 fn iso_label_points(
     levels: &[Vec<(f64, f64)>],
     win: Window,
     avoid: &[(f64, f64)],
+    plot: (f64, f64),
+    text: (f64, f64),
 ) -> Vec<Option<(f64, f64)>> {
-    let frac = |p: &(f64, f64)| {
+    let (pw, ph) = plot;
+    let (tw, th) = text;
+    let px = |p: &(f64, f64)| {
         (
-            (p.0 - win.d3.0) / (win.d3.1 - win.d3.0),
-            (p.1 - win.d4.0) / (win.d4.1 - win.d4.0),
+            (p.0 - win.d3.0) / (win.d3.1 - win.d3.0) * pw,
+            (win.d4.1 - p.1) / (win.d4.1 - win.d4.0) * ph,
         )
     };
-    let dist = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1);
-    let marks: Vec<(f64, f64)> = avoid.iter().map(frac).collect();
+    // distance from a point to the box with top-left corner `b`
+    let to_box = |q: (f64, f64), b: (f64, f64)| {
+        let dx = (b.0 - q.0).max(q.0 - (b.0 + tw)).max(0.0);
+        let dy = (b.1 - q.1).max(q.1 - (b.1 + th)).max(0.0);
+        dx.hypot(dy)
+    };
+    let marks: Vec<(f64, f64)> = avoid.iter().map(px).collect();
     let mut placed: Vec<(f64, f64)> = Vec::new();
     levels
         .iter()
         .map(|pts| {
+            let fits = |b: (f64, f64)| {
+                b.0 >= 2.0
+                    && b.0 + tw <= pw - 2.0
+                    && b.1 >= 2.0
+                    && b.1 + th <= ph - 2.0
+                    && placed
+                        .iter()
+                        .all(|&q| (b.0 - q.0).abs() >= tw + 6.0 || (b.1 - q.1).abs() >= th + 6.0)
+                    && marks.iter().all(|&m| to_box(m, b) >= 12.0)
+            };
+            let centre =
+                |b: (f64, f64)| (b.0 + tw / 2.0 - pw / 2.0).hypot(b.1 + th / 2.0 - ph / 2.0);
             let best = pts
                 .iter()
-                .map(|p| (*p, frac(p)))
-                .filter(|&(_, f)| (0.02..=0.92).contains(&f.0) && (0.06..=0.98).contains(&f.1))
-                .filter(|&(_, f)| placed.iter().all(|&q| dist(f, q) >= 0.1))
-                .filter(|&(_, f)| marks.iter().all(|&q| dist(f, q) >= 0.06))
-                .min_by(|a, b| dist(a.1, (0.5, 0.5)).total_cmp(&dist(b.1, (0.5, 0.5))));
-            best.map(|(p, f)| {
-                placed.push(f);
+                .map(|p| (*p, px(p)))
+                .filter(|&(_, b)| b.0.is_finite() && b.1.is_finite() && fits(b))
+                .min_by(|a, b| centre(a.1).total_cmp(&centre(b.1)));
+            best.map(|(p, b)| {
+                placed.push(b);
                 p
             })
         })
@@ -702,35 +727,38 @@ mod tests {
     #[test]
     fn iso_labels_keep_apart_clear_of_the_marker_and_inside_the_plot() {
         let win = Window::DEFAULT;
-        // three nearly coincident vertical lines through the middle, and one
-        // far to the left; the marker sits on the middle
+        let (plot, text) = ((500.0, 400.0), (26.0, 11.0));
+        // three nearly coincident vertical lines through the middle, one at
+        // d3 = 2.2 whose label would hang over the marker, one far left;
+        // the marker sits in the middle
         let line = |x: f64| (0..=50).map(|k| (x, 0.1 * k as f64)).collect::<Vec<_>>();
-        let levels = vec![line(2.5), line(2.55), line(2.6), line(0.3)];
+        let levels = vec![line(2.5), line(2.55), line(2.2), line(2.6), line(0.3)];
         let marker = (2.5, 2.5);
-        let at = iso_label_points(&levels, win, &[marker]);
+        let at = iso_label_points(&levels, win, &[marker], plot, text);
         let placed: Vec<(f64, f64)> = at.iter().flatten().copied().collect();
-        assert_eq!(placed.len(), 4, "{at:?}");
-        for (k, p) in placed.iter().enumerate() {
-            let (fx, fy) = (p.0 / 5.0, p.1 / 5.0);
+        assert_eq!(placed.len(), 5, "{at:?}");
+        let px = |p: (f64, f64)| (p.0 / 5.0 * 500.0, (5.0 - p.1) / 5.0 * 400.0);
+        let m = px(marker);
+        for (k, &p) in placed.iter().enumerate() {
+            let b = px(p);
             assert!(
-                (0.02..=0.92).contains(&fx) && (0.06..=0.98).contains(&fy),
+                b.0 >= 2.0 && b.0 + 26.0 <= 498.0 && b.1 >= 2.0 && b.1 + 11.0 <= 398.0,
                 "{p:?}"
             );
-            assert!(
-                ((fx - 0.5).hypot(fy - 0.5)) >= 0.06,
-                "label {k} on the marker: {p:?}"
-            );
-            for q in &placed[..k] {
+            // the text box keeps 12 px from the marker's centre
+            let dx = (b.0 - m.0).max(m.0 - b.0 - 26.0).max(0.0);
+            let dy = (b.1 - m.1).max(m.1 - b.1 - 11.0).max(0.0);
+            assert!(dx.hypot(dy) >= 12.0, "label {k} over the marker: {p:?}");
+            for &q in &placed[..k] {
+                let c = px(q);
                 assert!(
-                    ((p.0 - q.0) / 5.0).hypot((p.1 - q.1) / 5.0) >= 0.1,
+                    (b.0 - c.0).abs() >= 32.0 || (b.1 - c.1).abs() >= 17.0,
                     "{p:?} on {q:?}"
                 );
             }
         }
-        // the first label as near the middle as the marker allows
-        assert!((placed[0].1 - 2.5).abs() <= 0.35, "{:?}", placed[0]);
         // a line wholly at the bottom edge has no room for its text
         let bottom = vec![(0..50).map(|k| (0.1 * k as f64, 0.05)).collect::<Vec<_>>()];
-        assert_eq!(iso_label_points(&bottom, win, &[]), vec![None]);
+        assert_eq!(iso_label_points(&bottom, win, &[], plot, text), vec![None]);
     }
 }

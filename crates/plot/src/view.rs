@@ -73,7 +73,8 @@ impl Window {
     };
 
     /// Zooms by `factor` (< 1 zooms in) about `(cx, cy)`; spans stay within
-    /// `[0.01, 100]` and the window does not reach below 0 (it slides back).
+    /// `[0.01, 100]` on both axes and the window does not reach below 0 (it
+    /// slides back).
     pub fn zoom(&self, cx: f64, cy: f64, factor: f64) -> Window {
         let f = factor.clamp(0.1, 10.0);
         let sc = |(a, b): (f64, f64), c: f64| (c - (c - a) * f, c + (b - c) * f);
@@ -81,8 +82,7 @@ impl Window {
             d3: sc(self.d3, cx),
             d4: sc(self.d4, cy),
         };
-        let span = w.d3.1 - w.d3.0;
-        if !(0.01..=100.0).contains(&span) {
+        if !span_ok(w.d3) || !span_ok(w.d4) {
             return *self;
         }
         // no negative lengths in view: a window past 0 slides back
@@ -97,6 +97,12 @@ impl Window {
     pub fn contains(&self, d3: f64, d4: f64) -> bool {
         d3 >= self.d3.0 && d3 <= self.d3.1 && d4 >= self.d4.0 && d4 <= self.d4.1
     }
+}
+
+/// A window side's span is within the zoom's limits, 0.01 to 100 (to
+/// 1e-9: `2.01 − 2` is a hair under 0.01 in floating point).
+pub fn span_ok((a, b): (f64, f64)) -> bool {
+    (0.01 - 1e-9..=100.0 + 1e-9).contains(&(b - a))
 }
 
 #[cfg(test)]
@@ -135,5 +141,11 @@ mod tests {
         assert_eq!(out.d3.0, 0.0);
         assert_eq!(out.d4.0, 0.0);
         assert!((out.d3.1 - 20.0).abs() < 1e-12 && (out.d4.1 - 20.0).abs() < 1e-12);
+        // both spans bound the zoom (a window from a link may be narrow in d4)
+        let narrow = Window {
+            d3: (0.0, 5.0),
+            d4: (1.0, 1.015),
+        };
+        assert_eq!(narrow.zoom(2.0, 1.007, 0.5), narrow);
     }
 }

@@ -99,7 +99,11 @@ pub fn view_keys(hash: &str) -> ViewKeys {
             "heat" => k.heat = v == "1",
             "scale" => k.fixed = v == "fixed",
             "win" => {
-                if let Some(n) = nums(v).filter(|n| n.len() == 4 && n[0] < n[1] && n[2] < n[3]) {
+                // spans within the zoom's limits, [0.01, 100], on both axes
+                let span = |a: f64, b: f64| ortho3r_plot::view::span_ok((a, b));
+                if let Some(n) =
+                    nums(v).filter(|n| n.len() == 4 && span(n[0], n[1]) && span(n[2], n[3]))
+                {
                     k.window = Some(((n[0], n[1]), (n[2], n[3])));
                 }
             }
@@ -162,6 +166,11 @@ mod tests {
         assert_eq!(view_keys(&format!("#d3=2&d4=1.5&r2=1&{h}")), k);
         let bad = view_keys("#win=3,1,0,1&pick=-1,0&heat=yes");
         assert_eq!(bad, ViewKeys::default());
+        // spans the zoom could not reach (a hand-edited link) are refused
+        for w in ["0,5,1,1.00001", "1,1.00001,0,5", "0,500,0,5"] {
+            assert_eq!(view_keys(&format!("#win={w}")).window, None, "{w}");
+        }
+        assert!(view_keys("#win=0,5,1,1.01").window.is_some());
     }
 
     #[test]

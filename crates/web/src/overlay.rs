@@ -315,6 +315,11 @@ impl Overlay {
         self.full_ms.is_some()
     }
 
+    /// Whole percent of the pixels final, rounded down (100 only when done).
+    pub fn percent(&self) -> u32 {
+        (100.0 * self.progress()).floor() as u32
+    }
+
     /// Fraction of the pixels final, in `[0, 1]`.
     pub fn progress(&self) -> f64 {
         self.plan.progress()
@@ -337,7 +342,7 @@ impl Overlay {
     pub fn status(&self) -> String {
         let total = self.plan.grid.w * self.plan.grid.h;
         if let Some(why) = &self.failed {
-            return format!("stopped at {:.0} %: {why}", 100.0 * self.progress());
+            return format!("stopped at {} %: {why}", self.percent());
         }
         match (self.coarse_ms, self.full_ms) {
             (_, Some(f)) => format!(
@@ -347,11 +352,8 @@ impl Overlay {
                 self.coarse_ms.unwrap_or(f),
                 self.received
             ),
-            (Some(c), None) => format!(
-                "{:.0} % (coarse picture after {c:.0} ms)",
-                100.0 * self.progress()
-            ),
-            _ => format!("{:.0} %", 100.0 * self.progress()),
+            (Some(c), None) => format!("{} % (coarse picture after {c:.0} ms)", self.percent()),
+            _ => format!("{} %", self.percent()),
         }
     }
 }

@@ -311,23 +311,29 @@ pub fn export_legend(
         .unwrap_or_default();
     if let (Panel::Map, Some(o)) = (panel, &s.overlay) {
         let (lo, hi) = s.overlay_range();
+        // the scale's values once there are values (the page says "…")
+        let any = s.fixed_scale || o.plan.values.iter().any(|v| v.is_finite());
+        let value = |v: f64| if any { format!("{v:.3}") } else { "…".into() };
         entries = vec![
             (
-                format!("{} = {lo:.3}", o.plan.index.label()),
+                format!("{} = {}", o.plan.index.label(), value(lo)),
                 palette::scale(0.0),
             ),
-            (format!("{:.3}", 0.5 * (lo + hi)), palette::scale(0.5)),
-            (format!("{hi:.3}"), palette::scale(1.0)),
+            (value(0.5 * (lo + hi)), palette::scale(0.5)),
+            (value(hi), palette::scale(1.0)),
         ];
-        // an image of a map still being computed says so
-        if !o.done() {
-            entries.push((
-                format!(
-                    "map in progress: {:.0} % (grey: not computed yet)",
-                    100.0 * o.progress()
-                ),
+        // an image of a map not finished says so
+        let pct = o.percent();
+        match (&o.failed, o.done()) {
+            (Some(_), _) => entries.push((
+                format!("map stopped at {pct} % (grey: not computed)"),
                 palette::PENDING,
-            ));
+            )),
+            (None, false) => entries.push((
+                format!("map in progress: {pct} % (grey: not computed yet)"),
+                palette::PENDING,
+            )),
+            (None, true) => {}
         }
     }
     (title, entries)

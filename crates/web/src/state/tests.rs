@@ -126,6 +126,8 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
             .any(|(t, _)| t.starts_with("map in progress: 0 %"))
     };
     assert!(progress_note(&s));
+    let legend = crate::panels::export_legend(crate::panels::Panel::Map, &s).1;
+    assert!(legend[0].0.ends_with("= …"), "no values yet: {legend:?}");
     // the real answers fill the map; each answer posts the next job to the
     // worker that answered (or to both when a level completes), never more
     // than IN_FLIGHT at a time
@@ -215,6 +217,21 @@ fn a_wheel_step_restarts_the_overlay_once_and_the_status_clears_when_off() {
     // the browser's hashchange brings the written hash back: the same view
     update(&mut s, Msg::Hash(hash), 2.0);
     assert_eq!(s.gen, gen + 1, "no second restart for the same window");
+    // at the zoom limit a wheel step changes nothing, and restarts nothing
+    let mut deep = PageState::new(2);
+    update(&mut deep, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0);
+    update(
+        &mut deep,
+        Msg::Hash("#d3=2&d4=1.5&r2=1&ov=kinv-mean&win=2,2.01,1.5,1.51".into()),
+        0.0,
+    );
+    let g = deep.gen;
+    let w = deep.window;
+    assert_eq!(
+        update(&mut deep, Msg::Zoom(2.005, 1.505, 0.8), 1.0),
+        Update::default()
+    );
+    assert_eq!((deep.gen, deep.window), (g, w));
     assert!(s.overlay.is_some());
     // the legend's top before any value arrived
     let texts = crate::readouts::texts(&s);
@@ -271,6 +288,11 @@ fn a_restart_waits_for_the_workers_and_a_failed_job_stops_the_map_with_a_message
     let o = s.overlay.as_ref().unwrap();
     assert!(o.status().starts_with("stopped at"), "{}", o.status());
     assert!(s.error.contains("unreachable executed"), "{}", s.error);
+    let legend = crate::panels::export_legend(crate::panels::Panel::Map, &s).1;
+    assert!(
+        legend.iter().any(|(t, _)| t.starts_with("map stopped at")),
+        "{legend:?}"
+    );
     assert_eq!(s.man(), man);
     // later replies give the stopped map no more work
     let (k2, old2) = &first[1];

@@ -140,10 +140,14 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             // to the hash's 4 decimals: the hash written back must not look
             // like another window (it restarted the overlay a second time)
             let w = s.window.zoom(cx, cy, f);
-            s.window = Window {
+            let w = Window {
                 d3: (round4(w.d3.0), round4(w.d3.1)),
                 d4: (round4(w.d4.0), round4(w.d4.1)),
             };
+            if w == s.window {
+                return Update::default(); // at a zoom limit: nothing changes
+            }
+            s.window = w;
             let mut u = restart_overlay(s, now);
             u.redraw.map = true;
             u.effects.push(Effect::WriteHash(s.hash()));
