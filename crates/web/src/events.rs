@@ -667,6 +667,10 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             });
             dispatch(app, msg);
         });
+        // the worker's script failed to load or to run: it will not answer
+        listen(app, &w.clone().into(), "error", true, move |app, _| {
+            dispatch(app, Msg::WorkerDied(k));
+        });
     }
     Ok(())
 }

@@ -163,6 +163,9 @@ pub enum Msg {
     Overlay(Option<MapIndex>),
     /// Worker `k` answered.
     Worker(usize, Reply),
+    /// Worker `k` failed to load or stopped (its `error` event): it will
+    /// answer nothing more.
+    WorkerDied(usize),
     /// Worker `k` sent something the page could not read: a map reply
     /// (`map`) or a design reply, and why.
     WorkerGarbled {

@@ -320,6 +320,31 @@ fn a_restart_waits_for_the_workers_and_a_failed_job_stops_the_map_with_a_message
         .unwrap()
         .status()
         .contains("expected value"));
+    // a worker whose script stopped: the map says so, the next maps go to
+    // the other worker, and with none left the overlays are off
+    update(&mut s, Msg::Overlay(None), 8.0);
+    s.map_load = vec![0, 0];
+    update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 9.0);
+    update(&mut s, Msg::WorkerDied(0), 10.0);
+    assert!(s.overlay.as_ref().unwrap().status().starts_with("stopped"));
+    assert!(s.error.contains("reload the page"), "{}", s.error);
+    s.map_load[1] = 0;
+    update(&mut s, Msg::Overlay(None), 11.0);
+    let u = update(&mut s, Msg::Overlay(Some(MapIndex::Prop4)), 12.0);
+    let to = posts(&u);
+    assert!(
+        !to.is_empty() && to.iter().all(|(w, _)| *w == 1),
+        "only the live worker"
+    );
+    update(&mut s, Msg::WorkerDied(1), 13.0);
+    update(&mut s, Msg::Overlay(None), 14.0);
+    update(&mut s, Msg::Overlay(Some(MapIndex::KinvMax)), 15.0);
+    assert!(s.overlay.is_none());
+    assert!(
+        s.error.contains("web workers are unavailable"),
+        "{}",
+        s.error
+    );
 }
 
 #[test]

@@ -171,6 +171,19 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             u
         }
         Msg::Worker(k, r) => on_reply(s, k, r, now),
+        Msg::WorkerDied(k) => {
+            // no more map jobs for it; what it held is lost
+            if let Some(l) = s.map_load.get_mut(k) {
+                *l = u8::MAX;
+            }
+            let why = "a web worker stopped (reload the page)".to_string();
+            let mut u = overlay_failed(s, why.clone());
+            if s.design.is_some() {
+                let d = design_failed(s, why);
+                u.redraw = u.redraw.or(d.redraw);
+            }
+            u
+        }
         Msg::WorkerGarbled { worker, map, error } => {
             if map {
                 if let Some(l) = s.map_load.get_mut(worker) {
