@@ -381,6 +381,25 @@ test('every overlay at full resolution: coarse and full times (reported)', async
   await done(page);
 });
 
+test('a worker script that fails to load: the overlay says the workers are unavailable', async () => {
+  const page = await newPage();
+  // a deployment that lost worker.js
+  await page.route('**/worker.js', r => r.fulfill({ status: 404, body: 'missing' }));
+  await load(page, '#d3=3&d4=1.7&r2=1');
+  await page.waitForTimeout(500);
+  await page.selectOption('#overlay', 'kinv-mean');
+  await page.waitForFunction(() => document.getElementById('overlay-status').textContent.includes('unavailable'),
+    null, { timeout: 5000 });
+  assert.match(await text(page, 'overlay-status'), /^web workers are unavailable: iso-value overlays are off$/);
+  // the rest of the page works: a click selects
+  const p = await mapPoint(page, 2.0, 1.5);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.ok(Math.abs(Number(await text(page, 'val-d3')) - 2.0) < 0.03);
+  // (the 404s are console errors of their own: not checked here)
+  await page.close();
+});
+
 /** Waits for the design search to finish; returns its timings and front size. */
 async function designDone(page, timeout = 60000) {
   await page.waitForFunction(() => document.getElementById('design-status').dataset.fullMs !== undefined, null, { timeout });

@@ -71,7 +71,14 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         }
         None => "Click inside the section to see every inverse solution.".to_string(),
     };
-    let overlay = s.overlay.as_ref().map(|o| o.status()).unwrap_or_default();
+    let overlay = match (&s.overlay, s.overlay_choice) {
+        (Some(o), _) => o.status(),
+        // chosen but not computable: said where the map's progress goes
+        (None, Some(_)) if !s.workers_available() => {
+            "web workers are unavailable: iso-value overlays are off".to_string()
+        }
+        _ => String::new(),
+    };
     let (overlay_name, overlay_max) = match &s.overlay {
         Some(o) => (
             o.plan.index.label().to_string(),

@@ -124,7 +124,7 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     let Some(index) = s.overlay_choice else {
         return Update::texts();
     };
-    if s.workers == 0 || s.map_load.iter().all(|&l| l == u8::MAX) {
+    if !s.workers_available() {
         s.error = "web workers are unavailable: iso-value overlays are off".into();
         return Update::texts();
     }

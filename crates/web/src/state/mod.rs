@@ -468,6 +468,12 @@ impl PageState {
         }
     }
 
+    /// At least one web worker can compute (none at all, or every one
+    /// stopped: the overlays are off).
+    pub fn workers_available(&self) -> bool {
+        self.map_load.iter().any(|&l| l != u8::MAX)
+    }
+
     /// The panels' frame style at this device pixel ratio.
     pub fn style(&self) -> ortho3r_plot::chart::FrameStyle {
         ortho3r_plot::chart::FrameStyle::PANEL.scaled(self.dpr)

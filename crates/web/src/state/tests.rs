@@ -345,6 +345,11 @@ fn a_restart_waits_for_the_workers_and_a_failed_job_stops_the_map_with_a_message
         "{}",
         s.error
     );
+    // the status line says so too (the error line clears with the next hash)
+    let texts = crate::readouts::texts(&s);
+    assert!(texts
+        .iter()
+        .any(|(id, t)| *id == "overlay-status" && t.starts_with("web workers are unavailable")));
 }
 
 #[test]
