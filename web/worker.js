@@ -4,13 +4,26 @@
 // reply are plain objects. Every job is answered, with an error if need be.
 import init, { map_chunk, design_chunk, warm_up } from './ortho3r-web.js';
 
-// the engine warmed up before the first job (see `warm_up`); a failed
-// warm-up is only a slower first job
-const ready = init().then(() => {
-  try { warm_up(30); } catch (err) { console.warn(`ortho3r worker warm-up: ${err}`); }
-});
+const ready = init();
+
+// the engine warmed up while the page is idle (see `warm_up`): one round
+// at a time, so that a job never waits for more than a round, and no more
+// once the first job came (it warms the engine itself); a failed warm-up
+// is only a slower first job
+const WARM_ROUNDS = 30;
+let jobs = 0;
+ready.then(() => {
+  let k = 0;
+  const round = () => {
+    if (jobs > 0 || k >= WARM_ROUNDS) return;
+    try { warm_up(k++, WARM_ROUNDS); } catch (err) { console.warn(`ortho3r worker warm-up: ${err}`); return; }
+    setTimeout(round, 0);
+  };
+  setTimeout(round, 0);
+}, () => { /* init failed: every job answers with the error */ });
 
 self.onmessage = async (event) => {
+  jobs += 1;
   const job = event.data;
   const map = typeof job === 'string';
   try {

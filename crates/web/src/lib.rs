@@ -60,17 +60,17 @@ pub fn design_chunk(job: JsValue) -> Result<JsValue, JsValue> {
     Ok(serde_wasm_bindgen::to_value(&design::answer(&job))?)
 }
 
-/// Worker start-up: a few evaluations of every map index, so that the
-/// engine's JIT has its optimised code before the first overlay (the
-/// first jobs ran 2–3× slower without); the values are thrown away.
+/// Worker start-up, round `k` of `rounds`: one evaluation of every map
+/// index at a point of the default box, so that the engine's JIT has its
+/// optimised code before the first overlay (the first jobs ran 2–3×
+/// slower without); the values are thrown away. worker.js runs the rounds
+/// one by one between messages and stops at the first job.
 #[wasm_bindgen]
-pub fn warm_up(rounds: u32) {
-    for k in 0..rounds {
-        let t = k as f64 / rounds.max(1) as f64;
-        let (d3, d4) = (0.3 + 4.4 * t, 4.7 - 4.2 * (t * 7.0).fract());
-        for index in ortho3r_core::maps::MapIndex::ALL {
-            let _ = index.value_from(d3, d4, 1.0, &[]);
-        }
+pub fn warm_up(k: u32, rounds: u32) {
+    let t = f64::from(k) / f64::from(rounds.max(1));
+    let (d3, d4) = (0.3 + 4.4 * t, 4.7 - 4.2 * (t * 7.0).fract());
+    for index in ortho3r_core::maps::MapIndex::ALL {
+        let _ = index.value_from(d3, d4, 1.0, &[]);
     }
 }
 

@@ -103,7 +103,8 @@ fn the_arm_draws_each_posture_in_its_colour() {
 #[wasm_bindgen_test]
 fn the_worker_entry_answers_a_typed_job() {
     // the start-up warm-up runs (its values are thrown away)
-    ortho3r_web::warm_up(2);
+    ortho3r_web::warm_up(0, 2);
+    ortho3r_web::warm_up(1, 2);
     let grid = Grid::new((0.5, 4.5), (0.5, 4.5), 16, 16).unwrap();
     let (_, job) = Overlay::new(MapIndex::KinvMax, 1.0, grid, 1, 0.0, 1)
         .unwrap()
