@@ -511,18 +511,69 @@ pub fn dominates(goals: &[Goal], a: &Evaluation, b: &Evaluation) -> bool {
     better
 }
 
-/// The non-dominated feasible evaluations among `evals` (indices).
+/// The non-dominated feasible evaluations among `evals` (indices, in
+/// order).
 pub fn pareto(goals: &[Goal], evals: &[Evaluation]) -> Vec<usize> {
     let feasible: Vec<usize> = (0..evals.len()).filter(|&k| evals[k].feasible).collect();
+    let out = dominated(goals, evals, &feasible, None);
     feasible
-        .iter()
-        .copied()
-        .filter(|&k| {
-            !feasible
-                .iter()
-                .any(|&j| j != k && dominates(goals, &evals[j], &evals[k]))
-        })
+        .into_iter()
+        .zip(out)
+        .filter_map(|(k, d)| (!d).then_some(k))
         .collect()
+}
+
+/// For each evaluation `idx[i]`: is another of `idx` better — Pareto
+/// dominance ([`dominates`]), or with `slack` better by more than it in
+/// every goal ([`dominates_by`])?
+///
+/// One pass in lexicographic order of the goals (best first): a dominator
+/// always comes before what it dominates, and it suffices to compare with
+/// the Pareto front of the points before (whatever beats a point, a front
+/// point at least as good as it in every goal beats it too). The front is
+/// small, so this is far below the n² comparisons of the direct test on
+/// the ten thousands of evaluations of a search; the answers are the same
+/// (test).
+fn dominated(goals: &[Goal], evals: &[Evaluation], idx: &[usize], slack: Option<f64>) -> Vec<bool> {
+    let score = |k: usize| -> Vec<f64> {
+        goals
+            .iter()
+            .map(|g| g.sense.sign() * evals[k].value(g.objective))
+            .collect()
+    };
+    let scores: Vec<Vec<f64>> = idx.iter().map(|&k| score(k)).collect();
+    let mut order: Vec<usize> = (0..idx.len()).collect();
+    order.sort_by(|&a, &b| {
+        scores[b]
+            .iter()
+            .zip(&scores[a])
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let plain = |a: &[f64], b: &[f64]| {
+        a.iter().zip(b).all(|(x, y)| x >= y) && a.iter().zip(b).any(|(x, y)| x > y)
+    };
+    let beats = |a: &[f64], b: &[f64]| match slack {
+        Some(t) => a.iter().zip(b).all(|(x, y)| *x > *y + t),
+        None => plain(a, b),
+    };
+    let mut front: Vec<usize> = Vec::new();
+    let mut out = vec![false; idx.len()];
+    for &i in &order {
+        let s = &scores[i];
+        out[i] = front.iter().any(|&f| beats(&scores[f], s));
+        // the Pareto front of the points so far (a later point never
+        // dominates an earlier one in this order)
+        let on_front = match slack {
+            None => !out[i],
+            Some(_) => !front.iter().any(|&f| plain(&scores[f], s)),
+        };
+        if on_front {
+            front.push(i);
+        }
+    }
+    out
 }
 
 /// A reported design: every index at full accuracy, and the faces of the
@@ -677,14 +728,11 @@ impl Search {
         let feasible: Vec<usize> = (0..self.evals.len())
             .filter(|&k| self.evals[k].feasible)
             .collect();
+        let beaten = dominated(&goals, &self.evals, &feasible, Some(slack));
         let mut cands: Vec<usize> = feasible
             .iter()
-            .copied()
-            .filter(|&k| {
-                !feasible
-                    .iter()
-                    .any(|&j| j != k && dominates_by(&goals, &self.evals[j], &self.evals[k], slack))
-            })
+            .zip(beaten)
+            .filter_map(|(&k, b)| (!b).then_some(k))
             .collect();
         // one candidate per cell of objective space of side slack/2 (the
         // best in the first goal), at most MAX_CANDIDATES
@@ -1034,6 +1082,70 @@ mod tests {
         // equal in one objective: dominates, but not by any slack
         assert!(dominates(&goals, &evals[0], &evals[2]));
         assert!(!dominates_by(&goals, &evals[0], &evals[2], 0.0));
+    }
+
+    #[test]
+    fn the_one_pass_dominance_equals_the_direct_test() {
+        let mut rng = ortho3r_testkit::rng(21);
+        let objectives = [Objective::KinvMean, Objective::Prop4, Objective::Length];
+        for trial in 0..60 {
+            let n_goals = 1 + trial % 3;
+            let goals: Vec<Goal> = (0..n_goals)
+                .map(|i| {
+                    let sense = if rng.unit() < 0.5 {
+                        Sense::Maximize
+                    } else {
+                        Sense::Minimize
+                    };
+                    goal(objectives[i], sense)
+                })
+                .collect();
+            // coarse values: many ties and exact duplicates
+            let levels = [3.0, 10.0, 1000.0][trial % 3];
+            let evals: Vec<Evaluation> = (0..300)
+                .map(|_| {
+                    let mut values = [f64::NAN; 10];
+                    for o in objectives {
+                        values[o.index()] = (rng.unit() * levels).floor() / levels;
+                    }
+                    Evaluation {
+                        d3: 1.0,
+                        d4: 1.0,
+                        r2: 1.0,
+                        wt: Topology::WT3,
+                        cuspidal: true,
+                        values,
+                        feasible: rng.unit() < 0.9,
+                    }
+                })
+                .collect();
+            let feasible: Vec<usize> = (0..evals.len()).filter(|&k| evals[k].feasible).collect();
+            let direct: Vec<usize> = feasible
+                .iter()
+                .copied()
+                .filter(|&k| {
+                    !feasible
+                        .iter()
+                        .any(|&j| j != k && dominates(&goals, &evals[j], &evals[k]))
+                })
+                .collect();
+            assert_eq!(pareto(&goals, &evals), direct, "trial {trial}");
+            for slack in [0.0, 0.05, 0.3] {
+                let direct: Vec<bool> = feasible
+                    .iter()
+                    .map(|&k| {
+                        feasible
+                            .iter()
+                            .any(|&j| j != k && dominates_by(&goals, &evals[j], &evals[k], slack))
+                    })
+                    .collect();
+                assert_eq!(
+                    dominated(&goals, &evals, &feasible, Some(slack)),
+                    direct,
+                    "trial {trial}, slack {slack}"
+                );
+            }
+        }
     }
 
     #[test]
