@@ -13,7 +13,6 @@ Usage (not part of CI; needs `pip install numpy`):
 """
 import csv
 import io
-import math
 import os
 import random
 import subprocess
@@ -21,28 +20,11 @@ import sys
 import tempfile
 import time
 
-import numpy as np
+from batch_peer import numpy_kinv  # the same plain-numpy K^-1 (a 64^2 grid here)
 
 CLI = sys.argv[1] if len(sys.argv) > 1 else "target/release/ortho3r"
 SAMPLE = int(sys.argv[2]) if len(sys.argv) > 2 else 300
 SIDE, LO, HI, R2 = 200, 0.05, 5.0, 1.0
-
-
-def numpy_kinv(d3, d4, r2, n=64):
-    t = -math.pi + 2 * math.pi * np.arange(n) / n
-    t2, t3 = np.meshgrid(t, t, indexing="ij")
-    s2, c2, s3, c3 = np.sin(t2), np.cos(t2), np.sin(t3), np.cos(t3)
-    m = d3 + d4 * c3
-    X = 1 + c2 * m
-    Y = r2 + d4 * s3
-    z0 = np.zeros_like(X)
-    j1 = np.stack([-Y, X, z0], -1)
-    j2 = np.stack([-s2 * m, z0, -c2 * m], -1)
-    j3 = np.stack([-c2 * d4 * s3, d4 * c3, s2 * d4 * s3], -1)
-    J = np.stack([j1, j2, j3], -1)
-    ev = np.linalg.eigvalsh(np.einsum("...ki,...kj->...ij", J, J))
-    k = np.sqrt(np.clip(ev[..., 0], 0, None) / ev[..., 2])
-    return float(k.mean()), float(k.max())
 
 
 def cell(i):
@@ -62,7 +44,7 @@ def main():
     pixels = [(rng.randrange(SIDE), rng.randrange(SIDE)) for _ in range(SAMPLE)]
     pts = [(round(cell(i), 6), round(cell(j), 6)) for i, j in pixels]
     t0 = time.perf_counter()
-    ref = [numpy_kinv(a, b, R2) for a, b in pts]
+    ref = [numpy_kinv(a, b, R2, n=64) for a, b in pts]
     t_np = (time.perf_counter() - t0) * SIDE * SIDE / SAMPLE
     text = "d3,d4,r2\n" + "".join(f"{a},{b},{R2}\n" for a, b in pts)
     rows = list(csv.DictReader(io.StringIO(subprocess.run(

@@ -92,14 +92,7 @@ fn nudges_step_by_one_or_ten_percent_of_the_window() {
 fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     let mut s = PageState::new(2);
     let u = update(&mut s, Msg::Overlay(Some(MapIndex::KinvMax)), 0.0);
-    let jobs: Vec<(usize, Job)> = u
-        .effects
-        .iter()
-        .filter_map(|e| match e {
-            Effect::Post { worker, job } => Some((*worker, job.clone())),
-            _ => None,
-        })
-        .collect();
+    let jobs = posts(&u);
     let in_flight = crate::overlay::IN_FLIGHT as usize;
     let coarse_jobs = crate::overlay::COARSE_JOBS as usize;
     let coarse = s.overlay.as_ref().unwrap().coarse;
@@ -137,14 +130,7 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     while let Some((k, job)) = pending.pop() {
         t += 1.0;
         let u = update(&mut s, Msg::Worker(k, crate::overlay::answer(&job)), t);
-        let posted: Vec<(usize, Job)> = u
-            .effects
-            .into_iter()
-            .filter_map(|e| match e {
-                Effect::Post { worker, job } => Some((worker, job)),
-                _ => None,
-            })
-            .collect();
+        let posted = posts(&u);
         pending.extend(posted.iter().cloned());
         for (worker, job) in &posted {
             assert!(
@@ -206,14 +192,7 @@ fn a_wheel_step_restarts_the_overlay_once_and_the_status_clears_when_off() {
     // an awkward zoom factor: the window has more decimals than the hash
     let u = update(&mut s, Msg::Zoom(2.123456, 1.654321, 0.8123), 1.0);
     assert_eq!(s.gen, gen + 1);
-    let hash = u
-        .effects
-        .iter()
-        .find_map(|e| match e {
-            Effect::WriteHash(h) => Some(h.clone()),
-            _ => None,
-        })
-        .expect("the zoom is written to the hash");
+    let hash = hash_of(&u).expect("the zoom is written to the hash");
     // the browser's hashchange brings the written hash back: the same view
     update(&mut s, Msg::Hash(hash), 2.0);
     assert_eq!(s.gen, gen + 1, "no second restart for the same window");
@@ -246,15 +225,6 @@ fn a_wheel_step_restarts_the_overlay_once_and_the_status_clears_when_off() {
 
 #[test]
 fn a_restart_waits_for_the_workers_and_a_failed_job_stops_the_map_with_a_message() {
-    let posts = |u: &Update| -> Vec<(usize, Job)> {
-        u.effects
-            .iter()
-            .filter_map(|e| match e {
-                Effect::Post { worker, job } => Some((*worker, job.clone())),
-                _ => None,
-            })
-            .collect()
-    };
     let coarse_jobs = crate::overlay::COARSE_JOBS as usize;
     let mut s = PageState::new(2);
     let first = posts(&update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0));
@@ -424,14 +394,7 @@ fn a_design_study_runs_in_workers_selects_and_lives_in_the_hash() {
     // the real one posts a job to each worker and writes the hash
     let u = update(&mut s, Msg::DesignRun(text), 0.0);
     assert!(s.design_error.is_empty());
-    let hash = u
-        .effects
-        .iter()
-        .find_map(|e| match e {
-            Effect::WriteHash(h) => Some(h.clone()),
-            _ => None,
-        })
-        .unwrap();
+    let hash = hash_of(&u).unwrap();
     assert!(
         hash.contains("&dmax=kinv_mean&dmin=length") && hash.contains("dr2=1:1"),
         "{hash}"
@@ -562,6 +525,17 @@ fn a_design_study_runs_in_workers_selects_and_lives_in_the_hash() {
         update(&mut other, Msg::DesignWorker(0, answer(&job)), 3.0),
         Update::default()
     );
+}
+
+/// The map jobs an update posts: `(worker, job)`.
+fn posts(u: &Update) -> Vec<(usize, Job)> {
+    u.effects
+        .iter()
+        .filter_map(|e| match e {
+            Effect::Post { worker, job } => Some((*worker, job.clone())),
+            _ => None,
+        })
+        .collect()
 }
 
 fn hash_of(u: &Update) -> Option<String> {
