@@ -1,8 +1,8 @@
 // Web worker: computes chunks of iso-value maps and of design searches with
-// ortho3r-core (wasm). No drawing here. A map job and its reply are JSON
-// strings (one crossing of the wasm boundary each); a design job and its
-// reply are plain objects. Every job is answered, with an error if need be.
-import init, { map_chunk, design_chunk, warm_up } from './ortho3r-web.js';
+// ortho3r-core (wasm). No drawing here. A job and its answer are JSON
+// strings (see crates/web/src/wire.rs): one crossing of the wasm boundary
+// each. Every job is answered, with a failure if need be.
+import init, { work, warm_up } from './ortho3r-web.js';
 
 const ready = init();
 
@@ -20,22 +20,14 @@ ready.then(() => {
     setTimeout(round, 0);
   };
   setTimeout(round, 0);
-}, () => { /* init failed: every job answers with the error */ });
+}, () => { /* init failed: every job answers with the failure */ });
 
 self.onmessage = async (event) => {
   jobs += 1;
-  const job = event.data;
-  const map = typeof job === 'string';
   try {
     await ready;
-    self.postMessage(map ? map_chunk(job) : design_chunk(job));
+    self.postMessage(work(event.data));
   } catch (err) {
-    if (map) {
-      let j = {};
-      try { j = JSON.parse(job); } catch { /* not JSON: no generation to answer */ }
-      self.postMessage(JSON.stringify({ gen: j.gen ?? 0, start: j.start ?? 0, values: { Err: String(err) } }));
-    } else {
-      self.postMessage({ gen: job.gen, start: job.start, evals: { Err: String(err) } });
-    }
+    self.postMessage(JSON.stringify({ Failed: String(err) }));
   }
 };

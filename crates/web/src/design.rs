@@ -29,7 +29,9 @@ pub struct DesignReply {
     pub gen: u32,
     /// Position in the round.
     pub start: usize,
-    /// The evaluations, or why there are none.
+    /// The evaluations, or why there are none (the objectives not computed,
+    /// `NaN`, are `null` on the wire).
+    #[serde(with = "crate::wire::nan_evaluations")]
     pub evals: Result<Vec<Evaluation>, String>,
 }
 

@@ -7,6 +7,7 @@ use crate::canvas::js_err;
 use crate::panels::{self, ClassCache, Panel};
 use crate::readouts;
 use crate::state::{update, Effect, Msg, PageState, Redraw};
+use crate::wire::ToWorker;
 use gloo_events::EventListener;
 use gloo_timers::callback::Interval;
 use ortho3r_plot::palette;
@@ -330,18 +331,8 @@ fn effect(app: &Shared, e: Effect) {
                 let _ = hist.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&h));
             }
         }
-        Effect::Post { worker, job } => {
-            let a = app.borrow();
-            if let Some(w) = a.workers.get(worker) {
-                let _ = w.post_message(&job.to_wire().into());
-            }
-        }
-        Effect::PostDesign { worker, job } => {
-            let a = app.borrow();
-            if let (Some(w), Ok(v)) = (a.workers.get(worker), serde_wasm_bindgen::to_value(&job)) {
-                let _ = w.post_message(&v);
-            }
-        }
+        Effect::Post { worker, job } => post(app, worker, ToWorker::Map(job)),
+        Effect::PostDesign { worker, job } => post(app, worker, ToWorker::Design(job)),
         Effect::StartTimer => {
             let app2 = app.clone();
             let t = Interval::new(30, move || dispatch(&app2, Msg::AnimTick));
@@ -350,6 +341,14 @@ fn effect(app: &Shared, e: Effect) {
         Effect::StopTimer => {
             app.borrow_mut().timer = None;
         }
+    }
+}
+
+/// Posts a job to worker `worker` as its wire string.
+fn post(app: &Shared, worker: usize, job: ToWorker) {
+    let a = app.borrow();
+    if let Some(w) = a.workers.get(worker) {
+        let _ = w.post_message(&job.to_wire().into());
     }
 }
 

@@ -1,10 +1,9 @@
 //! The page's events, each turned into a [`Msg`] and dispatched.
 
 use crate::canvas::js_err;
-use crate::design::DesignReply;
 use crate::dom::{by_id, dispatch, render, Shared};
 use crate::export::{export_png, export_svg};
-use crate::overlay::Reply;
+use crate::wire::FromWorker;
 
 use crate::panels::Panel;
 use crate::state::{Msg, Redraw};
@@ -648,23 +647,21 @@ pub(crate) fn wire(app: &Shared) -> Result<(), String> {
             let Some(m) = e.dyn_ref::<MessageEvent>() else {
                 return;
             };
-            // a map reply is a JSON string (see `overlay`), a design reply an object
-            let data = m.data();
-            let msg = match data.as_string() {
-                Some(s) => Reply::from_wire(&s)
-                    .map(|r| Msg::Worker(k, r))
-                    .map_err(|e| (true, e)),
-                None => serde_wasm_bindgen::from_value::<DesignReply>(data)
-                    .map(|r| Msg::DesignWorker(k, r))
-                    .map_err(|e| (false, e.to_string())),
+            // a reply is a JSON string (see `wire`); one that cannot be read
+            // stops what the worker was computing, with a message (its values
+            // would never arrive)
+            let reply = m
+                .data()
+                .as_string()
+                .ok_or_else(|| "a worker reply that is not a string".to_string())
+                .and_then(|s| FromWorker::from_wire(&s));
+            let msg = match reply {
+                Ok(FromWorker::Map(r)) => Msg::Worker(k, r),
+                Ok(FromWorker::Design(r)) => Msg::DesignWorker(k, r),
+                Ok(FromWorker::Failed(error)) | Err(error) => {
+                    Msg::WorkerGarbled { worker: k, error }
+                }
             };
-            // an unreadable reply stops its computation with a message
-            // (its values would never arrive)
-            let msg = msg.unwrap_or_else(|(map, error)| Msg::WorkerGarbled {
-                worker: k,
-                map,
-                error,
-            });
             dispatch(app, msg);
         });
         // the worker's script failed to load or to run: it will not answer

@@ -19,6 +19,7 @@ pub mod readouts;
 pub mod selection;
 pub mod state;
 pub mod tour;
+pub mod wire;
 
 pub mod canvas;
 mod design_dom;
@@ -53,11 +54,11 @@ pub fn start() -> Result<(), JsValue> {
     Ok(())
 }
 
-/// Worker entry: the [`design::DesignReply`] to a [`design::DesignJob`].
+/// Worker entry: the answer to a job, both as their JSON wire strings
+/// ([`wire::ToWorker`] in, [`wire::FromWorker`] out).
 #[wasm_bindgen]
-pub fn design_chunk(job: JsValue) -> Result<JsValue, JsValue> {
-    let job: design::DesignJob = serde_wasm_bindgen::from_value(job)?;
-    Ok(serde_wasm_bindgen::to_value(&design::answer(&job))?)
+pub fn work(job: &str) -> String {
+    wire::work(job)
 }
 
 /// Worker start-up, round `k` of `rounds`: one evaluation of every map
@@ -72,12 +73,4 @@ pub fn warm_up(k: u32, rounds: u32) {
     for index in ortho3r_core::maps::MapIndex::ALL {
         let _ = index.value_from(d3, d4, 1.0, &[]);
     }
-}
-
-/// Worker entry: the [`overlay::Reply`] to an [`overlay::Job`], both as
-/// their JSON wire strings.
-#[wasm_bindgen]
-pub fn map_chunk(job: &str) -> Result<String, JsValue> {
-    let job = overlay::Job::from_wire(job).map_err(|e| JsValue::from_str(&e))?;
-    Ok(overlay::answer(&job).to_wire())
 }

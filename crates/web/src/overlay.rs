@@ -9,9 +9,7 @@
 //! changed).
 //!
 //! On the way to and from a worker a job and its reply travel as one JSON
-//! string ([`Job::to_wire`], [`Reply::from_wire`]): a single crossing of
-//! the wasm boundary instead of one per number (2–8 ms a message on the
-//! main thread with `serde_wasm_bindgen`, which delayed every reply).
+//! string ([`crate::wire`]).
 
 use ortho3r_core::maps::{Grid, MapIndex, Progressive};
 use serde::{Deserialize, Serialize};
@@ -60,55 +58,11 @@ pub struct Reply {
     pub start: usize,
     /// The values, or why there are none (`NaN`: outside the domain; `null`
     /// on the wire, and so is an infinity, which comes back as `NaN`).
-    #[serde(with = "nan_as_null")]
+    #[serde(with = "crate::wire::nan_values")]
     pub values: Result<Vec<f64>, String>,
     /// Per pixel, the maxima found (max K⁻¹; the hints of the next level).
     #[serde(default)]
     pub peaks: Vec<Maxima>,
-}
-
-impl Job {
-    /// The job as sent to a worker (JSON).
-    pub fn to_wire(&self) -> String {
-        serde_json::to_string(self).unwrap_or_default()
-    }
-
-    /// A job as received by a worker.
-    pub fn from_wire(s: &str) -> Result<Job, String> {
-        serde_json::from_str(s).map_err(|e| format!("a map job: {e}"))
-    }
-}
-
-impl Reply {
-    /// The reply as sent back by a worker (JSON).
-    pub fn to_wire(&self) -> String {
-        serde_json::to_string(self).unwrap_or_default()
-    }
-
-    /// A reply as received by the page.
-    pub fn from_wire(s: &str) -> Result<Reply, String> {
-        serde_json::from_str(s).map_err(|e| format!("a map reply: {e}"))
-    }
-}
-
-/// JSON has no `NaN`: a value outside the domain travels as `null`.
-mod nan_as_null {
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-    pub fn serialize<S: Serializer>(v: &Result<Vec<f64>, String>, s: S) -> Result<S::Ok, S::Error> {
-        let wire: Result<Vec<Option<f64>>, &String> = match v {
-            Ok(v) => Ok(v.iter().map(|x| x.is_finite().then_some(*x)).collect()),
-            Err(e) => Err(e),
-        };
-        wire.serialize(s)
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(
-        d: D,
-    ) -> Result<Result<Vec<f64>, String>, D::Error> {
-        let wire = Result::<Vec<Option<f64>>, String>::deserialize(d)?;
-        Ok(wire.map(|v| v.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect()))
-    }
 }
 
 /// The state of one overlay map.
@@ -511,51 +465,5 @@ mod tests {
         assert!(!o.done());
         // maxima that are not numbers are not sent
         assert_eq!(finite(vec![[0.1, f64::NAN], [0.2, 0.3]]), vec![[0.2, 0.3]]);
-    }
-
-    #[test]
-    fn jobs_and_replies_cross_the_wire_unchanged() {
-        let g = Grid::new((0.5, 4.5), (0.5, 4.5), 40, 30).unwrap();
-        let mut o = Overlay::new(MapIndex::KinvMax, 1.0, g, 7, 0.0, 2).unwrap();
-        // run to a level with hints, the numbers of which must come back bit for bit
-        let mut hinted = None;
-        while hinted.is_none() {
-            let mut load = [0u8; 2];
-            let out = o.dispatch(&mut load);
-            assert!(!out.is_empty(), "the map ended before a hinted job");
-            for (_, job) in out {
-                let r = answer(&job);
-                if !job.hints.is_empty() && hinted.is_none() {
-                    hinted = Some((job.clone(), r.clone()));
-                }
-                o.receive(job.start, r.values.as_ref().unwrap(), r.peaks, 1.0)
-                    .unwrap();
-            }
-        }
-        let (job, reply) = hinted.unwrap();
-        assert_eq!(Job::from_wire(&job.to_wire()).unwrap(), job);
-        assert_eq!(Reply::from_wire(&reply.to_wire()).unwrap(), reply);
-        // NaN (outside the domain) travels as null and comes back NaN
-        let r = Reply {
-            gen: 3,
-            start: 5,
-            values: Ok(vec![0.25, f64::NAN, f64::INFINITY]),
-            peaks: Vec::new(),
-        };
-        let wire = r.to_wire();
-        assert!(wire.contains("null"), "{wire}");
-        let back = Reply::from_wire(&wire).unwrap().values.unwrap();
-        assert_eq!(back[0], 0.25);
-        assert!(back[1].is_nan() && back[2].is_nan());
-        let e = Reply {
-            values: Err("pixel (40, 0) outside the 40x30 map".into()),
-            ..r
-        };
-        assert_eq!(Reply::from_wire(&e.to_wire()).unwrap(), e);
-        // what worker.js sends when a job is not understood
-        let fallback = r#"{"gen":0,"start":0,"values":{"Err":"a map job: EOF"}}"#;
-        assert!(Reply::from_wire(fallback).unwrap().values.is_err());
-        assert!(Job::from_wire("{\"gen\": 1}").is_err());
-        assert!(Reply::from_wire("not json").is_err());
     }
 }

@@ -4,9 +4,10 @@
 
 use ortho3r_core::maps::{Grid, MapIndex};
 use ortho3r_plot::palette;
-use ortho3r_web::overlay::{answer, Overlay, Reply};
+use ortho3r_web::overlay::{answer, Overlay};
 use ortho3r_web::panels::{self, Panel};
 use ortho3r_web::state::{update, Msg, PageState};
+use ortho3r_web::wire::{FromWorker, ToWorker};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::HtmlCanvasElement;
@@ -111,7 +112,10 @@ fn the_worker_entry_answers_a_typed_job() {
         .dispatch(&mut [0])
         .pop()
         .unwrap();
-    let reply = Reply::from_wire(&ortho3r_web::map_chunk(&job.to_wire()).unwrap()).unwrap();
+    let wire = ortho3r_web::work(&ToWorker::Map(job.clone()).to_wire());
+    let FromWorker::Map(reply) = FromWorker::from_wire(&wire).unwrap() else {
+        panic!("not a map reply: {wire}");
+    };
     assert_eq!(reply, answer(&job));
     assert_eq!(reply.values.unwrap().len(), job.pixels.len() / 2);
 }

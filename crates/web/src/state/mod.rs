@@ -166,14 +166,12 @@ pub enum Msg {
     /// Worker `k` failed to load or stopped (its `error` event): it will
     /// answer nothing more.
     WorkerDied(usize),
-    /// Worker `k` sent something the page could not read: a map reply
-    /// (`map`) or a design reply, and why.
+    /// Worker `k` could not read or compute a job, or sent something the
+    /// page could not read (which job it was is unknown), and why.
     WorkerGarbled {
         /// The worker.
         worker: usize,
-        /// A map reply (else a design reply).
-        map: bool,
-        /// The decoding error.
+        /// Why.
         error: String,
     },
     /// The heat-map checkbox.

@@ -278,8 +278,7 @@ fn a_restart_waits_for_the_workers_and_a_failed_job_stops_the_map_with_a_message
         &mut s,
         Msg::WorkerGarbled {
             worker: 0,
-            map: true,
-            error: "a map reply: expected value".into(),
+            error: "a worker reply: expected value".into(),
         },
         7.0,
     );

@@ -184,15 +184,17 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             }
             u
         }
-        Msg::WorkerGarbled { worker, map, error } => {
-            if map {
-                if let Some(l) = s.map_load.get_mut(worker) {
-                    *l = l.saturating_sub(1);
-                }
-                overlay_failed(s, error)
-            } else {
-                design_failed(s, format!("a worker's reply could not be read ({error})"))
+        Msg::WorkerGarbled { worker, error } => {
+            // the job lost may have been either: both computations stop
+            if let Some(l) = s.map_load.get_mut(worker) {
+                *l = l.saturating_sub(1);
             }
+            let mut u = overlay_failed(s, error.clone());
+            if s.design.is_some() {
+                let d = design_failed(s, format!("a worker failed ({error})"));
+                u.redraw = u.redraw.or(d.redraw);
+            }
+            u
         }
         Msg::Heat(on) => {
             s.heat = on;
