@@ -263,9 +263,15 @@ impl Query {
         Ok(())
     }
 
+    /// `o` is a goal or bounded.
+    fn uses(&self, o: Objective) -> bool {
+        self.goals.iter().any(|g| g.objective == o) || self.bounds.iter().any(|b| b.objective == o)
+    }
+
     fn needs_analysis(&self) -> bool {
-        self.goals.iter().any(|g| g.objective.needs_analysis())
-            || self.bounds.iter().any(|b| b.objective.needs_analysis())
+        Objective::ALL
+            .iter()
+            .any(|&o| o.needs_analysis() && self.uses(o))
             || self.no_axial_void
             || self.task.is_some()
     }
@@ -273,14 +279,10 @@ impl Query {
     /// Of the analysis, the query uses the 4-solution area ratio alone (no
     /// other proportion, no axial-void or task constraint).
     fn needs_prop4_only(&self) -> bool {
-        let objectives = || {
-            self.goals
+        self.uses(Objective::Prop4)
+            && Objective::ALL
                 .iter()
-                .map(|g| g.objective)
-                .chain(self.bounds.iter().map(|b| b.objective))
-        };
-        objectives().any(|o| o == Objective::Prop4)
-            && objectives().all(|o| o == Objective::Prop4 || !o.needs_analysis())
+                .all(|&o| o == Objective::Prop4 || !o.needs_analysis() || !self.uses(o))
             && !self.no_axial_void
             && self.task.is_none()
     }
@@ -395,14 +397,10 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
         } else {
             // during the search, to the maps' accuracy (1e-3, well inside
             // the tolerance); only what the query uses
-            let uses = |o: Objective| {
-                query.goals.iter().any(|g| g.objective == o)
-                    || query.bounds.iter().any(|b| b.objective == o)
-            };
-            if uses(Objective::KinvMean) {
+            if query.uses(Objective::KinvMean) {
                 values[Objective::KinvMean.index()] = kinv_mean_tol(&man, MAP_KINV_TOL);
             }
-            if uses(Objective::KinvMax) {
+            if query.uses(Objective::KinvMax) {
                 values[Objective::KinvMax.index()] = kinv_max_map(&man);
             }
         }
@@ -551,23 +549,20 @@ fn dominated(goals: &[Goal], evals: &[Evaluation], idx: &[usize], slack: Option<
             .find(|o| o.is_ne())
             .unwrap_or(std::cmp::Ordering::Equal)
     });
-    let plain = |a: &[f64], b: &[f64]| {
-        a.iter().zip(b).all(|(x, y)| x >= y) && a.iter().zip(b).any(|(x, y)| x > y)
-    };
-    let beats = |a: &[f64], b: &[f64]| match slack {
-        Some(t) => a.iter().zip(b).all(|(x, y)| *x > *y + t),
+    let plain = |a: usize, b: usize| dominates(goals, &evals[idx[a]], &evals[idx[b]]);
+    let beats = |a: usize, b: usize| match slack {
+        Some(t) => dominates_by(goals, &evals[idx[a]], &evals[idx[b]], t),
         None => plain(a, b),
     };
     let mut front: Vec<usize> = Vec::new();
     let mut out = vec![false; idx.len()];
     for &i in &order {
-        let s = &scores[i];
-        out[i] = front.iter().any(|&f| beats(&scores[f], s));
+        out[i] = front.iter().any(|&f| beats(f, i));
         // the Pareto front of the points so far (a later point never
         // dominates an earlier one in this order)
         let on_front = match slack {
             None => !out[i],
-            Some(_) => !front.iter().any(|&f| plain(&scores[f], s)),
+            Some(_) => !front.iter().any(|&f| plain(f, i)),
         };
         if on_front {
             front.push(i);
@@ -979,6 +974,20 @@ mod tests {
         }
     }
 
+    /// An evaluation with these objective values (the design itself does
+    /// not matter to dominance).
+    fn with_values(values: [f64; 10], feasible: bool) -> Evaluation {
+        Evaluation {
+            d3: 1.0,
+            d4: 1.0,
+            r2: 1.0,
+            wt: Topology::WT3,
+            cuspidal: true,
+            values,
+            feasible,
+        }
+    }
+
     #[test]
     fn the_search_takes_prop4_from_the_maps_sweep_when_nothing_else_needs_the_analysis() {
         let q = Query::new(vec![
@@ -1055,15 +1064,7 @@ mod tests {
             let mut values = [f64::NAN; 10];
             values[Objective::KinvMean.index()] = m;
             values[Objective::Length.index()] = l;
-            Evaluation {
-                d3: 1.0,
-                d4: 1.0,
-                r2: 1.0,
-                wt: Topology::WT3,
-                cuspidal: true,
-                values,
-                feasible,
-            }
+            with_values(values, feasible)
         };
         let evals = vec![
             mk(0.2, 3.0, true),
@@ -1108,15 +1109,7 @@ mod tests {
                     for o in objectives {
                         values[o.index()] = (rng.unit() * levels).floor() / levels;
                     }
-                    Evaluation {
-                        d3: 1.0,
-                        d4: 1.0,
-                        r2: 1.0,
-                        wt: Topology::WT3,
-                        cuspidal: true,
-                        values,
-                        feasible: rng.unit() < 0.9,
-                    }
+                    with_values(values, rng.unit() < 0.9)
                 })
                 .collect();
             let feasible: Vec<usize> = (0..evals.len()).filter(|&k| evals[k].feasible).collect();
