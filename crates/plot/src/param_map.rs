@@ -273,7 +273,8 @@ fn iso_lines<DB: DrawingBackend>(
     let (lo, hi) = o.range;
     let step = if hi - lo > 0.5 { 0.1 } else { 0.05 };
     let mut level = (lo / step).floor() * step + step;
-    let mut levels = Vec::new();
+    // per level, the points of its lines in view (where its label may go)
+    let (mut levels, mut points) = (Vec::new(), Vec::new());
     while level < hi {
         let lines: Vec<Vec<[f64; 2]>> = iso_polylines(o.grid, o.values, level)
             .into_iter()
@@ -291,17 +292,17 @@ fn iso_lines<DB: DrawingBackend>(
                     .map(|p| PathElement::new(p.clone(), WHITE.stroke_width(1))),
             )
             .map_err(pe)?;
-        levels.push((level, pieces.concat()));
+        levels.push(level);
+        points.push(pieces.concat());
         level += step;
     }
-    let points: Vec<Vec<(f64, f64)>> = levels.iter().map(|(_, p)| p.clone()).collect();
     let avoid: Vec<(f64, f64)> = selected.into_iter().collect();
     let font = style.font.saturating_sub(2).max(8);
     let (pw, ph) = chart.plotting_area().dim_in_pixel();
     // "0.40": four glyphs of about 0.6 em
     let text = (2.4 * f64::from(font), f64::from(font));
     let plot = (f64::from(pw), f64::from(ph));
-    for ((level, _), at) in levels
+    for (level, at) in levels
         .iter()
         .zip(iso_label_points(&points, win, &avoid, plot, text))
     {

@@ -359,6 +359,10 @@ fn render_status(doc: &Document, s: &PageState) {
         return;
     };
     let _ = el.set_attribute("data-gen", &s.gen.to_string());
+    let text = readouts::overlay_status(s);
+    if el.text_content().as_deref() != Some(text.as_str()) {
+        el.set_text_content(Some(&text));
+    }
     let Some(o) = &s.overlay else {
         // no overlay: nothing is computed, nothing is done
         for k in ["data-index", "data-coarse-ms", "data-full-ms"] {
@@ -366,10 +370,6 @@ fn render_status(doc: &Document, s: &PageState) {
         }
         return;
     };
-    let text = o.status();
-    if el.text_content().as_deref() != Some(text.as_str()) {
-        el.set_text_content(Some(&text));
-    }
     let _ = el.set_attribute("data-index", o.plan.index.name());
     for (k, v) in [("data-coarse-ms", o.coarse_ms), ("data-full-ms", o.full_ms)] {
         match v {

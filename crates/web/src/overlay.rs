@@ -51,8 +51,7 @@ pub struct Job {
 /// A worker's answer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Reply {
-    /// Generation of the job (0 with an error: a job the worker could not
-    /// read; generations start at 1).
+    /// Generation of the job.
     pub gen: u32,
     /// Position of the chunk in the plan's order.
     pub start: usize,

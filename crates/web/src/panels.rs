@@ -312,8 +312,14 @@ pub fn export_legend(
     if let (Panel::Map, Some(o)) = (panel, &s.overlay) {
         let (lo, hi) = s.overlay_range();
         // the scale's values once there are values (the page says "…")
-        let any = s.fixed_scale || o.plan.values.iter().any(|v| v.is_finite());
-        let value = |v: f64| if any { format!("{v:.3}") } else { "…".into() };
+        let known = s.overlay_scale_known();
+        let value = |v: f64| {
+            if known {
+                format!("{v:.3}")
+            } else {
+                "…".into()
+            }
+        };
         entries = vec![
             (
                 format!("{} = {}", o.plan.index.label(), value(lo)),

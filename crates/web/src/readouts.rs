@@ -15,6 +15,16 @@ fn yes(b: bool) -> &'static str {
     }
 }
 
+/// The overlay's status line: its progress, or why there is none.
+pub fn overlay_status(s: &PageState) -> String {
+    match (&s.overlay, s.overlay_choice) {
+        (Some(o), _) => o.status(),
+        // chosen but not computable: said where the map's progress goes
+        (None, Some(_)) if !s.workers_available() => crate::state::NO_WORKERS.to_string(),
+        _ => String::new(),
+    }
+}
+
 /// `(element id, text)` of every read-out and message.
 pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
     let sel = &s.sel;
@@ -71,20 +81,13 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         }
         None => "Click inside the section to see every inverse solution.".to_string(),
     };
-    let overlay = match (&s.overlay, s.overlay_choice) {
-        (Some(o), _) => o.status(),
-        // chosen but not computable: said where the map's progress goes
-        (None, Some(_)) if !s.workers_available() => {
-            "web workers are unavailable: iso-value overlays are off".to_string()
-        }
-        _ => String::new(),
-    };
+    let overlay = overlay_status(s);
     let (overlay_name, overlay_max) = match &s.overlay {
         Some(o) => (
             o.plan.index.label().to_string(),
             // the top of the scale is the largest value so far: none yet
             // before the first values arrive
-            if s.fixed_scale || o.plan.values.iter().any(|v| v.is_finite()) {
+            if s.overlay_scale_known() {
                 format!("{:.3}", s.overlay_range().1)
             } else {
                 "…".to_string()

@@ -125,7 +125,7 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
         return Update::texts();
     };
     if !s.workers_available() {
-        s.error = "web workers are unavailable: iso-value overlays are off".into();
+        s.error = NO_WORKERS.into();
         return Update::texts();
     }
     // every overlay at the panel's full resolution (the plan is adaptive)
@@ -137,11 +137,7 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     };
     match Overlay::new(index, s.man().r2(), grid, s.gen, now, s.workers) {
         Ok(mut o) => {
-            let effects = o
-                .dispatch(&mut s.map_load)
-                .into_iter()
-                .map(|(worker, job)| Effect::Post { worker, job })
-                .collect();
+            let effects = posts(o.dispatch(&mut s.map_load));
             s.overlay = Some(o);
             s.last_overlay_draw = now;
             Update {
@@ -153,27 +149,32 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     }
 }
 
-/// The worker that answered gets the next job (a cancelled map's reply
-/// frees its slot for the current map).
-pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> Update {
+/// The map jobs as effects.
+fn posts(jobs: Vec<(usize, Job)>) -> Vec<Effect> {
+    jobs.into_iter()
+        .map(|(worker, job)| Effect::Post { worker, job })
+        .collect()
+}
+
+/// Worker `worker` answered a map job (or lost one): one job less out.
+pub(super) fn free_slot(s: &mut PageState, worker: usize) {
     if let Some(l) = s.map_load.get_mut(worker) {
         *l = l.saturating_sub(1);
     }
+}
+
+/// The worker that answered gets the next job (a cancelled map's reply
+/// frees its slot for the current map).
+pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> Update {
+    free_slot(s, worker);
     let Some(o) = s.overlay.as_mut() else {
         return Update::default();
     };
-    let post = |jobs: Vec<(usize, Job)>| -> Vec<Effect> {
-        jobs.into_iter()
-            .map(|(worker, job)| Effect::Post { worker, job })
-            .collect()
-    };
-    // (generation 0: a job the worker could not even read, see worker.js)
-    let unknown_failure = r.gen == 0 && r.values.is_err();
-    if r.gen != o.gen && !unknown_failure {
+    if r.gen != o.gen {
         // a cancelled map
         return Update {
             redraw: Redraw::default(),
-            effects: post(o.dispatch(&mut s.map_load)),
+            effects: posts(o.dispatch(&mut s.map_load)),
         };
     }
     let values = match r.values {
@@ -186,7 +187,7 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
     };
     // a worker has at most IN_FLIGHT jobs out; a completed level gives work to every
     // idle worker
-    let effects = post(o.dispatch(&mut s.map_load));
+    let effects = posts(o.dispatch(&mut s.map_load));
     let redraw_map = milestone || o.done() || now - s.last_overlay_draw > 400.0;
     if redraw_map {
         s.last_overlay_draw = now;

@@ -418,6 +418,9 @@ impl Update {
 /// aspect).
 const OVERLAY_COLUMNS: usize = 200;
 
+/// What the page says when no worker can compute an overlay.
+pub const NO_WORKERS: &str = "web workers are unavailable: iso-value overlays are off";
+
 impl PageState {
     /// The page at start-up (the default manipulator), with `workers` web
     /// workers for the overlays.
@@ -464,6 +467,15 @@ impl PageState {
             (Some(o), false) => o.range(),
             (None, false) => (0.0, 1.0),
         }
+    }
+
+    /// The colour scale has values to show: fixed, or a value arrived.
+    pub fn overlay_scale_known(&self) -> bool {
+        self.fixed_scale
+            || self
+                .overlay
+                .as_ref()
+                .is_some_and(|o| o.plan.values.iter().any(|v| v.is_finite()))
     }
 
     /// At least one web worker can compute (none at all, or every one

@@ -173,28 +173,13 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::Worker(k, r) => on_reply(s, k, r, now),
         Msg::WorkerDied(k) => {
             // no more map jobs for it; what it held is lost
-            if let Some(l) = s.map_load.get_mut(k) {
-                *l = u8::MAX;
-            }
             let why = "a web worker stopped (reload the page)".to_string();
-            let mut u = overlay_failed(s, why.clone());
-            if s.design.is_some() {
-                let d = design_failed(s, why);
-                u.redraw = u.redraw.or(d.redraw);
-            }
-            u
+            worker_failed(s, k, false, why.clone(), why)
         }
         Msg::WorkerGarbled { worker, error } => {
             // the job lost may have been either: both computations stop
-            if let Some(l) = s.map_load.get_mut(worker) {
-                *l = l.saturating_sub(1);
-            }
-            let mut u = overlay_failed(s, error.clone());
-            if s.design.is_some() {
-                let d = design_failed(s, format!("a worker failed ({error})"));
-                u.redraw = u.redraw.or(d.redraw);
-            }
-            u
+            let design_why = format!("a worker failed ({error})");
+            worker_failed(s, worker, true, error, design_why)
         }
         Msg::Heat(on) => {
             s.heat = on;
@@ -391,6 +376,30 @@ fn step_hash(s: &mut PageState, mut u: Update, now: f64) -> Update {
                 }
             }
         }
+    }
+    u
+}
+
+/// A worker lost a job of unknown kind (`garbled`: one it could not read or
+/// compute, or an unreadable reply; else the worker itself stopped, and
+/// gets no more map jobs): the map and the design study both stop, with
+/// `why` and, for the study, `design_why`.
+fn worker_failed(
+    s: &mut PageState,
+    worker: usize,
+    garbled: bool,
+    why: String,
+    design_why: String,
+) -> Update {
+    if garbled {
+        free_slot(s, worker);
+    } else if let Some(l) = s.map_load.get_mut(worker) {
+        *l = u8::MAX;
+    }
+    let mut u = overlay_failed(s, why);
+    if s.design.is_some() {
+        let d = design_failed(s, design_why);
+        u.redraw = u.redraw.or(d.redraw);
     }
     u
 }
