@@ -41,8 +41,23 @@ function cli(...args) {
 
 /** A page that records its own console errors; `done(page)` checks there
  * were none and closes it (each test on its own: no order dependence). */
+/** A page in a fresh context. Every wait of the suite waits for a condition;
+ * the timeouts are generous (a loaded 2-core machine), never the point. */
+async function openPage(options) {
+  const page = await browser.newPage(options);
+  page.setDefaultTimeout(60000);
+  return page;
+}
+
+/** A context whose pages share its options, with the suite's timeouts. */
+async function openContext(options) {
+  const ctx = await openContext(options);
+  ctx.setDefaultTimeout(60000);
+  return ctx;
+}
+
 async function newPage() {
-  const page = await browser.newPage({ viewport: { width: 1700, height: 1300 } });
+  const page = await openPage({ viewport: { width: 1700, height: 1300 } });
   page.consoleErrors = [];
   page.on('console', m => { if (m.type() === 'error') page.consoleErrors.push(m.text()); });
   page.on('pageerror', e => page.consoleErrors.push(String(e)));
@@ -56,7 +71,7 @@ async function done(page) {
 
 async function load(page, hash) {
   await page.goto(`${base}/${hash}`);
-  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 20000 });
+  await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 60000 });
 }
 
 async function text(page, id) {
@@ -328,7 +343,7 @@ test('iso-value overlay fills in web workers, coarse first (timing reported)', a
   await load(page, '#d3=3&d4=1.7&r2=1');
   await page.selectOption('#overlay', 'kinv-mean');
   const status = page.locator('#overlay-status');
-  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 10000 });
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 30000 });
   const coarse = Number(await status.getAttribute('data-coarse-ms'));
   // the page stays responsive while the workers compute: a click is served
   const p = await mapPoint(page, 2.0, 1.5);
@@ -345,7 +360,7 @@ test('iso-value overlay fills in web workers, coarse first (timing reported)', a
   await page.press('#r2-input', 'Enter');
   await page.waitForFunction(() => document.body.dataset.state === 'ready');
   assert.equal(await status.getAttribute('data-full-ms'), null, 'restarted for the new r2');
-  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 10000 });
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.coarseMs !== undefined, null, { timeout: 30000 });
   await done(page);
 });
 
@@ -374,7 +389,7 @@ test('every overlay at full resolution: coarse and full times (reported)', async
   console.log(`overlays 200x162 in 2 workers: ${lines.join('; ')}`);
   // switched off: no timings left behind for a script to mistake for a map
   await page.selectOption('#overlay', 'none');
-  await page.waitForFunction(() => !location.hash.includes('ov='), null, { timeout: 5000 });
+  await page.waitForFunction(() => !location.hash.includes('ov='), null, { timeout: 20000 });
   assert.equal(await status.getAttribute('data-full-ms'), null);
   assert.equal(await status.getAttribute('data-index'), null);
   assert.equal(await text(page, 'overlay-status'), '');
@@ -382,14 +397,20 @@ test('every overlay at full resolution: coarse and full times (reported)', async
 });
 
 test('a worker script that fails to load: the overlay says the workers are unavailable', async () => {
-  const page = await newPage();
-  // a deployment that lost worker.js
-  await page.route('**/worker.js', r => r.fulfill({ status: 404, body: 'missing' }));
+  // A deployment that lost worker.js. The service worker is blocked: once it
+  // controls the page (it claims clients as soon as it is installed, which on
+  // a loaded machine can come before the page starts its workers) it fetches
+  // worker.js itself, past page.route, and the workers would load after all.
+  const ctx = await openContext({ viewport: { width: 1700, height: 1300 }, serviceWorkers: 'block' });
+  await ctx.route('**/worker.js', r => r.fulfill({ status: 404, body: 'missing' }));
+  const page = await ctx.newPage();
   await load(page, '#d3=3&d4=1.7&r2=1');
-  await page.waitForTimeout(500);
+  // both workers have reported their failure (a condition, not a fixed wait)
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.workers === '0',
+    null, { timeout: 60000 });
   await page.selectOption('#overlay', 'kinv-mean');
   await page.waitForFunction(() => document.getElementById('overlay-status').textContent.includes('unavailable'),
-    null, { timeout: 5000 });
+    null, { timeout: 60000 });
   assert.match(await text(page, 'overlay-status'), /^web workers are unavailable: iso-value overlays are off$/);
   // the rest of the page works: a click selects
   const p = await mapPoint(page, 2.0, 1.5);
@@ -397,7 +418,7 @@ test('a worker script that fails to load: the overlay says the workers are unava
   await page.waitForFunction(() => document.body.dataset.state === 'ready');
   assert.ok(Math.abs(Number(await text(page, 'val-d3')) - 2.0) < 0.03);
   // (the 404s are console errors of their own: not checked here)
-  await page.close();
+  await ctx.close();
 });
 
 /** Waits for the design search to finish; returns its timings and front size. */
@@ -627,11 +648,12 @@ test('path lab: preset, typed points with Enter, posture and animation, the non-
   await page.selectOption('#path-posture', String(Number(m[1]) - 1));
   await page.waitForFunction(k => location.hash.includes(`pposture=${k}`), m[1]);
   await page.click('#path-animate');
-  await page.waitForTimeout(300);
-  const mid = await page.screenshot({ clip: await page.locator('#arm').boundingBox() });
-  await page.waitForTimeout(5000);
-  const end = await page.screenshot({ clip: await page.locator('#arm').boundingBox() });
-  assert.notDeepEqual(mid, end, 'the arm moved');
+  // the arm moves: screenshots taken until one differs (a condition, not a fixed wait)
+  const armShot = async () => page.screenshot({ clip: await page.locator('#arm').boundingBox() });
+  const mid = await armShot();
+  let moved = false;
+  for (let t0 = Date.now(); !moved && Date.now() - t0 < 60000;) moved = !mid.equals(await armShot());
+  assert.ok(moved, 'the arm moved');
   // typed points and Enter: a small loop inside the 4-solution region
   await page.fill('#path-points', '2,0.5; 2.05,0.55; 1.97,0.56');
   await page.check('#path-closed');
@@ -665,20 +687,23 @@ test('the URL keeps the view; arrowing through the overlay list starts one compu
   await page.focus('#overlay');
   await page.keyboard.press('ArrowDown');
   await page.keyboard.press('ArrowDown');
-  await page.waitForFunction(() => location.hash.includes('ov=kinv-max'), null, { timeout: 5000 });
+  await page.waitForFunction(() => location.hash.includes('ov=kinv-max'), null, { timeout: 20000 });
   const gen1 = Number(await page.locator('#overlay-status').getAttribute('data-gen'));
   assert.equal(gen1 - gen0, 1, 'one computation for two steps of the keyboard');
   // one notch of the wheel over the map: one new computation, even after the
   // browser hands the written hash back
   const c = await mapPoint(page, 2.1234, 1.6543);
   await page.mouse.move(c.x, c.y);
+  await page.evaluate(() => { window.hashEchoes = 0; addEventListener('hashchange', () => { window.hashEchoes += 1; }); });
   await page.mouse.wheel(0, 120);
-  await page.waitForFunction(() => location.hash.includes('win='), null, { timeout: 5000 });
-  await page.waitForTimeout(300);
+  await page.waitForFunction(() => location.hash.includes('win='), null, { timeout: 20000 });
+  // the page has handled the browser's echo of the hash it wrote (its own
+  // listener runs before this one)
+  await page.waitForFunction(() => window.hashEchoes >= 1, null, { timeout: 20000 });
   const gen2 = Number(await page.locator('#overlay-status').getAttribute('data-gen'));
   assert.equal(gen2 - gen1, 1, 'one computation for one wheel step');
   await page.click('#reset-view');
-  await page.waitForFunction(() => !location.hash.includes('win='), null, { timeout: 5000 });
+  await page.waitForFunction(() => !location.hash.includes('win='), null, { timeout: 20000 });
   await page.check('#kinv-heat');
   const p = await toClient(page, 'section', 2.2, 0.3);
   await page.mouse.click(p.x, p.y);
@@ -713,13 +738,11 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
     assert.equal(await text(page, 'tour-count'), `step ${k} of 10`);
     titles.push(await text(page, 'tour-title'));
     assert.ok(await page.locator('.tour-look').count() >= 1, `step ${k} points at something`);
-    // what the step points at is on screen (the page scrolls to it)
-    await page.waitForTimeout(150);
-    const seen = await page.evaluate(() => [...document.querySelectorAll('.tour-look')].some(e => {
+    // what the step points at comes on screen (the page scrolls to it)
+    await page.waitForFunction(() => [...document.querySelectorAll('.tour-look')].some(e => {
       const r = e.getBoundingClientRect();
       return r.width > 0 && r.bottom > 0 && r.top < innerHeight;
-    }));
-    assert.ok(seen, `step ${k}: its outlined element is on screen`);
+    }), null, { timeout: 20000 }).catch(() => assert.fail(`step ${k}: its outlined element is on screen`));
     await page.waitForFunction(k => location.hash.endsWith(`tour=${k}`), k);
     if (k === 3) assert.match(await text(page, 'ik-out'), /4 solutions/);
     if (k === 5) assert.equal(await text(page, 'val-cavity'), 'yes');
@@ -782,7 +805,7 @@ async function boxes(page) {
 
 for (const [w, h] of [[1280, 720], [1920, 1080]]) {
   test(`a stable layout at ${w}x${h}: no panel moves or resizes when texts change`, async () => {
-    const page = await browser.newPage({ viewport: { width: w, height: h } });
+    const page = await openPage({ viewport: { width: w, height: h } });
     page.consoleErrors = [];
     page.on('pageerror', e => page.consoleErrors.push(String(e)));
     await load(page, '#d3=2&d4=1.5&r2=1');
@@ -839,7 +862,7 @@ test('offline: after the first visit the page works without the network', async 
 });
 
 test('embeddable: ?embed=section shows that panel alone at the frame size, with a link', async () => {
-  const page = await browser.newPage({ viewport: { width: 480, height: 360 } });
+  const page = await openPage({ viewport: { width: 480, height: 360 } });
   page.consoleErrors = [];
   await page.goto(`${base}/?embed=section#d3=2&d4=1.5&r2=1`);
   await page.waitForFunction(() => document.body.dataset.state === 'ready');
@@ -925,7 +948,7 @@ test('accessible: axe-core finds no serious or critical violation; canvases are 
 });
 
 test('HiDPI: canvases carry the device pixel ratio and clicks still land on their values', async () => {
-  const ctx = await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: 2 });
+  const ctx = await openContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: 2 });
   const page = await ctx.newPage();
   page.consoleErrors = [];
   page.on('pageerror', e => page.consoleErrors.push(String(e)));
@@ -963,7 +986,7 @@ test('HiDPI: canvases carry the device pixel ratio and clicks still land on thei
 });
 
 test('a phone (390x844): no sideways scrolling, a tap selects, a pinch zooms the map', async () => {
-  const ctx = await browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 1 });
+  const ctx = await openContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 1 });
   const page = await ctx.newPage();
   page.consoleErrors = [];
   page.on('pageerror', e => page.consoleErrors.push(String(e)));

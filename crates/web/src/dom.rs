@@ -359,6 +359,7 @@ fn render_status(doc: &Document, s: &PageState) {
         return;
     };
     let _ = el.set_attribute("data-gen", &s.gen.to_string());
+    let _ = el.set_attribute("data-workers", &s.live_workers().to_string());
     let text = readouts::overlay_status(s);
     if el.text_content().as_deref() != Some(text.as_str()) {
         el.set_text_content(Some(&text));

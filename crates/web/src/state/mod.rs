@@ -481,7 +481,12 @@ impl PageState {
     /// At least one web worker can compute (none at all, or every one
     /// stopped: the overlays are off).
     pub fn workers_available(&self) -> bool {
-        self.map_load.iter().any(|&l| l != u8::MAX)
+        self.live_workers() > 0
+    }
+
+    /// The number of web workers that have not stopped.
+    pub fn live_workers(&self) -> usize {
+        self.map_load.iter().filter(|&&l| l != u8::MAX).count()
     }
 
     /// The panels' frame style at this device pixel ratio.
