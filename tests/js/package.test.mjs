@@ -78,8 +78,8 @@ test('ik, analysis, map and trackPath equal the CLI; errors are thrown with the 
   assert.throws(() => m.trackPath(2, 1.5, 1, new Float64Array([1, 2])), /triples/);
 });
 
-test('the README example runs', () => {
-  const text = readFileSync(path.join(ROOT, 'README.md'), 'utf8');
+test('the documented example runs (docs/packages.md)', () => {
+  const text = readFileSync(path.join(ROOT, 'docs', 'packages.md'), 'utf8');
   const block = text.match(/## JavaScript[\s\S]*?```js\n([\s\S]*?)```/)[1];
   const dir = mkdtempSync(path.join(os.tmpdir(), 'ortho3r-js-'));
   const file = path.join(dir, 'example.mjs');

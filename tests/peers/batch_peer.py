@@ -2,7 +2,7 @@
 """End-to-end batch comparison: `ortho3r indices --csv` (geometry, K^-1 mean
 and max to 1e-4, proportions) against plain vectorised numpy computing only
 the K^-1 grid mean and max on a 128 x 128 torus grid, on the same list of
-manipulators (43 by default: the SPEC references and a seeded random sample
+manipulators (43 by default: the reference manipulators and a seeded random sample
 of the page's default box).
 
 Usage (not part of CI; needs `pip install numpy`):

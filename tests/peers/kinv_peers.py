@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Peer comparison of mean / max K^-1 (SPEC §4) for the same manipulators.
+"""Peer comparison of mean / max K^-1 (docs/model.md §6) for the same manipulators.
 
 Three implementations side by side:
   * ortho3r (Rust): `ortho3r indices --json` (mean to 1e-4 by grid doubling,

@@ -2,7 +2,7 @@
 """Timing of the Python package's array calls against the same work in
 plain numpy (K⁻¹ mean and max on a 128 x 128 torus grid per manipulator,
 vectorised over the grid): `python tests/peers/py_vs_numpy.py [count]`.
-Not part of CI (it takes minutes on 2 cores); the README quotes its output."""
+Not part of CI (it takes minutes on 2 cores); docs/packages.md quotes its output."""
 import math
 import sys
 import time

@@ -1,4 +1,4 @@
-//! CSV batch mode (SPEC §5): one row in, one row out, a bad row gets its own
+//! CSV batch mode (docs/interfaces.md): one row in, one row out, a bad row gets its own
 //! error and the others are computed.
 //!
 //! Rules: the input is read with the `csv` crate (quoted fields, LF / CRLF /
@@ -41,7 +41,7 @@ impl Kind {
         }
     }
 
-    /// Output header (SPEC §5 columns, then the extensions after `error`).
+    /// Output header (docs/interfaces.md columns, then the extensions after `error`).
     fn header(self) -> &'static [&'static str] {
         match self {
             Kind::Classify => &[

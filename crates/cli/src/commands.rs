@@ -1,5 +1,5 @@
 //! Single-manipulator commands: parse, call the core, format the typed
-//! results as text or JSON (SPEC §5 keys).
+//! results as text or JSON (docs/interfaces.md keys).
 
 use ortho3r_core::classify::{classify as analytic, nearest_surface, Class, SurfaceOffset};
 use ortho3r_core::ik::{solve, DegeneracyKind, Degenerate, IkSolutions, Joint};
@@ -65,7 +65,7 @@ impl Classified {
         }
     }
 
-    /// JSON of `classify` (SPEC §5, extended with the nearest surface).
+    /// JSON of `classify` (docs/interfaces.md, extended with the nearest surface).
     pub fn json(&self) -> Value {
         let (c, g, n) = (&self.class, &self.geometry, &self.nearest);
         json!({
@@ -134,7 +134,7 @@ fn points(v: &[[f64; 2]]) -> String {
         .join(" ")
 }
 
-/// JSON of `indices` (SPEC §5).
+/// JSON of `indices` (docs/interfaces.md).
 pub fn indices_json(man: &Manipulator, i: &Indices) -> Value {
     let p = i.proportions;
     json!({
@@ -168,7 +168,7 @@ fn indices_text(man: &Manipulator, i: &Indices) -> String {
     )
 }
 
-/// JSON of `ik` (SPEC §5; `degenerate` lists the continua).
+/// JSON of `ik` (docs/interfaces.md; `degenerate` lists the continua).
 pub fn ik_json(s: &IkSolutions) -> Value {
     json!({"count": s.count(), "solutions": s.solutions, "degenerate": s.degenerate})
 }

@@ -1,4 +1,4 @@
-//! `ortho3r`: the command-line face of ortho3r-core (SPEC §5).
+//! `ortho3r`: the command-line face of ortho3r-core (docs/interfaces.md).
 //!
 //! Errors go to stderr with exit status 2, never a panic trace.
 

@@ -1,4 +1,4 @@
-//! The `ortho3r` binary from the outside (SPEC §5 contracts).
+//! The `ortho3r` binary from the outside (docs/interfaces.md contracts).
 
 use ortho3r_core::classify::{distance_to_surfaces, Topology};
 use ortho3r_core::kinematics::forward;
@@ -194,7 +194,7 @@ fn csv_batch_has_one_error_per_bad_row() {
     assert_eq!(&rows[2][11], "row 2: d3 must be > 0 (got -3)");
 }
 
-/// The CSV rules (README): quotes, CRLF / CR / LF, a UTF-8 BOM, spaces,
+/// The CSV rules (docs/cli.md): quotes, CRLF / CR / LF, a UTF-8 BOM, spaces,
 /// comments and blank lines; a required header; bad bytes in one row only.
 #[test]
 fn csv_reader_follows_the_rules() {

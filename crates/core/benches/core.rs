@@ -1,4 +1,4 @@
-//! Criterion benchmarks of the hot operations, against SPEC §7 targets.
+//! Criterion benchmarks of the hot operations, against the targets of docs/speed.md.
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ortho3r_core::classify::classify;
 use ortho3r_core::ik::solve;

@@ -1,5 +1,5 @@
 //! Analytic classification: domain 1–5 and topology WT1–WT9 from the
-//! surfaces of [`crate::surfaces`] (SPEC §3 tables).
+//! surfaces of [`crate::surfaces`] (docs/model.md §5 tables).
 //!
 //! The tables are stated for `r2 = 1`. This module applies them literally
 //! (inequalities between `d4` and the surface values); where the ordering of
@@ -67,7 +67,7 @@ impl Topology {
         Self::ALL.iter().copied().find(|t| t.label() == s)
     }
 
-    /// `(cusps, nodes)` as listed in SPEC §3.
+    /// `(cusps, nodes)` as listed in docs/model.md §5.
     pub fn cusps_nodes(self) -> (u32, u32) {
         match self {
             Topology::WT1 => (0, 0),
@@ -94,7 +94,7 @@ impl Topology {
     }
 }
 
-/// The five cusp domains cut by the surfaces C1–C4 (SPEC §3); serialised
+/// The five cusp domains cut by the surfaces C1–C4 (docs/model.md §5); serialised
 /// as the number 1 … 5.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 #[serde(into = "u8")]
@@ -182,7 +182,7 @@ pub fn domain(d3: f64, d4: f64, r2: f64) -> Domain {
     }
 }
 
-/// Analytic class of a manipulator (SPEC §3 tables, `>=` goes up).
+/// Analytic class of a manipulator (docs/model.md §5 tables, `>=` goes up).
 ///
 /// `r2 = 0` (and any r2 below the engine's floor) is classified in the limit
 /// `r2 → 0⁺`, like the geometry ([`crate::singular::R2_FLOOR`]): at r2 = 0

@@ -1,4 +1,4 @@
-//! Inverse kinematics: every real solution `(θ1, θ2, θ3)` of a point (SPEC §2).
+//! Inverse kinematics: every real solution `(θ1, θ2, θ3)` of a point (docs/model.md §4).
 //!
 //! With `K = (ρ² + z² − 1 − d3² − d4² − r2²)/2` and `P(θ3) = K − d3·d4·c3 − d4·r2·s3`
 //! the position problem reduces to one equation in θ3,

@@ -1,4 +1,4 @@
-//! Performance indices (SPEC §4): the inverse condition number K⁻¹ over the
+//! Performance indices (docs/model.md §6): the inverse condition number K⁻¹ over the
 //! joint torus, and the workspace proportions.
 //!
 //! `K⁻¹(θ2, θ3) = σmin/σmax = sqrt(λmin/λmax)` of `G = JᵀJ`, which does not
@@ -692,7 +692,7 @@ fn compass(
 /// radian near its maxima).
 const COMPASS_STOP: f64 = 1e-7;
 
-/// Workspace proportions (SPEC §4): paper's area ratios in the quarter
+/// Workspace proportions (docs/model.md §6): paper's area ratios in the quarter
 /// section and true volume ratios.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Proportions {
@@ -746,7 +746,7 @@ fn proportions_from(man: &Manipulator, sweep: &crate::regions::Sweep) -> Proport
     }
 }
 
-/// All indices of one manipulator (SPEC §5 `indices`).
+/// All indices of one manipulator (docs/interfaces.md, `indices`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Indices {
     /// K⁻¹ statistics.
@@ -776,7 +776,7 @@ mod tests {
 
     #[test]
     fn kinv_is_one_at_the_derived_isotropic_configuration() {
-        // θ2 = π, m = d4, X = 1 − d4, Y² = 2·d4 − 1, Y·s3 = X·c3 (see README):
+        // θ2 = π, m = d4, X = 1 − d4, Y² = 2·d4 − 1, Y·s3 = X·c3 (see docs/accuracy.md):
         // d4 = 2, θ3 = 150° gives d3 = 2 + √3, r2 = √3 − 1.
         let s3 = 3f64.sqrt();
         let man = Manipulator::new(2.0 + s3, 2.0, s3 - 1.0).unwrap();

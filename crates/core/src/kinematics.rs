@@ -1,4 +1,4 @@
-//! Forward kinematics, the positional Jacobian and its determinant (SPEC §1).
+//! Forward kinematics, the positional Jacobian and its determinant (docs/model.md §2).
 //!
 //! With `c_i = cos θ_i`, `s_i = sin θ_i` and `d2 = 1`:
 //!

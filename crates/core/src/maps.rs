@@ -201,7 +201,7 @@ pub enum MapIndex {
     Prop4,
 }
 
-/// Tolerance of the mean K⁻¹ in maps (SPEC §7: 1e-3).
+/// Tolerance of the mean K⁻¹ in maps (docs/model.md §6: maps to 1e-3).
 pub const MAP_KINV_TOL: f64 = 1e-3;
 
 /// Quadrature tolerance of the area-ratio maps (per segment, relative to

@@ -16,7 +16,7 @@
 //!
 //! **Naming.** Branch `b = 0` (`θ3 = f`, the extended arm) maps onto the outer
 //! curve WS2, which reaches `ρmax` at θ2 = 0; branch `b = 1` (`θ3 = f + π`,
-//! the folded arm) is S1 and maps onto the inner curve WS1 (SPEC §2).
+//! the folded arm) is S1 and maps onto the inner curve WS1 (docs/model.md §3).
 //!
 //! The images are `γ_b(θ2) = (ρ, z)(θ2, f_b(θ2))`.
 //! Their velocity is `γ' = D·(1, f')` with `D = ∂(ρ, z)/∂(θ2, θ3)`; it vanishes
@@ -26,7 +26,7 @@ use crate::params::Manipulator;
 use serde::Serialize;
 use std::f64::consts::PI;
 
-/// A bracket branch of the singular set (SPEC §2).
+/// A bracket branch of the singular set (docs/model.md §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 pub enum Branch {
     /// `θ3 = f(θ2)`, the extended arm; its image is the outer curve WS2,

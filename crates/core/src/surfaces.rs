@@ -1,4 +1,4 @@
-//! The seven classification surfaces of the parameter space (SPEC §3), as
+//! The seven classification surfaces of the parameter space (docs/model.md §5), as
 //! functions `d4 = f(d3, r2)` with `d2 = 1`.
 //!
 //! `A = sqrt((d3 + 1)² + r2²)`, `B = sqrt((d3 − 1)² + r2²)`.
@@ -131,7 +131,7 @@ mod tests {
 
     #[test]
     fn ordering_at_r2_one_matches_the_tables() {
-        // For r2 = 1 the cells of SPEC §3: C1 < E1 < E2 < C2 ... checked at a
+        // For r2 = 1 the cells of docs/model.md §5: C1 < E1 < E2 < C2 ... checked at a
         // few d3 where the tables list every cell.
         let r2 = 1.0;
         for d3 in [1.5, 2.0, 3.0, 4.5] {

@@ -5,7 +5,7 @@
 //!   [`crate::branches`]): roots of their defining equations, bracketed on an
 //!   adaptive sampling of the branch and polished to machine precision. Each
 //!   node is met by two passes, which are paired by their common image
-//!   point. Convention (SPEC §3): the images `Q± = (ρ(±β), 0)` of the m = 0
+//!   point. Convention (docs/model.md §5): the images `Q± = (ρ(±β), 0)` of the m = 0
 //!   lines count as one node each when the singular curves pass through them
 //!   twice.
 //! * **Aspects** come from [`crate::aspects`], regions from
@@ -89,7 +89,7 @@ pub struct Analysis {
     pub sweep: Sweep,
 }
 
-/// The summary reported by `classify` (SPEC §5 `geometry`).
+/// The summary reported by `classify` (docs/interfaces.md, `geometry`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Geometry {
     /// Number of cusps (half-plane ρ > 0, both signs of z).
@@ -166,7 +166,7 @@ impl Analysis {
         &self.sweep.regions
     }
 
-    /// The summary of SPEC §5.
+    /// The summary of docs/interfaces.md.
     pub fn geometry(&self) -> Geometry {
         let regs = self.regions();
         let counts = RegionCounts {
@@ -369,7 +369,7 @@ fn full_curve(b: Branch, half: &HalfBranch) -> SampledBranch {
     }
 }
 
-/// Convenience: the SPEC §5 geometry summary of a manipulator.
+/// Convenience: the geometry summary of docs/interfaces.md of a manipulator.
 pub fn geometry(man: &Manipulator) -> Geometry {
     Analysis::new(man).geometry()
 }

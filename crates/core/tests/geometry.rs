@@ -1,5 +1,5 @@
 //! Cross-checks of the geometric engine against independent computations:
-//! the analytic classification (SPEC §3 tables), brute-force IK sampling of
+//! the analytic classification (docs/model.md §5 tables), brute-force IK sampling of
 //! the section, and the algebraic cusp condition (triple root of F).
 
 use ortho3r_core::classify::{classify, distance_to_surfaces, Topology};

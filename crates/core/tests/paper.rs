@@ -1,4 +1,4 @@
-//! The paper's published numbers (SPEC §4) and the converged references.
+//! The paper's published numbers (docs/model.md §6) and the converged references.
 
 use ortho3r_core::indices::{kinv, kinv_stats, proportions, KINV_TOL, PROP_TOL};
 use ortho3r_core::topology::Analysis;

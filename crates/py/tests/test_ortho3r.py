@@ -190,15 +190,15 @@ def test_long_array_calls_release_the_gil():
     assert ticks[0] > 1000, (ticks[0], elapsed)
 
 
-def test_the_readme_example_runs(tmp_path):
-    text = (ROOT / "README.md").read_text()
+def test_the_documented_example_runs(tmp_path):
+    text = (ROOT / "docs" / "packages.md").read_text()
     block = re.search(r"## Python.*?```python\n(.*?)```", text, re.S).group(1)
     pytest.importorskip("matplotlib")
     os.environ["MPLBACKEND"] = "Agg"
     cwd = os.getcwd()
     os.chdir(tmp_path)
     try:
-        exec(compile(block, "README.md", "exec"), {})
+        exec(compile(block, "docs/packages.md", "exec"), {})
     finally:
         os.chdir(cwd)
     assert (tmp_path / "fig2.png").stat().st_size > 10_000
