@@ -17,8 +17,8 @@
 //! appear as they come.
 
 use crate::commands::{degenerate_words, number, Classified};
-use ortho3r_core::ik::solve;
 use ortho3r_core::indices::indices;
+use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::Manipulator;
 use rayon::prelude::*;
 use std::io::Read;

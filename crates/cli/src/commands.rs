@@ -2,8 +2,8 @@
 //! results as text or JSON (docs/interfaces.md keys).
 
 use ortho3r_core::classify::{classify as analytic, nearest_surface, Class, SurfaceOffset};
-use ortho3r_core::ik::{solve, DegeneracyKind, Degenerate, IkSolutions, Joint};
 use ortho3r_core::indices::{indices as compute_indices, Indices};
+use ortho3r_core::kinematics::ik::{solve, DegeneracyKind, Degenerate, IkSolutions, Joint};
 use ortho3r_core::topology::{geometry, Geometry};
 use ortho3r_core::Manipulator;
 use serde_json::{json, Value};

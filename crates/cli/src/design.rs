@@ -3,8 +3,8 @@
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use ortho3r_core::design::syntax::QueryText;
 use ortho3r_core::design::{evaluate, Objective, Query, Reported, Search, Sense};
-use ortho3r_core::design_query::QueryText;
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::time::Instant;
@@ -69,7 +69,7 @@ pub struct DesignArgs {
 
 impl DesignArgs {
     /// The core query of these flags (the syntax of
-    /// `ortho3r_core::design_query`).
+    /// `ortho3r_core::design::syntax`).
     pub fn query(&self) -> Result<Query, String> {
         let text = QueryText {
             maximize: self.maximize.clone().unwrap_or_default(),

@@ -161,7 +161,9 @@ fn draw<DB: DrawingBackend>(
             Format::Png => figures::fig2(root, a, || Background::Pixels),
         },
         Data::Plane => figures::plane(root, r2, figure == Figure::Fig4),
-        Data::Map(index, grid, values) => figures::iso(root, r2, *index, grid, values, bg(grid.h)),
+        Data::Map(index, grid, values) => {
+            figures::iso(root, r2, *index, grid, values, bg(grid.h()))
+        }
     }
 }
 

@@ -124,11 +124,11 @@ fn read_csv(file: &str) -> Result<Vec<[f64; 3]>, String> {
             if !v[k].is_finite() {
                 return Err(format!("row {row}: {name} is not a finite number"));
             }
-            if v[k].abs() > ortho3r_core::ik::MAX_COORD {
+            if v[k].abs() > ortho3r_core::kinematics::ik::MAX_COORD {
                 return Err(format!(
                     "row {row}: {name} = {} is beyond ±{}",
                     crate::commands::short(v[k]),
-                    ortho3r_core::ik::MAX_COORD
+                    ortho3r_core::kinematics::ik::MAX_COORD
                 ));
             }
         }

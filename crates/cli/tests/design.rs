@@ -148,7 +148,7 @@ fn a_task_disc_in_the_four_solution_region_is_respected() {
                 (2.0 + 0.1 * a.cos(), 0.2 + 0.1 * a.sin())
             };
             assert_eq!(
-                ortho3r_core::ik::solution_count(&m, rho, z),
+                ortho3r_core::kinematics::ik::solution_count(&m, rho, z),
                 4,
                 "{d} at ({rho}, {z})"
             );

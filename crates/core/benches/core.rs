@@ -1,8 +1,8 @@
 //! Criterion benchmarks of the hot operations, against the targets of docs/speed.md.
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use ortho3r_core::classify::classify;
-use ortho3r_core::ik::solve;
 use ortho3r_core::indices::{indices, kinv_stats, proportions};
+use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::maps::{classification_map, Grid};
 use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;

@@ -1,7 +1,7 @@
 //! Follow every posture around a loop that encloses a cusp and say what
 //! cuspidality does: `cargo run --release -p ortho3r-core --example follow_a_loop`.
 use ortho3r_core::classify::nearest_non_cuspidal_with;
-use ortho3r_core::ik::solution_count;
+use ortho3r_core::kinematics::ik::solution_count;
 use ortho3r_core::path::{track_path, Path};
 use ortho3r_core::Manipulator;
 

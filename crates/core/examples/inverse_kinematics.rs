@@ -1,6 +1,6 @@
 //! Every inverse solution of a point, checked by forward kinematics:
 //! `cargo run --release -p ortho3r-core --example inverse_kinematics`.
-use ortho3r_core::ik::solve;
+use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::kinematics::{det_j, forward};
 use ortho3r_core::Manipulator;
 

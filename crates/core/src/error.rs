@@ -56,6 +56,10 @@ pub enum Error {
     /// preset outside the half-plane ρ >= 0).
     #[error("invalid path: {0}")]
     InvalidPath(String),
+    /// A path-lab preset the manipulator does not have (no cusp to loop
+    /// around, no node to cross): the sentence says which.
+    #[error("{0}")]
+    NoPreset(String),
     /// No design of the box satisfies the constraints.
     #[error("no design satisfies {0}")]
     NoFeasibleDesign(String),

@@ -18,30 +18,20 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod aspects;
-pub mod branches;
 pub mod classify;
 pub mod design;
-pub mod design_query;
-pub mod eigen;
 pub mod error;
-pub mod ik;
 pub mod indices;
 pub mod kinematics;
 pub mod maps;
+pub mod math;
 #[cfg(feature = "nalgebra")]
 pub mod na;
 pub mod params;
 pub mod path;
 pub mod posture;
-pub mod progressive;
-pub mod quadrature;
-pub mod regions;
-mod roots;
 pub mod singular;
-pub mod surfaces;
 pub mod topology;
-mod unionfind;
 
 pub use error::{Error, Result};
 pub use params::Manipulator;

@@ -34,10 +34,10 @@ pub fn jacobian(man: &Manipulator, q: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::from_fn(|r, c| j[r][c])
 }
 
-/// Every isolated inverse solution of `p` (see [`crate::ik::solve`]; a
+/// Every isolated inverse solution of `p` (see [`crate::kinematics::ik::solve`]; a
 /// continuum is given by its representatives).
 pub fn inverse(man: &Manipulator, p: &Vector3<f64>) -> Result<Vec<Vector3<f64>>> {
-    Ok(crate::ik::solve(man, [p[0], p[1], p[2]])?
+    Ok(crate::kinematics::ik::solve(man, [p[0], p[1], p[2]])?
         .solutions
         .into_iter()
         .map(Vector3::from)

@@ -10,10 +10,10 @@
 //! A non-cuspidal manipulator has at most one solution of each point in each
 //! aspect, so no such path exists.
 
-use crate::aspects::AspectMap;
-use crate::ik::solve;
+use crate::kinematics::ik::solve;
 use crate::kinematics::{axis2_factor, bracket, forward, Joints};
 use crate::params::Manipulator;
+use crate::singular::aspects::AspectMap;
 use crate::topology::Analysis;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -50,7 +50,7 @@ pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChang
 }
 
 /// [`posture_change`] from an analysis already computed for the
-/// manipulator (the page has one for its selection).
+/// manipulator (a front end keeps one for its selection).
 pub fn posture_change_in(analysis: &Analysis) -> Result<PostureChange, NoPostureChange> {
     let aspects = &analysis.aspect_map;
     if analysis.cusps.is_empty() {
@@ -203,7 +203,7 @@ pub(crate) fn joint_path(
             }
         }
         let m = pts.len() - 1;
-        let t1b = a[0] + crate::ik::wrap(b[0] - a[0]);
+        let t1b = a[0] + crate::math::angle::wrap(b[0] - a[0]);
         let path = pts
             .iter()
             .enumerate()
@@ -239,7 +239,8 @@ mod tests {
         // same point, different postures
         assert!((pa[0] - pb[0]).abs() + (pa[1] - pb[1]).abs() + (pa[2] - pb[2]).abs() < 1e-9);
         assert!(
-            crate::ik::angle_dist(first[1], last[1]) + crate::ik::angle_dist(first[2], last[2])
+            crate::math::angle::angle_dist(first[1], last[1])
+                + crate::math::angle::angle_dist(first[2], last[2])
                 > 1e-3
         );
         // det J never vanishes along the path (dense check, independent of

@@ -2,26 +2,25 @@
 //!
 //! * **Cusps** are the zeros of `F''(θ0)` along each branch and **nodes** the
 //!   zeros of the discriminant `Δ` of the remaining quadratic (see
-//!   [`crate::branches`]): roots of their defining equations, bracketed on an
+//!   [`crate::singular::features`]): roots of their defining equations, bracketed on an
 //!   adaptive sampling of the branch and polished to machine precision. Each
 //!   node is met by two passes, which are paired by their common image
 //!   point. Convention (docs/model.md §5): the images `Q± = (ρ(±β), 0)` of the m = 0
 //!   lines count as one node each when the singular curves pass through them
 //!   twice.
-//! * **Aspects** come from [`crate::aspects`], regions from
-//!   [`crate::regions`].
+//! * **Aspects** come from [`crate::singular::aspects`], regions from
+//!   [`crate::singular::regions`].
 //!
 //! `r2 = 0` is evaluated as the limit `r2 → 0⁺` (see
 //! [`crate::singular::R2_FLOOR`]); such a manipulator is reported non-generic.
 
-use crate::aspects::AspectMap;
-use crate::branches::{half_branch, half_branch_with, Feature, HalfBranch};
+use crate::kinematics::axis2_lines;
 use crate::kinematics::planar;
 use crate::params::Manipulator;
-use crate::regions::{pieces, Region, Sweep};
-use crate::singular::{
-    axis2_lines, crossings_with_line, engine_manipulator, image, Branch, SampledBranch,
-};
+use crate::singular::aspects::AspectMap;
+use crate::singular::features::{half_branch, half_branch_with, Feature, HalfBranch};
+use crate::singular::regions::{pieces, Region, Sweep};
+use crate::singular::{crossings_with_line, engine_manipulator, image, Branch, SampledBranch};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -220,7 +219,7 @@ fn find_cusps(man: &Manipulator, half: &[HalfBranch; 2]) -> Vec<Cusp> {
                 out.push(Cusp {
                     branch: b,
                     theta2: t2,
-                    theta3: crate::ik::wrap(crate::singular::theta3_on(man, b, t2)),
+                    theta3: crate::math::angle::wrap(crate::singular::theta3_on(man, b, t2)),
                     point: image(man, b, t2),
                 });
             }

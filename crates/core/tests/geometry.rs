@@ -3,8 +3,8 @@
 //! the section, and the algebraic cusp condition (triple root of F).
 
 use ortho3r_core::classify::{classify, distance_to_surfaces, Topology};
-use ortho3r_core::ik::{solution_count, trig_coefficients};
 use ortho3r_core::indices::proportions;
+use ortho3r_core::kinematics::ik::{solution_count, trig_coefficients};
 use ortho3r_core::topology::{geometry, Analysis};
 use ortho3r_core::Manipulator;
 
@@ -223,12 +223,12 @@ fn boundary_cases_have_documented_answers() {
     // the single line θ3 = π.
     let m = Manipulator::new(1.5, 1.5, 1.0).unwrap();
     assert_eq!(
-        ortho3r_core::singular::axis2_lines(&m),
+        ortho3r_core::kinematics::axis2_lines(&m),
         vec![std::f64::consts::PI]
     );
     let _ = geometry(&m);
     // exactly on a surface: no panic, class of the cell above.
-    for s in ortho3r_core::surfaces::Surface::ALL {
+    for s in ortho3r_core::classify::surfaces::Surface::ALL {
         if let Some(d4) = s.d4(2.0, 1.0) {
             let m = Manipulator::new(2.0, d4, 1.0).unwrap();
             let _ = geometry(&m);

@@ -5,8 +5,9 @@
 //! near axis 1, and the one-parameter families at r2 = 0, get the documented
 //! degenerate answers (module doc of `ik`).
 
-use ortho3r_core::ik::{angle_dist, solve, DegeneracyKind, IkSolutions, Joint, FK_TOL};
+use ortho3r_core::kinematics::ik::{solve, DegeneracyKind, IkSolutions, Joint, FK_TOL};
 use ortho3r_core::kinematics::{det_j, forward, Joints};
+use ortho3r_core::math::angle::angle_dist;
 use ortho3r_core::params::MAX_LENGTH;
 use ortho3r_core::Manipulator;
 use ortho3r_testkit::{rng, TestRng};
@@ -49,7 +50,8 @@ fn check_residuals(man: &Manipulator, p: [f64; 3], sol: &IkSolutions) {
 fn equivalent(man: &Manipulator, p: [f64; 3], q: Joints, s: &Joints) -> bool {
     (0..=10).all(|k| {
         let t = k as f64 / 10.0;
-        let x: Joints = std::array::from_fn(|i| q[i] + t * ortho3r_core::ik::wrap(s[i] - q[i]));
+        let x: Joints =
+            std::array::from_fn(|i| q[i] + t * ortho3r_core::math::angle::wrap(s[i] - q[i]));
         let f = forward(man, x);
         ((f[0] - p[0]).powi(2) + (f[1] - p[1]).powi(2) + (f[2] - p[2]).powi(2)).sqrt()
             <= 4.0 * FK_TOL * len(man)

@@ -1,7 +1,8 @@
 //! Property tests of the inverse kinematics.
 
-use ortho3r_core::ik::{angle_dist, solve};
+use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::kinematics::{det_j, forward};
+use ortho3r_core::math::angle::angle_dist;
 use ortho3r_core::Manipulator;
 use proptest::prelude::*;
 use std::f64::consts::PI;

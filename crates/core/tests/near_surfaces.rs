@@ -3,9 +3,9 @@
 //! of the seven surfaces, for several r2, and manipulators with a very small
 //! d3 — the geometric cusps and nodes must equal the analytic topology's.
 
+use ortho3r_core::classify::surfaces::Surface;
 use ortho3r_core::classify::{classify, nearest_surface, NEAR_SURFACE};
 use ortho3r_core::params::{MAX_LENGTH, MIN_LENGTH};
-use ortho3r_core::surfaces::Surface;
 use ortho3r_core::topology::geometry;
 use ortho3r_core::Manipulator;
 use ortho3r_testkit::rng;

@@ -2,8 +2,9 @@
 //! at every waypoint, forward kinematics, a dense nearest-neighbour
 //! continuation, the aspects, and the meaning of cuspidality.
 use ortho3r_core::classify::classify;
-use ortho3r_core::ik::{angle_dist, solution_count, solve};
+use ortho3r_core::kinematics::ik::{solution_count, solve};
 use ortho3r_core::kinematics::{det_j, forward, Joints};
+use ortho3r_core::math::angle::angle_dist;
 use ortho3r_core::params::Manipulator;
 use ortho3r_core::path::{joint_distance, plan, track, Event, NoPlan, Path, Tracking, DET_TOL};
 use ortho3r_core::topology::Analysis;
@@ -506,6 +507,7 @@ fn the_presets_show_what_they_promise() {
     // WT3 has no node; WT7 has
     assert!(preset(&a, Preset::ThroughNode)
         .unwrap_err()
+        .to_string()
         .contains("no node"));
     let wt7 = Manipulator::new(2.491, 4.781, 1.0).unwrap();
     let a7 = Analysis::new(&wt7);

@@ -119,7 +119,7 @@ fn reported_cases() {
 /// interval end found by root finding at each node. Returns
 /// `[area4, area2, moment4, moment2]`.
 fn dense_integrals(a: &Analysis) -> [f64; 4] {
-    let (x, w) = ortho3r_core::regions::gauss_legendre(192);
+    let (x, w) = ortho3r_core::singular::regions::gauss_legendre(192);
     let mut acc = [0.0; 4];
     for s in &a.sweep.slabs {
         let (lo, hi) = (s.lo.max(0.0), s.hi);
@@ -215,13 +215,13 @@ fn the_maps_area_ratio_equals_the_full_analysis() {
         }
     }
     // and right next to every surface (1e-4 to 2e-2 relative)
-    for s in ortho3r_core::surfaces::Surface::ALL {
+    for s in ortho3r_core::classify::surfaces::Surface::ALL {
         for r2 in [0.0, 0.01, 0.5, 1.0, 2.0, 4.0] {
             let mut n = 0;
             while n < 15 {
                 let d3 = match s {
-                    ortho3r_core::surfaces::Surface::C3 => r.uniform(1.0, 5.0),
-                    ortho3r_core::surfaces::Surface::C4 => r.uniform(0.0, 1.0),
+                    ortho3r_core::classify::surfaces::Surface::C3 => r.uniform(1.0, 5.0),
+                    ortho3r_core::classify::surfaces::Surface::C4 => r.uniform(0.0, 1.0),
                     _ => r.log_uniform(0.01, 5.0),
                 };
                 let Some(v) = s.d4(d3, r2) else { continue };

@@ -7,8 +7,8 @@
 //! radians. No kinematics here: everything is `ortho3r-core`.
 
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
-use ortho3r_core::ik::solve;
 use ortho3r_core::indices::indices as compute_indices;
+use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::maps::{plane_cells, PlaneIndex};
 use ortho3r_core::path::{track, Path};
 use ortho3r_core::singular::{joint_polylines, Branch};
@@ -194,7 +194,7 @@ pub fn indices(d3: f64, d4: f64, r2: f64) -> Result<JsValue, JsError> {
 struct IkOut<'a> {
     count: usize,
     solutions: &'a [[f64; 3]],
-    degenerate: &'a [ortho3r_core::ik::Degenerate],
+    degenerate: &'a [ortho3r_core::kinematics::ik::Degenerate],
 }
 
 /// Every inverse solution of the point `(x, y, z)`.
@@ -240,7 +240,7 @@ pub fn analysis(d3: f64, d4: f64, r2: f64) -> Result<JsValue, JsError> {
         ws2: a.curves[Branch::S2.index()].points.clone(),
         s1: joint_polylines(&m, Branch::S1, 720),
         s2: joint_polylines(&m, Branch::S2, 720),
-        axis2_lines: ortho3r_core::singular::axis2_lines(&m),
+        axis2_lines: ortho3r_core::kinematics::axis2_lines(&m),
         cusps: g.cusp_points.clone(),
         nodes: g.node_points.clone(),
         aspects: g.aspects,

@@ -16,7 +16,7 @@ const NONE: u32 = u32::MAX;
 /// non-finite corner have no line; a saddle cell pairs its crossings in
 /// edge order (bottom–right, top–left).
 pub fn iso_polylines(grid: &Grid, values: &[f64], level: f64) -> Vec<Vec<(f64, f64)>> {
-    let (w, h) = (grid.w, grid.h);
+    let (w, h) = (grid.w(), grid.h());
     if w < 2 || h < 2 || values.len() != w * h {
         return Vec::new();
     }
@@ -119,10 +119,10 @@ mod tests {
     /// Marching-squares segments counted cell by cell, without joining.
     fn cell_segments(g: &Grid, vals: &[f64], level: f64) -> usize {
         let mut n = 0;
-        for j in 0..g.h - 1 {
-            for i in 0..g.w - 1 {
+        for j in 0..g.h() - 1 {
+            for i in 0..g.w() - 1 {
                 let c = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
-                    .map(|(a, b)| vals[b * g.w + a]);
+                    .map(|(a, b)| vals[b * g.w() + a]);
                 if c.iter().all(|x| x.is_finite()) {
                     n += (0..4)
                         .filter(|&e| (c[e] < level) != (c[(e + 1) % 4] < level))

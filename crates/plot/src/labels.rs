@@ -1,8 +1,8 @@
 //! Where labels go: the topology labels of the parameter plane at the
 //! deepest point of each cell, and the surface labels along their curves.
 
+use ortho3r_core::classify::surfaces::Surface;
 use ortho3r_core::maps::Grid;
-use ortho3r_core::surfaces::Surface;
 
 /// Where along its visible polyline a surface label reads best (fraction of
 /// the points), chosen so that the seven labels do not collide at r2 = 1.
@@ -39,7 +39,7 @@ pub fn label_points_with_depth<T: Copy + PartialEq + Ord>(
     grid: &Grid,
     classes: &[Option<T>],
 ) -> Vec<(T, f64, f64, u32)> {
-    let (w, h) = (grid.w, grid.h);
+    let (w, h) = (grid.w(), grid.h());
     let dist = depths(w, h, classes);
     let mut best: Vec<(T, u32, usize)> = Vec::new();
     for (k, c) in classes.iter().enumerate() {
@@ -72,7 +72,7 @@ pub fn fitting_label_points<T: Copy + PartialEq + Ord>(
     half_w: impl Fn(&T) -> usize,
     half_h: usize,
 ) -> Vec<(T, f64, f64)> {
-    let (w, h) = (grid.w, grid.h);
+    let (w, h) = (grid.w(), grid.h());
     let depth = depths(w, h, classes);
     let mut order: Vec<usize> = (0..w * h).filter(|&k| classes[k].is_some()).collect();
     order.sort_by_key(|&k| std::cmp::Reverse(depth[k]));
@@ -129,7 +129,7 @@ pub fn labels_with_leaders<T: Copy + PartialEq + Ord>(
     half_w: impl Fn(&T) -> usize,
     half_h: usize,
 ) -> (Vec<Placed<T>>, Vec<Leader<T>>) {
-    let (w, h) = (grid.w, grid.h);
+    let (w, h) = (grid.w(), grid.h());
     let fitted = fitting_label_points(grid, classes, &half_w, half_h);
     // boxes taken, in cells: (i0, i1, j0, j1) inclusive
     let cell_of = |d3: f64, d4: f64| -> (usize, usize) {

@@ -11,9 +11,9 @@ use crate::palette::{self, rgb, Rgb};
 use crate::raster::{lattice, paint, Background, Raster};
 use crate::view::{View, Window};
 use crate::{clip_polyline, pe, PlotResult};
+use ortho3r_core::classify::surfaces::Surface;
 use ortho3r_core::classify::{classify, domain, Domain, Topology};
 use ortho3r_core::maps::{classification_map, Grid};
-use ortho3r_core::surfaces::Surface;
 use ortho3r_core::Manipulator;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -34,20 +34,20 @@ impl Overlay<'_> {
     /// The grid column under `d3`, if on the grid.
     fn column(&self, d3: f64) -> Option<usize> {
         let g = self.grid;
-        let gi = ((d3 - g.d3_min) / (g.d3_max - g.d3_min) * g.w as f64).floor();
-        (gi >= 0.0 && gi < g.w as f64).then_some(gi as usize)
+        let gi = ((d3 - g.d3_min()) / (g.d3_max() - g.d3_min()) * g.w() as f64).floor();
+        (gi >= 0.0 && gi < g.w() as f64).then_some(gi as usize)
     }
 
     /// The grid row under `d4` (row 0 at the top, `d4_max`), if on the grid.
     fn row(&self, d4: f64) -> Option<usize> {
         let g = self.grid;
-        let gj = ((g.d4_max - d4) / (g.d4_max - g.d4_min) * g.h as f64).floor();
-        (gj >= 0.0 && gj < g.h as f64).then_some(gj as usize)
+        let gj = ((g.d4_max() - d4) / (g.d4_max() - g.d4_min()) * g.h() as f64).floor();
+        (gj >= 0.0 && gj < g.h() as f64).then_some(gj as usize)
     }
 
     /// The grid cell (row-major index) under `(d3, d4)`, if on the grid.
     fn cell(&self, d3: f64, d4: f64) -> Option<usize> {
-        Some(self.row(d4)? * self.grid.w + self.column(d3)?)
+        Some(self.row(d4)? * self.grid.w() + self.column(d3)?)
     }
 
     /// The value under `(d3, d4)` (nearest grid cell), if computed.
@@ -75,14 +75,14 @@ impl Overlay<'_> {
         let within = |v: f64, (lo, hi): (f64, f64)| v >= lo && v <= hi;
         let cols: Vec<(Option<usize>, bool)> = xs
             .iter()
-            .map(|&x| (self.column(x), within(x, (g.d3_min, g.d3_max))))
+            .map(|&x| (self.column(x), within(x, (g.d3_min(), g.d3_max()))))
             .collect();
         let mut out = Vec::with_capacity(xs.len() * ys.len());
         for &y in ys {
             let row = self.row(y);
-            let y_in = within(y, (g.d4_min, g.d4_max));
+            let y_in = within(y, (g.d4_min(), g.d4_max()));
             out.extend(cols.iter().map(|&(col, x_in)| match (row, col) {
-                (Some(j), Some(i)) => colors[j * g.w + i],
+                (Some(j), Some(i)) => colors[j * g.w() + i],
                 _ if x_in && y_in => palette::PENDING,
                 _ => palette::INVALID,
             }));
@@ -186,7 +186,7 @@ pub fn topology_labels(window: Window, r2: f64) -> Vec<(Topology, f64, f64)> {
     let Some(grid) = label_grid(window) else {
         return Vec::new();
     };
-    let (cw, ch) = (580.0 / grid.w as f64, 470.0 / grid.h as f64);
+    let (cw, ch) = (580.0 / grid.w() as f64, 470.0 / grid.h() as f64);
     let half_h = (5.5 / ch).ceil() as usize;
     let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * 11.0) / cw).ceil() as usize;
     fitting_label_points(&grid, &classification_map(&grid, r2), half_w, half_h)
@@ -198,7 +198,7 @@ pub fn topology_leaders(window: Window, r2: f64) -> Vec<Leader<Topology>> {
     let Some(grid) = label_grid(window) else {
         return Vec::new();
     };
-    let (cw, ch) = (580.0 / grid.w as f64, 470.0 / grid.h as f64);
+    let (cw, ch) = (580.0 / grid.w() as f64, 470.0 / grid.h() as f64);
     let half_h = (5.5 / ch).ceil() as usize;
     let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * 11.0) / cw).ceil() as usize;
     labels_with_leaders(&grid, &classification_map(&grid, r2), half_w, half_h).1
@@ -480,7 +480,7 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
             // the label's size in label-grid cells (text ~0.6 em per char)
             let (pw, ph) = chart.plotting_area().dim_in_pixel();
             let font = scene.style.font.saturating_sub(2).max(8) as f64;
-            let (cw, chh) = (pw as f64 / grid.w as f64, ph as f64 / grid.h as f64);
+            let (cw, chh) = (pw as f64 / grid.w() as f64, ph as f64 / grid.h() as f64);
             let half_h = ((0.5 * font) / chh).ceil() as usize;
             let half_w = |_: &Topology| ((0.5 * 8.0 * 0.6 * font) / cw).ceil() as usize;
             let (fitted, thin) =
@@ -492,9 +492,9 @@ fn cell_labels<DB: DrawingBackend>(chart: &mut Chart<DB>, scene: &MapScene) -> P
                 .collect()
         }
         CellLabels::Domains => {
-            let doms: Vec<Option<Domain>> = (0..grid.w * grid.h)
+            let doms: Vec<Option<Domain>> = (0..grid.w() * grid.h())
                 .map(|k| {
-                    let (x, y) = grid.at(k % grid.w, k / grid.w);
+                    let (x, y) = grid.at(k % grid.w(), k / grid.w());
                     (x > 0.0 && y > 0.0).then(|| domain(x, y, scene.r2))
                 })
                 .collect();

@@ -286,7 +286,7 @@ mod tests {
             .collect();
         assert!(pts.len() > 40);
         for (rho, z) in pts {
-            let n = ortho3r_core::ik::solution_count(&a.manipulator, rho, z);
+            let n = ortho3r_core::kinematics::ik::solution_count(&a.manipulator, rho, z);
             let (u, y) = v.to_pixel(rho, z);
             assert_eq!(pixel(&buf, w, u, y), palette::solutions(n), "({rho}, {z})");
             seen.push(n);

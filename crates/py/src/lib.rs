@@ -8,8 +8,8 @@
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
-use ortho3r_core::design_query::QueryText;
-use ortho3r_core::ik::solve;
+use ortho3r_core::design::syntax::QueryText;
+use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::indices::indices as compute_indices;
 use ortho3r_core::maps::{plane_cells, PlaneIndex};
 use ortho3r_core::path::{track, Path};
@@ -255,7 +255,7 @@ fn analysis<'py>(py: Python<'py>, d3: f64, d4: f64, r2: f64) -> PyResult<Bound<'
             joint,
         )?;
     }
-    d.set_item("axis2_lines", ortho3r_core::singular::axis2_lines(&m))?;
+    d.set_item("axis2_lines", ortho3r_core::kinematics::axis2_lines(&m))?;
     d.set_item("cusps", arr2(py, &g.cusp_points))?;
     d.set_item("nodes", arr2(py, &g.node_points))?;
     d.set_item("wt", analytic(&m).wt.label())?;
@@ -293,7 +293,7 @@ fn solution_count<'py>(
             .zip(z)
             .map(|(&r, &zz)| {
                 if r.is_finite() && zz.is_finite() && r >= 0.0 {
-                    ortho3r_core::ik::solution_count(&m, r, zz) as i64
+                    ortho3r_core::kinematics::ik::solution_count(&m, r, zz) as i64
                 } else {
                     -1
                 }

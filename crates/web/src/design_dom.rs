@@ -7,7 +7,7 @@ use crate::events::listen;
 use crate::panels::Panel;
 use crate::state::{Msg, PageState};
 use ortho3r_core::classify::Topology;
-use ortho3r_core::design_query::QueryText;
+use ortho3r_core::design::syntax::QueryText;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlInputElement, HtmlSelectElement};
 

@@ -41,7 +41,7 @@ pub struct App {
     /// The tour step last brought into view.
     tour_shown: Option<usize>,
     /// The design form shows this text of the state.
-    form: ortho3r_core::design_query::QueryText,
+    form: ortho3r_core::design::syntax::QueryText,
 }
 
 pub(crate) fn by_id<T: JsCast>(doc: &Document, id: &str) -> Result<T, String> {

@@ -293,7 +293,7 @@ impl Overlay {
 
     /// The status line: progress, timings and the evaluations saved.
     pub fn status(&self) -> String {
-        let total = self.plan.grid.w * self.plan.grid.h;
+        let total = self.plan.grid.w() * self.plan.grid.h();
         if let Some(why) = &self.failed {
             return format!("stopped at {} %: {why}", self.percent());
         }
@@ -314,7 +314,7 @@ impl Overlay {
 /// Values of a job's pixels, in order, each from its hints, with the
 /// maxima found (the worker side).
 pub fn chunk_values(job: &Job) -> Result<Vec<(f64, Maxima)>, String> {
-    let (w, h) = (job.grid.w as u32, job.grid.h as u32);
+    let (w, h) = (job.grid.w() as u32, job.grid.h() as u32);
     job.pixels
         .chunks_exact(2)
         .enumerate()

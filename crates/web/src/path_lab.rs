@@ -76,7 +76,7 @@ impl PathLab {
 
     /// Sets a preset of the analysed manipulator.
     pub fn set_preset(&mut self, a: &Analysis, p: Preset) -> Result<(), String> {
-        let poly = ortho3r_core::path::preset(a, p)?;
+        let poly = ortho3r_core::path::preset(a, p).map_err(|e| e.to_string())?;
         self.poly = poly;
         self.finished = true;
         self.drag = None;

@@ -59,7 +59,7 @@ fn the_section_shades_regions_by_their_solution_count() {
         .unwrap()
         .unwrap();
     for (rho, z) in [(2.2, 0.3), (4.9, 0.0)] {
-        let n = ortho3r_core::ik::solution_count(&s.sel.man, rho, z);
+        let n = ortho3r_core::kinematics::ik::solution_count(&s.sel.man, rho, z);
         let (u, w) = v.to_pixel(rho, z);
         assert_eq!(pixel(&c, u, w), palette::solutions(n), "({rho}, {z})");
     }

@@ -239,7 +239,7 @@ pub(super) fn task_disc(s: &mut PageState, disc: Option<(f64, f64, f64)>) -> Upd
 /// run (the query is shared by its URL); a hash without one leaves the
 /// panel alone. A bad study is reported in the panel.
 pub(super) fn design_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
-    match ortho3r_core::design_query::from_hash(h) {
+    match ortho3r_core::design::syntax::from_hash(h) {
         None => Update::default(),
         Some(Ok(q)) => {
             let same = s.design.as_ref().is_some_and(|d| d.search.query == q);

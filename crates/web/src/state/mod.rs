@@ -8,8 +8,8 @@ use crate::hash;
 use crate::overlay::{Job, Overlay, Reply};
 use crate::path_lab::PathLab;
 use crate::selection::Selection;
-use ortho3r_core::design_query::QueryText;
-use ortho3r_core::ik::{self, IkSolutions};
+use ortho3r_core::design::syntax::QueryText;
+use ortho3r_core::kinematics::ik::{self, IkSolutions};
 use ortho3r_core::kinematics::Joints;
 use ortho3r_core::maps::{Grid, MapIndex};
 use ortho3r_core::posture::{posture_change_in, section_trajectory, NoPostureChange};
@@ -500,7 +500,7 @@ impl PageState {
         let mut h = hash::format(&self.sel.man);
         if let Some(d) = &self.design {
             h.push('&');
-            h.push_str(&ortho3r_core::design_query::to_hash(&d.search.query));
+            h.push_str(&ortho3r_core::design::syntax::to_hash(&d.search.query));
         }
         let view = hash::format_view(&self.view_keys());
         if !view.is_empty() {
@@ -565,7 +565,7 @@ impl PageState {
 
     /// The task disc of the design query `(ρ, z, radius)`, if any.
     pub fn task_disc(&self) -> Option<(f64, f64, f64)> {
-        ortho3r_core::design_query::parse_task(&self.design_text.task)
+        ortho3r_core::design::syntax::parse_task(&self.design_text.task)
             .ok()
             .map(|t| (t.rho, t.z, t.radius))
     }

@@ -265,9 +265,9 @@ pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
     // the nearest at all)
     let reaches = |n: &Manipulator| {
         s.lab.tracked.as_ref().is_none_or(|(p, _)| {
-            p.points()
-                .iter()
-                .all(|q| ortho3r_core::ik::solution_count(n, q[0].hypot(q[1]), q[2]) > 0)
+            p.points().iter().all(|q| {
+                ortho3r_core::kinematics::ik::solution_count(n, q[0].hypot(q[1]), q[2]) > 0
+            })
         })
     };
     let has_path = s.lab.tracked.is_some();

@@ -287,7 +287,7 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::JointNudge { dx, dy, big } => {
             let step = if big { 10f64 } else { 1.0 }.to_radians();
             let (a, b) = s.joint_cursor;
-            let w = ortho3r_core::ik::wrap;
+            let w = ortho3r_core::math::angle::wrap;
             s.joint_cursor = (w(a + dx as f64 * step), w(b + dy as f64 * step));
             let c = s.joint_cursor;
             update(s, Msg::JointHover(Some(c)), now)

@@ -1,5 +1,6 @@
-//! Performance indices (docs/model.md §6): the inverse condition number K⁻¹ over the
-//! joint torus, and the workspace proportions.
+//! The inverse condition number K⁻¹ over the joint torus: its value, its mean
+//! (kink-corrected trapezoidal grid, refined to [`super::KINV_TOL`]) and its
+//! maximum (grid peaks refined by a compass search).
 //!
 //! `K⁻¹(θ2, θ3) = σmin/σmax = sqrt(λmin/λmax)` of `G = JᵀJ`, which does not
 //! depend on θ1. `G` is also invariant (up to the congruence
@@ -8,23 +9,12 @@
 //! `λmin = det(J)²/(λmid·λmax)`, which keeps relative accuracy near
 //! singularities.
 
-use crate::eigen::sym3_top_two_from;
+use super::KINV_TOL;
 use crate::kinematics::gram_sc;
+use crate::math::eigen::sym3_top_two_from;
 use crate::params::Manipulator;
-use crate::topology::Analysis;
 use serde::Serialize;
 use std::f64::consts::PI;
-
-/// Required accuracy of the K⁻¹ mean and max.
-pub const KINV_TOL: f64 = 1e-4;
-/// Required accuracy of the proportions.
-pub const PROP_TOL: f64 = 1e-3;
-/// Tolerance of each quadrature segment of the proportions, relative to
-/// `ρmax²`. Segments are many (every piece is cut at every critical height
-/// and at its fast stretches), so the summed error of a proportion is about
-/// `1e-6`, well inside [`PROP_TOL`]; measured against an independent
-/// integration on random manipulators (tests/proportions.rs).
-pub const QUAD_TOL: f64 = 1e-7;
 
 /// `K⁻¹` at `(θ2, θ3)`, in `[0, 1]`.
 pub fn kinv(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
@@ -39,7 +29,7 @@ pub fn kinv_sc(man: &Manipulator, s2: f64, c2: f64, s3: f64, c3: f64) -> f64 {
 }
 
 /// [`kinv_sc`] and `λmax`, Newton for `λmax` starting from `guess` (a
-/// neighbouring sample's `λmax`, see [`crate::eigen::sym3_top_two_from`]).
+/// neighbouring sample's `λmax`, see [`crate::math::eigen::sym3_top_two_from`]).
 pub fn kinv_sc_from(
     man: &Manipulator,
     s2: f64,
@@ -414,7 +404,7 @@ const MAP_STOP: f64 = 1e-5;
 
 /// First compass step from a hint (rad): the maxima of neighbouring pixels
 /// of a map are this close to each other's (a pixel is 0.025 of d2 at
-/// most apart in the page's 200-pixel map).
+/// most apart in a 200-pixel map of the default window).
 const HINT_STEP: f64 = 0.02;
 
 /// Local maxima lower than the best by more than this are not passed on as
@@ -486,7 +476,7 @@ pub fn kinv_max_map_from(man: &Manipulator, hints: &[[f64; 2]]) -> (f64, Vec<[f6
 /// Two local maxima `(θ2, θ3)` (θ2 folded to `[0, π]`) within 1e-3 rad of
 /// each other, θ3 on the circle: the same one.
 pub(crate) fn same_maximum(a: &[f64; 2], b: &[f64; 2]) -> bool {
-    (a[0] - b[0]).abs() < 1e-3 && crate::ik::wrap(a[1] - b[1]).abs() < 1e-3
+    (a[0] - b[0]).abs() < 1e-3 && crate::math::angle::wrap(a[1] - b[1]).abs() < 1e-3
 }
 
 /// The hints passed on: the maxima within [`HINT_MARGIN`] of `best`,
@@ -499,7 +489,10 @@ fn best_peaks(mut found: Vec<(f64, [f64; 2])>, best: f64) -> Vec<[f64; 2]> {
         if v < best - HINT_MARGIN || out.len() == MAX_HINTS {
             break;
         }
-        let p = [crate::ik::wrap(t2).abs(), crate::ik::wrap(t3)];
+        let p = [
+            crate::math::angle::wrap(t2).abs(),
+            crate::math::angle::wrap(t3),
+        ];
         if !out.iter().any(|q| same_maximum(q, &p)) {
             out.push(p);
         }
@@ -543,7 +536,13 @@ fn refine_max_collect(
         }
     }
     let p = best.1;
-    (best.0, [crate::ik::wrap(p[0]), crate::ik::wrap(p[1])])
+    (
+        best.0,
+        [
+            crate::math::angle::wrap(p[0]),
+            crate::math::angle::wrap(p[1]),
+        ],
+    )
 }
 
 /// The symmetry lines θ2 = 0 and θ2 = π (∂K⁻¹/∂θ2 = 0 there by the
@@ -691,84 +690,6 @@ fn compass(
 /// about `1e-7` of the local supremum (K⁻¹ changes by less than one per
 /// radian near its maxima).
 const COMPASS_STOP: f64 = 1e-7;
-
-/// Workspace proportions (docs/model.md §6): paper's area ratios in the quarter
-/// section and true volume ratios.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Proportions {
-    /// Area of the 4-solution part of `{ρ, z >= 0}` over `π·ρmax²/4`.
-    pub prop4: f64,
-    /// Same for the 2-solution part.
-    pub prop2: f64,
-    /// Same for the reachable part.
-    pub prop_reachable: f64,
-    /// Volume of the 4-solution solid over `4/3·π·ρmax³`.
-    pub vol4: f64,
-    /// Same for the 2-solution solid.
-    pub vol2: f64,
-    /// Same for the whole workspace.
-    pub vol_reachable: f64,
-    /// Largest change of any ratio when the quadrature order doubles.
-    pub change: f64,
-}
-
-/// Proportions from the region sweep of an [`Analysis`].
-///
-/// Quadrature: `∫ ρ dz` along each image-curve piece in θ2, adaptive
-/// Gauss–Legendre (8 vs 16 points) to [`QUAD_TOL`] per segment (see
-/// [`crate::regions::Sweep::integrals`]); `change` is the summed |I16 − I8|
-/// of the accepted segments, normalised like the ratios (an error bound in
-/// practice).
-pub fn proportions(analysis: &Analysis) -> Proportions {
-    proportions_from(&analysis.manipulator, &analysis.sweep)
-}
-
-/// [`proportions`] without the rest of the analysis: from the sweep of
-/// `z >= 0` alone ([`Analysis::upper_sweep`]; the same numbers, in about
-/// two thirds of the time).
-pub fn proportions_of(man: &Manipulator) -> Proportions {
-    proportions_from(man, &Analysis::upper_sweep(man))
-}
-
-fn proportions_from(man: &Manipulator, sweep: &crate::regions::Sweep) -> Proportions {
-    let rm = man.rho_max();
-    let quarter = PI * rm * rm / 4.0;
-    let half_ball_moment = rm * rm * rm / 3.0; // (2/3 π ρ³) / (2π)
-    let (i, err) = sweep.integrals(QUAD_TOL);
-    Proportions {
-        prop4: i.area4 / quarter,
-        prop2: i.area2 / quarter,
-        prop_reachable: i.area_reachable / quarter,
-        vol4: i.moment4 / half_ball_moment,
-        vol2: i.moment2 / half_ball_moment,
-        vol_reachable: i.moment_reachable / half_ball_moment,
-        change: (err / quarter).max(err / half_ball_moment),
-    }
-}
-
-/// All indices of one manipulator (docs/interfaces.md, `indices`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Indices {
-    /// K⁻¹ statistics.
-    pub kinv: Kinv,
-    /// Workspace proportions.
-    pub proportions: Proportions,
-}
-
-/// Computes every index of a manipulator.
-///
-/// ```
-/// use ortho3r_core::{indices::indices, Manipulator};
-/// let i = indices(&Manipulator::new(3.0, 1.7, 1.0).unwrap());
-/// assert!((i.kinv.mean - 0.2289).abs() < 1e-4); // the paper: 0.23
-/// assert!((i.kinv.max - 0.8043).abs() < 1e-4); // the paper: 0.81
-/// ```
-pub fn indices(man: &Manipulator) -> Indices {
-    Indices {
-        kinv: kinv_stats(man),
-        proportions: proportions_of(man),
-    }
-}
 
 #[cfg(test)]
 mod tests {

@@ -9,7 +9,10 @@
 //!
 //! All angles are radians.
 
+pub mod ik;
+
 use crate::params::Manipulator;
+use std::f64::consts::PI;
 
 /// Joint angles `[θ1, θ2, θ3]` in radians.
 pub type Joints = [f64; 3];
@@ -124,6 +127,24 @@ pub fn det_j(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
 /// The factor `m = d3 + d4·c3`; it vanishes when the end point is on axis 2.
 pub fn axis2_factor(man: &Manipulator, theta3: f64) -> f64 {
     man.d3 + man.d4 * theta3.cos()
+}
+
+/// `β = acos(−d3/d4)` when `d3 <= d4`: the m = 0 lines are `θ3 = ±β`.
+pub fn axis2_angle(man: &Manipulator) -> Option<f64> {
+    if man.d3 <= man.d4 {
+        Some((-man.d3 / man.d4).clamp(-1.0, 1.0).acos())
+    } else {
+        None
+    }
+}
+
+/// The angles θ3 of the m = 0 lines: `[β, −β]`, `[π]` when `d3 = d4`, or none.
+pub fn axis2_lines(man: &Manipulator) -> Vec<f64> {
+    match axis2_angle(man) {
+        None => vec![],
+        Some(b) if (PI - b).abs() < 1e-12 => vec![PI],
+        Some(b) => vec![b, -b],
+    }
 }
 
 /// The bracket factor `g = s3 + (d3·s3 − r2·c3)·c2` whose zero set is S1 ∪ S2.

@@ -50,8 +50,9 @@
 
 use crate::error::{finite, Error, Result};
 use crate::kinematics::{forward, Joints};
+use crate::math::angle::{angle_dist, wrap};
+use crate::math::roots::{bracket_root_with, sampled_roots_and_minima};
 use crate::params::Manipulator;
-use crate::roots::{bracket_root_with, sampled_roots_and_minima};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -400,22 +401,6 @@ fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
     out
 }
 
-/// Wraps an angle to `(−π, π]`.
-pub fn wrap(a: f64) -> f64 {
-    let mut r = a % (2.0 * PI);
-    if r <= -PI {
-        r += 2.0 * PI;
-    } else if r > PI {
-        r -= 2.0 * PI;
-    }
-    r
-}
-
-/// Distance between two angles on the circle.
-pub fn angle_dist(a: f64, b: f64) -> f64 {
-    wrap(a - b).abs()
-}
-
 /// The length scale `L = 1 + d3 + d4 + r2` of the tolerances.
 fn length_scale(man: &Manipulator) -> f64 {
     1.0 + man.d3 + man.d4 + man.r2
@@ -660,10 +645,10 @@ pub fn solve(man: &Manipulator, target: [f64; 3]) -> Result<IkSolutions> {
 /// double roots of F are then not listed again as isolated solutions.
 fn on_axis2(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) -> Vec<f64> {
     let mut met = Vec::new();
-    let Some(beta) = crate::singular::axis2_angle(man) else {
+    let Some(beta) = crate::kinematics::axis2_angle(man) else {
         return met;
     };
-    for t3 in crate::singular::axis2_lines(man)
+    for t3 in crate::kinematics::axis2_lines(man)
         .into_iter()
         .chain(std::iter::once(-beta))
     {
@@ -734,7 +719,7 @@ fn near_axis1(man: &Manipulator, rho: f64, z: f64, col: &mut Collector) {
 /// `c2 = σ·sqrt(1 − s2²)`, on the θ3 intervals where `|m| >= |z|`: sampled
 /// uniformly (512 per turn), plus geometric clusters `(centre, scale)` where
 /// the structure is small (near axis 1, at the ends `|m| = |z|` near axis
-/// 2), bracketed by sign changes and refined extrema ([`crate::roots`]).
+/// 2), bracketed by sign changes and refined extrema ([`crate::math::roots`]).
 /// Its small terms are computed without the cancellation of `F`'s. Roots
 /// within 1e-6 of a θ3 in `skip` (an axis-2 continuum already listed) are
 /// left out.
@@ -873,7 +858,7 @@ fn axis2_windows(man: &Manipulator, rho: f64, z: f64) -> (Vec<Window>, Vec<Windo
     if z.abs() > near {
         return (windows, clusters);
     }
-    let Some(beta) = crate::singular::axis2_angle(man) else {
+    let Some(beta) = crate::kinematics::axis2_angle(man) else {
         return (windows, clusters);
     };
     for t3 in [beta, -beta] {

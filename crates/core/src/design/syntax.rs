@@ -1,5 +1,5 @@
-//! A design [`Query`] as text: the command line's flag values, the page's
-//! form fields and the URL hash use one syntax.
+//! A design [`Query`] as text: one syntax for every front end (command-line
+//! flag values, form fields, URL parameters).
 //!
 //! | part | text | example |
 //! |---|---|---|

@@ -12,9 +12,10 @@
 //! `d3 >= 1`, the vertical lines `c2 = −1/d3`; the count is then the product
 //! of the numbers of horizontal and vertical lines (exact).
 
+use crate::kinematics::axis2_lines;
+use crate::math::unionfind::UnionFind;
 use crate::params::Manipulator;
-use crate::singular::{axis2_lines, crossings_with_line, theta3_on};
-use crate::unionfind::UnionFind;
+use crate::singular::{crossings_with_line, theta3_on};
 use std::f64::consts::PI;
 
 /// The aspects of a manipulator as a labelling of the torus.
@@ -44,7 +45,7 @@ impl AspectMap {
             for l in &lines {
                 if !horiz
                     .iter()
-                    .any(|h: &f64| crate::ik::angle_dist(*h, *l) < 1e-12)
+                    .any(|h: &f64| crate::math::angle::angle_dist(*h, *l) < 1e-12)
                 {
                     horiz.push(*l);
                 }
@@ -110,7 +111,7 @@ impl AspectMap {
                 map.crit[(i + 1) % k]
             };
             let vals: Vec<f64> = (0..ncurves).map(|c| map.value(c, t)).collect();
-            let same = |p: usize, q: usize| crate::ik::angle_dist(vals[p], vals[q]) < 1e-9;
+            let same = |p: usize, q: usize| crate::math::angle::angle_dist(vals[p], vals[q]) < 1e-9;
             let key = |s: usize, e: usize| -> Option<usize> {
                 if same(s, e) {
                     None
@@ -219,7 +220,7 @@ impl AspectMap {
             let vb = if v.is_empty() {
                 0
             } else {
-                let t2 = crate::ik::wrap(theta2);
+                let t2 = crate::math::angle::wrap(theta2);
                 v.iter().filter(|&&x| x <= t2).count() % v.len()
             };
             return band * v.len().max(1) + vb;

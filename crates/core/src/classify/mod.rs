@@ -1,5 +1,5 @@
 //! Analytic classification: domain 1–5 and topology WT1–WT9 from the
-//! surfaces of [`crate::surfaces`] (docs/model.md §5 tables).
+//! surfaces of [`crate::classify::surfaces`] (docs/model.md §5 tables).
 //!
 //! The tables are stated for `r2 = 1`. This module applies them literally
 //! (inequalities between `d4` and the surface values); where the ordering of
@@ -7,8 +7,10 @@
 //! ([`crate::topology`]) is the reference and the tests document the
 //! disagreement zones.
 
+pub mod surfaces;
+
+use crate::classify::surfaces::Surface;
 use crate::params::Manipulator;
-use crate::surfaces::Surface;
 use serde::Serialize;
 
 /// The workspace topology WT1 … WT9.

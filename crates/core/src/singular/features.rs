@@ -3,7 +3,7 @@
 //!
 //! Along branch `b` (θ3 = f_b(θ2), see [`crate::singular`]) the image point
 //! `γ(θ2) = (ρ, z)` is a point where `F(θ3) = 0` (the inverse-kinematic
-//! equation of [`crate::ik`]) has the **double root** `θ0 = f_b(θ2)`. Writing
+//! equation of [`crate::kinematics::ik`]) has the **double root** `θ0 = f_b(θ2)`. Writing
 //! `F(θ0 + u)` as the quartic `q(t)`, `t = tan(u/2)` (so `q0 = q1 = 0`), the
 //! other roots are those of `Q(t) = q4·t² + q3·t + q2`, and:
 //!
@@ -23,7 +23,7 @@
 //! function is sampled on `θ2 ∈ [0, π]` only; a zero at `t` has its mirror
 //! at `−t` (zeros at 0 or π would be double, a non-generic event).
 
-use crate::ik::trig_coefficients;
+use crate::kinematics::ik::trig_coefficients;
 use crate::params::Manipulator;
 use crate::singular::{branch_point, theta3_on, Branch, BranchPoint};
 use std::f64::consts::PI;
@@ -225,7 +225,7 @@ impl HalfBranch {
             Feature::Dz => (&self.dz, dz_function),
         };
         let b = self.branch;
-        crate::roots::sampled_roots(|x| g(man, b, x), &self.t, v)
+        crate::math::roots::sampled_roots(|x| g(man, b, x), &self.t, v)
             .into_iter()
             .filter(|&x| x > 1e-12 && x < PI - 1e-12)
             .collect()
@@ -235,7 +235,7 @@ impl HalfBranch {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ik::eval_trig;
+    use crate::kinematics::ik::eval_trig;
     use crate::singular::image;
 
     #[test]
@@ -278,7 +278,7 @@ mod tests {
                     f.abs() < 1e-10 * scale && df.abs() < 1e-6 * scale,
                     "{f} {df}"
                 );
-                assert!(crate::ik::angle_dist(second, theta3_on(&man, b, t2)) > 1e-3);
+                assert!(crate::math::angle::angle_dist(second, theta3_on(&man, b, t2)) > 1e-3);
             }
         }
         // 4 nodes: the two images Q± of the m = 0 lines (by convention) and

@@ -1,5 +1,7 @@
 //! Maps over the `(d3, d4)` parameter plane for a fixed `r2`.
 
+pub mod progressive;
+
 use crate::classify::{classify, Topology};
 use crate::error::{Error, Result};
 use crate::params::Manipulator;
@@ -12,18 +14,12 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "GridSpec")]
 pub struct Grid {
-    /// Smallest d3.
-    pub d3_min: f64,
-    /// Largest d3.
-    pub d3_max: f64,
-    /// Smallest d4.
-    pub d4_min: f64,
-    /// Largest d4.
-    pub d4_max: f64,
-    /// Columns.
-    pub w: usize,
-    /// Rows.
-    pub h: usize,
+    d3_min: f64,
+    d3_max: f64,
+    d4_min: f64,
+    d4_max: f64,
+    w: usize,
+    h: usize,
 }
 
 /// The unvalidated fields a [`Grid`] is deserialised from.
@@ -64,6 +60,36 @@ impl Grid {
             w,
             h,
         })
+    }
+
+    /// Smallest d3 (left edge).
+    pub fn d3_min(&self) -> f64 {
+        self.d3_min
+    }
+
+    /// Largest d3 (right edge).
+    pub fn d3_max(&self) -> f64 {
+        self.d3_max
+    }
+
+    /// Smallest d4 (bottom edge).
+    pub fn d4_min(&self) -> f64 {
+        self.d4_min
+    }
+
+    /// Largest d4 (top edge).
+    pub fn d4_max(&self) -> f64 {
+        self.d4_max
+    }
+
+    /// Columns.
+    pub fn w(&self) -> usize {
+        self.w
+    }
+
+    /// Rows.
+    pub fn h(&self) -> usize {
+        self.h
     }
 
     /// `(d3, d4)` at the centre of pixel `(i, j)`.
@@ -212,7 +238,7 @@ impl MapIndex {
     /// All map indices.
     pub const ALL: [MapIndex; 3] = [MapIndex::KinvMean, MapIndex::KinvMax, MapIndex::Prop4];
 
-    /// `kinv-mean`, `kinv-max`, `prop4` (the page's and the URL's name).
+    /// `kinv-mean`, `kinv-max`, `prop4` (its name in every front end).
     pub fn name(self) -> &'static str {
         match self {
             MapIndex::KinvMean => "kinv-mean",
@@ -266,4 +292,4 @@ impl MapIndex {
     }
 }
 
-pub use crate::progressive::Progressive;
+pub use progressive::Progressive;

@@ -25,7 +25,7 @@
 //! them stay active. Accuracy and savings are checked against direct maps
 //! in the tests below.
 //!
-//! A caller (a web worker pool, a rayon loop) hands out the pixels of
+//! A caller (a pool of workers, a rayon loop) hands out the pixels of
 //! [`Progressive::order`] in chunks up to [`Progressive::available`] and
 //! stores the answers with [`Progressive::set`]; when the last pixel of a
 //! level arrives, the next level is planned and `available` grows. The

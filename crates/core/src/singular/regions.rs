@@ -18,12 +18,12 @@
 //! and each piece is integrated once, cumulatively, through all the slabs it
 //! crosses (see [`Sweep::integrals`]).
 
-use crate::ik::solution_count;
+use crate::kinematics::ik::solution_count;
+pub use crate::math::quadrature::gauss_legendre;
+use crate::math::quadrature::kronrod15;
+use crate::math::unionfind::UnionFind;
 use crate::params::Manipulator;
-pub use crate::quadrature::gauss_legendre;
-use crate::quadrature::kronrod15;
 use crate::singular::{image, Branch};
-use crate::unionfind::UnionFind;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -86,7 +86,7 @@ impl Piece {
             crate::kinematics::planar(man, t, t3).x
         };
         let v: Vec<f64> = t.iter().map(|&t| x(t)).collect();
-        let (roots, minima) = crate::roots::sampled_roots_and_minima(x, &t, &v);
+        let (roots, minima) = crate::math::roots::sampled_roots_and_minima(x, &t, &v);
         let (lo, hi) = (self.t0.min(self.t1), self.t0.max(self.t1));
         let mut out: Vec<f64> = equal_z
             .into_iter()

@@ -22,6 +22,10 @@
 //! Their velocity is `γ' = D·(1, f')` with `D = ∂(ρ, z)/∂(θ2, θ3)`; it vanishes
 //! exactly at the cusps.
 
+pub mod aspects;
+pub mod features;
+pub mod regions;
+
 use crate::params::Manipulator;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -148,7 +152,7 @@ pub struct BranchPoint {
 /// branch `(cos θ3, sin θ3) = ±(1 + d3·c2, r2·c2) / |(1 + d3·c2, r2·c2)|`
 /// (+ on S2, − on S1), so one `sin_cos` and two square roots serve the
 /// point and the velocity — the inner loop of the sampling, of the
-/// quadrature and of [`crate::regions::Piece::t_at`]. (`ρ = √(x² + y²)`
+/// quadrature and of [`crate::singular::regions::Piece::t_at`]. (`ρ = √(x² + y²)`
 /// directly: lengths are at most 100, far from overflow, and libm's
 /// `hypot` cost a quarter of the whole analysis.)
 pub fn branch_point(man: &Manipulator, b: Branch, theta2: f64) -> BranchPoint {
@@ -192,24 +196,6 @@ pub fn image_and_velocity(man: &Manipulator, b: Branch, theta2: f64) -> ([f64; 2
     (p.point, p.velocity)
 }
 
-/// `β = acos(−d3/d4)` when `d3 <= d4`: the m = 0 lines are `θ3 = ±β`.
-pub fn axis2_angle(man: &Manipulator) -> Option<f64> {
-    if man.d3 <= man.d4 {
-        Some((-man.d3 / man.d4).clamp(-1.0, 1.0).acos())
-    } else {
-        None
-    }
-}
-
-/// The angles θ3 of the m = 0 lines: `[β, −β]`, `[π]` when `d3 = d4`, or none.
-pub fn axis2_lines(man: &Manipulator) -> Vec<f64> {
-    match axis2_angle(man) {
-        None => vec![],
-        Some(b) if (PI - b).abs() < 1e-12 => vec![PI],
-        Some(b) => vec![b, -b],
-    }
-}
-
 /// θ2 values where branches S1 ∪ S2 cross the line `θ3 = β`, with the branch.
 ///
 /// From `tan β = r2·c2/(1 + d3·c2)`: `c2 = sin β/(r2·cos β − d3·sin β)`; at
@@ -235,7 +221,7 @@ pub fn crossings_with_line(man: &Manipulator, beta: f64) -> Vec<(Branch, f64)> {
         {
             continue;
         }
-        let d = |b: Branch| crate::ik::angle_dist(theta3_on(man, b, t2), beta);
+        let d = |b: Branch| crate::math::angle::angle_dist(theta3_on(man, b, t2), beta);
         let b = if d(Branch::S2) <= d(Branch::S1) {
             Branch::S2
         } else {
@@ -269,7 +255,7 @@ pub fn joint_polylines(man: &Manipulator, b: Branch, n: usize) -> Vec<Vec<[f64; 
     let mut cur: Vec<[f64; 2]> = Vec::new();
     for i in 0..=n {
         let t2 = -PI + 2.0 * PI * i as f64 / n as f64;
-        let t3 = crate::ik::wrap(theta3_on(man, b, t2));
+        let t3 = crate::math::angle::wrap(theta3_on(man, b, t2));
         if let Some(&[p2, p3]) = cur.last() {
             if (t3 - p3).abs() > PI {
                 let shift = if t3 > p3 { -2.0 * PI } else { 2.0 * PI };
@@ -379,9 +365,9 @@ mod tests {
     #[test]
     fn line_crossings_are_on_both_curves() {
         let man = Manipulator::new(1.0, 2.0, 0.5).unwrap();
-        for beta in axis2_lines(&man) {
+        for beta in crate::kinematics::axis2_lines(&man) {
             for (b, t2) in crossings_with_line(&man, beta) {
-                assert!(crate::ik::angle_dist(theta3_on(&man, b, t2), beta) < 1e-9);
+                assert!(crate::math::angle::angle_dist(theta3_on(&man, b, t2), beta) < 1e-9);
                 assert!(crate::kinematics::axis2_factor(&man, beta).abs() < 1e-12);
             }
         }

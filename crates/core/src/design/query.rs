@@ -1,0 +1,308 @@
+//! What a design study asks: the objectives and their senses, the
+//! constraints, the task disc and the parameter box.
+
+use crate::classify::Topology;
+use crate::error::{Error, Result};
+use crate::params::{MAX_LENGTH, MIN_LENGTH};
+use serde::{Deserialize, Serialize};
+
+/// A quantity a design can be judged by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// Mean K⁻¹ over the joint torus.
+    KinvMean,
+    /// Maximum K⁻¹.
+    KinvMax,
+    /// Area ratio of the 4-solution region (quarter section).
+    Prop4,
+    /// Area ratio of the 2-solution region.
+    Prop2,
+    /// Area ratio of the reachable region.
+    PropReachable,
+    /// Volume ratio of the 4-solution solid.
+    Vol4,
+    /// Volume ratio of the 2-solution solid.
+    Vol2,
+    /// Volume ratio of the workspace.
+    VolReachable,
+    /// Relative distance to the nearest classification surface.
+    Margin,
+    /// `d3 + d4 + r2` (units of d2): a proxy for mass and cost.
+    Length,
+}
+
+impl Objective {
+    /// All objectives, in the order of the output columns.
+    pub const ALL: [Objective; 10] = [
+        Objective::KinvMean,
+        Objective::KinvMax,
+        Objective::Prop4,
+        Objective::Prop2,
+        Objective::PropReachable,
+        Objective::Vol4,
+        Objective::Vol2,
+        Objective::VolReachable,
+        Objective::Margin,
+        Objective::Length,
+    ];
+
+    /// The name used on the command line, in JSON and CSV.
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::KinvMean => "kinv_mean",
+            Objective::KinvMax => "kinv_max",
+            Objective::Prop4 => "prop4",
+            Objective::Prop2 => "prop2",
+            Objective::PropReachable => "prop_reachable",
+            Objective::Vol4 => "vol4",
+            Objective::Vol2 => "vol2",
+            Objective::VolReachable => "vol_reachable",
+            Objective::Margin => "margin",
+            Objective::Length => "length",
+        }
+    }
+
+    /// Parses a name (`kinv_mean`, also `kinv-mean`).
+    pub fn from_name(s: &str) -> Result<Objective> {
+        let s = s.trim().replace('-', "_");
+        Objective::ALL
+            .into_iter()
+            .find(|o| o.name() == s)
+            .ok_or_else(|| {
+                Error::InvalidQuery(format!(
+                    "unknown objective '{s}' (one of {})",
+                    Objective::ALL.map(|o| o.name()).join(", ")
+                ))
+            })
+    }
+
+    pub(crate) fn index(self) -> usize {
+        Objective::ALL.iter().position(|&o| o == self).unwrap_or(0)
+    }
+
+    /// Needs the geometric analysis (the proportions).
+    pub(crate) fn needs_analysis(self) -> bool {
+        !matches!(
+            self,
+            Objective::KinvMean | Objective::KinvMax | Objective::Margin | Objective::Length
+        )
+    }
+}
+
+/// Maximise or minimise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Sense {
+    /// Larger is better.
+    Maximize,
+    /// Smaller is better.
+    Minimize,
+}
+
+impl Sense {
+    pub(crate) fn sign(self) -> f64 {
+        match self {
+            Sense::Maximize => 1.0,
+            Sense::Minimize => -1.0,
+        }
+    }
+}
+
+/// One objective with its sense.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Goal {
+    /// The objective.
+    pub objective: Objective,
+    /// Its sense.
+    pub sense: Sense,
+}
+
+/// A lower or upper bound on an objective.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Bound {
+    /// The objective bounded.
+    pub objective: Objective,
+    /// `true`: `value >= limit`; `false`: `value <= limit`.
+    pub at_least: bool,
+    /// The limit.
+    pub limit: f64,
+}
+
+/// A disc of the section `(ρ, z)` (units of d2) that must lie in one region
+/// of the workspace crossed by no singular curve: a reachable one, or with
+/// `four` a 4-solution one.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TaskDisc {
+    /// Centre ρ.
+    pub rho: f64,
+    /// Centre z.
+    pub z: f64,
+    /// Radius.
+    pub radius: f64,
+    /// Inside the 4-solution region (otherwise: at least 2 solutions).
+    pub four: bool,
+}
+
+/// A design question: objectives, constraints and the parameter box.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Query {
+    /// 1 to 3 objectives.
+    pub goals: Vec<Goal>,
+    /// Allowed topologies (`None`: all).
+    pub wt: Option<Vec<Topology>>,
+    /// Required cuspidality (`None`: either).
+    pub cuspidal: Option<bool>,
+    /// No toroidal cavity.
+    pub no_cavity: bool,
+    /// No enclosed void on the axis.
+    pub no_axial_void: bool,
+    /// Bounds on objectives.
+    pub bounds: Vec<Bound>,
+    /// A task disc.
+    pub task: Option<TaskDisc>,
+    /// The box: `(min, max)` of d3, d4, r2 (a fixed axis has `min = max`).
+    pub boxes: [(f64, f64); 3],
+    /// Objective tolerance of the reported front.
+    pub tolerance: f64,
+}
+
+/// The default box of a study (the paper's range): d3, d4 ∈ (0, 5], r2 ∈ [0, 4]
+/// (lengths start at the smallest valid one).
+pub const DEFAULT_BOX: [(f64, f64); 3] = [(MIN_LENGTH, 5.0), (MIN_LENGTH, 5.0), (0.0, 4.0)];
+
+/// The default objective tolerance.
+pub const DEFAULT_TOLERANCE: f64 = 5e-3;
+
+impl Query {
+    /// A query for `goals` over the default box, no constraint.
+    pub fn new(goals: Vec<Goal>) -> Query {
+        Query {
+            goals,
+            wt: None,
+            cuspidal: None,
+            no_cavity: false,
+            no_axial_void: false,
+            bounds: Vec::new(),
+            task: None,
+            boxes: DEFAULT_BOX,
+            tolerance: DEFAULT_TOLERANCE,
+        }
+    }
+
+    /// Checks the query: 1–3 distinct objectives, a valid box, finite
+    /// bounds, a positive task radius, a positive tolerance.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |m: String| Err(Error::InvalidQuery(m));
+        if self.goals.is_empty() || self.goals.len() > 3 {
+            return bad(format!("1 to 3 objectives, not {}", self.goals.len()));
+        }
+        for (k, g) in self.goals.iter().enumerate() {
+            if self.goals[..k].iter().any(|h| h.objective == g.objective) {
+                return bad(format!("objective {} given twice", g.objective.name()));
+            }
+        }
+        for (name, (lo, hi), min) in [
+            ("d3", self.boxes[0], MIN_LENGTH),
+            ("d4", self.boxes[1], MIN_LENGTH),
+            ("r2", self.boxes[2], 0.0),
+        ] {
+            if !(lo.is_finite() && hi.is_finite()) || lo > hi || lo < min || hi > MAX_LENGTH {
+                return bad(format!(
+                    "{name} range {lo}:{hi} must satisfy {min} <= min <= max <= {MAX_LENGTH}"
+                ));
+            }
+        }
+        if let Some(b) = self.bounds.iter().find(|b| !b.limit.is_finite()) {
+            return bad(format!("bound on {} is not a number", b.objective.name()));
+        }
+        if let Some(t) = self.task {
+            if !(t.rho.is_finite() && t.z.is_finite() && t.radius.is_finite()) || t.radius <= 0.0 {
+                return bad("task disc: finite centre and a positive radius".into());
+            }
+        }
+        if !(self.tolerance > 0.0 && self.tolerance.is_finite()) {
+            return bad(format!(
+                "tolerance must be positive, not {}",
+                self.tolerance
+            ));
+        }
+        if self.wt.as_ref().is_some_and(|w| w.is_empty()) {
+            return bad("the topology list is empty".into());
+        }
+        Ok(())
+    }
+
+    /// `o` is a goal or bounded.
+    pub(crate) fn uses(&self, o: Objective) -> bool {
+        self.goals.iter().any(|g| g.objective == o) || self.bounds.iter().any(|b| b.objective == o)
+    }
+
+    pub(crate) fn needs_analysis(&self) -> bool {
+        Objective::ALL
+            .iter()
+            .any(|&o| o.needs_analysis() && self.uses(o))
+            || self.no_axial_void
+            || self.task.is_some()
+    }
+
+    /// Of the analysis, the query uses the 4-solution area ratio alone (no
+    /// other proportion, no axial-void or task constraint).
+    pub(crate) fn needs_prop4_only(&self) -> bool {
+        self.uses(Objective::Prop4)
+            && Objective::ALL
+                .iter()
+                .all(|&o| o == Objective::Prop4 || !o.needs_analysis() || !self.uses(o))
+            && !self.no_axial_void
+            && self.task.is_none()
+    }
+
+    /// A short description of the constraints (for "no design satisfies …").
+    pub fn describe_constraints(&self) -> String {
+        let mut parts = Vec::new();
+        if let Some(w) = &self.wt {
+            parts.push(format!(
+                "topology in {}",
+                w.iter().map(|t| t.label()).collect::<Vec<_>>().join(",")
+            ));
+        }
+        match self.cuspidal {
+            Some(true) => parts.push("cuspidal".into()),
+            Some(false) => parts.push("non-cuspidal".into()),
+            None => {}
+        }
+        if self.no_cavity {
+            parts.push("no cavity".into());
+        }
+        if self.no_axial_void {
+            parts.push("no axial void".into());
+        }
+        for b in &self.bounds {
+            parts.push(format!(
+                "{} {} {}",
+                b.objective.name(),
+                if b.at_least { ">=" } else { "<=" },
+                b.limit
+            ));
+        }
+        if let Some(t) = self.task {
+            parts.push(format!(
+                "task disc ({}, {}) radius {}{}",
+                t.rho,
+                t.z,
+                t.radius,
+                if t.four {
+                    " in the 4-solution region"
+                } else {
+                    ""
+                }
+            ));
+        }
+        let b = self.boxes;
+        parts.push(format!(
+            "d3 in {}:{}, d4 in {}:{}, r2 in {}:{}",
+            b[0].0, b[0].1, b[1].0, b[1].1, b[2].0, b[2].1
+        ));
+        parts.join(", ")
+    }
+}

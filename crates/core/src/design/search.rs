@@ -1,0 +1,402 @@
+//! The search state machine: a coarse lattice of the box, refined level by
+//! level around the designs that are non-dominated within a slack, the
+//! constraint boundaries bisected, the front re-evaluated at full accuracy.
+
+use super::evaluate::{evaluate, Evaluation};
+use super::pareto::{dominated, pareto};
+use super::query::Query;
+use crate::error::{Error, Result};
+use serde::Serialize;
+use std::collections::HashSet;
+
+/// A reported design: every index at full accuracy, and the faces of the
+/// box it lies on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Reported {
+    /// The evaluation (all values computed).
+    pub eval: Evaluation,
+    /// The box faces it lies on: `d3_min`, `d3_max`, …
+    pub on_bound: Vec<&'static str>,
+}
+
+/// Levels of refinement after the coarse lattice.
+const LEVELS: usize = 5;
+/// Largest number of designs refined per level.
+const MAX_CANDIDATES: usize = 400;
+/// Bisections of a constraint boundary next to a front design (the
+/// boundary is then known to `step/2^6` of the last level).
+const POLISH_ROUNDS: usize = 6;
+
+fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        0.5 * (a[0] + b[0]),
+        0.5 * (a[1] + b[1]),
+        0.5 * (a[2] + b[2]),
+    ]
+}
+
+/// The search state machine (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct Search {
+    /// The query.
+    pub query: Query,
+    /// Every evaluation so far.
+    pub evals: Vec<Evaluation>,
+    pending: Vec<[f64; 3]>,
+    /// Finest lattice keys seen.
+    seen: HashSet<[i64; 3]>,
+    /// Step of the coarse lattice per axis (0 on a fixed axis).
+    coarse: [f64; 3],
+    /// Current level (0 = coarse lattice).
+    level: usize,
+    /// Change of the objectives over one coarse step (90th percentile of
+    /// the neighbour differences, largest over the goals).
+    variation: f64,
+    /// Constraint-boundary polish: `(feasible, infeasible)` point pairs
+    /// being bisected, and the rounds done.
+    polish: Vec<([f64; 3], [f64; 3])>,
+    polish_rounds: usize,
+    done: bool,
+}
+
+impl Search {
+    /// Plans the coarse lattice (nothing is evaluated yet).
+    pub fn new(query: Query) -> Result<Search> {
+        query.validate()?;
+        let counts = [17usize, 17, 9];
+        let mut coarse = [0.0; 3];
+        let mut axes: Vec<Vec<f64>> = Vec::new();
+        for k in 0..3 {
+            let (lo, hi) = query.boxes[k];
+            if hi > lo {
+                coarse[k] = (hi - lo) / (counts[k] - 1) as f64;
+                axes.push((0..counts[k]).map(|i| lo + coarse[k] * i as f64).collect());
+            } else {
+                axes.push(vec![lo]);
+            }
+        }
+        let mut s = Search {
+            query,
+            evals: Vec::new(),
+            pending: Vec::new(),
+            seen: HashSet::new(),
+            coarse,
+            level: 0,
+            variation: 0.0,
+            polish: Vec::new(),
+            polish_rounds: 0,
+            done: false,
+        };
+        for &a in &axes[0] {
+            for &b in &axes[1] {
+                for &c in &axes[2] {
+                    s.push([a, b, c]);
+                }
+            }
+        }
+        Ok(s)
+    }
+
+    /// Lattice key of a point at the finest step.
+    fn key(&self, p: [f64; 3]) -> [i64; 3] {
+        let mut k = [0i64; 3];
+        for (a, kk) in k.iter_mut().enumerate() {
+            let fine = self.coarse[a] / (1u64 << LEVELS) as f64;
+            *kk = if fine > 0.0 {
+                ((p[a] - self.query.boxes[a].0) / fine).round() as i64
+            } else {
+                0
+            };
+        }
+        k
+    }
+
+    fn push(&mut self, p: [f64; 3]) {
+        let key = self.key(p);
+        if self.seen.insert(key) {
+            self.pending.push(p);
+        }
+    }
+
+    /// The points to evaluate this round, `[d3, d4, r2]`.
+    pub fn pending(&self) -> &[[f64; 3]] {
+        &self.pending
+    }
+
+    /// The current round (0 = the coarse lattice) and the number of rounds
+    /// (levels and boundary polish).
+    pub fn level(&self) -> (usize, usize) {
+        (self.level + self.polish_rounds, LEVELS + 1 + POLISH_ROUNDS)
+    }
+
+    /// `true` when the search has finished.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// Stores the evaluations of [`Search::pending`] (in order) and plans
+    /// the next round. Refuses a wrong count.
+    pub fn submit(&mut self, evals: Vec<Evaluation>) -> Result<()> {
+        if evals.len() != self.pending.len() {
+            return Err(Error::InvalidQuery(format!(
+                "{} evaluations for {} pending designs",
+                evals.len(),
+                self.pending.len()
+            )));
+        }
+        self.pending.clear();
+        self.evals.extend(evals);
+        if self.level >= LEVELS {
+            self.polish_round();
+            return Ok(());
+        }
+        // refine around the designs non-dominated up to the level's slack:
+        // the change of the objectives over one step of this level (from
+        // the coarse lattice's neighbour differences), at least the tolerance
+        if self.level == 0 {
+            self.variation = self.coarse_variation();
+        }
+        let slack = (self.variation / (1u64 << self.level) as f64).max(self.query.tolerance);
+        let goals = self.query.goals.clone();
+        let feasible: Vec<usize> = (0..self.evals.len())
+            .filter(|&k| self.evals[k].feasible)
+            .collect();
+        let beaten = dominated(&goals, &self.evals, &feasible, Some(slack));
+        let mut cands: Vec<usize> = feasible
+            .iter()
+            .zip(beaten)
+            .filter_map(|(&k, b)| (!b).then_some(k))
+            .collect();
+        // one candidate per cell of objective space of side slack/2 (the
+        // best in the first goal), at most MAX_CANDIDATES
+        let cell = (slack / 2.0).max(self.query.tolerance);
+        let g0 = goals[0];
+        cands.sort_by(|&a, &b| {
+            let s = g0.sense.sign();
+            (s * self.evals[b].value(g0.objective))
+                .total_cmp(&(s * self.evals[a].value(g0.objective)))
+        });
+        let mut cells: HashSet<Vec<i64>> = HashSet::new();
+        cands.retain(|&k| {
+            let key: Vec<i64> = goals
+                .iter()
+                .map(|g| (self.evals[k].value(g.objective) / cell).floor() as i64)
+                .collect();
+            cells.insert(key)
+        });
+        cands.truncate(MAX_CANDIDATES);
+        self.level += 1;
+        let h: Vec<f64> = (0..3)
+            .map(|a| self.coarse[a] / (1u64 << self.level) as f64)
+            .collect();
+        for k in cands {
+            let e = &self.evals[k];
+            let c = [e.d3, e.d4, e.r2];
+            // the lattice neighbours at the new step (diagonals too: a
+            // feasible band can run across the axes)
+            for da in -1..=1 {
+                for db in -1..=1 {
+                    for dc in -1..=1 {
+                        let d = [da as f64, db as f64, dc as f64];
+                        if d == [0.0; 3] || (0..3).any(|a| h[a] == 0.0 && d[a] != 0.0) {
+                            continue;
+                        }
+                        let mut p = c;
+                        let mut inside = true;
+                        for a in 0..3 {
+                            p[a] += d[a] * h[a];
+                            let (lo, hi) = self.query.boxes[a];
+                            inside &= p[a] >= lo - 1e-12 && p[a] <= hi + 1e-12;
+                            p[a] = p[a].clamp(lo, hi);
+                        }
+                        if inside {
+                            self.push(p);
+                        }
+                    }
+                }
+            }
+        }
+        if self.pending.is_empty() {
+            self.done = true;
+        }
+        Ok(())
+    }
+
+    /// After the last level: where a front design has an infeasible axis
+    /// neighbour (an optimum on a constraint boundary, e.g. the smallest
+    /// length of a topology), the boundary is bisected [`POLISH_ROUNDS`]
+    /// times between them, one round per midpoint.
+    fn polish_round(&mut self) {
+        if self.polish_rounds == 0 && self.polish.is_empty() {
+            let h: Vec<f64> = (0..3)
+                .map(|a| self.coarse[a] / (1u64 << LEVELS) as f64)
+                .collect();
+            let mut by_key: std::collections::HashMap<[i64; 3], usize> =
+                std::collections::HashMap::new();
+            for (k, e) in self.evals.iter().enumerate() {
+                by_key.insert(self.key([e.d3, e.d4, e.r2]), k);
+            }
+            for k in pareto(&self.query.goals, &self.evals) {
+                let e = &self.evals[k];
+                let c = [e.d3, e.d4, e.r2];
+                for a in 0..3 {
+                    if h[a] == 0.0 {
+                        continue;
+                    }
+                    for d in [-1.0, 1.0] {
+                        let mut p = c;
+                        p[a] += d * h[a];
+                        if let Some(&j) = by_key.get(&self.key(p)) {
+                            if !self.evals[j].feasible {
+                                let q = &self.evals[j];
+                                self.polish.push((c, [q.d3, q.d4, q.r2]));
+                            }
+                        }
+                    }
+                }
+            }
+            self.polish.truncate(MAX_CANDIDATES);
+        } else {
+            // the last round's midpoints replace one end of their pair
+            let n = self.polish.len();
+            let results: Vec<bool> = self.evals[self.evals.len() - n..]
+                .iter()
+                .map(|e| e.feasible)
+                .collect();
+            for (pair, ok) in self.polish.iter_mut().zip(results) {
+                let m = midpoint(pair.0, pair.1);
+                if ok {
+                    pair.0 = m;
+                } else {
+                    pair.1 = m;
+                }
+            }
+        }
+        if self.polish.is_empty() || self.polish_rounds == POLISH_ROUNDS {
+            self.done = true;
+            return;
+        }
+        self.polish_rounds += 1;
+        // midpoints are off the lattice: pushed directly, not through `seen`
+        self.pending = self.polish.iter().map(|&(a, b)| midpoint(a, b)).collect();
+    }
+
+    /// The 90th percentile of `|Δ objective|` between coarse-lattice
+    /// neighbours (both feasible), largest over the goals.
+    fn coarse_variation(&self) -> f64 {
+        let mut by_key: std::collections::HashMap<[i64; 3], usize> =
+            std::collections::HashMap::new();
+        for (k, e) in self.evals.iter().enumerate() {
+            by_key.insert(self.key([e.d3, e.d4, e.r2]), k);
+        }
+        let stride = 1i64 << LEVELS;
+        let mut worst = 0.0f64;
+        for g in &self.query.goals {
+            let mut diffs = Vec::new();
+            for (key, &k) in &by_key {
+                for a in 0..3 {
+                    let mut n = *key;
+                    n[a] += stride;
+                    if let Some(&j) = by_key.get(&n) {
+                        let (x, y) = (&self.evals[k], &self.evals[j]);
+                        if x.feasible && y.feasible {
+                            let d = (x.value(g.objective) - y.value(g.objective)).abs();
+                            if d.is_finite() {
+                                diffs.push(d);
+                            }
+                        }
+                    }
+                }
+            }
+            if !diffs.is_empty() {
+                diffs.sort_by(f64::total_cmp);
+                worst = worst.max(diffs[diffs.len() * 9 / 10]);
+            }
+        }
+        worst
+    }
+
+    /// Runs the whole search on this thread.
+    pub fn run(&mut self) -> Result<()> {
+        while !self.is_done() {
+            let evals = self
+                .pending
+                .iter()
+                .map(|&p| evaluate(&self.query, p, false))
+                .collect();
+            self.submit(evals)?;
+        }
+        Ok(())
+    }
+
+    /// The current front: non-dominated feasible designs, sorted by the
+    /// first objective, best first, thinned so that no two are within the
+    /// tolerance of each other in every goal (each dropped design is matched
+    /// within the tolerance by a kept one).
+    pub fn front(&self) -> Vec<&Evaluation> {
+        let mut f: Vec<&Evaluation> = pareto(&self.query.goals, &self.evals)
+            .into_iter()
+            .map(|k| &self.evals[k])
+            .collect();
+        let g = self.query.goals[0];
+        f.sort_by(|a, b| {
+            (g.sense.sign() * b.value(g.objective))
+                .total_cmp(&(g.sense.sign() * a.value(g.objective)))
+        });
+        // an approximation of the front to the tolerance: a design is kept
+        // unless a kept one is within the tolerance of it in every goal
+        let t = self.query.tolerance;
+        let goals = &self.query.goals;
+        let mut kept: Vec<&Evaluation> = Vec::new();
+        for e in f {
+            let matched = kept.iter().any(|k| {
+                goals.iter().all(|g| {
+                    let s = g.sense.sign();
+                    s * k.value(g.objective) >= s * e.value(g.objective) - t
+                })
+            });
+            if !matched {
+                kept.push(e);
+            }
+        }
+        kept
+    }
+
+    /// The reported designs: the front re-evaluated with every index, with
+    /// the box faces they lie on. An empty front is
+    /// [`Error::NoFeasibleDesign`].
+    pub fn report(&self) -> Result<Vec<Reported>> {
+        let front = self.front();
+        if front.is_empty() {
+            return Err(Error::NoFeasibleDesign(self.query.describe_constraints()));
+        }
+        Ok(front
+            .into_iter()
+            .map(|e| self.reported(evaluate(&self.query, [e.d3, e.d4, e.r2], true)))
+            .collect())
+    }
+
+    /// Wraps a full evaluation with its box faces.
+    pub fn reported(&self, eval: Evaluation) -> Reported {
+        let mut on_bound = Vec::new();
+        let names = [
+            ("d3_min", "d3_max"),
+            ("d4_min", "d4_max"),
+            ("r2_min", "r2_max"),
+        ];
+        let p = [eval.d3, eval.d4, eval.r2];
+        for a in 0..3 {
+            let (lo, hi) = self.query.boxes[a];
+            if hi > lo {
+                let tol = 1e-9 * (hi - lo);
+                if (p[a] - lo).abs() <= tol {
+                    on_bound.push(names[a].0);
+                }
+                if (p[a] - hi).abs() <= tol {
+                    on_bound.push(names[a].1);
+                }
+            }
+        }
+        Reported { eval, on_bound }
+    }
+}
