@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""Import circles: finds every cycle among the modules of each crate and among the crates.
+"""The workspace's structure rules: no import circle (among the modules of each crate, among
+its top-level folders, among the crates); the page's model never touches the browser; in
+crates/web no source file over 400 lines and no function over 80 (tests aside).
 
 A module's imports are the `crate::a::b` / `super::…` paths in its code (comments, doc
 comments and `#[cfg(test)]` items left out: tests may look across layers), resolved to the
@@ -158,8 +160,65 @@ def crate_graph():
     return graph
 
 
+WEB = ROOT / "crates" / "web" / "src"
+MAX_FILE, MAX_FN = 400, 80
+
+
+def without_tests(src: str) -> str:
+    """The source up to its `#[cfg(test)]` module (tests aside)."""
+    i = src.find("#[cfg(test)]\nmod tests")
+    return src if i < 0 else src[:i]
+
+
+def long_functions(src: str):
+    """(name, first line, length) of every fn longer than MAX_FN lines."""
+    lines = src.split("\n")
+    out = []
+    for i, l in enumerate(lines):
+        m = re.match(r"^\s*(?:pub(?:\([^)]*\))?\s+)?fn\s+(\w+)", l)
+        if not m:
+            continue
+        indent = len(l) - len(l.lstrip())
+        depth, started = 0, False
+        for j in range(i, len(lines)):
+            t = re.sub(r'"(?:\\.|[^"\\])*"', '""', lines[j].split("//")[0])
+            depth += t.count("{") - t.count("}")
+            started |= "{" in t
+            if started and depth <= 0:
+                if j - i + 1 > MAX_FN:
+                    out.append((m.group(1), i + 1, j - i + 1))
+                break
+            if not started and t.rstrip().endswith(";"):
+                break
+        del indent
+    return out
+
+
+def web_rules():
+    bad = []
+    for f in sorted(WEB.rglob("*.rs")):
+        rel = f.relative_to(ROOT)
+        if f.name == "tests.rs":
+            continue
+        src = without_tests(f.read_text())
+        n = src.count("\n")
+        if n > MAX_FILE:
+            bad.append(f"{rel}: {n} lines (at most {MAX_FILE}, tests aside)")
+        for name, line, length in long_functions(src):
+            bad.append(f"{rel}:{line}: fn {name} is {length} lines (at most {MAX_FN})")
+        if "model" in f.relative_to(WEB).parts[:1]:
+            code = strip(src)
+            for word in ("web_sys", "js_sys", "wasm_bindgen", "gloo_", "crate::browser"):
+                if word in code:
+                    bad.append(f"{rel}: the model mentions {word}")
+    return bad
+
+
 def main():
     bad = 0
+    for line in web_rules():
+        bad += 1
+        print(line)
     for c in CRATES:
         for comp in crate_cycles(c):
             bad += 1
@@ -170,7 +229,8 @@ def main():
         print(f"crates import each other in a circle: {', '.join(sorted(comp))}")
     if bad:
         sys.exit(1)
-    print(f"no import circle among the modules of {len(CRATES)} crates, nor among the crates")
+    print(f"no import circle among the modules of {len(CRATES)} crates, nor among the crates; "
+          f"crates/web: a pure model, files <= {MAX_FILE} lines, functions <= {MAX_FN}")
 
 
 if __name__ == "__main__":

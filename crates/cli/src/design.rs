@@ -161,35 +161,15 @@ pub fn run(args: DesignArgs) -> Result<String, String> {
     }
     if args.csv {
         let mut w = csv::Writer::from_writer(Vec::new());
-        let mut head = vec!["d3", "d4", "r2", "wt", "cuspidal"];
-        head.extend(Objective::ALL.map(|o| o.name()));
-        head.push("on_bound");
-        w.write_record(&head).map_err(|e| e.to_string())?;
+        w.write_record(Reported::COLUMNS)
+            .map_err(|e| e.to_string())?;
         for r in &front {
-            let e = &r.eval;
-            let mut rec = vec![
-                num(e.d3),
-                num(e.d4),
-                num(e.r2),
-                e.wt.label().to_string(),
-                e.cuspidal.to_string(),
-            ];
-            rec.extend(Objective::ALL.map(|o| num(e.value(o))));
-            rec.push(r.on_bound.join(";"));
-            w.write_record(&rec).map_err(|e| e.to_string())?;
+            w.write_record(r.fields()).map_err(|e| e.to_string())?;
         }
         let bytes = w.into_inner().map_err(|e| e.to_string())?;
         return String::from_utf8(bytes).map_err(|e| e.to_string());
     }
     Ok(text(&s, &front, ms))
-}
-
-fn num(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v}")
-    } else {
-        String::new()
-    }
 }
 
 fn row_json(r: &Reported) -> serde_json::Value {
@@ -290,58 +270,12 @@ pub fn plot_format(p: &std::path::Path) -> Result<bool, String> {
     }
 }
 
-/// The axes of the front: the first two goals (a single one against
-/// `length`), the third as colour.
-pub fn plot_axes(q: &Query) -> (Objective, Objective, Option<Objective>) {
-    let g = &q.goals;
-    let x = g[0].objective;
-    let y = g.get(1).map_or(
-        if x == Objective::Length {
-            Objective::KinvMean
-        } else {
-            Objective::Length
-        },
-        |g| g.objective,
-    );
-    (x, y, g.get(2).map(|g| g.objective))
-}
-
 fn plot(s: &Search, front: &[Reported], out: &std::path::Path) -> Result<(), String> {
     use ortho3r_plot::chart::FrameStyle;
-    use ortho3r_plot::front::{draw, FrontPoint, FrontScene};
+    use ortho3r_plot::front::{draw, FrontData};
     use plotters::prelude::*;
-    let (x, y, c) = plot_axes(&s.query);
-    let points: Vec<FrontPoint> = front
-        .iter()
-        .map(|r| FrontPoint {
-            x: r.eval.value(x),
-            y: r.eval.value(y),
-            c: c.map(|c| r.eval.value(c)),
-            wt: r.eval.wt,
-            on_bound: !r.on_bound.is_empty(),
-        })
-        .collect();
-    let cloud: Vec<(f64, f64)> = s
-        .evals
-        .iter()
-        .filter(|e| e.feasible)
-        .map(|e| (e.value(x), e.value(y)))
-        .filter(|p| p.0.is_finite() && p.1.is_finite())
-        .collect();
-    let c_range = points
-        .iter()
-        .filter_map(|p| p.c)
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    let scene = FrontScene {
-        points: &points,
-        cloud: &cloud,
-        selected: None,
-        labels: (x.name(), y.name()),
-        c_range,
-        style: FrameStyle::PANEL.scaled(1.3),
-    };
+    let data = FrontData::new(&s.query, front, &s.evals, usize::MAX);
+    let scene = data.scene(None, FrameStyle::PANEL.scaled(1.3));
     ortho3r_plot::register_system_font()?;
     std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     let size = (820, 600);

@@ -7,6 +7,7 @@ use crate::palette::{self, rgb};
 use crate::view::View;
 use crate::{pe, PlotResult};
 use ortho3r_core::classify::Topology;
+use ortho3r_core::design::{Evaluation, Objective, Query, Reported};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -40,6 +41,86 @@ pub struct FrontScene<'a> {
     pub c_range: (f64, f64),
     /// Frame sizes.
     pub style: FrameStyle,
+}
+
+/// The axes of a study's front: the first two goals (a single one against
+/// `length`, or `length` against mean K⁻¹), the third as colour.
+pub fn axes(q: &Query) -> (Objective, Objective, Option<Objective>) {
+    let g = &q.goals;
+    let x = g[0].objective;
+    let y = g.get(1).map_or(
+        if x == Objective::Length {
+            Objective::KinvMean
+        } else {
+            Objective::Length
+        },
+        |g| g.objective,
+    );
+    (x, y, g.get(2).map(|g| g.objective))
+}
+
+/// What a front panel needs from a study: its points in objective space,
+/// the cloud of evaluated feasible designs (at most `max_cloud`, evenly
+/// thinned) and the colour objective's range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrontData {
+    /// The reported designs.
+    pub points: Vec<FrontPoint>,
+    /// The feasible evaluated designs `(x, y)`.
+    pub cloud: Vec<(f64, f64)>,
+    /// The axes' objectives.
+    pub axes: (Objective, Objective),
+    /// Range of the colour objective (`(∞, −∞)` without one).
+    pub c_range: (f64, f64),
+}
+
+impl FrontData {
+    /// The front `front` of the query `q`, over its evaluations `evals`.
+    pub fn new(q: &Query, front: &[Reported], evals: &[Evaluation], max_cloud: usize) -> FrontData {
+        let (x, y, c) = axes(q);
+        let points: Vec<FrontPoint> = front
+            .iter()
+            .map(|r| FrontPoint {
+                x: r.eval.value(x),
+                y: r.eval.value(y),
+                c: c.map(|c| r.eval.value(c)),
+                wt: r.eval.wt,
+                on_bound: !r.on_bound.is_empty(),
+            })
+            .collect();
+        let feasible: Vec<(f64, f64)> = evals
+            .iter()
+            .filter(|e| e.feasible)
+            .map(|e| (e.value(x), e.value(y)))
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        let step = feasible.len().div_ceil(max_cloud.max(1)).max(1);
+        let cloud = feasible.into_iter().step_by(step).collect();
+        let c_range = points
+            .iter()
+            .filter_map(|p| p.c)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        FrontData {
+            points,
+            cloud,
+            axes: (x, y),
+            c_range,
+        }
+    }
+
+    /// The scene of this front, with a selected design and a frame style.
+    pub fn scene(&self, selected: Option<usize>, style: FrameStyle) -> FrontScene<'_> {
+        FrontScene {
+            points: &self.points,
+            cloud: &self.cloud,
+            selected,
+            labels: (self.axes.0.name(), self.axes.1.name()),
+            c_range: self.c_range,
+            style,
+        }
+    }
 }
 
 /// A padded range of values (a point range gets a unit-free ±5 %).

@@ -1,32 +1,25 @@
 //! # ortho3r-web
 //!
-//! The browser face of ortho3r. Its logic is a pure page state
-//! ([`state::PageState`], a [`state::Msg`] per event, [`state::update`]),
-//! unit-tested natively; a thin DOM layer ([`dom`], wasm only) turns events
-//! into messages and the update's redraws and effects into calls; every
-//! panel is drawn by `ortho3r-plot` ([`panels`]).
+//! The browser face of ortho3r, in two rooms:
+//!
+//! * [`model`]: the page as plain data — [`model::state::PageState`], a
+//!   [`model::state::Msg`] per event, [`model::state::update`] (the only
+//!   place the state changes), the worker wire, the tour, the texts, the
+//!   panels' scenes. It never touches the DOM and is unit-tested natively.
+//! * [`browser`]: the glue — it installs the page, turns DOM events into
+//!   messages ([`browser::events`]), runs them through `update`
+//!   ([`browser::app`]), and turns the result into DOM writes and canvas
+//!   drawings ([`browser::view`]) and effects (the URL hash, worker jobs,
+//!   the animation timer).
+//!
+//! Dependencies point one way: events → app → view → model.
 //!
 //! **Architecture invariant:** no kinematics here; numbers come from
 //! `ortho3r-core`, pictures from `ortho3r-plot`. Degrees appear only in
 //! labels.
 
-pub mod design;
-pub mod glossary;
-pub mod hash;
-pub mod overlay;
-pub mod path_lab;
-pub mod readouts;
-pub mod selection;
-pub mod state;
-pub mod tour;
-pub mod wire;
-
-pub mod canvas;
-mod design_dom;
-pub mod dom;
-mod events;
-pub(crate) mod export;
-pub mod panels;
+pub mod browser;
+pub mod model;
 
 use wasm_bindgen::prelude::*;
 
@@ -49,16 +42,16 @@ pub fn start() -> Result<(), JsValue> {
         .and_then(|d| d.get_element_by_id("param-map"))
         .is_some();
     if has_page {
-        dom::install().map_err(|e| JsValue::from_str(&e))?;
+        browser::install::install().map_err(|e| JsValue::from_str(&e))?;
     }
     Ok(())
 }
 
 /// Worker entry: the answer to a job, both as their JSON wire strings
-/// ([`wire::ToWorker`] in, [`wire::FromWorker`] out).
+/// ([`model::wire::ToWorker`] in, [`model::wire::FromWorker`] out).
 #[wasm_bindgen]
 pub fn work(job: &str) -> String {
-    wire::work(job)
+    model::wire::work(job)
 }
 
 /// Worker start-up, round `k` of `rounds`: one evaluation of every map

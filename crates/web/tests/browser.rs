@@ -4,10 +4,11 @@
 
 use ortho3r_core::maps::{Grid, MapIndex};
 use ortho3r_plot::palette;
-use ortho3r_web::overlay::{answer, Overlay};
-use ortho3r_web::panels::{self, Panel};
-use ortho3r_web::state::{update, Msg, PageState};
-use ortho3r_web::wire::{FromWorker, ToWorker};
+use ortho3r_web::browser::view::panels::draw_canvas;
+use ortho3r_web::model::overlay::{answer, Overlay};
+use ortho3r_web::model::panels::{self, Panel};
+use ortho3r_web::model::state::{update, Msg, PageState};
+use ortho3r_web::model::wire::{FromWorker, ToWorker};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
 use web_sys::HtmlCanvasElement;
@@ -24,7 +25,7 @@ fn canvas(w: u32, h: u32) -> HtmlCanvasElement {
 }
 
 fn pixel(c: &HtmlCanvasElement, x: f64, y: f64) -> (u8, u8, u8) {
-    let ctx = ortho3r_web::canvas::context(c).unwrap();
+    let ctx = ortho3r_web::browser::canvas::context(c).unwrap();
     let d = ctx
         .get_image_data(x.floor(), y.floor(), 1.0, 1.0)
         .unwrap()
@@ -37,7 +38,7 @@ fn the_map_shows_the_topology_under_a_point_and_caches_its_raster() {
     let s = PageState::new(0);
     let c = canvas(640, 520);
     let mut cache = None;
-    let v = panels::draw_canvas(&c, Panel::Map, &s, &mut cache)
+    let v = draw_canvas(&c, Panel::Map, &s, &mut cache)
         .unwrap()
         .unwrap();
     let (u, w) = v.to_pixel(3.5, 1.0);
@@ -55,7 +56,7 @@ fn the_map_shows_the_topology_under_a_point_and_caches_its_raster() {
 fn the_section_shades_regions_by_their_solution_count() {
     let s = PageState::new(0);
     let c = canvas(340, 620);
-    let v = panels::draw_canvas(&c, Panel::Section, &s, &mut None)
+    let v = draw_canvas(&c, Panel::Section, &s, &mut None)
         .unwrap()
         .unwrap();
     for (rho, z) in [(2.2, 0.3), (4.9, 0.0)] {
@@ -69,7 +70,7 @@ fn the_section_shades_regions_by_their_solution_count() {
 fn the_joint_space_shows_aspects_or_the_heat_map() {
     let mut s = PageState::new(0);
     let c = canvas(460, 520);
-    let v = panels::draw_canvas(&c, Panel::Joint, &s, &mut None)
+    let v = draw_canvas(&c, Panel::Joint, &s, &mut None)
         .unwrap()
         .unwrap();
     let (u, w) = v.to_pixel(10.0, 60.0);
@@ -81,7 +82,7 @@ fn the_joint_space_shows_aspects_or_the_heat_map() {
         .label(t2.to_radians(), t3.to_radians());
     assert_eq!(pixel(&c, u, w), palette::aspect(label));
     update(&mut s, Msg::Heat(true), 0.0);
-    panels::draw_canvas(&c, Panel::Joint, &s, &mut None).unwrap();
+    draw_canvas(&c, Panel::Joint, &s, &mut None).unwrap();
     let k = ortho3r_core::indices::kinv(&s.sel.man, t2.to_radians(), t3.to_radians());
     assert_eq!(pixel(&c, u, w), palette::scale(k));
 }
@@ -91,8 +92,8 @@ fn the_arm_draws_each_posture_in_its_colour() {
     let mut s = PageState::new(0);
     update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
     let c = canvas(420, 360);
-    panels::draw_canvas(&c, Panel::Arm, &s, &mut None).unwrap();
-    let ctx = ortho3r_web::canvas::context(&c).unwrap();
+    draw_canvas(&c, Panel::Arm, &s, &mut None).unwrap();
+    let ctx = ortho3r_web::browser::canvas::context(&c).unwrap();
     let d = ctx.get_image_data(0.0, 0.0, 420.0, 360.0).unwrap().data();
     for k in 0..4 {
         let col = palette::posture(k);

@@ -35,13 +35,15 @@
 pub mod evaluate;
 pub mod pareto;
 pub mod query;
+pub mod report;
 pub mod search;
 pub mod syntax;
 
 pub use evaluate::{evaluate, task_fits, Evaluation};
 pub use pareto::{dominates, dominates_by, pareto};
 pub use query::{Bound, Goal, Objective, Query, Sense, TaskDisc, DEFAULT_BOX, DEFAULT_TOLERANCE};
-pub use search::{Reported, Search};
+pub use report::Reported;
+pub use search::Search;
 
 #[cfg(test)]
 mod tests;

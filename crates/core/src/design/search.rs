@@ -5,19 +5,9 @@
 use super::evaluate::{evaluate, Evaluation};
 use super::pareto::{dominated, pareto};
 use super::query::Query;
+use super::report::Reported;
 use crate::error::{Error, Result};
-use serde::Serialize;
 use std::collections::HashSet;
-
-/// A reported design: every index at full accuracy, and the faces of the
-/// box it lies on.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Reported {
-    /// The evaluation (all values computed).
-    pub eval: Evaluation,
-    /// The box faces it lies on: `d3_min`, `d3_max`, …
-    pub on_bound: Vec<&'static str>,
-}
 
 /// Levels of refinement after the coarse lattice.
 const LEVELS: usize = 5;

@@ -1,0 +1,73 @@
+//! The section: pointers (the path lab's vertices, the task disc, hovers),
+//! clicks and double-clicks, the arrow keys.
+
+use super::{arrows, client, listen, pixel_map, pointer_input, target, value_at};
+use crate::browser::app::{dispatch, Shared};
+use crate::model::gesture::Phase;
+use crate::model::panels::Panel;
+use crate::model::state::Msg;
+use wasm_bindgen::JsCast;
+
+/// The section's listeners.
+pub fn attach(app: &Shared) {
+    let Some(t) = target(app, Panel::Section) else {
+        return;
+    };
+    for (name, phase) in [
+        ("pointerdown", Phase::Down),
+        ("pointermove", Phase::Move),
+        ("pointerup", Phase::Up),
+        ("pointercancel", Phase::Cancel),
+        ("pointerleave", Phase::Leave),
+    ] {
+        listen(app, &t, name, true, move |app, e| {
+            let (Some(input), Some(map)) =
+                (pointer_input(e, phase), pixel_map(app, Panel::Section))
+            else {
+                return;
+            };
+            let (placing, drawing) = {
+                let s = &app.borrow().state;
+                (s.placing_task, s.lab.drawing)
+            };
+            if phase == Phase::Down && (placing || drawing) {
+                if let Some(c) = e
+                    .target()
+                    .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+                {
+                    let _ = c.set_pointer_capture(input.id);
+                }
+            }
+            dispatch(app, Msg::SectionPointer { input, map });
+        });
+    }
+    listen(app, &t, "click", true, |app, e| {
+        let s = &app.borrow().state;
+        if s.placing_task || s.lab.drawing {
+            return;
+        }
+        let Some((x, y)) = client(e) else { return };
+        if let Some((rho, z)) = value_at(app, Panel::Section, x, y) {
+            dispatch(app, Msg::SectionClick(rho, z));
+        }
+    });
+    listen(app, &t, "dblclick", true, |app, e| {
+        if !app.borrow().state.lab.drawing {
+            return;
+        }
+        let (Some((x, y)), Some(m)) = (client(e), pixel_map(app, Panel::Section)) else {
+            return;
+        };
+        if let Some((rho, z)) = m.value(x, y) {
+            let tol = Some(m.span(8.0)).filter(|t| *t > 0.0).unwrap_or(0.05);
+            dispatch(app, Msg::PathEnd { rho, z, tol });
+        }
+    });
+    listen(app, &t, "keydown", false, |app, e| {
+        let Some((dx, dy, big)) = arrows(e) else {
+            return;
+        };
+        e.prevent_default();
+        dispatch(app, Msg::SectionNudge { dx, dy, big });
+    });
+}

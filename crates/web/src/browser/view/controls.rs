@@ -1,0 +1,28 @@
+//! The controls show the state (a shared link or the tour sets them): the
+//! length fields marked invalid, the overlay select, the check boxes.
+
+use crate::browser::dom::{set_checked, set_select};
+use crate::model::state::PageState;
+use web_sys::Document;
+
+/// Writes the controls from the state; the overlay select is left alone
+/// while a choice waits for the keyboard to rest (`overlay_pending`).
+pub fn render(doc: &Document, s: &PageState, overlay_pending: bool) {
+    // a rejected length field is marked until a valid Apply
+    for f in ["d3", "d4", "r2"] {
+        if let Some(e) = doc.get_element_by_id(&format!("{f}-input")) {
+            let bad = s.invalid == Some(f);
+            let _ = e.set_attribute("aria-invalid", if bad { "true" } else { "false" });
+        }
+    }
+    if !overlay_pending {
+        set_select(
+            doc,
+            "overlay",
+            s.overlay_choice.map_or("none", |i| i.name()),
+        );
+    }
+    set_checked(doc, "kinv-heat", s.heat);
+    set_checked(doc, "overlay-fixed", s.fixed_scale);
+    set_checked(doc, "design-place-task", s.placing_task);
+}

@@ -1,0 +1,317 @@
+//! The panels drawn from the page state with `ortho3r-plot`, on any
+//! plotters backend: the scenes, the drawing, the export's legend strip and
+//! the SVG document (backgrounds as rectangles). The browser draws the same
+//! scenes on its canvases (`crate::browser::view::panels`).
+
+use crate::model::state::PageState;
+use ortho3r_plot::arm::{self, ArmScene};
+use ortho3r_plot::front::{self, FrontData, FrontPoint};
+use ortho3r_plot::joint_space::{self, JointScene};
+use ortho3r_plot::param_map::{self, MapScene, Overlay};
+use ortho3r_plot::raster::{Background, Raster};
+use ortho3r_plot::section::{self, PathMarks, SectionScene};
+use ortho3r_plot::view::View;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// The panels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Panel {
+    /// `#param-map`.
+    Map,
+    /// `#section`.
+    Section,
+    /// `#joint-space`.
+    Joint,
+    /// `#arm`.
+    Arm,
+    /// `#design-front`: the Pareto front of the design study.
+    Front,
+}
+
+impl Panel {
+    /// All five.
+    pub const ALL: [Panel; 5] = [
+        Panel::Map,
+        Panel::Section,
+        Panel::Joint,
+        Panel::Arm,
+        Panel::Front,
+    ];
+
+    /// The canvas id.
+    pub fn id(self) -> &'static str {
+        match self {
+            Panel::Map => "param-map",
+            Panel::Section => "section",
+            Panel::Joint => "joint-space",
+            Panel::Arm => "arm",
+            Panel::Front => "design-front",
+        }
+    }
+
+    /// The panel of a canvas id.
+    pub fn from_id(id: &str) -> Option<Panel> {
+        Panel::ALL.into_iter().find(|p| p.id() == id)
+    }
+}
+
+pub(crate) fn map_scene<'a>(
+    s: &'a PageState,
+    cached: Option<&'a Raster>,
+    markers: &'a [(f64, f64)],
+) -> MapScene<'a> {
+    let m = s.man();
+    MapScene {
+        overlay: s.overlay.as_ref().map(|o| Overlay {
+            grid: &o.plan.grid,
+            values: &o.plan.values,
+            range: s.overlay_range(),
+        }),
+        cached,
+        markers,
+        style: s.style(),
+        ..MapScene::page(m.r2(), s.window, Some((m.d3(), m.d4())))
+    }
+}
+
+/// The front plot's data (objective space) of the design study: its
+/// points, and at most 4,000 evaluated feasible designs as a faint cloud.
+pub fn front_data(s: &PageState) -> Option<FrontData> {
+    let d = s.design.as_ref()?;
+    Some(FrontData::new(
+        &d.search.query,
+        &d.front,
+        &d.search.evals,
+        4000,
+    ))
+}
+
+/// The front plot's points (for hit-testing a pointer).
+pub fn front_points(s: &PageState) -> Vec<FrontPoint> {
+    front_data(s).map(|f| f.points).unwrap_or_default()
+}
+
+/// Draws a panel on any backend; `bg` says how rasters reach it.
+pub fn draw_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panel: Panel,
+    s: &PageState,
+    cached: Option<&Raster>,
+    bg: Background,
+) -> Result<Option<View>, String> {
+    let e = |e: ortho3r_plot::PlotError| e.to_string();
+    match panel {
+        Panel::Map => {
+            let markers = s.design_markers();
+            param_map::draw(root, &map_scene(s, cached, &markers), bg)
+                .map(Some)
+                .map_err(e)
+        }
+        Panel::Front => match front_data(s) {
+            Some(f) => {
+                let selected = s.design_selected.or(s.design_hover);
+                front::draw(root, &f.scene(selected, s.style()))
+                    .map(Some)
+                    .map_err(e)
+            }
+            None => {
+                root.fill(&WHITE).map_err(|x| x.to_string())?;
+                Ok(None)
+            }
+        },
+        Panel::Section => draw_section(root, s, bg).map(Some).map_err(e),
+        Panel::Joint => draw_joint(root, s, bg).map(Some).map_err(e),
+        Panel::Arm => draw_arm(root, s).map(|()| None).map_err(e),
+    }
+}
+
+/// The section: curves, regions, the clicked point, the posture change's
+/// trail, the task disc, the path lab's path and its events.
+fn draw_section<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    bg: Background,
+) -> ortho3r_plot::PlotResult<View> {
+    let trail = s.trail();
+    let tracked = s.lab.tracked.as_ref();
+    let line = tracked
+        .map(|(p, _)| ortho3r_plot::path_lab::section_line(p))
+        .unwrap_or_default();
+    let (ends, births) = tracked
+        .map(|(_, t)| ortho3r_plot::path_lab::event_points(t))
+        .unwrap_or_default();
+    let scene = SectionScene {
+        picked: s.section_mark(),
+        trail: &trail,
+        disc: s.task_disc(),
+        path: PathMarks {
+            line: &line,
+            vertices: &s.lab.poly.vertices,
+            ends: &ends,
+            births: &births,
+        },
+        style: s.style(),
+        ..SectionScene::of(&s.sel.analysis)
+    };
+    section::draw(root, &scene, bg)
+}
+
+/// The joint space: curves, aspects (or the heat map), the postures, the
+/// posture change's path, the path lab's branches.
+fn draw_joint<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    bg: Background,
+) -> ortho3r_plot::PlotResult<View> {
+    let marks: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
+    let path = s.joint_path();
+    let branches = s
+        .lab
+        .tracked
+        .as_ref()
+        .map(|(_, t)| ortho3r_plot::path_lab::branch_curves(t, Some(s.lab.chosen)))
+        .unwrap_or_default();
+    let scene = JointScene {
+        max_at: Some(s.sel.kinv.max_at),
+        marks: &marks,
+        mark_offset: s.lab.animated.unwrap_or(0),
+        path: &path,
+        branches: &branches,
+        heat: s.heat,
+        style: s.style(),
+        ..JointScene::of(&s.sel.analysis)
+    };
+    joint_space::draw(root, &scene, bg)
+}
+
+/// The arm in every posture shown, with a caption saying which.
+fn draw_arm<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+) -> ortho3r_plot::PlotResult<()> {
+    let mut postures = s.postures();
+    let plural = |n: usize| if n == 1 { "" } else { "s" };
+    let caption = if postures.is_empty() {
+        // by default, the best-conditioned posture
+        let m = s.sel.kinv.max_at;
+        postures = vec![[0.0, m[0], m[1]]];
+        "the posture of max K⁻¹ (click the section for others)".to_string()
+    } else if let Some(a) = &s.anim {
+        a.caption
+            .clone()
+            .unwrap_or_else(|| "changing posture without meeting a singularity".into())
+    } else if s.picked.is_none() && s.posture_pair.is_empty() && s.lab.tracked.is_some() {
+        let n = postures.len();
+        format!("{n} posture{} of the path's first point", plural(n))
+    } else {
+        let n = postures.len();
+        format!("{n} posture{} of the point", plural(n))
+    };
+    arm::draw(
+        root,
+        &ArmScene {
+            manipulator: &s.sel.man,
+            postures: &postures,
+            color_offset: s.lab.animated.unwrap_or(0),
+            caption: &caption,
+            font: s.style().font,
+        },
+    )
+}
+
+/// The legend strip of an exported panel: a title (the panel, the
+/// manipulator, its topology) and the panel's colour keys.
+pub fn export_legend(
+    panel: Panel,
+    s: &PageState,
+) -> (String, Vec<(String, ortho3r_plot::palette::Rgb)>) {
+    use ortho3r_plot::palette;
+    let m = s.man();
+    let what = match panel {
+        Panel::Map => "parameter plane (d3, d4)",
+        Panel::Section => "workspace half-section (ρ, z)",
+        Panel::Joint => "joint space (θ2, θ3)",
+        Panel::Arm => "arm",
+        Panel::Front => "design study: Pareto front",
+    };
+    let title = format!(
+        "ortho3r — {what} — (d3, d4, r2) = ({}, {}, {}), {}",
+        m.d3(),
+        m.d4(),
+        m.r2(),
+        s.sel.class.wt.label()
+    );
+    let id = match panel {
+        Panel::Map => "wt-legend",
+        Panel::Section => "section-legend",
+        Panel::Joint => "joint-legend",
+        Panel::Arm => "posture-legend",
+        Panel::Front => "",
+    };
+    let mut entries: Vec<(String, palette::Rgb)> = palette::legend()
+        .into_iter()
+        .find(|(k, _)| *k == id)
+        .map(|(_, e)| e)
+        .unwrap_or_default();
+    if let (Panel::Map, Some(o)) = (panel, &s.overlay) {
+        let (lo, hi) = s.overlay_range();
+        // the scale's values once there are values (the page says "…")
+        let known = s.overlay_scale_known();
+        let value = |v: f64| {
+            if known {
+                format!("{v:.3}")
+            } else {
+                "…".into()
+            }
+        };
+        entries = vec![
+            (
+                format!("{} = {}", o.plan.index.label(), value(lo)),
+                palette::scale(0.0),
+            ),
+            (value(0.5 * (lo + hi)), palette::scale(0.5)),
+            (value(hi), palette::scale(1.0)),
+        ];
+        // an image of a map not finished says so
+        let pct = o.percent();
+        match (&o.failed, o.done()) {
+            (Some(_), _) => entries.push((
+                format!("map stopped at {pct} % (grey: not computed)"),
+                palette::PENDING,
+            )),
+            (None, false) => entries.push((
+                format!("map in progress: {pct} % (grey: not computed yet)"),
+                palette::PENDING,
+            )),
+            (None, true) => {}
+        }
+    }
+    (title, entries)
+}
+
+/// A panel as an SVG document of `w × h` pixels with its legend strip
+/// below (the export: the parameters and the colour keys in the image).
+pub fn svg_with_legend(panel: Panel, s: &PageState, w: u32, h: u32) -> Result<String, String> {
+    let (title, entries) = export_legend(panel, s);
+    let font = s.style().font;
+    let strip = ortho3r_plot::legend::strip_height(&title, &entries, w, font);
+    let cells = match panel {
+        Panel::Map => 160,
+        Panel::Section => 240,
+        _ => 180,
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, h + strip)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (top, bottom) = root.split_vertically(h);
+        // the strip first: the panel's drawing ends by presenting the
+        // document (the SVG backend writes it once)
+        ortho3r_plot::legend::draw_strip(&bottom, &title, &entries, font)
+            .map_err(|e| e.to_string())?;
+        draw_on(&top, panel, s, None, Background::Cells(cells))?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}

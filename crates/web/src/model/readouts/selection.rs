@@ -1,0 +1,118 @@
+//! The selection's read-outs: the manipulator, its class and geometry, its
+//! indices, whether the analytic class and the geometry agree, the clicked
+//! point's inverse solutions.
+
+use super::{fmt4, yes};
+use crate::model::state::PageState;
+
+/// `(element id, text)` of the selection's read-outs.
+pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
+    let sel = &s.sel;
+    let g = &sel.geometry;
+    let m = sel.man;
+    let agree_text = agreement(s);
+    let ik = solutions(s);
+    vec![
+        ("val-d3", fmt4(m.d3())),
+        ("val-d4", fmt4(m.d4())),
+        ("val-r2", fmt4(m.r2())),
+        ("val-wt", sel.class.wt.label().to_string()),
+        ("val-domain", sel.class.domain.to_string()),
+        ("val-surface", sel.nearest.to_string()),
+        ("val-cusps", g.cusps.to_string()),
+        ("val-nodes", g.nodes.to_string()),
+        ("val-aspects", g.aspects.to_string()),
+        ("val-cavity", yes(g.cavity).to_string()),
+        ("val-generic", yes(g.generic).to_string()),
+        ("val-axial-void", yes(g.axial_void).to_string()),
+        (
+            "val-quaternary",
+            if g.four_solution_region {
+                "quaternary"
+            } else {
+                "binary"
+            }
+            .to_string(),
+        ),
+        (
+            "val-triplet",
+            format!(
+                "({}, {}, {})",
+                g.regions.cavities, g.regions.two, g.regions.four
+            ),
+        ),
+        ("val-kinv-mean", fmt4(sel.kinv.mean)),
+        ("val-kinv-max", fmt4(sel.kinv.max)),
+        ("val-prop4", fmt4(sel.props.prop4)),
+        ("val-prop2", fmt4(sel.props.prop2)),
+        ("val-prop-reach", fmt4(sel.props.prop_reachable)),
+        ("val-vol4", fmt4(sel.props.vol4)),
+        ("val-vol2", fmt4(sel.props.vol2)),
+        ("val-vol-reach", fmt4(sel.props.vol_reachable)),
+        ("val-agree", agree_text),
+        ("ik-out", ik),
+    ]
+}
+
+/// Whether the analytic class and the computed geometry agree, or why the
+/// counts are not certain.
+fn agreement(s: &PageState) -> String {
+    let sel = &s.sel;
+    let g = &sel.geometry;
+    let m = sel.man;
+    let (c, n) = sel.class.wt.cusps_nodes();
+    let agree = c as usize == g.cusps && n as usize == g.nodes;
+    let near = sel.nearest.near_boundary();
+    if near {
+        format!(
+            "near a boundary ({}): closer than 0.01 % to a surface the cusp and node counts \
+             are not certain{}",
+            sel.nearest,
+            if agree {
+                ""
+            } else {
+                " (the computed geometry differs from the tables)"
+            }
+        )
+    } else if m.r2() == 0.0 {
+        "r2 = 0 is non-generic (the singular branches meet): the geometry shown is the limit \
+         r2 → 0⁺"
+            .to_string()
+    } else if agree {
+        "surfaces and geometry agree".to_string()
+    } else {
+        "analytic class and computed geometry differ".to_string()
+    }
+}
+
+/// The clicked point's inverse solutions, or how to get them.
+fn solutions(s: &PageState) -> String {
+    match &s.picked {
+        Some(p) => {
+            let list: Vec<String> = p
+                .solutions
+                .solutions
+                .iter()
+                .enumerate()
+                .map(|(k, q)| {
+                    format!(
+                        "#{}: θ1 = {:.1}°, θ2 = {:.1}°, θ3 = {:.1}°",
+                        k + 1,
+                        q[0].to_degrees(),
+                        q[1].to_degrees(),
+                        q[2].to_degrees()
+                    )
+                })
+                .collect();
+            format!(
+                "ρ = {:.3}, z = {:.3}: {} solution{}. {}",
+                p.point.0,
+                p.point.1,
+                p.solutions.count(),
+                if p.solutions.count() == 1 { "" } else { "s" },
+                list.join("; ")
+            )
+        }
+        None => "Click inside the section to see every inverse solution.".to_string(),
+    }
+}

@@ -1,0 +1,66 @@
+//! Selecting a manipulator: validated, analysed, shown everywhere; a new
+//! r2 restarts the overlay.
+
+use super::handlers::{reject, stop_anim, write_hash};
+use super::overlay_handlers::restart_overlay;
+use super::*;
+
+pub(super) fn try_select(
+    s: &mut PageState,
+    d3: f64,
+    d4: f64,
+    r2: f64,
+    hash: bool,
+    now: f64,
+) -> Update {
+    match Manipulator::new(d3, d4, r2) {
+        Ok(m) => {
+            s.error.clear();
+            let mut u = select(s, m, hash, now);
+            u.redraw.texts = true;
+            u
+        }
+        Err(e) => reject(s, e.to_string()),
+    }
+}
+
+/// Selects a manipulator: recompute, redraw, update the hash. Selecting the
+/// current one again (the pointer release after a press, a hash we wrote
+/// ourselves) only writes the hash.
+pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) -> Update {
+    if s.sel.man == man {
+        let mut u = if hash {
+            write_hash(s)
+        } else {
+            Update::default()
+        };
+        u.redraw = Redraw::TEXTS;
+        return u;
+    }
+    let same_r2 = s.sel.man.r2() == man.r2();
+    let mut effects = stop_anim(s);
+    s.picked = None;
+    s.posture_pair.clear();
+    s.posture_msg.clear();
+    s.sel = Selection::compute(man);
+    // a message about the path belongs to the manipulator it was said of
+    s.lab.message.clear();
+    if let Err(e) = s.lab.retrack(&s.sel.analysis) {
+        s.lab.message = e;
+    }
+    if !same_r2 {
+        let u = restart_overlay(s, now);
+        effects.extend(u.effects);
+    }
+    if hash {
+        effects.push(Effect::WriteHash(s.hash()));
+    }
+    Update {
+        // the design panel does not depend on the selection (a pick redraws it)
+        redraw: Redraw {
+            front: false,
+            ..Redraw::ALL
+        },
+        effects,
+    }
+}

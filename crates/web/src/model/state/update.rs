@@ -1,0 +1,226 @@
+//! [`update`]: the one place the page state changes. It routes each
+//! message to the handlers of its feature.
+
+use super::design_handlers::*;
+use super::gestures::{map_pointer, section_pointer};
+use super::handlers::*;
+use super::map_handlers::{map_msg, view_from_hash};
+use super::overlay_handlers::{free_slot, overlay_failed, overlay_msg};
+use super::panel_handlers::{panel_msg, start_posture_change};
+use super::path_handlers::*;
+use super::select::{select, try_select};
+use super::*;
+
+/// Applies `msg` at time `now` (ms).
+pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
+    match msg {
+        Msg::Hash(h) => on_hash(s, &h, now),
+        Msg::Apply { d3, d4, r2 } => apply(s, &d3, &d4, &r2, now),
+        Msg::MapPointer { input, map } => map_pointer(s, input, map, now),
+        Msg::SectionPointer { input, map } => section_pointer(s, input, map, now),
+        Msg::PlaceTask(on) => {
+            s.placing_task = on;
+            s.task_anchor = None;
+            Update::default()
+        }
+        Msg::ExportFailed(e) => {
+            s.error = e;
+            Update::texts()
+        }
+        Msg::DesignCsvFailed(e) => {
+            s.design_error = e;
+            Update::texts()
+        }
+        Msg::DrawFailed(e) => {
+            s.error = e;
+            Update::texts()
+        }
+        m @ (Msg::R2Slider(_)
+        | Msg::MapDown(..)
+        | Msg::MapMove(_)
+        | Msg::MapUp(_)
+        | Msg::MapLeave
+        | Msg::Nudge { .. }
+        | Msg::Zoom(..)
+        | Msg::ResetView) => map_msg(s, m, now),
+        Msg::WorkerDied(k) => {
+            // no more map jobs for it; what it held is lost
+            let why = "a web worker stopped (reload the page)".to_string();
+            worker_failed(s, k, false, why.clone(), why)
+        }
+        Msg::WorkerGarbled { worker, error } => {
+            // the job lost may have been either: both computations stop
+            let design_why = format!("a worker failed ({error})");
+            worker_failed(s, worker, true, error, design_why)
+        }
+        m @ (Msg::Overlay(_)
+        | Msg::Worker(..)
+        | Msg::Heat(_)
+        | Msg::FixedScale(_)
+        | Msg::MapDrawn(_)) => overlay_msg(s, m, now),
+        m @ (Msg::SectionClick(..)
+        | Msg::SectionHover(_)
+        | Msg::JointHover(_)
+        | Msg::SectionNudge { .. }
+        | Msg::JointNudge { .. }
+        | Msg::PostureChange
+        | Msg::AnimTick) => panel_msg(s, m, now),
+        Msg::DesignRun(text) => design_run(s, text, now),
+        Msg::DesignCancel => design_cancel(s),
+        Msg::DesignWorker(k, r) => on_design_reply(s, k, r, now),
+        Msg::DesignPick(k) => design_pick(s, k, now),
+        Msg::DesignSort(col) => design_sort(s, col),
+        Msg::DesignHover(k) => design_hover(s, k),
+        Msg::DesignStep { vertical, forward } => design_step(s, vertical, forward),
+        Msg::TaskDisc(d) => task_disc(s, d),
+        m => path_msg(s, m, now),
+    }
+}
+
+/// The path lab's messages.
+fn path_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
+    match msg {
+        Msg::PathDraw(on) => path_draw(s, on),
+        Msg::PathPress { rho, z, tol } => path_press(s, rho, z, tol),
+        Msg::PathDrag(rho, z) => path_drag(s, rho, z),
+        Msg::PathRelease => path_release(s),
+        Msg::PathEnd { rho, z, tol } => path_end(s, rho, z, tol),
+        Msg::PathClosed(c) => path_closed(s, c),
+        Msg::PathPreset(name) => path_preset(s, &name),
+        Msg::PathText { text, closed } => path_text(s, &text, closed),
+        Msg::PathClear => path_clear(s),
+        Msg::PathPosture(k) => path_posture(s, k),
+        Msg::PathAnimate => path_animate(s),
+        Msg::PathCompare => path_compare(s, now),
+        Msg::Tour(k) => tour_step(s, k, now),
+        Msg::TourFold => {
+            s.tour_folded = !s.tour_folded;
+            Update::texts()
+        }
+        Msg::Glossary(key) => {
+            s.glossary = key;
+            Update::texts()
+        }
+        other => unreachable!("routed elsewhere: {other:?}"),
+    }
+}
+
+/// The URL hash (on load, typed, the back button): the manipulator, the
+/// tour step, the design study, the path and the view keys.
+fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
+    // a deep link to a tour step (`#tour=N` alone) sets the step's state
+    let step = crate::model::tour::from_hash(h);
+    let asks_tour = h
+        .trim_start_matches('#')
+        .split('&')
+        .any(|p| p.starts_with("tour="));
+    if asks_tour && step.is_none() {
+        s.error = format!(
+            "the tour has steps 1 to {} (the URL asks for another)",
+            crate::model::tour::STEPS.len()
+        );
+        if !h.contains("d3=") {
+            return Update::texts();
+        }
+    }
+    if let (Some(k), false) = (step, h.contains("d3=")) {
+        return tour_step(s, Some(k), now);
+    }
+    s.tour = step;
+    let mut u = match hash::parse(h) {
+        Ok(man) => {
+            s.error.clear();
+            select(s, man, false, now)
+        }
+        Err(e) => {
+            let empty = h.trim_start_matches('#').is_empty();
+            if !empty {
+                s.error = format!("{e} — showing the last valid manipulator");
+            }
+            Update::texts()
+        }
+    };
+    let d = design_from_hash(s, h, now);
+    u.redraw = u.redraw.or(d.redraw);
+    u.effects.extend(d.effects);
+    let p = path_from_hash(s, h);
+    u.redraw = u.redraw.or(p.redraw);
+    u.effects.extend(p.effects);
+    let v = view_from_hash(s, h, now);
+    u.redraw = u.redraw.or(v.redraw);
+    u.effects.extend(v.effects);
+    u
+}
+
+/// Apply (the button or Enter in a field): the three fields as typed.
+fn apply(s: &mut PageState, d3: &str, d4: &str, r2: &str, now: f64) -> Update {
+    let vals = (
+        hash::parse_number("d3", d3),
+        hash::parse_number("d4", d4),
+        hash::parse_number("r2", r2),
+    );
+    // the field at fault is marked until a valid Apply
+    let field = |e: &str| {
+        ["d3", "d4", "r2"]
+            .into_iter()
+            .find(|f| e.starts_with(&format!("{f} ")))
+    };
+    let u = match vals {
+        (Ok(d3), Ok(d4), Ok(r2)) => try_select(s, d3, d4, r2, true, now),
+        (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => reject(s, e),
+    };
+    s.invalid = if s.error.is_empty() {
+        None
+    } else {
+        field(&s.error)
+    };
+    u
+}
+
+/// Goes to tour step `k` (its state, its animation) or leaves the tour
+/// (the state stays).
+fn tour_step(s: &mut PageState, k: Option<usize>, now: f64) -> Update {
+    let Some(k) = k.filter(|k| *k < crate::model::tour::STEPS.len()) else {
+        s.tour = None;
+        return Update {
+            redraw: Redraw::TEXTS,
+            effects: vec![Effect::WriteHash(s.hash())],
+        };
+    };
+    let step = crate::model::tour::STEPS[k];
+    let h = format!("#{}&tour={}", step.hash, k + 1);
+    let mut u = update(s, Msg::Hash(h), now);
+    s.tour = Some(k);
+    if step.animate {
+        let a = start_posture_change(s);
+        u.redraw = u.redraw.or(a.redraw);
+        u.effects.extend(a.effects);
+    }
+    u.redraw = u.redraw.or(Redraw::TEXTS);
+    u.effects.push(Effect::WriteHash(s.hash()));
+    u
+}
+
+/// A worker lost a job of unknown kind (`garbled`: one it could not read or
+/// compute, or an unreadable reply; else the worker itself stopped, and
+/// gets no more map jobs): the map and the design study both stop, with
+/// `why` and, for the study, `design_why`.
+fn worker_failed(
+    s: &mut PageState,
+    worker: usize,
+    garbled: bool,
+    why: String,
+    design_why: String,
+) -> Update {
+    if garbled {
+        free_slot(s, worker);
+    } else if let Some(l) = s.map_load.get_mut(worker) {
+        *l = u8::MAX;
+    }
+    let mut u = overlay_failed(s, why);
+    if s.design.is_some() {
+        let d = design_failed(s, design_why);
+        u.redraw = u.redraw.or(d.redraw);
+    }
+    u
+}
