@@ -105,8 +105,9 @@ serve() {
 run_tests() {
   setup
   local t0=$SECONDS
-  log "cargo fmt --check"
+  log "cargo fmt --check; the structure rules (no import circle, a pure page model, small files)"
   cargo fmt --all -- --check
+  python3 scripts/check_layers.py
   log "cargo clippy (workspace, all targets, native) and wasm"
   cargo clippy --workspace --all-targets --locked -q -- -D warnings
   cargo clippy -p ortho3r-web --target wasm32-unknown-unknown --all-targets --locked -q -- -D warnings
