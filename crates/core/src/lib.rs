@@ -35,3 +35,8 @@ pub mod topology;
 
 pub use error::{Error, Result};
 pub use params::Manipulator;
+
+/// The README's Rust example, compiled and run as a doc test.
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -583,7 +583,7 @@ pub(crate) fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
 /// Every inverse-kinematic solution of the point `(x, y, z)`.
 ///
 /// ```
-/// use ortho3r_core::{ik::solve, kinematics::forward, Manipulator};
+/// use ortho3r_core::{kinematics::{forward, ik::solve}, Manipulator};
 /// let m = Manipulator::new(2.0, 1.5, 1.0).unwrap();
 /// let s = solve(&m, [2.2, 0.0, 0.3]).unwrap();
 /// assert_eq!(s.count(), 4); // a point of the 4-solution region
