@@ -327,7 +327,7 @@ fn compute(row: &Row, kind: Kind) -> Vec<String> {
                 let sols: Vec<String> = s
                     .solutions
                     .iter()
-                    .map(|q| format!("{:.12};{:.12};{:.12}", q[0], q[1], q[2]))
+                    .map(|q| format!("{};{};{}", q[0], q[1], q[2]))
                     .collect();
                 let deg: Vec<String> = s.degenerate.iter().map(degenerate_words).collect();
                 cells.extend([

@@ -4,8 +4,7 @@
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use ortho3r_core::design::syntax::QueryText;
-use ortho3r_core::design::{evaluate, Objective, Query, Reported, Search, Sense};
-use rayon::prelude::*;
+use ortho3r_core::design::{Objective, Query, Reported, Search, Sense};
 use std::io::IsTerminal;
 use std::time::Instant;
 
@@ -44,16 +43,16 @@ pub struct DesignArgs {
     #[arg(long, value_name = "RHO,Z,RADIUS[,four]", allow_hyphen_values = true)]
     task: Option<String>,
     /// Range of d3, A:B (default 0.001:5).
-    #[arg(long, value_name = "A:B")]
+    #[arg(long, value_name = "A:B", allow_hyphen_values = true)]
     d3: Option<String>,
     /// Range of d4, A:B (default 0.001:5).
-    #[arg(long, value_name = "A:B")]
+    #[arg(long, value_name = "A:B", allow_hyphen_values = true)]
     d4: Option<String>,
     /// Range of r2, A:B (default 0:4; `1:1` fixes r2).
-    #[arg(long, value_name = "A:B")]
+    #[arg(long, value_name = "A:B", allow_hyphen_values = true)]
     r2: Option<String>,
     /// Objective tolerance of the front (default 0.005).
-    #[arg(long, value_name = "T")]
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
     tolerance: Option<f64>,
     /// Also draw the front (first two objectives, a third as colour) to
     /// FILE, `.svg` or `.png`.
@@ -89,6 +88,18 @@ impl DesignArgs {
         if self.cuspidal.as_deref() == Some("") {
             return Err("--cuspidal: expected yes or no".into());
         }
+        // a list given empty is a mistake, not a request for the defaults
+        for (flag, v, what) in [
+            ("--maximize", &self.maximize, "objective names"),
+            ("--minimize", &self.minimize, "objective names"),
+            ("--wt", &self.wt, "topologies WT1 … WT9"),
+        ] {
+            if v.as_deref()
+                .is_some_and(|s| s.split(',').all(|p| p.trim().is_empty()))
+            {
+                return Err(format!("{flag} is empty: give {what}, comma-separated"));
+            }
+        }
         text.query().map_err(|e| e.to_string())
     }
 }
@@ -107,31 +118,14 @@ pub fn search(q: Query) -> Result<(Search, Vec<Reported>, f64), String> {
     } else {
         ProgressBar::hidden()
     };
-    while !s.is_done() {
-        bar.set_position(s.level().0 as u64);
-        bar.set_message(format!("{} evaluated", s.evals.len()));
-        let query = s.query.clone();
-        let evals = s
-            .pending()
-            .par_iter()
-            .map(|&p| evaluate(&query, p, false))
-            .collect();
-        s.submit(evals).map_err(|e| e.to_string())?;
-    }
+    let reported = s
+        .run_parallel(|s| {
+            bar.set_position(s.level().0 as u64);
+            bar.set_message(format!("{} evaluated", s.evals.len()));
+        })
+        .map_err(|e| e.to_string());
     bar.finish_and_clear();
-    // the reported designs, every index at full accuracy, in parallel
-    let query = s.query.clone();
-    let front: Vec<[f64; 3]> = s.front().iter().map(|e| [e.d3, e.d4, e.r2]).collect();
-    if front.is_empty() {
-        return Err(
-            ortho3r_core::Error::NoFeasibleDesign(query.describe_constraints()).to_string(),
-        );
-    }
-    let full: Vec<_> = front
-        .par_iter()
-        .map(|&p| evaluate(&query, p, true))
-        .collect();
-    let reported = full.into_iter().map(|e| s.reported(e)).collect();
+    let reported = reported?;
     Ok((s, reported, t0.elapsed().as_secs_f64() * 1e3))
 }
 
@@ -139,7 +133,9 @@ pub fn search(q: Query) -> Result<(Search, Vec<Reported>, f64), String> {
 pub fn run(args: DesignArgs) -> Result<String, String> {
     let q = args.query()?;
     if let Some(p) = &args.plot {
+        // before seconds of search: the plot must be writable
         plot_format(p)?;
+        std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
     let (s, front, ms) = search(q)?;
     if let Some(p) = &args.plot {
@@ -210,7 +206,7 @@ fn text(s: &Search, front: &[Reported], ms: f64) -> String {
         front.len(),
         s.evals.len(),
         ms / 1e3,
-        s.query.tolerance
+        ortho3r_core::error::short(s.query.tolerance)
     );
     out += &format!(
         "{:>8} {:>8} {:>8}  {:<4} {:<5} {}  on a face of the box\n",

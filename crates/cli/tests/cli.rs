@@ -185,6 +185,16 @@ fn csv_batch_has_one_error_per_bad_row() {
     );
     assert_eq!(&rows[1][6], "4");
     assert_eq!(rows[1][7].split('|').count(), 4);
+    // the angles with the shortest decimals that read back the same, as
+    // `ik --json` prints them
+    let j = json(&run(&["ik", "2", "1.5", "1", "2", "0.5", "0.3", "--json"]));
+    let first: Vec<String> = j["solutions"][0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| format!("{}", v.as_f64().unwrap()))
+        .collect();
+    assert_eq!(rows[1][7].split('|').next().unwrap(), first.join(";"));
     assert_eq!(&rows[2][6], "0");
     assert_eq!(&rows[3][6], "1");
     assert!(rows[3][9].contains("axis 1") && rows[3][9].contains("theta1 is free"));

@@ -183,3 +183,105 @@ fn bad_queries_are_one_sentence_with_status_2() {
         assert_eq!(e.trim().lines().count(), 1, "{args:?}: {e}");
     }
 }
+
+/// stderr of a run that must fail with exit status 2.
+fn refused(args: &[&str]) -> String {
+    let o = run(args);
+    assert_eq!(o.status.code(), Some(2), "{args:?} should be refused");
+    let e = String::from_utf8_lossy(&o.stderr).to_string();
+    assert!(!e.contains("panicked"), "{e}");
+    e
+}
+
+#[test]
+fn arguments_as_users_type_them() {
+    // signed ranges reach the validation (not the parser's "unexpected argument")
+    let e = refused(&["design", "--r2", "-1:1"]);
+    assert!(e.contains("r2 range -1:1 must satisfy 0 <= min"), "{e}");
+    let e = refused(&["design", "--d3", "-1e-3:1"]);
+    assert!(e.contains("d3 range -0.001:1"), "{e}");
+    // an empty list is a mistake, not the defaults
+    for flag in ["--maximize", "--minimize", "--wt"] {
+        let e = refused(&["design", flag, ""]);
+        assert!(e.contains(&format!("{flag} is empty")), "{e}");
+    }
+    // names in any letter case, like the topologies
+    let v = json(&run(&[
+        "design",
+        "--maximize",
+        "KINV_MEAN",
+        "--wt",
+        "wt3",
+        "--r2",
+        "1:1",
+        "--d3",
+        "1:2",
+        "--d4",
+        "1:2",
+        "--json",
+    ]));
+    assert_eq!(v["front"][0]["wt"], "WT3");
+    // huge numbers are echoed short
+    let e = refused(&[
+        "design",
+        "--min",
+        "prop4=1e300",
+        "--r2",
+        "1:1",
+        "--d3",
+        "1:2",
+    ]);
+    assert!(
+        e.contains("prop4 >= 1e300") && !e.contains("000000000"),
+        "{e}"
+    );
+    // the tolerance floor, said
+    let e = refused(&["design", "--tolerance", "1e-7"]);
+    assert!(
+        e.contains("below the accuracy") && e.contains("0.001"),
+        "{e}"
+    );
+    // a negative ρ in the task disc is refused, not mirrored
+    let e = refused(&["design", "--task", "-2,0,0.1"]);
+    assert!(e.contains("ρ = -2 is negative"), "{e}");
+}
+
+#[test]
+fn an_unwritable_plot_is_refused_before_the_search() {
+    let t0 = std::time::Instant::now();
+    let e = refused(&["design", "--plot", "/nonexistent-dir/front.png"]);
+    assert!(e.contains("cannot write /nonexistent-dir/front.png"), "{e}");
+    // (the default study takes seconds: the path was checked first)
+    assert!(t0.elapsed().as_secs_f64() < 30.0);
+}
+
+#[test]
+fn a_class_constraint_reports_only_designs_that_keep_their_class() {
+    let v = json(&run(&[
+        "design",
+        "--maximize",
+        "kinv_mean",
+        "--wt",
+        "WT4",
+        "--json",
+    ]));
+    for d in v["front"].as_array().unwrap() {
+        let m = d["margin"].as_f64().unwrap();
+        assert!(m >= 1e-3, "{d}: margin {m}");
+        let (d3, d4, r2) = (
+            d["d3"].as_f64().unwrap(),
+            d["d4"].as_f64().unwrap(),
+            d["r2"].as_f64().unwrap(),
+        );
+        for f in [1.0 - 1e-4, 1.0 + 1e-4] {
+            let c = json(&run(&[
+                "classify",
+                &d3.to_string(),
+                &(d4 * f).to_string(),
+                &r2.to_string(),
+                "--json",
+            ]));
+            assert_eq!(c["surfaces"]["wt"], "WT4", "{d} with d4 × {f}");
+        }
+    }
+}

@@ -299,3 +299,20 @@ fn bad_input_is_one_sentence_and_exit_2() {
         assert!(!err.contains("panicked"));
     }
 }
+
+#[test]
+fn a_path_that_does_not_move_is_refused_and_a_repeated_first_row_closes() {
+    let o = run_stdin(
+        &["path", "2", "1.5", "1", "--csv", "-", "--json"],
+        "x,y,z\n2,0,0.5\n2,0,0.5\n",
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("the path does not move"), "{e}");
+    let v: serde_json::Value = serde_json::from_str(&ok(&run_stdin(
+        &["path", "2", "1.5", "1", "--csv", "-", "--json"],
+        "x,y,z\n2,0,0.5\n2.05,0.05,0.55\n2,0,0.5\n",
+    )))
+    .unwrap();
+    assert_eq!(v["closed"], true);
+}

@@ -56,22 +56,7 @@ impl Manipulator {
     pub fn new(d3: f64, d4: f64, r2: f64) -> Result<Self> {
         let d3 = positive("d3", d3)?;
         let d4 = positive("d4", d4)?;
-        // −0 is 0 (it would print, and serialise, as "-0")
-        let r2 = finite("r2", r2)? + 0.0;
-        if r2 < 0.0 {
-            return Err(Error::Negative {
-                name: "r2",
-                value: r2,
-            });
-        }
-        if r2 > MAX_LENGTH {
-            return Err(Error::OutOfRange {
-                name: "r2",
-                value: r2,
-                min: 0.0,
-                max: MAX_LENGTH,
-            });
-        }
+        let r2 = valid_r2(r2)?;
         Ok(Self { d3, d4, r2 })
     }
 
@@ -99,6 +84,27 @@ impl Manipulator {
     pub fn rho_max(&self) -> f64 {
         self.d4 + (self.r2 * self.r2 + (self.d3 + 1.0).powi(2)).sqrt()
     }
+}
+
+/// An offset `r2` of the validated domain: finite, `0 <= r2 <= MAX_LENGTH`
+/// (`−0` is 0: it would print, and serialise, as "-0").
+pub fn valid_r2(r2: f64) -> Result<f64> {
+    let r2 = finite("r2", r2)? + 0.0;
+    if r2 < 0.0 {
+        return Err(Error::Negative {
+            name: "r2",
+            value: r2,
+        });
+    }
+    if r2 > MAX_LENGTH {
+        return Err(Error::OutOfRange {
+            name: "r2",
+            value: r2,
+            min: 0.0,
+            max: MAX_LENGTH,
+        });
+    }
+    Ok(r2)
 }
 
 fn positive(name: &'static str, v: f64) -> Result<f64> {

@@ -9,7 +9,7 @@
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
 use ortho3r_core::indices::indices as compute_indices;
 use ortho3r_core::kinematics::ik::solve;
-use ortho3r_core::maps::{plane_cells, PlaneIndex};
+use ortho3r_core::maps::{plane_cells, plane_size, PlaneIndex};
 use ortho3r_core::path::{track, Path};
 use ortho3r_core::singular::{joint_polylines, Branch};
 use ortho3r_core::topology::Analysis;
@@ -274,14 +274,14 @@ pub fn map(
     d3_max: f64,
     d4_min: f64,
     d4_max: f64,
-    w: usize,
-    h: usize,
+    w: f64,
+    h: f64,
 ) -> Result<JsValue, JsError> {
-    if !r2.is_finite() {
-        return Err(err("r2 is not a finite number"));
-    }
+    let r2 = ortho3r_core::params::valid_r2(r2).map_err(err)?;
     let idx = PlaneIndex::from_name(index).map_err(err)?;
-    let (d3, d4) = plane_cells((d3_min, d3_max), (d4_min, d4_max), w, h, 1_000_000).map_err(err)?;
+    let w = plane_size("the number of columns", w).map_err(err)?;
+    let h = plane_size("the number of rows", h).map_err(err)?;
+    let (d3, d4) = plane_cells((d3_min, d3_max), (d4_min, d4_max), w, h).map_err(err)?;
     let values: Vec<f64> = d4
         .iter()
         .flat_map(|&b| d3.iter().map(move |&a| (a, b)))

@@ -9,9 +9,9 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
 use ortho3r_core::design::syntax::QueryText;
-use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::indices::indices as compute_indices;
-use ortho3r_core::maps::{plane_cells, PlaneIndex};
+use ortho3r_core::kinematics::ik::solve;
+use ortho3r_core::maps::{plane_cells, plane_size, PlaneIndex};
 use ortho3r_core::path::{track, Path};
 use ortho3r_core::singular::{joint_polylines, Branch};
 use ortho3r_core::topology::Analysis;
@@ -318,15 +318,15 @@ fn map<'py>(
     d3_max: f64,
     d4_min: f64,
     d4_max: f64,
-    w: usize,
-    h: usize,
+    w: f64,
+    h: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    if !r2.is_finite() {
-        return Err(value_error("r2 is not a finite number"));
-    }
+    // the lengths' domain for r2 (a map at r2 = -1 is an error, not NaNs)
+    let r2 = ortho3r_core::params::valid_r2(r2).map_err(value_error)?;
     let idx = PlaneIndex::from_name(index).map_err(value_error)?;
-    let (d3, d4) =
-        plane_cells((d3_min, d3_max), (d4_min, d4_max), w, h, 4_000_000).map_err(value_error)?;
+    let w = plane_size("the number of columns", w).map_err(value_error)?;
+    let h = plane_size("the number of rows", h).map_err(value_error)?;
+    let (d3, d4) = plane_cells((d3_min, d3_max), (d4_min, d4_max), w, h).map_err(value_error)?;
     let cells: Vec<(f64, f64)> = d4
         .iter()
         .flat_map(|&b| d3.iter().map(move |&a| (a, b)))
@@ -339,6 +339,37 @@ fn map<'py>(
     });
     let a = Array2::from_shape_vec((h, w), v).map_err(value_error)?;
     Ok(a.into_pyarray(py))
+}
+
+/// The waypoints `(samples, 3)` of the closed circle of `ortho3r path
+/// --circle` (the core's `Path::circle`: the same checks).
+#[pyfunction]
+fn circle<'py>(
+    py: Python<'py>,
+    rho: f64,
+    z: f64,
+    radius: f64,
+    samples: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n = Path::samples(samples).map_err(value_error)?;
+    let p = Path::circle(rho, z, radius, n).map_err(value_error)?;
+    Ok(arr3(py, p.points()))
+}
+
+/// The waypoints `(samples, 3)` of the open segment of `ortho3r path
+/// --line` (the core's `Path::line`).
+#[pyfunction]
+fn line<'py>(
+    py: Python<'py>,
+    rho0: f64,
+    z0: f64,
+    rho1: f64,
+    z1: f64,
+    samples: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n = Path::samples(samples).map_err(value_error)?;
+    let p = Path::line(rho0, z0, rho1, z1, n).map_err(value_error)?;
+    Ok(arr3(py, p.points()))
 }
 
 /// Every inverse branch along a path of waypoints (an `(n, 3)` array):
@@ -441,25 +472,7 @@ fn design<'py>(
     let (report, evaluated, tol) = py
         .detach(|| -> Result<_, String> {
             let mut s = ortho3r_core::design::Search::new(q.clone()).map_err(|e| e.to_string())?;
-            while !s.is_done() {
-                let evals = s
-                    .pending()
-                    .par_iter()
-                    .map(|&p| ortho3r_core::design::evaluate(&q, p, false))
-                    .collect();
-                s.submit(evals).map_err(|e| e.to_string())?;
-            }
-            let front: Vec<[f64; 3]> = s.front().iter().map(|e| [e.d3, e.d4, e.r2]).collect();
-            if front.is_empty() {
-                return Err(
-                    ortho3r_core::error::Error::NoFeasibleDesign(q.describe_constraints())
-                        .to_string(),
-                );
-            }
-            let report: Vec<_> = front
-                .par_iter()
-                .map(|&p| s.reported(ortho3r_core::design::evaluate(&q, p, true)))
-                .collect();
+            let report = s.run_parallel(|_| {}).map_err(|e| e.to_string())?;
             Ok((report, s.evals.len(), q.tolerance))
         })
         .map_err(value_error)?;
@@ -498,5 +511,7 @@ fn _ortho3r(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(map, m)?)?;
     m.add_function(wrap_pyfunction!(track_path, m)?)?;
     m.add_function(wrap_pyfunction!(design, m)?)?;
+    m.add_function(wrap_pyfunction!(circle, m)?)?;
+    m.add_function(wrap_pyfunction!(line, m)?)?;
     Ok(())
 }

@@ -55,9 +55,12 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
     };
     let wt = classify(&man).wt;
     let cuspidal = wt.cusps_nodes().0 > 0;
-    values[Objective::Margin.index()] = nearest_surface(&man).distance();
+    let margin = nearest_surface(&man).distance();
+    values[Objective::Margin.index()] = margin;
     values[Objective::Length.index()] = d3 + d4 + r2;
-    let mut feasible = query.wt.as_ref().is_none_or(|w| w.contains(&wt))
+    // the robustness rule: a design on (or next to) a surface is of no class
+    let mut feasible = margin >= query.min_margin()
+        && query.wt.as_ref().is_none_or(|w| w.contains(&wt))
         && query.cuspidal.is_none_or(|c| c == cuspidal)
         && !(query.no_cavity && wt.properties().cavity);
     // cheap constraints first: the expensive indices only where they matter

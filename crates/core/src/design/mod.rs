@@ -29,7 +29,7 @@
 //!
 //! The modules: [`query`] (objectives, senses, constraints, the box),
 //! [`syntax`] (the one text form of a query, for every front end),
-//! [`evaluate`] (one design's values and feasibility), [`pareto`]
+//! [`mod@evaluate`] (one design's values and feasibility), [`mod@pareto`]
 //! (dominance and fronts) and [`search`] (the state machine).
 
 pub mod evaluate;

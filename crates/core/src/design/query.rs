@@ -2,7 +2,7 @@
 //! constraints, the task disc and the parameter box.
 
 use crate::classify::Topology;
-use crate::error::{Error, Result};
+use crate::error::{short, Error, Result};
 use crate::params::{MAX_LENGTH, MIN_LENGTH};
 use serde::{Deserialize, Serialize};
 
@@ -63,9 +63,10 @@ impl Objective {
         }
     }
 
-    /// Parses a name (`kinv_mean`, also `kinv-mean`).
+    /// Parses a name (`kinv_mean`, also `kinv-mean`, in any letter case,
+    /// like the topology names).
     pub fn from_name(s: &str) -> Result<Objective> {
-        let s = s.trim().replace('-', "_");
+        let s = s.trim().replace('-', "_").to_ascii_lowercase();
         Objective::ALL
             .into_iter()
             .find(|o| o.name() == s)
@@ -79,6 +80,16 @@ impl Objective {
 
     pub(crate) fn index(self) -> usize {
         Objective::ALL.iter().position(|&o| o == self).unwrap_or(0)
+    }
+
+    /// The accuracy of its reported value: K⁻¹ to 1e-4, the proportions
+    /// to 1e-3, the margin and the length exactly (to rounding).
+    pub fn accuracy(self) -> f64 {
+        match self {
+            Objective::KinvMean | Objective::KinvMax => crate::indices::KINV_TOL,
+            Objective::Margin | Objective::Length => 1e-12,
+            _ => crate::indices::PROP_TOL,
+        }
     }
 
     /// Needs the geometric analysis (the proportions).
@@ -174,6 +185,19 @@ pub const DEFAULT_BOX: [(f64, f64); 3] = [(MIN_LENGTH, 5.0), (MIN_LENGTH, 5.0), 
 /// The default objective tolerance.
 pub const DEFAULT_TOLERANCE: f64 = 5e-3;
 
+/// The smallest tolerance a study accepts: during the search the indices
+/// are computed to the maps' accuracy, 1e-3 (mean K⁻¹; the area ratio to
+/// 1e-5), so a front cannot be promised finer than that.
+pub const MIN_TOLERANCE: f64 = 1e-3;
+
+/// The robustness rule: every design of a study is at least this far
+/// (relative distance in d4, the `margin` objective) from every
+/// classification surface, so that its topology — and the cusps, nodes and
+/// regions it stands for — survives a small change of its lengths. A
+/// design on a surface belongs to neither class. A lower bound on `margin`
+/// in the query replaces it (`margin=0` turns it off).
+pub const DEFAULT_MIN_MARGIN: f64 = 1e-3;
+
 impl Query {
     /// A query for `goals` over the default box, no constraint.
     pub fn new(goals: Vec<Goal>) -> Query {
@@ -209,7 +233,11 @@ impl Query {
         ] {
             if !(lo.is_finite() && hi.is_finite()) || lo > hi || lo < min || hi > MAX_LENGTH {
                 return bad(format!(
-                    "{name} range {lo}:{hi} must satisfy {min} <= min <= max <= {MAX_LENGTH}"
+                    "{name} range {}:{} must satisfy {} <= min <= max <= {}",
+                    short(lo),
+                    short(hi),
+                    short(min),
+                    short(MAX_LENGTH)
                 ));
             }
         }
@@ -220,17 +248,36 @@ impl Query {
             if !(t.rho.is_finite() && t.z.is_finite() && t.radius.is_finite()) || t.radius <= 0.0 {
                 return bad("task disc: finite centre and a positive radius".into());
             }
+            if t.rho < 0.0 {
+                return bad(format!(
+                    "task disc: ρ = {} is negative; the section is the half-plane ρ >= 0 \
+                     (the workspace turns about axis 1)",
+                    short(t.rho)
+                ));
+            }
         }
-        if !(self.tolerance > 0.0 && self.tolerance.is_finite()) {
+        if !(self.tolerance.is_finite() && self.tolerance >= MIN_TOLERANCE) {
             return bad(format!(
-                "tolerance must be positive, not {}",
-                self.tolerance
+                "tolerance {} is below the accuracy the search computes the indices to \
+                 ({MIN_TOLERANCE}): use a tolerance of at least {MIN_TOLERANCE}",
+                short(self.tolerance)
             ));
         }
         if self.wt.as_ref().is_some_and(|w| w.is_empty()) {
             return bad("the topology list is empty".into());
         }
         Ok(())
+    }
+
+    /// The smallest margin a design of this study may have: the query's own
+    /// lower bound on `margin` if it has one, else [`DEFAULT_MIN_MARGIN`].
+    pub fn min_margin(&self) -> f64 {
+        self.bounds
+            .iter()
+            .filter(|b| b.objective == Objective::Margin && b.at_least)
+            .map(|b| b.limit)
+            .reduce(f64::max)
+            .unwrap_or(DEFAULT_MIN_MARGIN)
     }
 
     /// `o` is a goal or bounded.
@@ -282,15 +329,24 @@ impl Query {
                 "{} {} {}",
                 b.objective.name(),
                 if b.at_least { ">=" } else { "<=" },
-                b.limit
+                short(b.limit)
+            ));
+        }
+        if !self
+            .bounds
+            .iter()
+            .any(|b| b.objective == Objective::Margin && b.at_least)
+        {
+            parts.push(format!(
+                "margin >= {DEFAULT_MIN_MARGIN} (every design keeps its class)"
             ));
         }
         if let Some(t) = self.task {
             parts.push(format!(
                 "task disc ({}, {}) radius {}{}",
-                t.rho,
-                t.z,
-                t.radius,
+                short(t.rho),
+                short(t.z),
+                short(t.radius),
                 if t.four {
                     " in the 4-solution region"
                 } else {
@@ -301,7 +357,12 @@ impl Query {
         let b = self.boxes;
         parts.push(format!(
             "d3 in {}:{}, d4 in {}:{}, r2 in {}:{}",
-            b[0].0, b[0].1, b[1].0, b[1].1, b[2].0, b[2].1
+            short(b[0].0),
+            short(b[0].1),
+            short(b[1].0),
+            short(b[1].1),
+            short(b[2].0),
+            short(b[2].1)
         ));
         parts.join(", ")
     }

@@ -16,6 +16,43 @@ const MAX_CANDIDATES: usize = 400;
 /// Bisections of a constraint boundary next to a front design (the
 /// boundary is then known to `step/2^6` of the last level).
 const POLISH_ROUNDS: usize = 6;
+/// Rounds of the climb of each objective's extreme (see [`Climb`]).
+const CLIMB_ROUNDS: usize = 40;
+/// A climb stops when its step falls below the finest lattice step divided
+/// by this.
+const CLIMB_FINEST: f64 = 64.0;
+/// Directions of a climb's round besides the 26 of the lattice: drawn at
+/// random (seeded), so that a ridge at any slope is followed.
+const CLIMB_RANDOM: usize = 24;
+
+/// The climb of one objective's best design after the lattice levels: a
+/// pattern search over the 26 directions of the lattice and
+/// [`CLIMB_RANDOM`] directions drawn at random each round (a non-smooth
+/// objective such as `margin`, a minimum of seven distances, rises only
+/// inside a cone of directions along its ridges, at any slope), the step
+/// doubled after a move and halved when no neighbour is better, every
+/// neighbour feasible and inside the box. It finds the optima the lattice
+/// only brackets (a maximum on a ridge, in a corner of the box) and keeps
+/// each objective's extreme on the front.
+#[derive(Debug, Clone)]
+struct Climb {
+    /// The goal climbed.
+    goal: usize,
+    /// The best design so far and its sense-signed value.
+    at: [f64; 3],
+    value: f64,
+    /// The step per axis (0 on a fixed axis).
+    step: [f64; 3],
+    /// The last move, in units of the step (the ridge's direction once on
+    /// it: the next round tries it again and directions around it).
+    last: Option<[f64; 3]>,
+    /// Rounds without a better neighbour since the last move.
+    fails: usize,
+    /// The neighbours of this round and their directions (their
+    /// evaluations follow in order).
+    tried: Vec<([f64; 3], [f64; 3])>,
+    done: bool,
+}
 
 fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
@@ -23,6 +60,24 @@ fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
         0.5 * (a[1] + b[1]),
         0.5 * (a[2] + b[2]),
     ]
+}
+
+/// A small seeded generator (xorshift64*): the climbs' random directions,
+/// the same on every run and machine.
+struct XorShift(u64);
+
+impl XorShift {
+    fn new(seed: u64) -> XorShift {
+        XorShift(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+
+    /// Uniform in `[0, 1)`.
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
 }
 
 /// The search state machine (see the module documentation).
@@ -46,6 +101,9 @@ pub struct Search {
     /// being bisected, and the rounds done.
     polish: Vec<([f64; 3], [f64; 3])>,
     polish_rounds: usize,
+    /// The climbs of each goal's extreme, and the rounds done.
+    climbs: Vec<Climb>,
+    climb_rounds: usize,
     done: bool,
 }
 
@@ -75,6 +133,8 @@ impl Search {
             variation: 0.0,
             polish: Vec::new(),
             polish_rounds: 0,
+            climbs: Vec::new(),
+            climb_rounds: 0,
             done: false,
         };
         for &a in &axes[0] {
@@ -116,7 +176,10 @@ impl Search {
     /// The current round (0 = the coarse lattice) and the number of rounds
     /// (levels and boundary polish).
     pub fn level(&self) -> (usize, usize) {
-        (self.level + self.polish_rounds, LEVELS + 1 + POLISH_ROUNDS)
+        (
+            self.level + self.polish_rounds + self.climb_rounds,
+            LEVELS + 1 + POLISH_ROUNDS + CLIMB_ROUNDS,
+        )
     }
 
     /// `true` when the search has finished.
@@ -135,9 +198,19 @@ impl Search {
             )));
         }
         self.pending.clear();
+        let first = self.evals.len();
         self.evals.extend(evals);
+        if !self.climbs.is_empty() {
+            self.climb_round(first);
+            return Ok(());
+        }
         if self.level >= LEVELS {
             self.polish_round();
+            if self.done {
+                // the boundaries are known: climb each objective's extreme
+                self.done = false;
+                self.start_climbs();
+            }
             return Ok(());
         }
         // refine around the designs non-dominated up to the level's slack:
@@ -271,6 +344,151 @@ impl Search {
         self.pending = self.polish.iter().map(|&(a, b)| midpoint(a, b)).collect();
     }
 
+    /// The best feasible design of goal `g` (ties broken by the other goals
+    /// in order), as an index into the evaluations.
+    fn best_in(&self, g: usize) -> Option<usize> {
+        let goals = &self.query.goals;
+        let key = |e: &Evaluation| -> Vec<f64> {
+            std::iter::once(g)
+                .chain((0..goals.len()).filter(|&h| h != g))
+                .map(|h| goals[h].sense.sign() * e.value(goals[h].objective))
+                .collect()
+        };
+        (0..self.evals.len())
+            .filter(|&k| {
+                self.evals[k].feasible && key(&self.evals[k]).iter().all(|v| v.is_finite())
+            })
+            .max_by(|&a, &b| {
+                key(&self.evals[a])
+                    .iter()
+                    .zip(&key(&self.evals[b]))
+                    .map(|(x, y)| x.total_cmp(y))
+                    .find(|o| o.is_ne())
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            })
+    }
+
+    /// Starts a climb from each goal's best design (see [`Climb`]).
+    fn start_climbs(&mut self) {
+        let h: [f64; 3] = std::array::from_fn(|a| self.coarse[a] / (1u64 << LEVELS) as f64);
+        for g in 0..self.query.goals.len() {
+            if let Some(k) = self.best_in(g) {
+                let e = &self.evals[k];
+                let o = self.query.goals[g];
+                self.climbs.push(Climb {
+                    goal: g,
+                    at: [e.d3, e.d4, e.r2],
+                    value: o.sense.sign() * e.value(o.objective),
+                    step: h,
+                    last: None,
+                    fails: 0,
+                    tried: Vec::new(),
+                    done: false,
+                });
+            }
+        }
+        self.plan_climbs();
+    }
+
+    /// The neighbours of every live climb become the pending designs.
+    fn plan_climbs(&mut self) {
+        let finest: [f64; 3] =
+            std::array::from_fn(|a| self.coarse[a] / (1u64 << LEVELS) as f64 / CLIMB_FINEST);
+        let boxes = self.query.boxes;
+        let round = self.climb_rounds as u64;
+        for c in self.climbs.iter_mut() {
+            c.tried.clear();
+            if c.done || (0..3).all(|a| c.step[a] <= finest[a]) {
+                c.done = true;
+                continue;
+            }
+            let mut dirs: Vec<[f64; 3]> = Vec::new();
+            for da in -1..=1 {
+                for db in -1..=1 {
+                    for dc in -1..=1 {
+                        dirs.push([da as f64, db as f64, dc as f64]);
+                    }
+                }
+            }
+            let mut rng = XorShift::new(round * 31 + c.goal as u64 + 1);
+            let mut random = || -> [f64; 3] { std::array::from_fn(|_| 2.0 * rng.unit() - 1.0) };
+            for _ in 0..CLIMB_RANDOM {
+                let d = random();
+                let n = d.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-9);
+                dirs.push(d.map(|v| v / n));
+            }
+            if let Some(l) = c.last {
+                // along the last move, farther, and around it
+                dirs.push(l);
+                dirs.push(l.map(|v| 2.0 * v));
+                for _ in 0..CLIMB_RANDOM / 2 {
+                    let r = random();
+                    dirs.push(std::array::from_fn(|a| l[a] + 0.3 * r[a]));
+                }
+            }
+            for d in dirs {
+                if d == [0.0; 3] {
+                    continue;
+                }
+                let p: [f64; 3] = std::array::from_fn(|a| {
+                    (c.at[a] + d[a] * c.step[a]).clamp(boxes[a].0, boxes[a].1)
+                });
+                if p != c.at && !c.tried.iter().any(|t| t.0 == p) {
+                    c.tried.push((p, d));
+                }
+            }
+            self.pending.extend(c.tried.iter().map(|t| t.0));
+        }
+        if self.pending.is_empty() || self.climb_rounds >= CLIMB_ROUNDS {
+            self.pending.clear();
+            self.climbs.clear();
+            self.done = true;
+            return;
+        }
+        self.climb_rounds += 1;
+    }
+
+    /// Each climb moves to its best better neighbour (and doubles its step)
+    /// or halves its step; then the next round is planned.
+    fn climb_round(&mut self, first: usize) {
+        let mut k = first;
+        let goals = self.query.goals.clone();
+        for c in self.climbs.iter_mut() {
+            let o = goals[c.goal];
+            let mut best: Option<([f64; 3], [f64; 3], f64)> = None;
+            for &(p, d) in &c.tried {
+                let e = &self.evals[k];
+                k += 1;
+                let v = o.sense.sign() * e.value(o.objective);
+                if e.feasible && v > c.value + 1e-12 && best.is_none_or(|b| v > b.2) {
+                    best = Some((p, d, v));
+                }
+            }
+            match best {
+                Some((p, d, v)) => {
+                    c.at = p;
+                    c.value = v;
+                    c.last = Some(d);
+                    c.fails = 0;
+                    for (a, s) in c.step.iter_mut().enumerate() {
+                        *s = (*s * 2.0).min(self.coarse[a]);
+                    }
+                }
+                None => {
+                    // a ridge's cone of ascent can be missed by one round's
+                    // directions: the step halves after two rounds in vain
+                    c.fails += 1;
+                    if c.fails >= 2 {
+                        c.fails = 0;
+                        c.last = None;
+                        c.step.iter_mut().for_each(|s| *s *= 0.5);
+                    }
+                }
+            }
+        }
+        self.plan_climbs();
+    }
+
     /// The 90th percentile of `|Δ objective|` between coarse-lattice
     /// neighbours (both feasible), largest over the goals.
     fn coarse_variation(&self) -> f64 {
@@ -333,12 +551,23 @@ impl Search {
             (g.sense.sign() * b.value(g.objective))
                 .total_cmp(&(g.sense.sign() * a.value(g.objective)))
         });
-        // an approximation of the front to the tolerance: a design is kept
-        // unless a kept one is within the tolerance of it in every goal
+        // each goal's extreme is kept (thinning must not cut the ends of
+        // the front); then a design is kept unless a kept one is within the
+        // tolerance of it in every goal
         let t = self.query.tolerance;
         let goals = &self.query.goals;
         let mut kept: Vec<&Evaluation> = Vec::new();
+        for g in 0..goals.len() {
+            if let Some(e) = self.best_in(g).map(|k| &self.evals[k]) {
+                if !kept.iter().any(|k| std::ptr::eq(*k, e)) {
+                    kept.push(e);
+                }
+            }
+        }
         for e in f {
+            if kept.iter().any(|k| std::ptr::eq(*k, e)) {
+                continue;
+            }
             let matched = kept.iter().any(|k| {
                 goals.iter().all(|g| {
                     let s = g.sense.sign();
@@ -349,21 +578,86 @@ impl Search {
                 kept.push(e);
             }
         }
+        kept.sort_by(|a, b| {
+            (g.sense.sign() * b.value(g.objective))
+                .total_cmp(&(g.sense.sign() * a.value(g.objective)))
+        });
         kept
+    }
+
+    /// Runs the whole search on every core (rayon) and reports the front,
+    /// re-evaluated at full accuracy in parallel too; `progress` is called
+    /// before each round.
+    #[cfg(feature = "parallel")]
+    pub fn run_parallel(&mut self, mut progress: impl FnMut(&Search)) -> Result<Vec<Reported>> {
+        use rayon::prelude::*;
+        while !self.is_done() {
+            progress(self);
+            let q = &self.query;
+            let evals = self
+                .pending
+                .par_iter()
+                .map(|&p| evaluate(q, p, false))
+                .collect();
+            self.submit(evals)?;
+        }
+        let q = &self.query;
+        let full = self
+            .front()
+            .par_iter()
+            .map(|e| evaluate(q, [e.d3, e.d4, e.r2], true))
+            .collect();
+        self.finish(full)
     }
 
     /// The reported designs: the front re-evaluated with every index, with
     /// the box faces they lie on. An empty front is
     /// [`Error::NoFeasibleDesign`].
     pub fn report(&self) -> Result<Vec<Reported>> {
-        let front = self.front();
-        if front.is_empty() {
+        let full = self
+            .front()
+            .into_iter()
+            .map(|e| evaluate(&self.query, [e.d3, e.d4, e.r2], true))
+            .collect();
+        self.finish(full)
+    }
+
+    /// The reported front from the full re-evaluations of [`Search::front`]
+    /// (in any order, computed on any thread): the designs still feasible
+    /// at full accuracy, without those another one dominates by more than
+    /// the accuracy (at least as good in every goal within its accuracy,
+    /// better by more than it in one), sorted by the first goal. An empty
+    /// front is [`Error::NoFeasibleDesign`].
+    pub fn finish(&self, full: Vec<Evaluation>) -> Result<Vec<Reported>> {
+        let goals = &self.query.goals;
+        let full: Vec<Evaluation> = full.into_iter().filter(|e| e.feasible).collect();
+        let beats = |a: &Evaluation, b: &Evaluation| {
+            let mut better = false;
+            for g in goals {
+                let s = g.sense.sign();
+                let (x, y) = (s * a.value(g.objective), s * b.value(g.objective));
+                let acc = g.objective.accuracy();
+                if x < y - acc {
+                    return false;
+                }
+                better |= x > y + acc;
+            }
+            better
+        };
+        let mut out: Vec<Reported> = full
+            .iter()
+            .filter(|b| !full.iter().any(|a| beats(a, b)))
+            .map(|e| self.reported(e.clone()))
+            .collect();
+        if out.is_empty() {
             return Err(Error::NoFeasibleDesign(self.query.describe_constraints()));
         }
-        Ok(front
-            .into_iter()
-            .map(|e| self.reported(evaluate(&self.query, [e.d3, e.d4, e.r2], true)))
-            .collect())
+        let g = goals[0];
+        out.sort_by(|a, b| {
+            (g.sense.sign() * b.eval.value(g.objective))
+                .total_cmp(&(g.sense.sign() * a.eval.value(g.objective)))
+        });
+        Ok(out)
     }
 
     /// Wraps a full evaluation with its box faces.

@@ -1,6 +1,6 @@
 //! Performance indices (docs/model.md §6): the inverse condition number K⁻¹
-//! over the joint torus ([`kinv`]) and the workspace proportions
-//! ([`proportions`]), and both together for one manipulator.
+//! over the joint torus ([`mod@kinv`]) and the workspace proportions
+//! ([`mod@proportions`]), and both together for one manipulator.
 
 pub mod kinv;
 pub mod proportions;

@@ -135,21 +135,42 @@ impl PlaneIndex {
     }
 }
 
+/// Most cells of one plane map of the packages (Python, npm): 4 million
+/// (a 2000 × 2000 map).
+pub const MAX_PLANE_CELLS: usize = 4_000_000;
+
+/// A map's size as a program passes it: a whole number of cells from 1 to
+/// [`MAX_PLANE_CELLS`] (a fraction, a negative or a non-finite size is
+/// refused, not rounded).
+pub fn plane_size(what: &'static str, v: f64) -> Result<usize> {
+    if !(v.is_finite() && v >= 1.0 && v.fract() == 0.0 && v <= MAX_PLANE_CELLS as f64) {
+        return Err(Error::InvalidGrid(format!(
+            "{what} must be a whole number from 1 to {MAX_PLANE_CELLS} (got {})",
+            crate::error::short(v)
+        )));
+    }
+    Ok(v as usize)
+}
+
 /// The cell centres of a `w × h` plane map over `d3 × d4` (both
 /// increasing: `values[j·w + i]` at `(d3[i], d4[j])`, rows by increasing
 /// d4, as plotting libraries expect). Errors: non-finite or empty ranges, no
-/// cell, more than `max_cells` cells.
+/// cell, more than [`MAX_PLANE_CELLS`] cells.
 pub fn plane_cells(
     d3: (f64, f64),
     d4: (f64, f64),
     w: usize,
     h: usize,
-    max_cells: usize,
 ) -> Result<(Vec<f64>, Vec<f64>)> {
     let ok = [d3.0, d3.1, d4.0, d4.1].iter().all(|v| v.is_finite());
-    if !ok || d3.1 <= d3.0 || d4.1 <= d4.0 || w == 0 || h == 0 || w.saturating_mul(h) > max_cells {
+    if !ok || d3.1 <= d3.0 || d4.1 <= d4.0 {
+        return Err(Error::InvalidGrid(
+            "a map needs finite ranges with min < max".into(),
+        ));
+    }
+    if w == 0 || h == 0 || w.saturating_mul(h) > MAX_PLANE_CELLS {
         return Err(Error::InvalidGrid(format!(
-            "a map needs finite ranges min < max and 1 <= w·h <= {max_cells} cells"
+            "a map of {w} x {h} cells: it needs 1 <= columns x rows <= {MAX_PLANE_CELLS}"
         )));
     }
     let centres = |(a, b): (f64, f64), n: usize| -> Vec<f64> {
@@ -177,12 +198,17 @@ pub fn classification_map(grid: &Grid, r2: f64) -> Vec<Option<Topology>> {
 mod tests {
     #[test]
     fn plane_maps_have_increasing_cell_centres_and_name_their_index() {
-        let (d3, d4) = plane_cells((0.0, 4.0), (1.0, 2.0), 4, 2, 100).unwrap();
+        let (d3, d4) = plane_cells((0.0, 4.0), (1.0, 2.0), 4, 2).unwrap();
         assert_eq!(d3, vec![0.5, 1.5, 2.5, 3.5]);
         assert_eq!(d4, vec![1.25, 1.75]);
-        assert!(plane_cells((0.0, 4.0), (1.0, 2.0), 20, 10, 100).is_err());
-        assert!(plane_cells((1.0, 1.0), (1.0, 2.0), 2, 2, 100).is_err());
-        assert!(plane_cells((0.0, f64::NAN), (1.0, 2.0), 2, 2, 100).is_err());
+        assert!(plane_cells((0.0, 4.0), (1.0, 2.0), 2001, 2000).is_err());
+        assert!(plane_cells((0.0, 4.0), (1.0, 2.0), 0, 2).is_err());
+        assert!(plane_cells((1.0, 1.0), (1.0, 2.0), 2, 2).is_err());
+        assert!(plane_cells((0.0, f64::NAN), (1.0, 2.0), 2, 2).is_err());
+        assert_eq!(plane_size("rows", 3.0).unwrap(), 3);
+        for bad in [2.5, -1.0, 0.0, f64::NAN, 1e7] {
+            assert!(plane_size("rows", bad).is_err(), "{bad}");
+        }
         assert_eq!(
             PlaneIndex::from_name("wt").unwrap().value(2.0, 1.5, 1.0),
             3.0

@@ -35,8 +35,8 @@
 //! manipulator can exchange postures (a posture change without singularity).
 //!
 //! The modules follow a path's life: [`waypoints`] (the path of end
-//! points), [`track`] (the continuation), [`tracking`] (what it found and
-//! the verdict in words), [`plan`] (a singularity-free joint path between
+//! points), [`mod@track`] (the continuation), [`tracking`] (what it found and
+//! the verdict in words), [`mod@plan`] (a singularity-free joint path between
 //! two postures) and [`presets`] (the path lab's polylines and presets).
 
 pub mod plan;

@@ -44,7 +44,7 @@ pub struct Sample {
     pub joints: Joints,
     /// `det J` of that posture.
     pub det_j: f64,
-    /// Its aspect (0-based label of [`AspectMap`]).
+    /// Its aspect (0-based label of [`crate::singular::aspects::AspectMap`]).
     pub aspect: usize,
     /// The event.
     pub event: Event,

@@ -19,7 +19,8 @@ impl Path {
     /// the last point repeats the first (to `1e-9·max(1, |p|)`).
     ///
     /// Errors: fewer than 2 points, more than [`MAX_WAYPOINTS`], a
-    /// non-finite coordinate or one beyond [`MAX_COORD`].
+    /// non-finite coordinate or one beyond [`MAX_COORD`], a path whose
+    /// waypoints are all one point (it does not move).
     pub fn polyline(points: Vec<[f64; 3]>) -> Result<Path> {
         if points.len() < 2 {
             return Err(Error::InvalidPath(format!(
@@ -49,7 +50,16 @@ impl Path {
         }
         let (a, b) = (points[0], points[points.len() - 1]);
         let scale = a.iter().chain(b.iter()).fold(1.0f64, |m, v| m.max(v.abs()));
-        let closed = points.len() > 2 && dist3(a, b) <= 1e-9 * scale;
+        if points.iter().all(|p| dist3(*p, a) <= 1e-9 * scale) {
+            return Err(Error::InvalidPath(format!(
+                "the path does not move: its {} waypoints are all the point ({}, {}, {})",
+                points.len(),
+                crate::error::short(a[0]),
+                crate::error::short(a[1]),
+                crate::error::short(a[2])
+            )));
+        }
+        let closed = dist3(a, b) <= 1e-9 * scale;
         let mut points = points;
         if closed {
             let n = points.len();
@@ -80,9 +90,9 @@ impl Path {
                 crate::error::short(rho - radius)
             )));
         }
-        if samples < 4 {
+        if !(4..=MAX_WAYPOINTS).contains(&samples) {
             return Err(Error::InvalidPath(format!(
-                "a circle needs at least 4 waypoints (got {samples})"
+                "a circle needs 4 to {MAX_WAYPOINTS} waypoints (got {samples})"
             )));
         }
         let n = samples - 1;
@@ -109,9 +119,9 @@ impl Path {
                 return Err(Error::Negative { name, value: v });
             }
         }
-        if samples < 2 {
+        if !(2..=MAX_WAYPOINTS).contains(&samples) {
             return Err(Error::InvalidPath(format!(
-                "a line needs at least 2 waypoints (got {samples})"
+                "a line needs 2 to {MAX_WAYPOINTS} waypoints (got {samples})"
             )));
         }
         let n = (samples - 1) as f64;
@@ -124,6 +134,19 @@ impl Path {
         let mut p = Path::polyline(pts)?;
         p.closed = false;
         Ok(p)
+    }
+
+    /// A number of waypoints as a program passes it: a whole number (a
+    /// fraction, a negative or a non-finite count is refused, not rounded;
+    /// the range is checked by [`Path::circle`] and [`Path::line`]).
+    pub fn samples(v: f64) -> Result<usize> {
+        if !(v.is_finite() && v >= 0.0 && v.fract() == 0.0) {
+            return Err(Error::InvalidPath(format!(
+                "the number of waypoints must be a whole number (got {})",
+                crate::error::short(v)
+            )));
+        }
+        Ok(v.min(usize::MAX as f64) as usize)
     }
 
     /// The waypoints.

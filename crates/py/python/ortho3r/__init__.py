@@ -37,10 +37,31 @@ __all__ = [
 __version__ = "0.1.0"
 
 
-def _broadcast(*args):
+def _numbers(name, a):
+    """``a`` as a float64 array: numbers only (ints and floats, scalars or
+    arrays). Booleans, strings, objects and masked arrays are refused with a
+    ``TypeError`` (a mask would be ignored, a string or ``True`` taken for a
+    length)."""
+    if np.ma.isMaskedArray(a):
+        raise TypeError(f"{name}: masked arrays are not accepted (fill or drop the masked values)")
+    arr = np.asarray(a)
+    if arr.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must be a number or an array of numbers (got {arr.dtype.name})")
+    return arr.astype(np.float64, copy=False)
+
+
+def _number(name, v):
+    """One number (an int or a float, not a bool or a string)."""
+    arr = _numbers(name, v)
+    if arr.ndim != 0:
+        raise TypeError(f"{name} must be one number, not an array")
+    return float(arr)
+
+
+def _broadcast(*args, names=("d3", "d4", "r2")):
     """Broadcast the arguments to one shape; return the flat float64 copies,
     the shape and whether every argument was a scalar."""
-    arrays = [np.asarray(a, dtype=np.float64) for a in args]
+    arrays = [_numbers(n, a) for n, a in zip(names, args)]
     scalar = all(a.ndim == 0 for a in arrays)
     b = np.broadcast_arrays(*arrays)
     shape = b[0].shape
@@ -59,8 +80,12 @@ def _shape_out(d, shape, scalar):
 
 
 def wt_label(wt) -> str:
-    """The label ``"WT3"`` of a topology number (1 to 9)."""
-    return f"WT{int(wt)}"
+    """The label ``"WT3"`` of a topology number (1 to 9); ``ValueError``
+    for any other number (0 is the maps' "not a valid manipulator")."""
+    k = _number("wt", wt)
+    if k != int(k) or not 1 <= k <= 9:
+        raise ValueError(f"a topology number is 1 to 9 (got {wt!r})")
+    return f"WT{int(k)}"
 
 
 def classify(d3, d4, r2):
@@ -101,7 +126,8 @@ def ik(d3, d4, r2, x, y, z):
     a list of ``(kind, free_joint, representative_indices)`` for points with
     a continuum of solutions (on axis 1 or axis 2).
     """
-    return _ortho3r.ik(float(d3), float(d4), float(r2), float(x), float(y), float(z))
+    v = [_number(n, a) for n, a in zip(("d3", "d4", "r2", "x", "y", "z"), (d3, d4, r2, x, y, z))]
+    return _ortho3r.ik(*v)
 
 
 def analysis(d3, d4, r2):
@@ -115,15 +141,16 @@ def analysis(d3, d4, r2):
     ``four_solution_region``, ``regions`` ((cavities, 2-solution,
     4-solution)), ``rho_max``.
     """
-    return _ortho3r.analysis(float(d3), float(d4), float(r2))
+    return _ortho3r.analysis(_number("d3", d3), _number("d4", d4), _number("r2", r2))
 
 
 def solution_count(d3, d4, r2, rho, z):
     """The number of inverse solutions at each (ρ, z) (broadcast over ρ
     and z; -1 where ρ < 0 or not finite): shade the section's regions with
     ``contourf`` or ``pcolormesh``."""
-    (a, b), shape, scalar = _broadcast(rho, z)
-    n = _ortho3r.solution_count(float(d3), float(d4), float(r2), a, b).reshape(shape)
+    (a, b), shape, scalar = _broadcast(rho, z, names=("rho", "z"))
+    n = _ortho3r.solution_count(_number("d3", d3), _number("d4", d4), _number("r2", r2), a,
+                                b).reshape(shape)
     return n.item() if scalar else n
 
 
@@ -137,9 +164,13 @@ def map(index, r2, d3=(0.0, 5.0), d4=(0.0, 5.0), shape=(100, 100)):
     ``plt.pcolormesh(d3c, d4c, values)`` or ``imshow(origin="lower")``.
     ``shape`` is ``(rows, columns)``.
     """
-    h, w = int(shape[0]), int(shape[1])
-    v = _ortho3r.map(str(index).replace("-", "_"), float(r2), float(d3[0]), float(d3[1]),
-                     float(d4[0]), float(d4[1]), w, h)
+    if len(shape) != 2:
+        raise ValueError(f"shape must be (rows, columns), not {shape!r}")
+    hf, wf = _number("rows", shape[0]), _number("columns", shape[1])
+    v = _ortho3r.map(str(index).replace("-", "_"), _number("r2", r2), _number("d3 min", d3[0]),
+                     _number("d3 max", d3[1]), _number("d4 min", d4[0]), _number("d4 max", d4[1]),
+                     wf, hf)
+    h, w = v.shape
     d3c = d3[0] + (np.arange(w) + 0.5) * (d3[1] - d3[0]) / w
     d4c = d4[0] + (np.arange(h) + 0.5) * (d4[1] - d4[0]) / h
     return d3c, d4c, v
@@ -148,20 +179,17 @@ def map(index, r2, d3=(0.0, 5.0), d4=(0.0, 5.0), shape=(100, 100)):
 def circle(rho, z, radius, samples=200):
     """The waypoints ``(samples, 3)`` of the closed circle of ``ortho3r path
     --circle``: centre (ρ, z), counter-clockwise from its largest ρ, in the
-    half-plane y = 0, the last repeating the first."""
-    n = int(samples) - 1
-    if n < 3:
-        raise ValueError(f"a circle needs at least 4 waypoints (got {samples})")
-    a = 2 * np.pi * np.arange(n) / n
-    pts = np.stack([rho + radius * np.cos(a), np.zeros(n), z + radius * np.sin(a)], axis=1)
-    return np.vstack([pts, pts[:1]])
+    half-plane y = 0, the last repeating the first. The circle must lie in
+    ρ >= 0; 4 to 100,000 waypoints (``ValueError`` otherwise, as the CLI)."""
+    return _ortho3r.circle(_number("rho", rho), _number("z", z), _number("radius", radius),
+                           _number("samples", samples))
 
 
 def line(rho0, z0, rho1, z1, samples=200):
     """The waypoints ``(samples, 3)`` of the open segment of ``ortho3r path
-    --line`` in the half-plane y = 0."""
-    t = np.linspace(0.0, 1.0, int(samples))
-    return np.stack([rho0 + t * (rho1 - rho0), np.zeros_like(t), z0 + t * (z1 - z0)], axis=1)
+    --line`` in the half-plane y = 0 (ρ0, ρ1 >= 0, 2 to 100,000 waypoints)."""
+    v = [_number(n, a) for n, a in zip(("rho0", "z0", "rho1", "z1"), (rho0, z0, rho1, z1))]
+    return _ortho3r.line(*v, _number("samples", samples))
 
 
 def track_path(d3, d4, r2, points):
@@ -176,16 +204,59 @@ def track_path(d3, d4, r2, points):
     p = np.ascontiguousarray(np.asarray(points, dtype=np.float64))
     if p.ndim != 2 or p.shape[1] != 3:
         raise ValueError("points must be an (n, 3) array of x, y, z")
-    return _ortho3r.track_path(float(d3), float(d4), float(r2), p)
+    return _ortho3r.track_path(_number("d3", d3), _number("d4", d4), _number("r2", r2), p)
+
+
+def _names(name, v):
+    """A list of names: a comma-separated string or a list of strings."""
+    if isinstance(v, str):
+        return v
+    if isinstance(v, (list, tuple)) and all(isinstance(x, str) for x in v):
+        return ",".join(v)
+    raise TypeError(f"{name} must be a string or a list of strings, not {type(v).__name__}")
+
+
+def _bounds(name, v):
+    """Bounds ``NAME=VALUE``: one string or a list of strings."""
+    if isinstance(v, str):
+        return [v] if v.strip() else []
+    if isinstance(v, (list, tuple)) and all(isinstance(x, str) for x in v):
+        return list(v)
+    raise TypeError(f"{name} must be 'NAME=VALUE' or a list of them, not {type(v).__name__}")
+
+
+def _range(name, v):
+    """A range: ``"A:B"``, a number (the axis fixed there) or a pair."""
+    if isinstance(v, str):
+        return v
+    if isinstance(v, (list, tuple)):
+        if len(v) != 2:
+            raise ValueError(f"{name} must be a (min, max) pair, not {v!r}")
+        return f"{_number(name, v[0])!r}:{_number(name, v[1])!r}"
+    x = _number(name, v)
+    return f"{x!r}:{x!r}"
+
+
+def _flag(name, v):
+    if not isinstance(v, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, not {v!r}")
+    return bool(v)
 
 
 def design(maximize="", minimize="", wt="", cuspidal="", no_cavity=False, no_axial_void=False,
            min=(), max=(), task="", d3="", d4="", r2="", tolerance=""):
     """The Pareto front of a design study, with ``ortho3r design``'s syntax:
     ``design(maximize="kinv_mean,prop4", wt="WT3", r2="1:1",
-    min=["prop4=0.3"], task="2,0.2,0.1,four")``. Returns ``{"front": [dict,
-    …], "evaluated": n, "tolerance": t}``, each design with the CLI's JSON
-    keys. Raises ``ValueError`` for a bad query or an empty feasible set."""
-    return _ortho3r.design(maximize, minimize, wt, cuspidal, bool(no_cavity), bool(no_axial_void),
-                           [str(m) for m in min], [str(m) for m in max], task, d3, d4, r2,
-                           str(tolerance))
+    min=["prop4=0.3"], task="2,0.2,0.1,four")``. Lists of names are
+    accepted too (``maximize=["kinv_mean", "prop4"]``, ``wt=["WT3"]``), a
+    bound as one string (``min="prop4=0.3"``), a range as a number (``r2=1``:
+    fixed) or a pair (``d3=(0.5, 3)``). Returns ``{"front": [dict, …],
+    "evaluated": n, "tolerance": t}``, each design with the CLI's JSON keys.
+    Raises ``ValueError`` for a bad query or an empty feasible set,
+    ``TypeError`` for an argument of the wrong kind."""
+    tol = tolerance if isinstance(tolerance, str) else repr(_number("tolerance", tolerance))
+    return _ortho3r.design(_names("maximize", maximize), _names("minimize", minimize),
+                           _names("wt", wt), str(cuspidal), _flag("no_cavity", no_cavity),
+                           _flag("no_axial_void", no_axial_void), _bounds("min", min),
+                           _bounds("max", max), str(task), _range("d3", d3), _range("d4", d4),
+                           _range("r2", r2), tol)

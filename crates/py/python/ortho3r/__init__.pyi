@@ -27,17 +27,17 @@ def circle(rho: float, z: float, radius: float, samples: int = ...) -> npt.NDArr
 def line(rho0: float, z0: float, rho1: float, z1: float, samples: int = ...) -> npt.NDArray[np.float64]: ...
 def track_path(d3: float, d4: float, r2: float, points: npt.ArrayLike) -> Dict[str, Any]: ...
 def design(
-    maximize: str = ...,
-    minimize: str = ...,
-    wt: str = ...,
+    maximize: Union[str, Sequence[str]] = ...,
+    minimize: Union[str, Sequence[str]] = ...,
+    wt: Union[str, Sequence[str]] = ...,
     cuspidal: str = ...,
     no_cavity: bool = ...,
     no_axial_void: bool = ...,
-    min: Sequence[str] = ...,
-    max: Sequence[str] = ...,
+    min: Union[str, Sequence[str]] = ...,
+    max: Union[str, Sequence[str]] = ...,
     task: str = ...,
-    d3: str = ...,
-    d4: str = ...,
-    r2: str = ...,
-    tolerance: str = ...,
+    d3: Union[str, float, Tuple[float, float]] = ...,
+    d4: Union[str, float, Tuple[float, float]] = ...,
+    r2: Union[str, float, Tuple[float, float]] = ...,
+    tolerance: Union[str, float] = ...,
 ) -> Dict[str, Any]: ...
