@@ -75,6 +75,10 @@ test('ik, analysis, map and trackPath equal the CLI; errors are thrown with the 
   assert.equal(t.verdict, jp.verdict);
   assert.throws(() => m.classify(-1, 1, 1), /d3 must be > 0 \(got -1\)/);
   assert.throws(() => m.map('banana', 1, 0, 5, 0, 5, 4, 4), /unknown map index/);
+  // sizes are whole numbers (not truncated) and the cap is the Python package's
+  assert.throws(() => m.map('wt', 1, 0, 5, 0, 5, 4.5, 4), /whole number/);
+  assert.throws(() => m.map('wt', 1, 0, 5, 0, 5, 2001, 2000), /columns x rows <= 4000000/);
+  assert.throws(() => m.map('kinv_mean', -1, 0, 5, 0, 5, 2, 2), /r2 must be >= 0/);
   assert.throws(() => m.trackPath(2, 1.5, 1, new Float64Array([1, 2])), /triples/);
 });
 

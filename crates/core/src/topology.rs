@@ -160,6 +160,18 @@ impl Analysis {
         integrals.area4 / (PI * rm * rm / 4.0)
     }
 
+    /// Every proportion (area and volume ratios) as cheaply as
+    /// [`Analysis::prop4_only`] makes the 4-solution one: the sweep of
+    /// `z >= 0`, the branches sampled with image chords of 0.02·ρmax, every
+    /// piece integrated to `tol·ρmax²` and cut into 2 z-parts. What a design
+    /// search needs of the proportions (to the maps' accuracy).
+    pub fn proportions_only(man: &Manipulator, tol: f64) -> crate::indices::Proportions {
+        let given = *man;
+        let man = engine_manipulator(man);
+        let half = Branch::ALL.map(|b| half_branch_with(&man, b, PROP4_CHORD));
+        crate::indices::proportions_with(&given, &upper_sweep_of(&man, &half), tol, PROP4_PARTS)
+    }
+
     /// Regions of the sweep.
     pub fn regions(&self) -> &[Region] {
         &self.sweep.regions

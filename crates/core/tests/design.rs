@@ -195,9 +195,9 @@ fn a_front_has_no_dominated_member_and_keeps_each_objectives_extreme() {
     let front = study(goals.clone(), None);
     for a in &front {
         for b in &front {
-            let better_in_all = goals.iter().all(|g| {
-                a.eval.value(g.objective) >= b.eval.value(g.objective) - g.objective.accuracy()
-            });
+            let better_in_all = goals
+                .iter()
+                .all(|g| a.eval.value(g.objective) >= b.eval.value(g.objective));
             let better_in_one = goals.iter().any(|g| {
                 a.eval.value(g.objective) > b.eval.value(g.objective) + g.objective.accuracy()
             });

@@ -247,6 +247,38 @@ fn the_maps_area_ratio_equals_the_full_analysis() {
     assert!(worst.0 < 1e-5, "{worst:?}");
 }
 
+/// Every proportion at the maps' accuracy (`Analysis::proportions_only`,
+/// what a design search computes) against the full analysis.
+#[test]
+fn the_searchs_proportions_equal_the_full_analysis() {
+    let mut r = rng(10_007);
+    let mut worst = (0.0f64, None);
+    for k in 0..1200 {
+        let man = if k % 4 == 3 {
+            whole_domain(&mut r)
+        } else {
+            default_box(&mut r, 0.1)
+        };
+        let a = proportions(&Analysis::new(&man));
+        let b = Analysis::proportions_only(&man, ortho3r_core::maps::MAP_QUAD_TOL);
+        for (x, y) in [
+            (a.prop4, b.prop4),
+            (a.prop2, b.prop2),
+            (a.prop_reachable, b.prop_reachable),
+            (a.vol4, b.vol4),
+            (a.vol2, b.vol2),
+            (a.vol_reachable, b.vol_reachable),
+        ] {
+            if (x - y).abs() > worst.0 {
+                worst = ((x - y).abs(), Some(man));
+            }
+        }
+    }
+    eprintln!("worst difference {:e} at {:?}", worst.0, worst.1);
+    // the search's accuracy is the maps' 1e-3 (measured worst: 4.3e-5)
+    assert!(worst.0 < 1e-4, "{worst:?}");
+}
+
 /// The proportions from the upper half sweep alone (what `indices` uses)
 /// are the full analysis's, to rounding.
 #[test]

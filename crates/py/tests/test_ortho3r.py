@@ -202,3 +202,46 @@ def test_the_documented_example_runs(tmp_path):
     finally:
         os.chdir(cwd)
     assert (tmp_path / "fig2.png").stat().st_size > 10_000
+
+
+def test_arguments_as_users_pass_them():
+    # a waypoint count beyond the CLI's cap is refused, not allocated
+    with pytest.raises(ValueError, match="4 to 100000 waypoints"):
+        ortho3r.circle(1, 0, 0.5, samples=10**9)
+    with pytest.raises(ValueError, match="whole number"):
+        ortho3r.circle(1, 0, 0.5, samples=10.5)
+    # the CLI's checks: a circle across the axis, a line through NaN
+    with pytest.raises(ValueError, match="ρ >= 0"):
+        ortho3r.circle(0.1, 0, 0.5)
+    with pytest.raises(ValueError, match="not a finite number"):
+        ortho3r.line(float("nan"), 0, 1, 1)
+    assert np.allclose(ortho3r.circle(1.3555, -0.5047, 0.4, 9)[[0, -1]], [[1.7555, 0, -0.5047]] * 2)
+    # design: one bound as a string, lists of names, a fixed r2 as a number
+    d = ortho3r.design(maximize=["kinv_mean"], wt=["WT3"], r2=1, d3=(1, 2), d4="1:2",
+                       min="prop4=0.05")
+    assert d["front"] and all(r["wt"] == "WT3" and r["r2"] == 1 and r["prop4"] >= 0.05
+                              for r in d["front"])
+    with pytest.raises(TypeError, match="no_cavity must be True or False"):
+        ortho3r.design(no_cavity="no")
+    with pytest.raises(ValueError, match="tolerance 1e-07 is below|tolerance 1e-7 is below"):
+        ortho3r.design(tolerance=1e-7)
+    # topology numbers are 1 to 9
+    assert ortho3r.wt_label(3) == "WT3"
+    for bad in (0, 10, 2.5):
+        with pytest.raises(ValueError, match="1 to 9"):
+            ortho3r.wt_label(bad)
+    # lengths are numbers: no masked arrays, strings or booleans
+    with pytest.raises(TypeError, match="masked"):
+        ortho3r.classify(np.ma.masked_array([2.0, 3.0], mask=[0, 1]), 1.5, 1)
+    for bad in ("2", True, None):
+        with pytest.raises(TypeError, match="must be a number"):
+            ortho3r.classify(bad, 1.5, 1)
+    # maps: sizes are whole positive numbers, r2 in the domain
+    with pytest.raises(ValueError, match="whole number"):
+        ortho3r.map("wt", 1, shape=(-3, 4))
+    with pytest.raises(ValueError, match="whole number"):
+        ortho3r.map("wt", 1, shape=(10.5, 4))
+    with pytest.raises(ValueError, match="r2 must be >= 0"):
+        ortho3r.map("kinv_mean", -1, shape=(2, 2))
+    with pytest.raises(ValueError, match="columns x rows <= 4000000"):
+        ortho3r.map("wt", 1, shape=(2001, 2000))

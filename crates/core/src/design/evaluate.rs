@@ -79,30 +79,7 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
                 values[Objective::KinvMax.index()] = kinv_max_map(&man);
             }
         }
-        if !all && query.needs_prop4_only() {
-            // the area-ratio maps' sweep (z ≥ 0, 4-solution pieces only):
-            // within 1e-5 of the full analysis, 2× cheaper
-            values[Objective::Prop4.index()] = Analysis::prop4_only(&man, MAP_QUAD_TOL);
-        } else if all || query.needs_analysis() {
-            let a = Analysis::new(&man);
-            let pr = proportions(&a);
-            for (o, v) in [
-                (Objective::Prop4, pr.prop4),
-                (Objective::Prop2, pr.prop2),
-                (Objective::PropReachable, pr.prop_reachable),
-                (Objective::Vol4, pr.vol4),
-                (Objective::Vol2, pr.vol2),
-                (Objective::VolReachable, pr.vol_reachable),
-            ] {
-                values[o.index()] = v;
-            }
-            if query.no_axial_void && a.regions().iter().any(|r| r.is_axial_void()) {
-                feasible = false;
-            }
-            if let Some(t) = query.task {
-                feasible &= task_fits(&a, t);
-            }
-        }
+        feasible &= geometry(query, &man, all, &mut values);
         feasible &= query.bounds.iter().all(|b| {
             let v = values[b.objective.index()];
             if b.at_least {
@@ -123,40 +100,58 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
     }
 }
 
+/// The geometric part of an evaluation, each part the cheapest way the
+/// query allows: the proportions it uses (`all`: every one), the axial-void
+/// and task-disc constraints. Returns whether those constraints hold.
+///
+/// The full [`Analysis`] (its regions) only for an axial-void constraint or
+/// a full evaluation; during the search the proportions from the sweep of
+/// `z >= 0` at the maps' accuracy ([`Analysis::proportions_only`], or for
+/// the 4-solution area ratio alone [`Analysis::prop4_only`]: within 1e-4
+/// and 1e-5 of the full analysis, tested); the task disc from the curves' distance
+/// alone ([`task_fits`]).
+fn geometry(query: &Query, man: &Manipulator, all: bool, values: &mut [f64; 10]) -> bool {
+    let mut set = |pr: crate::indices::Proportions| {
+        for (o, v) in [
+            (Objective::Prop4, pr.prop4),
+            (Objective::Prop2, pr.prop2),
+            (Objective::PropReachable, pr.prop_reachable),
+            (Objective::Vol4, pr.vol4),
+            (Objective::Vol2, pr.vol2),
+            (Objective::VolReachable, pr.vol_reachable),
+        ] {
+            values[o.index()] = v;
+        }
+    };
+    let mut ok = true;
+    if all || query.no_axial_void {
+        let a = Analysis::new(man);
+        set(proportions(&a));
+        if query.no_axial_void && a.regions().iter().any(|r| r.is_axial_void()) {
+            ok = false;
+        }
+    } else if query.needs_prop4_only() {
+        values[Objective::Prop4.index()] = Analysis::prop4_only(man, MAP_QUAD_TOL);
+    } else if query.needs_proportions() {
+        set(Analysis::proportions_only(man, MAP_QUAD_TOL));
+    }
+    if let Some(t) = query.task {
+        ok &= task_fits(man, t);
+    }
+    ok
+}
+
 /// The task disc lies in one region crossed by no singular curve, with at
-/// least 2 (or, `four`, 4) solutions: the centre's count, and no image
-/// curve (nor its mirror `ρ → −ρ`, for a disc across the axis) closer to
-/// the centre than the radius.
-pub fn task_fits(a: &Analysis, t: TaskDisc) -> bool {
-    let man = &a.manipulator;
+/// least 2 (or, `four`, 4) solutions: the centre's count, and the singular
+/// curves (and their mirror images across axis 1, for a disc across it)
+/// farther from the centre than the radius
+/// ([`crate::singular::distance::distance_to_curves`]).
+pub fn task_fits(man: &Manipulator, t: TaskDisc) -> bool {
     let count = crate::kinematics::ik::solution_count(man, t.rho.abs(), t.z);
     if count < if t.four { 4 } else { 2 } {
         return false;
     }
-    let c = [t.rho, t.z];
-    let r2 = t.radius * t.radius;
-    for curve in &a.curves {
-        for w in curve.points.windows(2) {
-            for s in [1.0, -1.0] {
-                let p = [s * w[0][0], w[0][1]];
-                let q = [s * w[1][0], w[1][1]];
-                if dist2_to_segment(c, p, q) < r2 {
-                    return false;
-                }
-            }
-        }
-    }
-    true
-}
-
-fn dist2_to_segment(c: [f64; 2], p: [f64; 2], q: [f64; 2]) -> f64 {
-    let d = [q[0] - p[0], q[1] - p[1]];
-    let len2 = d[0] * d[0] + d[1] * d[1];
-    let u = if len2 > 0.0 {
-        (((c[0] - p[0]) * d[0] + (c[1] - p[1]) * d[1]) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let e = [p[0] + u * d[0] - c[0], p[1] + u * d[1] - c[1]];
-    e[0] * e[0] + e[1] * e[1]
+    let d = crate::singular::distance::distance_to_curves(man, [t.rho, t.z]);
+    let mirror = crate::singular::distance::distance_to_curves(man, [-t.rho, t.z]);
+    d.min(mirror) >= t.radius
 }

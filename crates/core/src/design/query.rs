@@ -285,23 +285,21 @@ impl Query {
         self.goals.iter().any(|g| g.objective == o) || self.bounds.iter().any(|b| b.objective == o)
     }
 
-    pub(crate) fn needs_analysis(&self) -> bool {
+    /// The query uses a proportion (an objective or a bound).
+    pub(crate) fn needs_proportions(&self) -> bool {
         Objective::ALL
             .iter()
             .any(|&o| o.needs_analysis() && self.uses(o))
-            || self.no_axial_void
-            || self.task.is_some()
     }
 
-    /// Of the analysis, the query uses the 4-solution area ratio alone (no
-    /// other proportion, no axial-void or task constraint).
+    /// Of the proportions, the query uses the 4-solution area ratio alone
+    /// (and no axial-void constraint, which needs the full analysis).
     pub(crate) fn needs_prop4_only(&self) -> bool {
         self.uses(Objective::Prop4)
             && Objective::ALL
                 .iter()
                 .all(|&o| o == Objective::Prop4 || !o.needs_analysis() || !self.uses(o))
             && !self.no_axial_void
-            && self.task.is_none()
     }
 
     /// A short description of the constraints (for "no design satisfies …").

@@ -11,8 +11,11 @@ use std::collections::HashSet;
 
 /// Levels of refinement after the coarse lattice.
 const LEVELS: usize = 5;
-/// Largest number of designs refined per level.
-const MAX_CANDIDATES: usize = 400;
+/// Levels (from 1) whose refinement takes the diagonal neighbours too.
+const DIAGONAL_LEVELS: usize = 3;
+/// Largest number of designs refined per level: the first levels find the
+/// regions of the front (breadth), the last ones sharpen it locally.
+const MAX_CANDIDATES: [usize; LEVELS] = [400, 400, 400, 200, 150];
 /// Bisections of a constraint boundary next to a front design (the
 /// boundary is then known to `step/2^6` of the last level).
 const POLISH_ROUNDS: usize = 6;
@@ -20,10 +23,10 @@ const POLISH_ROUNDS: usize = 6;
 const CLIMB_ROUNDS: usize = 40;
 /// A climb stops when its step falls below the finest lattice step divided
 /// by this.
-const CLIMB_FINEST: f64 = 64.0;
+const CLIMB_FINEST: f64 = 16.0;
 /// Directions of a climb's round besides the 26 of the lattice: drawn at
 /// random (seeded), so that a ridge at any slope is followed.
-const CLIMB_RANDOM: usize = 24;
+const CLIMB_RANDOM: usize = 12;
 
 /// The climb of one objective's best design after the lattice levels: a
 /// pattern search over the 26 directions of the lattice and
@@ -247,7 +250,13 @@ impl Search {
                 .collect();
             cells.insert(key)
         });
-        cands.truncate(MAX_CANDIDATES);
+        // at most MAX_CANDIDATES, spread evenly along the front (sorted by
+        // the first goal: a truncation would refine one end only)
+        let max = MAX_CANDIDATES[self.level];
+        if cands.len() > max {
+            let n = cands.len();
+            cands = (0..max).map(|i| cands[i * (n - 1) / (max - 1)]).collect();
+        }
         self.level += 1;
         let h: Vec<f64> = (0..3)
             .map(|a| self.coarse[a] / (1u64 << self.level) as f64)
@@ -255,13 +264,19 @@ impl Search {
         for k in cands {
             let e = &self.evals[k];
             let c = [e.d3, e.d4, e.r2];
-            // the lattice neighbours at the new step (diagonals too: a
-            // feasible band can run across the axes)
+            // the lattice neighbours at the new step: the diagonals too at
+            // the first levels (a feasible band can run across the axes),
+            // the axis neighbours at the finer ones
+            let diagonals = self.level <= DIAGONAL_LEVELS;
             for da in -1..=1 {
                 for db in -1..=1 {
                     for dc in -1..=1 {
                         let d = [da as f64, db as f64, dc as f64];
-                        if d == [0.0; 3] || (0..3).any(|a| h[a] == 0.0 && d[a] != 0.0) {
+                        let axis = d.iter().filter(|v| **v != 0.0).count() == 1;
+                        if d == [0.0; 3]
+                            || (!diagonals && !axis)
+                            || (0..3).any(|a| h[a] == 0.0 && d[a] != 0.0)
+                        {
                             continue;
                         }
                         let mut p = c;
@@ -318,7 +333,7 @@ impl Search {
                     }
                 }
             }
-            self.polish.truncate(MAX_CANDIDATES);
+            self.polish.truncate(MAX_CANDIDATES[0]);
         } else {
             // the last round's midpoints replace one end of their pair
             let n = self.polish.len();
@@ -421,7 +436,7 @@ impl Search {
                 // along the last move, farther, and around it
                 dirs.push(l);
                 dirs.push(l.map(|v| 2.0 * v));
-                for _ in 0..CLIMB_RANDOM / 2 {
+                for _ in 0..CLIMB_RANDOM {
                     let r = random();
                     dirs.push(std::array::from_fn(|a| l[a] + 0.3 * r[a]));
                 }
@@ -624,10 +639,12 @@ impl Search {
 
     /// The reported front from the full re-evaluations of [`Search::front`]
     /// (in any order, computed on any thread): the designs still feasible
-    /// at full accuracy, without those another one dominates by more than
-    /// the accuracy (at least as good in every goal within its accuracy,
-    /// better by more than it in one), sorted by the first goal. An empty
-    /// front is [`Error::NoFeasibleDesign`].
+    /// at full accuracy, without those another one dominates beyond the
+    /// accuracy — at least as good in every goal and better by more than the
+    /// goal's accuracy in one (a difference within the accuracy is not a
+    /// reason to drop a design: along a flat stretch of a front each design
+    /// is within it of the next) — sorted by the first goal. An empty front
+    /// is [`Error::NoFeasibleDesign`].
     pub fn finish(&self, full: Vec<Evaluation>) -> Result<Vec<Reported>> {
         let goals = &self.query.goals;
         let full: Vec<Evaluation> = full.into_iter().filter(|e| e.feasible).collect();
@@ -636,11 +653,10 @@ impl Search {
             for g in goals {
                 let s = g.sense.sign();
                 let (x, y) = (s * a.value(g.objective), s * b.value(g.objective));
-                let acc = g.objective.accuracy();
-                if x < y - acc {
+                if x < y {
                     return false;
                 }
-                better |= x > y + acc;
+                better |= x > y + g.objective.accuracy();
             }
             better
         };

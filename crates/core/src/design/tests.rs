@@ -3,7 +3,6 @@ use super::*;
 use crate::classify::Topology;
 use crate::design::pareto::dominated;
 use crate::params::Manipulator;
-use crate::topology::Analysis;
 
 fn goal(o: Objective, s: Sense) -> Goal {
     Goal {
@@ -42,6 +41,12 @@ fn the_search_takes_prop4_from_the_maps_sweep_when_nothing_else_needs_the_analys
         ];
         let fast = evaluate(&q, p, false);
         let full = evaluate(&q, p, true);
+        assert_eq!(fast.feasible, full.feasible);
+        if !fast.feasible {
+            // within 0.1 % of a surface: no class, nothing computed
+            assert!(fast.value(Objective::Margin) < 1e-3);
+            continue;
+        }
         let (a, b) = (fast.value(Objective::Prop4), full.value(Objective::Prop4));
         assert!((a - b).abs() < 1e-5, "{p:?}: {a} vs {b}");
         assert!(
@@ -182,7 +187,7 @@ fn the_one_pass_dominance_equals_the_direct_test() {
 #[test]
 fn the_task_disc_is_checked_against_the_curves() {
     let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
-    let a = Analysis::new(&man);
+    let a = &man;
     // a point with 2 solutions and one with 4 (brute force)
     let (mut two, mut four) = (None, None);
     for i in 1..60 {
@@ -202,13 +207,13 @@ fn the_task_disc_is_checked_against_the_curves() {
         radius: 1e-6,
         four,
     };
-    assert!(task_fits(&a, tiny(r4, z4, true)));
+    assert!(task_fits(a, tiny(r4, z4, true)));
     let (r2_, z2) = two.unwrap();
-    assert!(task_fits(&a, tiny(r2_, z2, false)));
-    assert!(!task_fits(&a, tiny(r2_, z2, true)), "2 solutions, not 4");
+    assert!(task_fits(a, tiny(r2_, z2, false)));
+    assert!(!task_fits(a, tiny(r2_, z2, true)), "2 solutions, not 4");
     // a huge disc crosses a curve
     assert!(!task_fits(
-        &a,
+        a,
         TaskDisc {
             rho: r4,
             z: z4,
@@ -217,5 +222,5 @@ fn the_task_disc_is_checked_against_the_curves() {
         }
     ));
     // outside the workspace
-    assert!(!task_fits(&a, tiny(100.0, 0.0, false)));
+    assert!(!task_fits(a, tiny(100.0, 0.0, false)));
 }

@@ -47,10 +47,22 @@ pub fn proportions_of(man: &Manipulator) -> Proportions {
 }
 
 fn proportions_from(man: &Manipulator, sweep: &crate::singular::regions::Sweep) -> Proportions {
+    proportions_with(man, sweep, QUAD_TOL, 8)
+}
+
+/// The proportions of `man` from a sweep of `z >= 0`, each segment
+/// integrated to `tol·ρmax²` and each piece cut into `parts` z-parts (see
+/// [`crate::singular::regions::Sweep::integrals_from`]).
+pub(crate) fn proportions_with(
+    man: &Manipulator,
+    sweep: &crate::singular::regions::Sweep,
+    tol: f64,
+    parts: usize,
+) -> Proportions {
     let rm = man.rho_max();
     let quarter = PI * rm * rm / 4.0;
     let half_ball_moment = rm * rm * rm / 3.0; // (2/3 π ρ³) / (2π)
-    let (i, err) = sweep.integrals(QUAD_TOL);
+    let (i, err) = sweep.integrals_from(tol, 1, parts);
     Proportions {
         prop4: i.area4 / quarter,
         prop2: i.area2 / quarter,

@@ -25,7 +25,7 @@
 
 use crate::kinematics::ik::trig_coefficients;
 use crate::params::Manipulator;
-use crate::singular::{branch_point, theta3_on, Branch, BranchPoint};
+use crate::singular::{branch_point, Branch, BranchPoint};
 use std::f64::consts::PI;
 
 /// Largest joint-space step between samples (radians, `|Δθ2| + |Δθ3|`).
@@ -141,7 +141,10 @@ pub fn half_branch_with(man: &Manipulator, b: Branch, chord: f64) -> HalfBranch 
     let rm = man.rho_max();
     let n0 = 64;
     // (θ2, joint point, branch point); new samples are computed once
-    let eval = |x: f64| ([x, theta3_on(man, b, x)], branch_point(man, b, x));
+    let eval = |x: f64| {
+        let p = branch_point(man, b, x);
+        ([x, p.uv[1].atan2(p.uv[0]) + b.offset()], p)
+    };
     let mut samples: Vec<(f64, [f64; 2], BranchPoint)> = (0..=n0)
         .map(|i| {
             let x = PI * i as f64 / n0 as f64;
@@ -236,7 +239,7 @@ impl HalfBranch {
 mod tests {
     use super::*;
     use crate::kinematics::ik::eval_trig;
-    use crate::singular::image;
+    use crate::singular::{image, theta3_on};
 
     #[test]
     fn the_branch_point_is_a_double_root_and_the_functions_match_derivatives() {

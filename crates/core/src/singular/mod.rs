@@ -23,6 +23,7 @@
 //! exactly at the cusps.
 
 pub mod aspects;
+pub mod distance;
 pub mod features;
 pub mod regions;
 
@@ -146,6 +147,9 @@ pub struct BranchPoint {
     pub point: [f64; 2],
     /// Image velocity `(dρ/dθ2, dz/dθ2)`.
     pub velocity: [f64; 2],
+    /// `(u, v) = (1 + d3·c2, r2·c2)`: θ3 on the branch is
+    /// `atan2(v, u) + offset` ([`theta3_on`] without a second cosine).
+    pub uv: [f64; 2],
 }
 
 /// [`BranchPoint`] of branch `b` at θ2, without evaluating θ3: on the
@@ -186,6 +190,7 @@ pub fn branch_point(man: &Manipulator, b: Branch, theta2: f64) -> BranchPoint {
         cs3: [c3, s3],
         point: [rho, z],
         velocity: [(r_t2 + r_t3 * fp) / rho.max(1e-300), z_t2 + z_t3 * fp],
+        uv: [u, v],
     }
 }
 
