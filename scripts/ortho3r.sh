@@ -4,6 +4,7 @@
 #   scripts/ortho3r.sh serve   install what is missing, build the page, serve it
 #   scripts/ortho3r.sh test    install what is missing, run every test
 #   scripts/ortho3r.sh setup   only install what is missing
+#   scripts/ortho3r.sh check   the quick static checks (fmt, structure, clippy, docs)
 #
 # Everything is idempotent and fast when already installed. Tools that would
 # download binaries on their own (trunk's wasm-bindgen / wasm-opt, playwright's
@@ -102,20 +103,28 @@ serve() {
   exec trunk serve --release --address "$addr" --port "$port"
 }
 
-run_tests() {
-  setup
-  local t0=$SECONDS
+# The static checks: formatting, the structure rules (no import circle, a
+# pure page model, small files), clippy natively and for wasm, the core's
+# documentation without a warning.
+static_checks() {
   log "cargo fmt --check; the structure rules (no import circle, a pure page model, small files)"
   cargo fmt --all -- --check
   python3 scripts/check_layers.py
-  log "cargo clippy (workspace, all targets, native) and wasm"
+  log "cargo clippy (workspace, all targets, native) and wasm; the core's docs"
   cargo clippy --workspace --all-targets --locked -q -- -D warnings
+  cargo clippy -p ortho3r-core --features nalgebra,parallel --all-targets --locked -q -- -D warnings
   cargo clippy -p ortho3r-web --target wasm32-unknown-unknown --all-targets --locked -q -- -D warnings
+  RUSTDOCFLAGS="-D warnings" cargo doc -p ortho3r-core --features nalgebra,parallel --no-deps --locked -q
+}
+
+run_tests() {
+  setup
+  local t0=$SECONDS
+  static_checks
   log "native tests"
   cargo test --workspace --locked --release
-  log "the core's nalgebra types and its documentation (no warnings)"
+  log "the core's nalgebra types"
   cargo test -p ortho3r-core --features nalgebra --locked --release --doc -q
-  RUSTDOCFLAGS="-D warnings" cargo doc -p ortho3r-core --features nalgebra,parallel --no-deps --locked -q
   log "wasm-bindgen tests of ortho3r-web in headless Chromium"
   CHROMEDRIVER="$(command -v chromedriver)" \
     cargo test -p ortho3r-web --target wasm32-unknown-unknown --locked
@@ -138,5 +147,6 @@ case "${1:-}" in
   setup) setup; setup_python ;;
   serve) serve ;;
   test) run_tests ;;
-  *) echo "usage: $0 {serve|test|setup}" >&2; exit 2 ;;
+  check) static_checks ;;
+  *) echo "usage: $0 {serve|test|setup|check}" >&2; exit 2 ;;
 esac

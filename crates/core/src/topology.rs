@@ -32,7 +32,7 @@ const PROP4_CHORD: f64 = 0.02;
 /// Equal-z parts of a piece's quadrature for [`Analysis::prop4_only`] (the
 /// full analysis: 8; with 2 the area ratio stays within 3.4e-6 of the full
 /// analysis on the test manipulators, r2 = 0 included — the same as with 4).
-const PROP4_PARTS: usize = 2;
+pub(crate) const PROP4_PARTS: usize = 2;
 
 /// A cusp of an image curve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -160,16 +160,13 @@ impl Analysis {
         integrals.area4 / (PI * rm * rm / 4.0)
     }
 
-    /// Every proportion (area and volume ratios) as cheaply as
-    /// [`Analysis::prop4_only`] makes the 4-solution one: the sweep of
-    /// `z >= 0`, the branches sampled with image chords of 0.02·ρmax, every
-    /// piece integrated to `tol·ρmax²` and cut into 2 z-parts. What a design
-    /// search needs of the proportions (to the maps' accuracy).
-    pub fn proportions_only(man: &Manipulator, tol: f64) -> crate::indices::Proportions {
-        let given = *man;
+    /// The sweep of `z >= 0` with the branches sampled as coarsely as
+    /// [`Analysis::prop4_only`] samples them (image chords of 0.02·ρmax):
+    /// what [`crate::indices::proportions_search`] integrates.
+    pub fn upper_sweep_coarse(man: &Manipulator) -> Sweep {
         let man = engine_manipulator(man);
         let half = Branch::ALL.map(|b| half_branch_with(&man, b, PROP4_CHORD));
-        crate::indices::proportions_with(&given, &upper_sweep_of(&man, &half), tol, PROP4_PARTS)
+        upper_sweep_of(&man, &half)
     }
 
     /// Regions of the sweep.

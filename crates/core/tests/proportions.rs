@@ -247,7 +247,7 @@ fn the_maps_area_ratio_equals_the_full_analysis() {
     assert!(worst.0 < 1e-5, "{worst:?}");
 }
 
-/// Every proportion at the maps' accuracy (`Analysis::proportions_only`,
+/// Every proportion at the maps' accuracy (`indices::proportions_search`,
 /// what a design search computes) against the full analysis.
 #[test]
 fn the_searchs_proportions_equal_the_full_analysis() {
@@ -260,7 +260,7 @@ fn the_searchs_proportions_equal_the_full_analysis() {
             default_box(&mut r, 0.1)
         };
         let a = proportions(&Analysis::new(&man));
-        let b = Analysis::proportions_only(&man, ortho3r_core::maps::MAP_QUAD_TOL);
+        let b = ortho3r_core::indices::proportions_search(&man, ortho3r_core::maps::MAP_QUAD_TOL);
         for (x, y) in [
             (a.prop4, b.prop4),
             (a.prop2, b.prop2),

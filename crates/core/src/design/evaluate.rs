@@ -3,7 +3,7 @@
 
 use super::query::{Objective, Query, TaskDisc};
 use crate::classify::{classify, nearest_surface, Topology};
-use crate::indices::{kinv_max_map, kinv_mean_tol, kinv_stats, proportions};
+use crate::indices::{kinv_max_map, kinv_mean_tol, kinv_stats, proportions, proportions_search};
 use crate::maps::{MAP_KINV_TOL, MAP_QUAD_TOL};
 use crate::params::Manipulator;
 use crate::topology::Analysis;
@@ -106,7 +106,7 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
 ///
 /// The full [`Analysis`] (its regions) only for an axial-void constraint or
 /// a full evaluation; during the search the proportions from the sweep of
-/// `z >= 0` at the maps' accuracy ([`Analysis::proportions_only`], or for
+/// `z >= 0` at the maps' accuracy ([`proportions_search`], or for
 /// the 4-solution area ratio alone [`Analysis::prop4_only`]: within 1e-4
 /// and 1e-5 of the full analysis, tested); the task disc from the curves' distance
 /// alone ([`task_fits`]).
@@ -133,7 +133,7 @@ fn geometry(query: &Query, man: &Manipulator, all: bool, values: &mut [f64; 10])
     } else if query.needs_prop4_only() {
         values[Objective::Prop4.index()] = Analysis::prop4_only(man, MAP_QUAD_TOL);
     } else if query.needs_proportions() {
-        set(Analysis::proportions_only(man, MAP_QUAD_TOL));
+        set(proportions_search(man, MAP_QUAD_TOL));
     }
     if let Some(t) = query.task {
         ok &= task_fits(man, t);

@@ -46,6 +46,16 @@ pub fn proportions_of(man: &Manipulator) -> Proportions {
     proportions_from(man, &Analysis::upper_sweep(man))
 }
 
+/// Every proportion as cheaply as [`Analysis::prop4_only`] makes the
+/// 4-solution one: the sweep of `z >= 0` with coarser branch samples
+/// ([`Analysis::upper_sweep_coarse`]), every piece integrated to
+/// `tol·ρmax²` and cut into 2 z-parts. What a design search needs (to the
+/// maps' accuracy: within 1e-4 of [`proportions`], tested).
+pub fn proportions_search(man: &Manipulator, tol: f64) -> Proportions {
+    let sweep = Analysis::upper_sweep_coarse(man);
+    proportions_with(man, &sweep, tol, crate::topology::PROP4_PARTS)
+}
+
 fn proportions_from(man: &Manipulator, sweep: &crate::singular::regions::Sweep) -> Proportions {
     proportions_with(man, sweep, QUAD_TOL, 8)
 }
@@ -53,7 +63,7 @@ fn proportions_from(man: &Manipulator, sweep: &crate::singular::regions::Sweep) 
 /// The proportions of `man` from a sweep of `z >= 0`, each segment
 /// integrated to `tol·ρmax²` and each piece cut into `parts` z-parts (see
 /// [`crate::singular::regions::Sweep::integrals_from`]).
-pub(crate) fn proportions_with(
+fn proportions_with(
     man: &Manipulator,
     sweep: &crate::singular::regions::Sweep,
     tol: f64,
