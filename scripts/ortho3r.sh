@@ -74,8 +74,9 @@ setup_python() {
     log "creating the Python virtual environment target/py-venv"
     python3 -m venv "$PY_VENV"
   fi
-  local stamp; stamp="$(cat crates/py/Cargo.toml crates/py/pyproject.toml crates/py/src/*.rs \
-    crates/py/python/ortho3r/* crates/core/Cargo.toml crates/core/src/*.rs | sha1sum | cut -c1-16)"
+  local stamp; stamp="$(find crates/py/Cargo.toml crates/py/pyproject.toml crates/py/src \
+    crates/py/python/ortho3r crates/core/Cargo.toml crates/core/src -type f | LC_ALL=C sort \
+    | xargs cat | sha1sum | cut -c1-16)"
   if [ "$(cat "$PY_VENV/.ortho3r-stamp" 2>/dev/null)" != "$stamp" ]; then
     log "building and installing the Python package (pip install ./crates/py, ~1 min)"
     "$PY_VENV/bin/pip" install -q --disable-pip-version-check ./crates/py pytest matplotlib

@@ -51,7 +51,7 @@ async function openPage(options) {
 
 /** A context whose pages share its options, with the suite's timeouts. */
 async function openContext(options) {
-  const ctx = await openContext(options);
+  const ctx = await browser.newContext(options);
   ctx.setDefaultTimeout(60000);
   return ctx;
 }
@@ -459,10 +459,18 @@ test('design study: typed query runs, the front appears, a click selects, the ha
   }, name);
   const means = await col('kinv_mean');
   assert.ok(means.every((v, i) => i === 0 || means[i - 1] >= v), 'sorted by mean K^-1');
+  // the sorted column says its direction (an arrow, aria-sort), the others none
+  const sorts = () => page.evaluate(() => [...document.querySelectorAll('#design-table th')]
+    .filter(th => th.hasAttribute('aria-sort')).map(th => [th.dataset.sort, th.getAttribute('aria-sort'),
+      getComputedStyle(th, '::after').content]));
+  assert.deepEqual(await sorts(), [['kinv_mean', 'descending', '" ▼"']]);
   // sorting by length (click the header) reverses the trade-off
   await page.click('#design-table th[data-sort="length"]');
   const lengths = await col('length');
   assert.ok(lengths.every((v, i) => i === 0 || lengths[i - 1] <= v), 'sorted by length, shortest first');
+  assert.deepEqual(await sorts(), [['length', 'ascending', '" ▲"']]);
+  // the headers and the plot's axes speak the page's words, not the CSV's
+  assert.equal((await page.locator('#design-table th[data-sort="kinv_mean"]').textContent()).trim(), 'mean K⁻¹');
   // a click on a design of the front plot selects it in every panel
   const [d3, d4, m, len] = await page.evaluate(() => {
     const head = [...document.querySelectorAll('#design-table th')].map(th => th.dataset.sort);
@@ -512,6 +520,18 @@ test('design study: typed query runs, the front appears, a click selects, the ha
   assert.equal(await other.inputValue('#design-sense-2'), 'min');
   await page.locator('#design').screenshot({ path: path.join(SHOTS, 'design-study.png') });
   await done(other);
+  // a constraint changed after the run: the front shown is marked stale
+  // until Run, and changing it back makes it current again
+  assert.equal(await page.getAttribute('#design-status', 'data-stale'), '0');
+  await page.fill('#design-d4', '0.5:3');
+  await page.waitForFunction(() => document.getElementById('design-status').dataset.stale === '1');
+  assert.match(await text(page, 'design-status'), /^stale: the form has changed since this front was run \(press Run\)/);
+  assert.ok(await page.evaluate(() => Number(getComputedStyle(document.getElementById('design-front')).opacity) < 0.6),
+    'the stale front is faded');
+  await page.fill('#design-d4', '0.5:4');
+  await page.waitForFunction(() => document.getElementById('design-status').dataset.stale === '0');
+  await page.setChecked('#design-wt-WT3', false);
+  await page.waitForFunction(() => document.getElementById('design-status').dataset.stale === '1');
   await done(page);
 });
 
@@ -521,6 +541,24 @@ test('design study: bad input is explained, the default search is timed (reporte
   await page.fill('#design-d3', '4:1');
   await page.click('#design-run');
   assert.match(await text(page, 'design-error'), /d3 range/);
+  assert.doesNotMatch(await text(page, 'design-error'), /invalid design query/, 'a sentence, not a parser prefix');
+  await page.fill('#design-d3', '');
+  // no topology ticked: refused, nothing runs as if all nine were
+  for (let k = 1; k <= 9; k++) await page.setChecked(`#design-wt-WT${k}`, false);
+  await page.click('#design-run');
+  assert.match(await text(page, 'design-error'), /^tick at least one topology/);
+  assert.equal(await text(page, 'design-status'), '', 'no study started');
+  assert.ok(!(await page.evaluate(() => location.hash)).includes('dmax'), 'no study in the URL');
+  for (let k = 1; k <= 9; k++) await page.setChecked(`#design-wt-WT${k}`, true);
+  // a bound typed while "bound on" is — : refused with what to do
+  await page.fill('#design-bound-min', '0.2');
+  await page.click('#design-run');
+  assert.match(await text(page, 'design-error'), /^choose what the bound 0\.2 is on/);
+  await page.selectOption('#design-bound-obj', 'prop4');
+  await page.fill('#design-bound-min', '');
+  await page.click('#design-run');
+  assert.match(await text(page, 'design-error'), /bound on 4-solution area/);
+  await page.selectOption('#design-bound-obj', '');
   // an empty feasible set says so
   await page.fill('#design-d3', '0.1:0.3');
   await page.fill('#design-d4', '0.1:0.3');
@@ -555,6 +593,17 @@ test('panels export as SVG and PNG files', async () => {
     assert.ok(ph > ch, `the PNG (${ph} px) has a legend strip below the panel (${ch} px)`);
   }
   assert.equal(await text(page, 'error'), '');
+  // for slides: the PNG at 3× the panel's pixels, redrawn (read from the file)
+  await page.selectOption('#png-scale', '3');
+  const [big] = await Promise.all([page.waitForEvent('download'), page.click('button[data-export="section"]')]);
+  const bigFile = path.join(SHOTS, 'section-3x.png');
+  await big.saveAs(bigFile);
+  const head = (await import('node:fs')).readFileSync(bigFile);
+  const [fw, fh] = [head.readUInt32BE(16), head.readUInt32BE(20)];
+  const cw = await page.evaluate(() => document.getElementById('section').width);
+  assert.equal(fw, 3 * cw, `a 3× PNG is ${3 * cw} px wide (${fw})`);
+  assert.ok(fh > 3 * (await page.evaluate(() => document.getElementById('section').height)), 'with its legend strip');
+  await page.selectOption('#png-scale', '1');
   // the exported section renders in the browser like the page's own panel
   const svgPage = await newPage();
   for (const id of ['section', 'param-map', 'joint-space']) {
@@ -795,6 +844,62 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
   await done(page);
 });
 
+/** What the current tour step names, the tour box and the viewport, as
+ * client boxes. */
+async function tourBoxes(page) {
+  return page.evaluate(() => {
+    const r = e => { const b = e.getBoundingClientRect(); return { x: b.left, y: b.top, r: b.right, b: b.bottom, w: b.width, h: b.height }; };
+    return {
+      looks: [...document.querySelectorAll('.tour-look')].map(e => ({ id: e.id, ...r(e) })),
+      tour: r(document.getElementById('tour')), vw: innerWidth, vh: innerHeight,
+    };
+  });
+}
+
+/** Why the step's boxes fail: each named element shown, inside the
+ * viewport, not under the tour box (empty when all is well). */
+function tourFaults(bx) {
+  const f = [];
+  const t = bx.tour;
+  for (const l of bx.looks) {
+    const box = `[${l.x.toFixed(0)}, ${l.y.toFixed(0)}, ${l.r.toFixed(0)}, ${l.b.toFixed(0)}]`;
+    if (!(l.w > 0 && l.h > 0)) f.push(`#${l.id} is not shown`);
+    else if (l.x < -1 || l.y < -1 || l.r > bx.vw + 1 || l.b > bx.vh + 1) f.push(`#${l.id} ${box} leaves the ${bx.vw}×${bx.vh} viewport`);
+    else if (l.x < t.r && t.x < l.r && l.y < t.b && t.y < l.b) f.push(`#${l.id} ${box} is under the tour box`);
+  }
+  return f;
+}
+
+for (const [name, options] of [
+  ['a projector (1280 × 720)', { viewport: { width: 1280, height: 720 } }],
+  ['a phone (390 × 844)', { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true }],
+]) {
+  test(`every tour step shows what its text names on ${name}, beside the tour box`, async () => {
+    const ctx = await openContext(options);
+    const page = await ctx.newPage();
+    page.consoleErrors = [];
+    page.on('pageerror', e => page.consoleErrors.push(String(e)));
+    await load(page, '#d3=2&d4=1.5&r2=1');
+    const tag = options.viewport.width > 700 ? '1280' : 'phone';
+    await page.click('#tour-start');
+    for (let k = 1; k <= 10; k++) {
+      await page.waitForFunction(k => location.hash.endsWith(`tour=${k}`)
+        && document.getElementById('tour-count').textContent.trim() === `step ${k} of 10`, k);
+      const want = await page.evaluate(() => document.querySelectorAll('.tour-look').length);
+      assert.ok(want >= 1, `step ${k} names something`);
+      const bx = await tourBoxes(page);
+      assert.deepEqual(tourFaults(bx), [], `${name}, step ${k} (${await text(page, 'tour-title')})`);
+      await page.screenshot({ path: path.join(SHOTS, `tour-${tag}-step${k}.png`) });
+      if (k < 10) await page.click('#tour-next');
+    }
+    // leaving the tour brings every panel back
+    await page.click('#tour-leave');
+    assert.ok(await page.locator('#design').isVisible() && await page.locator('#path-lab').isVisible());
+    assert.deepEqual(page.consoleErrors, []);
+    await ctx.close();
+  });
+}
+
 /** The boxes of every panel and canvas, rounded to the pixel. */
 async function boxes(page) {
   return page.evaluate(() => [...document.querySelectorAll('main > .panel, canvas')].map(e => {
@@ -862,21 +967,38 @@ test('offline: after the first visit the page works without the network', async 
 });
 
 test('embeddable: ?embed=section shows that panel alone at the frame size, with a link', async () => {
-  const page = await openPage({ viewport: { width: 480, height: 360 } });
+  const page = await openPage({ viewport: { width: 600, height: 400 } });
   page.consoleErrors = [];
   await page.goto(`${base}/?embed=section#d3=2&d4=1.5&r2=1`);
   await page.waitForFunction(() => document.body.dataset.state === 'ready');
   assert.equal(await page.locator('body').getAttribute('data-embed'), 'section');
   const box = await page.locator('#section').boundingBox();
-  assert.ok(box.width >= 470 && box.height >= 350, `canvas ${box.width}x${box.height}`);
+  assert.ok(box.height >= 390 && box.width >= 200 && box.width <= 0.7 * 400, `canvas ${box.width}x${box.height}`);
+  // the workspace fills the drawing: ρ runs to about ρmax = 4.66, not 15
+  const view = (await page.getAttribute('#section', 'data-view')).split(',').map(Number);
+  assert.ok(view[1] < 1.4 * 4.662, `ρ runs to ${view[1]}`);
   for (const id of ['param-map', 'joint-space', 'arm', 'd3-input']) assert.ok(await page.locator(`#${id}`).isHidden(), `${id} hidden`);
   assert.match(await page.locator('#embed-link').getAttribute('href'), /^\.\/#d3=2&d4=1.5&r2=1/);
-  // the embedded panel still answers a click
+  // the legend beside the drawing, inside the frame
+  const leg = await page.locator('#section-legend').boundingBox();
+  assert.ok(leg && leg.x >= box.x + box.width - 1 && leg.x + leg.width <= 601, `legend ${JSON.stringify(leg)}`);
+  // a click answers with the point's solutions, on screen
   const p = await toClient(page, 'section', 2.2, 0.3);
   await page.mouse.click(p.x, p.y);
   await page.waitForFunction(() => location.hash.includes('pick='));
+  assert.match(await text(page, 'ik-out'), /4 solutions/);
+  const ik = await page.locator('#ik-out').boundingBox();
+  assert.ok(ik.y >= 0 && ik.y + 20 <= 400 && ik.x + ik.width <= 601, `solutions at ${JSON.stringify(ik)}`);
   await page.screenshot({ path: path.join(SHOTS, 'embed-section.png') });
+  assert.deepEqual(page.consoleErrors, []);
   await page.close();
+  // an unknown panel name: the whole page, saying what is accepted
+  const bogus = await openPage({ viewport: { width: 1280, height: 720 } });
+  await bogus.goto(`${base}/?embed=bogus#d3=2&d4=1.5&r2=1`);
+  await bogus.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.match(await text(bogus, 'error'), /\?embed= takes map, section, joint or arm \(not "bogus"\)/);
+  assert.ok(await bogus.locator('#param-map').isVisible());
+  await bogus.close();
 });
 
 test('a report of the design: one HTML file with the panels, every read-out, the link and the date', async () => {

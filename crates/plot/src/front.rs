@@ -116,7 +116,7 @@ impl FrontData {
             points: &self.points,
             cloud: &self.cloud,
             selected,
-            labels: (self.axes.0.name(), self.axes.1.name()),
+            labels: (self.axes.0.label(), self.axes.1.label()),
             c_range: self.c_range,
             style,
         }
@@ -189,47 +189,7 @@ pub fn draw<DB: DrawingBackend>(
             ])
             .map_err(pe)?;
     }
-    // legend: the topologies on the front (without a colour objective), and
-    // what a ring means
-    let mut wts: Vec<Topology> = scene.points.iter().map(|p| p.wt).collect();
-    wts.sort();
-    wts.dedup();
-    let font = scene.style.font as i32;
-    // bottom left of the plot area (fronts of maximised objectives sit top
-    // right)
-    let (x0, y1) = (view.px.0, view.py.1);
-    let mut row = 0;
-    let mut entry = |fill: RGBColor, outline: ShapeStyle, text: String| -> PlotResult<()> {
-        let y = y1 - 8 - row * (font + 4) - font / 2;
-        let x = x0 + 14;
-        root.draw(&Circle::new((x, y), r, fill.filled()))
-            .map_err(pe)?;
-        root.draw(&Circle::new((x, y), r, outline)).map_err(pe)?;
-        root.draw(&Text::new(
-            text,
-            (x + 10, y - font / 2),
-            ("sans-serif", font),
-        ))
-        .map_err(pe)?;
-        row += 1;
-        Ok(())
-    };
-    if scene.points.iter().all(|p| p.c.is_none()) {
-        for wt in wts.into_iter().rev() {
-            entry(
-                rgb(palette::topology(wt)),
-                rgb(palette::GUIDE).stroke_width(1),
-                wt.label().to_string(),
-            )?;
-        }
-    }
-    if scene.points.iter().any(|p| p.on_bound) {
-        entry(
-            WHITE,
-            rgb(palette::INK).stroke_width(2),
-            "on a face of the box".into(),
-        )?;
-    }
+    legend(root, scene, &view, r)?;
     if let Some(p) = scene.selected.and_then(|k| scene.points.get(k)) {
         chart
             .draw_series(std::iter::once(Circle::new(
@@ -241,6 +201,96 @@ pub fn draw<DB: DrawingBackend>(
     }
     root.present().map_err(pe)?;
     Ok(view)
+}
+
+/// The legend: the topologies on the front (without a colour objective)
+/// and what a black ring means, in the corner of the plot area that covers
+/// the fewest designs (the front itself is never under it).
+fn legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &FrontScene,
+    view: &View,
+    r: i32,
+) -> PlotResult<()> {
+    let mut entries: Vec<(RGBColor, ShapeStyle, String)> = Vec::new();
+    if scene.points.iter().all(|p| p.c.is_none()) {
+        let mut wts: Vec<Topology> = scene.points.iter().map(|p| p.wt).collect();
+        wts.sort();
+        wts.dedup();
+        for wt in wts {
+            entries.push((
+                rgb(palette::topology(wt)),
+                rgb(palette::GUIDE).stroke_width(1),
+                wt.label().to_string(),
+            ));
+        }
+    }
+    if scene.points.iter().any(|p| p.on_bound) {
+        entries.push((
+            WHITE,
+            rgb(palette::INK).stroke_width(2),
+            "on a face of the box".into(),
+        ));
+    }
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let font = scene.style.font as i32;
+    let row_h = font + 4;
+    let chars = entries
+        .iter()
+        .map(|e| e.2.chars().count())
+        .max()
+        .unwrap_or(0) as i32;
+    let (w, h) = (24 + chars * font * 6 / 10, entries.len() as i32 * row_h + 8);
+    let (x, y) = legend_place(scene.points, view, r, (w, h));
+    for (k, (fill, outline, text)) in entries.into_iter().enumerate() {
+        let cy = y + 4 + k as i32 * row_h + row_h / 2;
+        let cx = x + 10;
+        root.draw(&Circle::new((cx, cy), r, fill.filled()))
+            .map_err(pe)?;
+        root.draw(&Circle::new((cx, cy), r, outline)).map_err(pe)?;
+        root.draw(&Text::new(
+            text,
+            (cx + 10, cy - font / 2),
+            ("sans-serif", font),
+        ))
+        .map_err(pe)?;
+    }
+    Ok(())
+}
+
+/// Where a legend of `size` (pixels) goes: the corner of the plot area
+/// (bottom left, bottom right, top left, top right: the first of the
+/// least covered) whose box covers the fewest of `points` drawn with
+/// radius `r`. Returns the box's top-left pixel.
+pub fn legend_place(points: &[FrontPoint], view: &View, r: i32, size: (i32, i32)) -> (i32, i32) {
+    let (w, h) = size;
+    let (px0, px1, py0, py1) = (view.px.0, view.px.1, view.py.0, view.py.1);
+    let corners = [
+        (px0 + 4, py1 - h),
+        (px1 - w - 4, py1 - h),
+        (px0 + 4, py0 + 4),
+        (px1 - w - 4, py0 + 4),
+    ];
+    let m = f64::from(r + 2);
+    let covered = |&(x, y): &(i32, i32)| {
+        points
+            .iter()
+            .filter(|p| {
+                let (u, v) = view.to_pixel(p.x, p.y);
+                u + m >= f64::from(x)
+                    && u - m <= f64::from(x + w)
+                    && v + m >= f64::from(y)
+                    && v - m <= f64::from(y + h)
+            })
+            .count()
+    };
+    corners
+        .iter()
+        .min_by_key(|c| covered(c))
+        .copied()
+        .unwrap_or(corners[0])
 }
 
 /// The front point nearest to the pixel `(px, py)` within `radius` pixels.
@@ -261,6 +311,54 @@ pub fn hit(view: &View, points: &[FrontPoint], px: f64, py: f64, radius: f64) ->
 mod tests {
     use super::*;
     use crate::testing::{bitmap, pixel};
+
+    #[test]
+    fn the_legend_goes_where_no_design_is() {
+        let view = View {
+            x: (0.0, 1.0),
+            y: (0.0, 1.0),
+            px: (40, 440),
+            py: (10, 310),
+        };
+        let at = |x: f64, y: f64| FrontPoint {
+            x,
+            y,
+            c: None,
+            wt: Topology::WT3,
+            on_bound: false,
+        };
+        let inside = |(lx, ly): (i32, i32), p: &FrontPoint| {
+            let (u, v) = view.to_pixel(p.x, p.y);
+            u >= f64::from(lx) - 5.0
+                && u <= f64::from(lx + 120) + 5.0
+                && v >= f64::from(ly) - 5.0
+                && v <= f64::from(ly + 40) + 5.0
+        };
+        // a front along the bottom-left to top-right diagonal and one in
+        // the bottom-left corner: the legend leaves both corners
+        for pts in [
+            vec![at(0.02, 0.02), at(0.05, 0.08), at(0.5, 0.5), at(0.97, 0.97)],
+            (0..40)
+                .map(|k| at(0.02 + 0.006 * f64::from(k), 0.02))
+                .collect(),
+        ] {
+            let place = legend_place(&pts, &view, 3, (120, 40));
+            assert!(pts.iter().all(|p| !inside(place, p)), "{place:?}");
+        }
+        // every corner taken: the least covered one
+        let crowd: Vec<_> = [
+            (0.05, 0.05),
+            (0.95, 0.05),
+            (0.05, 0.95),
+            (0.95, 0.95),
+            (0.9, 0.9),
+        ]
+        .into_iter()
+        .map(|(x, y)| at(x, y))
+        .collect();
+        let place = legend_place(&crowd, &view, 3, (120, 40));
+        assert_eq!(crowd.iter().filter(|p| inside(place, p)).count(), 1);
+    }
 
     #[test]
     fn front_points_are_drawn_where_the_view_says_and_hit_back() {

@@ -47,6 +47,23 @@ impl Objective {
         Objective::Length,
     ];
 
+    /// The name people read (axis labels, messages on the page): the
+    /// index and its unit, e.g. `mean K⁻¹`, `4-solution area`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Objective::KinvMean => "mean K⁻¹",
+            Objective::KinvMax => "max K⁻¹",
+            Objective::Prop4 => "4-solution area",
+            Objective::Prop2 => "2-solution area",
+            Objective::PropReachable => "reachable area",
+            Objective::Vol4 => "4-solution volume",
+            Objective::Vol2 => "2-solution volume",
+            Objective::VolReachable => "reachable volume",
+            Objective::Margin => "margin to the nearest surface",
+            Objective::Length => "length d3 + d4 + r2",
+        }
+    }
+
     /// The name used on the command line, in JSON and CSV.
     pub fn name(self) -> &'static str {
         match self {

@@ -168,46 +168,9 @@ impl Tracking {
             };
         }
         let done = starting.iter().filter(|b| b.completes).count();
-        let mut s = if done == n {
-            format!(
-                "{} {} can follow the whole path without a singularity",
-                if n == 1 { "the" } else { "all" },
-                plural(n, "posture")
-            )
-        } else {
-            format!(
-                "{done} of {} can follow the whole path",
-                plural(n, "posture")
-            )
-        };
-        if done < n {
-            let stopped: Vec<String> = starting
-                .iter()
-                .filter(|b| !b.completes)
-                .map(|b| format!("#{}", b.branch + 1))
-                .collect();
-            s += &format!(
-                "; {} {} {} a singularity",
-                if stopped.len() == 1 {
-                    "posture"
-                } else {
-                    "postures"
-                },
-                list(&stopped),
-                if stopped.len() == 1 { "meets" } else { "meet" }
-            );
-        }
-        let appeared = self.branches.iter().filter(|b| b.start_i > 0).count();
-        if appeared > 0 {
-            s += &format!(
-                "; {} on the way (the path enters a region with more solutions)",
-                if appeared == 1 {
-                    "1 new posture appears".to_string()
-                } else {
-                    format!("{appeared} new postures appear")
-                }
-            );
-        }
+        // the key fact first: for a loop, whether repeating it changes
+        // posture; then who goes round, who stops; then who appears
+        let mut clauses = Vec::new();
         if self.closed {
             let moved: Vec<String> = starting
                 .iter()
@@ -220,18 +183,54 @@ impl Tracking {
                     _ => None,
                 })
                 .collect();
-            if moved.is_empty() {
-                if done > 0 {
-                    s += "; after one turn every posture that goes round returns as itself";
-                }
-            } else {
-                s += &format!(
-                    "; after one turn {}: repeating this loop changes posture",
+            if !moved.is_empty() {
+                clauses.push(format!(
+                    "repeating this loop changes posture: after one turn {}",
                     list(&moved)
+                ));
+            } else if done > 0 {
+                clauses.push(
+                    "repeating this loop keeps the posture: after one turn every posture that goes round returns as itself"
+                        .to_string(),
                 );
             }
         }
-        s
+        clauses.push(if done == n {
+            format!(
+                "{} {} can follow the whole path without a singularity",
+                if n == 1 { "the" } else { "all" },
+                plural(n, "posture")
+            )
+        } else {
+            let stopped: Vec<String> = starting
+                .iter()
+                .filter(|b| !b.completes)
+                .map(|b| format!("#{}", b.branch + 1))
+                .collect();
+            format!(
+                "{done} of {} can follow the whole path; {} {} {} stopped by a singularity on the way",
+                plural(n, "posture"),
+                if stopped.len() == 1 {
+                    "posture"
+                } else {
+                    "postures"
+                },
+                list(&stopped),
+                if stopped.len() == 1 { "is" } else { "are" }
+            )
+        });
+        let appeared = self.branches.iter().filter(|b| b.start_i > 0).count();
+        if appeared > 0 {
+            clauses.push(format!(
+                "{} on the way (the path enters a region with more solutions)",
+                if appeared == 1 {
+                    "1 new posture appears".to_string()
+                } else {
+                    format!("{appeared} new postures appear")
+                }
+            ));
+        }
+        clauses.join("; ")
     }
 }
 

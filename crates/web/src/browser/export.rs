@@ -116,13 +116,34 @@ pub(crate) fn export_png(app: &Shared, id: &str) -> Result<(), String> {
     let a = app.borrow();
     let p = Panel::from_id(id).ok_or(format!("no panel {id}"))?;
     let c = a.screen.canvas(p).ok_or(format!("#{id} missing"))?;
-    let url = legend_png(&a, p, c.width(), c.height())?;
+    let k = a.state.png_scale.clamp(1, 3);
+    let url = if k == 1 {
+        legend_png(&a, p, c.width(), c.height())?
+    } else {
+        // the panel redrawn at k times its pixels: frames and fonts scaled
+        // with it (not an enlarged bitmap)
+        let mut big = a.state.clone();
+        big.dpr *= f64::from(k);
+        scaled_png(&a, &big, p, c.width() * k, c.height() * k)?
+    };
     download(&a.screen.doc, &url, &file_name(id, &a.state, "png"))
 }
 
 /// A panel drawn on an offscreen canvas of `w × h` with its legend strip
 /// below, as a PNG data URL (the PNG export and the report's arm).
 fn legend_png(a: &App, p: Panel, w: u32, h: u32) -> Result<String, String> {
+    scaled_png(a, &a.state, p, w, h)
+}
+
+/// [`legend_png`] of the state `s` (the page's, or a copy at a larger
+/// pixel ratio).
+fn scaled_png(
+    a: &App,
+    s: &crate::model::state::PageState,
+    p: Panel,
+    w: u32,
+    h: u32,
+) -> Result<String, String> {
     let tmp: web_sys::HtmlCanvasElement = a
         .screen
         .doc
@@ -130,8 +151,9 @@ fn legend_png(a: &App, p: Panel, w: u32, h: u32) -> Result<String, String> {
         .map_err(js_err)?
         .dyn_into()
         .map_err(|_| "not a canvas".to_string())?;
-    draw_with_legend(&tmp, p, &a.state, w, h)?;
+    draw_with_legend(&tmp, p, s, w, h)?;
     if let Some(el) = a.screen.doc.get_element_by_id("last-svg") {
+        let _ = el.set_attribute("data-png-width", &tmp.width().to_string());
         let _ = el.set_attribute("data-png-height", &tmp.height().to_string());
     }
     tmp.to_data_url_with_type("image/png").map_err(js_err)

@@ -25,7 +25,7 @@ pub fn install() -> Result<(), String> {
         .collect();
     setup::legends(&doc)?;
     setup::glossary(&doc)?;
-    setup::embed(&win, &doc, &canvases);
+    let embed = setup::embed(&win, &doc, &canvases);
     setup::compact(&win, &doc, &canvases);
     let dpr = setup::device_pixels(&win, &canvases);
     let workers = start_workers();
@@ -51,6 +51,9 @@ pub fn install() -> Result<(), String> {
         (0.0, 0.0),
     );
     dispatch(&app, Msg::Hash(h));
+    if let Err(e) = embed {
+        dispatch(&app, Msg::Notice(e));
+    }
     set_ready(&app, true);
     Ok(())
 }

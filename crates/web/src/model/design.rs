@@ -83,7 +83,7 @@ pub struct DesignRun {
 impl DesignRun {
     /// A new run of `query` over `workers` workers.
     pub fn new(query: Query, gen: u32, t0: f64, workers: usize) -> Result<DesignRun, String> {
-        let search = Search::new(query).map_err(|e| e.to_string())?;
+        let search = Search::new(query).map_err(|e| crate::model::design_form::plain_error(&e))?;
         let n = search.pending().len();
         Ok(DesignRun {
             search,
@@ -197,11 +197,12 @@ impl DesignRun {
         }
         match self.full_ms {
             Some(f) => format!(
-                "{} designs on the front ({} evaluated in {:.1} s, tolerance {})",
+                "{} designs on the front ({} evaluated in {:.1} s, tolerance {}){}",
                 self.front.len(),
                 self.evaluated,
                 f / 1e3,
-                self.search.query.tolerance
+                self.search.query.tolerance,
+                self.tiny_lengths_note()
             ),
             None => format!(
                 "searching: round {} of at most {rounds}, {} evaluated, {} designs on the front so far",
@@ -210,6 +211,41 @@ impl DesignRun {
                 self.front.len()
             ),
         }
+    }
+}
+
+impl DesignRun {
+    /// A word on designs at a tiny lower face of the box (d3 or d4 below
+    /// 0.05): what such an arm is, and that its "best" is the box's edge.
+    pub fn tiny_lengths_note(&self) -> String {
+        let b = &self.search.query.boxes;
+        let mut out = String::new();
+        for (k, face, what) in [
+            (
+                0,
+                "d3_min",
+                "axes 2 and 3 almost meet (at d3 = 0 they intersect: the arm is no longer generic)",
+            ),
+            (
+                1,
+                "d4_min",
+                "the end point is almost on axis 3 (at d4 = 0 it does not move with θ3)",
+            ),
+        ] {
+            let n = self
+                .front
+                .iter()
+                .filter(|r| r.on_bound.contains(&face))
+                .count();
+            if n > 0 && b[k].0 < 0.05 {
+                out += &format!(
+                    "; {n} on the face {} = {}: {what}, so that optimum is the box's edge, not a design to build",
+                    &face[..2],
+                    ortho3r_core::error::short(b[k].0)
+                );
+            }
+        }
+        out
     }
 }
 
@@ -235,8 +271,18 @@ fn cell(r: &Reported, col: &str, digits: usize) -> String {
     }
 }
 
+/// Whether a sort on `col` runs descending: the objectives maximised
+/// (best first), unless reversed.
+pub fn descending(q: &Query, col: &str, reverse: bool) -> bool {
+    let desc = q
+        .goals
+        .iter()
+        .any(|g| g.objective.name() == col && g.sense == Sense::Maximize);
+    desc != reverse
+}
+
 /// The order of the front's rows for a sort on `col` (descending for the
-/// objectives maximised, ascending otherwise).
+/// objectives maximised, ascending otherwise; [`descending`]).
 pub fn order(front: &[Reported], q: &Query, col: &str, reverse: bool) -> Vec<usize> {
     let mut idx: Vec<usize> = (0..front.len()).collect();
     let key = |r: &Reported| -> f64 {
@@ -251,13 +297,10 @@ pub fn order(front: &[Reported], q: &Query, col: &str, reverse: bool) -> Vec<usi
             o => Objective::from_name(o).map(|o| e.value(o)).unwrap_or(0.0),
         }
     };
-    let desc = q
-        .goals
-        .iter()
-        .any(|g| g.objective.name() == col && g.sense == Sense::Maximize);
+    let desc = descending(q, col, reverse);
     idx.sort_by(|&a, &b| {
         let o = key(&front[a]).total_cmp(&key(&front[b]));
-        if desc != reverse {
+        if desc {
             o.reverse()
         } else {
             o

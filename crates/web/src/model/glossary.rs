@@ -3,7 +3,7 @@
 //! the sentence as their tooltip and open the glossary at it.
 
 /// `(key, term, definition)`.
-pub const TERMS: [(&str, &str, &str); 24] = [
+pub const TERMS: [(&str, &str, &str); 30] = [
     ("d3", "d3", "Distance between axes 2 and 3, in units of d2 (> 0)."),
     ("d4", "d4", "Distance from axis 3 to the end point P, in units of d2 (> 0)."),
     ("r2", "r2", "Offset along axis 2 between the d2 and d3 links, in units of d2 (≥ 0); r2 = 0 is non-generic."),
@@ -27,6 +27,12 @@ pub const TERMS: [(&str, &str, &str); 24] = [
     ("m0", "m = 0 lines", "In joint space, the lines θ3 = ±acos(−d3/d4) where the end point lies on axis 2 (det J = 0 there too)."),
     ("agree", "surfaces and geometry agree", "The topology read from the surfaces (the tables) matches the cusps and nodes computed on this manipulator's curves."),
     ("rho-max", "ρmax", "Radius of the smallest sphere about the base containing the workspace: d4 + sqrt(r2² + (d3 + 1)²)."),
+    ("s1-s2", "S1 / S2", "The two singular curves of joint space (det J = 0): S1 the folded arm (θ3 = f(θ2) + π, red), S2 the extended arm (θ3 = f(θ2), blue)."),
+    ("ws1-ws2", "WS1 / WS2", "The images of S1 and S2 in the section: the inner singular curve WS1 (red) and the outer WS2 (blue), the boundaries between regions of 0, 2 and 4 solutions."),
+    ("c-surfaces", "C1–C4 (cusp surfaces)", "The four surfaces of the (d3, d4, r2) space where the number of cusps changes; each gives d4 as a function of (d3, r2) and is drawn on the map as a curve."),
+    ("e-surfaces", "E1–E3 (node surfaces)", "The three surfaces of the (d3, d4, r2) space where the number of nodes changes, drawn on the map as grey curves (C1–C4 black); together they cut the map into WT1–WT9."),
+    ("pareto", "Pareto front", "The designs no other design beats in every goal at once: moving along the front trades one goal for another; the design studio shows it for the chosen goals and constraints."),
+    ("margin", "margin", "The distance (relative change of d4) to the nearest classification surface: a design with a small margin may change topology under manufacturing error; the studio keeps ≥ 0.001."),
     ("heat", "K⁻¹ heat map", "Joint space coloured by K⁻¹ at each posture (viridis: dark 0, yellow 1) instead of by aspect."),
 ];
 
@@ -65,6 +71,17 @@ mod tests {
         ] {
             let d = definition(key).unwrap_or_else(|| panic!("{key} undefined"));
             assert!(d.ends_with('.') && d.len() > 30, "{key}: {d}");
+        }
+        // the words the tour and the panels use before defining them
+        for key in [
+            "s1-s2",
+            "ws1-ws2",
+            "c-surfaces",
+            "e-surfaces",
+            "pareto",
+            "margin",
+        ] {
+            assert!(definition(key).is_some_and(|d| d.ends_with('.')), "{key}");
         }
         let mut keys: Vec<_> = TERMS.iter().map(|t| t.0).collect();
         keys.sort();

@@ -3,12 +3,13 @@
 //!
 //! [`state`] holds the page state, its messages and `update`; the feature
 //! modules hold what a feature computes or says ([`overlay`], [`design`],
-//! [`path_lab`], [`tour`], [`glossary`], [`readouts`]); [`wire`] is what
+//! [`design_form`], [`path_lab`], [`tour`], [`glossary`], [`readouts`]); [`wire`] is what
 //! crosses to the web workers; [`gesture`] turns pointer events into
 //! selections, drags and pinches; [`panels`] builds the panels' scenes and
 //! draws them on any plotters backend.
 
 pub mod design;
+pub mod design_form;
 pub mod gesture;
 pub mod glossary;
 pub mod hash;
@@ -16,6 +17,7 @@ pub mod overlay;
 pub mod panels;
 pub mod path_lab;
 pub mod readouts;
+pub mod section_view;
 pub mod selection;
 pub mod state;
 pub mod tour;

@@ -4,6 +4,7 @@
 //! scenes on its canvases (`crate::browser::view::panels`).
 
 use crate::model::state::PageState;
+use ortho3r_core::kinematics::Joints;
 use ortho3r_plot::arm::{self, ArmScene};
 use ortho3r_plot::front::{self, FrontData, FrontPoint};
 use ortho3r_plot::joint_space::{self, JointScene};
@@ -53,6 +54,22 @@ impl Panel {
     /// The panel of a canvas id.
     pub fn from_id(id: &str) -> Option<Panel> {
         Panel::ALL.into_iter().find(|p| p.id() == id)
+    }
+
+    /// The panel a `?embed=NAME` asks for: `map`, `section`, `joint`, `arm`
+    /// (or the canvas ids `param-map`, `joint-space`); anything else is
+    /// refused with what is accepted.
+    pub fn embedded(name: &str) -> Result<Panel, String> {
+        match name {
+            "map" | "param-map" => Ok(Panel::Map),
+            "section" => Ok(Panel::Section),
+            "joint" | "joint-space" => Ok(Panel::Joint),
+            "arm" => Ok(Panel::Arm),
+            other => Err(format!(
+                "?embed= takes map, section, joint or arm (not \"{}\"): showing the whole page",
+                other.chars().take(40).collect::<String>()
+            )),
+        }
     }
 }
 
@@ -152,6 +169,7 @@ fn draw_section<DB: DrawingBackend>(
             births: &births,
         },
         style: s.style(),
+        window: s.section_view.window,
         ..SectionScene::of(&s.sel.analysis)
     };
     section::draw(root, &scene, bg)
@@ -185,11 +203,8 @@ fn draw_joint<DB: DrawingBackend>(
     joint_space::draw(root, &scene, bg)
 }
 
-/// The arm in every posture shown, with a caption saying which.
-fn draw_arm<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    s: &PageState,
-) -> ortho3r_plot::PlotResult<()> {
+/// The postures the arm view shows and its caption saying which.
+pub fn arm_postures(s: &PageState) -> (Vec<Joints>, String) {
     let mut postures = s.postures();
     let plural = |n: usize| if n == 1 { "" } else { "s" };
     let caption = if postures.is_empty() {
@@ -201,6 +216,9 @@ fn draw_arm<DB: DrawingBackend>(
         a.caption
             .clone()
             .unwrap_or_else(|| "changing posture without meeting a singularity".into())
+    } else if let (Some(b), None, Some((_, t))) = (s.lab.animated, &s.picked, &s.lab.tracked) {
+        // a branch animated along the path has arrived
+        crate::model::path_lab::animation_caption(t, b, true)
     } else if s.picked.is_none() && s.posture_pair.is_empty() && s.lab.tracked.is_some() {
         let n = postures.len();
         format!("{n} posture{} of the path's first point", plural(n))
@@ -208,6 +226,15 @@ fn draw_arm<DB: DrawingBackend>(
         let n = postures.len();
         format!("{n} posture{} of the point", plural(n))
     };
+    (postures, caption)
+}
+
+/// The arm in every posture shown, with a caption saying which.
+fn draw_arm<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+) -> ortho3r_plot::PlotResult<()> {
+    let (postures, caption) = arm_postures(s);
     arm::draw(
         root,
         &ArmScene {
@@ -314,4 +341,20 @@ pub fn svg_with_legend(panel: Panel, s: &PageState, w: u32, h: u32) -> Result<St
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod embed_tests {
+    use super::Panel;
+
+    #[test]
+    fn an_embed_name_is_a_panel_or_a_sentence() {
+        assert_eq!(Panel::embedded("section"), Ok(Panel::Section));
+        assert_eq!(Panel::embedded("joint-space"), Ok(Panel::Joint));
+        let e = Panel::embedded("bogus").unwrap_err();
+        assert!(
+            e.contains("map, section, joint or arm") && e.contains("\"bogus\""),
+            "{e}"
+        );
+    }
 }

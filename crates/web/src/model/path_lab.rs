@@ -14,8 +14,9 @@ pub const MAX_VERTICES: usize = 64;
 /// A manipulator as `(d3, d4, r2)`.
 pub type Lengths = (f64, f64, f64);
 
-/// A path from the URL: its points, closed, the chosen posture's index.
-pub type HashPath = (Vec<[f64; 2]>, bool, usize);
+/// A path from the URL: its points, closed, the chosen posture's index
+/// (`None`: not named, the lab's default choice).
+pub type HashPath = (Vec<[f64; 2]>, bool, Option<usize>);
 
 /// The lab.
 #[derive(Debug, Clone, Default)]
@@ -36,6 +37,9 @@ pub struct PathLab {
     pub tracked: Option<(Path, Tracking)>,
     /// The branch chosen for the animation.
     pub chosen: usize,
+    /// The person (or the URL) chose it; else it is the default choice,
+    /// [`default_posture`], and follows the path's edits.
+    pub pinned: bool,
     /// The branch being animated (its colour in the arm view).
     pub animated: Option<usize>,
     /// A comparison: the manipulator it came from and the non-cuspidal
@@ -55,8 +59,9 @@ impl PathLab {
         }
         let path = self.poly.path(SAMPLES).map_err(|e| e.to_string())?;
         let t = track(&a.manipulator, &a.aspect_map, &path);
-        if self.chosen >= t.branches.len() {
-            self.chosen = 0;
+        if !self.pinned || self.chosen >= t.branches.len() {
+            self.chosen = default_posture(&t);
+            self.pinned = false;
         }
         self.tracked = Some((path, t));
         Ok(())
@@ -80,7 +85,7 @@ impl PathLab {
         self.poly = poly;
         self.finished = true;
         self.drag = None;
-        self.chosen = 0;
+        self.pinned = false;
         self.retrack(a)
     }
 
@@ -99,7 +104,7 @@ impl PathLab {
         if self.poly.closed {
             h.push_str("&pclosed=1");
         }
-        if self.chosen > 0 {
+        if self.pinned {
             h.push_str(&format!("&pposture={}", self.chosen + 1));
         }
         h
@@ -114,6 +119,46 @@ impl PathLab {
             .collect::<Vec<_>>()
             .join("; ")
     }
+}
+
+/// The arm view's caption for branch `branch` animated along the path:
+/// while it moves (`finished` false) and once it has arrived — for a loop
+/// that changes posture, which posture it came back as.
+pub fn animation_caption(t: &Tracking, branch: usize, finished: bool) -> String {
+    let Some(b) = t.branches.iter().find(|b| b.branch == branch) else {
+        return String::new();
+    };
+    let a = branch + 1;
+    let returns = t.permutation.get(branch).copied().flatten();
+    match (b.completes, returns, finished) {
+        (false, _, false) => format!("posture #{a} until it meets a singularity"),
+        (false, _, true) => format!("posture #{a} stopped by a singularity"),
+        (true, Some(j), false) if j != branch => {
+            format!(
+                "posture #{a} going round the loop (it comes back as posture #{})",
+                j + 1
+            )
+        }
+        (true, Some(j), true) if j != branch => format!(
+            "posture #{a} → #{}: one turn changed the posture, without a singularity",
+            j + 1
+        ),
+        (true, Some(_), false) => format!("posture #{a} going round the loop"),
+        (true, Some(_), true) => format!("posture #{a} back as itself after one turn"),
+        (true, None, false) => format!("posture #{a} along the whole path"),
+        (true, None, true) => format!("posture #{a} at the end of the path"),
+    }
+}
+
+/// The posture the lab chooses when nobody has: the first that goes all
+/// the way round a loop and returns as another posture (what the lab is
+/// for), else the first posture.
+pub fn default_posture(t: &Tracking) -> usize {
+    t.branches
+        .iter()
+        .filter(|b| b.start_i == 0)
+        .find(|b| matches!(t.permutation.get(b.branch), Some(Some(j)) if *j != b.branch))
+        .map_or(0, |b| b.branch)
 }
 
 fn short(v: f64) -> String {
@@ -169,13 +214,13 @@ pub fn from_hash(h: &str) -> Option<Result<HashPath, String>> {
     let body = h.trim_start_matches('#');
     let mut path = None;
     let mut closed = false;
-    let mut posture = 0usize;
+    let mut posture = None;
     for part in body.split('&') {
         let (k, v) = part.split_once('=').unwrap_or((part, ""));
         match k {
             "path" => path = Some(v.to_string()),
             "pclosed" => closed = v == "1",
-            "pposture" => posture = v.parse::<usize>().unwrap_or(1).max(1) - 1,
+            "pposture" => posture = Some(v.parse::<usize>().unwrap_or(1).max(1) - 1),
             _ => {}
         }
     }
@@ -203,12 +248,13 @@ mod tests {
         lab.poly.vertices = p.clone();
         lab.poly.closed = true;
         lab.chosen = 2;
+        lab.pinned = true;
         let h = lab.hash();
         assert_eq!(h, "path=1.5,-0.5;2,0.25;3,1&pclosed=1&pposture=3");
         let (q, closed, k) = from_hash(&format!("#d3=2&d4=1.5&r2=1&{h}"))
             .unwrap()
             .unwrap();
-        assert_eq!((q, closed, k), (p, true, 2));
+        assert_eq!((q, closed, k), (p, true, Some(2)));
         assert!(from_hash("#d3=2&d4=1.5&r2=1").is_none());
     }
 

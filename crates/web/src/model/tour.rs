@@ -48,7 +48,7 @@ pub const STEPS: [Step; 10] = [
                region: its four postures are listed, drawn in the arm view and marked × in \
                joint space, each in its colour.",
         hash: "d3=2&d4=1.5&r2=1&pick=2.2,0.3",
-        look_at: &["section", "ik-out"],
+        look_at: &["section", "ik-out", "arm", "joint-space"],
         animate: false,
     },
     Step {
@@ -59,7 +59,7 @@ pub const STEPS: [Step; 10] = [
                singularity. The animation does it for the clicked point, well inside the \
                4-solution region: watch det J keep its sign in joint space.",
         hash: "d3=2&d4=1.5&r2=1&pick=2.2,0.3",
-        look_at: &["joint-space", "arm", "posture-msg"],
+        look_at: &["section", "joint-space", "arm", "posture-msg"],
         animate: true,
     },
     Step {
@@ -89,7 +89,7 @@ pub const STEPS: [Step; 10] = [
                toroidal cavity, WT4 has not; WT1 has no 4-solution region, WT8 has one. The \
                legend under the map lists them; the read-outs name the current one.",
         hash: "d3=2&d4=1.5&r2=1",
-        look_at: &["wt-legend", "val-wt"],
+        look_at: &["param-map", "wt-legend", "val-wt"],
         animate: false,
     },
     Step {
@@ -110,7 +110,7 @@ pub const STEPS: [Step; 10] = [
                area over the whole box. The best-conditioned designs are WT3 (cuspidal); the \
                largest 4-solution regions are WT8 and WT9.",
         hash: "d3=2&d4=1.5&r2=1",
-        look_at: &["design"],
+        look_at: &["design-run", "design-front"],
         animate: false,
     },
     Step {
@@ -120,7 +120,15 @@ pub const STEPS: [Step; 10] = [
                changes posture. Choose a posture and animate it, then press Compare: a \
                non-cuspidal manipulator keeps every posture on the same loop.",
         hash: "d3=2&d4=1.5&r2=1&path=1.75,-0.5;1.355,-0.1;0.95,-0.5;1.355,-0.9&pclosed=1",
-        look_at: &["path-lab", "joint-space"],
+        look_at: &[
+            "section",
+            "joint-space",
+            "path-verdict",
+            "path-posture",
+            "path-animate",
+            "path-compare",
+            "path-branches",
+        ],
         animate: false,
     },
 ];
@@ -154,6 +162,17 @@ mod tests {
                 "step {k}: {sentences} sentences"
             );
             assert!(!s.look_at.is_empty());
+        }
+        // every element a step names is on the page
+        let page = include_str!("../../../../index.html");
+        for s in &STEPS {
+            for id in s.look_at {
+                assert!(
+                    page.contains(&format!("id=\"{id}\"")),
+                    "{}: no #{id}",
+                    s.title
+                );
+            }
         }
         assert_eq!(from_hash("#d3=2&d4=1.5&r2=1&tour=3"), Some(2));
         assert_eq!(from_hash("#tour=0"), None);

@@ -6,68 +6,37 @@ use super::{listen, pixel_map};
 use crate::browser::app::{dispatch, Shared};
 use crate::browser::dom::{checked, field, select_value};
 use crate::browser::view::design::GOALS;
+use crate::model::design_form::DesignForm;
 use crate::model::panels::Panel;
 use crate::model::state::Msg;
 use ortho3r_core::classify::Topology;
-use ortho3r_core::design::syntax::QueryText;
 use wasm_bindgen::JsCast;
 use web_sys::Document;
 
 /// The form as typed.
-pub fn read_form(doc: &Document) -> QueryText {
-    let mut max = Vec::new();
-    let mut min = Vec::new();
-    for (obj, sense) in GOALS {
-        let o = select_value(doc, obj);
-        if o.is_empty() {
-            continue;
-        }
-        if select_value(doc, sense) == "min" {
-            min.push(o);
-        } else {
-            max.push(o);
-        }
-    }
-    let wt: Vec<&str> = Topology::ALL
-        .iter()
-        .map(|t| t.label())
-        .filter(|l| checked(doc, &format!("design-wt-{l}")))
-        .collect();
-    let bound_obj = select_value(doc, "design-bound-obj");
-    let (lo, hi) = (
-        field(doc, "design-bound-min"),
-        field(doc, "design-bound-max"),
-    );
-    let bound = |v: &str| {
-        if bound_obj.is_empty() || v.trim().is_empty() {
-            vec![]
-        } else {
-            vec![format!("{bound_obj}={}", v.trim())]
-        }
-    };
-    let mut task = field(doc, "design-task").trim().to_string();
-    if !task.is_empty() && checked(doc, "design-task-four") && !task.ends_with(",four") {
-        task.push_str(",four");
-    }
-    QueryText {
-        maximize: max.join(","),
-        minimize: min.join(","),
-        // all nine ticked is no constraint
-        wt: if wt.len() == 9 {
-            String::new()
-        } else {
-            wt.join(",")
-        },
+pub fn read_form(doc: &Document) -> DesignForm {
+    DesignForm {
+        goals: GOALS
+            .iter()
+            .map(|(obj, sense)| (select_value(doc, obj), select_value(doc, sense)))
+            .collect(),
+        wt: Topology::ALL
+            .iter()
+            .map(|t| t.label())
+            .filter(|l| checked(doc, &format!("design-wt-{l}")))
+            .map(String::from)
+            .collect(),
         cuspidal: select_value(doc, "design-cuspidal"),
         no_cavity: checked(doc, "design-no-cavity"),
         no_axial_void: checked(doc, "design-no-axial-void"),
-        min: bound(&lo),
-        max: bound(&hi),
-        task,
+        bound_on: select_value(doc, "design-bound-obj"),
+        bound_min: field(doc, "design-bound-min"),
+        bound_max: field(doc, "design-bound-max"),
+        task: field(doc, "design-task"),
+        task_four: checked(doc, "design-task-four"),
         d3: field(doc, "design-d3"),
         d4: field(doc, "design-d4"),
         r2: field(doc, "design-r2"),
-        tolerance: String::new(),
     }
 }
 
@@ -90,9 +59,16 @@ pub fn attach(app: &Shared) {
         // form itself never submits
         listen(app, &t, "submit", false, |app, e| {
             e.prevent_default();
-            let text = read_form(&app.borrow().screen.doc);
-            dispatch(app, Msg::DesignRun(text));
+            let form = read_form(&app.borrow().screen.doc);
+            dispatch(app, Msg::DesignForm(form));
         });
+        // any edit: the front shown may no longer be the form's
+        for name in ["input", "change"] {
+            listen(app, &t, name, true, |app, _| {
+                let form = read_form(&app.borrow().screen.doc);
+                dispatch(app, Msg::DesignEdited(form));
+            });
+        }
     }
     if let Some(t) = el("design-cancel") {
         listen(app, &t, "click", true, |app, _| {

@@ -21,6 +21,10 @@ pub fn attach(app: &Shared) {
     on(app, "report", "click", |app, _| {
         report(app, export::export_report(app))
     });
+    on(app, "png-scale", "change", |app, _| {
+        let v = crate::browser::dom::select_value(&app.borrow().screen.doc, "png-scale");
+        dispatch(app, Msg::PngScale(v.parse().unwrap_or(1)));
+    });
     let doc = app.borrow().screen.doc.clone();
     for btn in elements(&doc, "button[data-export], button[data-export-svg]") {
         let (svg, panel) = match (

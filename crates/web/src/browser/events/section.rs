@@ -1,7 +1,7 @@
 //! The section: pointers (the path lab's vertices, the task disc, hovers),
-//! clicks and double-clicks, the arrow keys.
+//! clicks and double-clicks, the arrow keys, the zoom (wheel, buttons).
 
-use super::{arrows, client, listen, pixel_map, pointer_input, target, value_at};
+use super::{arrows, client, listen, on, pixel_map, pointer_input, target, value_at};
 use crate::browser::app::{dispatch, Shared};
 use crate::model::gesture::Phase;
 use crate::model::panels::Panel;
@@ -70,4 +70,55 @@ pub fn attach(app: &Shared) {
         e.prevent_default();
         dispatch(app, Msg::SectionNudge { dx, dy, big });
     });
+    attach_zoom(app, &t);
+    on(app, "section-zoom-in", "click", |app, _| {
+        zoom_button(app, 0.5)
+    });
+    on(app, "section-zoom-out", "click", |app, _| {
+        zoom_button(app, 2.0)
+    });
+    on(app, "section-zoom-reset", "click", |app, _| {
+        dispatch(app, Msg::SectionZoomReset)
+    });
+}
+
+/// The zoom: the wheel about the pointer (the pinch goes through the
+/// gesture machine with the other pointer events).
+fn attach_zoom(app: &Shared, t: &web_sys::EventTarget) {
+    listen(app, t, "wheel", false, |app, e| {
+        let Some(w) = e.dyn_ref::<web_sys::WheelEvent>() else {
+            return;
+        };
+        let Some(m) = pixel_map(app, Panel::Section) else {
+            return;
+        };
+        e.prevent_default();
+        if let Some(at) = m.value(w.client_x() as f64, w.client_y() as f64) {
+            let factor = if w.delta_y() > 0.0 { 1.25 } else { 0.8 };
+            let current = (m.view.x, m.view.y);
+            dispatch(
+                app,
+                Msg::SectionZoom {
+                    at: Some(at),
+                    factor,
+                    current,
+                },
+            );
+        }
+    });
+}
+
+/// A zoom button: the window drawn scaled about its centre.
+fn zoom_button(app: &Shared, factor: f64) {
+    if let Some(m) = pixel_map(app, Panel::Section) {
+        let current = (m.view.x, m.view.y);
+        dispatch(
+            app,
+            Msg::SectionZoom {
+                at: None,
+                factor,
+                current,
+            },
+        );
+    }
 }

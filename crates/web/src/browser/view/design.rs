@@ -1,7 +1,7 @@
 //! The design panel on screen: the front's table (sorted, the selected
 //! row marked), the study's status attributes, the form filled from a study.
 
-use crate::browser::dom::{set_checked, set_field, set_select};
+use crate::browser::dom::{elements, set_checked, set_field, set_select};
 use crate::model::state::PageState;
 use ortho3r_core::classify::Topology;
 use ortho3r_core::design::syntax::QueryText;
@@ -90,6 +90,10 @@ pub fn render(doc: &Document, s: &PageState) {
         }
         let n = d.map(|d| d.front.len()).unwrap_or(0);
         let _ = el.set_attribute("data-front", &n.to_string());
+        let _ = el.set_attribute("data-stale", if s.design_stale { "1" } else { "0" });
+    }
+    if let Some(c) = doc.get_element_by_id("design-front") {
+        let _ = c.class_list().toggle_with_force("stale", s.design_stale);
     }
     let Some(body) = doc.get_element_by_id("design-rows") else {
         return;
@@ -104,6 +108,14 @@ pub fn render(doc: &Document, s: &PageState) {
         s.design_sort.0.clone()
     };
     let order = crate::model::design::order(&d.front, &d.search.query, &col, s.design_sort.1);
+    let desc = crate::model::design::descending(&d.search.query, &col, s.design_sort.1);
+    for th in elements(doc, "#design-table th[data-sort]") {
+        if th.get_attribute("data-sort").as_deref() == Some(col.as_str()) {
+            let _ = th.set_attribute("aria-sort", if desc { "descending" } else { "ascending" });
+        } else {
+            let _ = th.remove_attribute("aria-sort");
+        }
+    }
     let mut html = String::new();
     for (k, cells) in crate::model::design::rows(&d.front, &order) {
         let class = if Some(k) == s.design_selected {

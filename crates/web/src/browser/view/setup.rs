@@ -44,27 +44,33 @@ pub fn compact(win: &web_sys::Window, doc: &Document, canvases: &[(Panel, HtmlCa
 }
 
 /// `?embed=map|section|joint|arm`: that panel alone, its canvas at the
-/// frame's size, with a link to the full app.
-pub fn embed(win: &web_sys::Window, doc: &Document, canvases: &[(Panel, HtmlCanvasElement)]) {
+/// frame's size, with a link to the full app. The section keeps its
+/// workspace's shape (a half-disc: about 3 tall for 2 wide) and leaves the
+/// rest of the frame to its legend and the clicked point's solutions.
+/// An unknown name is an error to show (the whole page loads).
+pub fn embed(
+    win: &web_sys::Window,
+    doc: &Document,
+    canvases: &[(Panel, HtmlCanvasElement)],
+) -> Result<(), String> {
     let search = win.location().search().unwrap_or_default();
     let Some(name) = search
         .trim_start_matches('?')
         .split('&')
         .find_map(|p| p.strip_prefix("embed="))
     else {
-        return;
+        return Ok(());
     };
-    let panel = match name {
-        "map" | "param-map" => Panel::Map,
-        "section" => Panel::Section,
-        "joint" | "joint-space" => Panel::Joint,
-        "arm" => Panel::Arm,
-        _ => return,
-    };
+    let panel = Panel::embedded(name)?;
     let Some((_, c)) = canvases.iter().find(|(p, _)| *p == panel) else {
-        return;
+        return Ok(());
     };
     let (w, h) = inner_size(win, (600.0, 400.0));
+    let w = if panel == Panel::Section {
+        w.min(h * 0.62).max(200.0)
+    } else {
+        w
+    };
     c.set_width(w.max(200.0) as u32);
     c.set_height(h.max(150.0) as u32);
     if let Some(b) = doc.body() {
@@ -77,6 +83,7 @@ pub fn embed(win: &web_sys::Window, doc: &Document, canvases: &[(Panel, HtmlCanv
     if let Some(a) = doc.get_element_by_id("embed-link") {
         let _ = a.remove_attribute("hidden");
     }
+    Ok(())
 }
 
 /// Fills the glossary and gives every `data-term` element its sentence as

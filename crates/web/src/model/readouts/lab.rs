@@ -10,7 +10,24 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         ("path-branches", path_branches(s)),
         ("path-msg", s.lab.message.clone()),
         ("path-compare", path_compare_label(s)),
+        ("section-path", section_path(s)),
     ]
+}
+
+/// Under the section, where the path is drawn: the verdict's key fact
+/// (the lab's panel, with every branch, may be a screen away).
+fn section_path(s: &PageState) -> String {
+    match &s.lab.tracked {
+        Some((_, t)) => {
+            let v = t.verdict();
+            let mut key = v.split("; ").next().unwrap_or_default().to_string();
+            if !key.is_empty() {
+                key[..1].make_ascii_uppercase();
+            }
+            format!("Path: {key}. Every branch in the path lab ↓")
+        }
+        None => String::new(),
+    }
 }
 
 /// The lab's verdict, or how to start.

@@ -73,9 +73,23 @@ fn messages(s: &PageState) -> Vec<(&'static str, String)> {
         ("joint-hover", s.hover[2].clone()),
         (
             "design-status",
-            s.design.as_ref().map(|d| d.status()).unwrap_or_default(),
+            match (&s.design, s.design_stale) {
+                (Some(d), true) => format!(
+                    "stale: the form has changed since this front was run (press Run) — {}",
+                    d.status()
+                ),
+                (Some(d), false) => d.status(),
+                (None, _) => String::new(),
+            },
         ),
         ("design-error", s.design_error.clone()),
+        (
+            "section-zoom-level",
+            match s.section_view.window {
+                Some(_) => format!("zoomed ×{:.1}", s.section_view.level()),
+                None => String::new(),
+            },
+        ),
         ("design-hover", design_hover(s)),
         ("map-note", s.map_note()),
         ("tour-title", tour(|k| STEPS[k].title.to_string())),

@@ -13,23 +13,54 @@ fn front_redraw() -> Redraw {
     }
 }
 
+/// A form that asks for no query: its sentence, nothing runs (a running
+/// study goes on).
+pub(super) fn design_refused(s: &mut PageState, why: String) -> Update {
+    s.design_error = why;
+    Update {
+        redraw: Redraw {
+            texts: true,
+            front: true,
+            ..Redraw::default()
+        },
+        effects: vec![],
+    }
+}
+
+/// A field of the form changed: the front shown is stale when the form no
+/// longer asks for its query (an unreadable form asks for none).
+pub(super) fn design_edited(
+    s: &mut PageState,
+    form: &crate::model::design_form::DesignForm,
+) -> Update {
+    let same = form
+        .text()
+        .ok()
+        .and_then(|t| t.query().ok())
+        .is_some_and(|q| QueryText::of(&q) == s.design_text);
+    let stale = s.design.is_some() && !same;
+    if stale == s.design_stale {
+        return Update::default();
+    }
+    s.design_stale = stale;
+    Update {
+        redraw: Redraw {
+            texts: true,
+            front: true,
+            ..Redraw::default()
+        },
+        effects: vec![],
+    }
+}
+
 /// Starts a run of `text`'s query (cancelling any), writes the hash.
 pub(super) fn design_run(s: &mut PageState, text: QueryText, now: f64) -> Update {
     let q = match text.query() {
         Ok(q) => q,
-        Err(e) => {
-            s.design_error = e.to_string();
-            return Update {
-                redraw: Redraw {
-                    texts: true,
-                    front: true,
-                    ..Redraw::default()
-                },
-                effects: vec![],
-            };
-        }
+        Err(e) => return design_refused(s, crate::model::design_form::plain_error(&e)),
     };
     s.design_error.clear();
+    s.design_stale = false;
     s.design_text = QueryText::of(&q);
     s.design_gen = s.design_gen.wrapping_add(1);
     s.design_selected = None;

@@ -49,6 +49,26 @@ pub(super) fn section_pointer(
     map: PixelMap,
     now: f64,
 ) -> Update {
+    // two fingers zoom the section about their middle
+    let current = (map.view.x, map.view.y);
+    let pinch: Vec<Msg> = s
+        .section_gesture
+        .step(p)
+        .into_iter()
+        .filter_map(|g| match g {
+            GestureOut::Pinch { factor, mid } => {
+                map.value(mid.0, mid.1).map(|at| Msg::SectionZoom {
+                    at: Some(at),
+                    factor,
+                    current,
+                })
+            }
+            _ => None,
+        })
+        .collect();
+    if !pinch.is_empty() {
+        return all(s, pinch, now);
+    }
     let v = map.value(p.x, p.y);
     let msg = match p.phase {
         Phase::Down => section_press(s, v, map.span(VERTEX_PICK_PX)),

@@ -131,6 +131,16 @@ pub(super) fn view_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
         s.fixed_scale = k.fixed;
         u.redraw.map = true;
     }
+    // the section's zoom (a window of this manipulator's workspace)
+    let whole = 2.0 * 1.08 * s.man().rho_max();
+    let sw = crate::model::section_view::from_hash(h, whole);
+    if sw != s.section_view.window {
+        s.section_view = crate::model::section_view::SectionView {
+            window: sw,
+            whole_span: whole,
+        };
+        u.redraw.section = true;
+    }
     let picked = s.picked.as_ref().map(|p| p.point);
     if k.pick != picked {
         match k.pick {

@@ -115,6 +115,9 @@ pub struct PageState {
     pub design_hover: Option<usize>,
     /// The message of the design panel ("" = none).
     pub design_error: String,
+    /// The form was changed since the front shown was run: the front is
+    /// marked stale until Run.
+    pub design_stale: bool,
     /// The path lab.
     pub lab: PathLab,
     /// The tour step shown (`None`: no tour).
@@ -131,6 +134,13 @@ pub struct PageState {
     /// Canvas pixels per CSS pixel (the device pixel ratio, 1 to 2): the
     /// panels' frames and fonts scale by it.
     pub dpr: f64,
+    /// The section's zoom (the whole workspace by default).
+    pub section_view: crate::model::section_view::SectionView,
+    /// Two fingers on the section: its pinch.
+    pub section_gesture: Gesture,
+    /// PNG exports at this many times the panel's pixels (1 to 3: 2× and
+    /// 3× for slides), frames and fonts scaled with them.
+    pub png_scale: u32,
 }
 
 /// Rows of the overlay grid for a width of 200 columns (the map panel's
@@ -174,12 +184,16 @@ impl PageState {
             design_sort: (String::new(), false),
             design_hover: None,
             design_error: String::new(),
+            design_stale: false,
             lab: PathLab::default(),
             tour: None,
             tour_folded: false,
             glossary: None,
             joint_cursor: (0.0, 0.0),
             dpr: 1.0,
+            png_scale: 1,
+            section_view: Default::default(),
+            section_gesture: Default::default(),
             fixed_scale: false,
         }
     }
@@ -230,6 +244,11 @@ impl PageState {
         if !view.is_empty() {
             h.push('&');
             h.push_str(&view);
+        }
+        let zoom = crate::model::section_view::to_hash(&self.section_view);
+        if !zoom.is_empty() {
+            h.push('&');
+            h.push_str(&zoom);
         }
         let lab = self.lab.hash();
         if !lab.is_empty() {

@@ -44,6 +44,22 @@ pub enum Msg {
     PlaceTask(bool),
     /// A download could not be made (the message says why).
     ExportFailed(String),
+    /// A sentence for the page's message line (e.g. an unknown `?embed=`).
+    Notice(String),
+    /// Zoom the section: the window drawn, `current`, scaled by `factor`
+    /// (> 1 out) about `at` (`None`: its centre) — the wheel, a button.
+    SectionZoom {
+        /// A point `(ρ, z)` that stays put.
+        at: Option<(f64, f64)>,
+        /// Span multiplier.
+        factor: f64,
+        /// The window drawn now.
+        current: crate::model::section_view::Window2,
+    },
+    /// The whole workspace in the section again.
+    SectionZoomReset,
+    /// The PNG exports' resolution, times the panel's (clamped to 1–3).
+    PngScale(u32),
     /// The design front's CSV could not be made.
     DesignCsvFailed(String),
     /// A panel could not be drawn (the message says why).
@@ -99,8 +115,13 @@ pub enum Msg {
     PostureChange,
     /// A tick of the animation timer.
     AnimTick,
-    /// Run the design search of the form.
+    /// Run the design search of a query (the URL's, a test's).
     DesignRun(QueryText),
+    /// Run the design form as typed (refused with a sentence if it cannot
+    /// mean one query).
+    DesignForm(crate::model::design_form::DesignForm),
+    /// A field of the design form changed (the front shown may be stale).
+    DesignEdited(crate::model::design_form::DesignForm),
     /// Cancel the design search.
     DesignCancel,
     /// Worker `k` answered a design job.

@@ -33,6 +33,8 @@ fn retrack(s: &mut PageState) {
 
 /// Any edit stops an animation and forgets a clicked point.
 fn edit(s: &mut PageState) -> Vec<Effect> {
+    // a new path: the lab chooses its posture again
+    s.lab.pinned = false;
     s.picked = None;
     s.posture_pair.clear();
     stop_anim(s)
@@ -207,10 +209,11 @@ pub(super) fn path_clear(s: &mut PageState) -> Update {
 
 pub(super) fn path_posture(s: &mut PageState, k: usize) -> Update {
     let n = s.lab.tracked.as_ref().map_or(0, |(_, t)| t.branches.len());
-    if k >= n || k == s.lab.chosen {
+    if k >= n || (k == s.lab.chosen && s.lab.pinned) {
         return Update::default();
     }
     s.lab.chosen = k;
+    s.lab.pinned = true;
     let mut effects = stop_anim(s);
     let mut u = lab_update(s, true);
     u.effects.append(&mut effects);
@@ -226,11 +229,7 @@ pub(super) fn path_animate(s: &mut PageState) -> Update {
         return Update::default();
     };
     let path = b.trace.clone();
-    let caption = if b.completes {
-        format!("posture #{} along the whole path", b.branch + 1)
-    } else {
-        format!("posture #{} until it meets a singularity", b.branch + 1)
-    };
+    let caption = crate::model::path_lab::animation_caption(t, b.branch, false);
     let branch = b.branch;
     let mut effects = edit(s);
     s.lab.animated = Some(branch);
@@ -343,13 +342,9 @@ pub(super) fn path_from_hash(s: &mut PageState, h: &str) -> Update {
             s.lab.poly.vertices = pts;
             s.lab.poly.closed = closed;
             s.lab.finished = true;
-            s.lab.chosen = k;
+            s.lab.chosen = k.unwrap_or(0);
+            s.lab.pinned = k.is_some();
             retrack(s);
-            if let Some((_, t)) = &s.lab.tracked {
-                if k >= t.branches.len() {
-                    s.lab.chosen = 0;
-                }
-            }
             let mut u = lab_update(s, false);
             u.effects.append(&mut effects);
             u

@@ -43,6 +43,8 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
     s.posture_pair.clear();
     s.posture_msg.clear();
     s.sel = Selection::compute(man);
+    // a new workspace: the section shows all of it
+    s.section_view = Default::default();
     // a message about the path belongs to the manipulator it was said of
     s.lab.message.clear();
     if let Err(e) = s.lab.retrack(&s.sel.analysis) {

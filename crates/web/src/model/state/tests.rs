@@ -47,6 +47,78 @@ fn bad_input_keeps_the_last_valid_state() {
 }
 
 #[test]
+fn back_to_the_empty_hash_shows_the_default_manipulator() {
+    let mut s = PageState::new(0);
+    for (d3, d4, r2) in [
+        ("1.5", "2.25", "0.5"),
+        ("3", "1", "2"),
+        ("0.7", "0.4", "1.2"),
+    ] {
+        update(&mut s, apply(d3, d4, r2), 0.0);
+    }
+    assert_eq!((s.man().d3(), s.man().d4(), s.man().r2()), (0.7, 0.4, 1.2));
+    // Back to the page's first entry: the browser reports an empty hash
+    let u = update(&mut s, Msg::Hash(String::new()), 1.0);
+    let d = super::default_manipulator();
+    assert_eq!(s.man(), d);
+    assert_eq!((d.d3(), d.d4(), d.r2()), (2.0, 1.5, 1.0));
+    assert!(s.error.is_empty(), "{}", s.error);
+    assert!(u.redraw.map, "the map's marker moves back");
+    // no new history entry: Back must not be undone by the page
+    assert!(!u.effects.iter().any(|e| matches!(e, Effect::WriteHash(_))));
+}
+
+#[test]
+fn the_section_zooms_into_the_url_and_a_new_manipulator_shows_it_whole() {
+    let mut s = PageState::new(0);
+    let whole = ((0.0, 5.2), (-5.2, 5.2));
+    let u = update(
+        &mut s,
+        Msg::SectionZoom {
+            at: Some((1.355, -0.505)),
+            factor: 0.25,
+            current: whole,
+        },
+        0.0,
+    );
+    assert!(u.redraw.section);
+    let h = hash_of(&u).expect("the zoom is in the URL");
+    assert!(h.contains("&swin="), "{h}");
+    let w = s.section_view.window.unwrap();
+    assert!(((w.0 .1 - w.0 .0) - 1.3).abs() < 1e-9);
+    // the URL brings it back into another page; our own echo changes nothing
+    let mut other = PageState::new(0);
+    update(&mut other, Msg::Hash(h.clone()), 0.0);
+    assert_eq!(other.section_view.window, Some(w));
+    assert!(!update(&mut s, Msg::Hash(h), 1.0).redraw.section);
+    // zooming out past the whole workspace is the whole workspace
+    let u = update(
+        &mut s,
+        Msg::SectionZoom {
+            at: None,
+            factor: 8.0,
+            current: w,
+        },
+        2.0,
+    );
+    assert_eq!(s.section_view.window, None);
+    assert!(!hash_of(&u).unwrap().contains("swin"));
+    // zoomed, then another manipulator: its whole workspace
+    update(
+        &mut s,
+        Msg::SectionZoom {
+            at: None,
+            factor: 0.5,
+            current: whole,
+        },
+        3.0,
+    );
+    assert!(s.section_view.window.is_some());
+    update(&mut s, apply("3", "1.7", "1"), 4.0);
+    assert_eq!(s.section_view.window, None);
+}
+
+#[test]
 fn a_drag_selects_without_history_entries_until_release() {
     let mut s = PageState::new(0);
     let u = update(&mut s, Msg::MapDown(1.0, 1.0), 0.0);
@@ -714,6 +786,62 @@ fn dragging_a_vertex_retracks_and_the_hash_restores_the_path() {
     );
     assert!(s.lab.message.contains("ρ must be >= 0"));
     assert_eq!(s.lab.poly, kept);
+}
+
+#[test]
+fn the_lab_chooses_the_posture_that_changes_and_says_what_it_became() {
+    let mut s = PageState::new(0);
+    let u = update(&mut s, Msg::PathPreset("cusp".into()), 0.0);
+    let t = s.lab.tracked.clone().unwrap().1;
+    // nobody chose: the lab's choice is a posture that comes back as another
+    let k = s.lab.chosen;
+    let j = t.permutation[k].expect("it goes round");
+    assert_ne!(j, k, "{}", t.verdict());
+    assert!(
+        !hash_of(&u).unwrap().contains("pposture"),
+        "the default is not written"
+    );
+    // the verdict says the key fact first
+    assert!(
+        t.verdict()
+            .starts_with("repeating this loop changes posture: after one turn posture #"),
+        "{}",
+        t.verdict()
+    );
+    update(&mut s, Msg::PathAnimate, 0.0);
+    let (_, moving) = crate::model::panels::arm_postures(&s);
+    assert!(
+        moving.contains(&format!("comes back as posture #{}", j + 1)),
+        "{moving}"
+    );
+    for _ in 0..400 {
+        update(&mut s, Msg::AnimTick, 0.0);
+    }
+    assert!(s.anim.is_none());
+    let (shown, arrived) = crate::model::panels::arm_postures(&s);
+    assert_eq!(
+        arrived,
+        format!(
+            "posture #{} → #{}: one turn changed the posture, without a singularity",
+            k + 1,
+            j + 1
+        )
+    );
+    assert_eq!(shown.len(), 1);
+    // choosing the same posture by hand pins it in the URL
+    let u = update(&mut s, Msg::PathPosture(k), 0.0);
+    assert!(hash_of(&u)
+        .unwrap()
+        .contains(&format!("pposture={}", k + 1)));
+    // a URL without pposture gets the lab's choice back
+    let mut other = PageState::new(0);
+    let h = format!("#d3=2&d4=1.5&r2=1&{}", {
+        let mut l = s.lab.clone();
+        l.pinned = false;
+        l.hash()
+    });
+    update(&mut other, Msg::Hash(h), 0.0);
+    assert_eq!(other.lab.chosen, k);
 }
 
 #[test]

@@ -23,7 +23,17 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             s.task_anchor = None;
             Update::default()
         }
-        Msg::ExportFailed(e) => {
+        Msg::SectionZoom {
+            at,
+            factor,
+            current,
+        } => section_zoom(s, s.section_view.zoom(current, at, factor)),
+        Msg::SectionZoomReset => section_zoom(s, Default::default()),
+        Msg::PngScale(k) => {
+            s.png_scale = k.clamp(1, 3);
+            Update::default()
+        }
+        Msg::ExportFailed(e) | Msg::Notice(e) => {
             s.error = e;
             Update::texts()
         }
@@ -66,6 +76,11 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         | Msg::PostureChange
         | Msg::AnimTick) => panel_msg(s, m, now),
         Msg::DesignRun(text) => design_run(s, text, now),
+        Msg::DesignForm(form) => match form.text() {
+            Ok(text) => design_run(s, text, now),
+            Err(e) => design_refused(s, e),
+        },
+        Msg::DesignEdited(form) => design_edited(s, &form),
         Msg::DesignCancel => design_cancel(s),
         Msg::DesignWorker(k, r) => on_design_reply(s, k, r, now),
         Msg::DesignPick(k) => design_pick(s, k, now),
@@ -132,11 +147,14 @@ fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
             s.error.clear();
             select(s, man, false, now)
         }
+        // no hash at all (Back to the page's first entry): the page as it
+        // opens, the default manipulator
+        Err(_) if h.trim_start_matches('#').is_empty() => {
+            s.error.clear();
+            select(s, super::default_manipulator(), false, now)
+        }
         Err(e) => {
-            let empty = h.trim_start_matches('#').is_empty();
-            if !empty {
-                s.error = format!("{e} — showing the last valid manipulator");
-            }
+            s.error = format!("{e} — showing the last valid manipulator");
             Update::texts()
         }
     };
@@ -150,6 +168,22 @@ fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
     u.redraw = u.redraw.or(v.redraw);
     u.effects.extend(v.effects);
     u
+}
+
+/// The section's new zoom: redrawn, in the URL (no change: nothing).
+fn section_zoom(s: &mut PageState, v: crate::model::section_view::SectionView) -> Update {
+    if v.window == s.section_view.window {
+        return Update::default();
+    }
+    s.section_view = v;
+    Update {
+        redraw: Redraw {
+            section: true,
+            texts: true,
+            ..Redraw::default()
+        },
+        effects: vec![Effect::WriteHash(s.hash())],
+    }
 }
 
 /// Apply (the button or Enter in a field): the three fields as typed.
