@@ -888,8 +888,8 @@ for (const [name, options] of [
       const want = await page.evaluate(() => document.querySelectorAll('.tour-look').length);
       assert.ok(want >= 1, `step ${k} names something`);
       const bx = await tourBoxes(page);
-      assert.deepEqual(tourFaults(bx), [], `${name}, step ${k} (${await text(page, 'tour-title')})`);
       await page.screenshot({ path: path.join(SHOTS, `tour-${tag}-step${k}.png`) });
+      assert.deepEqual(tourFaults(bx), [], `${name}, step ${k} (${await text(page, 'tour-title')})`);
       if (k < 10) await page.click('#tour-next');
     }
     // leaving the tour brings every panel back

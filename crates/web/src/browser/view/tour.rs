@@ -66,23 +66,42 @@ pub fn render(doc: &Document, s: &PageState, shown: &mut Option<usize>) {
     }
 }
 
-/// A new step: the page scrolls so that the box around everything the step
-/// names starts at the top of the screen (or, taller than the screen, its
-/// first element does).
+/// A new step: the page scrolls so that the panels holding what the step
+/// names start at the top of the screen, titles included — or, when that
+/// would push a named element below the screen, the named elements do.
 fn bring_into_view(doc: &Document, k: usize) {
     let Some(win) = web_sys::window() else {
         return;
     };
-    let rects: Vec<_> = STEPS[k]
+    let named: Vec<_> = STEPS[k]
         .look_at
         .iter()
         .filter_map(|id| doc.get_element_by_id(id))
-        .map(|e| e.get_bounding_client_rect())
-        .filter(|r| r.width() > 0.0)
+        .filter(|e| e.get_bounding_client_rect().width() > 0.0)
         .collect();
-    let Some(top) = rects.iter().map(|r| r.top()).reduce(f64::min) else {
+    let rects: Vec<_> = named.iter().map(|e| e.get_bounding_client_rect()).collect();
+    let (Some(top), Some(bottom)) = (
+        rects.iter().map(|r| r.top()).reduce(f64::min),
+        rects.iter().map(|r| r.bottom()).reduce(f64::max),
+    ) else {
         return;
     };
+    let panels_top = named
+        .iter()
+        .filter_map(|e| e.closest(".panel").ok().flatten())
+        .map(|p| p.get_bounding_client_rect().top())
+        .reduce(f64::min)
+        .unwrap_or(top);
+    let height = win
+        .inner_height()
+        .ok()
+        .and_then(|h| h.as_f64())
+        .unwrap_or(720.0);
     // a small gap above, so that an outline is not cut
-    win.scroll_by_with_x_and_y(0.0, top - 8.0);
+    let to = if bottom - panels_top <= height - 16.0 {
+        panels_top
+    } else {
+        top
+    };
+    win.scroll_by_with_x_and_y(0.0, to - 8.0);
 }
