@@ -844,6 +844,173 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
   await done(page);
 });
 
+// ---- the second walk-through (a teacher at 1280 × 720) ----
+
+/** A 1280 × 720 page (a projector) that records its errors. */
+async function projector() {
+  const page = await openPage({ viewport: { width: 1280, height: 720 } });
+  page.consoleErrors = [];
+  page.on('pageerror', e => page.consoleErrors.push(String(e)));
+  return page;
+}
+
+/** The box of `sel` is inside the viewport. */
+async function onScreen(page, sel) {
+  const b = await page.locator(sel).boundingBox();
+  const vp = page.viewportSize();
+  return b && b.width > 0 && b.x >= -1 && b.y >= -1 && b.x + b.width <= vp.width + 1 && b.y + b.height <= vp.height + 1;
+}
+
+test('the first screen says where to start; the glossary opens at its top with every term', async () => {
+  const page = await projector();
+  await load(page, '');
+  assert.ok(await onScreen(page, '#welcome'), 'the welcome line is on the first screen');
+  assert.match(await text(page, 'welcome'), /New here\? Take the tour/);
+  await page.click('#welcome');
+  await page.waitForFunction(() => document.getElementById('tour-count').textContent.trim() === 'step 1 of 10');
+  assert.ok(await page.locator('#welcome').isHidden(), 'not while touring');
+  await page.click('#tour-leave');
+  // the glossary from its button: the title and the first terms in view
+  await page.click('#glossary-open');
+  assert.ok(await page.locator('#glossary').isVisible());
+  const top = await page.evaluate(() => {
+    const d = document.getElementById('glossary'), t = document.getElementById('glossary-title').getBoundingClientRect();
+    const r = d.getBoundingClientRect();
+    return { scroll: d.scrollTop, titleInside: t.top >= r.top - 1 && t.bottom <= r.bottom + 1 };
+  });
+  assert.ok(top.scroll === 0 && top.titleInside, `the glossary opens at its top ${JSON.stringify(top)}`);
+  const terms = await page.locator('#glossary dt').allTextContents();
+  for (const t of ['S1 / S2', 'WS1 / WS2', 'C1–C4 (cusp surfaces)', 'E1–E3 (node surfaces)', 'Pareto front']) {
+    assert.ok(terms.includes(t), `the glossary defines ${t}`);
+  }
+  await page.keyboard.press('Escape');
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});
+
+test('Back through three Applies ends at the page as it opened: the default manipulator', async () => {
+  const page = await projector();
+  await load(page, '');
+  assert.equal(await text(page, 'val-d3'), '2.0000');
+  for (const [d3, d4, r2] of [['3', '1', '2'], ['1', '2', '0.8'], ['1.5', '2.25', '0.5']]) {
+    await page.fill('#d3-input', d3);
+    await page.fill('#d4-input', d4);
+    await page.fill('#r2-input', r2);
+    await page.click('#apply');
+    await page.waitForFunction(d => location.hash.startsWith(`#d3=${d}&`), d3);
+  }
+  for (let k = 0; k < 3; k++) {
+    const h = await page.evaluate(() => location.hash);
+    await page.goBack();
+    await page.waitForFunction(h => location.hash !== h, h);
+  }
+  assert.equal(await page.evaluate(() => location.hash), '');
+  await page.waitForFunction(() => document.getElementById('val-d3').textContent === '2.0000');
+  assert.deepEqual([await text(page, 'val-d3'), await text(page, 'val-d4'), await text(page, 'val-r2')],
+    ['2.0000', '1.5000', '1.0000']);
+  assert.equal(await page.inputValue('#d3-input'), '2.0000');
+  assert.equal(await text(page, 'error'), '');
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});
+
+test('legends list only what their panel draws', async () => {
+  const page = await projector();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const items = id => page.locator(`#${id} li`).allTextContents();
+  assert.ok(!(await items('section-legend')).includes('node'), 'a WT3 has no node');
+  let joint = await items('joint-legend');
+  assert.ok(joint.some(l => l.startsWith('aspects')) && !joint.some(l => l.includes('K⁻¹')), joint.join(' | '));
+  await page.check('#kinv-heat');
+  await page.waitForFunction(() => document.getElementById('joint-legend').textContent.includes('K⁻¹ = 0'));
+  joint = await items('joint-legend');
+  assert.ok(!joint.some(l => l.startsWith('aspects')), joint.join(' | '));
+  await page.uncheck('#kinv-heat');
+  await page.fill('#d3-input', '3');
+  await page.fill('#d4-input', '0.5');
+  await page.press('#d4-input', 'Enter');
+  await page.waitForFunction(() => document.getElementById('section-legend').textContent.includes('node'));
+  await page.close();
+});
+
+test('the section zooms on a projector: the wheel about the pointer, the buttons, the URL, a new manipulator', async () => {
+  const page = await projector();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const view = async () => (await page.getAttribute('#section', 'data-view')).split(',').map(Number);
+  const [x0, x1] = await view();
+  // four wheel steps in at the cusp (1.355, -0.505): it stays under the pointer
+  const p = await toClient(page, 'section', 1.355, -0.505);
+  await page.mouse.move(p.x, p.y);
+  for (let k = 0; k < 4; k++) {
+    const before = (await view())[1];
+    await page.mouse.wheel(0, -100);
+    await page.waitForFunction(b => Number(document.getElementById('section').dataset.view.split(',')[1]) !== b, before);
+  }
+  const z = await view();
+  assert.ok((x1 - x0) / (z[1] - z[0]) > 2.3, `zoomed ${(x1 - x0) / (z[1] - z[0])}×`);
+  const q = await toClient(page, 'section', 1.355, -0.505);
+  assert.ok(Math.hypot(q.x - p.x, q.y - p.y) < 3, 'the cusp stays under the pointer');
+  await page.waitForFunction(() => location.hash.includes('swin='));
+  assert.match(await text(page, 'section-zoom-level'), /^zoomed ×2\.4/);
+  await page.locator('#section').screenshot({ path: path.join(SHOTS, 'section-zoomed.png') });
+  // a click still lands where it points
+  const c = await toClient(page, 'section', 1.5, -0.3);
+  await page.mouse.click(c.x, c.y);
+  await page.waitForFunction(() => location.hash.includes('pick='));
+  const pick = (await page.evaluate(() => location.hash)).match(/pick=([-\d.]+),([-\d.]+)/).slice(1).map(Number);
+  assert.ok(Math.abs(pick[0] - 1.5) < 0.01 && Math.abs(pick[1] + 0.3) < 0.01, `picked ${pick}`);
+  // the buttons: out, then the whole workspace
+  await page.click('#section-zoom-out');
+  await page.waitForFunction(w => Number(document.getElementById('section').dataset.view.split(',')[1]) - Number(document.getElementById('section').dataset.view.split(',')[0]) > w, z[1] - z[0]);
+  await page.click('#section-zoom-reset');
+  await page.waitForFunction(() => !location.hash.includes('swin='));
+  assert.deepEqual((await view()).slice(0, 2), [x0, x1]);
+  // zoomed again, then another manipulator: its whole workspace
+  await page.click('#section-zoom-in');
+  await page.waitForFunction(() => location.hash.includes('swin='));
+  await page.fill('#d3-input', '3');
+  await page.press('#d3-input', 'Enter');
+  await page.waitForFunction(() => location.hash.startsWith('#d3=3&') && !location.hash.includes('swin='));
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});
+
+test('the path lab on a projector: the key fact first and next to the drawing, the posture that changes chosen, the arm says what it became', async () => {
+  const page = await projector();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  await page.selectOption('#path-preset', 'cusp');
+  await page.waitForFunction(() => location.hash.includes('path='));
+  // the verdict starts with what the loop does
+  assert.match(await text(page, 'path-verdict'), /^Repeating this loop changes posture: after one turn posture #(\d) returns as posture #(\d)/);
+  // under the section where the loop is drawn, the same key fact, on the screen with the section
+  await page.locator('#section').scrollIntoViewIfNeeded();
+  assert.match(await text(page, 'section-path'), /^Path: Repeating this loop changes posture/);
+  assert.ok(await onScreen(page, '#section-path'), 'the key fact is on screen with the section');
+  // the posture chosen is the one that changes (the URL names none)
+  const [, a, b] = (await text(page, 'path-verdict')).match(/posture #(\d) returns as posture #(\d)/);
+  const chosen = await page.evaluate(() => Number(document.getElementById('path-posture').value) + 1);
+  assert.equal(chosen, Number(a), 'the lab chose the posture that comes back as another');
+  assert.ok(!(await page.evaluate(() => location.hash)).includes('pposture'));
+  // animate: the arm says which posture it came back as
+  await page.click('#path-animate');
+  await page.waitForFunction(b => (document.getElementById('arm').dataset.caption || '').includes(`→ #${b}`), b, { timeout: 60000 });
+  assert.match(await page.getAttribute('#arm', 'data-caption'), new RegExp(`^posture #${a} → #${b}: one turn changed the posture`));
+  // Compare: its message is read in full (its box shows all of it)
+  await page.click('#path-compare');
+  await page.waitForFunction(() => document.getElementById('path-msg').textContent.includes('nearest non-cuspidal'));
+  const clip = await page.evaluate(() => { const e = document.getElementById('path-msg'); return [e.scrollHeight, e.clientHeight]; });
+  assert.ok(clip[0] <= clip[1] + 1, `the compare message fits its box (${clip[0]} px in ${clip[1]} px)`);
+  // nothing drawn over it: the element at its middle is itself
+  const free = await page.evaluate(() => {
+    const e = document.getElementById('path-msg'); e.scrollIntoView({ block: 'center' });
+    const r = e.getBoundingClientRect(); const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+    return e.contains(hit);
+  });
+  assert.ok(free, 'the compare message is not under another element');
+  assert.deepEqual(page.consoleErrors, []);
+  await page.close();
+});
+
 /** What the current tour step names, the tour box and the viewport, as
  * client boxes. */
 async function tourBoxes(page) {

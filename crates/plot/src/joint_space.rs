@@ -58,8 +58,10 @@ pub struct BranchCurve {
     pub ends: bool,
 }
 
-/// Draws a wrapped polyline on the torus, broken where it jumps across
-/// the square (radians in, degrees drawn).
+/// Draws a wrapped polyline on the torus (radians in, degrees drawn).
+/// Where it leaves the square it is drawn to the edge and goes on from the
+/// opposite edge, both edge points marked ◦: one point of the torus, so a
+/// path that wraps at θ3 = ±180° visibly crosses nothing there.
 fn torus_line<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
     chart: &mut ChartContext<DB, CT>,
     pts: &[[f64; 2]],
@@ -67,19 +69,51 @@ fn torus_line<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f6
 ) -> PlotResult<()> {
     let fold = |v: f64| wrap(v).to_degrees();
     let mut run: Vec<(f64, f64)> = Vec::new();
+    let mut edges: Vec<(f64, f64)> = Vec::new();
     for p in pts {
         let q = (fold(p[0]), fold(p[1]));
-        if let Some(l) = run.last() {
-            if (l.0 - q.0).abs() > 180.0 || (l.1 - q.1).abs() > 180.0 {
+        if let Some(&l) = run.last() {
+            if let Some((exit, entry)) = edge_crossing(l, q) {
+                run.push(exit);
                 chart
                     .draw_series(LineSeries::new(std::mem::take(&mut run), style))
                     .map_err(pe)?;
+                edges.extend([exit, entry]);
+                run.push(entry);
             }
         }
         run.push(q);
     }
     chart.draw_series(LineSeries::new(run, style)).map_err(pe)?;
+    chart
+        .draw_series(edges.into_iter().map(|e| Circle::new(e, 3, style.stroke_width(1))))
+        .map_err(pe)?;
     Ok(())
+}
+
+/// A step from `l` to `q` (degrees, each in [−180°, 180°]) that crosses an
+/// edge of the square: the points where it leaves and where it comes back
+/// on the opposite edge (the step taken the short way round the torus).
+pub fn edge_crossing(l: (f64, f64), q: (f64, f64)) -> Option<((f64, f64), (f64, f64))> {
+    let short = |d: f64| if d > 180.0 { d - 360.0 } else if d < -180.0 { d + 360.0 } else { d };
+    let d = (short(q.0 - l.0), short(q.1 - l.1));
+    let jumps = ((q.0 - l.0).abs() > 180.0, (q.1 - l.1).abs() > 180.0);
+    // the fraction of the step at which each wrapping axis hits its edge
+    let hit = |from: f64, step: f64, wraps: bool| -> Option<(f64, f64)> {
+        (wraps && step != 0.0).then(|| {
+            let b = if step > 0.0 { 180.0 } else { -180.0 };
+            (((b - from) / step).clamp(0.0, 1.0), b)
+        })
+    };
+    let (t, axis, b) = match (hit(l.0, d.0, jumps.0), hit(l.1, d.1, jumps.1)) {
+        (Some((t0, b0)), Some((t1, _))) if t0 <= t1 => (t0, 0, b0),
+        (_, Some((t1, b1))) => (t1, 1, b1),
+        (Some((t0, b0)), None) => (t0, 0, b0),
+        (None, None) => return None,
+    };
+    let exit = (l.0 + t * d.0, l.1 + t * d.1);
+    let entry = if axis == 0 { (-b, exit.1) } else { (exit.0, -b) };
+    Some((exit, entry))
 }
 
 impl<'a> JointScene<'a> {
@@ -228,6 +262,20 @@ pub fn draw<DB: DrawingBackend>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_step_across_the_wrap_reaches_both_edges() {
+        // θ3 from 170° to −170° the short way: through +180° = −180°
+        let (exit, entry) = edge_crossing((10.0, 170.0), (20.0, -170.0)).unwrap();
+        assert!((exit.1 - 180.0).abs() < 1e-12 && (entry.1 + 180.0).abs() < 1e-12);
+        assert!((exit.0 - 15.0).abs() < 1e-12 && exit.0 == entry.0, "halfway in θ2");
+        // θ2 across −180°
+        let (exit, entry) = edge_crossing((-175.0, 0.0), (175.0, 10.0)).unwrap();
+        assert_eq!((exit.0, entry.0), (-180.0, 180.0));
+        assert!((exit.1 - 5.0).abs() < 1e-12);
+        // an ordinary step crosses no edge
+        assert_eq!(edge_crossing((0.0, 0.0), (10.0, -10.0)), None);
+    }
     use crate::testing::{bitmap, pixel};
     use ortho3r_core::Manipulator;
 

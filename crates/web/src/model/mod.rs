@@ -13,6 +13,7 @@ pub mod design_form;
 pub mod gesture;
 pub mod glossary;
 pub mod hash;
+pub mod legends;
 pub mod overlay;
 pub mod panels;
 pub mod path_lab;

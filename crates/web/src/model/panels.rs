@@ -276,11 +276,7 @@ pub fn export_legend(
         Panel::Arm => "posture-legend",
         Panel::Front => "",
     };
-    let mut entries: Vec<(String, palette::Rgb)> = palette::legend()
-        .into_iter()
-        .find(|(k, _)| *k == id)
-        .map(|(_, e)| e)
-        .unwrap_or_default();
+    let mut entries = crate::model::legends::shown(id, s);
     if let (Panel::Map, Some(o)) = (panel, &s.overlay) {
         let (lo, hi) = s.overlay_range();
         // the scale's values once there are values (the page says "…")

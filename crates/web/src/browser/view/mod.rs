@@ -8,6 +8,7 @@ pub mod controls;
 pub mod design;
 pub mod glossary;
 pub mod lab;
+pub mod legends;
 pub mod panels;
 pub mod setup;
 pub mod status;
@@ -89,6 +90,9 @@ pub fn render(
         glossary::render(&sc.doc, s);
         controls::render(&sc.doc, s, overlay_pending);
     }
+    if r.section || r.joint {
+        legends::render(&sc.doc, s);
+    }
     if r.texts || r.status {
         status::render(&sc.doc, s);
     }
@@ -137,6 +141,11 @@ fn draw_panels(sc: &mut Screen, s: &PageState, r: Redraw, out: &mut Rendered) ->
         }
         if *panel == Panel::Map {
             out.map_drawn = Some(now());
+        }
+        if *panel == Panel::Arm {
+            // what the arm view's title says, for readers and tests
+            let caption = crate::model::panels::arm_postures(s).1;
+            let _ = canvas.set_attribute("data-caption", &caption);
         }
         ms.push(format!("{}={:.1}", panel.id(), now() - t));
     }

@@ -115,21 +115,30 @@ pub fn glossary(doc: &Document) -> Result<(), String> {
 /// The legends, built from the palette (one source of the colours).
 pub fn legends(doc: &Document) -> Result<(), String> {
     for (id, entries) in palette::legend() {
-        let Some(ul) = doc.get_element_by_id(id) else {
-            continue;
-        };
-        ul.set_inner_html("");
-        for (label, c) in entries {
-            let li = doc.create_element("li").map_err(js_err)?;
-            let i = doc.create_element("i").map_err(js_err)?;
-            let _ = i.set_attribute("style", &format!("background:{}", palette::hex(c)));
-            let _ = i.set_attribute("data-color", &palette::hex(c));
-            li.append_child(&i).map_err(js_err)?;
-            let span = doc.create_element("span").map_err(js_err)?;
-            span.set_text_content(Some(&label));
-            li.append_child(&span).map_err(js_err)?;
-            ul.append_child(&li).map_err(js_err)?;
+        if let Some(ul) = doc.get_element_by_id(id) {
+            fill_legend(doc, &ul, &entries)?;
         }
+    }
+    Ok(())
+}
+
+/// Writes a legend's swatches into its list.
+pub fn fill_legend(
+    doc: &Document,
+    ul: &web_sys::Element,
+    entries: &[(String, palette::Rgb)],
+) -> Result<(), String> {
+    ul.set_inner_html("");
+    for (label, c) in entries {
+        let li = doc.create_element("li").map_err(js_err)?;
+        let i = doc.create_element("i").map_err(js_err)?;
+        let _ = i.set_attribute("style", &format!("background:{}", palette::hex(*c)));
+        let _ = i.set_attribute("data-color", &palette::hex(*c));
+        li.append_child(&i).map_err(js_err)?;
+        let span = doc.create_element("span").map_err(js_err)?;
+        span.set_text_content(Some(label));
+        li.append_child(&span).map_err(js_err)?;
+        ul.append_child(&li).map_err(js_err)?;
     }
     Ok(())
 }

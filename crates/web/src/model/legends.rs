@@ -1,0 +1,77 @@
+//! The panels' legends as drawn now: each lists only what its panel shows
+//! for the selected manipulator and view (no "node" swatch for a
+//! manipulator without nodes, the K⁻¹ scale only with the heat map, the
+//! aspects' pastels only without it, the m = 0 lines only where they
+//! exist). The page and the exports build their swatches from here.
+
+use crate::model::state::PageState;
+use ortho3r_core::kinematics::axis2_lines;
+use ortho3r_plot::palette::{self, Rgb};
+
+/// The entries `(label, colour)` of legend `id` (`wt-legend`,
+/// `section-legend`, `joint-legend`, `posture-legend`) for the state.
+pub fn shown(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
+    let all: Vec<(String, Rgb)> = palette::legend()
+        .into_iter()
+        .find(|(k, _)| *k == id)
+        .map(|(_, e)| e)
+        .unwrap_or_default();
+    match id {
+        "section-legend" => {
+            let g = &s.sel.geometry;
+            all.into_iter()
+                .filter(|(_, c)| *c != palette::NODE || g.nodes > 0)
+                .filter(|(_, c)| *c != palette::solutions(4) || g.four_solution_region)
+                .collect()
+        }
+        "joint-legend" => {
+            let m0 = !axis2_lines(&s.sel.man).is_empty();
+            let scale = [palette::scale(0.0), palette::scale(0.5), palette::scale(1.0)];
+            all.into_iter()
+                .filter(|(_, c)| *c != palette::AXIS2_LINES || m0)
+                .filter(|(_, c)| *c != palette::aspect(0) || !s.heat)
+                .filter(|(_, c)| !scale.contains(c) || s.heat)
+                .map(|(l, c)| match l.strip_prefix("with the heat map ticked: ") {
+                    Some(rest) => (rest.to_string(), c),
+                    None => (l, c),
+                })
+                .collect()
+        }
+        _ => all,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::state::{update, Msg};
+
+    fn labels(id: &str, s: &PageState) -> Vec<String> {
+        shown(id, s).into_iter().map(|e| e.0).collect()
+    }
+
+    #[test]
+    fn a_legend_lists_what_its_panel_draws() {
+        // (2, 1.5, 1) is a WT3: cusps, no node, a 4-solution region
+        let mut s = PageState::new(0);
+        assert_eq!(s.sel.geometry.nodes, 0);
+        let sec = labels("section-legend", &s);
+        assert!(!sec.contains(&"node".to_string()), "{sec:?}");
+        assert!(sec.contains(&"4 solutions".to_string()));
+        // aspects without the heat map, the K⁻¹ scale with it
+        let j = labels("joint-legend", &s);
+        assert!(j.iter().any(|l| l.starts_with("aspects")) && !j.iter().any(|l| l.contains("K⁻¹")), "{j:?}");
+        update(&mut s, Msg::Heat(true), 0.0);
+        let j = labels("joint-legend", &s);
+        assert!(!j.iter().any(|l| l.starts_with("aspects")) && j.contains(&"K⁻¹ = 0".to_string()), "{j:?}");
+        // d3 > d4: no m = 0 line; (3, 0.5, 1), a WT2, has nodes
+        assert!(!j.contains(&"m = 0 lines".to_string()));
+        let mut w = PageState::new(0);
+        update(&mut w, Msg::Hash("#d3=3&d4=0.5&r2=1".into()), 0.0);
+        assert!(w.sel.geometry.nodes > 0);
+        assert!(labels("section-legend", &w).contains(&"node".to_string()));
+        // d3 < d4: the m = 0 lines are drawn and listed
+        update(&mut w, Msg::Hash("#d3=1&d4=1.5&r2=1".into()), 0.0);
+        assert!(labels("joint-legend", &w).contains(&"m = 0 lines".to_string()));
+    }
+}
