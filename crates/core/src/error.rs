@@ -60,6 +60,10 @@ pub enum Error {
     /// around, no node to cross): the sentence says which.
     #[error("{0}")]
     NoPreset(String),
+    /// A robot outside the validated domain of the general 3R (e.g. axes 1
+    /// and 2 parallel); the sentence says why.
+    #[error("{0}")]
+    InvalidRobot(String),
     /// No design of the box satisfies the constraints.
     #[error("no design satisfies {0}")]
     NoFeasibleDesign(String),

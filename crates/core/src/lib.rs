@@ -21,6 +21,7 @@
 pub mod classify;
 pub mod design;
 pub mod error;
+pub mod general;
 pub mod indices;
 pub mod kinematics;
 pub mod maps;
@@ -30,11 +31,13 @@ pub mod na;
 pub mod params;
 pub mod path;
 pub mod posture;
+pub mod robot;
 pub mod singular;
 pub mod topology;
 
 pub use error::{Error, Result};
 pub use params::Manipulator;
+pub use robot::Robot;
 
 /// The README's Rust example, compiled and run as a doc test.
 #[doc = include_str!("../../../README.md")]

@@ -86,7 +86,11 @@ fn torus_line<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f6
     }
     chart.draw_series(LineSeries::new(run, style)).map_err(pe)?;
     chart
-        .draw_series(edges.into_iter().map(|e| Circle::new(e, 3, style.stroke_width(1))))
+        .draw_series(
+            edges
+                .into_iter()
+                .map(|e| Circle::new(e, 3, style.stroke_width(1))),
+        )
         .map_err(pe)?;
     Ok(())
 }
@@ -95,7 +99,15 @@ fn torus_line<DB: DrawingBackend, CT: plotters::coord::CoordTranslate<From = (f6
 /// edge of the square: the points where it leaves and where it comes back
 /// on the opposite edge (the step taken the short way round the torus).
 pub fn edge_crossing(l: (f64, f64), q: (f64, f64)) -> Option<((f64, f64), (f64, f64))> {
-    let short = |d: f64| if d > 180.0 { d - 360.0 } else if d < -180.0 { d + 360.0 } else { d };
+    let short = |d: f64| {
+        if d > 180.0 {
+            d - 360.0
+        } else if d < -180.0 {
+            d + 360.0
+        } else {
+            d
+        }
+    };
     let d = (short(q.0 - l.0), short(q.1 - l.1));
     let jumps = ((q.0 - l.0).abs() > 180.0, (q.1 - l.1).abs() > 180.0);
     // the fraction of the step at which each wrapping axis hits its edge
@@ -112,7 +124,11 @@ pub fn edge_crossing(l: (f64, f64), q: (f64, f64)) -> Option<((f64, f64), (f64, 
         (None, None) => return None,
     };
     let exit = (l.0 + t * d.0, l.1 + t * d.1);
-    let entry = if axis == 0 { (-b, exit.1) } else { (exit.0, -b) };
+    let entry = if axis == 0 {
+        (-b, exit.1)
+    } else {
+        (exit.0, -b)
+    };
     Some((exit, entry))
 }
 
@@ -268,7 +284,10 @@ mod tests {
         // θ3 from 170° to −170° the short way: through +180° = −180°
         let (exit, entry) = edge_crossing((10.0, 170.0), (20.0, -170.0)).unwrap();
         assert!((exit.1 - 180.0).abs() < 1e-12 && (entry.1 + 180.0).abs() < 1e-12);
-        assert!((exit.0 - 15.0).abs() < 1e-12 && exit.0 == entry.0, "halfway in θ2");
+        assert!(
+            (exit.0 - 15.0).abs() < 1e-12 && exit.0 == entry.0,
+            "halfway in θ2"
+        );
         // θ2 across −180°
         let (exit, entry) = edge_crossing((-175.0, 0.0), (175.0, 10.0)).unwrap();
         assert_eq!((exit.0, entry.0), (-180.0, 180.0));

@@ -301,7 +301,7 @@ fn cubic_real_roots(b: [f64; 3]) -> ([f64; 3], usize) {
     (out, n)
 }
 
-fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
+pub(crate) fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
     let mut out = Theta3Roots {
         values: [0.0; 4],
         double: [false; 4],

@@ -26,15 +26,21 @@ pub fn shown(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
         }
         "joint-legend" => {
             let m0 = !axis2_lines(&s.sel.man).is_empty();
-            let scale = [palette::scale(0.0), palette::scale(0.5), palette::scale(1.0)];
+            let scale = [
+                palette::scale(0.0),
+                palette::scale(0.5),
+                palette::scale(1.0),
+            ];
             all.into_iter()
                 .filter(|(_, c)| *c != palette::AXIS2_LINES || m0)
                 .filter(|(_, c)| *c != palette::aspect(0) || !s.heat)
                 .filter(|(_, c)| !scale.contains(c) || s.heat)
-                .map(|(l, c)| match l.strip_prefix("with the heat map ticked: ") {
-                    Some(rest) => (rest.to_string(), c),
-                    None => (l, c),
-                })
+                .map(
+                    |(l, c)| match l.strip_prefix("with the heat map ticked: ") {
+                        Some(rest) => (rest.to_string(), c),
+                        None => (l, c),
+                    },
+                )
                 .collect()
         }
         _ => all,
@@ -60,10 +66,16 @@ mod tests {
         assert!(sec.contains(&"4 solutions".to_string()));
         // aspects without the heat map, the K⁻¹ scale with it
         let j = labels("joint-legend", &s);
-        assert!(j.iter().any(|l| l.starts_with("aspects")) && !j.iter().any(|l| l.contains("K⁻¹")), "{j:?}");
+        assert!(
+            j.iter().any(|l| l.starts_with("aspects")) && !j.iter().any(|l| l.contains("K⁻¹")),
+            "{j:?}"
+        );
         update(&mut s, Msg::Heat(true), 0.0);
         let j = labels("joint-legend", &s);
-        assert!(!j.iter().any(|l| l.starts_with("aspects")) && j.contains(&"K⁻¹ = 0".to_string()), "{j:?}");
+        assert!(
+            !j.iter().any(|l| l.starts_with("aspects")) && j.contains(&"K⁻¹ = 0".to_string()),
+            "{j:?}"
+        );
         // d3 > d4: no m = 0 line; (3, 0.5, 1), a WT2, has nodes
         assert!(!j.contains(&"m = 0 lines".to_string()));
         let mut w = PageState::new(0);

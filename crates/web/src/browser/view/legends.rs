@@ -13,7 +13,11 @@ pub fn render(doc: &Document, s: &PageState) {
             continue;
         };
         let entries = shown(id, s);
-        let sig: String = entries.iter().map(|(l, _)| l.as_str()).collect::<Vec<_>>().join("|");
+        let sig: String = entries
+            .iter()
+            .map(|(l, _)| l.as_str())
+            .collect::<Vec<_>>()
+            .join("|");
         if ul.get_attribute("data-entries").as_deref() != Some(sig.as_str()) {
             let _ = fill_legend(doc, &ul, &entries);
             let _ = ul.set_attribute("data-entries", &sig);

@@ -1,0 +1,240 @@
+//! Forward kinematics, the Jacobian and its determinant of any 3R robot
+//! (docs/model.md §8).
+//!
+//! The end point in frame 2 is `(u, v, w)` with
+//!
+//! ```text
+//! u = d3 + d4·c3,   v = d4·s3·cα3 − r3·sα3,   w = d4·s3·sα3 + r3·cα3
+//! ```
+//!
+//! and, with `P = c2·u − s2·v`, `Q = s2·u + c2·v` (so `P² + Q² = u² + v²`),
+//! in frame 1
+//!
+//! ```text
+//! x1 = 1 + P,   y1 = cα2·Q − sα2·(w + r2),   z = sα2·Q + cα2·(w + r2),
+//! ```
+//!
+//! turned by θ1 about axis 1: `x = c1·x1 − s1·y1`, `y = s1·x1 + c1·y1`. Both
+//! `g = ρ² + z² = G0(θ3) + 2P`, `G0 = 1 + d3² + d4² + r3² + r2² + 2·d3·d4·c3 + 2·r2·w`,
+//! and `z` are linear in `(c2, s2)` for a fixed θ3. In cylindrical
+//! coordinates `det J = −ρ·∂(ρ, z)/∂(θ2, θ3) = −½·∂(g, z)/∂(θ2, θ3)`:
+//!
+//! ```text
+//! det J = Q·(sα2·Q' + cα2·w') + ½·sα2·P·(G0' + 2P')
+//! ```
+//!
+//! (primes: ∂/∂θ3 at fixed θ2), a trigonometric polynomial of degree 2 in
+//! θ2 for a fixed θ3. Radians everywhere.
+
+use crate::kinematics::Joints;
+use crate::robot::Robot;
+
+/// The end point in frame 2 and its θ3-derivative: `([u, v, w], [u', v', w'])`.
+pub fn frame2(r: &Robot, theta3: f64) -> ([f64; 3], [f64; 3]) {
+    let (s3, c3) = theta3.sin_cos();
+    let (sa, ca) = r.alpha3.sin_cos();
+    let u = r.d3 + r.d4 * c3;
+    let v = r.d4 * s3 * ca - r.r3 * sa;
+    let w = r.d4 * s3 * sa + r.r3 * ca;
+    ([u, v, w], [-r.d4 * s3, r.d4 * c3 * ca, r.d4 * c3 * sa])
+}
+
+/// The θ1-free end point `(x1, y1, z)` at `(θ2, θ3)`.
+pub fn planar(r: &Robot, theta2: f64, theta3: f64) -> [f64; 3] {
+    let ([u, v, w], _) = frame2(r, theta3);
+    let (s2, c2) = theta2.sin_cos();
+    let (sa, ca) = r.alpha2.sin_cos();
+    let p = c2 * u - s2 * v;
+    let q = s2 * u + c2 * v;
+    [1.0 + p, ca * q - sa * (w + r.r2), sa * q + ca * (w + r.r2)]
+}
+
+/// The section point `(ρ, z)` of `(θ2, θ3)`.
+pub fn section_point(r: &Robot, theta2: f64, theta3: f64) -> [f64; 2] {
+    let [x1, y1, z] = planar(r, theta2, theta3);
+    [(x1 * x1 + y1 * y1).sqrt(), z]
+}
+
+/// End point `(x, y, z)` for joint angles `q`.
+pub fn forward(r: &Robot, q: Joints) -> [f64; 3] {
+    let [x1, y1, z] = planar(r, q[1], q[2]);
+    let (s1, c1) = q[0].sin_cos();
+    [c1 * x1 - s1 * y1, s1 * x1 + c1 * y1, z]
+}
+
+/// Positional Jacobian `∂(x, y, z)/∂(θ1, θ2, θ3)`, row-major.
+pub fn jacobian(r: &Robot, q: Joints) -> [[f64; 3]; 3] {
+    let ([u, v, w], [du, dv, dw]) = frame2(r, q[2]);
+    let (s1, c1) = q[0].sin_cos();
+    let (s2, c2) = q[1].sin_cos();
+    let (sa, ca) = r.alpha2.sin_cos();
+    let p = c2 * u - s2 * v;
+    let qq = s2 * u + c2 * v;
+    let dp3 = c2 * du - s2 * dv;
+    let dq3 = s2 * du + c2 * dv;
+    let x1 = 1.0 + p;
+    let y1 = ca * qq - sa * (w + r.r2);
+    // ∂/∂θ2: P → −Q, Q → P; ∂/∂θ3: P → P', Q → Q', w → w'
+    let col1 = [-y1, x1, 0.0];
+    let col2 = [-qq, ca * p, sa * p];
+    let col3 = [dp3, ca * dq3 - sa * dw, sa * dq3 + ca * dw];
+    let rot = |v: [f64; 3]| [c1 * v[0] - s1 * v[1], s1 * v[0] + c1 * v[1], v[2]];
+    let (a, b, c) = (rot(col1), rot(col2), rot(col3));
+    [[a[0], b[0], c[0]], [a[1], b[1], c[1]], [a[2], b[2], c[2]]]
+}
+
+/// `det J` at `(θ2, θ3)` (θ1-free), the closed form of the module doc.
+pub fn det_j(r: &Robot, theta2: f64, theta3: f64) -> f64 {
+    let ([u, v, _], [du, dv, dw]) = frame2(r, theta3);
+    let (s2, c2) = theta2.sin_cos();
+    let (sa, ca) = r.alpha2.sin_cos();
+    let p = c2 * u - s2 * v;
+    let q = s2 * u + c2 * v;
+    let dp = c2 * du - s2 * dv;
+    let dq = s2 * du + c2 * dv;
+    let s3 = theta3.sin();
+    let dg0 = -2.0 * r.d3 * r.d4 * s3 + 2.0 * r.r2 * dw;
+    q * (sa * dq + ca * dw) + 0.5 * sa * p * (dg0 + 2.0 * dp)
+}
+
+/// The gradient `(∂/∂θ2, ∂/∂θ3)` of [`det_j`], by central differences of
+/// step `1e-6` (the curves' refinement and tangents need no more).
+pub fn det_gradient(r: &Robot, theta2: f64, theta3: f64) -> [f64; 2] {
+    let h = 1e-6;
+    [
+        (det_j(r, theta2 + h, theta3) - det_j(r, theta2 - h, theta3)) / (2.0 * h),
+        (det_j(r, theta2, theta3 + h) - det_j(r, theta2, theta3 - h)) / (2.0 * h),
+    ]
+}
+
+/// `∂(ρ, z)/∂(θ2, θ3)` at `(θ2, θ3)`: `[[ρ2, ρ3], [z2, z3]]`.
+pub fn section_jacobian(r: &Robot, theta2: f64, theta3: f64) -> [[f64; 2]; 2] {
+    let j = jacobian(r, [0.0, theta2, theta3]);
+    let [x1, y1, _] = planar(r, theta2, theta3);
+    let rho = (x1 * x1 + y1 * y1).sqrt().max(1e-300);
+    // at θ1 = 0, (x, y) = (x1, y1): ρ' = (x1·x' + y1·y')/ρ
+    let d = |k: usize| (x1 * j[0][k] + y1 * j[1][k]) / rho;
+    [[d(1), d(2)], [j[2][1], j[2][2]]]
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// `RotX(α)·TransX(d)·RotZ(θ)·TransZ(r)` as a 4×4 matrix.
+    fn dh(alpha: f64, d: f64, theta: f64, r: f64) -> [[f64; 4]; 4] {
+        let (sa, ca) = alpha.sin_cos();
+        let (st, ct) = theta.sin_cos();
+        [
+            [ct, -st, 0.0, d],
+            [ca * st, ca * ct, -sa, -r * sa],
+            [sa * st, sa * ct, ca, r * ca],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    }
+
+    fn mul(a: [[f64; 4]; 4], b: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
+        let mut c = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                c[i][j] = (0..4).map(|k| a[i][k] * b[k][j]).sum();
+            }
+        }
+        c
+    }
+
+    /// Random robots over the validated domain (a fixed LCG: repeatable).
+    pub(crate) fn robots(n: usize) -> Vec<Robot> {
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..n)
+            .map(|_| {
+                let a2 = if next() < 0.5 { -1.0 } else { 1.0 } * (5.0 + 170.0 * next());
+                let a3 = -180.0 + 360.0 * next();
+                Robot::from_degrees(
+                    a2,
+                    a3,
+                    0.2 + 3.0 * next(),
+                    0.2 + 3.0 * next(),
+                    2.0 * next(),
+                    -1.0 + 2.0 * next(),
+                )
+                .unwrap()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_closed_forms_are_the_product_of_the_dh_matrices() {
+        for r in robots(50) {
+            for k in 0..20 {
+                let q = [0.3 * k as f64 - 2.0, 1.1 * k as f64, -0.7 * k as f64 + 0.4];
+                let t = mul(
+                    mul(dh(0.0, 0.0, q[0], 0.0), dh(r.alpha2, 1.0, q[1], r.r2)),
+                    dh(r.alpha3, r.d3, q[2], r.r3),
+                );
+                let want: Vec<f64> = (0..3).map(|i| t[i][0] * r.d4 + t[i][3]).collect();
+                let got = forward(&r, q);
+                for i in 0..3 {
+                    assert!(
+                        (got[i] - want[i]).abs() < 1e-12 * r.length_scale(),
+                        "{r:?} {q:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_jacobian_and_its_determinant_match_finite_differences() {
+        let det3 = |m: [[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        for r in robots(30) {
+            for k in 0..10 {
+                let q = [0.5 * k as f64, 0.9 * k as f64 - 1.0, PI - 0.8 * k as f64];
+                let j = jacobian(&r, q);
+                let h = 1e-6;
+                for c in 0..3 {
+                    let (mut a, mut b) = (q, q);
+                    a[c] += h;
+                    b[c] -= h;
+                    let (fa, fb) = (forward(&r, a), forward(&r, b));
+                    for row in 0..3 {
+                        let fd = (fa[row] - fb[row]) / (2.0 * h);
+                        assert!((fd - j[row][c]).abs() < 1e-6 * r.length_scale(), "{r:?}");
+                    }
+                }
+                let d = det3(j);
+                let scale = r.length_scale().powi(3);
+                assert!(
+                    (d - det_j(&r, q[1], q[2])).abs() < 1e-10 * scale,
+                    "{d} vs {}",
+                    det_j(&r, q[1], q[2])
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn on_the_family_the_determinant_is_the_familys() {
+        let m = crate::Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let r = Robot::family(&m);
+        for k in 0..50 {
+            let (t2, t3) = (0.13 * k as f64 - 3.0, 0.29 * k as f64 - 3.0);
+            let f = crate::kinematics::det_j(&m, t2, t3);
+            assert!((det_j(&r, t2, t3) - f).abs() < 1e-12 * 100.0, "{t2} {t3}");
+            let fk = crate::kinematics::forward(&m, [0.2, t2, t3]);
+            let g = forward(&r, [0.2, t2, t3]);
+            assert!((0..3).all(|i| (fk[i] - g[i]).abs() < 1e-14 * 10.0));
+        }
+    }
+}

@@ -1,0 +1,250 @@
+//! Any 3R positioning robot ([`Robot`]): forward and inverse kinematics,
+//! the singular curves with their cusps and nodes, the aspects and the
+//! section's regions by number of solutions (docs/model.md §8).
+//!
+//! The orthogonal family keeps its closed forms: [`analyse`] answers with
+//! the family's analysis when the robot is exactly one of the family
+//! ([`Robot::as_family`]), and with the sampled general analysis otherwise.
+//! Near the family the two agree (tested).
+//!
+//! **The family's m = 0 lines.** When `d3 ≤ d4` the family's end point
+//! reaches axis 2 along two whole lines of the torus (`u = v = 0`), each
+//! mapped to one section point that the family counts as a node. Any twist
+//! or offset away from the family (`v ≠ 0`) opens each line into a curve
+//! hugging it, whose image is a small closed curve about that point: the
+//! sampled analysis then counts what it finds there, which need not be the
+//! family's node. The agreement tests use `d3 > d4`.
+//!
+//! **Cuspidal** means having a cusp (for a generic robot, the existence of
+//! a cusp point is necessary and sufficient for the robot to change
+//! posture without meeting a singularity). For a non-generic robot
+//! (`generic` false: two singular curves touch or cross in joint space) the
+//! counts are reported as found and may change under any perturbation.
+
+pub mod ik;
+pub mod kinematics;
+pub mod singular;
+
+pub use kinematics::{det_j, forward, jacobian, section_point};
+
+use crate::robot::Robot;
+use serde::Serialize;
+use singular::CuspPoint;
+
+/// Grid of the torus for the curves and the aspects (per side).
+pub const TORUS_GRID: usize = 256;
+/// Grid of the half-section for the regions (ρ cells; z has twice as many).
+pub const SECTION_GRID: usize = 120;
+
+/// What the analysis of a robot finds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GeneralGeometry {
+    /// Number of cusps of the section (ρ > 0).
+    pub cusps: usize,
+    /// Number of nodes (ρ > 0).
+    pub nodes: usize,
+    /// The cusps' section points `[ρ, z]`.
+    pub cusp_points: Vec<[f64; 2]>,
+    /// The nodes' section points `[ρ, z]`.
+    pub node_points: Vec<[f64; 2]>,
+    /// Number of aspects (regions of the torus where det J keeps its sign).
+    pub aspects: usize,
+    /// The section's regions: `[enclosed 0-solution, 2-solution,
+    /// 4-solution]` connected regions.
+    pub regions: [usize; 3],
+    /// Some point has 4 solutions.
+    pub four_solution_region: bool,
+    /// A toroidal cavity: an unreachable region enclosed by the workspace,
+    /// away from axis 1.
+    pub cavity: bool,
+    /// An unreachable region enclosed by the workspace touching axis 1.
+    pub axial_void: bool,
+    /// The most solutions a point has (2 or 4).
+    pub max_solutions: usize,
+    /// The singular curves are smooth and apart (no point where the
+    /// gradient of det J vanishes on them).
+    pub generic: bool,
+    /// Cuspidal: has a cusp.
+    pub cuspidal: bool,
+}
+
+/// The general analysis of `r` (sampled; see the module doc of
+/// [`singular`] for the methods and the grids' sizes).
+pub fn analyse(r: &Robot) -> GeneralGeometry {
+    let curves = singular::curves(r, TORUS_GRID);
+    let cusps: Vec<CuspPoint> = singular::cusps_by_turning(r, &curves);
+    let node_points = singular::nodes(r, &curves, &cusps);
+    let (regions, counts) = section_regions(r, &curves);
+    let l = r.length_scale();
+    let generic = curves.iter().all(|c| {
+        c.joints.iter().all(|p| {
+            let g = kinematics::det_gradient(r, p[0], p[1]);
+            g[0].hypot(g[1]) > 1e-6 * l.powi(3)
+        })
+    });
+    GeneralGeometry {
+        cusps: cusps.len(),
+        nodes: node_points.len(),
+        cusp_points: cusps.iter().map(|c| c.point).collect(),
+        node_points,
+        aspects: singular::aspects(r, TORUS_GRID),
+        regions: [regions.0, regions.1, regions.2],
+        four_solution_region: counts.contains(&4),
+        cavity: regions.3,
+        axial_void: regions.4,
+        max_solutions: counts.iter().copied().max().unwrap_or(0),
+        generic,
+        cuspidal: !cusps.is_empty(),
+    }
+}
+
+/// `((enclosed 0, 2-solution, 4-solution regions, cavity, axial void),
+/// every count seen)` from a grid of the half-section around the images.
+fn section_regions(
+    r: &Robot,
+    curves: &[singular::Curve],
+) -> ((usize, usize, usize, bool, bool), Vec<usize>) {
+    let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
+    for c in curves {
+        for p in &c.image {
+            rmax = rmax.max(p[0]);
+            zmax = zmax.max(p[1].abs());
+        }
+    }
+    let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
+    let (nr, nz) = (SECTION_GRID, 2 * SECTION_GRID);
+    let count: Vec<usize> = (0..nr * nz)
+        .map(|k| {
+            let rho = rmax * ((k % nr) as f64 + 0.5) / nr as f64;
+            let z = -zmax + 2.0 * zmax * ((k / nr) as f64 + 0.5) / nz as f64;
+            ik::solution_count(r, rho, z)
+        })
+        .collect();
+    let mut uf = crate::math::unionfind::UnionFind::new(nr * nz);
+    for j in 0..nz {
+        for i in 0..nr {
+            let k = j * nr + i;
+            if i + 1 < nr && count[k] == count[k + 1] {
+                uf.union(k, k + 1);
+            }
+            if j + 1 < nz && count[k] == count[k + nr] {
+                uf.union(k, k + nr);
+            }
+        }
+    }
+    let mut comps: std::collections::BTreeMap<usize, (usize, bool, bool)> = Default::default();
+    for j in 0..nz {
+        for i in 0..nr {
+            let k = j * nr + i;
+            let root = uf.find(k);
+            let e = comps.entry(root).or_insert((count[k], false, false));
+            if i + 1 == nr || j == 0 || j + 1 == nz {
+                e.1 = true; // touches the outside
+            }
+            if i == 0 {
+                e.2 = true; // touches axis 1
+            }
+        }
+    }
+    let (mut zero, mut two, mut four, mut cavity, mut void) = (0, 0, 0, false, false);
+    for &(c, outside, axis) in comps.values() {
+        match c {
+            0 if !outside => {
+                zero += 1;
+                if axis {
+                    void = true;
+                } else {
+                    cavity = true;
+                }
+            }
+            2 => two += 1,
+            4 => four += 1,
+            _ => {}
+        }
+    }
+    let mut seen = count;
+    seen.sort_unstable();
+    seen.dedup();
+    ((zero, two, four, cavity, void), seen)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Manipulator;
+
+    /// Family manipulators at least `margin` from every surface, with
+    /// d3 > d4 (no m = 0 lines: see [`super`]'s note on them).
+    fn family_away(margin: f64, n: usize) -> Vec<Manipulator> {
+        let mut out = Vec::new();
+        let mut k = 0u32;
+        while out.len() < n && k < 10_000 {
+            k += 1;
+            let f = |a: u32, m: u32| ((a * 7919) % m) as f64 / m as f64;
+            let m = Manipulator::new(
+                0.2 + 3.5 * f(k, 101),
+                0.2 + 3.5 * f(k + 37, 89),
+                0.1 + 2.0 * f(k + 11, 53),
+            )
+            .unwrap();
+            if m.d3() > m.d4() && crate::classify::nearest_surface(&m).distance() >= margin {
+                out.push(m);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_two_cusp_methods_agree_on_random_robots() {
+        for r in kinematics::tests::robots(40) {
+            let c = singular::curves(&r, TORUS_GRID);
+            let a = singular::cusps_by_turning(&r, &c);
+            let b = singular::cusps_by_triple_roots(&r, &c);
+            assert_eq!(a.len(), b.len(), "{r:?}");
+            for p in &a {
+                let close = b.iter().any(|q| {
+                    (p.point[0] - q.point[0]).hypot(p.point[1] - q.point[1])
+                        < 1e-2 * r.length_scale()
+                });
+                assert!(close, "{r:?}: cusp {p:?} not found by the triple roots");
+            }
+        }
+    }
+
+    #[test]
+    fn on_the_family_the_sampled_analysis_finds_the_familys_counts() {
+        for m in family_away(0.02, 25) {
+            let g = crate::topology::geometry(&m);
+            let a = analyse(&Robot::family(&m));
+            assert_eq!(
+                (a.cusps, a.nodes, a.aspects),
+                (g.cusps, g.nodes, g.aspects),
+                "{m:?}"
+            );
+            assert_eq!(a.four_solution_region, g.four_solution_region, "{m:?}");
+            assert_eq!(a.cavity, g.cavity, "{m:?}");
+        }
+    }
+
+    #[test]
+    fn near_the_family_the_counts_stay() {
+        let mut n = 0;
+        for (k, m) in family_away(0.02, 200).into_iter().enumerate() {
+            let g = crate::topology::geometry(&m);
+            let e = |j: usize| if (k + j).is_multiple_of(2) { 1.0 } else { -1.0 };
+            let r = Robot::from_degrees(
+                -90.0 + 0.01 * e(0),
+                90.0 + 0.01 * e(1),
+                m.d3(),
+                m.d4(),
+                m.r2(),
+                1e-4 * e(2),
+            )
+            .unwrap();
+            let a = analyse(&r);
+            assert_eq!((a.cusps, a.nodes), (g.cusps, g.nodes), "{m:?} → {r:?}");
+            n += 1;
+        }
+        assert_eq!(n, 200);
+    }
+}

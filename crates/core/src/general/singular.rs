@@ -1,0 +1,391 @@
+//! The singular set of any 3R robot (docs/model.md §8): the curves
+//! `det J = 0` on the (θ2, θ3) torus, their images in the (ρ, z)
+//! half-section, the cusps and nodes of the images.
+//!
+//! **Curves.** `det J` is sampled on an `n × n` grid of the torus and
+//! contoured (marching squares, saddle cells split by the cell's centre
+//! value); every crossing is moved onto `det J = 0` by Newton steps along
+//! the gradient. Each curve is a closed loop on the torus.
+//!
+//! **Cusps, two ways.** Along a curve the image moves with velocity
+//! `J₂·t` (`J₂ = ∂(ρ, z)/∂(θ2, θ3)`, `t` the curve's tangent); at a cusp it
+//! stops and turns back: (1) the velocity reverses between consecutive
+//! points. At a cusp three inverse solutions merge: (2) the double root θ3
+//! of `F(·; ρ, z)` ([`super::ik`]) becomes triple, `F''(θ3)` changes sign.
+//! The two methods share nothing but the curve's points; the tests ask them
+//! to agree.
+//!
+//! **Nodes** are the transversal crossings of two pieces of the image away
+//! from cusps and from axis 1 (`ρ > 1e-6·L`).
+
+use super::ik::trig_coefficients;
+use super::kinematics::{det_gradient, det_j, section_jacobian, section_point};
+use crate::math::angle::wrap;
+use crate::robot::Robot;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// One closed singular curve: its joint points `[θ2, θ3]` (radians,
+/// wrapped) and their images `[ρ, z]`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    /// Points on `det J = 0`, in order around the loop.
+    pub joints: Vec<[f64; 2]>,
+    /// Their section points.
+    pub image: Vec<[f64; 2]>,
+}
+
+/// A cusp: where on the torus and in the section.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CuspPoint {
+    /// `[θ2, θ3]`, radians.
+    pub joints: [f64; 2],
+    /// `[ρ, z]`.
+    pub point: [f64; 2],
+    /// The curve it is on (an index of the curves) and the curve point it
+    /// follows.
+    pub curve: usize,
+    /// The curve point it follows.
+    pub after: usize,
+}
+
+/// The singular curves of `r` from an `n × n` grid of the torus.
+pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
+    let n = n.max(16);
+    let h = 2.0 * PI / n as f64;
+    let at = |i: usize| -PI + h * (i % n) as f64;
+    let d: Vec<f64> = (0..n * n).map(|k| det_j(r, at(k % n), at(k / n))).collect();
+    let val = |i: usize, j: usize| d[(j % n) * n + (i % n)];
+    // crossing ids: horizontal edge (i, j)-(i+1, j) is 2(j·n + i), vertical
+    // edge (i, j)-(i, j+1) is 2(j·n + i) + 1
+    let hid = |i: usize, j: usize| 2 * ((j % n) * n + (i % n));
+    let vid = |i: usize, j: usize| 2 * ((j % n) * n + (i % n)) + 1;
+    let cut = |a: f64, b: f64| (a < 0.0) != (b < 0.0);
+    let mut links: Vec<Vec<usize>> = vec![Vec::new(); 2 * n * n];
+    for j in 0..n {
+        for i in 0..n {
+            let (v00, v10, v11, v01) = (val(i, j), val(i + 1, j), val(i + 1, j + 1), val(i, j + 1));
+            // the cell's crossings, counter-clockwise from the bottom edge
+            let mut e = Vec::with_capacity(4);
+            if cut(v00, v10) {
+                e.push(hid(i, j));
+            }
+            if cut(v10, v11) {
+                e.push(vid(i + 1, j));
+            }
+            if cut(v11, v01) {
+                e.push(hid(i, j + 1));
+            }
+            if cut(v01, v00) {
+                e.push(vid(i, j));
+            }
+            let pairs: Vec<(usize, usize)> = match e.len() {
+                2 => vec![(e[0], e[1])],
+                4 => {
+                    // a saddle: the centre's sign says which corners connect
+                    let c = 0.25 * (v00 + v10 + v11 + v01);
+                    if (c < 0.0) == (v00 < 0.0) {
+                        vec![(e[0], e[1]), (e[2], e[3])]
+                    } else {
+                        vec![(e[0], e[3]), (e[1], e[2])]
+                    }
+                }
+                _ => vec![],
+            };
+            for (a, b) in pairs {
+                links[a].push(b);
+                links[b].push(a);
+            }
+        }
+    }
+    let point = |id: usize| -> [f64; 2] {
+        let k = id / 2;
+        let (i, j) = (k % n, k / n);
+        let (a, b, di, dj) = if id.is_multiple_of(2) {
+            (val(i, j), val(i + 1, j), 1.0, 0.0)
+        } else {
+            (val(i, j), val(i, j + 1), 0.0, 1.0)
+        };
+        let t = a / (a - b);
+        [at(i) + t * h * di, at(j) + t * h * dj]
+    };
+    let mut seen = vec![false; 2 * n * n];
+    let mut out = Vec::new();
+    for start in 0..2 * n * n {
+        if seen[start] || links[start].len() != 2 {
+            continue;
+        }
+        let mut ids = vec![start];
+        seen[start] = true;
+        let (mut prev, mut cur) = (start, links[start][0]);
+        while cur != start && !seen[cur] && links[cur].len() == 2 {
+            seen[cur] = true;
+            ids.push(cur);
+            let next = if links[cur][0] == prev {
+                links[cur][1]
+            } else {
+                links[cur][0]
+            };
+            prev = cur;
+            cur = next;
+        }
+        if ids.len() < 3 {
+            continue;
+        }
+        let joints: Vec<[f64; 2]> = ids.iter().map(|&id| onto_curve(r, point(id))).collect();
+        let image = joints
+            .iter()
+            .map(|p| section_point(r, p[0], p[1]))
+            .collect();
+        out.push(Curve { joints, image });
+    }
+    out
+}
+
+/// Newton steps along the gradient from `p` onto `det J = 0`.
+fn onto_curve(r: &Robot, mut p: [f64; 2]) -> [f64; 2] {
+    for _ in 0..4 {
+        let d = det_j(r, p[0], p[1]);
+        let g = det_gradient(r, p[0], p[1]);
+        let gg = g[0] * g[0] + g[1] * g[1];
+        if gg == 0.0 || !gg.is_finite() {
+            break;
+        }
+        let step = [d * g[0] / gg, d * g[1] / gg];
+        if step[0].hypot(step[1]) > 0.05 {
+            break;
+        }
+        p = [p[0] - step[0], p[1] - step[1]];
+        if step[0].hypot(step[1]) < 1e-13 {
+            break;
+        }
+    }
+    [wrap(p[0]), wrap(p[1])]
+}
+
+/// The image velocities `J₂·t` along curve `c`, `t` the unit tangent of
+/// the curve along the loop's order. Where the curve's image passes
+/// through axis 1, `ρ = |(x1, y1)|` folds back although nothing turns in
+/// space: ρ is taken with a sign that flips there (where the direction of
+/// `(x1, y1)` jumps by more than a right angle), so that only cusps
+/// reverse the velocity.
+fn image_velocities(r: &Robot, c: &Curve) -> Vec<[f64; 2]> {
+    let n = c.joints.len();
+    let mut prev: Option<[f64; 2]> = None;
+    let mut out = Vec::with_capacity(n);
+    let mut sign = 1.0;
+    let mut last_phi: Option<f64> = None;
+    for k in 0..n {
+        let p = c.joints[k];
+        let [x1, y1, _] = super::kinematics::planar(r, p[0], p[1]);
+        let phi = y1.atan2(x1);
+        if last_phi.is_some_and(|q| wrap(phi - q).abs() > 0.5 * PI) {
+            sign = -sign;
+        }
+        last_phi = Some(phi);
+        let g = det_gradient(r, p[0], p[1]);
+        let nt = g[0].hypot(g[1]).max(1e-300);
+        let mut t = [-g[1] / nt, g[0] / nt];
+        // along the loop's order: the central step (the points are in order)
+        let (a, b) = (c.joints[(k + n - 1) % n], c.joints[(k + 1) % n]);
+        let step = [wrap(b[0] - a[0]), wrap(b[1] - a[1])];
+        let along = t[0] * step[0] + t[1] * step[1];
+        let flip = if along.abs() > 1e-3 * step[0].hypot(step[1]) {
+            along < 0.0
+        } else {
+            prev.is_some_and(|q| t[0] * q[0] + t[1] * q[1] < 0.0)
+        };
+        if flip {
+            t = [-t[0], -t[1]];
+        }
+        prev = Some(t);
+        let j = section_jacobian(r, p[0], p[1]);
+        out.push([
+            sign * (j[0][0] * t[0] + j[0][1] * t[1]),
+            j[1][0] * t[0] + j[1][1] * t[1],
+        ]);
+    }
+    out
+}
+
+/// Method 1: the curve points after which the image velocity reverses.
+pub fn cusps_by_turning(r: &Robot, curves: &[Curve]) -> Vec<CuspPoint> {
+    let mut out = Vec::new();
+    for (ci, c) in curves.iter().enumerate() {
+        let n = c.joints.len();
+        let v = image_velocities(r, c);
+        for k in 0..n {
+            let (a, b) = (v[k], v[(k + 1) % n]);
+            if a[0] * b[0] + a[1] * b[1] < 0.0 {
+                out.push(between(r, c, ci, k));
+            }
+        }
+    }
+    out
+}
+
+/// `F''(θ3)` of the section point of curve point `p`.
+fn f_second(r: &Robot, p: [f64; 2]) -> f64 {
+    let [rho, z] = section_point(r, p[0], p[1]);
+    let (c, _) = trig_coefficients(r, rho, z);
+    let th = p[1];
+    let (s1, c1) = th.sin_cos();
+    let (s2, c2) = (2.0 * th).sin_cos();
+    -c[1] * c1 - c[2] * s1 - 4.0 * c[3] * c2 - 4.0 * c[4] * s2
+}
+
+/// Method 2: the curve points after which `F''` changes sign (the double
+/// root becomes triple).
+pub fn cusps_by_triple_roots(r: &Robot, curves: &[Curve]) -> Vec<CuspPoint> {
+    let mut out = Vec::new();
+    for (ci, c) in curves.iter().enumerate() {
+        let n = c.joints.len();
+        let f: Vec<f64> = c.joints.iter().map(|&p| f_second(r, p)).collect();
+        for k in 0..n {
+            if (f[k] < 0.0) != (f[(k + 1) % n] < 0.0) {
+                out.push(between(r, c, ci, k));
+            }
+        }
+    }
+    out
+}
+
+/// The point halfway between curve points `k` and `k + 1`.
+fn between(r: &Robot, c: &Curve, curve: usize, k: usize) -> CuspPoint {
+    let p = c.joints[k];
+    let q = c.joints[(k + 1) % c.joints.len()];
+    let m = [
+        wrap(p[0] + 0.5 * wrap(q[0] - p[0])),
+        wrap(p[1] + 0.5 * wrap(q[1] - p[1])),
+    ];
+    let m = onto_curve(r, m);
+    CuspPoint {
+        joints: m,
+        point: section_point(r, m[0], m[1]),
+        curve,
+        after: k,
+    }
+}
+
+/// The nodes: transversal crossings of the images of the curves, away from
+/// cusps (`cusps`) and from axis 1. Returns their section points.
+pub fn nodes(r: &Robot, curves: &[Curve], cusps: &[CuspPoint]) -> Vec<[f64; 2]> {
+    let l = r.length_scale();
+    // segments (curve, index) with their endpoints
+    let mut segs: Vec<(usize, usize, [f64; 2], [f64; 2])> = Vec::new();
+    for (ci, c) in curves.iter().enumerate() {
+        let n = c.image.len();
+        for k in 0..n {
+            segs.push((ci, k, c.image[k], c.image[(k + 1) % n]));
+        }
+    }
+    // buckets of a coarse grid over the image
+    let cell = l / 64.0;
+    let key = |p: [f64; 2]| ((p[0] / cell).floor() as i64, (p[1] / cell).floor() as i64);
+    let mut grid: std::collections::HashMap<(i64, i64), Vec<usize>> =
+        std::collections::HashMap::new();
+    for (s, &(_, _, a, b)) in segs.iter().enumerate() {
+        let (ka, kb) = (key(a), key(b));
+        for x in ka.0.min(kb.0)..=ka.0.max(kb.0) {
+            for y in ka.1.min(kb.1)..=ka.1.max(kb.1) {
+                grid.entry((x, y)).or_default().push(s);
+            }
+        }
+    }
+    // the two arms of a cusp meet there: their first segments are not a node
+    let by_cusp = |ci: usize, k: usize| {
+        let n = curves[ci].image.len();
+        cusps
+            .iter()
+            .filter(|c| c.curve == ci)
+            .any(|c| k.abs_diff(c.after).min(n - k.abs_diff(c.after)) <= 3)
+    };
+    let mut found: Vec<[f64; 2]> = Vec::new();
+    for list in grid.values() {
+        for (x, &s) in list.iter().enumerate() {
+            for &t in &list[x + 1..] {
+                let (ca, ka, a0, a1) = segs[s];
+                let (cb, kb, b0, b1) = segs[t];
+                if ca == cb {
+                    let n = curves[ca].image.len();
+                    let d = ka.abs_diff(kb).min(n - ka.abs_diff(kb));
+                    if d <= 2 {
+                        continue;
+                    }
+                }
+                if by_cusp(ca, ka) && by_cusp(cb, kb) {
+                    continue;
+                }
+                if let Some(p) = crossing(a0, a1, b0, b1) {
+                    if p[0] > 1e-6 * l
+                        && !found
+                            .iter()
+                            .any(|q| (q[0] - p[0]).hypot(q[1] - p[1]) < 1e-6 * l)
+                    {
+                        found.push(p);
+                    }
+                }
+            }
+        }
+    }
+    found.sort_by(|a, b| a[1].total_cmp(&b[1]).then(a[0].total_cmp(&b[0])));
+    found
+}
+
+/// Where segments `a0a1` and `b0b1` cross (transversally), if they do.
+fn crossing(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> Option<[f64; 2]> {
+    let da = [a1[0] - a0[0], a1[1] - a0[1]];
+    let db = [b1[0] - b0[0], b1[1] - b0[1]];
+    let den = da[0] * db[1] - da[1] * db[0];
+    let la = da[0].hypot(da[1]);
+    let lb = db[0].hypot(db[1]);
+    if den.abs() <= 1e-3 * la * lb || la == 0.0 || lb == 0.0 {
+        return None;
+    }
+    let w = [b0[0] - a0[0], b0[1] - a0[1]];
+    let s = (w[0] * db[1] - w[1] * db[0]) / den;
+    let t = (w[0] * da[1] - w[1] * da[0]) / den;
+    ((0.0..1.0).contains(&s) && (0.0..1.0).contains(&t))
+        .then(|| [a0[0] + s * da[0], a0[1] + s * da[1]])
+}
+
+/// The aspects: connected regions of the torus where `det J` keeps its
+/// sign, counted on an `n × n` grid (wrapping at ±π).
+pub fn aspects(r: &Robot, n: usize) -> usize {
+    let n = n.max(16);
+    let h = 2.0 * PI / n as f64;
+    let sign: Vec<i8> = (0..n * n)
+        .map(|k| {
+            let d = det_j(
+                r,
+                -PI + h * (k % n) as f64 + 0.5 * h,
+                -PI + h * (k / n) as f64 + 0.5 * h,
+            );
+            if d > 0.0 {
+                1
+            } else if d < 0.0 {
+                -1
+            } else {
+                0
+            }
+        })
+        .collect();
+    let mut uf = crate::math::unionfind::UnionFind::new(n * n);
+    for j in 0..n {
+        for i in 0..n {
+            let k = j * n + i;
+            for m in [j * n + (i + 1) % n, ((j + 1) % n) * n + i] {
+                if sign[k] != 0 && sign[k] == sign[m] {
+                    uf.union(k, m);
+                }
+            }
+        }
+    }
+    let mut roots: Vec<usize> = (0..n * n)
+        .filter(|&k| sign[k] != 0)
+        .map(|k| uf.find(k))
+        .collect();
+    roots.sort_unstable();
+    roots.dedup();
+    roots.len()
+}
