@@ -636,13 +636,13 @@ test('path lab: a loop drawn by clicks around a cusp changes posture; drag, hash
   await page.waitForFunction(() => location.hash.includes('pclosed=1'));
   assert.ok(await page.isChecked('#path-closed'), 'the loop is closed');
   const verdict = await text(page, 'path-verdict');
-  assert.match(verdict, /repeating this loop changes posture/, verdict);
+  assert.match(verdict, /^Repeating this loop changes posture/, verdict);
   assert.match(verdict, /closed path, \d+ waypoints/);
   // the same loop through the CLI (its vertices as CSV waypoints, closed by
   // repeating the first): the same posture exchange
   const csv = 'x,y,z\n' + [...pts, pts[0]].map(([r, z]) => `${r},0,${z}`).join('\n') + '\n';
   const fromCli = JSON.parse(execFileSync(CLI, ['path', '2', '1.5', '1', '--csv', '-', '--json'], { input: csv, encoding: 'utf8' }));
-  const exchange = fromCli.verdict.match(/after one turn (.*): repeating/)[1];
+  const exchange = fromCli.verdict.match(/after one turn ([^;]*)/)[1];
   assert.ok(verdict.includes(exchange), `page: ${verdict}\nCLI: ${fromCli.verdict}`);
   assert.match(await text(page, 'path-branches'), /returns as posture #/);
   // the posture list offers every branch

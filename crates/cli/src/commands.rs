@@ -76,6 +76,9 @@ impl Classified {
             "surface_distance": n.distance(),
             "surface_offset": n.offset,
             "near_boundary": n.near_boundary(),
+            // any 3R's keys: the family's twists, cuspidal = has a cusp
+            "cuspidal": g.cusps > 0,
+            "alpha2": -90.0, "alpha3": 90.0, "r3": 0.0, "family": "orthogonal",
         })
     }
 
@@ -205,7 +208,7 @@ pub fn degenerate_words(d: &Degenerate) -> String {
     )
 }
 
-fn ik_text(s: &IkSolutions) -> String {
+pub fn ik_text(s: &IkSolutions) -> String {
     let mut out = format!(
         "{} solution{} (theta1, theta2, theta3 in degrees)\n",
         s.count(),

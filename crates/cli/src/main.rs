@@ -6,6 +6,7 @@ mod batch;
 mod commands;
 mod design;
 mod figures;
+mod general;
 mod paper;
 mod path;
 
@@ -37,6 +38,9 @@ struct Input {
     /// (`d3,d4,r2`, or `d3,d4,r2,x,y,z` for ik).
     #[arg(long, value_name = "FILE", conflicts_with_all = ["json", "params"])]
     csv: Option<String>,
+    /// The robot's twists and third offset (any 3R; absent: the family's).
+    #[command(flatten)]
+    twists: general::Twists,
 }
 
 /// The message of a closed output pipe (`ortho3r … | head`): not an error.
@@ -50,9 +54,14 @@ impl Input {
         kind: batch::Kind,
         one: fn(&[String], bool) -> Result<String, String>,
     ) -> Result<String, String> {
-        match self.csv {
-            Some(f) => batch::run(&f, kind).map(|()| String::new()),
-            None => one(&self.params, self.json),
+        match (self.csv, self.twists.given()) {
+            (Some(_), true) => Err(
+                "--alpha2, --alpha3 and --r3 apply to one robot on the command line, not to --csv"
+                    .into(),
+            ),
+            (Some(f), false) => batch::run(&f, kind).map(|()| String::new()),
+            (None, true) => general::run(kind, &self.params, self.json, &self.twists),
+            (None, false) => one(&self.params, self.json),
         }
     }
 }

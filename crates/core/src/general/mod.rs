@@ -49,15 +49,18 @@ pub struct GeneralGeometry {
     pub node_points: Vec<[f64; 2]>,
     /// Number of aspects (regions of the torus where det J keeps its sign).
     pub aspects: usize,
-    /// The section's regions: `[enclosed 0-solution, 2-solution,
-    /// 4-solution]` connected regions.
+    /// The section's regions: `[toroidal cavities, 2-solution,
+    /// 4-solution]` connected regions (the family's triplet).
     pub regions: [usize; 3],
     /// Some point has 4 solutions.
     pub four_solution_region: bool,
     /// A toroidal cavity: an unreachable region enclosed by the workspace,
     /// away from axis 1.
     pub cavity: bool,
-    /// An unreachable region enclosed by the workspace touching axis 1.
+    /// An unreachable region enclosed by the workspace touching axis 1, as
+    /// the section grid sees it (where the workspace touches the axis at
+    /// isolated heights the grid may close or open it: not reported by the
+    /// CLI, not compared with the family's).
     pub axial_void: bool,
     /// The most solutions a point has (2 or 4).
     pub max_solutions: usize,
@@ -150,10 +153,10 @@ fn section_regions(
     for &(c, outside, axis) in comps.values() {
         match c {
             0 if !outside => {
-                zero += 1;
                 if axis {
                     void = true;
                 } else {
+                    zero += 1;
                     cavity = true;
                 }
             }

@@ -42,8 +42,13 @@ pub fn attach(app: &Shared) {
         });
     }
     listen(app, &t, "click", true, |app, e| {
-        let s = &app.borrow().state;
-        if s.placing_task || s.lab.drawing {
+        // the flags copied: no borrow of the app may outlive this line
+        // (dispatch needs it mutably)
+        let busy = {
+            let s = &app.borrow().state;
+            s.placing_task || s.lab.drawing
+        };
+        if busy {
             return;
         }
         let Some((x, y)) = client(e) else { return };

@@ -33,8 +33,11 @@ pub fn attach(app: &Shared) {
             .target()
             .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
             .is_some_and(|el| matches!(el.tag_name().as_str(), "INPUT" | "TEXTAREA" | "SELECT"));
-        let s = &app.borrow().state;
-        let leave = is_key(e, "Escape") && s.glossary.is_none() && !in_field && s.tour.is_some();
+        // (the state read in its own block: dispatch needs the app mutably)
+        let leave = {
+            let s = &app.borrow().state;
+            is_key(e, "Escape") && s.glossary.is_none() && !in_field && s.tour.is_some()
+        };
         if leave {
             dispatch(app, Msg::Tour(None));
         }

@@ -1,0 +1,180 @@
+//! Any 3R robot on the command line: `--alpha2 DEG`, `--alpha3 DEG`,
+//! `--r3 R3` on `classify`, `ik` and `indices` (absent: the family's −90,
+//! 90, 0). A robot that is exactly of the family answers as the family
+//! does, byte for byte; another is analysed by the core's general path.
+
+use crate::batch::Kind;
+use crate::commands::{ik_json, ik_text, numbers, short, Classified};
+use clap::Args;
+use ortho3r_core::general::{analyse, ik::solve, GeneralGeometry};
+use ortho3r_core::Robot;
+use serde_json::{json, Value};
+
+/// The twists and the third offset of a robot.
+#[derive(Args, Debug, Clone, Default)]
+pub struct Twists {
+    /// Twist α2 between axes 1 and 2, degrees (default −90, the family's;
+    /// |α2| in [1, 179]).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub alpha2: Option<f64>,
+    /// Twist α3 between axes 2 and 3, degrees (default 90).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub alpha3: Option<f64>,
+    /// Offset r3 along axis 3, units of d2 (default 0).
+    #[arg(long, value_name = "R3", allow_negative_numbers = true)]
+    pub r3: Option<f64>,
+}
+
+impl Twists {
+    /// Some flag was given.
+    pub fn given(&self) -> bool {
+        self.alpha2.is_some() || self.alpha3.is_some() || self.r3.is_some()
+    }
+
+    /// The robot of these twists and lengths.
+    pub fn robot(&self, d3: f64, d4: f64, r2: f64) -> Result<Robot, String> {
+        Robot::from_degrees(
+            self.alpha2.unwrap_or(-90.0),
+            self.alpha3.unwrap_or(90.0),
+            d3,
+            d4,
+            r2,
+            self.r3.unwrap_or(0.0),
+        )
+        .map_err(|e| e.to_string())
+    }
+}
+
+/// Runs `kind` for the robot of `params` and `tw`.
+pub fn run(kind: Kind, params: &[String], as_json: bool, tw: &Twists) -> Result<String, String> {
+    match kind {
+        Kind::Classify => {
+            let v = numbers(params, &["d3", "d4", "r2"])?;
+            let r = tw.robot(v[0], v[1], v[2])?;
+            match r.as_family() {
+                Some(man) => {
+                    let c = Classified::of(man);
+                    Ok(if as_json {
+                        format!("{}\n", c.json())
+                    } else {
+                        c.text()
+                    })
+                }
+                None => {
+                    let g = analyse(&r);
+                    Ok(if as_json {
+                        format!("{}\n", classify_json(&r, &g))
+                    } else {
+                        classify_text(&r, &g)
+                    })
+                }
+            }
+        }
+        Kind::Ik => {
+            let v = numbers(params, &["d3", "d4", "r2", "x", "y", "z"])?;
+            let r = tw.robot(v[0], v[1], v[2])?;
+            if r.as_family().is_some() {
+                return crate::commands::ik(params, as_json);
+            }
+            let s = solve(&r, [v[3], v[4], v[5]]).map_err(|e| e.to_string())?;
+            Ok(if as_json {
+                format!("{}\n", ik_json(&s))
+            } else {
+                ik_text(&s)
+            })
+        }
+        Kind::Indices => {
+            let v = numbers(params, &["d3", "d4", "r2"])?;
+            let r = tw.robot(v[0], v[1], v[2])?;
+            if r.as_family().is_some() {
+                return crate::commands::indices(params, as_json);
+            }
+            Err(
+                "the indices (K⁻¹, proportions) of a robot outside the orthogonal family \
+                 (alpha2 = -90, alpha3 = 90, r3 = 0) are not computed yet"
+                    .into(),
+            )
+        }
+    }
+}
+
+/// The twists (degrees, to 1e-9°: the radians' round trip) and the
+/// offset a general robot's `classify --json` carries.
+fn robot_keys(r: &Robot) -> Value {
+    let deg = |a: f64| (a.to_degrees() * 1e9).round() / 1e9;
+    json!({
+        "alpha2": deg(r.alpha2()),
+        "alpha3": deg(r.alpha3()),
+        "r3": r.r3(),
+        "family": "general",
+    })
+}
+
+/// `classify --json` of a general robot: the family's keys, `null` where
+/// only the family has an answer (the surfaces, the WT label).
+fn classify_json(r: &Robot, g: &GeneralGeometry) -> Value {
+    let mut j = json!({
+        "d3": r.d3(), "d4": r.d4(), "r2": r.r2(),
+        "surfaces": {"domain": null, "wt": null},
+        "geometry": {
+            "cusps": g.cusps, "nodes": g.nodes,
+            "cusp_points": g.cusp_points, "node_points": g.node_points,
+            "aspects": g.aspects,
+            "regions": {"cavities": g.regions[0], "two": g.regions[1], "four": g.regions[2]},
+            "four_solution_region": g.four_solution_region,
+            "cavity": g.cavity,
+            "generic": g.generic, "max_solutions": g.max_solutions,
+        },
+        "nearest_surface": null, "surface_distance": null, "surface_offset": null,
+        "near_boundary": null,
+        "cuspidal": g.cuspidal,
+    });
+    if let (Some(o), Value::Object(k)) = (j.as_object_mut(), robot_keys(r)) {
+        o.extend(k);
+    }
+    j
+}
+
+fn classify_text(r: &Robot, g: &GeneralGeometry) -> String {
+    let yes = |b: bool| if b { "yes" } else { "no" };
+    let pts = |v: &[[f64; 2]]| {
+        if v.is_empty() {
+            "none".to_string()
+        } else {
+            v.iter()
+                .map(|p| format!("({:.4}, {:.4})", p[0], p[1]))
+                .collect::<Vec<_>>()
+                .join(" ")
+        }
+    };
+    let deg = |a: f64| (a.to_degrees() * 1e9).round() / 1e9;
+    format!(
+        "robot alpha2={} alpha3={} d3={} d4={} r2={} r3={} (a general 3R: no WT label)\n\
+         cuspidal: {}\n\
+         geometry: {} cusps, {} nodes, {} aspects, cavity: {}, {}, generic: {}\n\
+         regions (cavities, 2-solution, 4-solution): ({}, {}, {})\n\
+         cusps at (rho, z): {}\nnodes at (rho, z): {}\n",
+        short(deg(r.alpha2())),
+        short(deg(r.alpha3())),
+        short(r.d3()),
+        short(r.d4()),
+        short(r.r2()),
+        short(r.r3()),
+        yes(g.cuspidal),
+        g.cusps,
+        g.nodes,
+        g.aspects,
+        yes(g.cavity),
+        if g.four_solution_region {
+            "quaternary"
+        } else {
+            "binary"
+        },
+        yes(g.generic),
+        g.regions[0],
+        g.regions[1],
+        g.regions[2],
+        pts(&g.cusp_points),
+        pts(&g.node_points),
+    )
+}

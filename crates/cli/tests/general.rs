@@ -1,0 +1,118 @@
+//! `--alpha2`, `--alpha3`, `--r3`: any 3R robot on the command line.
+
+use ortho3r_core::general::forward;
+use ortho3r_core::Robot;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ortho3r"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let o = run(args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+#[test]
+fn the_familys_twists_answer_as_the_family_byte_for_byte() {
+    for cmd in [
+        vec!["classify", "2", "1.5", "1"],
+        vec!["classify", "3", "0.5", "1", "--json"],
+        vec!["ik", "2", "1.5", "1", "2.2", "0", "0.3", "--json"],
+        vec!["indices", "2", "1.5", "1", "--json"],
+    ] {
+        let plain = run(&cmd);
+        let mut with = cmd.clone();
+        with.extend(["--alpha2", "-90", "--alpha3", "90", "--r3", "0"]);
+        let twisted = run(&with);
+        assert!(plain.status.success() && twisted.status.success());
+        assert_eq!(plain.stdout, twisted.stdout, "{cmd:?}");
+    }
+    let j = json(&["classify", "2", "1.5", "1", "--json"]);
+    assert_eq!(j["family"], "orthogonal");
+    assert_eq!(j["cuspidal"], true);
+    assert_eq!(
+        (j["alpha2"].as_f64(), j["alpha3"].as_f64(), j["r3"].as_f64()),
+        (Some(-90.0), Some(90.0), Some(0.0))
+    );
+    assert_eq!(j["surfaces"]["wt"], "WT3");
+}
+
+#[test]
+fn a_general_robot_is_classified_without_a_wt_label() {
+    let j = json(&["classify", "2", "1.5", "1", "--alpha3", "87", "--json"]);
+    assert_eq!(j["family"], "general");
+    assert!(j["surfaces"]["wt"].is_null());
+    assert_eq!(j["alpha3"].as_f64(), Some(87.0));
+    let g = &j["geometry"];
+    let cusps = g["cusps"].as_u64().unwrap();
+    assert_eq!(cusps as usize, g["cusp_points"].as_array().unwrap().len());
+    assert_eq!(j["cuspidal"], cusps > 0);
+    for key in [
+        "nodes",
+        "node_points",
+        "aspects",
+        "regions",
+        "four_solution_region",
+        "cavity",
+        "generic",
+    ] {
+        assert!(!g[key].is_null(), "geometry.{key}");
+    }
+    // 3° off the family, (2, 1.5, 1) keeps its 4 cusps and no node
+    assert_eq!((cusps, g["nodes"].as_u64()), (4, Some(0)));
+    let text =
+        String::from_utf8(run(&["classify", "2", "1.5", "1", "--alpha3", "87"]).stdout).unwrap();
+    assert!(
+        text.contains("cuspidal: yes") && text.contains("no WT label"),
+        "{text}"
+    );
+}
+
+#[test]
+fn every_inverse_solution_of_a_general_robot_reaches_the_point() {
+    let r = Robot::from_degrees(-75.0, 100.0, 2.0, 1.5, 1.0, 0.2).unwrap();
+    let target = forward(&r, [0.4, -0.9, 2.1]);
+    let (x, y, z) = (
+        target[0].to_string(),
+        target[1].to_string(),
+        target[2].to_string(),
+    );
+    let j = json(&[
+        "ik", "2", "1.5", "1", &x, &y, &z, "--alpha2", "-75", "--alpha3", "100", "--r3", "0.2",
+        "--json",
+    ]);
+    let sols = j["solutions"].as_array().unwrap();
+    assert_eq!(j["count"].as_u64().unwrap() as usize, sols.len());
+    assert!(sols.len() >= 2);
+    for s in sols {
+        let q: Vec<f64> = s
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let p = forward(&r, [q[0], q[1], q[2]]);
+        assert!(
+            (0..3).all(|i| (p[i] - target[i]).abs() < 1e-9 * 5.7),
+            "{q:?}"
+        );
+    }
+}
+
+#[test]
+fn what_is_not_computed_or_not_valid_says_so() {
+    let o = run(&["classify", "2", "1.5", "1", "--alpha2", "0.5"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("axes 1 and 2"));
+    let o = run(&["indices", "2", "1.5", "1", "--alpha3", "80"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("not computed yet"));
+    let o = run(&["classify", "--csv", "-", "--r3", "0.1"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("not to --csv"));
+}
