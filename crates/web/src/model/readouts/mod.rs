@@ -114,27 +114,24 @@ fn design_hover(s: &PageState) -> String {
         return "Hover over the front to read a design; click to select it.".into();
     };
     let e = &r.eval;
-    let goals: Vec<String> = d
-        .search
-        .query
-        .goals
-        .iter()
-        .map(|g| format!("{} = {:.4}", g.objective.name(), e.value(g.objective)))
-        .collect();
-    format!(
-        "d3 = {:.4}, d4 = {:.4}, r2 = {:.4}: {}{}, {}{}",
+    let mut out = format!(
+        "d3 = {:.4}, d4 = {:.4}, r2 = {:.4}: {}",
         e.d3,
         e.d4,
         e.r2,
-        e.wt.label(),
-        if e.cuspidal { " (cuspidal)" } else { "" },
-        goals.join(", "),
-        if r.on_bound.is_empty() {
-            String::new()
-        } else {
-            format!(" — on the box's {} (widen the box?)", r.on_bound.join(", "))
-        }
-    )
+        e.wt.label()
+    );
+    if e.cuspidal {
+        out += " (cuspidal)";
+    }
+    // the goals by the names people read (mean K⁻¹ = 0.2451, …)
+    for g in &d.search.query.goals {
+        out += &format!(", {} = {:.4}", g.objective.label(), e.value(g.objective));
+    }
+    if !r.on_bound.is_empty() {
+        out += &format!(" — on the box's {} (widen the box?)", r.on_bound.join(", "));
+    }
+    out
 }
 
 /// Ids that carry the `near-boundary` class when the manipulator is closer
