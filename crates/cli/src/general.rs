@@ -89,11 +89,22 @@ pub fn run(kind: Kind, params: &[String], as_json: bool, tw: &Twists) -> Result<
             if r.as_family().is_some() {
                 return crate::commands::indices(params, as_json);
             }
-            Err(
-                "the indices (K⁻¹, proportions) of a robot outside the orthogonal family \
-                 (alpha2 = -90, alpha3 = 90, r3 = 0) are not computed yet"
-                    .into(),
-            )
+            let k = ortho3r_core::general::indices::kinv_stats(&r);
+            let p = ortho3r_core::general::indices::proportions(&r);
+            Ok(if as_json {
+                let mut j = json!({
+                    "d3": r.d3(), "d4": r.d4(), "r2": r.r2(),
+                    "kinv_mean": k.mean, "kinv_max": k.max, "kinv_max_at": k.max_at,
+                    "prop4": p.prop4, "prop2": p.prop2, "prop_reachable": p.prop_reachable,
+                    "vol4": p.vol4, "vol2": p.vol2, "vol_reachable": p.vol_reachable,
+                });
+                if let (Some(o), Value::Object(extra)) = (j.as_object_mut(), robot_keys(&r)) {
+                    o.extend(extra);
+                }
+                format!("{j}\n")
+            } else {
+                indices_text(&r, &k, &p)
+            })
         }
     }
 }
@@ -133,6 +144,36 @@ fn classify_json(r: &Robot, g: &GeneralGeometry) -> Value {
         o.extend(k);
     }
     j
+}
+
+fn indices_text(
+    r: &Robot,
+    k: &ortho3r_core::general::indices::GeneralKinv,
+    p: &ortho3r_core::indices::proportions::Proportions,
+) -> String {
+    let deg = |a: f64| (a.to_degrees() * 1e9).round() / 1e9;
+    format!(
+        "robot alpha2={} alpha3={} d3={} d4={} r2={} r3={}\n\
+         K^-1 mean {:.4}, max {:.4} at (theta2, theta3) = ({:.2} deg, {:.2} deg)\n\
+         area ratios (half section / (pi rho_max^2 / 2)): 4 sol {:.4}, 2 sol {:.4}, reachable {:.4}\n\
+         volume ratios (solids / (4/3 pi rho_max^3)): 4 sol {:.4}, 2 sol {:.4}, reachable {:.4}\n",
+        short(deg(r.alpha2())),
+        short(deg(r.alpha3())),
+        short(r.d3()),
+        short(r.d4()),
+        short(r.r2()),
+        short(r.r3()),
+        k.mean,
+        k.max,
+        k.max_at[0].to_degrees(),
+        k.max_at[1].to_degrees(),
+        p.prop4,
+        p.prop2,
+        p.prop_reachable,
+        p.vol4,
+        p.vol2,
+        p.vol_reachable,
+    )
 }
 
 fn classify_text(r: &Robot, g: &GeneralGeometry) -> String {

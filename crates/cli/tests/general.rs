@@ -105,13 +105,28 @@ fn every_inverse_solution_of_a_general_robot_reaches_the_point() {
 }
 
 #[test]
-fn what_is_not_computed_or_not_valid_says_so() {
+fn the_indices_of_a_general_robot_are_near_the_familys_for_a_small_twist() {
+    let f = json(&["indices", "2", "1.5", "1", "--json"]);
+    let g = json(&["indices", "2", "1.5", "1", "--alpha3", "89.5", "--json"]);
+    assert_eq!(g["family"], "general");
+    for key in [
+        "kinv_mean",
+        "kinv_max",
+        "prop4",
+        "prop2",
+        "vol4",
+        "vol_reachable",
+    ] {
+        let (a, b) = (f[key].as_f64().unwrap(), g[key].as_f64().unwrap());
+        assert!((a - b).abs() < 0.02, "{key}: {a} vs {b}");
+    }
+}
+
+#[test]
+fn what_is_not_valid_says_so() {
     let o = run(&["classify", "2", "1.5", "1", "--alpha2", "0.5"]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("axes 1 and 2"));
-    let o = run(&["indices", "2", "1.5", "1", "--alpha3", "80"]);
-    assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("not computed yet"));
     let o = run(&["classify", "--csv", "-", "--r3", "0.1"]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("not to --csv"));

@@ -22,6 +22,7 @@
 //! counts are reported as found and may change under any perturbation.
 
 pub mod ik;
+pub mod indices;
 pub mod kinematics;
 pub mod singular;
 

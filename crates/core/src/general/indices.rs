@@ -1,0 +1,308 @@
+//! The performance indices of any 3R robot (docs/model.md §6 and §8): K⁻¹
+//! mean and max over the joint torus, the workspace's proportions.
+//!
+//! K⁻¹ (smallest over largest singular value of J) does not depend on θ1;
+//! its mean is the periodic trapezoidal rule on an `n × n` grid of
+//! (θ2, θ3), `n` doubled from 64 until the mean changes by less than
+//! [`KINV_TOL`] (K⁻¹ has kinks on the singular curves: the rule converges
+//! as `h²` there), its max the grid's best point polished by a compass
+//! search. The proportions count the inverse solutions on a grid of the
+//! half-section `[0, ρmax] × [−ρmax, ρmax]` (the section of a general
+//! robot is not symmetric in z): areas over `π·ρmax²/2`, volumes of
+//! revolution over `4/3·π·ρmax³`, `ρmax` the radius of the smallest sphere
+//! about the base holding the workspace (the family's normalisation).
+
+use super::ik::solution_count;
+use super::kinematics::{frame2, jacobian};
+use crate::indices::proportions::Proportions;
+use crate::math::eigen::sym3_top_two;
+use crate::robot::Robot;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Accuracy of the K⁻¹ mean.
+pub const KINV_TOL: f64 = 1e-4;
+/// Cells of the proportions' grid along ρ (z has twice as many).
+pub const PROPORTION_GRID: usize = 400;
+
+/// K⁻¹ at `(θ2, θ3)`, in `[0, 1]`.
+pub fn kinv(r: &Robot, theta2: f64, theta3: f64) -> f64 {
+    let j = jacobian(r, [0.0, theta2, theta3]);
+    let col = |c: usize| [j[0][c], j[1][c], j[2][c]];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (a, b, c) = (col(0), col(1), col(2));
+    let g = [
+        dot(a, a),
+        dot(b, b),
+        dot(c, c),
+        dot(a, b),
+        dot(a, c),
+        dot(b, c),
+    ];
+    let det = super::kinematics::det_j(r, theta2, theta3);
+    let (mid, max) = sym3_top_two(g, det * det);
+    if max <= 0.0 || mid <= 0.0 {
+        return 0.0;
+    }
+    // λmin = det² / (λmid·λmax)
+    let min = (det * det / (mid * max)).max(0.0);
+    (min / max).sqrt().clamp(0.0, 1.0)
+}
+
+/// K⁻¹'s mean and maximum.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GeneralKinv {
+    /// Mean over the torus.
+    pub mean: f64,
+    /// Maximum.
+    pub max: f64,
+    /// `[θ2, θ3]` of the maximum (radians).
+    pub max_at: [f64; 2],
+    /// The grid that met the tolerance.
+    pub grid: usize,
+}
+
+/// Mean and max of K⁻¹ (see the module doc).
+pub fn kinv_stats(r: &Robot) -> GeneralKinv {
+    let grid_values = |n: usize| -> Vec<f64> {
+        let h = 2.0 * PI / n as f64;
+        (0..n * n)
+            .map(|k| kinv(r, -PI + h * (k % n) as f64, -PI + h * (k / n) as f64))
+            .collect()
+    };
+    let mut n = 64;
+    let mut v = grid_values(n);
+    let mut mean = v.iter().sum::<f64>() / (n * n) as f64;
+    while n < 1024 {
+        let w = grid_values(2 * n);
+        let m2 = w.iter().sum::<f64>() / (4 * n * n) as f64;
+        let change = (m2 - mean).abs();
+        n *= 2;
+        v = w;
+        mean = m2;
+        if change < KINV_TOL {
+            break;
+        }
+    }
+    let h = 2.0 * PI / n as f64;
+    let best = (0..v.len())
+        .max_by(|&a, &b| v[a].total_cmp(&v[b]))
+        .unwrap_or(0);
+    let mut at = [-PI + h * (best % n) as f64, -PI + h * (best / n) as f64];
+    let mut max = v[best];
+    let mut step = h;
+    while step > 1e-7 {
+        let mut moved = false;
+        for d in [
+            [1.0, 0.0],
+            [-1.0, 0.0],
+            [0.0, 1.0],
+            [0.0, -1.0],
+            [1.0, 1.0],
+            [-1.0, -1.0],
+            [1.0, -1.0],
+            [-1.0, 1.0],
+        ] {
+            let p = [at[0] + step * d[0], at[1] + step * d[1]];
+            let k = kinv(r, p[0], p[1]);
+            if k > max {
+                max = k;
+                at = p;
+                moved = true;
+            }
+        }
+        if !moved {
+            step *= 0.5;
+        }
+    }
+    GeneralKinv {
+        mean,
+        max,
+        max_at: [
+            crate::math::angle::wrap(at[0]),
+            crate::math::angle::wrap(at[1]),
+        ],
+        grid: n,
+    }
+}
+
+/// `ρmax`: the largest distance from the base, `sqrt(max g)` with
+/// `g = G0(θ3) + 2·sqrt(u² + v²)` at its best θ2 (sampled in θ3, then
+/// refined by golden sections).
+pub fn rho_max(r: &Robot) -> f64 {
+    let g = |th: f64| {
+        let ([u, v, w], _) = frame2(r, th);
+        let g0 = 1.0
+            + r.d3 * r.d3
+            + r.d4 * r.d4
+            + r.r3 * r.r3
+            + r.r2 * r.r2
+            + 2.0 * r.d3 * r.d4 * th.cos()
+            + 2.0 * r.r2 * w;
+        g0 + 2.0 * (u * u + v * v).sqrt()
+    };
+    let n = 720;
+    let best = (0..n)
+        .map(|k| -PI + 2.0 * PI * k as f64 / n as f64)
+        .max_by(|a, b| g(*a).total_cmp(&g(*b)))
+        .unwrap_or(0.0);
+    let (mut a, mut b) = (best - 2.0 * PI / n as f64, best + 2.0 * PI / n as f64);
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..60 {
+        let (c, d) = (b - phi * (b - a), a + phi * (b - a));
+        if g(c) > g(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    g(0.5 * (a + b)).max(0.0).sqrt()
+}
+
+/// The workspace's proportions (see the module doc), to about 1e-3; their
+/// `change` is the largest difference from the same count on the grid of
+/// half the resolution.
+pub fn proportions(r: &Robot) -> Proportions {
+    let fine = proportions_on(r, PROPORTION_GRID);
+    let coarse = proportions_on(r, PROPORTION_GRID / 2);
+    let change = [
+        (fine.prop4, coarse.prop4),
+        (fine.prop2, coarse.prop2),
+        (fine.vol4, coarse.vol4),
+        (fine.vol2, coarse.vol2),
+    ]
+    .iter()
+    .map(|(a, b)| (a - b).abs())
+    .fold(0.0, f64::max);
+    Proportions { change, ..fine }
+}
+
+fn proportions_on(r: &Robot, nr: usize) -> Proportions {
+    let rm = rho_max(r);
+    let nz = 2 * nr;
+    let (dr, dz) = (rm / nr as f64, 2.0 * rm / nz as f64);
+    let (mut a4, mut a2, mut v4, mut v2) = (0.0, 0.0, 0.0, 0.0);
+    for j in 0..nz {
+        let z = -rm + dz * (j as f64 + 0.5);
+        for i in 0..nr {
+            let rho = dr * (i as f64 + 0.5);
+            let cell = dr * dz;
+            match solution_count(r, rho, z) {
+                4 => {
+                    a4 += cell;
+                    v4 += 2.0 * PI * rho * cell;
+                }
+                2 => {
+                    a2 += cell;
+                    v2 += 2.0 * PI * rho * cell;
+                }
+                _ => {}
+            }
+        }
+    }
+    let (area, vol) = (0.5 * PI * rm * rm, 4.0 / 3.0 * PI * rm * rm * rm);
+    Proportions {
+        prop4: a4 / area,
+        prop2: a2 / area,
+        prop_reachable: (a4 + a2) / area,
+        vol4: v4 / vol,
+        vol2: v2 / vol,
+        vol_reachable: (v4 + v2) / vol,
+        change: 0.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Manipulator;
+
+    #[test]
+    fn on_the_family_the_indices_are_the_familys() {
+        for (d3, d4, r2) in [
+            (2.0, 1.5, 1.0),
+            (3.0, 1.7, 1.0),
+            (3.0, 0.5, 1.0),
+            (1.0, 2.0, 0.5),
+            (0.7, 0.4, 1.2),
+        ] {
+            let m = Manipulator::new(d3, d4, r2).unwrap();
+            let r = Robot::family(&m);
+            assert!(
+                (rho_max(&r) - m.rho_max()).abs() < 1e-9 * m.rho_max(),
+                "{m:?}"
+            );
+            let f = crate::indices::indices(&m);
+            let k = kinv_stats(&r);
+            assert!(
+                (k.mean - f.kinv.mean).abs() < 2e-4,
+                "{m:?}: {} vs {}",
+                k.mean,
+                f.kinv.mean
+            );
+            assert!(
+                (k.max - f.kinv.max).abs() < 1e-6,
+                "{m:?}: {} vs {}",
+                k.max,
+                f.kinv.max
+            );
+            let p = proportions(&r);
+            let q = f.proportions;
+            for (a, b, what) in [
+                (p.prop4, q.prop4, "prop4"),
+                (p.prop2, q.prop2, "prop2"),
+                (p.vol4, q.vol4, "vol4"),
+                (p.vol_reachable, q.vol_reachable, "vol_reachable"),
+            ] {
+                assert!((a - b).abs() < 3e-3, "{m:?} {what}: {a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn k_inverse_is_one_over_the_condition_number() {
+        for r in super::super::kinematics::tests::robots(10) {
+            for k in 0..10 {
+                let (t2, t3) = (0.6 * k as f64 - 3.0, 0.9 * k as f64 - 2.0);
+                // the singular values from JᵀJ by power iteration, independently
+                let j = jacobian(&r, [0.0, t2, t3]);
+                let mut g = [[0.0; 3]; 3];
+                for a in 0..3 {
+                    for b in 0..3 {
+                        g[a][b] = (0..3).map(|i| j[i][a] * j[i][b]).sum();
+                    }
+                }
+                // cyclic Jacobi rotations: the eigenvalues of G, independently
+                let mut a = g;
+                for _ in 0..50 {
+                    for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+                        if a[p][q].abs() < 1e-300 {
+                            continue;
+                        }
+                        let th = 0.5 * (2.0 * a[p][q]).atan2(a[q][q] - a[p][p]);
+                        let (sn, cs) = th.sin_cos();
+                        let mut b = a;
+                        for k in 0..3 {
+                            b[k][p] = cs * a[k][p] - sn * a[k][q];
+                            b[k][q] = sn * a[k][p] + cs * a[k][q];
+                        }
+                        let mut c = b;
+                        for k in 0..3 {
+                            c[p][k] = cs * b[p][k] - sn * b[q][k];
+                            c[q][k] = sn * b[p][k] + cs * b[q][k];
+                        }
+                        a = c;
+                    }
+                }
+                let ev = [a[0][0], a[1][1], a[2][2]];
+                let lmax = ev.iter().copied().fold(f64::MIN, f64::max);
+                let lmin = ev.iter().copied().fold(f64::MAX, f64::min).max(0.0);
+                let want = (lmin / lmax).sqrt();
+                assert!(
+                    (kinv(&r, t2, t3) - want).abs() < 1e-6,
+                    "{r:?} at ({t2}, {t3})"
+                );
+            }
+        }
+    }
+}
