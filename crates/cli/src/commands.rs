@@ -195,6 +195,7 @@ pub fn degenerate_words(d: &Degenerate) -> String {
             d.theta3.unwrap_or(0.0).to_degrees()
         ),
         DegeneracyKind::Axis3OnAxis1 => "axis 3 lies on axis 1 (theta2 = 180 deg)".to_string(),
+        DegeneracyKind::Theta3Free => "every theta3 reaches the point".to_string(),
     };
     format!(
         "{what}: {} is free; solution {} {} one of a continuum",

@@ -73,6 +73,8 @@ fn contains(sol: &IkSolutions, q: Joints, tol: f64) -> bool {
             DegeneracyKind::Axis2 => reps.into_iter().any(|s| close(s, &[2])),
             // θ3 free (θ2 = π)
             DegeneracyKind::Axis3OnAxis1 => angle_dist(q[1], PI) < tol,
+            // (a general robot's; the family never lists it)
+            DegeneracyKind::Theta3Free => false,
         }
     })
 }

@@ -192,7 +192,7 @@ pub fn solve(r: &Robot, target: [f64; 3]) -> Result<IkSolutions> {
                 continue;
             };
             let kind = if rts.vanishes() {
-                Some((DegeneracyKind::Axis3OnAxis1, Joint::Theta3))
+                Some((DegeneracyKind::Theta3Free, Joint::Theta3))
             } else if on_axis2 {
                 Some((DegeneracyKind::Axis2, Joint::Theta2))
             } else if on_axis1 {
@@ -301,7 +301,7 @@ mod tests {
         let r = Robot::family(&m);
         let a = solve(&r, [2.2, 0.0, 0.3]).unwrap();
         let b = crate::kinematics::ik::solve(&m, [2.2, 0.0, 0.3]).unwrap();
-        assert_eq!(a.count(), 4);
+        assert_eq!((a.count(), b.count()), (4, 4));
         for (p, q) in a.solutions.iter().zip(&b.solutions) {
             assert!(
                 (0..3).all(|i| angle_dist(p[i], q[i]) < 1e-9),
@@ -312,11 +312,18 @@ mod tests {
 
     #[test]
     fn degenerate_targets_are_said() {
-        let r = Robot::from_degrees(-70.0, 100.0, 2.0, 1.5, 1.0, 0.3).unwrap();
-        // a point of axis 1: whatever reaches it, θ1 is free
-        let s = solve(&r, [0.0, 0.0, 0.5]).unwrap();
+        // the family's (2, 1.5, 1) reaches axis 1 at z = ±sqrt(m² − 1),
+        // m = d3 + d4·c3 with s3 = −r2/d4: there θ1 is free
+        let m = crate::Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let r = Robot::family(&m);
+        let c3 = (1.0f64 - (1.0 / 1.5f64).powi(2)).sqrt();
+        let z = ((2.0 + 1.5 * c3).powi(2) - 1.0).sqrt();
+        let s = solve(&r, [0.0, 0.0, z]).unwrap();
+        assert!(s.count() >= 1, "axis 1 is reached at z = {z}");
+        assert!(!s.degenerate.is_empty());
         for d in &s.degenerate {
-            assert_eq!(d.kind, DegeneracyKind::Axis1);
+            assert_eq!((d.kind, d.free), (DegeneracyKind::Axis1, Joint::Theta1));
+            assert!(!d.representatives.is_empty());
         }
         assert!(solve(&r, [f64::NAN, 0.0, 0.0]).is_err());
         assert!(solve(&r, [1e9, 0.0, 0.0]).is_err());

@@ -40,7 +40,7 @@ pub const SECTION_GRID: usize = 120;
 /// What the analysis of a robot finds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GeneralGeometry {
-    /// Number of cusps of the section (ρ > 0).
+    /// Number of cusps of the section.
     pub cusps: usize,
     /// Number of nodes (ρ > 0).
     pub nodes: usize,
@@ -75,6 +75,33 @@ pub struct GeneralGeometry {
 /// The general analysis of `r` (sampled; see the module doc of
 /// [`singular`] for the methods and the grids' sizes).
 pub fn analyse(r: &Robot) -> GeneralGeometry {
+    if let Some(man) = r.as_family() {
+        return of_family(&man);
+    }
+    sampled(r)
+}
+
+/// The family's exact analysis in the general terms.
+fn of_family(man: &crate::Manipulator) -> GeneralGeometry {
+    let g = crate::topology::geometry(man);
+    GeneralGeometry {
+        cusps: g.cusps,
+        nodes: g.nodes,
+        cusp_points: g.cusp_points.clone(),
+        node_points: g.node_points.clone(),
+        aspects: g.aspects,
+        regions: [g.regions.cavities, g.regions.two, g.regions.four],
+        four_solution_region: g.four_solution_region,
+        cavity: g.cavity,
+        axial_void: g.axial_void,
+        max_solutions: if g.four_solution_region { 4 } else { 2 },
+        generic: g.generic,
+        cuspidal: g.cusps > 0,
+    }
+}
+
+/// The sampled analysis of any robot (the family's too, for the tests).
+pub fn sampled(r: &Robot) -> GeneralGeometry {
     let curves = singular::curves(r, TORUS_GRID);
     let cusps: Vec<CuspPoint> = singular::cusps_by_turning(r, &curves);
     let node_points = singular::nodes(r, &curves, &cusps);
@@ -200,11 +227,14 @@ mod tests {
 
     #[test]
     fn the_two_cusp_methods_agree_on_random_robots() {
+        let (mut cuspidal, mut total) = (0, 0);
         for r in kinematics::tests::robots(40) {
             let c = singular::curves(&r, TORUS_GRID);
             let a = singular::cusps_by_turning(&r, &c);
             let b = singular::cusps_by_triple_roots(&r, &c);
             assert_eq!(a.len(), b.len(), "{r:?}");
+            cuspidal += usize::from(!a.is_empty());
+            total += a.len();
             for p in &a {
                 let close = b.iter().any(|q| {
                     (p.point[0] - q.point[0]).hypot(p.point[1] - q.point[1])
@@ -213,13 +243,18 @@ mod tests {
                 assert!(close, "{r:?}: cusp {p:?} not found by the triple roots");
             }
         }
+        // both kinds among the robots, and cusps to compare
+        assert!(
+            (5..40).contains(&cuspidal) && total >= 20,
+            "{cuspidal} cuspidal, {total} cusps"
+        );
     }
 
     #[test]
     fn on_the_family_the_sampled_analysis_finds_the_familys_counts() {
         for m in family_away(0.02, 25) {
             let g = crate::topology::geometry(&m);
-            let a = analyse(&Robot::family(&m));
+            let a = sampled(&Robot::family(&m));
             assert_eq!(
                 (a.cusps, a.nodes, a.aspects),
                 (g.cusps, g.nodes, g.aspects),

@@ -168,19 +168,25 @@ fn onto_curve(r: &Robot, mut p: [f64; 2]) -> [f64; 2] {
 /// through axis 1, `ρ = |(x1, y1)|` folds back although nothing turns in
 /// space: ρ is taken with a sign that flips there (where the direction of
 /// `(x1, y1)` jumps by more than a right angle), so that only cusps
-/// reverse the velocity.
-fn image_velocities(r: &Robot, c: &Curve) -> Vec<[f64; 2]> {
+/// reverse the velocity. Also returns the sign ρ has at the first point
+/// when it is reached again around the loop (the image may cross the axis
+/// between the last point and the first).
+fn image_velocities(r: &Robot, c: &Curve) -> (Vec<[f64; 2]>, f64) {
     let n = c.joints.len();
     let mut prev: Option<[f64; 2]> = None;
     let mut out = Vec::with_capacity(n);
     let mut sign = 1.0;
     let mut last_phi: Option<f64> = None;
+    let mut first_phi = 0.0;
     for k in 0..n {
         let p = c.joints[k];
         let [x1, y1, _] = super::kinematics::planar(r, p[0], p[1]);
         let phi = y1.atan2(x1);
         if last_phi.is_some_and(|q| wrap(phi - q).abs() > 0.5 * PI) {
             sign = -sign;
+        }
+        if k == 0 {
+            first_phi = phi;
         }
         last_phi = Some(phi);
         let g = det_gradient(r, p[0], p[1]);
@@ -205,7 +211,8 @@ fn image_velocities(r: &Robot, c: &Curve) -> Vec<[f64; 2]> {
             j[1][0] * t[0] + j[1][1] * t[1],
         ]);
     }
-    out
+    let seam = last_phi.is_some_and(|q| wrap(first_phi - q).abs() > 0.5 * PI);
+    (out, if seam { -sign } else { sign })
 }
 
 /// Method 1: the curve points after which the image velocity reverses.
@@ -213,9 +220,15 @@ pub fn cusps_by_turning(r: &Robot, curves: &[Curve]) -> Vec<CuspPoint> {
     let mut out = Vec::new();
     for (ci, c) in curves.iter().enumerate() {
         let n = c.joints.len();
-        let v = image_velocities(r, c);
+        let (v, seam_sign) = image_velocities(r, c);
         for k in 0..n {
-            let (a, b) = (v[k], v[(k + 1) % n]);
+            let a = v[k];
+            // around the seam the first point's ρ carries the loop's sign
+            let b = if k + 1 == n {
+                [seam_sign * v[0][0], v[0][1]]
+            } else {
+                v[k + 1]
+            };
             if a[0] * b[0] + a[1] * b[1] < 0.0 {
                 out.push(between(r, c, ci, k));
             }

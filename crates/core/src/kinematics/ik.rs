@@ -91,6 +91,9 @@ pub enum DegeneracyKind {
     /// `r2 = 0`, `d3 = d2`, `θ2 = π`: axis 3 coincides with axis 1, so θ3
     /// and θ1 turn the arm about the same line.
     Axis3OnAxis1,
+    /// A general robot whose every θ3 reaches the point (`F ≡ 0`): θ3 is
+    /// free.
+    Theta3Free,
 }
 
 /// A continuum of solutions in which one joint is free.

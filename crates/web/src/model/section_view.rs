@@ -72,11 +72,13 @@ pub fn from_hash(h: &str, whole_span: f64) -> Option<Window2> {
         .split(',')
         .map(|t| t.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
         .collect::<Option<Vec<f64>>>()?;
+    // the bounds are loose (the whole span drawn depends on the canvas's
+    // shape): a window the zoom made always reads back
     let ok = n.len() == 4
         && n[1] > n[0]
         && n[3] > n[2]
-        && n[1] - n[0] >= whole_span / MAX_ZOOM * 0.999
-        && n[1] - n[0] < whole_span
+        && n[1] - n[0] >= whole_span / MAX_ZOOM * 0.25
+        && n[1] - n[0] < 2.0 * whole_span
         && n.iter().all(|x| x.abs() <= 10.0 * whole_span);
     ok.then(|| ((n[0], n[1]), (n[2], n[3])))
 }
@@ -128,11 +130,17 @@ mod tests {
         assert!(h.starts_with("swin="));
         assert_eq!(from_hash(&format!("#d3=2&d4=1.5&r2=1&{h}"), 5.0), v.window);
         assert_eq!(to_hash(&SectionView::default()), "");
+        // the deepest zoom reads back (the URL is written at every step)
+        let mut deep = SectionView::default().zoom(WHOLE, None, 0.5);
+        for _ in 0..20 {
+            deep = deep.zoom(deep.window.unwrap(), None, 0.5);
+        }
+        assert_eq!(from_hash(&to_hash(&deep), 5.0), deep.window);
         for bad in [
             "swin=1,0,0,1",
             "swin=0,1,0",
             "swin=0,1e-9,0,1",
-            "swin=0,9,0,1",
+            "swin=0,19,0,1",
             "swin=0,x,0,1",
             "swin=0,1,0,NaN",
         ] {

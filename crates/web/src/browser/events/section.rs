@@ -97,8 +97,11 @@ fn attach_zoom(app: &Shared, t: &web_sys::EventTarget) {
         let Some(m) = pixel_map(app, Panel::Section) else {
             return;
         };
-        e.prevent_default();
-        if let Some(at) = m.value(w.client_x() as f64, w.client_y() as f64) {
+        let Some(at) = m.value(w.client_x() as f64, w.client_y() as f64) else {
+            return; // outside the plot: the page scrolls
+        };
+        if w.delta_y() != 0.0 {
+            e.prevent_default();
             let factor = if w.delta_y() > 0.0 { 1.25 } else { 0.8 };
             let current = (m.view.x, m.view.y);
             dispatch(

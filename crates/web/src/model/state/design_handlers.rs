@@ -33,12 +33,20 @@ pub(super) fn design_edited(
     s: &mut PageState,
     form: &crate::model::design_form::DesignForm,
 ) -> Update {
+    let Some(run) = s.design.as_ref().map(|d| QueryText::of(&d.search.query)) else {
+        return Update::default();
+    };
+    // the form has no tolerance field: the run's goes with it
     let same = form
         .text()
         .ok()
+        .map(|t| QueryText {
+            tolerance: run.tolerance.clone(),
+            ..t
+        })
         .and_then(|t| t.query().ok())
-        .is_some_and(|q| QueryText::of(&q) == s.design_text);
-    let stale = s.design.is_some() && !same;
+        .is_some_and(|q| QueryText::of(&q) == run);
+    let stale = !same;
     if stale == s.design_stale {
         return Update::default();
     }
@@ -257,9 +265,15 @@ pub(super) fn task_disc(s: &mut PageState, disc: Option<(f64, f64, f64)>) -> Upd
         }
         None => String::new(),
     };
+    // a disc other than the run's: its front is stale
+    s.design_stale = s
+        .design
+        .as_ref()
+        .is_some_and(|d| QueryText::of(&d.search.query).task != s.design_text.task);
     Update {
         redraw: Redraw {
             section: true,
+            texts: true,
             front: true,
             ..Redraw::default()
         },

@@ -69,6 +69,11 @@ pub(super) fn section_pointer(
     if !pinch.is_empty() {
         return all(s, pinch, now);
     }
+    // while two fingers are down they zoom: nothing else (no path vertex,
+    // no task disc) follows them
+    if s.section_gesture.pointers() >= 2 {
+        return Update::default();
+    }
     let v = map.value(p.x, p.y);
     let msg = match p.phase {
         Phase::Down => section_press(s, v, map.span(VERTEX_PICK_PX)),

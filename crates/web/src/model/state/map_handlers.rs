@@ -132,7 +132,11 @@ pub(super) fn view_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
         u.redraw.map = true;
     }
     // the section's zoom (a window of this manipulator's workspace)
-    let whole = 2.0 * 1.08 * s.man().rho_max();
+    // (the whole view's ρ span as drawn, else the plot's unwidened range)
+    let whole = match s.section_view.whole_span {
+        w if w > 0.0 => w,
+        _ => 1.08 * s.man().rho_max(),
+    };
     let sw = crate::model::section_view::from_hash(h, whole);
     if sw != s.section_view.window {
         s.section_view = crate::model::section_view::SectionView {

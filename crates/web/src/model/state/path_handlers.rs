@@ -231,7 +231,10 @@ pub(super) fn path_animate(s: &mut PageState) -> Update {
     let path = b.trace.clone();
     let caption = crate::model::path_lab::animation_caption(t, b.branch, false);
     let branch = b.branch;
-    let mut effects = edit(s);
+    // (not an edit of the path: the chosen posture stays pinned)
+    let mut effects = stop_anim(s);
+    s.picked = None;
+    s.posture_pair.clear();
     s.lab.animated = Some(branch);
     let trajectory = section_trajectory(&s.sel.man, &path);
     s.anim = Some(Anim {

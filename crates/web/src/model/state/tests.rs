@@ -82,7 +82,8 @@ fn the_section_zooms_into_the_url_and_a_new_manipulator_shows_it_whole() {
         0.0,
     );
     assert!(u.redraw.section);
-    let h = hash_of(&u).expect("the zoom is in the URL");
+    let h = replaced(&u).expect("the zoom is in the URL");
+    assert!(hash_of(&u).is_none(), "a zoom step adds no history entry");
     assert!(h.contains("&swin="), "{h}");
     let w = s.section_view.window.unwrap();
     assert!(((w.0 .1 - w.0 .0) - 1.3).abs() < 1e-9);
@@ -102,7 +103,7 @@ fn the_section_zooms_into_the_url_and_a_new_manipulator_shows_it_whole() {
         2.0,
     );
     assert_eq!(s.section_view.window, None);
-    assert!(!hash_of(&u).unwrap().contains("swin"));
+    assert!(!replaced(&u).unwrap().contains("swin"));
     // zoomed, then another manipulator: its whole workspace
     update(
         &mut s,
@@ -116,6 +117,24 @@ fn the_section_zooms_into_the_url_and_a_new_manipulator_shows_it_whole() {
     assert!(s.section_view.window.is_some());
     update(&mut s, apply("3", "1.7", "1"), 4.0);
     assert_eq!(s.section_view.window, None);
+}
+
+fn replaced(u: &Update) -> Option<String> {
+    u.effects.iter().find_map(|e| match e {
+        Effect::ReplaceHash(h) => Some(h.clone()),
+        _ => None,
+    })
+}
+
+#[test]
+fn animating_a_chosen_posture_keeps_it_chosen() {
+    let mut s = PageState::new(0);
+    update(&mut s, Msg::PathPreset("cusp".into()), 0.0);
+    let other = (s.lab.chosen + 1) % 2;
+    update(&mut s, Msg::PathPosture(other), 0.0);
+    update(&mut s, Msg::PathAnimate, 0.0);
+    assert!(s.lab.pinned && s.lab.chosen == other);
+    assert!(s.hash().contains(&format!("pposture={}", other + 1)));
 }
 
 #[test]

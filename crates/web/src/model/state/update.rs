@@ -170,7 +170,8 @@ fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
     u
 }
 
-/// The section's new zoom: redrawn, in the URL (no change: nothing).
+/// The section's new zoom: redrawn, in the URL without a history entry
+/// per wheel step or pinch move (no change: nothing).
 fn section_zoom(s: &mut PageState, v: crate::model::section_view::SectionView) -> Update {
     if v.window == s.section_view.window {
         return Update::default();
@@ -182,7 +183,7 @@ fn section_zoom(s: &mut PageState, v: crate::model::section_view::SectionView) -
             texts: true,
             ..Redraw::default()
         },
-        effects: vec![Effect::WriteHash(s.hash())],
+        effects: vec![Effect::ReplaceHash(s.hash())],
     }
 }
 
