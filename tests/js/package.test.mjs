@@ -27,7 +27,8 @@ test('the package: its manifest, TypeScript types and files', () => {
   const dts = readFileSync(path.join(PKG, 'ortho3r.d.ts'), 'utf8');
   for (const t of ['interface Classification', 'interface Indices', 'interface IkSolutions', 'interface AnalysisResult', 'interface MapResult', 'interface PathResult'])
     assert.ok(dts.includes(t), t);
-  assert.match(dts, /export function classify\(d3: number, d4: number, r2: number\): Classification;/);
+  assert.match(dts, /export function classify\(d3: number, d4: number, r2: number, alpha2\?: number \| null, alpha3\?: number \| null, r3\?: number \| null\): Classification;/);
+  assert.match(dts, /export function ik\(d3: number, d4: number, r2: number, x: number, y: number, z: number, alpha2\?: number \| null/);
   assert.match(dts, /export function trackPath\(d3: number, d4: number, r2: number, points: Float64Array \| number\[\]\): PathResult;/);
 });
 
@@ -90,4 +91,19 @@ test('the documented example runs (docs/packages.md)', () => {
   writeFileSync(file, block.replaceAll("'./target/npm/ortho3r/", `'${PKG}/`));
   const out = execFileSync('node', [file], { encoding: 'utf8', cwd: ROOT });
   assert.match(out, /WT3/);
+});
+
+test('any 3R robot through the optional trailing arguments equals the CLI', () => {
+  // the family's twists are the family
+  assert.deepEqual(m.classify(2, 1.5, 1, -90, 90, 0), m.classify(2, 1.5, 1));
+  const c = m.classify(2, 1.5, 1, undefined, 87);
+  const j = cli('classify', 2, 1.5, 1, '--alpha3', 87, '--json');
+  assert.equal(c.family, 'general');
+  assert.equal(c.wt, null);
+  assert.deepEqual([c.cusps, c.nodes, c.cuspidal], [j.geometry.cusps, j.geometry.nodes, j.cuspidal]);
+  const s = m.ik(2, 1.5, 1, 2.2, 0, 0.3, -80, undefined, 0.1);
+  const js = cli('ik', 2, 1.5, 1, 2.2, 0, 0.3, '--alpha2', -80, '--r3', 0.1, '--json');
+  assert.equal(s.count, js.count);
+  s.solutions.forEach((q, k) => q.forEach((v, i) => assert.ok(Math.abs(v - js.solutions[k][i]) < 1e-12)));
+  assert.throws(() => m.classify(2, 1.5, 1, 0.5), /axes 1 and 2/);
 });

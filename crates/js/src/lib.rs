@@ -17,24 +17,32 @@ use ortho3r_core::Manipulator;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+mod robot;
+
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &'static str = r#"
-/** The analytic class of a manipulator (the keys of `ortho3r classify --json`, flattened). */
+/** The analytic class of a manipulator (the keys of `ortho3r classify --json`, flattened).
+ * `classify(d3, d4, r2, alpha2?, alpha3?, r3?)`: the optional twists (degrees) and offset make
+ * any 3R robot (absent: the orthogonal family's −90, 90, 0); outside the family the keys of
+ * the classification surfaces are `null` and the general analysis' counts are given. */
 export interface Classification {
   d3: number; d4: number; r2: number;
-  /** "WT1" … "WT9" */
-  wt: string;
-  /** cusp domain 1–5 */
-  domain: number;
+  /** "WT1" … "WT9" (null outside the family) */
+  wt: string | null;
+  /** cusp domain 1–5 (null outside the family) */
+  domain: number | null;
   cusps: number; nodes: number; cuspidal: boolean;
-  /** "C1" … "E3" */
-  nearest_surface: string;
+  /** "C1" … "E3" (null outside the family) */
+  nearest_surface: string | null;
   /** relative distance to the nearest classification surface */
-  surface_distance: number;
+  surface_distance: number | null;
   /** signed: > 0 above the surface */
-  surface_offset: number;
+  surface_offset: number | null;
   /** closer than 1e-4 to a surface: the counts are not certain */
-  near_boundary: boolean;
+  near_boundary: boolean | null;
+  /** outside the family: "general", the twists (degrees) and r3, the general analysis */
+  family?: "general"; alpha2?: number; alpha3?: number; r3?: number;
+  aspects?: number; four_solution_region?: boolean; cavity?: boolean; generic?: boolean;
 }
 /** K⁻¹ (to 1e-4) and the area and volume ratios (to 1e-3). */
 export interface Indices {
@@ -134,10 +142,21 @@ fn class_out(m: &Manipulator) -> ClassOut {
     }
 }
 
-/// The analytic class of `(d3, d4, r2)`.
+/// The analytic class of `(d3, d4, r2)` (with twists and r3: of any 3R
+/// robot).
 #[wasm_bindgen(unchecked_return_type = "Classification")]
-pub fn classify(d3: f64, d4: f64, r2: f64) -> Result<JsValue, JsError> {
-    to_js(&class_out(&man(d3, d4, r2)?))
+pub fn classify(
+    d3: f64,
+    d4: f64,
+    r2: f64,
+    alpha2: Option<f64>,
+    alpha3: Option<f64>,
+    r3: Option<f64>,
+) -> Result<JsValue, JsError> {
+    match robot::general(d3, d4, r2, alpha2, alpha3, r3)? {
+        None => to_js(&class_out(&man(d3, d4, r2)?)),
+        Some(r) => to_js(&robot::class_out(&r)),
+    }
 }
 
 /// The class of many manipulators at once: `lengths` is a flat
@@ -172,9 +191,32 @@ struct IndicesOut {
     vol_reachable: f64,
 }
 
-/// The performance indices of `(d3, d4, r2)`.
+/// The performance indices of `(d3, d4, r2)` (with twists and r3: of any
+/// 3R robot).
 #[wasm_bindgen(unchecked_return_type = "Indices")]
-pub fn indices(d3: f64, d4: f64, r2: f64) -> Result<JsValue, JsError> {
+pub fn indices(
+    d3: f64,
+    d4: f64,
+    r2: f64,
+    alpha2: Option<f64>,
+    alpha3: Option<f64>,
+    r3: Option<f64>,
+) -> Result<JsValue, JsError> {
+    if let Some(r) = robot::general(d3, d4, r2, alpha2, alpha3, r3)? {
+        let k = ortho3r_core::general::indices::kinv_stats(&r);
+        let p = ortho3r_core::general::indices::proportions(&r);
+        return to_js(&IndicesOut {
+            kinv_mean: k.mean,
+            kinv_max: k.max,
+            kinv_max_at: k.max_at,
+            prop4: p.prop4,
+            prop2: p.prop2,
+            prop_reachable: p.prop_reachable,
+            vol4: p.vol4,
+            vol2: p.vol2,
+            vol_reachable: p.vol_reachable,
+        });
+    }
     let i = compute_indices(&man(d3, d4, r2)?);
     let (k, p) = (i.kinv, i.proportions);
     to_js(&IndicesOut {
@@ -197,10 +239,26 @@ struct IkOut<'a> {
     degenerate: &'a [ortho3r_core::kinematics::ik::Degenerate],
 }
 
-/// Every inverse solution of the point `(x, y, z)`.
+/// Every inverse solution of the point `(x, y, z)` (with twists and r3: of
+/// any 3R robot).
 #[wasm_bindgen(unchecked_return_type = "IkSolutions")]
-pub fn ik(d3: f64, d4: f64, r2: f64, x: f64, y: f64, z: f64) -> Result<JsValue, JsError> {
-    let s = solve(&man(d3, d4, r2)?, [x, y, z]).map_err(err)?;
+#[allow(clippy::too_many_arguments)]
+pub fn ik(
+    d3: f64,
+    d4: f64,
+    r2: f64,
+    x: f64,
+    y: f64,
+    z: f64,
+    alpha2: Option<f64>,
+    alpha3: Option<f64>,
+    r3: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let s = match robot::general(d3, d4, r2, alpha2, alpha3, r3)? {
+        Some(r) => ortho3r_core::general::ik::solve(&r, [x, y, z]),
+        None => solve(&man(d3, d4, r2)?, [x, y, z]),
+    }
+    .map_err(err)?;
     to_js(&IkOut {
         count: s.count(),
         solutions: &s.solutions,

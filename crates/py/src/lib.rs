@@ -21,7 +21,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-fn value_error(e: impl std::fmt::Display) -> PyErr {
+mod robot;
+
+pub(crate) fn value_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
@@ -47,7 +49,7 @@ fn manipulators(d3: &[f64], d4: &[f64], r2: &[f64]) -> PyResult<Vec<Manipulator>
         .collect()
 }
 
-fn arr1<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>) -> Bound<'py, PyArray1<T>> {
+pub(crate) fn arr1<'py, T: numpy::Element>(py: Python<'py>, v: Vec<T>) -> Bound<'py, PyArray1<T>> {
     Array1::from(v).into_pyarray(py)
 }
 
@@ -60,7 +62,7 @@ fn arr2<'py>(py: Python<'py>, rows: &[[f64; 2]]) -> Bound<'py, PyArray2<f64>> {
     a.into_pyarray(py)
 }
 
-fn arr3<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> Bound<'py, PyArray2<f64>> {
+pub(crate) fn arr3<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> Bound<'py, PyArray2<f64>> {
     let mut a = Array2::<f64>::zeros((rows.len(), 3));
     for (k, r) in rows.iter().enumerate() {
         for c in 0..3 {
@@ -192,7 +194,7 @@ fn kinv<'py>(
 }
 
 /// A continuum of an IK answer: kind, free joint, representative indices.
-type Continuum = (String, String, Vec<usize>);
+pub(crate) type Continuum = (String, String, Vec<usize>);
 
 /// Every inverse solution of one point: an `(n, 3)` array of
 /// `(θ1, θ2, θ3)` in radians (`ortho3r ik` order) and the continua.
@@ -221,7 +223,7 @@ fn ik<'py>(
 }
 
 /// The snake_case name serde gives a unit enum variant.
-fn serde_json_name<T: serde::Serialize>(v: &T) -> String {
+pub(crate) fn serde_json_name<T: serde::Serialize>(v: &T) -> String {
     serde_json::to_value(v)
         .ok()
         .and_then(|v| v.as_str().map(str::to_string))
@@ -513,5 +515,8 @@ fn _ortho3r(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(design, m)?)?;
     m.add_function(wrap_pyfunction!(circle, m)?)?;
     m.add_function(wrap_pyfunction!(line, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::classify_robot, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::indices_robot, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::ik_robot, m)?)?;
     Ok(())
 }

@@ -245,3 +245,28 @@ def test_arguments_as_users_pass_them():
         ortho3r.map("kinv_mean", -1, shape=(2, 2))
     with pytest.raises(ValueError, match="columns x rows <= 4000000"):
         ortho3r.map("wt", 1, shape=(2001, 2000))
+
+
+def test_any_3r_robot_through_the_keywords_agrees_with_the_cli():
+    # the family's twists are the family, exactly
+    assert ortho3r.classify(2, 1.5, 1, alpha2=-90, alpha3=90, r3=0) == ortho3r.classify(2, 1.5, 1)
+    # a twist off the family: the general analysis, the CLI's counts
+    c = ortho3r.classify(2, 1.5, 1, alpha3=87)
+    g = json.loads(cli("classify", "2", "1.5", "1", "--alpha3", "87", "--json"))
+    assert (c["cusps"], c["nodes"], c["cuspidal"]) == (g["geometry"]["cusps"], g["geometry"]["nodes"], g["cuspidal"])
+    assert c["wt"] == 0 and c["family"] is False and c["nearest_surface"] == ""
+    # broadcast: an array of α3 with one of them the family's
+    many = ortho3r.classify(2, 1.5, 1, alpha3=np.array([87.0, 90.0]))
+    assert list(many["family"]) == [False, True] and many["wt"][1] == 3
+    # every inverse solution reaches the point
+    sols, _ = ortho3r.ik(2, 1.5, 1, 2.2, 0, 0.3, alpha2=-80, r3=0.1)
+    j = json.loads(cli("ik", "2", "1.5", "1", "2.2", "0", "0.3", "--alpha2", "-80", "--r3", "0.1", "--json"))
+    assert len(sols) == j["count"]
+    assert np.allclose(sols, np.array(j["solutions"]), atol=1e-9)
+    i = ortho3r.indices(2, 1.5, 1, alpha3=89.5)
+    f = ortho3r.indices(2, 1.5, 1)
+    assert abs(i["kinv_mean"] - f["kinv_mean"]) < 0.02
+    with pytest.raises(ValueError, match="axes 1 and 2"):
+        ortho3r.classify(2, 1.5, 1, alpha2=0.5)
+    with pytest.raises(TypeError):
+        ortho3r.classify(2, 1.5, 1, alpha3="87")

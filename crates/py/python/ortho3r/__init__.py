@@ -88,27 +88,52 @@ def wt_label(wt) -> str:
     return f"WT{int(k)}"
 
 
-def classify(d3, d4, r2):
+_FAMILY = (-90.0, 90.0, 0.0)
+_ROBOT = ("d3", "d4", "r2", "alpha2", "alpha3", "r3")
+
+
+def _is_family(alpha2, alpha3, r3):
+    """Whether the twists and r3 (numbers or arrays) are all the family's."""
+    vals = [_numbers(n, v) for n, v in zip(("alpha2", "alpha3", "r3"), (alpha2, alpha3, r3))]
+    return all(np.all(v == f) for v, f in zip(vals, _FAMILY))
+
+
+def classify(d3, d4, r2, alpha2=-90.0, alpha3=90.0, r3=0.0):
     """Analytic class of the manipulators (broadcast).
 
     Returns a dict: ``wt`` (topology number 1–9, see :func:`wt_label`),
     ``domain`` (1–5), ``cusps``, ``nodes``, ``cuspidal`` (bool),
     ``nearest_surface`` (``"C1"`` … ``"E3"``), ``surface_distance`` (relative
     distance to it) and ``surface_offset`` (signed: > 0 above it).
+
+    Any 3R robot: ``alpha2``, ``alpha3`` (degrees) and ``r3`` broadcast like
+    the lengths (defaults: the orthogonal family's −90, 90, 0). With other
+    values the dict also holds ``aspects``, ``four_solution_region``,
+    ``cavity``, ``generic`` and ``family`` (bool), and a robot outside the
+    family has ``wt`` and ``domain`` 0, ``nearest_surface`` ``""`` and NaN
+    distances (the classification surfaces are the family's).
     """
-    (a, b, c), shape, scalar = _broadcast(d3, d4, r2)
-    return _shape_out(_ortho3r.classify(a, b, c), shape, scalar)
+    if _is_family(alpha2, alpha3, r3):
+        (a, b, c), shape, scalar = _broadcast(d3, d4, r2)
+        return _shape_out(_ortho3r.classify(a, b, c), shape, scalar)
+    flat, shape, scalar = _broadcast(d3, d4, r2, alpha2, alpha3, r3, names=_ROBOT)
+    return _shape_out(_ortho3r.classify_robot(*flat), shape, scalar)
 
 
-def indices(d3, d4, r2):
+def indices(d3, d4, r2, alpha2=-90.0, alpha3=90.0, r3=0.0):
     """Performance indices (broadcast): ``kinv_mean``, ``kinv_max`` (the
     inverse condition number of the Jacobian, mean and max over joint space,
     to 1e-4; higher is better), ``kinv_max_theta2``/``kinv_max_theta3``
     (where the max is, radians), the paper's area ratios ``prop4``,
     ``prop2``, ``prop_reachable`` and the volume ratios ``vol4``, ``vol2``,
-    ``vol_reachable`` (to 1e-3)."""
-    (a, b, c), shape, scalar = _broadcast(d3, d4, r2)
-    return _shape_out(_ortho3r.indices(a, b, c), shape, scalar)
+    ``vol_reachable`` (to 1e-3). ``alpha2``, ``alpha3``, ``r3``: any 3R
+    robot, as in :func:`classify` (outside the family the proportions come
+    from a grid of the half-section, to about 1e-3)."""
+    if _is_family(alpha2, alpha3, r3):
+        (a, b, c), shape, scalar = _broadcast(d3, d4, r2)
+        return _shape_out(_ortho3r.indices(a, b, c), shape, scalar)
+    flat, shape, scalar = _broadcast(d3, d4, r2, alpha2, alpha3, r3, names=_ROBOT)
+    return _shape_out(_ortho3r.indices_robot(*flat), shape, scalar)
 
 
 def kinv(d3, d4, r2):
@@ -118,7 +143,7 @@ def kinv(d3, d4, r2):
     return _shape_out(_ortho3r.kinv(a, b, c), shape, scalar)
 
 
-def ik(d3, d4, r2, x, y, z):
+def ik(d3, d4, r2, x, y, z, alpha2=-90.0, alpha3=90.0, r3=0.0):
     """Every inverse-kinematic solution of the point (x, y, z).
 
     Returns ``(solutions, degenerate)``: an ``(n, 3)`` array of
@@ -127,7 +152,10 @@ def ik(d3, d4, r2, x, y, z):
     a continuum of solutions (on axis 1 or axis 2).
     """
     v = [_number(n, a) for n, a in zip(("d3", "d4", "r2", "x", "y", "z"), (d3, d4, r2, x, y, z))]
-    return _ortho3r.ik(*v)
+    if _is_family(alpha2, alpha3, r3):
+        return _ortho3r.ik(*v)
+    t = [_number(n, a) for n, a in zip(("alpha2", "alpha3", "r3"), (alpha2, alpha3, r3))]
+    return _ortho3r.ik_robot(*v[:3], *t, *v[3:])
 
 
 def analysis(d3, d4, r2):
