@@ -68,7 +68,7 @@ impl Robot {
     }
 
     /// [`Robot::new`] with the twist angles in degrees (the CLI's and the
-    /// page's unit). −90 and 90 give exactly −π/2 and π/2.
+    /// front ends' unit). −90 and 90 give exactly −π/2 and π/2.
     pub fn from_degrees(
         alpha2: f64,
         alpha3: f64,

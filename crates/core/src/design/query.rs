@@ -47,7 +47,7 @@ impl Objective {
         Objective::Length,
     ];
 
-    /// The name people read (axis labels, messages on the page): the
+    /// The name people read (axis labels, messages in a front end): the
     /// index and its unit, e.g. `mean K⁻¹`, `4-solution area`.
     pub fn label(self) -> &'static str {
         match self {
