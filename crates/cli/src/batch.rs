@@ -10,6 +10,12 @@
 //! values outside the validated domain gets an error in its own `error`
 //! column, naming its row (data rows counted from 1 after the header).
 //!
+//! Any 3R robot: after the required columns the header may name any of
+//! `alpha2`, `alpha3` (degrees) and `r3`, in any order; each row's values
+//! are echoed in the same columns at the end of the output row, and a row
+//! whose robot is not of the family gets the general analysis (its
+//! family-only columns empty).
+//!
 //! The input is streamed: a reader thread hands rows through a bounded
 //! channel; a chunk (full, or whatever came before the input paused for
 //! 50 ms) is computed in parallel on all cores (rayon) and written in input
@@ -17,6 +23,7 @@
 //! appear as they come.
 
 use crate::commands::{degenerate_words, number, Classified};
+use crate::general::Twists;
 use ortho3r_core::indices::indices;
 use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::Manipulator;
@@ -128,6 +135,7 @@ pub fn run(file: &str, kind: Kind) -> Result<(), String> {
     let mut record = csv::ByteRecord::new();
     // the header
     let expected = kind.input();
+    let mut extras: Vec<&'static str> = Vec::new();
     loop {
         match csv.read_byte_record(&mut record) {
             Ok(true) => {
@@ -143,9 +151,17 @@ pub fn run(file: &str, kind: Kind) -> Result<(), String> {
                 if cells.iter().all(|c| c.is_empty()) {
                     continue;
                 }
-                if cells != expected {
+                let n = expected.len();
+                let head_ok = cells.len() >= n && cells[..n] == *expected;
+                for c in cells.iter().skip(n) {
+                    match ["alpha2", "alpha3", "r3"].into_iter().find(|e| e == c) {
+                        Some(e) if !extras.contains(&e) => extras.push(e),
+                        _ => extras.push(""),
+                    }
+                }
+                if !head_ok || extras.contains(&"") {
                     return Err(format!(
-                        "the first row must be the header {} (got \"{}\")",
+                        "the first row must be the header {} (got \"{}\"); any of alpha2, alpha3, r3 may follow it",
                         expected.join(","),
                         cells.join(",")
                     ));
@@ -200,7 +216,12 @@ pub fn run(file: &str, kind: Kind) -> Result<(), String> {
     let write = |out: &mut csv::Writer<_>, cells: &[String]| -> Result<(), String> {
         out.write_record(cells).map_err(write_error)
     };
-    let header: Vec<String> = kind.header().iter().map(|s| s.to_string()).collect();
+    let header: Vec<String> = kind
+        .header()
+        .iter()
+        .chain(extras.iter())
+        .map(|s| s.to_string())
+        .collect();
     write(&mut out, &header)?;
     out.flush().map_err(|e| write_error(e.into()))?;
     let pause = std::time::Duration::from_millis(50);
@@ -212,7 +233,7 @@ pub fn run(file: &str, kind: Kind) -> Result<(), String> {
                 Err(_) => break, // the input pauses (or ended): compute what came
             }
         }
-        let lines: Vec<Vec<String>> = rows.par_iter().map(|r| compute(r, kind)).collect();
+        let lines: Vec<Vec<String>> = rows.par_iter().map(|r| compute(r, kind, &extras)).collect();
         for l in &lines {
             write(&mut out, l)?;
         }
@@ -243,8 +264,22 @@ fn write_error(e: csv::Error) -> String {
     }
 }
 
-/// The output cells of one row.
-fn compute(row: &Row, kind: Kind) -> Vec<String> {
+/// The output cells of one row (`extras`: the optional robot columns of
+/// the header, echoed at the end).
+fn compute(row: &Row, kind: Kind, extras: &[&'static str]) -> Vec<String> {
+    let mut cells = compute_row(row, kind, extras);
+    let width = kind.header().len();
+    if let Ok(f) = &row.fields {
+        let n = kind.input().len();
+        cells.resize(width, String::new());
+        cells.extend((0..extras.len()).map(|k| f.get(n + k).cloned().unwrap_or_default()));
+    } else {
+        cells.resize(width + extras.len(), String::new());
+    }
+    cells
+}
+
+fn compute_row(row: &Row, kind: Kind, extras: &[&'static str]) -> Vec<String> {
     let names = kind.input();
     let n = names.len();
     let width = kind.header().len();
@@ -261,12 +296,14 @@ fn compute(row: &Row, kind: Kind) -> Vec<String> {
         Ok(f) => f,
         Err(e) => return fail(&[], e.clone()),
     };
-    if fields.len() != n {
+    if fields.len() != n + extras.len() {
+        let all: Vec<&str> = names.iter().chain(extras).copied().collect();
         return fail(
             fields,
             format!(
-                "expected {n} fields ({}), got {}",
-                names.join(","),
+                "expected {} fields ({}), got {}",
+                all.len(),
+                all.join(","),
                 fields.len()
             ),
         );
@@ -275,6 +312,28 @@ fn compute(row: &Row, kind: Kind) -> Vec<String> {
     for (f, name) in fields.iter().zip(names) {
         match number(name, f) {
             Ok(v) => vals.push(v),
+            Err(e) => return fail(fields, e),
+        }
+    }
+    let mut tw = Twists::default();
+    for (f, name) in fields[n..].iter().zip(extras) {
+        let v = match number(name, f) {
+            Ok(v) => v,
+            Err(e) => return fail(fields, e),
+        };
+        match *name {
+            "alpha2" => tw.alpha2 = Some(v),
+            "alpha3" => tw.alpha3 = Some(v),
+            _ => tw.r3 = Some(v),
+        }
+    }
+    if tw.given() {
+        match tw.robot(vals[0], vals[1], vals[2]) {
+            Ok(r) if r.as_family().is_none() => {
+                return crate::general::batch_row(kind, &r, &vals, width, err_col)
+                    .unwrap_or_else(|e| fail(fields, e));
+            }
+            Ok(_) => {}
             Err(e) => return fail(fields, e),
         }
     }

@@ -219,3 +219,67 @@ fn classify_text(r: &Robot, g: &GeneralGeometry) -> String {
         pts(&g.node_points),
     )
 }
+
+/// A batch row of a general robot: the family's columns, empty where only
+/// the family has an answer (the domain, the WT, the surfaces, the axial
+/// void), `width` cells with the `error` column at `err_col` empty.
+pub fn batch_row(
+    kind: Kind,
+    r: &Robot,
+    vals: &[f64],
+    width: usize,
+    err_col: usize,
+) -> Result<Vec<String>, String> {
+    let b = |v: bool| if v { "1" } else { "0" }.to_string();
+    let mut cells: Vec<String> = vals.iter().map(|&v| short(v)).collect();
+    match kind {
+        Kind::Classify => {
+            let g = analyse(r);
+            cells.extend([
+                String::new(),
+                String::new(),
+                g.cusps.to_string(),
+                g.nodes.to_string(),
+                g.aspects.to_string(),
+                b(g.cavity),
+                b(g.four_solution_region),
+                b(g.generic),
+            ]);
+        }
+        Kind::Indices => {
+            let k = ortho3r_core::general::indices::kinv_stats(r);
+            let p = ortho3r_core::general::indices::proportions(r);
+            for v in [
+                k.mean,
+                k.max,
+                p.prop4,
+                p.prop2,
+                p.prop_reachable,
+                p.vol4,
+                p.vol2,
+                p.vol_reachable,
+            ] {
+                cells.push(v.to_string());
+            }
+        }
+        Kind::Ik => {
+            let s = solve(r, [vals[3], vals[4], vals[5]]).map_err(|e| e.to_string())?;
+            let sols: Vec<String> = s
+                .solutions
+                .iter()
+                .map(|q| format!("{};{};{}", q[0], q[1], q[2]))
+                .collect();
+            let deg: Vec<String> = s
+                .degenerate
+                .iter()
+                .map(crate::commands::degenerate_words)
+                .collect();
+            cells.extend([s.count().to_string(), sols.join("|")]);
+            cells.resize(err_col + 1, String::new());
+            cells.push(deg.join("|"));
+        }
+    }
+    cells.resize(width, String::new());
+    debug_assert!(cells[err_col].is_empty());
+    Ok(cells)
+}

@@ -56,7 +56,8 @@ impl Input {
     ) -> Result<String, String> {
         match (self.csv, self.twists.given()) {
             (Some(_), true) => Err(
-                "--alpha2, --alpha3 and --r3 apply to one robot on the command line, not to --csv"
+                "--alpha2, --alpha3 and --r3 apply to one robot on the command line; \
+                 in --csv give them as columns alpha2, alpha3, r3"
                     .into(),
             ),
             (Some(f), false) => batch::run(&f, kind).map(|()| String::new()),

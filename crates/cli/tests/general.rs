@@ -2,7 +2,21 @@
 
 use ortho3r_core::general::forward;
 use ortho3r_core::Robot;
-use std::process::{Command, Output};
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn run_stdin(args: &[&str], input: &str) -> String {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ortho3r"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let _ = child.stdin.take().unwrap().write_all(input.as_bytes());
+    let o = child.wait_with_output().unwrap();
+    String::from_utf8(o.stdout).unwrap()
+}
 
 fn run(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_ortho3r"))
@@ -129,5 +143,58 @@ fn what_is_not_valid_says_so() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("axes 1 and 2"));
     let o = run(&["classify", "--csv", "-", "--r3", "0.1"]);
     assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("not to --csv"));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("give them as columns alpha2, alpha3, r3"));
+}
+
+#[test]
+fn csv_batches_take_the_robot_columns_in_any_order_and_echo_them() {
+    let out = run_stdin(
+        &["classify", "--csv", "-"],
+        "d3,d4,r2,r3,alpha3\n2,1.5,1,0,90\n2,1.5,1,0,87\n2,1.5,1,0,x\n",
+    );
+    let rows: Vec<Vec<&str>> = out.lines().map(|l| l.split(',').collect()).collect();
+    let head = &rows[0];
+    assert_eq!(&head[head.len() - 2..], ["r3", "alpha3"]);
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    // the family's row is the family's, echoing its columns
+    assert_eq!(rows[1][col("wt")], "WT3");
+    assert_eq!((rows[1][col("r3")], rows[1][col("alpha3")]), ("0", "90"));
+    // a twisted one: the general counts, no WT
+    assert_eq!(
+        (
+            rows[2][col("wt")],
+            rows[2][col("cusps")],
+            rows[2][col("nodes")]
+        ),
+        ("", "4", "0")
+    );
+    assert_eq!(rows[2][col("alpha3")], "87");
+    // a bad value: its own error, the columns echoed
+    assert!(rows[3][col("error")].contains("alpha3"), "{:?}", rows[3]);
+    // ik: the same solutions as the command line
+    let csv = run_stdin(
+        &["ik", "--csv", "-"],
+        "d3,d4,r2,x,y,z,alpha2\n2,1.5,1,2.2,0,0.3,-80\n",
+    );
+    let line: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    let j = json(&[
+        "ik", "2", "1.5", "1", "2.2", "0", "0.3", "--alpha2", "-80", "--json",
+    ]);
+    assert_eq!(line[6], j["count"].to_string());
+    // an unknown extra column is refused in the header
+    let o = Command::new(env!("CARGO_BIN_EXE_ortho3r"))
+        .args(["classify", "--csv", "-"])
+        .stdin(Stdio::piped())
+        .stderr(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut o = o;
+    let _ = o
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"d3,d4,r2,beta\n1,1,1,1\n");
+    let o = o.wait_with_output().unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("any of alpha2, alpha3, r3 may follow it"));
 }
