@@ -3,8 +3,8 @@
 //! 90, 0). A robot that is exactly of the family answers as the family
 //! does, byte for byte; another is analysed by the core's general path.
 
-use crate::batch::Kind;
 use crate::commands::{ik_json, ik_text, numbers, short, Classified};
+use crate::kind::Kind;
 use clap::Args;
 use ortho3r_core::general::{analyse, ik::solve, GeneralGeometry};
 use ortho3r_core::Robot;

@@ -7,6 +7,7 @@ mod commands;
 mod design;
 mod figures;
 mod general;
+mod kind;
 mod paper;
 mod path;
 
