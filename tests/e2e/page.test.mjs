@@ -259,7 +259,7 @@ test('bad hashes and bad input show an error and keep a valid state', async () =
 test('click-to-ready latency (browser timing, reported)', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1');
-  const times = [];
+  const times = [], syncs = [];
   for (let k = 0; k < 24; k++) {
     const p = await mapPoint(page, 0.5 + 4 * ((k * 7) % 24) / 24, 0.3 + 4 * ((k * 5) % 24) / 24);
     const ms = await page.evaluate(({ x, y }) => new Promise(resolve => {
@@ -269,16 +269,20 @@ test('click-to-ready latency (browser timing, reported)', async () => {
         el.dispatchEvent(new PointerEvent(type, { clientX: x, clientY: y, bubbles: true, buttons: 1, pointerId: 1 }));
       }
       // the page computes and draws synchronously; ready is set at the end
-      requestAnimationFrame(() => resolve(document.body.dataset.state === 'ready' ? performance.now() - t0 : -1));
+      const sync = performance.now() - t0;
+      requestAnimationFrame(() => resolve(document.body.dataset.state === 'ready' ? [performance.now() - t0, sync] : [-1, sync]));
     }), p);
-    assert.ok(ms >= 0, 'state not ready after click');
-    times.push(ms);
+    assert.ok(ms[0] >= 0, 'state not ready after click');
+    times.push(ms[0]);
+    syncs.push(ms[1]);
   }
   const detail = await page.evaluate(() => {
     const e = document.getElementById('val-time'); return `compute=${e.dataset.computeMs} ${e.dataset.panels}`;
   });
   console.log(`last click breakdown (ms): ${detail}`);
   times.sort((a, b) => a - b);
+  syncs.sort((a, b) => a - b);
+  console.log(`click -> drawn (synchronous work): median ${syncs[12].toFixed(1)} ms, worst ${syncs.at(-1).toFixed(1)} ms`);
   // drag: updates per second while the pointer moves with the button held
   const a = await mapPoint(page, 1.0, 1.0);
   const rate = await page.evaluate(({ x, y }) => {

@@ -112,9 +112,69 @@ pub fn iso_polylines(grid: &Grid, values: &[f64], level: f64) -> Vec<Vec<(f64, f
     lines
 }
 
+/// A closed iso-line spanning less than this many lattice cells both ways
+/// is below the map's resolution (see [`resolved`]).
+pub const MIN_LOOP_CELLS: f64 = 2.5;
+
+/// The lines of [`iso_polylines`] the lattice resolves: closed lines
+/// narrower than [`MIN_LOOP_CELLS`] cells in both directions are dropped.
+/// Such loops sit on one or two samples: where a sharp crest of the index
+/// (a switch of max K⁻¹'s maximising posture) runs obliquely across the
+/// lattice at about the level, its samples fall alternately just above and
+/// below it, and each becomes a diamond of its own — islands the index does
+/// not have (its crest varies smoothly along the ridge).
+pub fn resolved(grid: &Grid, lines: Vec<Vec<(f64, f64)>>) -> Vec<Vec<(f64, f64)>> {
+    let cell = (
+        (grid.d3_max() - grid.d3_min()) / (grid.w().max(2) - 1) as f64,
+        (grid.d4_max() - grid.d4_min()) / (grid.h().max(2) - 1) as f64,
+    );
+    lines
+        .into_iter()
+        .filter(|l| {
+            if l.len() < 2 || l.first() != l.last() {
+                return true;
+            }
+            let span = |f: fn(&(f64, f64)) -> f64| {
+                let (lo, hi) = l
+                    .iter()
+                    .map(f)
+                    .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
+                hi - lo
+            };
+            span(|p| p.0) >= MIN_LOOP_CELLS * cell.0 || span(|p| p.1) >= MIN_LOOP_CELLS * cell.1
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn loops_on_a_sample_or_two_are_dropped_larger_ones_kept() {
+        let g = Grid::new((0.0, 1.0), (0.0, 1.0), 41, 41).unwrap();
+        // a ridge crossing the lattice obliquely at the level: isolated
+        // samples above it, and one real bump 5 cells wide
+        let vals: Vec<f64> = (0..41 * 41)
+            .map(|k| {
+                let (i, j) = (k % 41, k / 41);
+                let (x, y) = g.at(i, j);
+                let bump = 1.0 - ((x - 0.7).powi(2) + (y - 0.7).powi(2)) / 0.125f64.powi(2);
+                let spike: f64 = if i == j && i % 4 == 0 && i > 0 && i < 20 {
+                    0.6
+                } else {
+                    0.4
+                };
+                spike.max(bump)
+            })
+            .collect();
+        let all = iso_polylines(&g, &vals, 0.5);
+        assert_eq!(all.len(), 5, "four single-sample diamonds and the bump");
+        let kept = resolved(&g, all);
+        assert_eq!(kept.len(), 1, "only the bump");
+        let xs: Vec<f64> = kept[0].iter().map(|p| p.0).collect();
+        assert!(xs.iter().all(|x| (x - 0.7).abs() < 0.13), "{xs:?}");
+    }
 
     /// Marching-squares segments counted cell by cell, without joining.
     fn cell_segments(g: &Grid, vals: &[f64], level: f64) -> usize {

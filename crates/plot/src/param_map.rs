@@ -3,7 +3,7 @@
 //! with their labels, the `WTi(cusps, nodes)` labels, and the selection.
 
 use crate::chart::{frame, Chart, FrameStyle};
-use crate::iso::iso_polylines;
+use crate::iso::{iso_polylines, resolved};
 use crate::labels::{
     fitting_label_points, label_points, labels_with_leaders, surface_label_fraction, Leader,
 };
@@ -249,18 +249,37 @@ pub fn draw<DB: DrawingBackend>(
                 .map_err(pe)?;
         }
     }
-    if let Some((x, y)) = scene.selected {
-        if win.contains(x, y) {
-            chart
-                .draw_series([
-                    Circle::new((x, y), 7, ShapeStyle::from(&WHITE).filled()),
-                    Circle::new((x, y), 7, ShapeStyle::from(&BLACK).stroke_width(2)),
-                ])
-                .map_err(pe)?;
-        }
+    if let Some(p) = scene.selected {
+        draw_selection(root, &view, win, p)?;
     }
     root.present().map_err(pe)?;
     Ok(view)
+}
+
+/// Draws the selection ring of `(d3, d4)` on `root` at the pixel `view`
+/// gives it (nothing when it is outside `win`). The page draws the map
+/// without it once, keeps that image and puts the ring on a copy at each
+/// new selection.
+pub fn draw_selection<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    view: &View,
+    win: Window,
+    (x, y): (f64, f64),
+) -> PlotResult<()> {
+    if !win.contains(x, y) {
+        return Ok(());
+    }
+    let (u, v) = view.to_pixel(x, y);
+    let at = (u.round() as i32, v.round() as i32);
+    root.draw(&Circle::new(at, 7, ShapeStyle::from(&WHITE).filled()))
+        .map_err(pe)?;
+    root.draw(&Circle::new(
+        at,
+        7,
+        ShapeStyle::from(&BLACK).stroke_width(2),
+    ))
+    .map_err(pe)?;
+    root.present().map_err(pe)
 }
 
 fn iso_lines<DB: DrawingBackend>(
@@ -276,7 +295,7 @@ fn iso_lines<DB: DrawingBackend>(
     // per level, the points of its lines in view (where its label may go)
     let (mut levels, mut points) = (Vec::new(), Vec::new());
     while level < hi {
-        let lines: Vec<Vec<[f64; 2]>> = iso_polylines(o.grid, o.values, level)
+        let lines: Vec<Vec<[f64; 2]>> = resolved(o.grid, iso_polylines(o.grid, o.values, level))
             .into_iter()
             .map(|l| l.into_iter().map(|(x, y)| [x, y]).collect())
             .collect();

@@ -32,6 +32,10 @@ pub struct App {
     /// The overlay choice waits for the keyboard to settle (arrowing
     /// through the list must not start a computation at each step).
     pub overlay_timer: Option<Timeout>,
+    /// The boxes of the canvases a pointer is held on, measured at the
+    /// press (`[left, top, width, height]`, client px): reading a box after
+    /// a redraw forces the browser to lay the page out again.
+    pub(crate) press_boxes: Vec<(crate::model::panels::Panel, [f64; 4])>,
 }
 
 /// `body[data-state]`: `busy` while a selection is computed, `ready` after.

@@ -2,7 +2,7 @@
 
 use super::dom::js_err;
 use ortho3r_plot::raster::Raster;
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{Clamped, JsCast};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
 /// The 2-D context of a canvas.
@@ -23,21 +23,17 @@ pub fn clear(canvas: &HtmlCanvasElement) -> Result<(), String> {
     Ok(())
 }
 
-/// A raster as `ImageData`.
-///
-/// The bytes are copied into a JS-owned array: an `ImageData` viewing wasm
-/// memory directly is detached as soon as that memory grows, which breaks a
-/// cached image later ("the source data has been detached").
-pub fn image_data(r: &Raster) -> Result<ImageData, String> {
-    let rgba = r.rgba();
-    let arr = js_sys::Uint8ClampedArray::new_with_length(rgba.len() as u32);
-    arr.copy_from(&rgba);
-    ImageData::new_with_js_u8_clamped_array_and_sh(&arr, r.w as u32, r.h as u32).map_err(js_err)
-}
-
 /// Blits a raster at `(x, y)` in one `putImageData`.
+///
+/// The `ImageData` views the raster's bytes in wasm memory (no copy into a
+/// JS array: that copy cost as much as the put). It is used at once and
+/// dropped: a view is detached as soon as the memory grows, so it must
+/// never be kept.
 pub fn blit(canvas: &HtmlCanvasElement, r: &Raster, at: (i32, i32)) -> Result<(), String> {
+    let rgba = r.rgba();
+    let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(&rgba), r.w as u32, r.h as u32)
+        .map_err(js_err)?;
     context(canvas)?
-        .put_image_data(&image_data(r)?, at.0 as f64, at.1 as f64)
+        .put_image_data(&image, at.0 as f64, at.1 as f64)
         .map_err(js_err)
 }

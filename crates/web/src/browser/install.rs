@@ -38,6 +38,7 @@ pub fn install() -> Result<(), String> {
         listeners: Vec::new(),
         timer: None,
         overlay_timer: None,
+        press_boxes: Vec::new(),
     }));
     crate::browser::events::attach(&app)?;
     let h = win.location().hash().unwrap_or_default();

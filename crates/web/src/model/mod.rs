@@ -14,6 +14,7 @@ pub mod gesture;
 pub mod glossary;
 pub mod hash;
 pub mod legends;
+pub mod map_base;
 pub mod overlay;
 pub mod panels;
 pub mod path_lab;

@@ -109,6 +109,22 @@ pub fn front_points(s: &PageState) -> Vec<FrontPoint> {
     front_data(s).map(|f| f.points).unwrap_or_default()
 }
 
+/// Draws the map without its selection ring (the page keeps this picture
+/// and draws the ring on copies of it).
+pub fn draw_map_base<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    cached: Option<&Raster>,
+    bg: Background,
+) -> Result<View, String> {
+    let markers = s.design_markers();
+    let scene = MapScene {
+        selected: None,
+        ..map_scene(s, cached, &markers)
+    };
+    param_map::draw(root, &scene, bg).map_err(|e| e.to_string())
+}
+
 /// Draws a panel on any backend; `bg` says how rasters reach it.
 pub fn draw_on<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,

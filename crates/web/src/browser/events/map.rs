@@ -1,7 +1,7 @@
 //! The parameter map: pointers (through the model's gesture machine), the
 //! wheel, the arrow keys.
 
-use super::{arrows, listen, pixel_map, pointer_input, target, value_at};
+use super::{arrows, listen, pointer_input, pointer_pixel_map, target, value_at};
 use crate::browser::app::{dispatch, Shared};
 use crate::model::gesture::Phase;
 use crate::model::panels::Panel;
@@ -21,8 +21,10 @@ pub fn attach(app: &Shared) {
         ("pointerleave", Phase::Leave),
     ] {
         listen(app, &t, name, true, move |app, e| {
-            let (Some(input), Some(map)) = (pointer_input(e, phase), pixel_map(app, Panel::Map))
-            else {
+            let (Some(input), Some(map)) = (
+                pointer_input(e, phase),
+                pointer_pixel_map(app, Panel::Map, phase),
+            ) else {
                 return;
             };
             if phase == Phase::Down {

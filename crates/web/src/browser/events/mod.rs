@@ -70,14 +70,51 @@ fn target(app: &Shared, p: Panel) -> Option<web_sys::EventTarget> {
 
 /// Client pixels → panel `p`'s values: its canvas's box and its last view.
 pub(crate) fn pixel_map(app: &Shared, p: Panel) -> Option<PixelMap> {
+    let b = measure(app, p)?;
+    with_box(app, p, b)
+}
+
+/// [`pixel_map`] for a pointer event: from a press to its release the box
+/// measured at the press is used (the canvas does not move under a held
+/// pointer, and measuring after each redraw of a drag would force a layout
+/// of the page each time).
+pub(crate) fn pointer_pixel_map(app: &Shared, p: Panel, phase: Phase) -> Option<PixelMap> {
+    let held = {
+        let a = app.borrow();
+        a.press_boxes.iter().find(|(q, _)| *q == p).map(|(_, b)| *b)
+    };
+    let b = match (phase, held) {
+        (Phase::Move | Phase::Up | Phase::Cancel, Some(b)) => b,
+        _ => {
+            let b = measure(app, p)?;
+            if phase == Phase::Down {
+                let mut a = app.borrow_mut();
+                a.press_boxes.retain(|(q, _)| *q != p);
+                a.press_boxes.push((p, b));
+            }
+            b
+        }
+    };
+    if matches!(phase, Phase::Up | Phase::Cancel | Phase::Leave) {
+        app.borrow_mut().press_boxes.retain(|(q, _)| *q != p);
+    }
+    with_box(app, p, b)
+}
+
+/// The box of panel `p`'s canvas `[left, top, width, height]`, client px.
+fn measure(app: &Shared, p: Panel) -> Option<[f64; 4]> {
+    let r = app.borrow().screen.canvas(p)?.get_bounding_client_rect();
+    Some([r.left(), r.top(), r.width(), r.height()])
+}
+
+fn with_box(app: &Shared, p: Panel, b: [f64; 4]) -> Option<PixelMap> {
     let a = app.borrow();
     let c = a.screen.canvas(p)?;
-    let r = c.get_bounding_client_rect();
     Some(PixelMap {
-        origin: (r.left(), r.top()),
+        origin: (b[0], b[1]),
         scale: (
-            c.width() as f64 / r.width().max(1.0),
-            c.height() as f64 / r.height().max(1.0),
+            c.width() as f64 / b[2].max(1.0),
+            c.height() as f64 / b[3].max(1.0),
         ),
         view: a.screen.view(p)?,
     })

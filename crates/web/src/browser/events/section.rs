@@ -1,7 +1,9 @@
 //! The section: pointers (the path lab's vertices, the task disc, hovers),
 //! clicks and double-clicks, the arrow keys, the zoom (wheel, buttons).
 
-use super::{arrows, client, listen, on, pixel_map, pointer_input, target, value_at};
+use super::{
+    arrows, client, listen, on, pixel_map, pointer_input, pointer_pixel_map, target, value_at,
+};
 use crate::browser::app::{dispatch, Shared};
 use crate::model::gesture::Phase;
 use crate::model::panels::Panel;
@@ -21,9 +23,10 @@ pub fn attach(app: &Shared) {
         ("pointerleave", Phase::Leave),
     ] {
         listen(app, &t, name, true, move |app, e| {
-            let (Some(input), Some(map)) =
-                (pointer_input(e, phase), pixel_map(app, Panel::Section))
-            else {
+            let (Some(input), Some(map)) = (
+                pointer_input(e, phase),
+                pointer_pixel_map(app, Panel::Section, phase),
+            ) else {
                 return;
             };
             let (placing, drawing) = {

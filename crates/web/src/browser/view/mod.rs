@@ -32,6 +32,7 @@ pub struct Screen {
     pub canvases: Vec<(Panel, HtmlCanvasElement)>,
     views: Vec<(Panel, View)>,
     cache: Option<panels::ClassCache>,
+    map_base: Option<panels::MapBase>,
     tour_shown: Option<usize>,
     form: QueryText,
 }
@@ -53,6 +54,7 @@ impl Screen {
             canvases,
             views: Vec::new(),
             cache: None,
+            map_base: None,
             tour_shown: None,
             form: QueryText::default(),
         }
@@ -130,7 +132,12 @@ fn draw_panels(sc: &mut Screen, s: &PageState, r: Redraw, out: &mut Rendered) ->
             continue;
         }
         let t = now();
-        match panels::draw_canvas(canvas, *panel, s, &mut sc.cache) {
+        let drawn = if *panel == Panel::Map {
+            panels::draw_map(canvas, s, &mut sc.cache, &mut sc.map_base)
+        } else {
+            panels::draw_canvas(canvas, *panel, s, &mut sc.cache)
+        };
+        match drawn {
             Ok(Some(v)) => {
                 sc.views.retain(|(p, _)| p != panel);
                 sc.views.push((*panel, v));

@@ -1,15 +1,20 @@
 //! The panels on their canvases: the model's scenes drawn through a
 //! plotters canvas backend, raster backgrounds blitted as one `ImageData`;
-//! the map's topology raster cached per r2, window and size.
+//! the map's topology raster cached per r2, window and size, and its whole
+//! picture without the selection ring kept while nothing under the ring
+//! changes (a new selection is a copy of it plus the ring).
 
-use crate::browser::canvas::{blit, clear};
-use crate::model::panels::{draw_on, export_legend, Panel};
+use crate::browser::canvas::{blit, clear, context};
+use crate::browser::dom::js_err;
+use crate::model::map_base::map_base_key;
+use crate::model::panels::{draw_map_base, draw_on, export_legend, Panel};
 use crate::model::state::PageState;
 use ortho3r_plot::param_map;
 use ortho3r_plot::raster::{Background, Raster};
 use ortho3r_plot::view::{View, Window};
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
+use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 /// The cached topology raster of the map, keyed by what it depends on.
@@ -19,7 +24,64 @@ pub struct ClassCache {
     raster: Raster,
 }
 
-/// Draws a panel on its canvas; the map's topology raster is cached.
+/// The map's picture without the ring, on a canvas of its own, with the
+/// key it was drawn for ([`map_base_key`], the canvas size) and its view.
+pub struct MapBase {
+    key: (u64, u32, u32),
+    image: HtmlCanvasElement,
+    view: View,
+}
+
+/// Draws the map on its canvas: the kept picture plus the ring when its
+/// key is unchanged, else the whole picture (kept, then the ring).
+pub fn draw_map(
+    canvas: &HtmlCanvasElement,
+    s: &PageState,
+    cache: &mut Option<ClassCache>,
+    base: &mut Option<MapBase>,
+) -> Result<Option<View>, String> {
+    let key = (map_base_key(s), canvas.width(), canvas.height());
+    if base.as_ref().map(|b| b.key) != Some(key) {
+        *base = None;
+        let Some(view) = draw_canvas(canvas, Panel::Map, s, cache)? else {
+            return Ok(None);
+        };
+        let doc = web_sys::window()
+            .and_then(|w| w.document())
+            .ok_or("no document")?;
+        let image: HtmlCanvasElement = doc
+            .create_element("canvas")
+            .map_err(js_err)?
+            .dyn_into()
+            .map_err(|_| "not a canvas".to_string())?;
+        image.set_width(key.1);
+        image.set_height(key.2);
+        context(&image)?
+            .draw_image_with_html_canvas_element(canvas, 0.0, 0.0)
+            .map_err(js_err)?;
+        *base = Some(MapBase { key, image, view });
+    } else if let Some(b) = base.as_ref() {
+        context(canvas)?
+            .draw_image_with_html_canvas_element(&b.image, 0.0, 0.0)
+            .map_err(js_err)?;
+    }
+    let Some(b) = base.as_ref() else {
+        return Ok(None);
+    };
+    let m = s.man();
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
+    param_map::draw_selection(
+        &backend.into_drawing_area(),
+        &b.view,
+        s.window,
+        (m.d3(), m.d4()),
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(Some(b.view))
+}
+
+/// Draws a panel on its canvas (the map without its ring); the map's
+/// topology raster is cached.
 pub fn draw_canvas(
     canvas: &HtmlCanvasElement,
     panel: Panel,
@@ -49,6 +111,9 @@ pub fn draw_canvas(
     } else {
         None
     };
+    if panel == Panel::Map {
+        return draw_map_base(&root, s, cached, Background::Painter(&mut painter)).map(Some);
+    }
     draw_on(&root, panel, s, cached, Background::Painter(&mut painter))
 }
 
