@@ -32,6 +32,124 @@ use crate::math::angle::{angle_dist, wrap};
 use crate::robot::Robot;
 use std::f64::consts::PI;
 
+/// The trigonometric coefficients `[c0, c1, s1]` (degree 1) or
+/// `[c0, c1, s1, c2, s2]` (degree 2) of `f(θ)` from its values at the
+/// eight angles `2πk/8` (exact for these degrees).
+fn fourier<const N: usize>(f: impl Fn(f64) -> f64) -> [f64; N] {
+    let mut c = [0.0; N];
+    for k in 0..8 {
+        let th = 2.0 * PI * k as f64 / 8.0;
+        let v = f(th) / 8.0;
+        let (s1, c1) = th.sin_cos();
+        let (s2, c2) = (2.0 * th).sin_cos();
+        let basis = [1.0, 2.0 * c1, 2.0 * s1, 2.0 * c2, 2.0 * s2];
+        for (ci, b) in c.iter_mut().zip(basis) {
+            *ci += v * b;
+        }
+    }
+    c
+}
+
+/// The product of two trigonometric polynomials of degree 1, `[c0, c1, s1]`
+/// each, as `[c0, c1, s1, c2, s2]`.
+fn product(p: [f64; 3], q: [f64; 3]) -> [f64; 5] {
+    [
+        p[0] * q[0] + 0.5 * (p[1] * q[1] + p[2] * q[2]),
+        p[0] * q[1] + p[1] * q[0],
+        p[0] * q[2] + p[2] * q[0],
+        0.5 * (p[1] * q[1] - p[2] * q[2]),
+        0.5 * (p[1] * q[2] + p[2] * q[1]),
+    ]
+}
+
+/// `F(θ3)` of one robot for any section point, its θ3-dependence read once.
+///
+/// With `G0(θ3)` and `w(θ3)` of degree 1 and `n = u² + v²` of degree 2 (their
+/// coefficients read from eight samples), `A = (g − G0)/2` and
+/// `B = (z − cα2·(w + r2))/sα2` are of degree 1 with coefficients affine in
+/// `g` and `z`, and `F = A² + B² − n` follows by products of coefficients:
+/// no trigonometric call per point. (The maps and the section's regions
+/// count the solutions of tens of thousands of points of one robot.)
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quartic {
+    g0: [f64; 3],
+    w: [f64; 3],
+    n: [f64; 5],
+    sa: f64,
+    ca: f64,
+    r2: f64,
+    /// `cos, sin` of `θ` and `2θ` at the eight sample angles.
+    basis: [[f64; 4]; 8],
+}
+
+impl Quartic {
+    /// The θ3-dependence of robot `r`.
+    pub fn new(r: &Robot) -> Quartic {
+        let g0 = |t: f64| {
+            let ([_, _, w], _) = frame2(r, t);
+            1.0 + r.d3 * r.d3
+                + r.d4 * r.d4
+                + r.r3 * r.r3
+                + r.r2 * r.r2
+                + 2.0 * r.d3 * r.d4 * t.cos()
+                + 2.0 * r.r2 * w
+        };
+        let (sa, ca) = r.alpha2.sin_cos();
+        let mut basis = [[0.0; 4]; 8];
+        for (k, b) in basis.iter_mut().enumerate() {
+            let th = 2.0 * PI * k as f64 / 8.0;
+            *b = [th.cos(), th.sin(), (2.0 * th).cos(), (2.0 * th).sin()];
+        }
+        Quartic {
+            g0: fourier(g0),
+            w: fourier(|t| frame2(r, t).0[2]),
+            n: fourier(|t| {
+                let ([u, v, _], _) = frame2(r, t);
+                u * u + v * v
+            }),
+            sa,
+            ca,
+            r2: r.r2,
+            basis,
+        }
+    }
+
+    /// The coefficients `[c0, c1, s1, c2, s2]` of `F(θ3)` at `(ρ, z)` and the
+    /// size of its terms (the largest `A² + B² + n` at the sample angles:
+    /// the rounding-noise scale).
+    pub fn coefficients(&self, rho: f64, z: f64) -> ([f64; 5], f64) {
+        let g = rho * rho + z * z;
+        let a = [0.5 * (g - self.g0[0]), -0.5 * self.g0[1], -0.5 * self.g0[2]];
+        let k = -self.ca / self.sa;
+        let b = [
+            (z - self.ca * (self.w[0] + self.r2)) / self.sa,
+            k * self.w[1],
+            k * self.w[2],
+        ];
+        let (aa, bb) = (product(a, a), product(b, b));
+        let mut c = [0.0; 5];
+        for i in 0..5 {
+            c[i] = aa[i] + bb[i] - self.n[i];
+        }
+        let at3 = |p: [f64; 3], t: [f64; 4]| p[0] + p[1] * t[0] + p[2] * t[1];
+        let natural = self.basis.iter().fold(0.0f64, |m, &t| {
+            let n = self.n[0]
+                + self.n[1] * t[0]
+                + self.n[2] * t[1]
+                + self.n[3] * t[2]
+                + self.n[4] * t[3];
+            m.max(at3(a, t).powi(2) + at3(b, t).powi(2) + n)
+        });
+        (c, natural)
+    }
+
+    /// The real roots θ3 of `F` at `(ρ, z)`.
+    pub fn roots(&self, rho: f64, z: f64) -> Theta3Roots {
+        let (c, natural) = self.coefficients(rho, z);
+        roots_from(&c, natural)
+    }
+}
+
 /// `(A, B, u² + v²)` of the module doc at θ3 for `(g, z)`.
 fn abn(r: &Robot, g: f64, z: f64, theta3: f64) -> (f64, f64, f64) {
     let ([u, v, w], _) = frame2(r, theta3);
@@ -47,33 +165,16 @@ fn abn(r: &Robot, g: f64, z: f64, theta3: f64) -> (f64, f64, f64) {
     (0.5 * (g - g0), (z - ca * (w + r.r2)) / sa, u * u + v * v)
 }
 
-/// `F(θ3)` at the section point `(ρ, z)`.
+/// `F(θ3)` at the section point `(ρ, z)` (directly, from its definition).
 pub fn f_value(r: &Robot, rho: f64, z: f64, theta3: f64) -> f64 {
     let (a, b, n) = abn(r, rho * rho + z * z, z, theta3);
     a * a + b * b - n
 }
 
 /// The coefficients `[A0, A1, B1, A2, B2]` of `F(θ3)` at `(ρ, z)` and the
-/// size of its terms (the rounding-noise scale).
+/// size of its terms (the rounding-noise scale): [`Quartic::coefficients`].
 pub fn trig_coefficients(r: &Robot, rho: f64, z: f64) -> ([f64; 5], f64) {
-    let g = rho * rho + z * z;
-    let mut c = [0.0; 5];
-    let mut natural = 0.0f64;
-    const N: usize = 8;
-    for k in 0..N {
-        let th = 2.0 * PI * k as f64 / N as f64;
-        let (a, b, n) = abn(r, g, z, th);
-        let f = a * a + b * b - n;
-        natural = natural.max(a * a + b * b + n);
-        let (s1, c1) = th.sin_cos();
-        let (s2, c2) = (2.0 * th).sin_cos();
-        c[0] += f / N as f64;
-        c[1] += 2.0 * f * c1 / N as f64;
-        c[2] += 2.0 * f * s1 / N as f64;
-        c[3] += 2.0 * f * c2 / N as f64;
-        c[4] += 2.0 * f * s2 / N as f64;
-    }
-    (c, natural)
+    Quartic::new(r).coefficients(rho, z)
 }
 
 /// The real roots θ3 of `F` at `(ρ, z)`.
@@ -240,6 +341,33 @@ pub fn solve(r: &Robot, target: [f64; 3]) -> Result<IkSolutions> {
 mod tests {
     use super::*;
     use crate::general::kinematics::tests::robots;
+
+    #[test]
+    fn the_quartic_read_once_equals_f_from_its_definition() {
+        for r in robots(40) {
+            let q = Quartic::new(&r);
+            for k in 0..30 {
+                let (rho, z) = (
+                    0.2 * k as f64,
+                    1.7 * (k as f64 * 0.9).sin() * r.length_scale(),
+                );
+                let (c, natural) = q.coefficients(rho, z);
+                for j in 0..13 {
+                    let t = -PI + 0.5 * j as f64;
+                    let from_c = c[0]
+                        + c[1] * t.cos()
+                        + c[2] * t.sin()
+                        + c[3] * (2.0 * t).cos()
+                        + c[4] * (2.0 * t).sin();
+                    let direct = f_value(&r, rho, z, t);
+                    assert!(
+                        (from_c - direct).abs() <= 1e-12 * natural.max(1.0),
+                        "{r:?} ({rho}, {z}) θ3 = {t}: {from_c} vs {direct}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn every_posture_is_recovered_and_every_solution_reaches_the_target() {

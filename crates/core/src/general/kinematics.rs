@@ -85,16 +85,51 @@ pub fn jacobian(r: &Robot, q: Joints) -> [[f64; 3]; 3] {
 
 /// `det J` at `(θ2, θ3)` (θ1-free), the closed form of the module doc.
 pub fn det_j(r: &Robot, theta2: f64, theta3: f64) -> f64 {
-    let ([u, v, _], [du, dv, dw]) = frame2(r, theta3);
     let (s2, c2) = theta2.sin_cos();
-    let (sa, ca) = r.alpha2.sin_cos();
-    let p = c2 * u - s2 * v;
-    let q = s2 * u + c2 * v;
-    let dp = c2 * du - s2 * dv;
-    let dq = s2 * du + c2 * dv;
-    let s3 = theta3.sin();
-    let dg0 = -2.0 * r.d3 * r.d4 * s3 + 2.0 * r.r2 * dw;
-    q * (sa * dq + ca * dw) + 0.5 * sa * p * (dg0 + 2.0 * dp)
+    DetColumn::new(r, theta3).at(s2, c2)
+}
+
+/// `det J` along one θ3 column of the torus: what depends on θ3 alone
+/// (`u, v, u', v', w', G0'`) read once, then each θ2 costs a few products
+/// (the torus grids of the curves and the aspects).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DetColumn {
+    u: f64,
+    v: f64,
+    du: f64,
+    dv: f64,
+    dw: f64,
+    dg0: f64,
+    sa: f64,
+    ca: f64,
+}
+
+impl DetColumn {
+    /// The column θ3 of robot `r`.
+    pub fn new(r: &Robot, theta3: f64) -> DetColumn {
+        let ([u, v, _], [du, dv, dw]) = frame2(r, theta3);
+        let (sa, ca) = r.alpha2.sin_cos();
+        let dg0 = -2.0 * r.d3 * r.d4 * theta3.sin() + 2.0 * r.r2 * dw;
+        DetColumn {
+            u,
+            v,
+            du,
+            dv,
+            dw,
+            dg0,
+            sa,
+            ca,
+        }
+    }
+
+    /// `det J` at the θ2 of `(sin θ2, cos θ2)`.
+    pub fn at(&self, s2: f64, c2: f64) -> f64 {
+        let p = c2 * self.u - s2 * self.v;
+        let q = s2 * self.u + c2 * self.v;
+        let dp = c2 * self.du - s2 * self.dv;
+        let dq = s2 * self.du + c2 * self.dv;
+        q * (self.sa * dq + self.ca * self.dw) + 0.5 * self.sa * p * (self.dg0 + 2.0 * dp)
+    }
 }
 
 /// The gradient `(∂/∂θ2, ∂/∂θ3)` of [`det_j`], by central differences of

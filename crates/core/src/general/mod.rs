@@ -24,6 +24,7 @@
 pub mod ik;
 pub mod indices;
 pub mod kinematics;
+pub mod regions;
 pub mod singular;
 
 pub use kinematics::{det_j, forward, jacobian, section_point};
@@ -105,7 +106,7 @@ pub fn sampled(r: &Robot) -> GeneralGeometry {
     let curves = singular::curves(r, TORUS_GRID);
     let cusps: Vec<CuspPoint> = singular::cusps_by_turning(r, &curves);
     let node_points = singular::nodes(r, &curves, &cusps);
-    let (regions, counts) = section_regions(r, &curves);
+    let (regions, counts) = regions::section_regions(r, &curves);
     let l = r.length_scale();
     let generic = curves.iter().all(|c| {
         c.joints.iter().all(|p| {
@@ -127,76 +128,6 @@ pub fn sampled(r: &Robot) -> GeneralGeometry {
         generic,
         cuspidal: !cusps.is_empty(),
     }
-}
-
-/// `((enclosed 0, 2-solution, 4-solution regions, cavity, axial void),
-/// every count seen)` from a grid of the half-section around the images.
-fn section_regions(
-    r: &Robot,
-    curves: &[singular::Curve],
-) -> ((usize, usize, usize, bool, bool), Vec<usize>) {
-    let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
-    for c in curves {
-        for p in &c.image {
-            rmax = rmax.max(p[0]);
-            zmax = zmax.max(p[1].abs());
-        }
-    }
-    let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
-    let (nr, nz) = (SECTION_GRID, 2 * SECTION_GRID);
-    let count: Vec<usize> = (0..nr * nz)
-        .map(|k| {
-            let rho = rmax * ((k % nr) as f64 + 0.5) / nr as f64;
-            let z = -zmax + 2.0 * zmax * ((k / nr) as f64 + 0.5) / nz as f64;
-            ik::solution_count(r, rho, z)
-        })
-        .collect();
-    let mut uf = crate::math::unionfind::UnionFind::new(nr * nz);
-    for j in 0..nz {
-        for i in 0..nr {
-            let k = j * nr + i;
-            if i + 1 < nr && count[k] == count[k + 1] {
-                uf.union(k, k + 1);
-            }
-            if j + 1 < nz && count[k] == count[k + nr] {
-                uf.union(k, k + nr);
-            }
-        }
-    }
-    let mut comps: std::collections::BTreeMap<usize, (usize, bool, bool)> = Default::default();
-    for j in 0..nz {
-        for i in 0..nr {
-            let k = j * nr + i;
-            let root = uf.find(k);
-            let e = comps.entry(root).or_insert((count[k], false, false));
-            if i + 1 == nr || j == 0 || j + 1 == nz {
-                e.1 = true; // touches the outside
-            }
-            if i == 0 {
-                e.2 = true; // touches axis 1
-            }
-        }
-    }
-    let (mut zero, mut two, mut four, mut cavity, mut void) = (0, 0, 0, false, false);
-    for &(c, outside, axis) in comps.values() {
-        match c {
-            0 if !outside => {
-                if axis {
-                    void = true;
-                } else {
-                    zero += 1;
-                    cavity = true;
-                }
-            }
-            2 => two += 1,
-            4 => four += 1,
-            _ => {}
-        }
-    }
-    let mut seen = count;
-    seen.sort_unstable();
-    seen.dedup();
-    ((zero, two, four, cavity, void), seen)
 }
 
 #[cfg(test)]

@@ -19,7 +19,7 @@
 //! from cusps and from axis 1 (`ρ > 1e-6·L`).
 
 use super::ik::trig_coefficients;
-use super::kinematics::{det_gradient, det_j, section_jacobian, section_point};
+use super::kinematics::{det_gradient, det_j, section_jacobian, section_point, DetColumn};
 use crate::math::angle::wrap;
 use crate::robot::Robot;
 use serde::Serialize;
@@ -49,12 +49,28 @@ pub struct CuspPoint {
     pub after: usize,
 }
 
+/// `det J` on the `n × n` torus grid `θ = −π + (i + offset/h)·h`,
+/// `h = 2π/n`, row-major with θ2 along the rows and θ3 down the columns
+/// (one [`DetColumn`] per θ3, one `sin_cos` per θ2).
+pub fn det_grid(r: &Robot, n: usize, offset: f64) -> Vec<f64> {
+    let h = 2.0 * PI / n as f64;
+    let trig: Vec<(f64, f64)> = (0..n)
+        .map(|i| (-PI + h * i as f64 + offset).sin_cos())
+        .collect();
+    let mut d = Vec::with_capacity(n * n);
+    for j in 0..n {
+        let col = DetColumn::new(r, -PI + h * j as f64 + offset);
+        d.extend(trig.iter().map(|&(s2, c2)| col.at(s2, c2)));
+    }
+    d
+}
+
 /// The singular curves of `r` from an `n × n` grid of the torus.
 pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     let n = n.max(16);
     let h = 2.0 * PI / n as f64;
     let at = |i: usize| -PI + h * (i % n) as f64;
-    let d: Vec<f64> = (0..n * n).map(|k| det_j(r, at(k % n), at(k / n))).collect();
+    let d = det_grid(r, n, 0.0);
     let val = |i: usize, j: usize| d[(j % n) * n + (i % n)];
     // crossing ids: horizontal edge (i, j)-(i+1, j) is 2(j·n + i), vertical
     // edge (i, j)-(i, j+1) is 2(j·n + i) + 1
@@ -367,13 +383,9 @@ fn crossing(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> Option<[f
 pub fn aspects(r: &Robot, n: usize) -> usize {
     let n = n.max(16);
     let h = 2.0 * PI / n as f64;
-    let sign: Vec<i8> = (0..n * n)
-        .map(|k| {
-            let d = det_j(
-                r,
-                -PI + h * (k % n) as f64 + 0.5 * h,
-                -PI + h * (k / n) as f64 + 0.5 * h,
-            );
+    let sign: Vec<i8> = det_grid(r, n, 0.5 * h)
+        .into_iter()
+        .map(|d| {
             if d > 0.0 {
                 1
             } else if d < 0.0 {

@@ -1,0 +1,220 @@
+//! The half-section's regions by their number of inverse solutions, for
+//! any robot: solution counts on a grid around the singular curves' images,
+//! joined into connected regions.
+//!
+//! The count changes only across the images of the singular curves (by 2),
+//! so a block of the grid that no image passes through has one count: the
+//! grid is cut into blocks of [`BLOCK`] × [`BLOCK`] cells, the blocks within
+//! a cell of an image point (the images sampled at most half a cell apart)
+//! are counted cell by cell, every other block once at its centre. This
+//! counts about a fifth of the cells and gives the same counts as all of
+//! them (tested on random robots).
+
+use super::ik::Quartic;
+use super::singular::Curve;
+use super::SECTION_GRID;
+use crate::robot::Robot;
+
+/// Side of a block, in cells.
+pub const BLOCK: usize = 4;
+
+/// The grid: `nr × nz` cells over `[0, rmax] × [−zmax, zmax]`, row-major
+/// from `z = −zmax`, counts at the cell centres.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionGrid {
+    /// Cells along ρ.
+    pub nr: usize,
+    /// Cells along z.
+    pub nz: usize,
+    /// ρ of the far edge.
+    pub rmax: f64,
+    /// |z| of the top and bottom edges.
+    pub zmax: f64,
+}
+
+impl SectionGrid {
+    /// The centre `(ρ, z)` of cell `(i, j)`.
+    pub fn centre(&self, i: usize, j: usize) -> (f64, f64) {
+        (
+            self.rmax * (i as f64 + 0.5) / self.nr as f64,
+            -self.zmax + 2.0 * self.zmax * (j as f64 + 0.5) / self.nz as f64,
+        )
+    }
+
+    /// The count of every cell by solving each one (the reference).
+    pub fn counts_everywhere(&self, r: &Robot) -> Vec<usize> {
+        let q = Quartic::new(r);
+        (0..self.nr * self.nz)
+            .map(|k| {
+                let (rho, z) = self.centre(k % self.nr, k / self.nr);
+                q.roots(rho, z).len()
+            })
+            .collect()
+    }
+
+    /// The count of every cell, solving only the blocks the images of
+    /// `curves` pass near (see the module doc).
+    pub fn counts(&self, r: &Robot, curves: &[Curve]) -> Vec<usize> {
+        self.counts_solving(r, curves).0
+    }
+
+    /// [`SectionGrid::counts`] and how many points it solved.
+    pub fn counts_solving(&self, r: &Robot, curves: &[Curve]) -> (Vec<usize>, usize) {
+        let (bw, bh) = (self.nr.div_ceil(BLOCK), self.nz.div_ceil(BLOCK));
+        let cell = (self.rmax / self.nr as f64, 2.0 * self.zmax / self.nz as f64);
+        let mut near = vec![false; bw * bh];
+        let mut mark = |rho: f64, z: f64| {
+            for (dr, dz) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
+                let i = ((rho + dr * cell.0) / cell.0).floor();
+                let j = ((z + self.zmax + dz * cell.1) / cell.1).floor();
+                if i >= 0.0 && j >= 0.0 {
+                    let (bi, bj) = (i as usize / BLOCK, j as usize / BLOCK);
+                    if bi < bw && bj < bh {
+                        near[bj * bw + bi] = true;
+                    }
+                }
+            }
+        };
+        for c in curves {
+            let n = c.image.len();
+            for k in 0..n {
+                let (a, b) = (c.image[k], c.image[(k + 1) % n]);
+                let steps = ((b[0] - a[0]).abs() / cell.0)
+                    .max((b[1] - a[1]).abs() / cell.1)
+                    .mul_add(2.0, 1.0)
+                    .min(1e5) as usize;
+                for s in 0..=steps {
+                    let t = s as f64 / steps as f64;
+                    mark(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]));
+                }
+            }
+        }
+        let q = Quartic::new(r);
+        let mut out = vec![0; self.nr * self.nz];
+        let mut solved = 0;
+        for bj in 0..bh {
+            for bi in 0..bw {
+                let (i0, j0) = (bi * BLOCK, bj * BLOCK);
+                let (i1, j1) = ((i0 + BLOCK).min(self.nr), (j0 + BLOCK).min(self.nz));
+                if near[bj * bw + bi] {
+                    for j in j0..j1 {
+                        for i in i0..i1 {
+                            let (rho, z) = self.centre(i, j);
+                            out[j * self.nr + i] = q.roots(rho, z).len();
+                        }
+                    }
+                    solved += (i1 - i0) * (j1 - j0);
+                } else {
+                    let (rho, z) = self.centre((i0 + i1 - 1) / 2, (j0 + j1 - 1) / 2);
+                    let n = q.roots(rho, z).len();
+                    solved += 1;
+                    for j in j0..j1 {
+                        out[j * self.nr + i0..j * self.nr + i1].fill(n);
+                    }
+                }
+            }
+        }
+        (out, solved)
+    }
+}
+
+/// `((enclosed 0, 2-solution, 4-solution regions, cavity, axial void),
+/// every count seen)` from a grid of the half-section around the images
+/// ([`SECTION_GRID`] ρ cells, twice as many in z).
+pub fn section_regions(
+    r: &Robot,
+    curves: &[Curve],
+) -> ((usize, usize, usize, bool, bool), Vec<usize>) {
+    let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
+    for c in curves {
+        for p in &c.image {
+            rmax = rmax.max(p[0]);
+            zmax = zmax.max(p[1].abs());
+        }
+    }
+    let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
+    let (nr, nz) = (SECTION_GRID, 2 * SECTION_GRID);
+    let count = SectionGrid { nr, nz, rmax, zmax }.counts(r, curves);
+    let mut uf = crate::math::unionfind::UnionFind::new(nr * nz);
+    for j in 0..nz {
+        for i in 0..nr {
+            let k = j * nr + i;
+            if i + 1 < nr && count[k] == count[k + 1] {
+                uf.union(k, k + 1);
+            }
+            if j + 1 < nz && count[k] == count[k + nr] {
+                uf.union(k, k + nr);
+            }
+        }
+    }
+    let mut comps: std::collections::BTreeMap<usize, (usize, bool, bool)> = Default::default();
+    for j in 0..nz {
+        for i in 0..nr {
+            let k = j * nr + i;
+            let root = uf.find(k);
+            let e = comps.entry(root).or_insert((count[k], false, false));
+            if i + 1 == nr || j == 0 || j + 1 == nz {
+                e.1 = true; // touches the outside
+            }
+            if i == 0 {
+                e.2 = true; // touches axis 1
+            }
+        }
+    }
+    let (mut zero, mut two, mut four, mut cavity, mut void) = (0, 0, 0, false, false);
+    for &(c, outside, axis) in comps.values() {
+        match c {
+            0 if !outside => {
+                if axis {
+                    void = true;
+                } else {
+                    zero += 1;
+                    cavity = true;
+                }
+            }
+            2 => two += 1,
+            4 => four += 1,
+            _ => {}
+        }
+    }
+    let mut seen = count;
+    seen.sort_unstable();
+    seen.dedup();
+    ((zero, two, four, cavity, void), seen)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::general::{kinematics, singular, TORUS_GRID};
+
+    #[test]
+    fn counting_near_the_images_only_gives_every_cells_count() {
+        let mut solved = 0.0;
+        let robots = kinematics::tests::robots(30);
+        for r in &robots {
+            let curves = singular::curves(r, TORUS_GRID);
+            let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
+            for p in curves.iter().flat_map(|c| &c.image) {
+                rmax = rmax.max(p[0]);
+                zmax = zmax.max(p[1].abs());
+            }
+            let g = SectionGrid {
+                nr: SECTION_GRID,
+                nz: 2 * SECTION_GRID,
+                rmax: 1.05 * rmax,
+                zmax: 1.05 * zmax,
+            };
+            let ((fast, work), all) = (g.counts_solving(r, &curves), g.counts_everywhere(r));
+            let differ = fast.iter().zip(&all).filter(|(a, b)| a != b).count();
+            assert_eq!(differ, 0, "{r:?}: {differ} cells differ");
+            assert!(
+                all.iter().any(|&n| n > 0),
+                "{r:?}: the grid sees the workspace"
+            );
+            solved += work as f64 / all.len() as f64 / robots.len() as f64;
+        }
+        assert!(solved < 0.5, "solved {:.0} % of the cells", 100.0 * solved);
+        println!("solved {:.1} % of the cells", 100.0 * solved);
+    }
+}
