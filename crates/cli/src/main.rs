@@ -8,6 +8,7 @@ mod design;
 mod figures;
 mod general;
 mod kind;
+mod map;
 mod paper;
 mod path;
 
@@ -135,6 +136,11 @@ enum Cmd {
     /// `--line RHO0,Z0,RHO1,Z1`; CSV rows per waypoint and branch, or
     /// `--json` for the summary (branches, loop permutation, verdict).
     Path(path::PathArgs),
+    /// The classes of robots over any two parameters (`--x NAME:MIN:MAX
+    /// --y NAME:MIN:MAX`, NAME one of d3, d4, r2, r3, alpha2, alpha3):
+    /// `--csv` rows per cell, `--json` with the traced boundaries, or
+    /// `--plot FILE`.
+    Map(map::MapArgs),
     /// Prints every number the paper gives next to ours, with the difference.
     Paper {
         /// Print JSON.
@@ -207,6 +213,7 @@ fn main() -> ExitCode {
         .map(|_| format!("wrote {}\n", out.display())),
         Cmd::Design(a) => design::run(a),
         Cmd::Path(a) => path::run(a),
+        Cmd::Map(a) => map::run(a),
         Cmd::Paper { json } => Ok(paper::table(json)),
     };
     match res {

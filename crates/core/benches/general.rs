@@ -18,9 +18,10 @@ fn benches(c: &mut Criterion) {
         b.iter(|| ik::solve(black_box(&r), black_box([2.0, 0.5, 0.3])))
     });
     let q = ik::Quartic::new(&r);
-    c.bench_function("general: solution count of one point (quartic read once)", |b| {
-        b.iter(|| q.roots(black_box(2.0), black_box(0.5)).len())
-    });
+    c.bench_function(
+        "general: solution count of one point (quartic read once)",
+        |b| b.iter(|| q.roots(black_box(2.0), black_box(0.5)).len()),
+    );
     c.bench_function("general: K⁻¹ mean and max", |b| {
         b.iter(|| indices::kinv_stats(black_box(&r)))
     });

@@ -56,6 +56,10 @@ pub enum Error {
     /// preset outside the half-plane ρ >= 0).
     #[error("invalid path: {0}")]
     InvalidPath(String),
+    /// A class map that cannot be drawn (unknown parameter, an empty or
+    /// reversed axis, robots outside the validated domain).
+    #[error("invalid map: {0}")]
+    InvalidMap(String),
     /// A path-lab preset the manipulator does not have (no cusp to loop
     /// around, no node to cross): the sentence says which.
     #[error("{0}")]

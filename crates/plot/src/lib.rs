@@ -21,6 +21,7 @@
 
 pub mod arm;
 pub mod chart;
+pub mod class_map;
 pub mod figures;
 pub mod front;
 pub mod iso;

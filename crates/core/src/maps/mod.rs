@@ -1,5 +1,6 @@
 //! Maps over the `(d3, d4)` parameter plane for a fixed `r2`.
 
+pub mod classes;
 pub mod progressive;
 
 use crate::classify::{classify, Topology};

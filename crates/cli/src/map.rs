@@ -1,0 +1,225 @@
+//! `ortho3r map`: the classes of robots over any two of their parameters
+//! (`ortho3r_core::maps::classes`), as CSV rows, JSON with the traced
+//! boundaries, or the picture (`ortho3r_plot::class_map`).
+
+use crate::general::Twists;
+use clap::Args;
+use ortho3r_core::maps::classes::{Axis, ClassMap, MapSpec, RobotParams};
+use ortho3r_plot::chart::FrameStyle;
+use ortho3r_plot::raster::Background;
+use plotters::prelude::*;
+use serde_json::{json, Value};
+
+/// The arguments of `ortho3r map`.
+#[derive(Args)]
+#[command(group(clap::ArgGroup::new("output").required(true).args(["csv", "json", "plot"])))]
+pub struct MapArgs {
+    /// The horizontal axis, NAME:MIN:MAX with NAME one of d3, d4, r2, r3,
+    /// alpha2, alpha3 (twists in degrees).
+    #[arg(long, value_name = "NAME:MIN:MAX", allow_hyphen_values = true)]
+    x: String,
+    /// The vertical axis, NAME:MIN:MAX.
+    #[arg(long, value_name = "NAME:MIN:MAX", allow_hyphen_values = true)]
+    y: String,
+    /// Cells along x (default 40).
+    #[arg(long, value_name = "N", default_value_t = 40)]
+    nx: usize,
+    /// Cells along y (default 30).
+    #[arg(long, value_name = "M", default_value_t = 30)]
+    ny: usize,
+    /// d3 where it is not mapped (default 2).
+    #[arg(long, allow_negative_numbers = true)]
+    d3: Option<f64>,
+    /// d4 where it is not mapped (default 1.5).
+    #[arg(long, allow_negative_numbers = true)]
+    d4: Option<f64>,
+    /// r2 where it is not mapped (default 1).
+    #[arg(long, allow_negative_numbers = true)]
+    r2: Option<f64>,
+    /// α2, α3 (degrees) and r3 where they are not mapped.
+    #[command(flatten)]
+    twists: Twists,
+    /// One CSV row per cell: x,y,cusps,nodes,max_solutions,cavity,cuspidal,wt.
+    #[arg(long)]
+    csv: bool,
+    /// JSON: the axes, the fixed parameters, the cells, the classes and the
+    /// boundaries as polylines.
+    #[arg(long)]
+    json: bool,
+    /// Draw the map to FILE, `.svg` or `.png`.
+    #[arg(long, value_name = "FILE")]
+    plot: Option<std::path::PathBuf>,
+    /// Size of the picture in pixels, `WxH`.
+    #[arg(long, default_value = "900x760")]
+    size: String,
+}
+
+impl MapArgs {
+    /// The map asked for.
+    fn spec(&self) -> Result<MapSpec, String> {
+        let d = RobotParams::DEFAULT;
+        let fixed = RobotParams {
+            d3: self.d3.unwrap_or(d.d3),
+            d4: self.d4.unwrap_or(d.d4),
+            r2: self.r2.unwrap_or(d.r2),
+            r3: self.twists.r3.unwrap_or(d.r3),
+            alpha2: self.twists.alpha2.unwrap_or(d.alpha2),
+            alpha3: self.twists.alpha3.unwrap_or(d.alpha3),
+        };
+        let e = |e: ortho3r_core::Error| e.to_string();
+        let x = Axis::parse(&self.x, self.nx).map_err(e)?;
+        let y = Axis::parse(&self.y, self.ny).map_err(e)?;
+        if self.nx * self.ny > 250_000 {
+            return Err(format!(
+                "{} × {} cells is more than 250000: choose a smaller --nx or --ny",
+                self.nx, self.ny
+            ));
+        }
+        // the fixed parameters make a robot of their own
+        fixed
+            .robot()
+            .map_err(|e| format!("the fixed parameters: {e}"))?;
+        MapSpec::new(x, y, fixed).map_err(e)
+    }
+}
+
+/// Runs `ortho3r map`.
+pub fn run(a: MapArgs) -> Result<String, String> {
+    let spec = a.spec()?;
+    // a picture that cannot be drawn is refused before the computation
+    let size = match &a.plot {
+        Some(out) => {
+            let ext = out
+                .extension()
+                .and_then(|e| e.to_str())
+                .map(|e| e.to_ascii_lowercase());
+            if !matches!(ext.as_deref(), Some("svg" | "png")) {
+                return Err(format!(
+                    "{}: the output must end in .svg or .png",
+                    out.display()
+                ));
+            }
+            Some(crate::parse_size(&a.size)?)
+        }
+        None => None,
+    };
+    let map = ClassMap::compute(spec).map_err(|e| e.to_string())?;
+    if a.csv {
+        return Ok(csv(&map));
+    }
+    if a.json {
+        return Ok(format!("{}\n", json_of(&map)));
+    }
+    let out = a.plot.as_ref().expect("one output is required");
+    plot(&map, out, size.unwrap_or((900, 760)))?;
+    Ok(format!("wrote {}\n", out.display()))
+}
+
+/// A number as the outputs write it: to 1e-9, shortest form.
+fn num(v: f64) -> String {
+    ortho3r_core::error::short((v * 1e9).round() / 1e9)
+}
+
+/// The CSV rows.
+pub fn csv(map: &ClassMap) -> String {
+    let mut out = String::from("x,y,cusps,nodes,max_solutions,cavity,cuspidal,wt\n");
+    for ((x, y), c) in map.spec.centres().into_iter().zip(&map.cells) {
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{}\n",
+            num(x),
+            num(y),
+            c.cusps,
+            c.nodes,
+            c.max_solutions,
+            u8::from(c.cavity),
+            u8::from(c.cuspidal),
+            c.wt.map(|t| t.label()).unwrap_or("")
+        ));
+    }
+    out
+}
+
+/// The JSON document.
+pub fn json_of(map: &ClassMap) -> Value {
+    let s = map.spec;
+    let axis = |a: Axis| json!({"name": a.param.name(), "min": a.min, "max": a.max, "n": a.n});
+    let cells: Vec<Value> = s
+        .centres()
+        .into_iter()
+        .zip(&map.cells)
+        .map(|((x, y), c)| {
+            json!({
+                "x": x, "y": y, "cusps": c.cusps, "nodes": c.nodes,
+                "max_solutions": c.max_solutions, "cavity": c.cavity,
+                "cuspidal": c.cuspidal, "wt": c.wt.map(|t| t.label()),
+            })
+        })
+        .collect();
+    let classes: Vec<Value> = map
+        .classes()
+        .into_iter()
+        .map(|(c, n)| {
+            json!({
+                "cusps": c.cusps, "nodes": c.nodes, "max_solutions": c.max_solutions,
+                "cavity": c.cavity, "cuspidal": c.cuspidal,
+                "wt": c.wt.map(|t| t.label()), "cells": n, "label": c.describe(),
+            })
+        })
+        .collect();
+    json!({
+        "x": axis(s.x),
+        "y": axis(s.y),
+        "fixed": {
+            "d3": s.fixed.d3, "d4": s.fixed.d4, "r2": s.fixed.r2,
+            "alpha2": s.fixed.alpha2, "alpha3": s.fixed.alpha3, "r3": s.fixed.r3,
+        },
+        "cells": cells,
+        "classes": classes,
+        "boundaries": map.boundaries(),
+    })
+}
+
+/// Draws the map to `out` (`.svg` or `.png`).
+fn plot(map: &ClassMap, out: &std::path::Path, size: (u32, u32)) -> Result<(), String> {
+    if size.0 < 200 || size.1 < 150 || size.0 > 8000 || size.1 > 8000 {
+        return Err(format!(
+            "the size {}x{} is outside 200x150 … 8000x8000",
+            size.0, size.1
+        ));
+    }
+    let ext = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
+    ortho3r_plot::register_system_font()?;
+    let e = |e: ortho3r_plot::PlotError| e.to_string();
+    match ext.as_deref() {
+        Some("svg") => {
+            std::fs::File::create(out)
+                .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+            let root = SVGBackend::new(out, size).into_drawing_area();
+            ortho3r_plot::class_map::draw(
+                &root,
+                map,
+                FrameStyle::PANEL,
+                Background::Cells(map.spec.y.n.max(60)),
+            )
+            .map_err(e)?;
+            root.present()
+                .map_err(|x| format!("cannot write {}: {x}", out.display()))
+        }
+        Some("png") => {
+            std::fs::File::create(out)
+                .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+            let root = BitMapBackend::new(out, size).into_drawing_area();
+            ortho3r_plot::class_map::draw(&root, map, FrameStyle::PANEL, Background::Pixels)
+                .map_err(e)?;
+            root.present()
+                .map_err(|x| format!("cannot write {}: {x}", out.display()))
+        }
+        _ => Err(format!(
+            "{}: the output must end in .svg or .png",
+            out.display()
+        )),
+    }
+}
