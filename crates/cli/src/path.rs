@@ -33,9 +33,12 @@ pub struct PathArgs {
     #[arg(long)]
     json: bool,
     /// Also draw the section with the path and the branches in joint space
-    /// to FILE, `.svg` or `.png`.
+    /// to FILE, `.svg` or `.png` (the family's robots only, for now).
     #[arg(long, value_name = "FILE")]
     plot: Option<std::path::PathBuf>,
+    /// The robot's twists and third offset (any 3R; absent: the family's).
+    #[command(flatten)]
+    twists: crate::general::Twists,
 }
 
 fn list(flag: &str, text: &str, names: &[&str]) -> Result<Vec<f64>, String> {
@@ -170,8 +173,24 @@ fn path(a: &PathArgs) -> Result<Path, String> {
 /// Runs `ortho3r path`.
 pub fn run(a: PathArgs) -> Result<String, String> {
     let v = numbers(&a.params, &["D3", "D4", "R2"])?;
-    let man = manipulator(&v)?;
+    let robot = a.twists.robot(v[0], v[1], v[2])?;
     let path = path(&a)?;
+    let Some(man) = robot.as_family() else {
+        // any 3R robot: the general chain (no figure yet)
+        if a.plot.is_some() {
+            return Err(
+                "--plot draws the family's robots only (for now): drop --plot, or the twists"
+                    .into(),
+            );
+        }
+        let t = ortho3r_core::path::track_robot(&robot, &path);
+        return Ok(if a.json {
+            summary(&t).to_string() + "\n"
+        } else {
+            rows(&path, &t)?
+        });
+    };
+    let _ = manipulator(&v)?;
     if let Some(out) = &a.plot {
         crate::design::plot_format(out)?;
     }

@@ -198,3 +198,43 @@ fn csv_batches_take_the_robot_columns_in_any_order_and_echo_them() {
     let o = o.wait_with_output().unwrap();
     assert!(String::from_utf8_lossy(&o.stderr).contains("any of alpha2, alpha3, r3 may follow it"));
 }
+
+#[test]
+fn path_follows_a_twisted_robot_and_the_family_flags_change_nothing() {
+    let circle = ["--circle", "1.40,-0.5074,0.2"];
+    let mut plain = vec!["path", "2", "1.5", "1"];
+    plain.extend(circle);
+    let mut fam = plain.clone();
+    fam.extend(["--alpha2", "-90", "--alpha3", "90", "--r3", "0"]);
+    let (a, b) = (run(&plain), run(&fam));
+    assert!(a.status.success() && b.status.success());
+    assert_eq!(a.stdout, b.stdout, "the family's twists: the same rows");
+    // α3 = 87°: the loop about a cusp exchanges postures
+    let mut tw = plain.clone();
+    tw.extend(["--alpha3", "87", "--r3", "0.05", "--json"]);
+    let j = json(&tw);
+    assert!(
+        j["verdict"].as_str().unwrap().contains("changes posture"),
+        "{j}"
+    );
+    let r = Robot::from_degrees(-90.0, 87.0, 2.0, 1.5, 1.0, 0.05).unwrap();
+    // every start and end posture reaches its waypoint (the circle's first)
+    let p0 = [1.6, 0.0, -0.5074];
+    for b in j["branches"].as_array().unwrap() {
+        if b["start_i"] == 0 {
+            let q: Vec<f64> = b["start"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            let f = forward(&r, [q[0], q[1], q[2]]);
+            assert!((0..3).all(|k| (f[k] - p0[k]).abs() < 1e-8), "{f:?}");
+        }
+    }
+    let mut plot = plain.clone();
+    plot.extend(["--alpha3", "87", "--plot", "x.svg"]);
+    let o = run(&plot);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("family's robots only"));
+}

@@ -378,39 +378,103 @@ fn crossing(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> Option<[f
         .then(|| [a0[0] + s * da[0], a0[1] + s * da[1]])
 }
 
-/// The aspects: connected regions of the torus where `det J` keeps its
-/// sign, counted on an `n × n` grid (wrapping at ±π).
+/// Number of aspects: the connected sign regions of `det J` on an `n × n`
+/// cell grid of the torus ([`AspectGrid`]).
 pub fn aspects(r: &Robot, n: usize) -> usize {
-    let n = n.max(16);
-    let h = 2.0 * PI / n as f64;
-    let sign: Vec<i8> = det_grid(r, n, 0.5 * h)
-        .into_iter()
-        .map(|d| {
-            if d > 0.0 {
-                1
-            } else if d < 0.0 {
-                -1
-            } else {
-                0
-            }
-        })
-        .collect();
-    let mut uf = crate::math::unionfind::UnionFind::new(n * n);
-    for j in 0..n {
-        for i in 0..n {
-            let k = j * n + i;
-            for m in [j * n + (i + 1) % n, ((j + 1) % n) * n + i] {
-                if sign[k] != 0 && sign[k] == sign[m] {
-                    uf.union(k, m);
+    AspectGrid::new(r, n).count
+}
+
+/// The aspects of a robot on an `n × n` cell grid of the torus: each cell
+/// (sampled at its centre) labelled by its connected sign region of
+/// `det J` (0-based, in the order of the cells; a cell exactly on
+/// `det J = 0` is `usize::MAX`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AspectGrid {
+    n: usize,
+    labels: Vec<usize>,
+    sign: Vec<i8>,
+    /// Number of aspects.
+    pub count: usize,
+}
+
+impl AspectGrid {
+    /// The grid of `r` (`n` at least 16).
+    pub fn new(r: &Robot, n: usize) -> AspectGrid {
+        let n = n.max(16);
+        let h = 2.0 * PI / n as f64;
+        let sign: Vec<i8> = det_grid(r, n, 0.5 * h)
+            .into_iter()
+            .map(|d| {
+                if d > 0.0 {
+                    1
+                } else if d < 0.0 {
+                    -1
+                } else {
+                    0
+                }
+            })
+            .collect();
+        let mut uf = crate::math::unionfind::UnionFind::new(n * n);
+        for j in 0..n {
+            for i in 0..n {
+                let k = j * n + i;
+                for m in [j * n + (i + 1) % n, ((j + 1) % n) * n + i] {
+                    if sign[k] != 0 && sign[k] == sign[m] {
+                        uf.union(k, m);
+                    }
                 }
             }
         }
+        let mut names: std::collections::HashMap<usize, usize> = Default::default();
+        let labels = (0..n * n)
+            .map(|k| {
+                if sign[k] == 0 {
+                    return usize::MAX;
+                }
+                let root = uf.find(k);
+                let next = names.len();
+                *names.entry(root).or_insert(next)
+            })
+            .collect();
+        AspectGrid {
+            n,
+            labels,
+            count: names.len(),
+            sign,
+        }
     }
-    let mut roots: Vec<usize> = (0..n * n)
-        .filter(|&k| sign[k] != 0)
-        .map(|k| uf.find(k))
-        .collect();
-    roots.sort_unstable();
-    roots.dedup();
-    roots.len()
+
+    /// The aspect of the posture `(θ2, θ3)` of `r`: its cell's, or, when
+    /// the cell's centre is on the other side of a singular curve (the
+    /// posture is within a cell of it), the nearest cell of the posture's
+    /// own sign of `det J`.
+    pub fn label(&self, r: &Robot, theta2: f64, theta3: f64) -> usize {
+        let n = self.n as i64;
+        let h = 2.0 * PI / self.n as f64;
+        let cell = |t: f64| (((t + PI) / h).floor() as i64).rem_euclid(n);
+        let (i, j) = (cell(theta2), cell(theta3));
+        let d = det_j(r, theta2, theta3);
+        let want: i8 = if d > 0.0 {
+            1
+        } else if d < 0.0 {
+            -1
+        } else {
+            0
+        };
+        let at = |i: i64, j: i64| (j.rem_euclid(n) * n + i.rem_euclid(n)) as usize;
+        for ring in 0..=3i64 {
+            for dj in -ring..=ring {
+                for di in -ring..=ring {
+                    if di.abs().max(dj.abs()) != ring {
+                        continue;
+                    }
+                    let k = at(i + di, j + dj);
+                    if self.sign[k] == want && want != 0 {
+                        return self.labels[k];
+                    }
+                }
+            }
+        }
+        self.labels[at(i, j)]
+    }
 }

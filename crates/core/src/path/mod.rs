@@ -47,7 +47,7 @@ pub mod waypoints;
 
 pub use plan::{end_points, plan, NoPlan};
 pub use presets::{disc_in_one_region, preset, Polyline, Preset};
-pub use track::{isolated, joint_distance, track, track_path};
+pub use track::{isolated, joint_distance, track, track_chain, track_path, track_robot, Chain};
 pub use tracking::{Branch, Event, Sample, Tracking};
 pub use waypoints::Path;
 

@@ -4,11 +4,67 @@
 use super::tracking::{Branch, Event, Sample, Tracking};
 use super::waypoints::{dist3, Path};
 use super::{DET_TOL, STEP_MIN};
-use crate::kinematics::ik::solve;
-use crate::kinematics::{det_j, jacobian, Joints};
+use crate::error::Result;
+use crate::kinematics::ik::IkSolutions;
+use crate::kinematics::Joints;
 use crate::math::angle::{angle_dist, wrap};
 use crate::params::Manipulator;
+use crate::robot::Robot;
 use crate::singular::aspects::AspectMap;
+
+/// What the continuation needs of a robot: every inverse solution of a
+/// point, `det J`, the Jacobian, and its sizes. The family's
+/// [`Manipulator`] and any [`Robot`] are chains; the tracking is written
+/// once for both.
+pub trait Chain {
+    /// Every inverse solution of the end point `p`.
+    fn inverse(&self, p: [f64; 3]) -> Result<IkSolutions>;
+    /// `det J` at `(θ2, θ3)`.
+    fn det(&self, theta2: f64, theta3: f64) -> f64;
+    /// The Jacobian at `q`.
+    fn jac(&self, q: Joints) -> [[f64; 3]; 3];
+    /// The length scale `L` (the family's `1 + d3 + d4 + r2`; a robot's
+    /// adds `|r3|`).
+    fn length(&self) -> f64;
+    /// d4.
+    fn d4(&self) -> f64;
+}
+
+impl Chain for Manipulator {
+    fn inverse(&self, p: [f64; 3]) -> Result<IkSolutions> {
+        crate::kinematics::ik::solve(self, p)
+    }
+    fn det(&self, theta2: f64, theta3: f64) -> f64 {
+        crate::kinematics::det_j(self, theta2, theta3)
+    }
+    fn jac(&self, q: Joints) -> [[f64; 3]; 3] {
+        crate::kinematics::jacobian(self, q)
+    }
+    fn length(&self) -> f64 {
+        1.0 + self.d3 + self.d4 + self.r2
+    }
+    fn d4(&self) -> f64 {
+        self.d4
+    }
+}
+
+impl Chain for Robot {
+    fn inverse(&self, p: [f64; 3]) -> Result<IkSolutions> {
+        crate::general::ik::solve(self, p)
+    }
+    fn det(&self, theta2: f64, theta3: f64) -> f64 {
+        crate::general::det_j(self, theta2, theta3)
+    }
+    fn jac(&self, q: Joints) -> [[f64; 3]; 3] {
+        crate::general::jacobian(self, q)
+    }
+    fn length(&self) -> f64 {
+        self.length_scale()
+    }
+    fn d4(&self) -> f64 {
+        Robot::d4(self)
+    }
+}
 
 /// Absolute slack (radians) of a continuation match.
 const MATCH_ABS: f64 = 1e-7;
@@ -40,13 +96,13 @@ pub fn isolated(s: &crate::kinematics::ik::IkSolutions) -> Vec<Joints> {
 }
 
 /// Solves `J(q)·dq = dp` (`None` when `J` is singular).
-fn joint_step(man: &Manipulator, q: Joints, dp: [f64; 3]) -> Option<[f64; 3]> {
-    crate::kinematics::ik::solve3(jacobian(man, q), dp)
+fn joint_step<C: Chain>(c: &C, q: Joints, dp: [f64; 3]) -> Option<[f64; 3]> {
+    crate::kinematics::ik::solve3(c.jac(q), dp)
 }
 
-/// The singular tolerance of `man`: `DET_TOL·d4·L²`, `L = 1 + d3 + d4 + r2`.
-pub(crate) fn det_tol(man: &Manipulator) -> f64 {
-    DET_TOL * man.d4 * (1.0 + man.d3 + man.d4 + man.r2).powi(2)
+/// The singular tolerance of a chain: `DET_TOL·d4·L²`.
+pub(crate) fn det_tol<C: Chain>(c: &C) -> f64 {
+    DET_TOL * c.d4() * c.length().powi(2)
 }
 
 /// A branch being followed.
@@ -57,9 +113,9 @@ struct Cursor {
     trace: Vec<Joints>,
 }
 
-/// The continuation engine of one manipulator.
-struct Tracker<'a> {
-    man: &'a Manipulator,
+/// The continuation engine of one chain.
+struct Tracker<'a, C: Chain> {
+    man: &'a C,
     len: f64,
     det_tol: f64,
     steps: usize,
@@ -71,9 +127,9 @@ struct Stop {
     at: [f64; 3],
 }
 
-impl Tracker<'_> {
-    fn new(man: &Manipulator) -> Tracker<'_> {
-        let len = 1.0 + man.d3 + man.d4 + man.r2;
+impl<C: Chain> Tracker<'_, C> {
+    fn new(man: &C) -> Tracker<'_, C> {
+        let len = man.length();
         Tracker {
             man,
             len,
@@ -87,14 +143,14 @@ impl Tracker<'_> {
     /// solutions of the point kept.
     fn solutions(&mut self, p: [f64; 3]) -> Vec<Joints> {
         self.steps += 1;
-        match solve(self.man, p) {
+        match self.man.inverse(p) {
             Ok(s) => isolated(&s),
             Err(_) => Vec::new(),
         }
     }
 
     fn regular(&self, q: Joints) -> bool {
-        det_j(self.man, q[1], q[2]).abs() > self.det_tol
+        self.man.det(q[1], q[2]).abs() > self.det_tol
     }
 
     /// Follows `live` from `a` to `b`; returns the branches that ended on
@@ -133,7 +189,7 @@ impl Tracker<'_> {
                 for (c, m) in live.iter_mut().zip(&matches) {
                     let q = sols[m.unwrap_or(0)];
                     c.q = q;
-                    c.det = det_j(self.man, q[1], q[2]);
+                    c.det = self.man.det(q[1], q[2]);
                     c.trace.push(q);
                 }
                 s = s_new;
@@ -193,7 +249,7 @@ impl Tracker<'_> {
                     return None;
                 }
                 let q = sols[j1];
-                let det = det_j(self.man, q[1], q[2]);
+                let det = self.man.det(q[1], q[2]);
                 if det.abs() <= self.det_tol || det.signum() != c.det.signum() {
                     return None;
                 }
@@ -216,18 +272,23 @@ impl Tracker<'_> {
 /// `aspects` labels the postures (callers and [`track_path`] pass the
 /// manipulator's own map).
 pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
+    track_chain(man, |t2, t3| aspects.label(t2, t3), path)
+}
+
+/// [`track`] for any chain; `label(θ2, θ3)` names the aspect of a posture.
+pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &Path) -> Tracking {
     let mut tr = Tracker::new(man);
     let pts = &path.points;
-    let aspect = |q: Joints| aspects.label(q[1], q[2]);
+    let aspect = |q: Joints| label(q[1], q[2]);
     let mut branches: Vec<Branch> = Vec::new();
     let mut live: Vec<Cursor> = Vec::new();
-    let s0 = solve(man, pts[0]);
+    let s0 = man.inverse(pts[0]);
     tr.steps += 1;
     let start_on_continuum = s0.as_ref().is_ok_and(|s| !s.degenerate.is_empty());
     let first = s0.map(|s| isolated(&s)).unwrap_or_default();
     for q in &first {
         let id = branches.len();
-        let det = det_j(man, q[1], q[2]);
+        let det = man.det(q[1], q[2]);
         branches.push(Branch {
             branch: id,
             start_i: 0,
@@ -294,7 +355,7 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
                 continue;
             }
             let id = branches.len();
-            let det = det_j(man, q[1], q[2]);
+            let det = man.det(q[1], q[2]);
             // trace it back to where it was born
             let mut back = vec![Cursor {
                 id,
@@ -383,4 +444,16 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
 /// ```
 pub fn track_path(man: &Manipulator, path: &Path) -> Tracking {
     track(man, &AspectMap::new(man), path)
+}
+
+/// [`track_path`] for any robot: the family's tracking when `r` is of the
+/// family (the same answer to the last digit), else the general chain with
+/// its aspects labelled on the torus grid
+/// ([`crate::general::singular::AspectGrid`]).
+pub fn track_robot(r: &Robot, path: &Path) -> Tracking {
+    if let Some(man) = r.as_family() {
+        return track_path(&man, path);
+    }
+    let grid = crate::general::singular::AspectGrid::new(r, crate::general::TORUS_GRID);
+    track_chain(r, |t2, t3| grid.label(r, t2, t3), path)
 }
