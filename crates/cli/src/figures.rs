@@ -59,6 +59,7 @@ pub fn render(
     size: (u32, u32),
     r2: f64,
     pick: Option<(f64, f64)>,
+    twists: &crate::general::Twists,
 ) -> Result<(), String> {
     if !r2.is_finite() {
         return Err("r2 is not a finite number".into());
@@ -92,7 +93,7 @@ pub fn render(
         }
     };
     // the data first (a bad manipulator is refused before any file exists)
-    let data = Data::compute(figure, r2, pick)?;
+    let data = Data::compute(figure, r2, pick, twists)?;
     ortho3r_plot::register_system_font()?;
     // a file that cannot be written is said plainly before any drawing
     std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
@@ -119,15 +120,28 @@ const MAP_SIZE: usize = 200;
 /// What a figure is drawn from.
 enum Data {
     Manipulator(Box<Analysis>),
+    Robot(Box<ortho3r_plot::robot::RobotScene>),
     Plane,
     Map(MapIndex, Grid, Vec<f64>),
 }
 
 impl Data {
-    fn compute(figure: Figure, r2: f64, pick: Option<(f64, f64)>) -> Result<Data, String> {
+    fn compute(
+        figure: Figure,
+        r2: f64,
+        pick: Option<(f64, f64)>,
+        twists: &crate::general::Twists,
+    ) -> Result<Data, String> {
         Ok(match figure {
             Figure::Fig2 => {
                 let (d3, d4) = pick.unwrap_or((2.0, 1.5));
+                let robot = twists.robot(d3, d4, r2)?;
+                if robot.as_family().is_none() {
+                    let style = ortho3r_plot::figures::STYLE;
+                    return Ok(Data::Robot(Box::new(ortho3r_plot::robot::RobotScene::of(
+                        robot, style,
+                    ))));
+                }
                 let man = Manipulator::new(d3, d4, r2).map_err(|e| e.to_string())?;
                 Data::Manipulator(Box::new(Analysis::new(&man)))
             }
@@ -159,6 +173,10 @@ fn draw<DB: DrawingBackend>(
         Data::Manipulator(a) => match format {
             Format::Svg => figures::fig2(root, a, || Background::Cells(160)),
             Format::Png => figures::fig2(root, a, || Background::Pixels),
+        },
+        Data::Robot(s) => match format {
+            Format::Svg => figures::fig2_robot(root, s, || Background::Cells(160)),
+            Format::Png => figures::fig2_robot(root, s, || Background::Pixels),
         },
         Data::Plane => figures::plane(root, r2, figure == Figure::Fig4),
         Data::Map(index, grid, values) => {

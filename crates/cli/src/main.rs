@@ -127,6 +127,9 @@ enum Cmd {
         /// d4 of fig2's manipulator (with --d3; default 1.5).
         #[arg(long, requires = "d3", allow_negative_numbers = true)]
         d4: Option<f64>,
+        /// fig2 of any 3R robot: its twists and third offset.
+        #[command(flatten)]
+        twists: general::Twists,
     },
     /// The Pareto front of 1–3 objectives under constraints, over a box of
     /// (d3, d4, r2): `--maximize kinv_mean,prop4` by default.
@@ -204,12 +207,15 @@ fn main() -> ExitCode {
             size,
             d3,
             d4,
-        } => if name != figures::FigureName::Fig2 && (d3.is_some() || d4.is_some()) {
-            Err("--d3 and --d4 choose the manipulator of fig2 only".to_string())
+            twists,
+        } => if name != figures::FigureName::Fig2
+            && (d3.is_some() || d4.is_some() || twists.given())
+        {
+            Err("--d3, --d4 and the twists choose the robot of fig2 only".to_string())
         } else {
             parse_size(&size)
         }
-        .and_then(|sz| figures::render(name.into(), &out, sz, r2, d3.zip(d4)))
+        .and_then(|sz| figures::render(name.into(), &out, sz, r2, d3.zip(d4), &twists))
         .map(|_| format!("wrote {}\n", out.display())),
         Cmd::Design(a) => design::run(a),
         Cmd::Path(a) => path::run(a),

@@ -238,3 +238,68 @@ fn path_follows_a_twisted_robot_and_the_family_flags_change_nothing() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("family's robots only"));
 }
+
+#[test]
+fn fig2_draws_a_twisted_robot_with_its_findings() {
+    let dir = std::env::temp_dir().join(format!("ortho3r-fig2g-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("f.svg");
+    let args = [
+        "figure",
+        "fig2",
+        "--out",
+        out.to_str().unwrap(),
+        "--alpha3",
+        "87",
+    ];
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let c = json(&["classify", "2", "1.5", "1", "--alpha3", "87", "--json"]);
+    let says = format!(
+        "cuspidal, {} cusps, {} nodes",
+        c["geometry"]["cusps"], c["geometry"]["nodes"]
+    );
+    assert!(
+        svg.contains(&says),
+        "the title says what classify says: {says}"
+    );
+    assert!(svg.contains("θ2 (°)") && svg.contains("ρ / d2"));
+    // the family's fig2 and the path figure keep both panels in an SVG
+    // (a panel presenting the SVG document lost the second one)
+    let o = run(&["figure", "fig2", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success());
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        svg.contains("θ2 (deg)") && svg.contains("ρ / d2"),
+        "both panels of fig2"
+    );
+    let o = run(&[
+        "path",
+        "2",
+        "1.5",
+        "1",
+        "--circle",
+        "1.3555,-0.5047,0.4",
+        "--json",
+        "--plot",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        svg.contains("θ2 (deg)") && svg.contains("ρ / d2"),
+        "both panels of the path figure"
+    );
+    // the twists choose fig2's robot only
+    let o = run(&[
+        "figure",
+        "fig4",
+        "--out",
+        out.to_str().unwrap(),
+        "--alpha3",
+        "87",
+    ]);
+    assert!(!o.status.success());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -134,6 +134,21 @@ pub fn fig2<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Figure 2 for any 3R robot: its joint space and section as the general
+/// analysis finds them ([`crate::robot`]), its parameters and findings in
+/// the title.
+pub fn fig2_robot<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    scene: &crate::robot::RobotScene,
+    bg: fn() -> Background<'static>,
+) -> PlotResult<()> {
+    let area = titled(root, &crate::robot::caption(scene))?;
+    let (left, right) = area.split_horizontally(area.dim_in_pixel().0 / 2);
+    crate::robot::joint_space(&left, scene, bg())?;
+    crate::robot::section(&right, scene, bg())?;
+    Ok(())
+}
+
 /// Figures 3 and 4: the classification curves of the plane for `r2`, with
 /// the domain (fig3) or topology (fig4) labels.
 pub fn plane<DB: DrawingBackend>(

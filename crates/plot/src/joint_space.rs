@@ -271,7 +271,8 @@ pub fn draw<DB: DrawingBackend>(
             .draw()
             .map_err(pe)?;
     }
-    root.present().map_err(pe)?;
+    // no `present` here: on an SVG file it writes the document, and a
+    // figure drawing more panels after this one would lose them
     Ok(view)
 }
 

@@ -32,6 +32,7 @@ pub mod palette;
 pub mod param_map;
 pub mod path_lab;
 pub mod raster;
+pub mod robot;
 pub mod section;
 pub mod view;
 

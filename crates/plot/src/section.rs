@@ -220,7 +220,8 @@ pub fn draw<DB: DrawingBackend>(
             .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])
             .map_err(pe)?;
     }
-    root.present().map_err(pe)?;
+    // no `present` here: on an SVG file it writes the document, and a
+    // figure drawing more panels after this one would lose them
     Ok(view)
 }
 
