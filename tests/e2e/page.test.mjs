@@ -310,6 +310,56 @@ test('click-to-ready latency (browser timing, reported)', async () => {
   await done(page);
 });
 
+test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs equal the CLI, family returns', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const shot = id => page.evaluate(i => document.getElementById(i).toDataURL(), id);
+  const before = { section: await shot('section'), joint: await shot('joint-space') };
+  await page.fill('#a3-input', '87');
+  await page.press('#a3-input', 'Enter');
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && location.hash.includes('a3=87'));
+  const c = cli('classify', '2', '1.5', '1', '--alpha3', '87', '--json');
+  assert.equal(c.family, 'general');
+  assert.equal(await text(page, 'val-cuspidal'), c.cuspidal ? 'yes' : 'no');
+  assert.equal(await text(page, 'val-cusps'), String(c.geometry.cusps));
+  assert.equal(await text(page, 'val-nodes'), String(c.geometry.nodes));
+  assert.equal(await text(page, 'val-aspects'), String(c.geometry.aspects));
+  assert.equal(await text(page, 'val-wt'), '—', 'no WT label outside the family');
+  assert.equal(await text(page, 'val-quaternary'), c.geometry.max_solutions === 4 ? 'quaternary' : 'binary');
+  assert.notEqual(await shot('section'), before.section, 'the section is redrawn for the robot');
+  assert.notEqual(await shot('joint-space'), before.joint, 'the joint space is redrawn');
+  assert.match(await page.getAttribute('#arm', 'data-caption'), /family's robots only/, 'the arm says what it cannot draw');
+  assert.match(await text(page, 'path-verdict'), /orthogonal family/, 'the path lab says so too');
+  // hovering the section counts the robot's own solutions
+  const box = await page.locator('#section').boundingBox();
+  await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.5);
+  await page.waitForFunction(() => /inverse solution/.test(document.getElementById('section-hover').textContent));
+  const hover = await text(page, 'section-hover');
+  const [, rho, z, n] = hover.match(/ρ = ([-\d.]+), z = ([-\d.]+): (\d+) inverse/);
+  const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--alpha3', '87', '--json');
+  assert.equal(Number(n), ik.count, `the hover counts the robot's solutions at (${rho}, ${z})`);
+  await page.screenshot({ path: path.join(SHOTS, 'general-robot.png') });
+  // a twist outside the validated domain is refused, its field marked
+  await page.fill('#a2-input', '0');
+  await page.click('#apply');
+  await page.waitForFunction(() => document.getElementById('a2-input').getAttribute('aria-invalid') === 'true');
+  assert.match(await text(page, 'error'), /alpha2/);
+  assert.equal(await text(page, 'val-wt'), '—', 'the robot shown is kept');
+  // one click back to the family, the lengths kept
+  await page.click('#family');
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && !location.hash.includes('a3='));
+  assert.equal(await text(page, 'val-wt'), 'WT3');
+  assert.equal(await text(page, 'val-cuspidal'), 'yes');
+  assert.equal(await page.inputValue('#a3-input'), '90');
+  assert.equal(await shot('section'), before.section, 'the family section again, pixel for pixel');
+  // Back returns to the twisted robot
+  await page.goBack();
+  await page.waitForFunction(() => location.hash.includes('a3=87') && document.body.dataset.state === 'ready');
+  await page.waitForFunction(() => document.getElementById('val-wt').textContent.trim() === '—');
+  assert.equal(await page.inputValue('#a3-input'), '87');
+  await done(page);
+});
+
 test('section click lists every inverse solution and draws the postures', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1');

@@ -137,9 +137,8 @@ impl Data {
                 let (d3, d4) = pick.unwrap_or((2.0, 1.5));
                 let robot = twists.robot(d3, d4, r2)?;
                 if robot.as_family().is_none() {
-                    let style = ortho3r_plot::figures::STYLE;
                     return Ok(Data::Robot(Box::new(ortho3r_plot::robot::RobotScene::of(
-                        robot, style,
+                        robot,
                     ))));
                 }
                 let man = Manipulator::new(d3, d4, r2).map_err(|e| e.to_string())?;

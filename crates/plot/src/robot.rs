@@ -13,6 +13,7 @@ use crate::section::equal_scale;
 use crate::view::View;
 use crate::{clip_polyline, pe, PlotResult};
 use ortho3r_core::general::ik::Quartic;
+use ortho3r_core::general::regions::SectionGrid;
 use ortho3r_core::general::singular::{curves, AspectGrid, Curve};
 use ortho3r_core::general::{analyse, GeneralGeometry, TORUS_GRID};
 use ortho3r_core::Robot;
@@ -31,19 +32,16 @@ pub struct RobotScene {
     pub geometry: GeneralGeometry,
     /// Its aspects on the torus grid.
     pub aspects: AspectGrid,
-    /// Frame sizes.
-    pub style: FrameStyle,
 }
 
 impl RobotScene {
     /// Analyses `robot` for drawing.
-    pub fn of(robot: Robot, style: FrameStyle) -> RobotScene {
+    pub fn of(robot: Robot) -> RobotScene {
         RobotScene {
             curves: curves(&robot, TORUS_GRID),
             geometry: analyse(&robot),
             aspects: AspectGrid::new(&robot, TORUS_GRID),
             robot,
-            style,
         }
     }
 
@@ -85,10 +83,11 @@ fn torus_pieces(pts: &[[f64; 2]], closed: bool) -> Vec<Vec<(f64, f64)>> {
 pub fn joint_space<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &RobotScene,
+    style: FrameStyle,
     mut bg: Background,
 ) -> PlotResult<View> {
     let r = (-180.0, 180.0);
-    let (mut chart, view) = frame(root, r, r, ("θ2 (°)", "θ3 (°)"), s.style)?;
+    let (mut chart, view) = frame(root, r, r, ("θ2 (°)", "θ3 (°)"), style)?;
     let (w, h) = lattice(&bg, &view);
     let raster = Raster::sample(w, h, r, r, |xs, ys| {
         let mut c = Vec::with_capacity(xs.len() * ys.len());
@@ -131,22 +130,13 @@ pub fn joint_space<DB: DrawingBackend>(
 pub fn section<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &RobotScene,
+    style: FrameStyle,
     mut bg: Background,
 ) -> PlotResult<View> {
-    let (x, y) = equal_scale(s.section_ranges(), root.dim_in_pixel(), s.style);
-    let (mut chart, view) = frame(root, x, y, ("ρ / d2", "z / d2"), s.style)?;
+    let (x, y) = equal_scale(s.section_ranges(), root.dim_in_pixel(), style);
+    let (mut chart, view) = frame(root, x, y, ("ρ / d2", "z / d2"), style)?;
     let (w, h) = lattice(&bg, &view);
-    let q = Quartic::new(&s.robot);
-    let raster =
-        Raster::sample(w, h, x, y, |xs, ys| {
-            let mut c = Vec::with_capacity(xs.len() * ys.len());
-            for &z in ys {
-                c.extend(xs.iter().map(|&rho| {
-                    palette::solutions(if rho < 0.0 { 0 } else { q.roots(rho, z).len() })
-                }));
-            }
-            c
-        });
+    let raster = Raster::sample(w, h, x, y, |xs, ys| counts(s, x, y, xs, ys));
     paint(&mut bg, &mut chart, &view, &raster)?;
     for (k, c) in s.curves.iter().enumerate() {
         let mut pts = c.image.clone();
@@ -197,6 +187,48 @@ pub fn section<DB: DrawingBackend>(
     Ok(view)
 }
 
+/// The colours of the section's pixels (`xs` left to right, `ys` top
+/// down): by their number of solutions, counted only near the images when
+/// the window is the half-section `ρ ≥ 0` symmetric in z (the blocked
+/// count of [`SectionGrid`], the same counts in a fifth of the solves),
+/// else pixel by pixel.
+fn counts(
+    s: &RobotScene,
+    x: (f64, f64),
+    y: (f64, f64),
+    xs: &[f64],
+    ys: &[f64],
+) -> Vec<palette::Rgb> {
+    let (w, h) = (xs.len(), ys.len());
+    if x.0 == 0.0 && (y.0 + y.1).abs() <= 1e-12 * y.1.abs().max(1.0) && w > 0 && h > 0 {
+        let grid = SectionGrid {
+            nr: w,
+            nz: h,
+            rmax: x.1,
+            zmax: y.1,
+        };
+        let n = grid.counts(&s.robot, &s.curves);
+        // the grid's rows go up from z = −zmax, the raster's down from the top
+        return (0..h)
+            .flat_map(|j| {
+                let row = h - 1 - j;
+                n[row * w..(row + 1) * w]
+                    .iter()
+                    .map(|&k| palette::solutions(k))
+            })
+            .collect();
+    }
+    let q = Quartic::new(&s.robot);
+    let mut c = Vec::with_capacity(w * h);
+    for &z in ys {
+        c.extend(
+            xs.iter()
+                .map(|&rho| palette::solutions(if rho < 0.0 { 0 } else { q.roots(rho, z).len() })),
+        );
+    }
+    c
+}
+
 /// The caption of a robot's figure: its parameters and what was found.
 pub fn caption(s: &RobotScene) -> String {
     let r = &s.robot;
@@ -229,13 +261,13 @@ mod tests {
     fn a_twisted_robots_panels_show_its_regions_and_aspects() {
         crate::register_system_font().expect("a TrueType font for the tests");
         let r = Robot::from_degrees(-90.0, 87.0, 2.0, 1.5, 1.0, 0.0).unwrap();
-        let s = RobotScene::of(r, FrameStyle::PANEL);
+        let s = RobotScene::of(r);
         assert!(s.geometry.cuspidal && s.aspects.count == s.geometry.aspects);
         let (w, h) = (360u32, 520u32);
         let mut buf = vec![0u8; (w * h * 3) as usize];
         let view = {
             let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-            section(&root, &s, Background::Pixels).unwrap()
+            section(&root, &s, FrameStyle::PANEL, Background::Pixels).unwrap()
         };
         // a pixel's colour is its point's count of solutions
         let q = Quartic::new(&s.robot);

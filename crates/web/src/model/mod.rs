@@ -19,6 +19,7 @@ pub mod overlay;
 pub mod panels;
 pub mod path_lab;
 pub mod readouts;
+pub mod robot_edit;
 pub mod section_view;
 pub mod selection;
 pub mod state;

@@ -166,6 +166,9 @@ fn draw_section<DB: DrawingBackend>(
     s: &PageState,
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
+    if let Some(g) = &s.general {
+        return ortho3r_plot::robot::section(root, &g.scene, s.style(), bg);
+    }
     let trail = s.trail();
     let tracked = s.lab.tracked.as_ref();
     let line = tracked
@@ -198,6 +201,9 @@ fn draw_joint<DB: DrawingBackend>(
     s: &PageState,
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
+    if let Some(g) = &s.general {
+        return ortho3r_plot::robot::joint_space(root, &g.scene, s.style(), bg);
+    }
     let marks: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
     let path = s.joint_path();
     let branches = s
@@ -221,6 +227,12 @@ fn draw_joint<DB: DrawingBackend>(
 
 /// The postures the arm view shows and its caption saying which.
 pub fn arm_postures(s: &PageState) -> (Vec<Joints>, String) {
+    if s.general.is_some() {
+        return (
+            Vec::new(),
+            "the arm view draws the orthogonal family's robots only (for now)".to_string(),
+        );
+    }
     let mut postures = s.postures();
     let plural = |n: usize| if n == 1 { "" } else { "s" };
     let caption = if postures.is_empty() {
@@ -251,6 +263,19 @@ fn draw_arm<DB: DrawingBackend>(
     s: &PageState,
 ) -> ortho3r_plot::PlotResult<()> {
     let (postures, caption) = arm_postures(s);
+    if s.general.is_some() {
+        // the arm view draws the family's links: no postures of another robot
+        return arm::draw(
+            root,
+            &ArmScene {
+                manipulator: &s.sel.man,
+                postures: &[],
+                color_offset: 0,
+                caption: &caption,
+                font: s.style().font,
+            },
+        );
+    }
     arm::draw(
         root,
         &ArmScene {

@@ -18,6 +18,11 @@ fn apply_msg(doc: &Document) -> Msg {
         d3: field(doc, "d3-input"),
         d4: field(doc, "d4-input"),
         r2: field(doc, "r2-input"),
+        twist: [
+            field(doc, "a2-input"),
+            field(doc, "a3-input"),
+            field(doc, "r3-input"),
+        ],
     }
 }
 
@@ -34,7 +39,10 @@ pub fn attach(app: &Shared) -> Result<(), String> {
         let m = apply_msg(&app.borrow().screen.doc);
         dispatch(app, m);
     });
-    for id in ["d3-input", "d4-input", "r2-input"] {
+    on(app, "family", "click", |app, _| dispatch(app, Msg::Family));
+    for id in [
+        "d3-input", "d4-input", "r2-input", "a2-input", "a3-input", "r3-input",
+    ] {
         on(app, id, "keydown", |app, e| {
             if is_key(e, "Enter") {
                 let m = apply_msg(&app.borrow().screen.doc);

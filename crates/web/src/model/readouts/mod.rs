@@ -146,7 +146,15 @@ pub fn inputs(s: &PageState) -> Vec<(&'static str, String)> {
         ("d4-input", fmt4(m.d4())),
         ("r2-input", fmt4(m.r2())),
         ("r2-slider", fmt4(m.r2().min(4.0))),
+        ("a2-input", short(s.twist.alpha2)),
+        ("a3-input", short(s.twist.alpha3)),
+        ("r3-input", short(s.twist.r3)),
     ]
+}
+
+/// A twist or offset as a field shows it (shortest form, to 1e-6).
+fn short(v: f64) -> String {
+    ortho3r_core::error::short((v * 1e6).round() / 1e6)
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@ use super::texts;
 use crate::model::state::PageState;
 
 /// The read-outs of the report: `(id, label)`.
-pub const REPORT_ROWS: [(&str, &str); 22] = [
+pub const REPORT_ROWS: [(&str, &str); 23] = [
     ("val-d3", "d3"),
     ("val-d4", "d4"),
     ("val-r2", "r2"),
@@ -12,6 +12,7 @@ pub const REPORT_ROWS: [(&str, &str); 22] = [
     ("val-domain", "domain"),
     ("val-generic", "generic"),
     ("val-surface", "nearest surface"),
+    ("val-cuspidal", "cuspidal"),
     ("val-cusps", "cusps"),
     ("val-nodes", "nodes"),
     ("val-aspects", "aspects"),

@@ -7,6 +7,9 @@ use crate::model::state::PageState;
 
 /// `(element id, text)` of the selection's read-outs.
 pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
+    if let Some(g) = &s.general {
+        return general_texts(s, g);
+    }
     let sel = &s.sel;
     let g = &sel.geometry;
     let m = sel.man;
@@ -51,6 +54,66 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         ("val-vol-reach", fmt4(sel.props.vol_reachable)),
         ("val-agree", agree_text),
         ("ik-out", ik),
+        ("val-cuspidal", yes(g.cusps > 0).to_string()),
+    ]
+}
+
+/// The read-outs of a robot outside the family: what the general analysis
+/// found; no WT label, domain or surfaces (they are the family's), and the
+/// workspace proportions are not computed for it on the page.
+fn general_texts(
+    s: &PageState,
+    gen: &crate::model::robot_edit::General,
+) -> Vec<(&'static str, String)> {
+    let g = &gen.scene.geometry;
+    let m = s.sel.man;
+    let none = || "—".to_string();
+    let t = gen.twist;
+    vec![
+        ("val-d3", fmt4(m.d3())),
+        ("val-d4", fmt4(m.d4())),
+        ("val-r2", fmt4(m.r2())),
+        ("val-wt", none()),
+        ("val-domain", none()),
+        ("val-surface", none()),
+        ("val-cusps", g.cusps.to_string()),
+        ("val-nodes", g.nodes.to_string()),
+        ("val-aspects", g.aspects.to_string()),
+        ("val-cavity", yes(g.cavity).to_string()),
+        ("val-generic", yes(g.generic).to_string()),
+        ("val-axial-void", yes(g.axial_void).to_string()),
+        (
+            "val-quaternary",
+            if g.max_solutions >= 4 {
+                "quaternary"
+            } else {
+                "binary"
+            }
+            .to_string(),
+        ),
+        (
+            "val-triplet",
+            format!("({}, {}, {})", g.regions[0], g.regions[1], g.regions[2]),
+        ),
+        ("val-kinv-mean", fmt4(gen.kinv.mean)),
+        ("val-kinv-max", fmt4(gen.kinv.max)),
+        ("val-prop4", none()),
+        ("val-prop2", none()),
+        ("val-prop-reach", none()),
+        ("val-vol4", none()),
+        ("val-vol2", none()),
+        ("val-vol-reach", none()),
+        (
+            "val-agree",
+            format!(
+                "a robot outside the orthogonal family (α2 = {}°, α3 = {}°, r3 = {}): its sampled \
+                 analysis — no WT label or surfaces (the family's), and the map shows the \
+                 family's plane",
+                t.alpha2, t.alpha3, t.r3
+            ),
+        ),
+        ("ik-out", solutions(s)),
+        ("val-cuspidal", yes(g.cuspidal).to_string()),
     ]
 }
 

@@ -189,6 +189,8 @@ pub(super) fn design_pick(s: &mut PageState, k: usize, now: f64) -> Update {
     };
     let (d3, d4, r2) = (r.eval.d3, r.eval.d4, r.eval.r2);
     s.design_selected = Some(k);
+    // the studio's designs are of the orthogonal family
+    s.twist = Default::default();
     let mut u = try_select(s, d3, d4, r2, true, now);
     u.redraw = u.redraw.or(front_redraw());
     u

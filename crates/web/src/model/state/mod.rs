@@ -141,6 +141,11 @@ pub struct PageState {
     /// PNG exports at this many times the panel's pixels (1 to 3: 2× and
     /// 3× for slides), frames and fonts scaled with them.
     pub png_scale: u32,
+    /// The robot's twists and third offset (the family's by default).
+    pub twist: crate::model::robot_edit::Twist,
+    /// The general analysis of the selected lengths with `twist`, when
+    /// `twist` is not the family's.
+    pub general: Option<crate::model::robot_edit::General>,
 }
 
 /// Rows of the overlay grid for a width of 200 columns (the map panel's
@@ -195,6 +200,8 @@ impl PageState {
             section_view: Default::default(),
             section_gesture: Default::default(),
             fixed_scale: false,
+            twist: Default::default(),
+            general: None,
         }
     }
 
@@ -236,6 +243,7 @@ impl PageState {
     /// study, its query.
     pub fn hash(&self) -> String {
         let mut h = hash::format(&self.sel.man);
+        h.push_str(&self.twist.hash_part());
         if let Some(d) = &self.design {
             h.push('&');
             h.push_str(&ortho3r_core::design::syntax::to_hash(&d.search.query));

@@ -20,7 +20,12 @@ pub enum Msg {
         d4: String,
         /// r2 field.
         r2: String,
+        /// The α2, α3 (degrees) and r3 fields (empty: the family's).
+        twist: [String; 3],
     },
+    /// Back to the orthogonal family (the twists −90°, 90°, r3 = 0), the
+    /// lengths kept.
+    Family,
     /// The r2 slider moved (d3 and d4 stay).
     R2Slider(String),
     /// A pointer event on the map, in client pixels, with the map's

@@ -4,10 +4,49 @@
 use super::handlers::*;
 use super::*;
 
+/// Every inverse solution of `p` for the robot shown (the family's or the
+/// general one).
+fn solve_here(s: &PageState, p: [f64; 3]) -> ortho3r_core::Result<ik::IkSolutions> {
+    match &s.general {
+        Some(g) => ortho3r_core::general::ik::solve(&g.robot, p),
+        None => ik::solve(&s.sel.man, p),
+    }
+}
+
+/// The joint space's hover line: the aspect and K⁻¹ under the pointer.
+fn joint_hover(s: &mut PageState, p: Option<(f64, f64)>) -> Update {
+    s.hover[2] = match p {
+        Some((t2, t3)) if s.general.is_some() => {
+            let g = s.general.as_ref().expect("a general robot");
+            format!(
+                "θ2 = {:.1}°, θ3 = {:.1}°: aspect {} of {}, K⁻¹ = {:.4}",
+                t2.to_degrees(),
+                t3.to_degrees(),
+                g.scene.aspects.label(&g.robot, t2, t3) + 1,
+                g.scene.aspects.count,
+                ortho3r_core::general::indices::kinv(&g.robot, t2, t3)
+            )
+        }
+        Some((t2, t3)) => {
+            let a = &s.sel.analysis.aspect_map;
+            format!(
+                "θ2 = {:.1}°, θ3 = {:.1}°: aspect {} of {}, K⁻¹ = {:.4}",
+                t2.to_degrees(),
+                t3.to_degrees(),
+                a.label(t2, t3) + 1,
+                a.count(),
+                ortho3r_core::indices::kinv(&s.sel.man, t2, t3)
+            )
+        }
+        None => String::new(),
+    };
+    Update::texts()
+}
+
 /// Routes a section or joint-space message.
 pub(super) fn panel_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
     match msg {
-        Msg::SectionClick(rho, z) => match ik::solve(&s.sel.man, [round4(rho), 0.0, round4(z)]) {
+        Msg::SectionClick(rho, z) => match solve_here(s, [round4(rho), 0.0, round4(z)]) {
             Ok(solutions) => {
                 let mut effects = stop_anim(s);
                 effects.retain(|e| *e == Effect::StopTimer);
@@ -27,7 +66,10 @@ pub(super) fn panel_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::SectionHover(p) => {
             s.hover[1] = match p {
                 Some((rho, z)) if rho >= 0.0 => {
-                    let n = ik::solution_count(&s.sel.man, rho, z);
+                    let n = match &s.general {
+                        Some(g) => ortho3r_core::general::ik::solution_count(&g.robot, rho, z),
+                        None => ik::solution_count(&s.sel.man, rho, z),
+                    };
                     format!(
                         "ρ = {rho:.3}, z = {z:.3}: {n} inverse solution{}",
                         if n == 1 { "" } else { "s" }
@@ -37,23 +79,7 @@ pub(super) fn panel_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
             };
             Update::texts()
         }
-        Msg::JointHover(p) => {
-            s.hover[2] = match p {
-                Some((t2, t3)) => {
-                    let a = &s.sel.analysis.aspect_map;
-                    format!(
-                        "θ2 = {:.1}°, θ3 = {:.1}°: aspect {} of {}, K⁻¹ = {:.4}",
-                        t2.to_degrees(),
-                        t3.to_degrees(),
-                        a.label(t2, t3) + 1,
-                        a.count(),
-                        ortho3r_core::indices::kinv(&s.sel.man, t2, t3)
-                    )
-                }
-                None => String::new(),
-            };
-            Update::texts()
-        }
+        Msg::JointHover(p) => joint_hover(s, p),
         Msg::PostureChange => start_posture_change(s),
         Msg::AnimTick => anim_tick(s),
         Msg::SectionNudge { dx, dy, big } => {

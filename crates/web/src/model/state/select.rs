@@ -28,7 +28,9 @@ pub(super) fn try_select(
 /// current one again (the pointer release after a press, a hash we wrote
 /// ourselves) only writes the hash.
 pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) -> Update {
-    if s.sel.man == man {
+    let shown = s.general.as_ref().map(|g| g.twist);
+    let wanted = (!s.twist.is_family()).then_some(s.twist);
+    if s.sel.man == man && shown == wanted {
         let mut u = if hash {
             write_hash(s)
         } else {
@@ -42,7 +44,23 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
     s.picked = None;
     s.posture_pair.clear();
     s.posture_msg.clear();
-    s.sel = Selection::compute(man);
+    if s.sel.man != man {
+        s.sel = Selection::compute(man);
+    }
+    // the twists were validated with these lengths (Apply, the URL) or
+    // keep a valid robot (the map moves the lengths: a refusal keeps the
+    // family's answer and says so)
+    s.general = match wanted {
+        None => None,
+        Some(t) => match crate::model::robot_edit::General::compute(t, &man) {
+            Ok(g) => Some(g),
+            Err(e) => {
+                s.error = e;
+                s.twist = Default::default();
+                None
+            }
+        },
+    };
     // a new workspace: the section shows all of it
     s.section_view = Default::default();
     // a message about the path belongs to the manipulator it was said of

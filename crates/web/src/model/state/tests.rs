@@ -8,6 +8,7 @@ fn apply(d3: &str, d4: &str, r2: &str) -> Msg {
         d3: d3.into(),
         d4: d4.into(),
         r2: r2.into(),
+        twist: Default::default(),
     }
 }
 
@@ -1296,6 +1297,7 @@ fn compare_without_a_path_says_why_that_manipulator() {
             d3: "3".into(),
             d4: "1.7".into(),
             r2: "1".into(),
+            twist: Default::default(),
         },
         0.0,
     );

@@ -11,11 +11,40 @@ use super::path_handlers::*;
 use super::select::{select, try_select};
 use super::*;
 
+/// The path lab and the posture change follow the family's kinematics: for
+/// another robot they say so rather than answer for the family.
+fn family_only(s: &mut PageState, msg: &Msg) -> Option<Update> {
+    let asks = msg.is_path()
+        || matches!(
+            msg,
+            Msg::PathDraw(true) | Msg::PathPosture(_) | Msg::PathAnimate | Msg::PostureChange
+        );
+    if s.general.is_none() || !asks {
+        return None;
+    }
+    let say = crate::model::robot_edit::FAMILY_ONLY;
+    s.lab.message = format!("The path lab {say}");
+    s.posture_msg = format!("The posture change {say}");
+    Some(Update::texts())
+}
+
+/// Back to the orthogonal family, the lengths kept.
+fn to_family(s: &mut PageState, now: f64) -> Update {
+    s.twist = Default::default();
+    s.invalid = None;
+    let m = s.sel.man;
+    try_select(s, m.d3(), m.d4(), m.r2(), true, now)
+}
+
 /// Applies `msg` at time `now` (ms).
 pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
+    if let Some(u) = family_only(s, &msg) {
+        return u;
+    }
     match msg {
         Msg::Hash(h) => on_hash(s, &h, now),
-        Msg::Apply { d3, d4, r2 } => apply(s, &d3, &d4, &r2, now),
+        Msg::Apply { d3, d4, r2, twist } => apply(s, &d3, &d4, &r2, &twist, now),
+        Msg::Family => to_family(s, now),
         Msg::MapPointer { input, map } => map_pointer(s, input, map, now),
         Msg::SectionPointer { input, map } => section_pointer(s, input, map, now),
         Msg::PlaceTask(on) => {
@@ -33,16 +62,12 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
             s.png_scale = k.clamp(1, 3);
             Update::default()
         }
-        Msg::ExportFailed(e) | Msg::Notice(e) => {
+        Msg::ExportFailed(e) | Msg::Notice(e) | Msg::DrawFailed(e) => {
             s.error = e;
             Update::texts()
         }
         Msg::DesignCsvFailed(e) => {
             s.design_error = e;
-            Update::texts()
-        }
-        Msg::DrawFailed(e) => {
-            s.error = e;
             Update::texts()
         }
         m @ (Msg::R2Slider(_)
@@ -142,18 +167,26 @@ fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
         return tour_step(s, Some(k), now);
     }
     s.tour = step;
-    let mut u = match hash::parse(h) {
-        Ok(man) => {
+    let twist = crate::model::robot_edit::Twist::from_hash(h)
+        .and_then(|t| hash::parse(h).map_or(Ok(t), |m| t.robot(&m).map(|_| t)));
+    let mut u = match (hash::parse(h), twist) {
+        (Ok(_), Err(e)) => {
+            s.error = format!("{e} — showing the last valid robot");
+            return Update::texts();
+        }
+        (Ok(man), Ok(t)) => {
             s.error.clear();
+            s.twist = t;
             select(s, man, false, now)
         }
         // no hash at all (Back to the page's first entry): the page as it
         // opens, the default manipulator
-        Err(_) if h.trim_start_matches('#').is_empty() => {
+        (Err(_), _) if h.trim_start_matches('#').is_empty() => {
             s.error.clear();
+            s.twist = Default::default();
             select(s, super::default_manipulator(), false, now)
         }
-        Err(e) => {
+        (Err(e), _) => {
             s.error = format!("{e} — showing the last valid manipulator");
             Update::texts()
         }
@@ -187,8 +220,31 @@ fn section_zoom(s: &mut PageState, v: crate::model::section_view::SectionView) -
     }
 }
 
-/// Apply (the button or Enter in a field): the three fields as typed.
-fn apply(s: &mut PageState, d3: &str, d4: &str, r2: &str, now: f64) -> Update {
+/// Apply (the button or Enter in a field): the fields as typed.
+fn apply(s: &mut PageState, d3: &str, d4: &str, r2: &str, twist: &[String; 3], now: f64) -> Update {
+    use crate::model::robot_edit::Twist;
+    // the twists first: a robot outside the domain is refused whole
+    let t = Twist::parse(&twist[0], &twist[1], &twist[2]).and_then(|t| {
+        let lengths = (
+            hash::parse_number("d3", d3),
+            hash::parse_number("d4", d4),
+            hash::parse_number("r2", r2),
+        );
+        if let (Ok(a), Ok(b), Ok(c)) = lengths {
+            if let Ok(m) = ortho3r_core::Manipulator::new(a, b, c) {
+                t.robot(&m)?;
+            }
+        }
+        Ok(t)
+    });
+    match t {
+        Ok(t) => s.twist = t,
+        Err(e) => {
+            let u = reject(s, e);
+            s.invalid = Twist::field_of(&s.error);
+            return u;
+        }
+    }
     let vals = (
         hash::parse_number("d3", d3),
         hash::parse_number("d4", d4),
