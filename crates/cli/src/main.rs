@@ -8,6 +8,7 @@ mod design;
 mod figures;
 mod general;
 mod kind;
+mod limits;
 mod map;
 mod paper;
 mod path;
@@ -43,6 +44,14 @@ struct Input {
     /// The robot's twists and third offset (any 3R; absent: the family's).
     #[command(flatten)]
     twists: general::Twists,
+    /// Joint stops T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX in degrees (a range
+    /// of 360 or more, or an empty pair, is unlimited): classify and ik.
+    #[arg(
+        long,
+        value_name = "T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX",
+        allow_hyphen_values = true
+    )]
+    limits: Option<String>,
 }
 
 /// The message of a closed output pipe (`ortho3r … | head`): not an error.
@@ -56,6 +65,14 @@ impl Input {
         kind: batch::Kind,
         one: fn(&[String], bool) -> Result<String, String>,
     ) -> Result<String, String> {
+        if let Some(l) = &self.limits {
+            if self.csv.is_some() {
+                return Err(
+                    "--limits applies to one robot on the command line, not to --csv".into(),
+                );
+            }
+            return limits::run(kind, &self.params, self.json, &self.twists, l);
+        }
         match (self.csv, self.twists.given()) {
             (Some(_), true) => Err(
                 "--alpha2, --alpha3 and --r3 apply to one robot on the command line; \

@@ -60,6 +60,9 @@ pub enum Error {
     /// reversed axis, robots outside the validated domain).
     #[error("invalid map: {0}")]
     InvalidMap(String),
+    /// Joint limits that make no box (NaN, min ≥ max, a malformed list).
+    #[error("invalid joint limits: {0}")]
+    InvalidLimits(String),
     /// A path-lab preset the manipulator does not have (no cusp to loop
     /// around, no node to cross): the sentence says which.
     #[error("{0}")]

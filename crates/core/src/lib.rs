@@ -24,6 +24,7 @@ pub mod error;
 pub mod general;
 pub mod indices;
 pub mod kinematics;
+pub mod limits;
 pub mod maps;
 pub mod math;
 #[cfg(feature = "nalgebra")]

@@ -1,0 +1,327 @@
+//! Posture changes inside the joint box: can two inverse solutions of one
+//! point be joined by a joint path that stays inside the stops and meets no
+//! singularity?
+//!
+//! `det J` does not depend on θ1, so such a path exists exactly when the
+//! two postures' `(θ2, θ3)` lie in one connected piece of the `(θ2, θ3)` box
+//! cut by `det J = 0` (an **aspect within the limits**), and their θ1 can
+//! both be inside the θ1 stops for one azimuth of the point (turning the
+//! point about axis 1 adds the same angle to both; along the way θ1 moves
+//! linearly between them, inside its interval).
+//!
+//! **Method (sampled).** The `(θ2, θ3)` box is cut into `n × n` cells, each
+//! labelled by its connected sign region of `det J` (neighbours across a
+//! joint's ±180° seam only when that joint is unlimited). The half-section
+//! is sampled on a grid of points; at each, every inverse solution inside
+//! the box and off the singular set is labelled by its cell, and two of one
+//! label (with compatible θ1) are a posture change within the limits. With
+//! no limits, the robot's own cuspidality is the answer (the tests check
+//! the sampling finds it too).
+
+use super::Limits;
+use crate::general::ik::solve;
+use crate::general::kinematics::det_j;
+use crate::kinematics::Joints;
+use crate::math::angle::wrap;
+use crate::robot::Robot;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Cells per side of the `(θ2, θ3)` box.
+pub const BOX_GRID: usize = 400;
+/// Section points per side (ρ; z has twice as many).
+pub const SECTION_SAMPLES: usize = 120;
+
+/// Two postures of one point joined inside the box without a singularity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PostureChange {
+    /// The point `(x, y, z)` (its azimuth chosen for the θ1 stops).
+    pub point: [f64; 3],
+    /// The two postures (radians, as the stops read them).
+    pub postures: [Joints; 2],
+}
+
+/// The `(θ2, θ3)` box's aspects on a cell grid.
+#[derive(Debug, Clone)]
+pub struct BoxAspects {
+    n: usize,
+    /// `(low, width, wraps)` of θ2 and θ3.
+    axes: [(f64, f64, bool); 2],
+    sign: Vec<i8>,
+    labels: Vec<usize>,
+    /// Number of aspects within the limits.
+    pub count: usize,
+}
+
+impl BoxAspects {
+    /// The aspects of `r` in the box of `limits` on `n × n` cells.
+    pub fn new(r: &Robot, limits: &Limits, n: usize) -> BoxAspects {
+        let n = n.max(8);
+        let axis = |k: usize| match limits.joints[k] {
+            Some(g) => (g.min, g.width(), false),
+            None => (-PI, 2.0 * PI, true),
+        };
+        let axes = [axis(1), axis(2)];
+        let at = |a: (f64, f64, bool), i: usize| a.0 + a.1 * (i as f64 + 0.5) / n as f64;
+        let sign: Vec<i8> = (0..n * n)
+            .map(|k| {
+                let d = det_j(r, at(axes[0], k % n), at(axes[1], k / n));
+                (d > 0.0) as i8 - (d < 0.0) as i8
+            })
+            .collect();
+        let mut uf = crate::math::unionfind::UnionFind::new(n * n);
+        for j in 0..n {
+            for i in 0..n {
+                let k = j * n + i;
+                let right = (i + 1 < n || axes[0].2).then(|| j * n + (i + 1) % n);
+                let up = (j + 1 < n || axes[1].2).then(|| ((j + 1) % n) * n + i);
+                for m in [right, up].into_iter().flatten() {
+                    if sign[k] != 0 && sign[k] == sign[m] {
+                        uf.union(k, m);
+                    }
+                }
+            }
+        }
+        let mut names: std::collections::HashMap<usize, usize> = Default::default();
+        let labels = (0..n * n)
+            .map(|k| {
+                if sign[k] == 0 {
+                    return usize::MAX;
+                }
+                let next = names.len();
+                *names.entry(uf.find(k)).or_insert(next)
+            })
+            .collect();
+        BoxAspects {
+            n,
+            axes,
+            sign,
+            labels,
+            count: names.len(),
+        }
+    }
+
+    /// The aspect of `(θ2, θ3)` (inside the box) whose `det J` has sign
+    /// `want`: its cell's, or the nearest cell's of that sign (the posture
+    /// is then within a cell or two of a singular curve).
+    pub fn label(&self, theta2: f64, theta3: f64, want: i8) -> Option<usize> {
+        let n = self.n as i64;
+        let cell = |a: (f64, f64, bool), t: f64| {
+            let u = (t - a.0).rem_euclid(2.0 * PI) / a.1;
+            ((u * self.n as f64).floor() as i64).clamp(0, n - 1)
+        };
+        let (i, j) = (cell(self.axes[0], theta2), cell(self.axes[1], theta3));
+        for ring in 0..=2i64 {
+            for dj in -ring..=ring {
+                for di in -ring..=ring {
+                    if di.abs().max(dj.abs()) != ring {
+                        continue;
+                    }
+                    let (a, b) = (i + di, j + dj);
+                    let ok = |v: i64, w: bool| w || (0..n).contains(&v);
+                    if !ok(a, self.axes[0].2) || !ok(b, self.axes[1].2) {
+                        continue;
+                    }
+                    let k = (b.rem_euclid(n) * n + a.rem_euclid(n)) as usize;
+                    if self.sign[k] == want {
+                        return Some(self.labels[k]);
+                    }
+                }
+            }
+        }
+        None
+    }
+}
+
+/// A posture change of `r` inside `limits` (see the module doc), if the
+/// sampling finds one.
+pub fn within_limits(r: &Robot, limits: &Limits) -> Option<PostureChange> {
+    within_limits_sampled(r, limits, BOX_GRID, SECTION_SAMPLES)
+}
+
+/// [`within_limits`] with `cells` per side of the box and `samples` section
+/// points along ρ (twice as many along z).
+pub fn within_limits_sampled(
+    r: &Robot,
+    limits: &Limits,
+    cells: usize,
+    samples: usize,
+) -> Option<PostureChange> {
+    let aspects = BoxAspects::new(r, limits, cells);
+    let tol = crate::path::DET_TOL * r.d4() * r.length_scale().powi(2);
+    let rm = crate::general::indices::rho_max(r);
+    let (nr, nz) = (samples.max(2), 2 * samples.max(2));
+    let inside23 = |q: Joints| {
+        [1, 2]
+            .into_iter()
+            .all(|k| limits.joints[k].is_none_or(|g| g.holds(q[k])))
+    };
+    for j in 0..nz {
+        for i in 0..nr {
+            let rho = rm * (i as f64 + 0.5) / nr as f64;
+            let z = -rm + 2.0 * rm * (j as f64 + 0.5) / nz as f64;
+            let Ok(s) = solve(r, [rho, 0.0, z]) else {
+                continue;
+            };
+            if !s.degenerate.is_empty() {
+                continue;
+            }
+            let labelled: Vec<(usize, Joints)> = s
+                .solutions
+                .iter()
+                .filter(|q| inside23(**q))
+                .filter_map(|q| {
+                    let d = det_j(r, q[1], q[2]);
+                    if d.abs() <= tol {
+                        return None;
+                    }
+                    aspects
+                        .label(q[1], q[2], if d > 0.0 { 1 } else { -1 })
+                        .map(|l| (l, *q))
+                })
+                .collect();
+            for a in 0..labelled.len() {
+                for b in a + 1..labelled.len() {
+                    if labelled[a].0 != labelled[b].0 {
+                        continue;
+                    }
+                    if let Some(c) = turned(limits, rho, z, labelled[a].1, labelled[b].1) {
+                        return Some(c);
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// The point `(ρ, 0, z)` turned about axis 1 so that both postures' θ1
+/// are inside the θ1 stops, with the postures read inside the box.
+fn turned(limits: &Limits, rho: f64, z: f64, qa: Joints, qb: Joints) -> Option<PostureChange> {
+    let read = |q: Joints, k: usize| match limits.joints[k] {
+        Some(g) => g.unwrap(q[k]),
+        None => Some(q[k]),
+    };
+    let psi = match limits.joints[0] {
+        None => 0.0,
+        Some(g) => {
+            // θ1a + ψ at the lower stop, θ1b + ψ (some turn of it) inside
+            let d = wrap(qb[0] - qa[0]);
+            let spread = [d, d + 2.0 * PI, d - 2.0 * PI]
+                .into_iter()
+                .filter(|v| v.abs() <= g.width() + 1e-12)
+                .min_by(|x, y| x.abs().total_cmp(&y.abs()))?;
+            let lo = qa[0].min(qa[0] + spread);
+            g.min - lo
+        }
+    };
+    let q = |p: Joints| -> Option<Joints> {
+        let p = [p[0] + psi, p[1], p[2]];
+        Some([read(p, 0)?, read(p, 1)?, read(p, 2)?])
+    };
+    Some(PostureChange {
+        point: [rho * psi.cos(), rho * psi.sin(), z],
+        postures: [q(qa)?, q(qb)?],
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::general::forward;
+
+    fn robot(d3: f64, d4: f64, r2: f64) -> Robot {
+        Robot::family(&crate::Manipulator::new(d3, d4, r2).unwrap())
+    }
+
+    #[test]
+    fn without_limits_the_sampling_finds_the_cuspidal_robots() {
+        for (d3, d4, r2, cuspidal) in [
+            (2.0, 1.5, 1.0, true),  // WT3
+            (3.0, 1.0, 2.0, true),  // cuspidal, 4 cusps
+            (0.5, 2.0, 1.0, false), // WT8 side: no cusp
+            (0.8, 0.3, 0.2, false), // WT1
+        ] {
+            let r = robot(d3, d4, r2);
+            let found = within_limits(&r, &Limits::NONE);
+            assert_eq!(found.is_some(), cuspidal, "({d3}, {d4}, {r2})");
+            if let Some(c) = found {
+                for q in c.postures {
+                    let p = forward(&r, q);
+                    assert!((0..3).all(|k| (p[k] - c.point[k]).abs() < 1e-8), "{q:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_postures_found_are_inside_the_box_and_joined_by_a_regular_path() {
+        let r = robot(2.0, 1.5, 1.0);
+        // the worked example: with θ2 in [-90°, 90°] no posture change is
+        // left; with [-120°, 120°] (and θ1 in [-120°, 60°]) there is one
+        assert_eq!(within_limits(&r, &Limits::parse(",-90:90,").unwrap()), None);
+        let l = Limits::parse("-120:60,-120:120,").unwrap();
+        let Some(c) = within_limits(&r, &l) else {
+            panic!("(2, 1.5, 1) changes posture within θ2 in [-120°, 120°]");
+        };
+        for q in c.postures {
+            assert!(l.holds(q), "{q:?} is inside the stops");
+            let p = forward(&r, q);
+            assert!((0..3).all(|k| (p[k] - c.point[k]).abs() < 1e-8));
+        }
+        // brute force: a flood fill of det J's sign on a finer grid of the
+        // (θ2, θ3) box (θ3 unlimited: across its ±180° seam) joins them
+        let n = 600;
+        let full = super::super::Range { min: -PI, max: PI };
+        let (g2, g3) = (l.joints[1].unwrap(), l.joints[2].unwrap_or(full));
+        let wraps = [false, l.joints[2].is_none()];
+        let at = |g: super::super::Range, i: usize| g.min + g.width() * (i as f64 + 0.5) / n as f64;
+        let cell = |g: super::super::Range, t: f64| {
+            let u = (t - g.min).rem_euclid(2.0 * PI) / g.width();
+            ((u * n as f64).floor() as usize).min(n - 1)
+        };
+        let sign = |i: usize, j: usize| det_j(&r, at(g2, i), at(g3, j)) > 0.0;
+        let [a, b] = c.postures;
+        let start = (cell(g2, a[1]), cell(g3, a[2]));
+        let goal = (cell(g2, b[1]), cell(g3, b[2]));
+        let s0 = sign(start.0, start.1);
+        assert_eq!(sign(goal.0, goal.1), s0, "one sign of det J");
+        let mut seen = vec![false; n * n];
+        let mut stack = vec![start];
+        seen[start.1 * n + start.0] = true;
+        let mut reached = false;
+        while let Some((i, j)) = stack.pop() {
+            if (i, j) == goal {
+                reached = true;
+                break;
+            }
+            for (di, dj) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
+                let (x, y) = (i as i64 + di, j as i64 + dj);
+                let ok = |v: i64, w: bool| w || (0..n as i64).contains(&v);
+                if !ok(x, wraps[0]) || !ok(y, wraps[1]) {
+                    continue;
+                }
+                let (x, y) = (
+                    x.rem_euclid(n as i64) as usize,
+                    y.rem_euclid(n as i64) as usize,
+                );
+                if !seen[y * n + x] && sign(x, y) == s0 {
+                    seen[y * n + x] = true;
+                    stack.push((x, y));
+                }
+            }
+        }
+        assert!(
+            reached,
+            "the flood fill inside the box joins the two postures"
+        );
+    }
+
+    #[test]
+    fn limits_of_a_full_turn_or_more_are_no_limits() {
+        let r = robot(2.0, 1.5, 1.0);
+        let wide = Limits::parse("-180:180,-200:200,0:720").unwrap();
+        assert_eq!(wide, Limits::NONE);
+        assert_eq!(within_limits(&r, &wide), within_limits(&r, &Limits::NONE));
+    }
+}
