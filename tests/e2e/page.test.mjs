@@ -830,15 +830,16 @@ test('the URL keeps the view; arrowing through the overlay list starts one compu
   await done(page);
 });
 
-test('the guided tour: ten steps with next/previous, a deep link, leave anywhere; the glossary', async () => {
+test('the guided tour: eleven steps with next/previous, a deep link, leave anywhere; the glossary', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1');
   assert.ok(await page.locator('#tour').isHidden());
   await page.click('#tour-start');
   assert.ok(await page.locator('#tour').isVisible());
   const titles = [];
-  for (let k = 1; k <= 10; k++) {
-    assert.equal(await text(page, 'tour-count'), `step ${k} of 10`);
+  const STEPS = 11;
+  for (let k = 1; k <= STEPS; k++) {
+    assert.equal(await text(page, 'tour-count'), `step ${k} of ${STEPS}`);
     titles.push(await text(page, 'tour-title'));
     assert.ok(await page.locator('.tour-look').count() >= 1, `step ${k} points at something`);
     // what the step points at comes on screen (the page scrolls to it)
@@ -849,12 +850,21 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
     await page.waitForFunction(k => location.hash.endsWith(`tour=${k}`), k);
     if (k === 3) assert.match(await text(page, 'ik-out'), /4 solutions/);
     if (k === 5) assert.equal(await text(page, 'val-cavity'), 'yes');
-    if (k < 10) await page.click('#tour-next');
+    if (k === 11) {
+      // not exactly orthogonal: no WT label, still cuspidal, as the CLI says
+      const c = cli('classify', '2', '1.5', '1', '--alpha3', '87', '--json');
+      assert.equal(await text(page, 'val-wt'), '—');
+      assert.equal(await text(page, 'val-cuspidal'), c.cuspidal ? 'yes' : 'no');
+      assert.equal(await text(page, 'val-cusps'), String(c.geometry.cusps));
+      assert.equal(await page.inputValue('#a3-input'), '87');
+    }
+    if (k < STEPS) await page.click('#tour-next');
   }
-  assert.equal(new Set(titles).size, 10);
+  assert.equal(new Set(titles).size, STEPS);
   assert.ok(await page.isDisabled('#tour-next'));
   await page.click('#tour-prev');
-  assert.equal(await text(page, 'tour-count'), 'step 9 of 10');
+  assert.equal(await text(page, 'tour-count'), `step ${STEPS - 1} of ${STEPS}`);
+  assert.equal(await text(page, 'val-wt'), 'WT3', 'back to the family: the step before has no twists');
   // leave: the step's state stays, the panel goes
   await page.click('#tour-leave');
   assert.ok(await page.locator('#tour').isHidden());
@@ -862,7 +872,7 @@ test('the guided tour: ten steps with next/previous, a deep link, leave anywhere
   // a deep link to the posture-change step animates at the clicked point
   const page2 = await newPage();
   await load(page2, '#tour=4');
-  assert.equal(await text(page2, 'tour-count'), 'step 4 of 10');
+  assert.equal(await text(page2, 'tour-count'), 'step 4 of 11');
   assert.match(await text(page2, 'posture-msg'), /of the clicked point \(ρ, z\) = \(2\.200, 0\.300\)/);
   await page2.screenshot({ path: path.join(SHOTS, 'tour-step4.png') });
   await done(page2);
@@ -921,7 +931,7 @@ test('the first screen says where to start; the glossary opens at its top with e
   assert.ok(await onScreen(page, '#welcome'), 'the welcome line is on the first screen');
   assert.match(await text(page, 'welcome'), /New here\? Take the tour/);
   await page.click('#welcome');
-  await page.waitForFunction(() => document.getElementById('tour-count').textContent.trim() === 'step 1 of 10');
+  await page.waitForFunction(() => document.getElementById('tour-count').textContent.trim() === 'step 1 of 11');
   assert.ok(await page.locator('#welcome').isHidden(), 'not while touring');
   await page.click('#tour-leave');
   // the glossary from its button: the title and the first terms in view
@@ -1103,15 +1113,15 @@ for (const [name, options] of [
     await load(page, '#d3=2&d4=1.5&r2=1');
     const tag = options.viewport.width > 700 ? '1280' : 'phone';
     await page.click('#tour-start');
-    for (let k = 1; k <= 10; k++) {
+    for (let k = 1; k <= 11; k++) {
       await page.waitForFunction(k => location.hash.endsWith(`tour=${k}`)
-        && document.getElementById('tour-count').textContent.trim() === `step ${k} of 10`, k);
+        && document.getElementById('tour-count').textContent.trim() === `step ${k} of 11`, k);
       const want = await page.evaluate(() => document.querySelectorAll('.tour-look').length);
       assert.ok(want >= 1, `step ${k} names something`);
       const bx = await tourBoxes(page);
       await page.screenshot({ path: path.join(SHOTS, `tour-${tag}-step${k}.png`) });
       assert.deepEqual(tourFaults(bx), [], `${name}, step ${k} (${await text(page, 'tour-title')})`);
-      if (k < 10) await page.click('#tour-next');
+      if (k < 11) await page.click('#tour-next');
     }
     // leaving the tour brings every panel back
     await page.click('#tour-leave');
@@ -1377,7 +1387,7 @@ test('a phone (390x844): no sideways scrolling, a tap selects, a pinch zooms the
   assert.ok(folded.height < 0.15 * 844 && folded.height < open.height, `folded tour box ${folded.height} px high`);
   assert.equal(await page.getAttribute('#tour-fold', 'aria-expanded'), 'false');
   await page.click('#tour-next');
-  assert.equal(await text(page, 'tour-count'), 'step 2 of 10');
+  assert.equal(await text(page, 'tour-count'), 'step 2 of 11');
   assert.ok(await page.locator('#tour-text').isHidden(), 'it stays folded from step to step');
   await page.screenshot({ path: path.join(SHOTS, 'phone-tour-folded.png'), fullPage: false });
   await page.click('#tour-fold');

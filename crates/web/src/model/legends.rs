@@ -16,6 +16,9 @@ pub fn shown(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
         .find(|(k, _)| *k == id)
         .map(|(_, e)| e)
         .unwrap_or_default();
+    if let (Some(g), "section-legend" | "joint-legend") = (&s.general, id) {
+        return general(id, g);
+    }
     match id {
         "section-legend" => {
             let g = &s.sel.geometry;
@@ -45,6 +48,38 @@ pub fn shown(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
         }
         _ => all,
     }
+}
+
+/// The legends of a robot outside the family: its curves by number (the
+/// family's S1/S2 and WS1/WS2 are the family's branches), the counts its
+/// section shows, ▲ and ● only when found.
+fn general(id: &str, g: &crate::model::robot_edit::General) -> Vec<(String, Rgb)> {
+    let geo = &g.scene.geometry;
+    let curves = (0..g.scene.curves.len())
+        .map(|k| (format!("singular curve {}", k + 1), palette::posture(k)));
+    if id == "joint-legend" {
+        let mut out: Vec<(String, Rgb)> = curves.collect();
+        out.push(("aspects: one pastel each".into(), palette::aspect(0)));
+        if geo.cusps > 0 {
+            out.push(("▲ cusp postures".into(), palette::CUSP));
+        }
+        return out;
+    }
+    let mut out: Vec<(String, Rgb)> = vec![
+        ("0 solutions".into(), palette::solutions(0)),
+        ("2 solutions".into(), palette::solutions(2)),
+    ];
+    if geo.four_solution_region {
+        out.push(("4 solutions".into(), palette::solutions(4)));
+    }
+    out.extend(curves.map(|(l, c)| (format!("image of {l}"), c)));
+    if geo.cusps > 0 {
+        out.push(("▲ cusp".into(), palette::CUSP));
+    }
+    if geo.nodes > 0 {
+        out.push(("● node".into(), palette::NODE));
+    }
+    out
 }
 
 #[cfg(test)]
@@ -85,5 +120,17 @@ mod tests {
         // d3 < d4: the m = 0 lines are drawn and listed
         update(&mut w, Msg::Hash("#d3=1&d4=1.5&r2=1".into()), 0.0);
         assert!(labels("joint-legend", &w).contains(&"m = 0 lines".to_string()));
+        // a robot outside the family: its curves by number, not S1/S2
+        update(&mut w, Msg::Hash("#d3=2&d4=1.5&r2=1&a3=87".into()), 0.0);
+        let sec = labels("section-legend", &w);
+        assert!(
+            sec.contains(&"▲ cusp".to_string()) && !sec.iter().any(|l| l.contains("WS1")),
+            "{sec:?}"
+        );
+        let j = labels("joint-legend", &w);
+        assert!(
+            j.contains(&"singular curve 1".to_string()) && !j.contains(&"S1".to_string()),
+            "{j:?}"
+        );
     }
 }

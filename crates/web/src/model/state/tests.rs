@@ -1116,6 +1116,13 @@ fn the_tour_sets_each_step_and_can_be_left_anywhere() {
             }
             7 => assert_eq!(s.overlay_choice, Some(MapIndex::KinvMean)),
             9 => assert!(s.lab.tracked.as_ref().unwrap().1.changes_posture()),
+            10 => {
+                let g = s
+                    .general
+                    .as_ref()
+                    .expect("step 11: a robot outside the family");
+                assert!(g.scene.geometry.cuspidal && g.twist.alpha3 == 87.0);
+            }
             _ => {}
         }
     }
@@ -1125,7 +1132,7 @@ fn the_tour_sets_each_step_and_can_be_left_anywhere() {
     assert_eq!(s.tour, None);
     assert!(!hash_of(&u).unwrap().contains("tour="));
     assert_eq!(s.man(), man);
-    assert!(s.lab.tracked.is_some());
+    assert!(s.general.is_some(), "the twisted robot stays");
     // a deep link to a step
     let mut t = PageState::new(2);
     update(&mut t, Msg::Hash("#tour=5".into()), 0.0);
