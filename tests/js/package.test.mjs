@@ -29,6 +29,8 @@ test('the package: its manifest, TypeScript types and files', () => {
     assert.ok(dts.includes(t), t);
   assert.match(dts, /export function classify\(d3: number, d4: number, r2: number, alpha2\?: number \| null, alpha3\?: number \| null, r3\?: number \| null\): Classification;/);
   assert.match(dts, /export function ik\(d3: number, d4: number, r2: number, x: number, y: number, z: number, alpha2\?: number \| null/);
+  assert.match(dts, /r3\?: number \| null, limits\?: Array<any> \| null\): IkSolutions;/);
+  assert.match(dts, /export function cuspidalWithinLimits\(d3: number, d4: number, r2: number, limits: /);
   assert.match(dts, /export function trackPath\(d3: number, d4: number, r2: number, points: Float64Array \| number\[\]\): PathResult;/);
 });
 
@@ -107,3 +109,25 @@ test('any 3R robot through the optional trailing arguments equals the CLI', () =
   s.solutions.forEach((q, k) => q.forEach((v, i) => assert.ok(Math.abs(v - js.solutions[k][i]) < 1e-12)));
   assert.throws(() => m.classify(2, 1.5, 1, 0.5), /axes 1 and 2/);
 });
+
+test('joint limits: ik keeps the solutions inside the stops, the posture change within them, as the CLI says', () => {
+  const all = m.ik(2, 1.5, 1, 2, 0.5, 0.3);
+  const lim = m.ik(2, 1.5, 1, 2, 0.5, 0.3, undefined, undefined, undefined, [null, [-90, 90], null]);
+  const j = cli('ik', 2, 1.5, 1, 2, 0.5, 0.3, '--limits=,-90:90,', '--json');
+  assert.equal(lim.count, j.count);
+  assert.equal(lim.outside_limits, j.outside_limits);
+  assert.equal(lim.count + lim.outside_limits, all.count);
+  assert.equal(all.outside_limits, undefined, 'no key without limits');
+  for (const q of lim.solutions) assert.ok(Math.abs(q[1]) <= Math.PI / 2 + 1e-12);
+  for (const [stops, flag] of [[[null, [-90, 90], null], ',-90:90,'], [[[-120, 60], [-120, 120], null], '-120:60,-120:120,']]) {
+    const w = m.cuspidalWithinLimits(2, 1.5, 1, stops);
+    const c = cli('classify', 2, 1.5, 1, `--limits=${flag}`, '--json');
+    assert.equal(w.cuspidal_within_limits, c.cuspidal_within_limits, flag);
+    assert.deepEqual(w.limits, c.limits, flag);
+  }
+  const free = m.cuspidalWithinLimits(2, 1.5, 1, null, -90, 87);
+  assert.equal(free.cuspidal_within_limits, free.cuspidal);
+  assert.throws(() => m.ik(2, 1.5, 1, 2, 0.5, 0.3, undefined, undefined, undefined, [[5, 1], null, null]), /MIN < MAX/);
+  assert.throws(() => m.cuspidalWithinLimits(2, 1.5, 1, [[0, 1]]), /three \[min, max\] pairs/);
+});
+

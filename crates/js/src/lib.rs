@@ -17,6 +17,7 @@ use ortho3r_core::Manipulator;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+mod limits;
 mod robot;
 
 #[wasm_bindgen(typescript_custom_section)]
@@ -58,6 +59,18 @@ export interface IkSolutions {
   /** [θ1, θ2, θ3] radians, in `ortho3r ik` order */
   solutions: [number, number, number][];
   degenerate: { kind: string; free: string; theta3?: number; representatives: number[] }[];
+  /** with `limits`: the solutions removed by the stops */
+  outside_limits?: number;
+}
+/** Whether a posture change without singularity stays inside the stops. */
+export interface WithinLimits {
+  /** the stops in degrees, or null for none */
+  limits: [[number, number], [number, number], [number, number]] | null;
+  cuspidal: boolean;
+  cuspidal_within_limits: boolean;
+  /** a point with two such postures, and the postures (radians) */
+  point: [number, number, number] | null;
+  postures: [[number, number, number], [number, number, number]] | null;
 }
 /** The geometry of a manipulator, ready for drawing. */
 export interface AnalysisResult {
@@ -237,6 +250,8 @@ struct IkOut<'a> {
     count: usize,
     solutions: &'a [[f64; 3]],
     degenerate: &'a [ortho3r_core::kinematics::ik::Degenerate],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    outside_limits: Option<usize>,
 }
 
 /// Every inverse solution of the point `(x, y, z)` (with twists and r3: of
@@ -253,16 +268,26 @@ pub fn ik(
     alpha2: Option<f64>,
     alpha3: Option<f64>,
     r3: Option<f64>,
+    limits: Option<js_sys::Array>,
 ) -> Result<JsValue, JsError> {
+    let stops = limits::read(&limits.map_or(JsValue::UNDEFINED, JsValue::from))?;
     let s = match robot::general(d3, d4, r2, alpha2, alpha3, r3)? {
         Some(r) => ortho3r_core::general::ik::solve(&r, [x, y, z]),
         None => solve(&man(d3, d4, r2)?, [x, y, z]),
     }
     .map_err(err)?;
+    let (s, outside) = match stops {
+        Some(l) => {
+            let (kept, n) = l.filter(&s);
+            (kept, Some(n))
+        }
+        None => (s, None),
+    };
     to_js(&IkOut {
         count: s.count(),
         solutions: &s.solutions,
         degenerate: &s.degenerate,
+        outside_limits: outside,
     })
 }
 
