@@ -21,6 +21,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
+mod limits;
 mod robot;
 
 pub(crate) fn value_error(e: impl std::fmt::Display) -> PyErr {
@@ -518,5 +519,7 @@ fn _ortho3r(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(robot::classify_robot, m)?)?;
     m.add_function(wrap_pyfunction!(robot::indices_robot, m)?)?;
     m.add_function(wrap_pyfunction!(robot::ik_robot, m)?)?;
+    m.add_function(wrap_pyfunction!(limits::ik_limited, m)?)?;
+    m.add_function(wrap_pyfunction!(limits::within, m)?)?;
     Ok(())
 }

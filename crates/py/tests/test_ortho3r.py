@@ -270,3 +270,24 @@ def test_any_3r_robot_through_the_keywords_agrees_with_the_cli():
         ortho3r.classify(2, 1.5, 1, alpha2=0.5)
     with pytest.raises(TypeError):
         ortho3r.classify(2, 1.5, 1, alpha3="87")
+
+
+def test_joint_limits_through_the_keyword_agree_with_the_cli():
+    sols, deg = ortho3r.ik(2, 1.5, 1, 2, 0.5, 0.3)
+    kept, deg2, outside = ortho3r.ik(2, 1.5, 1, 2, 0.5, 0.3, limits=[None, (-90, 90), None])
+    j = json.loads(cli("ik", 2, 1.5, 1, 2, 0.5, 0.3, "--limits=,-90:90,", "--json"))
+    assert kept.shape == (j["count"], 3) and outside == j["outside_limits"]
+    assert len(kept) + outside == len(sols)
+    assert np.all(np.abs(kept[:, 1]) <= np.pi / 2 + 1e-12)
+    np.testing.assert_allclose(kept, np.array(j["solutions"]).reshape(-1, 3), atol=1e-12)
+    for stops, flag in [([None, (-90, 90), None], ",-90:90,"), ([(-120, 60), (-120, 120), None], "-120:60,-120:120,")]:
+        w = ortho3r.cuspidal_within_limits(2, 1.5, 1, stops)
+        c = json.loads(cli("classify", 2, 1.5, 1, f"--limits={flag}", "--json"))
+        assert w["cuspidal_within_limits"] == c["cuspidal_within_limits"], flag
+        assert w["limits"] == c["limits"], flag
+    free = ortho3r.cuspidal_within_limits(2, 1.5, 1, None, alpha3=87)
+    assert free["cuspidal_within_limits"] == free["cuspidal"] is True
+    with pytest.raises(ValueError, match="MIN < MAX"):
+        ortho3r.ik(2, 1.5, 1, 2, 0.5, 0.3, limits=[(5, 1), None, None])
+    with pytest.raises(ValueError, match="three"):
+        ortho3r.cuspidal_within_limits(2, 1.5, 1, [(0, 1)])

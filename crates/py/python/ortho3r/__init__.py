@@ -24,6 +24,7 @@ __all__ = [
     "indices",
     "kinv",
     "ik",
+    "cuspidal_within_limits",
     "analysis",
     "solution_count",
     "map",
@@ -143,19 +144,63 @@ def kinv(d3, d4, r2):
     return _shape_out(_ortho3r.kinv(a, b, c), shape, scalar)
 
 
-def ik(d3, d4, r2, x, y, z, alpha2=-90.0, alpha3=90.0, r3=0.0):
+def _limits(limits):
+    """Three ``(min, max)`` pairs in degrees, ``None`` for a free joint."""
+    try:
+        pairs = list(limits)
+    except TypeError:
+        raise ValueError("limits must be three (min, max) pairs in degrees (None: free)") from None
+    if len(pairs) != 3:
+        raise ValueError("limits must be three (min, max) pairs in degrees (None: free)")
+    out = []
+    for k, p in enumerate(pairs):
+        if p is None:
+            out.append(None)
+            continue
+        try:
+            lo, hi = p
+        except (TypeError, ValueError):
+            raise ValueError(f"limits[{k}] must be a (min, max) pair in degrees or None") from None
+        out.append((_number(f"limits[{k}] min", lo), _number(f"limits[{k}] max", hi)))
+    return out
+
+
+def ik(d3, d4, r2, x, y, z, alpha2=-90.0, alpha3=90.0, r3=0.0, limits=None):
     """Every inverse-kinematic solution of the point (x, y, z).
 
     Returns ``(solutions, degenerate)``: an ``(n, 3)`` array of
     ``(θ1, θ2, θ3)`` in radians, ordered as ``ortho3r ik`` orders them, and
     a list of ``(kind, free_joint, representative_indices)`` for points with
     a continuum of solutions (on axis 1 or axis 2).
+
+    ``limits``: the joint stops, three ``(min, max)`` pairs in degrees
+    (``None`` for a free joint; a range of 360° or more is free). Then the
+    solutions are those inside the stops and a third item is returned: how
+    many the stops removed (``ortho3r ik --limits``'s ``outside_limits``).
     """
     v = [_number(n, a) for n, a in zip(("d3", "d4", "r2", "x", "y", "z"), (d3, d4, r2, x, y, z))]
+    if limits is not None:
+        t = [_number(n, a) for n, a in zip(("alpha2", "alpha3", "r3"), (alpha2, alpha3, r3))]
+        return _ortho3r.ik_limited(*v[:3], *t, *v[3:], _limits(limits))
     if _is_family(alpha2, alpha3, r3):
         return _ortho3r.ik(*v)
     t = [_number(n, a) for n, a in zip(("alpha2", "alpha3", "r3"), (alpha2, alpha3, r3))]
     return _ortho3r.ik_robot(*v[:3], *t, *v[3:])
+
+
+def cuspidal_within_limits(d3, d4, r2, limits, alpha2=-90.0, alpha3=90.0, r3=0.0):
+    """Whether two postures of some point are joined by a joint path inside
+    the stops that meets no singularity (θ1's stops included).
+
+    Returns a dict: ``cuspidal``, ``cuspidal_within_limits``, ``limits``
+    (degrees, ``None`` for none) and, when such a change exists, ``point``
+    (x, y, z) and ``postures`` (two (θ1, θ2, θ3) in radians), as
+    ``ortho3r classify --limits`` says. ``limits=None``: no stops.
+    """
+    v = [_number(n, a) for n, a in zip(("d3", "d4", "r2", "alpha2", "alpha3", "r3"),
+                                        (d3, d4, r2, alpha2, alpha3, r3))]
+    stops = [None, None, None] if limits is None else _limits(limits)
+    return _ortho3r.within(*v, stops)
 
 
 def analysis(d3, d4, r2):
