@@ -339,6 +339,16 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--alpha3', '87', '--json');
   assert.equal(Number(n), ik.count, `the hover counts the robot's solutions at (${rho}, ${z})`);
   await page.screenshot({ path: path.join(SHOTS, 'general-robot.png') });
+  // the map says it is the family's plane; family-only values are not claimed
+  assert.match(await text(page, 'map-note'), /family's plane/);
+  assert.equal(await text(page, 'val-axial-void'), '—');
+  // the section zooms for this robot too
+  const unzoomed = await shot('section');
+  await page.click('#section-zoom-in');
+  await page.waitForFunction(() => location.hash.includes('swin=') && document.body.dataset.state === 'ready');
+  assert.notEqual(await shot('section'), unzoomed, 'the zoom redraws the section');
+  await page.click('#section-zoom-reset');
+  await page.waitForFunction(() => !location.hash.includes('swin='));
   // a twist outside the validated domain is refused, its field marked
   await page.fill('#a2-input', '0');
   await page.click('#apply');
@@ -352,6 +362,14 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   assert.equal(await text(page, 'val-cuspidal'), 'yes');
   assert.equal(await page.inputValue('#a3-input'), '90');
   assert.equal(await shot('section'), before.section, 'the family section again, pixel for pixel');
+  // a shared link with a clicked point lists the twisted robot's solutions
+  const link = await newPage();
+  await load(link, '#d3=2&d4=1.5&r2=1&a2=-90&a3=87&r3=0&pick=1.946,0.0461');
+  const want = cli('ik', '2', '1.5', '1', '1.946', '0', '0.0461', '--alpha3', '87', '--json');
+  const listed = await text(link, 'ik-out');
+  assert.match(listed, new RegExp(`${want.count} solutions?`), listed);
+  for (const q of want.solutions) assert.ok(listed.includes(`θ2 = ${(q[1] * 180 / Math.PI).toFixed(1)}°`), `${listed} lists θ2 of ${q}`);
+  await done(link);
   // Back returns to the twisted robot
   await page.goBack();
   await page.waitForFunction(() => location.hash.includes('a3=87') && document.body.dataset.state === 'ready');

@@ -4,7 +4,7 @@
 
 use crate::general::Twists;
 use clap::Args;
-use ortho3r_core::maps::classes::{Axis, ClassMap, MapSpec, RobotParams};
+use ortho3r_core::maps::classes::{Axis, ClassMap, MapSpec, Param, RobotParams};
 use ortho3r_plot::chart::FrameStyle;
 use ortho3r_plot::raster::Background;
 use plotters::prelude::*;
@@ -69,6 +69,24 @@ impl MapArgs {
         let e = |e: ortho3r_core::Error| e.to_string();
         let x = Axis::parse(&self.x, self.nx).map_err(e)?;
         let y = Axis::parse(&self.y, self.ny).map_err(e)?;
+        // a flag for a mapped parameter would be ignored: say so
+        for a in [x, y] {
+            let given = match a.param {
+                Param::D3 => self.d3.is_some(),
+                Param::D4 => self.d4.is_some(),
+                Param::R2 => self.r2.is_some(),
+                Param::R3 => self.twists.r3.is_some(),
+                Param::Alpha2 => self.twists.alpha2.is_some(),
+                Param::Alpha3 => self.twists.alpha3.is_some(),
+            };
+            if given {
+                return Err(format!(
+                    "--{0} fixes a parameter the map runs along (--{1} {0}:…): drop one of them",
+                    a.param.name(),
+                    if a == x { "x" } else { "y" }
+                ));
+            }
+        }
         if self.nx * self.ny > 250_000 {
             return Err(format!(
                 "{} × {} cells is more than 250000: choose a smaller --nx or --ny",
@@ -115,8 +133,12 @@ pub fn run(a: MapArgs) -> Result<String, String> {
     Ok(format!("wrote {}\n", out.display()))
 }
 
-/// A number as the outputs write it: to 1e-9, shortest form.
+/// A number as the outputs write it: to 1e-9, shortest form (huge values
+/// as they are: rounding them would overflow).
 fn num(v: f64) -> String {
+    if v.abs() >= 1e9 {
+        return ortho3r_core::error::short(v);
+    }
     ortho3r_core::error::short((v * 1e9).round() / 1e9)
 }
 

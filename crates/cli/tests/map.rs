@@ -225,3 +225,38 @@ fn the_plot_is_written() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_flag_for_a_mapped_parameter_is_refused_and_one_row_maps_have_boundaries() {
+    let o = run(&[
+        "map", "--x", "d3:1:3", "--y", "d4:1:2", "--d3", "5", "--csv",
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("--d3 fixes a parameter the map runs along")
+    );
+    let j = json(&[
+        "map", "--x", "d3:0.5:3", "--y", "d4:1:2", "--nx", "6", "--ny", "1", "--json",
+    ]);
+    let cells = j["cells"].as_array().unwrap();
+    let changes = (0..5)
+        .filter(|&k| cells[k]["wt"] != cells[k + 1]["wt"])
+        .count();
+    assert!(changes > 0);
+    assert_eq!(j["boundaries"].as_array().unwrap().len(), changes);
+    // huge twist values are written as they are, never inf (and reduced
+    // exactly in degrees for the robot)
+    let csv = stdout(&[
+        "map",
+        "--x",
+        "alpha3:1e12:3e12",
+        "--y",
+        "d4:1:2",
+        "--nx",
+        "2",
+        "--ny",
+        "1",
+        "--csv",
+    ]);
+    assert!(!csv.contains("inf") && csv.contains("1.5e12"), "{csv}");
+}

@@ -36,16 +36,27 @@ impl Robot {
     ///
     /// Errors: non-finite values; `d3`, `d4`, `r2` as for [`Manipulator`];
     /// `|r3| > MAX_LENGTH`; `|sin α2| < sin 1°` (axes 1 and 2 parallel or
-    /// nearly so). Any α3 is accepted (α3 = 0 makes axes 2 and 3 parallel:
-    /// a planar arm on a turntable, still a 3R positioning robot).
+    /// nearly so); `sin α3 = 0` exactly (α3 = 0° or 180°: axes 2 and 3
+    /// parallel, a planar arm on a turntable — never cuspidal, but its
+    /// singular set holds whole lines of the torus, which the sampled
+    /// analysis does not handle; any other α3 is accepted).
     pub fn new(alpha2: f64, alpha3: f64, d3: f64, d4: f64, r2: f64, r3: f64) -> Result<Robot> {
         let man = Manipulator::new(d3, d4, r2)?;
         let alpha2 = crate::math::angle::wrap(finite("alpha2", alpha2)?);
         let alpha3 = crate::math::angle::wrap(finite("alpha3", alpha3)?);
-        if alpha2.sin().abs() < MIN_SIN_ALPHA2 {
+        // sin 179° rounds a hair below sin 1°: both ends of [1°, 179°] are in
+        if alpha2.sin().abs() < MIN_SIN_ALPHA2 * (1.0 - 1e-12) {
             return Err(Error::InvalidRobot(format!(
                 "alpha2 = {}° makes axes 1 and 2 (nearly) parallel: |alpha2| must be in [1°, 179°]",
                 crate::error::short(alpha2.to_degrees())
+            )));
+        }
+        if alpha3.sin().abs() < 1e-9 {
+            return Err(Error::InvalidRobot(format!(
+                "alpha3 = {}° makes axes 2 and 3 parallel: a planar arm on a turntable, never \
+                 cuspidal, whose singular set holds the whole lines θ3 = 0° and 180° (not generic): \
+                 outside the sampled analysis — any other alpha3 is accepted",
+                crate::error::short(alpha3.to_degrees())
             )));
         }
         let r3 = finite("r3", r3)? + 0.0;
@@ -145,8 +156,20 @@ impl Robot {
     }
 }
 
-/// Degrees to radians, exact at ±90° and ±180° (the family's twists).
+/// Degrees to radians, exact at ±90° and ±180° (the family's twists); the
+/// angle is first reduced to `(−180°, 180°]` exactly in degrees (`fmod` is
+/// exact), so that `1e20°` is the `−80°` it is, not what its radians round to.
 pub fn degrees(v: f64) -> f64 {
+    let v = if v.is_finite() && !(-180.0..=180.0).contains(&v) {
+        let r = v.rem_euclid(360.0);
+        if r > 180.0 {
+            r - 360.0
+        } else {
+            r
+        }
+    } else {
+        v
+    };
     if v == 90.0 {
         FRAC_PI_2
     } else if v == -90.0 {
@@ -161,6 +184,42 @@ pub fn degrees(v: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn twists_reduce_exactly_in_degrees_and_parallel_axes_are_refused() {
+        // 1e20 mod 360 = 280 → −80 exactly; 361° is 1°, inside the domain
+        let r = Robot::from_degrees(1e20, 90.0, 2.0, 1.5, 1.0, 0.0).unwrap();
+        assert!(
+            (r.alpha2().to_degrees() + 80.0).abs() < 1e-9,
+            "{}",
+            r.alpha2().to_degrees()
+        );
+        assert!(Robot::from_degrees(361.0, 90.0, 2.0, 1.5, 1.0, 0.0).is_ok());
+        assert!(Robot::from_degrees(-450.0, 450.0, 2.0, 1.5, 1.0, 0.0)
+            .unwrap()
+            .as_family()
+            .is_some());
+        // both ends of |α2| in [1°, 179°]
+        for a in [1.0, 179.0, -179.0, -1.0] {
+            assert!(
+                Robot::from_degrees(a, 90.0, 2.0, 1.5, 1.0, 0.0).is_ok(),
+                "{a}"
+            );
+        }
+        for a in [0.5, 179.5, 180.0, 0.0] {
+            assert!(
+                Robot::from_degrees(a, 90.0, 2.0, 1.5, 1.0, 0.0).is_err(),
+                "{a}"
+            );
+        }
+        for a in [0.0, 180.0, -180.0, 360.0] {
+            let e = Robot::from_degrees(-90.0, a, 2.0, 1.5, 1.0, 0.0)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("axes 2 and 3 parallel"), "{a}: {e}");
+        }
+        assert!(Robot::from_degrees(-90.0, 0.3, 2.0, 1.5, 1.0, 0.0).is_ok());
+    }
 
     #[test]
     fn the_family_is_recognised_exactly() {
@@ -182,6 +241,6 @@ mod tests {
         assert!(Robot::from_degrees(f64::NAN, 90.0, 2.0, 1.5, 1.0, 0.0).is_err());
         assert!(Robot::from_degrees(-90.0, 90.0, 2.0, 1.5, 1.0, 1e3).is_err());
         assert!(Robot::from_degrees(-90.0, 90.0, -2.0, 1.5, 1.0, 0.0).is_err());
-        assert!(Robot::from_degrees(45.0, 0.0, 2.0, 1.5, 1.0, -0.5).is_ok());
+        assert!(Robot::from_degrees(45.0, 0.5, 2.0, 1.5, 1.0, -0.5).is_ok());
     }
 }

@@ -144,8 +144,9 @@ pub fn fig2_robot<DB: DrawingBackend>(
 ) -> PlotResult<()> {
     let area = titled(root, &crate::robot::caption(scene))?;
     let (left, right) = area.split_horizontally(area.dim_in_pixel().0 / 2);
-    crate::robot::joint_space(&left, scene, STYLE, bg())?;
-    crate::robot::section(&right, scene, STYLE, bg())?;
+    let none = crate::robot::RobotMarks::default();
+    crate::robot::joint_space(&left, scene, STYLE, none, bg())?;
+    crate::robot::section(&right, scene, STYLE, none, bg())?;
     Ok(())
 }
 

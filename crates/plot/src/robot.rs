@@ -15,11 +15,24 @@ use crate::{clip_polyline, pe, PlotResult};
 use ortho3r_core::general::ik::Quartic;
 use ortho3r_core::general::regions::SectionGrid;
 use ortho3r_core::general::singular::{curves, AspectGrid, Curve};
-use ortho3r_core::general::{analyse, GeneralGeometry, TORUS_GRID};
+use ortho3r_core::general::{analyse, sampled_with, GeneralGeometry, TORUS_GRID};
 use ortho3r_core::Robot;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::f64::consts::PI;
+
+/// What is marked on a robot's panels: the section's window (`None`: the
+/// whole workspace), a picked point ×, and postures × in joint space
+/// (radians, in the posture colours).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RobotMarks<'a> {
+    /// The section's window `(ρ range, z range)`.
+    pub window: Option<((f64, f64), (f64, f64))>,
+    /// A picked section point `(ρ, z)`.
+    pub picked: Option<(f64, f64)>,
+    /// Postures `[θ2, θ3]` to mark in joint space.
+    pub postures: &'a [[f64; 2]],
+}
 
 /// What the panels of a robot are drawn from.
 #[derive(Debug, Clone)]
@@ -37,10 +50,16 @@ pub struct RobotScene {
 impl RobotScene {
     /// Analyses `robot` for drawing.
     pub fn of(robot: Robot) -> RobotScene {
+        let curves = curves(&robot, TORUS_GRID);
+        let aspects = AspectGrid::new(&robot, TORUS_GRID);
+        let geometry = match robot.as_family() {
+            Some(_) => analyse(&robot),
+            None => sampled_with(&robot, &curves, aspects.count),
+        };
         RobotScene {
-            curves: curves(&robot, TORUS_GRID),
-            geometry: analyse(&robot),
-            aspects: AspectGrid::new(&robot, TORUS_GRID),
+            curves,
+            geometry,
+            aspects,
             robot,
         }
     }
@@ -84,6 +103,7 @@ pub fn joint_space<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &RobotScene,
     style: FrameStyle,
+    marks: RobotMarks,
     mut bg: Background,
 ) -> PlotResult<View> {
     let r = (-180.0, 180.0);
@@ -93,7 +113,9 @@ pub fn joint_space<DB: DrawingBackend>(
         let mut c = Vec::with_capacity(xs.len() * ys.len());
         for &t3 in ys {
             c.extend(xs.iter().map(|&t2| {
-                let k = s.aspects.label(&s.robot, t2.to_radians(), t3.to_radians());
+                // the cell's own label (its centre's sign; the curves are
+                // drawn on top): no det J per pixel
+                let k = s.aspects.cell_label(t2.to_radians(), t3.to_radians());
                 palette::aspect(k)
             }));
         }
@@ -120,6 +142,16 @@ pub fn joint_space<DB: DrawingBackend>(
             )
         }))
         .map_err(pe)?;
+    for (k, m) in marks.postures.iter().enumerate() {
+        let c = rgb(palette::posture(k));
+        chart
+            .draw_series([Cross::new(
+                (m[0].to_degrees(), m[1].to_degrees()),
+                7,
+                ShapeStyle::from(&c).stroke_width(3),
+            )])
+            .map_err(pe)?;
+    }
     // no `present` here: on an SVG file it writes the document, and a
     // figure drawing more panels after this one would lose them
     Ok(view)
@@ -131,9 +163,12 @@ pub fn section<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &RobotScene,
     style: FrameStyle,
+    marks: RobotMarks,
     mut bg: Background,
 ) -> PlotResult<View> {
-    let (x, y) = equal_scale(s.section_ranges(), root.dim_in_pixel(), style);
+    let (x, y) = marks
+        .window
+        .unwrap_or_else(|| equal_scale(s.section_ranges(), root.dim_in_pixel(), style));
     let (mut chart, view) = frame(root, x, y, ("ρ / d2", "z / d2"), style)?;
     let (w, h) = lattice(&bg, &view);
     let raster = Raster::sample(w, h, x, y, |xs, ys| counts(s, x, y, xs, ys));
@@ -180,6 +215,11 @@ pub fn section<DB: DrawingBackend>(
     for piece in clip_polyline(&circle, x, y) {
         chart
             .draw_series(LineSeries::new(piece, rgb(palette::GUIDE)))
+            .map_err(pe)?;
+    }
+    if let Some(p) = marks.picked {
+        chart
+            .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])
             .map_err(pe)?;
     }
     // no `present` here: on an SVG file it writes the document, and a
@@ -267,7 +307,14 @@ mod tests {
         let mut buf = vec![0u8; (w * h * 3) as usize];
         let view = {
             let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-            section(&root, &s, FrameStyle::PANEL, Background::Pixels).unwrap()
+            section(
+                &root,
+                &s,
+                FrameStyle::PANEL,
+                RobotMarks::default(),
+                Background::Pixels,
+            )
+            .unwrap()
         };
         // a pixel's colour is its point's count of solutions
         let q = Quartic::new(&s.robot);

@@ -104,9 +104,16 @@ fn of_family(man: &crate::Manipulator) -> GeneralGeometry {
 /// The sampled analysis of any robot (the family's too, for the tests).
 pub fn sampled(r: &Robot) -> GeneralGeometry {
     let curves = singular::curves(r, TORUS_GRID);
-    let cusps: Vec<CuspPoint> = singular::cusps_by_turning(r, &curves);
-    let node_points = singular::nodes(r, &curves, &cusps);
-    let (regions, counts) = regions::section_regions(r, &curves);
+    sampled_with(r, &curves, singular::aspects(r, TORUS_GRID))
+}
+
+/// [`sampled`] from the robot's curves ([`singular::curves`] on the
+/// [`TORUS_GRID`]) and its number of aspects, already computed (a caller
+/// that draws them too).
+pub fn sampled_with(r: &Robot, curves: &[singular::Curve], aspects: usize) -> GeneralGeometry {
+    let cusps: Vec<CuspPoint> = singular::cusps_by_turning(r, curves);
+    let node_points = singular::nodes(r, curves, &cusps);
+    let (regions, counts) = regions::section_regions(r, curves);
     let l = r.length_scale();
     let generic = curves.iter().all(|c| {
         c.joints.iter().all(|p| {
@@ -119,7 +126,7 @@ pub fn sampled(r: &Robot) -> GeneralGeometry {
         nodes: node_points.len(),
         cusp_points: cusps.iter().map(|c| c.point).collect(),
         node_points,
-        aspects: singular::aspects(r, TORUS_GRID),
+        aspects,
         regions: [regions.0, regions.1, regions.2],
         four_solution_region: counts.contains(&4),
         cavity: regions.3,

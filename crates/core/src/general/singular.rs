@@ -444,6 +444,22 @@ impl AspectGrid {
         }
     }
 
+    /// The label of the cell holding `(θ2, θ3)` (by its centre's sign of
+    /// `det J`; a cell exactly on `det J = 0` takes a neighbour's): for
+    /// pictures, where a cell-wide error along the curves is drawn over.
+    pub fn cell_label(&self, theta2: f64, theta3: f64) -> usize {
+        let n = self.n as i64;
+        let h = 2.0 * PI / self.n as f64;
+        let cell = |t: f64| (((t + PI) / h).floor() as i64).rem_euclid(n);
+        let k = (cell(theta3) * n + cell(theta2)) as usize;
+        match self.labels[k] {
+            usize::MAX => {
+                self.labels[(k + 1) % self.labels.len()].min(self.count.saturating_sub(1))
+            }
+            l => l,
+        }
+    }
+
     /// The aspect of the posture `(θ2, θ3)` of `r`: its cell's, or, when
     /// the cell's centre is on the other side of a singular curve (the
     /// posture is within a cell of it), the nearest cell of the posture's

@@ -78,12 +78,16 @@ impl Limits {
             let name = ["theta1", "theta2", "theta3"][k];
             if !a.is_finite() || !b.is_finite() {
                 return Err(Error::InvalidLimits(format!(
-                    "the stops of {name} must be finite numbers (got {a}:{b})"
+                    "the stops of {name} must be finite numbers (got {}:{})",
+                    crate::error::short(a),
+                    crate::error::short(b)
                 )));
             }
             if a >= b {
                 return Err(Error::InvalidLimits(format!(
-                    "the stops of {name} need MIN < MAX (got {a}:{b})"
+                    "the stops of {name} need MIN < MAX (got {}:{})",
+                    crate::error::short(a),
+                    crate::error::short(b)
                 )));
             }
             if b - a < 360.0 {
@@ -160,16 +164,34 @@ impl Limits {
         })
     }
 
-    /// The solutions of `s` inside the box and how many were removed; a
-    /// continuum stays listed while one of its representatives is inside.
+    /// The solutions of `s` inside the box and how many were removed. A
+    /// continuum's representative whose free joint is outside its stops is
+    /// moved along the continuum into them (to the middle of the free
+    /// joint's range: the other joints do not move along a continuum), so a
+    /// continuum that passes through the box stays listed.
     pub fn filter(&self, s: &IkSolutions) -> (IkSolutions, usize) {
         if self.is_none() {
             return (s.clone(), 0);
         }
-        let keep: Vec<bool> = s.solutions.iter().map(|q| self.holds(*q)).collect();
-        let mut index = vec![usize::MAX; s.solutions.len()];
+        let mut candidates = s.solutions.clone();
+        for d in &s.degenerate {
+            let j = match d.free {
+                crate::kinematics::ik::Joint::Theta1 => 0,
+                crate::kinematics::ik::Joint::Theta2 => 1,
+                crate::kinematics::ik::Joint::Theta3 => 2,
+            };
+            if let Some(r) = self.joints[j] {
+                for &k in &d.representatives {
+                    if !r.holds(candidates[k][j]) {
+                        candidates[k][j] = crate::math::angle::wrap(0.5 * (r.min + r.max));
+                    }
+                }
+            }
+        }
+        let keep: Vec<bool> = candidates.iter().map(|q| self.holds(*q)).collect();
+        let mut index = vec![usize::MAX; candidates.len()];
         let mut solutions = Vec::new();
-        for (k, q) in s.solutions.iter().enumerate() {
+        for (k, q) in candidates.iter().enumerate() {
             if keep[k] {
                 index[k] = solutions.len();
                 solutions.push(*q);
@@ -299,5 +321,18 @@ mod tests {
             .count();
         assert_eq!((kept.count(), removed), (inside, 4 - inside));
         assert!(kept.solutions.iter().all(|q| q[1].abs() <= PI / 2.0));
+        // a continuum passing through the box stays, its representative moved
+        // along it: on axis 1 θ1 is free
+        let man = crate::Manipulator::new(2.0, 1.5, 0.0).unwrap();
+        let target = [0.0, 0.0, 3.3541019662496847];
+        let s = crate::kinematics::ik::solve(&man, target).unwrap();
+        assert!(!s.degenerate.is_empty());
+        let (kept, removed) = Limits::parse("10:20,,").unwrap().filter(&s);
+        assert!(kept.count() >= 1 && removed < s.count(), "{kept:?}");
+        for q in &kept.solutions {
+            assert!((10.0..=20.0).contains(&q[0].to_degrees()));
+            let p = crate::kinematics::forward(&man, *q);
+            assert!((0..3).all(|k| (p[k] - target[k]).abs() < 1e-9), "{p:?}");
+        }
     }
 }

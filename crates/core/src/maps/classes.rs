@@ -175,7 +175,9 @@ impl Axis {
         let name = param.name();
         if !(min.is_finite() && max.is_finite()) || min >= max {
             return Err(Error::InvalidMap(format!(
-                "the {name} axis needs finite MIN < MAX (got {min}:{max})"
+                "the {name} axis needs finite MIN < MAX (got {}:{})",
+                crate::error::short(min),
+                crate::error::short(max)
             )));
         }
         if n == 0 || n > MAX_CELLS {
@@ -196,7 +198,7 @@ impl Axis {
             )));
         };
         let num = |t: &str| {
-            t.trim().replace(',', ".").parse::<f64>().map_err(|_| {
+            t.trim().parse::<f64>().map_err(|_| {
                 Error::InvalidMap(format!("\"{t}\" in the axis \"{spec}\" is not a number"))
             })
         };
@@ -314,9 +316,11 @@ impl MapSpec {
         for (a, b) in [(x0, y0), (x1, y0), (x0, y1), (x1, y1)] {
             s.params_at(a, b).robot().map_err(|e| {
                 Error::InvalidMap(format!(
-                    "at {} = {a}, {} = {b}: {e}",
+                    "at {} = {}, {} = {}: {e}",
                     x.param.name(),
-                    y.param.name()
+                    crate::error::short(a),
+                    y.param.name(),
+                    crate::error::short(b)
                 ))
             })?;
         }
@@ -387,6 +391,23 @@ impl ClassMap {
     pub fn boundaries(&self) -> Vec<Vec<[f64; 2]>> {
         let (nx, ny) = (self.spec.x.n, self.spec.y.n);
         let (x, y) = (self.spec.x, self.spec.y);
+        // one row (or column): a boundary crosses it between two cells
+        if ny == 1 || nx == 1 {
+            let mut lines = Vec::new();
+            for k in 0..(nx * ny).saturating_sub(1) {
+                if self.cells[k] == self.cells[k + 1] {
+                    continue;
+                }
+                lines.push(if ny == 1 {
+                    let m = 0.5 * (x.centre(k) + x.centre(k + 1));
+                    vec![[m, y.min], [m, y.max]]
+                } else {
+                    let m = 0.5 * (y.centre(k) + y.centre(k + 1));
+                    vec![[x.min, m], [x.max, m]]
+                });
+            }
+            return lines;
+        }
         // boundary points: horizontal links (i, j)–(i+1, j) are ids
         // j·nx + i, vertical links (i, j)–(i, j+1) are nx·ny + j·nx + i;
         // a square's middle (i, j)..(i+1, j+1) is 2·nx·ny + j·nx + i
@@ -491,7 +512,11 @@ mod tests {
     #[test]
     fn axes_and_specs_refuse_what_they_cannot_map() {
         assert!(Axis::parse("d3:0:5", 10).is_ok());
-        assert_eq!(Axis::parse("a3:80,5:95", 3).unwrap().min, 80.5);
+        assert_eq!(Axis::parse("a3:80.5:95", 3).unwrap().min, 80.5);
+        assert!(
+            Axis::parse("d3:0.5:1,000", 3).is_err(),
+            "no decimal commas (1,000?)"
+        );
         for bad in ["d3:5:0", "d3:0", "theta:0:1", "d3:x:1", "d3:0:inf"] {
             let e = Axis::parse(bad, 10).unwrap_err().to_string();
             assert!(!e.is_empty(), "{bad}");
@@ -540,6 +565,18 @@ mod tests {
             }
         }
         assert!(m.classes().len() >= 4, "{:?}", m.classes());
+    }
+
+    #[test]
+    fn a_single_row_has_its_boundaries_across_it() {
+        let m = ClassMap::compute(spec("d3:0.5:3", 6, "d4:1:2", 1)).unwrap();
+        let changes = (0..5).filter(|&k| m.cells[k] != m.cells[k + 1]).count();
+        assert!(changes > 0, "{:?}", m.classes());
+        let lines = m.boundaries();
+        assert_eq!(lines.len(), changes);
+        assert!(lines
+            .iter()
+            .all(|l| l[0][1] == 1.0 && l[1][1] == 2.0 && l[0][0] == l[1][0]));
     }
 
     #[test]

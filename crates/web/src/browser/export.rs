@@ -29,8 +29,14 @@ pub fn file_name(what: &str, s: &crate::model::state::PageState, ext: &str) -> S
         let t = format!("{v:.4}");
         t.trim_end_matches('0').trim_end_matches('.').to_string()
     };
+    let t = s.twist;
+    let twist = if t.is_family() {
+        String::new()
+    } else {
+        format!("-a2_{}-a3_{}-r3_{}", n(t.alpha2), n(t.alpha3), n(t.r3))
+    };
     format!(
-        "ortho3r-{what}-d3_{}-d4_{}-r2_{}.{ext}",
+        "ortho3r-{what}-d3_{}-d4_{}-r2_{}{twist}.{ext}",
         n(m.d3()),
         n(m.d4()),
         n(m.r2())

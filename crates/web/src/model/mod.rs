@@ -10,6 +10,7 @@
 
 pub mod design;
 pub mod design_form;
+pub mod general_panels;
 pub mod gesture;
 pub mod glossary;
 pub mod hash;

@@ -167,7 +167,7 @@ fn draw_section<DB: DrawingBackend>(
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
     if let Some(g) = &s.general {
-        return ortho3r_plot::robot::section(root, &g.scene, s.style(), bg);
+        return crate::model::general_panels::section(root, s, g, bg);
     }
     let trail = s.trail();
     let tracked = s.lab.tracked.as_ref();
@@ -202,7 +202,7 @@ fn draw_joint<DB: DrawingBackend>(
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
     if let Some(g) = &s.general {
-        return ortho3r_plot::robot::joint_space(root, &g.scene, s.style(), bg);
+        return crate::model::general_panels::joint(root, s, g, bg);
     }
     let marks: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
     let path = s.joint_path();
@@ -303,13 +303,16 @@ pub fn export_legend(
         Panel::Arm => "arm",
         Panel::Front => "design study: Pareto front",
     };
-    let title = format!(
-        "ortho3r — {what} — (d3, d4, r2) = ({}, {}, {}), {}",
-        m.d3(),
-        m.d4(),
-        m.r2(),
-        s.sel.class.wt.label()
-    );
+    let title = match &s.general {
+        Some(g) => crate::model::general_panels::export_title(what, m, g),
+        None => format!(
+            "ortho3r — {what} — (d3, d4, r2) = ({}, {}, {}), {}",
+            m.d3(),
+            m.d4(),
+            m.r2(),
+            s.sel.class.wt.label()
+        ),
+    };
     let id = match panel {
         Panel::Map => "wt-legend",
         Panel::Section => "section-legend",

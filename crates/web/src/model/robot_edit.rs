@@ -59,8 +59,8 @@ impl Twist {
             }
         };
         Ok(Twist {
-            alpha2: num("alpha2", a2, -90.0)? + 0.0,
-            alpha3: num("alpha3", a3, 90.0)? + 0.0,
+            alpha2: turn(num("alpha2", a2, -90.0)?),
+            alpha3: turn(num("alpha3", a3, 90.0)?),
             r3: num("r3", r3, 0.0)? + 0.0,
         })
     }
@@ -110,6 +110,8 @@ impl Twist {
                 .filter(|x| x.is_finite())
                 .ok_or_else(|| format!("{k} = \"{v}\" is not a number in the URL"))?;
         }
+        t.alpha2 = turn(t.alpha2);
+        t.alpha3 = turn(t.alpha3);
         Ok(t)
     }
 
@@ -119,6 +121,20 @@ impl Twist {
             .into_iter()
             .find(|(p, _)| error.starts_with(p))
             .map(|(_, f)| f)
+    }
+}
+
+/// An angle in degrees reduced to `(−180°, 180°]` (as the core reads it:
+/// 200° is −160°); a non-finite value is left for the core to refuse.
+fn turn(v: f64) -> f64 {
+    if !v.is_finite() || (-180.0 < v && v <= 180.0) {
+        return v + 0.0;
+    }
+    let r = v.rem_euclid(360.0);
+    if r > 180.0 {
+        r - 360.0
+    } else {
+        r
     }
 }
 
@@ -160,6 +176,8 @@ mod tests {
         assert_eq!(t.hash_part(), "&a2=-90&a3=87.5&r3=0");
         assert_eq!(Twist::from_hash(&format!("#d3=2{}", t.hash_part())), Ok(t));
         assert!(Twist::parse("", "", "").unwrap().is_family());
+        assert_eq!(Twist::parse("200", "-270", "0").unwrap().alpha2, -160.0);
+        assert_eq!(Twist::parse("200", "-270", "0").unwrap().alpha3, 90.0);
         assert_eq!(Twist::FAMILY.hash_part(), "");
         assert_eq!(Twist::from_hash("#d3=2&d4=1&r2=1"), Ok(Twist::FAMILY));
         let e = Twist::parse("abc", "90", "0").unwrap_err();

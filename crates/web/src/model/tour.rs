@@ -134,11 +134,10 @@ pub const STEPS: [Step; 11] = [
     Step {
         title: "When the axes are not exactly orthogonal",
         text: "A real robot's axes are never exactly at right angles: this one has α3 = 87° \
-               instead of 90° (the α fields next to the lengths). The WT labels and the \
-               surfaces belong to the family, so there is none here, but its section still has \
-               4 cusps ▲: it is still cuspidal. The command `ortho3r map --x d3:1:3 --y \
-               alpha3:80:100` maps its neighbours: cuspidal throughout, with 2 cusps below \
-               d3 ≈ 1.2–1.4 and 4 above.",
+               instead of 90°. The WT labels and the surfaces belong to the family, so there \
+               is none here, but its section still has 4 cusps ▲: it is still cuspidal. Its \
+               neighbours (the command ortho3r map --x d3:1:3 --y alpha3:80:100) are \
+               cuspidal throughout, with 2 cusps below d3 ≈ 1.2–1.4 and 4 above.",
         hash: "d3=2&d4=1.5&r2=1&a2=-90&a3=87&r3=0",
         look_at: &["section", "val-cuspidal", "val-cusps"],
         animate: false,

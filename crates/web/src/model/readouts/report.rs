@@ -58,11 +58,20 @@ pub fn report_html(
         m.r2()
     ));
     h.push_str("<style>body{font-family:system-ui,sans-serif;margin:1.5rem;color:#222}table{border-collapse:collapse}th{text-align:right;font-weight:normal;color:#555;padding:2px 8px}td{font-weight:600;padding:2px 8px}figure{display:inline-block;margin:0 1rem 1rem 0;vertical-align:top}figcaption{font-size:0.9rem;color:#555}</style></head><body>");
+    let twist = if s.twist.is_family() {
+        String::new()
+    } else {
+        format!(
+            ", α2 = {}°, α3 = {}°, r3 = {} (not of the orthogonal family)",
+            s.twist.alpha2, s.twist.alpha3, s.twist.r3
+        )
+    };
     h.push_str(&format!(
-        "<h1>ortho3r report: (d3, d4, r2) = ({}, {}, {})</h1>",
+        "<h1>ortho3r report: (d3, d4, r2) = ({}, {}, {}){}</h1>",
         m.d3(),
         m.d4(),
-        m.r2()
+        m.r2(),
+        escape(&twist)
     ));
     h.push_str(&format!(
         "<p>Made on {} from <a href=\"{}\">{}</a> (the link restores this state).</p>",

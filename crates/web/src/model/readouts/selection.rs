@@ -81,7 +81,8 @@ fn general_texts(
         ("val-aspects", g.aspects.to_string()),
         ("val-cavity", yes(g.cavity).to_string()),
         ("val-generic", yes(g.generic).to_string()),
-        ("val-axial-void", yes(g.axial_void).to_string()),
+        // the grid's axial void is not checked for a general robot
+        ("val-axial-void", none()),
         (
             "val-quaternary",
             if g.max_solutions >= 4 {

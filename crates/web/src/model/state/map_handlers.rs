@@ -149,7 +149,11 @@ pub(super) fn view_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
     if k.pick != picked {
         match k.pick {
             Some((rho, z)) => {
-                if let Ok(solutions) = ik::solve(&s.sel.man, [rho, 0.0, z]) {
+                let solved = match &s.general {
+                    Some(g) => ortho3r_core::general::ik::solve(&g.robot, [rho, 0.0, z]),
+                    None => ik::solve(&s.sel.man, [rho, 0.0, z]),
+                };
+                if let Ok(solutions) = solved {
                     s.picked = Some(Picked {
                         point: (rho, z),
                         solutions,

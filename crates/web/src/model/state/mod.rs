@@ -286,6 +286,14 @@ impl PageState {
         let m = self.man();
         let w = self.window;
         let mut notes = Vec::new();
+        if let Some(g) = &self.general {
+            notes.push(format!(
+                "the map is the orthogonal family's plane (α2 = −90°, α3 = 90°, r3 = 0): its \
+                 colours are not the classes of the selected robot (α2 = {}°, α3 = {}°, r3 = {}); \
+                 `ortho3r map` maps any two parameters",
+                g.twist.alpha2, g.twist.alpha3, g.twist.r3
+            ));
+        }
         if !(w.d3.0..=w.d3.1).contains(&m.d3()) || !(w.d4.0..=w.d4.1).contains(&m.d4()) {
             notes.push(format!(
                 "(d3, d4) = ({}, {}) is outside the map's window: zoom out (wheel) or Reset view",

@@ -1,0 +1,69 @@
+//! The panels of a robot outside the family: the section and the joint
+//! space as its general analysis finds them ([`ortho3r_plot::robot`]), with
+//! the page's marks (the section's zoom, the clicked point, its postures),
+//! and the title of their exports.
+
+use crate::model::robot_edit::General;
+use crate::model::state::PageState;
+use ortho3r_core::Manipulator;
+use ortho3r_plot::raster::Background;
+use ortho3r_plot::robot::{self, RobotMarks};
+use ortho3r_plot::view::View;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// The section: regions, images, cusps, nodes, the clicked point ×, in the
+/// section's zoom window.
+pub fn section<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    g: &General,
+    bg: Background,
+) -> ortho3r_plot::PlotResult<View> {
+    let marks = RobotMarks {
+        window: s.section_view.window,
+        picked: s.section_mark(),
+        postures: &[],
+    };
+    robot::section(root, &g.scene, s.style(), marks, bg)
+}
+
+/// The joint space: aspects, curves, cusps' postures and the clicked
+/// point's postures ×.
+pub fn joint<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    g: &General,
+    bg: Background,
+) -> ortho3r_plot::PlotResult<View> {
+    let postures: Vec<[f64; 2]> = s
+        .picked
+        .iter()
+        .flat_map(|p| p.solutions.solutions.iter().map(|q| [q[1], q[2]]))
+        .collect();
+    let marks = RobotMarks {
+        postures: &postures,
+        ..Default::default()
+    };
+    robot::joint_space(root, &g.scene, s.style(), marks, bg)
+}
+
+/// The title of an exported panel of the robot: its lengths, twists and
+/// what was found (no WT label: it is the family's).
+pub fn export_title(what: &str, m: Manipulator, g: &General) -> String {
+    let geo = &g.scene.geometry;
+    format!(
+        "ortho3r — {what} — (d3, d4, r2) = ({}, {}, {}), α2 = {}°, α3 = {}°, r3 = {}: {}",
+        m.d3(),
+        m.d4(),
+        m.r2(),
+        g.twist.alpha2,
+        g.twist.alpha3,
+        g.twist.r3,
+        if geo.cuspidal {
+            format!("cuspidal, {} cusps", geo.cusps)
+        } else {
+            "not cuspidal".to_string()
+        }
+    )
+}
