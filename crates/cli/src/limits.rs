@@ -27,11 +27,7 @@ pub fn run(
             let v = numbers(params, &["d3", "d4", "r2", "x", "y", "z"])?;
             let r = tw.robot(v[0], v[1], v[2])?;
             let p = [v[3], v[4], v[5]];
-            let all = match r.as_family() {
-                Some(m) => ortho3r_core::kinematics::ik::solve(&m, p),
-                None => ortho3r_core::general::ik::solve(&r, p),
-            }
-            .map_err(|e| e.to_string())?;
+            let all = ortho3r_core::general::ik::solve_robot(&r, p).map_err(|e| e.to_string())?;
             let (inside, outside) = limits.filter(&all);
             Ok(if as_json {
                 let mut j = ik_json(&inside);

@@ -8,7 +8,6 @@
 
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
 use ortho3r_core::indices::indices as compute_indices;
-use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::maps::{plane_cells, plane_size, PlaneIndex};
 use ortho3r_core::path::{track, Path};
 use ortho3r_core::singular::{joint_polylines, Branch};
@@ -271,11 +270,8 @@ pub fn ik(
     limits: Option<js_sys::Array>,
 ) -> Result<JsValue, JsError> {
     let stops = limits::read(&limits.map_or(JsValue::UNDEFINED, JsValue::from))?;
-    let s = match robot::general(d3, d4, r2, alpha2, alpha3, r3)? {
-        Some(r) => ortho3r_core::general::ik::solve(&r, [x, y, z]),
-        None => solve(&man(d3, d4, r2)?, [x, y, z]),
-    }
-    .map_err(err)?;
+    let r = robot::any(d3, d4, r2, alpha2, alpha3, r3)?;
+    let s = ortho3r_core::general::ik::solve_robot(&r, [x, y, z]).map_err(err)?;
     let (s, outside) = match stops {
         Some(l) => {
             let (kept, n) = l.filter(&s);

@@ -6,7 +6,6 @@
 
 use crate::{err, robot, to_js};
 use ortho3r_core::limits::{posture::within_limits, Limits};
-use ortho3r_core::Robot;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -31,21 +30,6 @@ pub fn read(v: &JsValue) -> Result<Option<Limits>, JsError> {
     Limits::from_degrees([p(a), p(b), p(c)])
         .map(Some)
         .map_err(err)
-}
-
-/// The robot of the lengths and optional twists, family or not.
-pub fn any_robot(
-    d3: f64,
-    d4: f64,
-    r2: f64,
-    alpha2: Option<f64>,
-    alpha3: Option<f64>,
-    r3: Option<f64>,
-) -> Result<Robot, JsError> {
-    match robot::general(d3, d4, r2, alpha2, alpha3, r3)? {
-        Some(r) => Ok(r),
-        None => Ok(Robot::family(&crate::man(d3, d4, r2)?)),
-    }
 }
 
 #[derive(Serialize)]
@@ -73,7 +57,7 @@ pub fn cuspidal_within_limits(
     alpha3: Option<f64>,
     r3: Option<f64>,
 ) -> Result<JsValue, JsError> {
-    let r = any_robot(d3, d4, r2, alpha2, alpha3, r3)?;
+    let r = robot::any(d3, d4, r2, alpha2, alpha3, r3)?;
     let l = read(&limits)?.unwrap_or(Limits::NONE);
     let cuspidal = ortho3r_core::general::analyse(&r).cuspidal;
     let found = if l.is_none() {

@@ -32,6 +32,21 @@ pub fn general(
     Ok(r.as_family().is_none().then_some(r))
 }
 
+/// The robot of the lengths and optional twists, family or not.
+pub fn any(
+    d3: f64,
+    d4: f64,
+    r2: f64,
+    alpha2: Option<f64>,
+    alpha3: Option<f64>,
+    r3: Option<f64>,
+) -> Result<Robot, JsError> {
+    match general(d3, d4, r2, alpha2, alpha3, r3)? {
+        Some(r) => Ok(r),
+        None => Ok(Robot::family(&crate::man(d3, d4, r2)?)),
+    }
+}
+
 /// The class of a general robot: the family's keys (`null` where only the
 /// family has an answer) and the general analysis.
 #[derive(Serialize)]

@@ -187,24 +187,11 @@ pub fn section<DB: DrawingBackend>(
                 .map_err(pe)?;
         }
     }
-    chart
-        .draw_series(s.geometry.cusp_points.iter().map(|p| {
-            TriangleMarker::new(
-                (p[0], p[1]),
-                6,
-                ShapeStyle::from(&rgb(palette::CUSP)).filled(),
-            )
-        }))
-        .map_err(pe)?;
-    chart
-        .draw_series(s.geometry.node_points.iter().map(|p| {
-            Circle::new(
-                (p[0], p[1]),
-                5,
-                ShapeStyle::from(&rgb(palette::NODE)).filled(),
-            )
-        }))
-        .map_err(pe)?;
+    crate::section::features(
+        &mut chart,
+        s.geometry.cusp_points.iter().copied(),
+        s.geometry.node_points.iter().copied(),
+    )?;
     let rm = ortho3r_core::general::indices::rho_max(&s.robot);
     let circle: Vec<[f64; 2]> = (0..=180)
         .map(|k| {

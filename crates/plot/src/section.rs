@@ -92,6 +92,34 @@ pub fn equal_scale(
     }
 }
 
+/// Draws the section's cusps ▲ and nodes ● (`[ρ, z]`), the family's and
+/// any robot's alike.
+pub(crate) fn features<DB: DrawingBackend>(
+    chart: &mut crate::chart::Chart<DB>,
+    cusps: impl IntoIterator<Item = [f64; 2]>,
+    nodes: impl IntoIterator<Item = [f64; 2]>,
+) -> PlotResult<()> {
+    chart
+        .draw_series(cusps.into_iter().map(|p| {
+            TriangleMarker::new(
+                (p[0], p[1]),
+                6,
+                ShapeStyle::from(&rgb(palette::CUSP)).filled(),
+            )
+        }))
+        .map_err(pe)?;
+    chart
+        .draw_series(nodes.into_iter().map(|p| {
+            Circle::new(
+                (p[0], p[1]),
+                5,
+                ShapeStyle::from(&rgb(palette::NODE)).filled(),
+            )
+        }))
+        .map_err(pe)?;
+    Ok(())
+}
+
 /// Draws the panel on `root`; returns the transform of its plot area.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -143,24 +171,11 @@ pub fn draw<DB: DrawingBackend>(
                 .map_err(pe)?;
         }
     }
-    chart
-        .draw_series(a.cusps.iter().map(|c| {
-            TriangleMarker::new(
-                (c.point[0], c.point[1]),
-                6,
-                ShapeStyle::from(&rgb(palette::CUSP)).filled(),
-            )
-        }))
-        .map_err(pe)?;
-    chart
-        .draw_series(a.nodes.iter().map(|n| {
-            Circle::new(
-                (n.point[0], n.point[1]),
-                5,
-                ShapeStyle::from(&rgb(palette::NODE)).filled(),
-            )
-        }))
-        .map_err(pe)?;
+    features(
+        &mut chart,
+        a.cusps.iter().map(|c| c.point),
+        a.nodes.iter().map(|n| n.point),
+    )?;
     if scene.trail.len() > 1 {
         chart
             .draw_series(LineSeries::new(

@@ -211,16 +211,22 @@ fn ik<'py>(
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<Continuum>)> {
     let m = Manipulator::new(d3, d4, r2).map_err(value_error)?;
     let s = solve(&m, [x, y, z]).map_err(value_error)?;
-    let deg = s
-        .degenerate
+    Ok((arr3(py, &s.solutions), continua(&s)))
+}
+
+/// The continua of an IK answer as Python tuples `(kind, free_joint,
+/// representative_indices)`.
+pub(crate) fn continua(s: &ortho3r_core::kinematics::ik::IkSolutions) -> Vec<Continuum> {
+    s.degenerate
         .iter()
         .map(|d| {
-            let kind = serde_json_name(&d.kind);
-            let free = serde_json_name(&d.free);
-            (kind, free, d.representatives.clone())
+            (
+                serde_json_name(&d.kind),
+                serde_json_name(&d.free),
+                d.representatives.clone(),
+            )
         })
-        .collect();
-    Ok((arr3(py, &s.solutions), deg))
+        .collect()
 }
 
 /// The snake_case name serde gives a unit enum variant.

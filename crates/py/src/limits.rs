@@ -39,24 +39,9 @@ pub fn ik_limited<'py>(
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<crate::Continuum>, usize)> {
     let l = limits(stops)?;
     let r = robot(d3, d4, r2, alpha2, alpha3, r3)?;
-    let s = match r.as_family() {
-        Some(m) => ortho3r_core::kinematics::ik::solve(&m, [x, y, z]),
-        None => ortho3r_core::general::ik::solve(&r, [x, y, z]),
-    }
-    .map_err(value_error)?;
+    let s = ortho3r_core::general::ik::solve_robot(&r, [x, y, z]).map_err(value_error)?;
     let (kept, outside) = l.filter(&s);
-    let deg = kept
-        .degenerate
-        .iter()
-        .map(|d| {
-            (
-                crate::serde_json_name(&d.kind),
-                crate::serde_json_name(&d.free),
-                d.representatives.clone(),
-            )
-        })
-        .collect();
-    Ok((arr3(py, &kept.solutions), deg, outside))
+    Ok((arr3(py, &kept.solutions), crate::continua(&kept), outside))
 }
 
 /// Whether two postures of some point are joined inside the stops without

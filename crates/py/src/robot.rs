@@ -5,7 +5,7 @@
 use crate::{arr1, arr3, value_error};
 use numpy::{PyArray2, PyReadonlyArray1};
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
-use ortho3r_core::general::{analyse, ik::solve, indices as gi};
+use ortho3r_core::general::{analyse, indices as gi};
 use ortho3r_core::Robot;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -242,21 +242,6 @@ pub fn ik_robot<'py>(
     z: f64,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<crate::Continuum>)> {
     let r = Robot::from_degrees(alpha2, alpha3, d3, d4, r2, r3).map_err(value_error)?;
-    let s = match r.as_family() {
-        Some(m) => ortho3r_core::kinematics::ik::solve(&m, [x, y, z]),
-        None => solve(&r, [x, y, z]),
-    }
-    .map_err(value_error)?;
-    let deg = s
-        .degenerate
-        .iter()
-        .map(|d| {
-            (
-                crate::serde_json_name(&d.kind),
-                crate::serde_json_name(&d.free),
-                d.representatives.clone(),
-            )
-        })
-        .collect();
-    Ok((arr3(py, &s.solutions), deg))
+    let s = ortho3r_core::general::ik::solve_robot(&r, [x, y, z]).map_err(value_error)?;
+    Ok((arr3(py, &s.solutions), crate::continua(&s)))
 }

@@ -215,6 +215,16 @@ fn polish(r: &Robot, target: [f64; 3], mut q: [f64; 3]) -> ([f64; 3], f64) {
     ([wrap(q[0]), wrap(q[1]), wrap(q[2])], norm(e))
 }
 
+/// Every inverse solution of `target` for `r` as the front ends answer:
+/// the family's closed-form solver when `r` is exactly of the family (its
+/// answers to the last digit), [`solve`] otherwise.
+pub fn solve_robot(r: &Robot, target: [f64; 3]) -> Result<IkSolutions> {
+    match r.as_family() {
+        Some(m) => crate::kinematics::ik::solve(&m, target),
+        None => solve(r, target),
+    }
+}
+
 /// Every inverse solution of the point `(x, y, z)` of robot `r`.
 ///
 /// ```
