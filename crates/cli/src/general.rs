@@ -111,13 +111,13 @@ pub fn run(kind: Kind, params: &[String], as_json: bool, tw: &Twists) -> Result<
 
 /// The twists (degrees, to 1e-9°: the radians' round trip) and the
 /// offset a general robot's `classify --json` carries.
-fn robot_keys(r: &Robot) -> Value {
+pub fn robot_keys(r: &Robot) -> Value {
     let deg = |a: f64| (a.to_degrees() * 1e9).round() / 1e9;
     json!({
         "alpha2": deg(r.alpha2()),
         "alpha3": deg(r.alpha3()),
         "r3": r.r3(),
-        "family": "general",
+        "family": if r.as_family().is_some() { "orthogonal" } else { "general" },
     })
 }
 

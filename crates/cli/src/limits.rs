@@ -20,9 +20,7 @@ pub fn run(
 ) -> Result<String, String> {
     let limits = Limits::parse(text).map_err(|e| e.to_string())?;
     match kind {
-        Kind::Indices => {
-            Err("--limits applies to classify and ik (indices over the joint box: not yet)".into())
-        }
+        Kind::Indices => indices(params, as_json, tw, &limits),
         Kind::Ik => {
             let v = numbers(params, &["d3", "d4", "r2", "x", "y", "z"])?;
             let r = tw.robot(v[0], v[1], v[2])?;
@@ -98,4 +96,71 @@ pub fn run(
             })
         }
     }
+}
+
+/// `indices --limits`: K⁻¹ over the (θ2, θ3) box and the proportions by
+/// the count of solutions inside the box; without limits the unlimited
+/// command's output exactly.
+fn indices(
+    params: &[String],
+    as_json: bool,
+    tw: &Twists,
+    limits: &Limits,
+) -> Result<String, String> {
+    use ortho3r_core::error::short;
+    use ortho3r_core::limits::indices::{kinv_in_box, proportions_in_box};
+    let v = numbers(params, &["d3", "d4", "r2"])?;
+    let r = tw.robot(v[0], v[1], v[2])?;
+    if limits.is_none() {
+        return crate::general::run(Kind::Indices, params, as_json, tw);
+    }
+    let k = kinv_in_box(&r, limits);
+    let p = proportions_in_box(&r, limits);
+    Ok(if as_json {
+        let mut j = json!({
+            "d3": r.d3(), "d4": r.d4(), "r2": r.r2(),
+            "kinv_mean": k.mean, "kinv_max": k.max, "kinv_max_at": k.max_at,
+            "prop4": p.area[4], "prop3": p.area[3], "prop2": p.area[2], "prop1": p.area[1],
+            "prop_reachable": p.area_reachable(),
+            "vol4": p.volume[4], "vol3": p.volume[3], "vol2": p.volume[2], "vol1": p.volume[1],
+            "vol_reachable": p.volume_reachable(),
+            "limits": limits.degrees(),
+        });
+        if let (Some(o), Value::Object(extra)) = (j.as_object_mut(), crate::general::robot_keys(&r))
+        {
+            o.extend(extra);
+        }
+        format!("{j}\n")
+    } else {
+        let d = limits.degrees();
+        let area: Vec<String> = (1..5)
+            .rev()
+            .map(|c| format!("{c} sol {:.4}", p.area[c]))
+            .collect();
+        let vol: Vec<String> = (1..5)
+            .rev()
+            .map(|c| format!("{c} sol {:.4}", p.volume[c]))
+            .collect();
+        format!(
+            "robot alpha2={} alpha3={} d3={} d4={} r2={} r3={} within the limits theta1 [{}, {}], theta2 [{}, {}], theta3 [{}, {}] deg\n\
+             K^-1 over the joint box: mean {:.4}, max {:.4} at (theta2, theta3) = ({:.2} deg, {:.2} deg)\n\
+             area ratios (half-plane y = 0 / (pi rho_max^2 / 2)), solutions inside the box: {}, reachable {:.4}\n\
+             volume ratios (/ (4/3 pi rho_max^3)): {}, reachable {:.4}\n",
+            short((r.alpha2().to_degrees() * 1e9).round() / 1e9),
+            short((r.alpha3().to_degrees() * 1e9).round() / 1e9),
+            short(r.d3()),
+            short(r.d4()),
+            short(r.r2()),
+            short(r.r3()),
+            d[0][0], d[0][1], d[1][0], d[1][1], d[2][0], d[2][1],
+            k.mean,
+            k.max,
+            k.max_at[0].to_degrees(),
+            k.max_at[1].to_degrees(),
+            area.join(", "),
+            p.area_reachable(),
+            vol.join(", "),
+            p.volume_reachable(),
+        )
+    })
 }

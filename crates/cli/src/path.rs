@@ -39,6 +39,15 @@ pub struct PathArgs {
     /// The robot's twists and third offset (any 3R; absent: the family's).
     #[command(flatten)]
     twists: crate::general::Twists,
+    /// Joint stops T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX in degrees (a range
+    /// of 360 or more, or an empty pair, is unlimited): only the postures
+    /// inside start, and a branch that reaches a stop ends (event `limit`).
+    #[arg(
+        long,
+        value_name = "T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX",
+        allow_hyphen_values = true
+    )]
+    limits: Option<String>,
 }
 
 fn list(flag: &str, text: &str, names: &[&str]) -> Result<Vec<f64>, String> {
@@ -175,6 +184,23 @@ pub fn run(a: PathArgs) -> Result<String, String> {
     let v = numbers(&a.params, &["D3", "D4", "R2"])?;
     let robot = a.twists.robot(v[0], v[1], v[2])?;
     let path = path(&a)?;
+    let limits = match &a.limits {
+        Some(t) => ortho3r_core::limits::Limits::parse(t).map_err(|e| e.to_string())?,
+        None => ortho3r_core::limits::Limits::NONE,
+    };
+    if !limits.is_none() {
+        if a.plot.is_some() {
+            return Err(
+                "--plot draws the path without limits (for now): drop --plot or --limits".into(),
+            );
+        }
+        let t = ortho3r_core::path::track_robot_within(&robot, &path, &limits);
+        return Ok(if a.json {
+            summary(&t).to_string() + "\n"
+        } else {
+            rows(&path, &t)?
+        });
+    }
     let Some(man) = robot.as_family() else {
         // any 3R robot: the general chain (no figure yet)
         if a.plot.is_some() {
@@ -206,8 +232,8 @@ pub fn run(a: PathArgs) -> Result<String, String> {
     })
 }
 
-/// The JSON summary (issue #12's keys, plus `verdict`, `singular_at` and
-/// `born_at`).
+/// The JSON summary (issue #12's keys, plus `verdict`, `singular_at`,
+/// `limit_at` and `born_at`).
 pub fn summary(t: &Tracking) -> serde_json::Value {
     // no "-0.0" in the output (CSV writes "0" too)
     let z = |q: [f64; 3]| q.map(|v| if v == 0.0 { 0.0 } else { v });
@@ -225,6 +251,9 @@ pub fn summary(t: &Tracking) -> serde_json::Value {
             });
             if let Some(p) = b.singular_at {
                 v["singular_at"] = json!(p);
+            }
+            if let Some(p) = b.limit_at {
+                v["limit_at"] = json!(p);
             }
             if let Some(p) = b.born_at {
                 v["born_at"] = json!(p);

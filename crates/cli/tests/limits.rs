@@ -1,5 +1,6 @@
-//! `--limits` on `classify` and `ik`: the stops filter the solutions and
-//! decide whether a posture change stays inside them.
+//! `--limits` on `classify`, `ik`, `indices` and `path`: the stops filter
+//! the solutions, decide whether a posture change stays inside them, count
+//! the workspace within them and end the branches that reach them.
 
 use std::process::{Command, Output};
 
@@ -137,6 +138,103 @@ fn bad_stops_are_refused_with_a_sentence() {
         let e = String::from_utf8_lossy(&o.stderr);
         assert!(e.contains(says) && e.lines().count() == 1, "{l}: {e}");
     }
-    let o = run(&["indices", "2", "1.5", "1", "--limits=,-90:90,"]);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("classify and ik"));
+    let o = run(&[
+        "path",
+        "2",
+        "1.5",
+        "1",
+        "--circle",
+        "1.3,-0.5,0.4",
+        "--limits=5:1,,",
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("MIN < MAX"));
+}
+
+#[test]
+fn indices_within_limits_count_the_solutions_inside_the_box() {
+    let free = json(&["indices", "2", "1.5", "1", "--json"]);
+    // a full turn is no limit: the unlimited output, byte for byte
+    let a = run(&["indices", "2", "1.5", "1", "--json"]);
+    let b = run(&[
+        "indices",
+        "2",
+        "1.5",
+        "1",
+        "--json",
+        "--limits=-200:200,,0:360",
+    ]);
+    assert_eq!(a.stdout, b.stdout);
+    let l = json(&[
+        "indices",
+        "2",
+        "1.5",
+        "1",
+        "--json",
+        "--limits=-120:60,-120:120,",
+    ]);
+    let f = |j: &serde_json::Value, k: &str| j[k].as_f64().unwrap_or_else(|| panic!("{k}"));
+    assert!(f(&l, "kinv_max") <= f(&free, "kinv_max") + 1e-9);
+    let parts: f64 = ["prop1", "prop2", "prop3", "prop4"]
+        .iter()
+        .map(|k| f(&l, k))
+        .sum();
+    assert!((parts - f(&l, "prop_reachable")).abs() < 1e-12);
+    let vols: f64 = ["vol1", "vol2", "vol3", "vol4"]
+        .iter()
+        .map(|k| f(&l, k))
+        .sum();
+    assert!((vols - f(&l, "vol_reachable")).abs() < 1e-12);
+    // stops never add reach; θ1 limited to half a turn and a bit loses volume
+    assert!(f(&l, "vol_reachable") < f(&free, "vol_reachable") - 0.05);
+    assert!(f(&l, "prop4") < f(&free, "prop4"));
+    assert_eq!(l["limits"][0], serde_json::json!([-120.0, 60.0]));
+    assert_eq!(l["family"], "orthogonal");
+    let text = run(&["indices", "2", "1.5", "1", "--limits=,-90:90,"]);
+    let t = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        t.contains("within the limits") && t.contains("theta2 [-90, 90]"),
+        "{t}"
+    );
+}
+
+#[test]
+fn path_branches_end_at_a_stop_with_the_event_limit() {
+    let args = ["path", "2", "1.5", "1", "--circle", "1.3555,-0.5047,0.4"];
+    let free = run(&args);
+    let mut wide = args.to_vec();
+    wide.push("--limits=-180:180,-180:180,-180:180");
+    assert_eq!(free.stdout, run(&wide).stdout, "a full turn is no limit");
+    let mut lim = args.to_vec();
+    lim.push("--limits=,-120:120,-150:150");
+    let csv = run(&lim);
+    let text = String::from_utf8_lossy(&csv.stdout);
+    assert!(text.lines().any(|l| l.ends_with(",limit")), "{text}");
+    for row in text.lines().skip(1) {
+        let c: Vec<f64> = row
+            .split(',')
+            .take(10)
+            .map(|v| v.parse().unwrap())
+            .collect();
+        assert!(c[6].to_degrees().abs() <= 120.0 + 1e-6 && c[7].to_degrees().abs() <= 150.0 + 1e-6);
+    }
+    lim.push("--json");
+    let j = json(&lim);
+    let stopped: Vec<&serde_json::Value> = j["branches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|b| b.get("limit_at").is_some())
+        .collect();
+    assert!(!stopped.is_empty());
+    // the stop: θ3 at -150° or 150°
+    for b in stopped {
+        let t3 = b["end"][2].as_f64().unwrap().to_degrees();
+        assert!(
+            (t3.abs() - 150.0).abs() < 1e-4
+                || (b["end"][1].as_f64().unwrap().to_degrees().abs() - 120.0).abs() < 1e-4,
+            "{b}"
+        );
+    }
+    assert!(j["verdict"].as_str().unwrap().contains("at a joint stop"));
 }

@@ -11,8 +11,10 @@
 //!
 //! The modules: this one (the box, its validation, the inverse solutions
 //! filtered), [`posture`] (whether two postures of a point can be joined
-//! without singularity inside the box).
+//! without singularity inside the box), [`mod@indices`] (K⁻¹ over the box,
+//! the proportions of the workspace within the limits).
 
+pub mod indices;
 pub mod posture;
 
 use crate::error::{Error, Result};

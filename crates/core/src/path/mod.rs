@@ -28,6 +28,13 @@
 //! A point with a continuum of solutions (on axis 1 or axis 2, where
 //! `det J = 0`) ends every branch that reaches it.
 //!
+//! **Joint limits** ([`track_within`]). Inside a joint box
+//! ([`crate::limits::Limits`]) only the postures inside the box start or
+//! appear, and a branch whose next posture would leave the box ends at the
+//! stop with its own event, `limit` (located like a singularity, to the
+//! smallest step); a posture that enters the box on the way appears there.
+//! Without limits the answer is the unlimited one exactly.
+//!
 //! For a closed path the **permutation** says, for each branch that goes
 //! all the way round, which posture of the start point it returns as. A
 //! non-cuspidal manipulator has at most one solution per aspect, so a loop
@@ -47,7 +54,10 @@ pub mod waypoints;
 
 pub use plan::{end_points, plan, NoPlan};
 pub use presets::{disc_in_one_region, preset, Polyline, Preset};
-pub use track::{isolated, joint_distance, track, track_chain, track_path, track_robot, Chain};
+pub use track::{
+    isolated, joint_distance, track, track_chain, track_path, track_robot, track_robot_within,
+    track_within, Chain,
+};
 pub use tracking::{Branch, Event, Sample, Tracking};
 pub use waypoints::Path;
 

@@ -7,6 +7,7 @@ use super::{DET_TOL, STEP_MIN};
 use crate::error::Result;
 use crate::kinematics::ik::IkSolutions;
 use crate::kinematics::Joints;
+use crate::limits::Limits;
 use crate::math::angle::{angle_dist, wrap};
 use crate::params::Manipulator;
 use crate::robot::Robot;
@@ -116,22 +117,26 @@ struct Cursor {
 /// The continuation engine of one chain.
 struct Tracker<'a, C: Chain> {
     man: &'a C,
+    limits: Limits,
     len: f64,
     det_tol: f64,
     steps: usize,
 }
 
-/// Where a branch stopped inside a segment.
+/// Where a branch stopped inside a segment, and why: [`Event::Singular`]
+/// or [`Event::Limit`].
 struct Stop {
     cursor: Cursor,
     at: [f64; 3],
+    why: Event,
 }
 
 impl<C: Chain> Tracker<'_, C> {
-    fn new(man: &C) -> Tracker<'_, C> {
+    fn new(man: &C, limits: Limits) -> Tracker<'_, C> {
         let len = man.length();
         Tracker {
             man,
+            limits,
             len,
             det_tol: det_tol(man),
             steps: 0,
@@ -185,7 +190,12 @@ impl<C: Chain> Tracker<'_, C> {
             let sols = self.solutions(p);
             let dp = [p[0] - p_cur[0], p[1] - p_cur[1], p[2] - p_cur[2]];
             let matches = self.match_all(live, &sols, dp);
-            if matches.iter().all(Option::is_some) {
+            // a match outside the box is a branch at its stop
+            let inside: Vec<bool> = matches
+                .iter()
+                .map(|m| m.is_none_or(|j| self.limits.holds(sols[j])))
+                .collect();
+            if matches.iter().all(Option::is_some) && inside.iter().all(|&k| k) {
                 for (c, m) in live.iter_mut().zip(&matches) {
                     let q = sols[m.unwrap_or(0)];
                     c.q = q;
@@ -204,7 +214,12 @@ impl<C: Chain> Tracker<'_, C> {
                 // the smallest step fails: those branches end here
                 let mut idx = 0;
                 live.retain_mut(|c| {
-                    let keep = matches[idx].is_some();
+                    let keep = matches[idx].is_some() && inside[idx];
+                    let why = if matches[idx].is_some() {
+                        Event::Limit
+                    } else {
+                        Event::Singular
+                    };
                     idx += 1;
                     if !keep {
                         let cursor = Cursor {
@@ -213,7 +228,11 @@ impl<C: Chain> Tracker<'_, C> {
                             det: c.det,
                             trace: std::mem::take(&mut c.trace),
                         };
-                        stops.push(Stop { cursor, at: p_cur });
+                        stops.push(Stop {
+                            cursor,
+                            at: p_cur,
+                            why,
+                        });
                     }
                     keep
                 });
@@ -277,7 +296,20 @@ pub fn track(man: &Manipulator, aspects: &AspectMap, path: &Path) -> Tracking {
 
 /// [`track`] for any chain; `label(θ2, θ3)` names the aspect of a posture.
 pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &Path) -> Tracking {
-    let mut tr = Tracker::new(man);
+    track_within(man, label, path, &Limits::NONE)
+}
+
+/// [`track_chain`] inside the joint box `limits`: only the postures inside
+/// the box start or appear, and a branch that reaches a stop ends there
+/// with the event [`Event::Limit`] (located like a singularity: to the
+/// smallest step). Without limits the answer is [`track_chain`]'s exactly.
+pub fn track_within<C: Chain>(
+    man: &C,
+    label: impl Fn(f64, f64) -> usize,
+    path: &Path,
+    limits: &Limits,
+) -> Tracking {
+    let mut tr = Tracker::new(man, *limits);
     let pts = &path.points;
     let aspect = |q: Joints| label(q[1], q[2]);
     let mut branches: Vec<Branch> = Vec::new();
@@ -285,7 +317,12 @@ pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &
     let s0 = man.inverse(pts[0]);
     tr.steps += 1;
     let start_on_continuum = s0.as_ref().is_ok_and(|s| !s.degenerate.is_empty());
-    let first = s0.map(|s| isolated(&s)).unwrap_or_default();
+    let first: Vec<Joints> = s0
+        .map(|s| isolated(&s))
+        .unwrap_or_default()
+        .into_iter()
+        .filter(|q| limits.holds(*q))
+        .collect();
     for q in &first {
         let id = branches.len();
         let det = man.det(q[1], q[2]);
@@ -297,6 +334,7 @@ pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &
             start: *q,
             end: *q,
             singular_at: None,
+            limit_at: None,
             born_at: None,
             samples: vec![Sample {
                 i: 0,
@@ -327,12 +365,16 @@ pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &
             let br = &mut branches[stop.cursor.id];
             br.trace.extend(stop.cursor.trace);
             br.end = stop.cursor.q;
-            br.singular_at = Some(stop.at);
+            if stop.why == Event::Limit {
+                br.limit_at = Some(stop.at);
+            } else {
+                br.singular_at = Some(stop.at);
+            }
             // a branch's only row keeps its `start` or `appear` event (its
-            // end is in `singular_at`)
+            // end is in `singular_at` or `limit_at`)
             if br.samples.len() > 1 {
                 if let Some(s) = br.samples.last_mut() {
-                    s.event = Event::Singular;
+                    s.event = stop.why;
                 }
             }
         }
@@ -351,7 +393,10 @@ pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &
         }
         // solutions nobody reached appear here
         for q in sols {
-            if live.iter().any(|c| joint_distance(c.q, q) < 1e-9) || !tr.regular(q) {
+            if live.iter().any(|c| joint_distance(c.q, q) < 1e-9)
+                || !tr.regular(q)
+                || !limits.holds(q)
+            {
                 continue;
             }
             let id = branches.len();
@@ -378,6 +423,7 @@ pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &
                 start: q,
                 end: q,
                 singular_at: None,
+                limit_at: None,
                 born_at: born,
                 samples: vec![Sample {
                     i,
@@ -429,6 +475,7 @@ pub fn track_chain<C: Chain>(man: &C, label: impl Fn(f64, f64) -> usize, path: &
         permutation,
         steps: tr.steps,
         start_on_continuum,
+        limited: !limits.is_none(),
     }
 }
 
@@ -451,9 +498,15 @@ pub fn track_path(man: &Manipulator, path: &Path) -> Tracking {
 /// its aspects labelled on the torus grid
 /// ([`crate::general::singular::AspectGrid`]).
 pub fn track_robot(r: &Robot, path: &Path) -> Tracking {
+    track_robot_within(r, path, &Limits::NONE)
+}
+
+/// [`track_robot`] inside the joint box `limits` ([`track_within`]).
+pub fn track_robot_within(r: &Robot, path: &Path, limits: &Limits) -> Tracking {
     if let Some(man) = r.as_family() {
-        return track_path(&man, path);
+        let aspects = AspectMap::new(&man);
+        return track_within(&man, |t2, t3| aspects.label(t2, t3), path, limits);
     }
     let grid = crate::general::singular::AspectGrid::new(r, crate::general::TORUS_GRID);
-    track_chain(r, |t2, t3| grid.label(r, t2, t3), path)
+    track_within(r, |t2, t3| grid.label(r, t2, t3), path, limits)
 }

@@ -18,8 +18,12 @@ pub enum Event {
     /// itself singular is `singular` there.)
     Singular,
     /// The branch appears here: the path entered a region with more
-    /// solutions since the previous waypoint.
+    /// solutions since the previous waypoint (or, within joint limits,
+    /// its posture entered the joint box).
     Appear,
+    /// The branch reaches a joint stop after this waypoint (before the
+    /// next) and ends: its last waypoint (tracking within limits only).
+    Limit,
 }
 
 impl Event {
@@ -30,6 +34,7 @@ impl Event {
             Event::Ok => "ok",
             Event::Singular => "singular",
             Event::Appear => "appear",
+            Event::Limit => "limit",
         }
     }
 }
@@ -73,6 +78,10 @@ pub struct Branch {
     /// For a branch that ends singular: the end point where it stopped.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub singular_at: Option<[f64; 3]>,
+    /// For a branch that ends at a joint stop: the end point where it
+    /// stopped.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit_at: Option<[f64; 3]>,
     /// For a branch that appears: the end point where it was born (on the
     /// singular curve the path crossed).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -108,6 +117,9 @@ pub struct Tracking {
     /// continuum's postures are singular and start no branch.
     #[serde(skip)]
     pub start_on_continuum: bool,
+    /// Tracked inside a joint box (some joint limited).
+    #[serde(skip)]
+    pub limited: bool,
 }
 
 impl Tracking {
@@ -197,36 +209,55 @@ impl Tracking {
         }
         clauses.push(if done == n {
             format!(
-                "{} {} can follow the whole path without a singularity",
+                "{} {} can follow the whole path without a singularity{}",
                 if n == 1 { "the" } else { "all" },
-                plural(n, "posture")
+                plural(n, "posture"),
+                if self.limited { " or a joint stop" } else { "" }
             )
         } else {
-            let stopped: Vec<String> = starting
-                .iter()
-                .filter(|b| !b.completes)
-                .map(|b| format!("#{}", b.branch + 1))
-                .collect();
+            let named = |pick: &dyn Fn(&Branch) -> bool| -> Vec<String> {
+                starting
+                    .iter()
+                    .filter(|b| !b.completes && pick(b))
+                    .map(|b| format!("#{}", b.branch + 1))
+                    .collect()
+            };
+            let at_stop = named(&|b| b.limit_at.is_some());
+            let singular = named(&|b| b.limit_at.is_none());
+            let mut why = Vec::new();
+            for (who, what) in [(singular, "by a singularity"), (at_stop, "at a joint stop")] {
+                if !who.is_empty() {
+                    why.push(format!(
+                        "{} {} {} stopped {what} on the way",
+                        if who.len() == 1 {
+                            "posture"
+                        } else {
+                            "postures"
+                        },
+                        list(&who),
+                        if who.len() == 1 { "is" } else { "are" }
+                    ));
+                }
+            }
             format!(
-                "{done} of {} can follow the whole path; {} {} {} stopped by a singularity on the way",
+                "{done} of {} can follow the whole path; {}",
                 plural(n, "posture"),
-                if stopped.len() == 1 {
-                    "posture"
-                } else {
-                    "postures"
-                },
-                list(&stopped),
-                if stopped.len() == 1 { "is" } else { "are" }
+                why.join(", and ")
             )
         });
         let appeared = self.branches.iter().filter(|b| b.start_i > 0).count();
         if appeared > 0 {
             clauses.push(format!(
-                "{} on the way (the path enters a region with more solutions)",
+                "{} on the way (the path enters a region with more solutions{})",
                 if appeared == 1 {
                     "1 new posture appears".to_string()
                 } else {
                     format!("{appeared} new postures appear")
+                },
+                if self.limited {
+                    ", or a posture enters the joint box"
+                } else {
+                    ""
                 }
             ));
         }
