@@ -51,6 +51,15 @@ pub struct DesignArgs {
     /// Range of r2, A:B (default 0:4; `1:1` fixes r2).
     #[arg(long, value_name = "A:B", allow_hyphen_values = true)]
     r2: Option<String>,
+    /// Joint stops T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX in degrees, the same
+    /// for every design: the indices over the joint box, --cuspidal within
+    /// the limits, the task disc reached inside the box.
+    #[arg(
+        long,
+        value_name = "T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX",
+        allow_hyphen_values = true
+    )]
+    limits: Option<String>,
     /// Objective tolerance of the front (default 0.005).
     #[arg(long, value_name = "T", allow_negative_numbers = true)]
     tolerance: Option<f64>,
@@ -100,7 +109,11 @@ impl DesignArgs {
                 return Err(format!("{flag} is empty: give {what}, comma-separated"));
             }
         }
-        text.query().map_err(|e| e.to_string())
+        let mut q = text.query().map_err(|e| e.to_string())?;
+        if let Some(l) = &self.limits {
+            q.limits = ortho3r_core::limits::Limits::parse(l).map_err(|e| e.to_string())?;
+        }
+        Ok(q)
     }
 }
 
@@ -150,22 +163,43 @@ pub fn run(args: DesignArgs) -> Result<String, String> {
             "ms": ms.round(),
             "query": s.query,
         });
+        // the stops in degrees, at the top, as every command writes them
+        let mut v = v;
+        if let Some(q) = v["query"].as_object_mut() {
+            q.remove("limits");
+        }
+        if !s.query.limits.is_none() {
+            v["limits"] = serde_json::json!(s.query.limits.degrees());
+        }
         return Ok(format!(
             "{}\n",
             serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
         ));
     }
     if args.csv {
+        let limited = !s.query.limits.is_none();
         let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record(Reported::COLUMNS)
-            .map_err(|e| e.to_string())?;
+        let mut head: Vec<&str> = Reported::COLUMNS.to_vec();
+        if limited {
+            head.push("cuspidal_within_limits");
+        }
+        w.write_record(head).map_err(|e| e.to_string())?;
         for r in &front {
-            w.write_record(r.fields()).map_err(|e| e.to_string())?;
+            let mut f = r.fields();
+            if limited {
+                f.push(bool_field(r.eval.cuspidal_within_limits));
+            }
+            w.write_record(f).map_err(|e| e.to_string())?;
         }
         let bytes = w.into_inner().map_err(|e| e.to_string())?;
         return String::from_utf8(bytes).map_err(|e| e.to_string());
     }
     Ok(text(&s, &front, ms))
+}
+
+/// `true`/`false` as the CSV writes `cuspidal`, "" when not decided.
+fn bool_field(b: Option<bool>) -> String {
+    b.map_or(String::new(), |b| b.to_string())
 }
 
 fn row_json(r: &Reported) -> serde_json::Value {
@@ -178,6 +212,9 @@ fn row_json(r: &Reported) -> serde_json::Value {
     m.insert("cuspidal".into(), e.cuspidal.into());
     for o in Objective::ALL {
         m.insert(o.name().into(), e.value(o).into());
+    }
+    if let Some(w) = e.cuspidal_within_limits {
+        m.insert("cuspidal_within_limits".into(), w.into());
     }
     m.insert("on_bound".into(), r.on_bound.clone().into());
     serde_json::Value::Object(m)
@@ -208,13 +245,15 @@ fn text(s: &Search, front: &[Reported], ms: f64) -> String {
         ms / 1e3,
         ortho3r_core::error::short(s.query.tolerance)
     );
+    let limited = !s.query.limits.is_none();
     out += &format!(
-        "{:>8} {:>8} {:>8}  {:<4} {:<5} {}  on a face of the box\n",
+        "{:>8} {:>8} {:>8}  {:<4} {:<5} {}{}  on a face of the box\n",
         "d3",
         "d4",
         "r2",
         "WT",
         "cusp",
+        if limited { "in-box " } else { "" },
         s.query
             .goals
             .iter()
@@ -226,13 +265,18 @@ fn text(s: &Search, front: &[Reported], ms: f64) -> String {
     for r in front {
         let e = &r.eval;
         bound_hit |= !r.on_bound.is_empty();
+        let in_box = match (limited, e.cuspidal_within_limits) {
+            (false, _) => String::new(),
+            (true, w) => format!("{:<7}", w.map_or("?", |w| if w { "yes" } else { "no" })),
+        };
         out += &format!(
-            "{:>8.4} {:>8.4} {:>8.4}  {:<4} {:<5} {}  {}\n",
+            "{:>8.4} {:>8.4} {:>8.4}  {:<4} {:<5} {}{}  {}\n",
             e.d3,
             e.d4,
             e.r2,
             e.wt.label(),
             if e.cuspidal { "yes" } else { "no" },
+            in_box,
             s.query
                 .goals
                 .iter()
@@ -241,6 +285,10 @@ fn text(s: &Search, front: &[Reported], ms: f64) -> String {
                 .join(" "),
             r.on_bound.join(",")
         );
+    }
+    if limited {
+        out += "Within the joint stops: the indices over the joint box, prop2/vol2 exactly 2 \
+                solutions inside it, in-box = cuspidal within the limits.\n";
     }
     if bound_hit {
         out += "Designs on a face of the box may be an edge of the search, not an optimum: widen \

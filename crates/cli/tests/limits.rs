@@ -149,6 +149,98 @@ fn bad_stops_are_refused_with_a_sentence() {
     ]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("MIN < MAX"));
+    let o = run(&["design", "--limits=,1:1,", "--r2", "1:1"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("MIN < MAX"));
+}
+
+#[test]
+fn design_within_limits_reads_the_constraints_inside_the_box() {
+    let small = [
+        "--d3",
+        "2:2.6",
+        "--d4",
+        "1.2:1.8",
+        "--r2",
+        "1:1",
+        "--maximize",
+        "kinv_mean",
+    ];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        let mut a = vec!["design"];
+        a.extend_from_slice(&small);
+        a.extend_from_slice(extra);
+        a
+    };
+    // with θ2 in [-90°, 90°] no robot of this box keeps a posture change
+    // (WT3 robots, whose posture changes pass θ2 = ±90°)
+    let o = run(&[
+        "design",
+        "--d3",
+        "2:3",
+        "--d4",
+        "1:2",
+        "--r2",
+        "1:1",
+        "--maximize",
+        "kinv_mean",
+        "--cuspidal",
+        "yes",
+        "--limits=,-90:90,",
+    ]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("cuspidal within the limits") && e.contains("theta2 [-90, 90]"),
+        "{e}"
+    );
+    // with θ2 in [0°, 180°] some do, and each is said to be
+    let j = json(&with(&["--cuspidal", "yes", "--limits=,0:180,", "--json"]));
+    assert_eq!(
+        j["limits"],
+        serde_json::json!([[-180.0, 180.0], [0.0, 180.0], [-180.0, 180.0]])
+    );
+    assert!(
+        j["query"].get("limits").is_none(),
+        "the stops are given once, in degrees"
+    );
+    let front = j["front"].as_array().unwrap();
+    assert!(!front.is_empty());
+    for d in front {
+        assert_eq!(d["cuspidal_within_limits"], true, "{d}");
+        // the values are the box's (K⁻¹'s mean over θ2 in [0°, 180°] is the
+        // torus's by symmetry; the reachable part is about half)
+        let (d3, d4) = (d["d3"].as_f64().unwrap(), d["d4"].as_f64().unwrap());
+        let args = |lim: bool| {
+            let mut a = vec!["indices".to_string(), d3.to_string(), d4.to_string()];
+            a.extend(["1", "--json"].map(String::from));
+            if lim {
+                a.push("--limits=,0:180,".into());
+            }
+            a
+        };
+        let plain = json(&args(false).iter().map(|s| s.as_str()).collect::<Vec<_>>());
+        let boxed = json(&args(true).iter().map(|s| s.as_str()).collect::<Vec<_>>());
+        for key in ["kinv_mean", "prop4", "prop_reachable", "vol_reachable"] {
+            let got = d[key].as_f64().unwrap();
+            assert!(
+                (got - boxed[key].as_f64().unwrap()).abs() < 1e-9,
+                "{key} {d}"
+            );
+        }
+        let reach = d["prop_reachable"].as_f64().unwrap();
+        assert!(
+            reach < plain["prop_reachable"].as_f64().unwrap() - 0.1,
+            "{d}"
+        );
+    }
+    // CSV: one more column, at the end
+    let o = run(&with(&["--cuspidal", "yes", "--limits=,0:180,", "--csv"]));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let head = text.lines().next().unwrap();
+    assert!(head.starts_with("d3,d4,r2,wt,cuspidal,kinv_mean"), "{head}");
+    assert!(head.ends_with(",on_bound,cuspidal_within_limits"), "{head}");
+    assert!(text.lines().skip(1).all(|l| l.ends_with(",true")), "{text}");
 }
 
 #[test]

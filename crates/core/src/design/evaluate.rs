@@ -26,6 +26,10 @@ pub struct Evaluation {
     pub values: [f64; 10],
     /// Every constraint holds.
     pub feasible: bool,
+    /// For a query with joint stops: whether the design is cuspidal within
+    /// them (when the query needed it; [`super::within`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cuspidal_within_limits: Option<bool>,
 }
 
 impl Evaluation {
@@ -49,6 +53,7 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
         cuspidal: false,
         values,
         feasible: false,
+        cuspidal_within_limits: None,
     };
     let Ok(man) = Manipulator::new(d3, d4, r2) else {
         return infeasible(Topology::WT1, values);
@@ -61,10 +66,17 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
     // the robustness rule: a design on (or next to) a surface is of no class
     let mut feasible = margin >= query.min_margin()
         && query.wt.as_ref().is_none_or(|w| w.contains(&wt))
-        && query.cuspidal.is_none_or(|c| c == cuspidal)
+        && cuspidal_may_hold(query, cuspidal)
         && !(query.no_cavity && wt.properties().cavity);
+    let mut cuspidal_within_limits = None;
     // cheap constraints first: the expensive indices only where they matter
-    if feasible || all {
+    if (feasible || all) && !query.limits.is_none() {
+        let r = crate::robot::Robot::family(&man);
+        let (ok, within) = super::within::evaluate_within(query, &r, cuspidal, all, &mut values);
+        feasible &= ok && constraints(query, &man);
+        cuspidal_within_limits = within;
+        feasible &= bounds_hold(query, &values);
+    } else if feasible || all {
         if all {
             let k = kinv_stats(&man);
             values[Objective::KinvMean.index()] = k.mean;
@@ -80,14 +92,7 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
             }
         }
         feasible &= geometry(query, &man, all, &mut values);
-        feasible &= query.bounds.iter().all(|b| {
-            let v = values[b.objective.index()];
-            if b.at_least {
-                v >= b.limit
-            } else {
-                v <= b.limit
-            }
-        });
+        feasible &= bounds_hold(query, &values);
     }
     Evaluation {
         d3,
@@ -97,7 +102,44 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
         cuspidal,
         values,
         feasible,
+        cuspidal_within_limits,
     }
+}
+
+/// The cheap reading of the cuspidality constraint: the robot's own, or
+/// with stops only what the limits cannot change (a robot with no cusp is
+/// not cuspidal within any limits; the rest is decided in
+/// [`super::within`]).
+fn cuspidal_may_hold(query: &Query, cuspidal: bool) -> bool {
+    match (query.cuspidal, query.limits.is_none()) {
+        (None, _) => true,
+        (Some(c), true) => c == cuspidal,
+        (Some(true), false) => cuspidal,
+        (Some(false), false) => true,
+    }
+}
+
+/// Every bound of the query holds for `values`.
+fn bounds_hold(query: &Query, values: &[f64; 10]) -> bool {
+    query.bounds.iter().all(|b| {
+        let v = values[b.objective.index()];
+        if b.at_least {
+            v >= b.limit
+        } else {
+            v <= b.limit
+        }
+    })
+}
+
+/// The constraints that do not depend on the stops: no axial void, the
+/// task disc in one region crossed by no singular curve.
+fn constraints(query: &Query, man: &Manipulator) -> bool {
+    let void = query.no_axial_void
+        && Analysis::new(man)
+            .regions()
+            .iter()
+            .any(|r| r.is_axial_void());
+    !void && query.task.is_none_or(|t| task_fits(man, t))
 }
 
 /// The geometric part of an evaluation, each part the cheapest way the

@@ -29,7 +29,8 @@
 //!
 //! The modules: [`query`] (objectives, senses, constraints, the box),
 //! [`syntax`] (the one text form of a query, for every front end),
-//! [`mod@evaluate`] (one design's values and feasibility), [`mod@pareto`]
+//! [`mod@evaluate`] (one design's values and feasibility), [`within`] (the
+//! same within joint stops), [`mod@pareto`]
 //! (dominance and fronts) and [`search`] (the state machine).
 
 pub mod evaluate;
@@ -38,6 +39,7 @@ pub mod query;
 pub mod report;
 pub mod search;
 pub mod syntax;
+pub mod within;
 
 pub use evaluate::{evaluate, task_fits, Evaluation};
 pub use pareto::{dominates, dominates_by, pareto};

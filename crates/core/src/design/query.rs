@@ -3,6 +3,7 @@
 
 use crate::classify::Topology;
 use crate::error::{short, Error, Result};
+use crate::limits::Limits;
 use crate::params::{MAX_LENGTH, MIN_LENGTH};
 use serde::{Deserialize, Serialize};
 
@@ -193,6 +194,12 @@ pub struct Query {
     pub boxes: [(f64, f64); 3],
     /// Objective tolerance of the reported front.
     pub tolerance: f64,
+    /// The robots' joint stops (none: unlimited). With stops the indices
+    /// are taken over the joint box, `cuspidal` reads "cuspidal within the
+    /// limits" and the task disc must be reached inside the box
+    /// ([`super::within`]).
+    #[serde(default, skip_serializing_if = "Limits::is_none")]
+    pub limits: Limits,
 }
 
 /// The default box of a study (the paper's range): d3, d4 ∈ (0, 5], r2 ∈ [0, 4]
@@ -228,6 +235,7 @@ impl Query {
             task: None,
             boxes: DEFAULT_BOX,
             tolerance: DEFAULT_TOLERANCE,
+            limits: Limits::NONE,
         }
     }
 
@@ -328,9 +336,14 @@ impl Query {
                 w.iter().map(|t| t.label()).collect::<Vec<_>>().join(",")
             ));
         }
+        let within = if self.limits.is_none() {
+            ""
+        } else {
+            " within the limits"
+        };
         match self.cuspidal {
-            Some(true) => parts.push("cuspidal".into()),
-            Some(false) => parts.push("non-cuspidal".into()),
+            Some(true) => parts.push(format!("cuspidal{within}")),
+            Some(false) => parts.push(format!("non-cuspidal{within}")),
             None => {}
         }
         if self.no_cavity {
@@ -367,6 +380,21 @@ impl Query {
                 } else {
                     ""
                 }
+            ));
+            if !self.limits.is_none() {
+                parts.push("the task disc reached inside the limits".into());
+            }
+        }
+        if !self.limits.is_none() {
+            let d = self.limits.degrees();
+            parts.push(format!(
+                "joint stops theta1 [{}, {}], theta2 [{}, {}], theta3 [{}, {}] deg",
+                short(d[0][0]),
+                short(d[0][1]),
+                short(d[1][0]),
+                short(d[1][1]),
+                short(d[2][0]),
+                short(d[2][1])
             ));
         }
         let b = self.boxes;

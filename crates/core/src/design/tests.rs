@@ -22,6 +22,7 @@ fn with_values(values: [f64; 10], feasible: bool) -> Evaluation {
         cuspidal: true,
         values,
         feasible,
+        cuspidal_within_limits: None,
     }
 }
 

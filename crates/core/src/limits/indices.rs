@@ -75,6 +75,12 @@ fn box23(limits: &Limits) -> [[f64; 2]; 2] {
 
 /// K⁻¹'s mean and max over the box (see the module doc).
 pub fn kinv_in_box(r: &Robot, limits: &Limits) -> BoxKinv {
+    kinv_in_box_tol(r, limits, KINV_TOL)
+}
+
+/// [`kinv_in_box`] with the grid doubled until the mean changes by less
+/// than `tol` (the design search's 1e-3).
+pub fn kinv_in_box_tol(r: &Robot, limits: &Limits, tol: f64) -> BoxKinv {
     let b = box23(limits);
     let (w2, w3) = (b[0][1] - b[0][0], b[1][1] - b[1][0]);
     let values = |n: usize| -> Vec<f64> {
@@ -97,7 +103,7 @@ pub fn kinv_in_box(r: &Robot, limits: &Limits) -> BoxKinv {
         n *= 2;
         v = w;
         mean = m2;
-        if change < KINV_TOL {
+        if change < tol {
             break;
         }
     }
@@ -172,6 +178,12 @@ fn arc_counts(starts: &[f64], w: f64) -> [f64; 5] {
     }
     out[count.clamp(0, 4) as usize] += tau - from;
     out
+}
+
+/// The area and volume ratios by count (see [`BoxProportions`]) on an
+/// `nr × 2nr` grid of the half-plane (the design search's quick form).
+pub fn proportions_on_grid(r: &Robot, limits: &Limits, nr: usize) -> ([f64; 5], [f64; 5]) {
+    proportions_on(r, limits, rho_max(r), nr.max(2))
 }
 
 /// Counts and volumes on an `nr × 2nr` grid of the half-plane.

@@ -20,11 +20,11 @@ pub mod posture;
 use crate::error::{Error, Result};
 use crate::kinematics::ik::{Degenerate, IkSolutions};
 use crate::kinematics::Joints;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// One joint's stops, radians `min < max < min + 2π`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Range {
     /// Lower stop.
     pub min: f64,
@@ -60,7 +60,7 @@ impl Range {
 }
 
 /// A robot's joint box: a [`Range`] per joint, `None` = unlimited.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Limits {
     /// θ1, θ2, θ3.
     pub joints: [Option<Range>; 3],

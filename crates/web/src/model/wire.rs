@@ -142,6 +142,7 @@ pub(crate) mod nan_evaluations {
                     cuspidal: w.cuspidal,
                     values: w.values.map(|x| x.unwrap_or(f64::NAN)),
                     feasible: w.feasible,
+                    cuspidal_within_limits: None,
                 })
                 .collect()
         }))
