@@ -156,7 +156,7 @@ fn with_room(r: &Robot, limits: &Limits, q: crate::kinematics::Joints, h: f64) -
                 .collect::<Vec<_>>(),
         );
         let m = j[r0[0]][r1[0]] * j[r0[1]][r1[1]] - j[r0[0]][r1[1]] * j[r0[1]][r1[0]];
-        if (a + b) % 2 == 0 {
+        if (a + b).is_multiple_of(2) {
             m
         } else {
             -m
