@@ -117,8 +117,8 @@ fn volumes_within_limits_match_monte_carlo_in_three_dimensions() {
                 .count();
             hits[k.min(4)] += 1;
         }
-        for k in 1..5 {
-            let mc = hits[k] as f64 / n as f64;
+        for (k, &h) in hits.iter().enumerate().skip(1) {
+            let mc = h as f64 / n as f64;
             assert!(
                 (p.volume[k] - mc).abs() < 0.012,
                 "{boxed:?}: {k} solutions: {} vs Monte Carlo {mc}",
