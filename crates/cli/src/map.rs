@@ -4,7 +4,9 @@
 
 use crate::general::Twists;
 use clap::Args;
-use ortho3r_core::maps::classes::{Axis, ClassMap, MapSpec, Param, RobotParams};
+use ortho3r_core::limits::Limits;
+use ortho3r_core::maps::classes::{Axis, CellClass, ClassMap, MapSpec, Param, RobotParams};
+use ortho3r_core::maps::within::{cells_within, WithinCell};
 use ortho3r_plot::chart::FrameStyle;
 use ortho3r_plot::raster::Background;
 use plotters::prelude::*;
@@ -39,7 +41,17 @@ pub struct MapArgs {
     /// α2, α3 (degrees) and r3 where they are not mapped.
     #[command(flatten)]
     twists: Twists,
-    /// One CSV row per cell: x,y,cusps,nodes,max_solutions,cavity,cuspidal,wt.
+    /// Joint stops T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX in degrees, the same
+    /// for every cell: each cell also gets the most solutions inside the box
+    /// and whether it is cuspidal within the limits (--csv, --json).
+    #[arg(
+        long,
+        value_name = "T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX",
+        allow_hyphen_values = true
+    )]
+    limits: Option<String>,
+    /// One CSV row per cell: x,y,cusps,nodes,max_solutions,cavity,cuspidal,wt
+    /// (with --limits also max_solutions_within_limits,cuspidal_within_limits).
     #[arg(long)]
     csv: bool,
     /// JSON: the axes, the fixed parameters, the cells, the classes and the
@@ -121,12 +133,28 @@ pub fn run(a: MapArgs) -> Result<String, String> {
         }
         None => None,
     };
+    let limits = match &a.limits {
+        Some(l) => Limits::parse(l).map_err(|e| e.to_string())?,
+        None => Limits::NONE,
+    };
+    if a.limits.is_some() && a.plot.is_some() {
+        return Err(
+            "--plot draws the map without limits (for now): use --csv or --json \
+                    with --limits, or --plot without it"
+                .into(),
+        );
+    }
     let map = ClassMap::compute(spec).map_err(|e| e.to_string())?;
+    let within = a.limits.is_some().then(|| cells_within(&map, &limits));
     if a.csv {
-        return Ok(csv(&map));
+        return Ok(csv(&map, within.as_deref()));
     }
     if a.json {
-        return Ok(format!("{}\n", json_of(&map)));
+        let mut j = json_of(&map);
+        if let Some(w) = &within {
+            add_within(&mut j, &map, w, &limits);
+        }
+        return Ok(format!("{j}\n"));
     }
     let out = a.plot.as_ref().expect("one output is required");
     plot(&map, out, size.unwrap_or((900, 760)))?;
@@ -142,12 +170,16 @@ fn num(v: f64) -> String {
     ortho3r_core::error::short((v * 1e9).round() / 1e9)
 }
 
-/// The CSV rows.
-pub fn csv(map: &ClassMap) -> String {
-    let mut out = String::from("x,y,cusps,nodes,max_solutions,cavity,cuspidal,wt\n");
-    for ((x, y), c) in map.spec.centres().into_iter().zip(&map.cells) {
+/// The CSV rows (with the two columns within the limits when given).
+pub fn csv(map: &ClassMap, within: Option<&[WithinCell]>) -> String {
+    let mut out = String::from("x,y,cusps,nodes,max_solutions,cavity,cuspidal,wt");
+    if within.is_some() {
+        out.push_str(",max_solutions_within_limits,cuspidal_within_limits");
+    }
+    out.push('\n');
+    for (k, ((x, y), c)) in map.spec.centres().into_iter().zip(&map.cells).enumerate() {
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{}",
             num(x),
             num(y),
             c.cusps,
@@ -157,8 +189,46 @@ pub fn csv(map: &ClassMap) -> String {
             u8::from(c.cuspidal),
             c.wt.map(|t| t.label()).unwrap_or("")
         ));
+        if let Some(w) = within {
+            out.push_str(&format!(
+                ",{},{}",
+                w[k].max_solutions,
+                u8::from(w[k].cuspidal)
+            ));
+        }
+        out.push('\n');
     }
     out
+}
+
+/// The JSON additions within the limits: the stops (degrees), each cell's
+/// two values, and the boundaries of the class read within the limits
+/// (cusps, nodes, cavity as without them; the most solutions and the
+/// cuspidality inside the box).
+fn add_within(j: &mut Value, map: &ClassMap, within: &[WithinCell], limits: &Limits) {
+    j["limits"] = json!(limits.degrees());
+    if let Some(cells) = j["cells"].as_array_mut() {
+        for (c, w) in cells.iter_mut().zip(within) {
+            c["max_solutions_within_limits"] = json!(w.max_solutions);
+            c["cuspidal_within_limits"] = json!(w.cuspidal);
+        }
+    }
+    let read = ClassMap {
+        spec: map.spec,
+        cells: map
+            .cells
+            .iter()
+            .zip(within)
+            .map(|(c, w)| CellClass {
+                max_solutions: w.max_solutions,
+                cuspidal: w.cuspidal,
+                ..*c
+            })
+            .collect(),
+    };
+    j["boundaries_within_limits"] = json!(read.boundaries());
+    let cuspidal = within.iter().filter(|w| w.cuspidal).count();
+    j["cuspidal_within_limits_cells"] = json!(cuspidal);
 }
 
 /// The JSON document.

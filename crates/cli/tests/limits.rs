@@ -330,3 +330,74 @@ fn path_branches_end_at_a_stop_with_the_event_limit() {
     }
     assert!(j["verdict"].as_str().unwrap().contains("at a joint stop"));
 }
+
+#[test]
+fn map_within_limits_adds_two_columns_and_agrees_with_classify() {
+    let base = [
+        "map",
+        "--x",
+        "d3:1:3",
+        "--y",
+        "d4:0.8:2.4",
+        "--nx",
+        "4",
+        "--ny",
+        "3",
+    ];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        a
+    };
+    let o = run(&with(&["--csv", "--limits=,-90:90,"]));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "x,y,cusps,nodes,max_solutions,cavity,cuspidal,wt,\
+         max_solutions_within_limits,cuspidal_within_limits"
+    );
+    let rows: Vec<Vec<String>> = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    assert_eq!(rows.len(), 12);
+    // the same columns as without limits, then the two within them
+    let plain = run(&with(&["--csv"]));
+    for (row, p) in rows
+        .iter()
+        .zip(String::from_utf8_lossy(&plain.stdout).lines().skip(1))
+    {
+        assert_eq!(row[..8].join(","), p);
+        let most: usize = row[8].parse().unwrap();
+        assert!(most <= row[4].parse::<usize>().unwrap());
+    }
+    // a cell's cuspidality within the limits is classify's (these cells
+    // are far from where it changes)
+    for row in rows.iter().step_by(5) {
+        let c = json(&[
+            "classify",
+            &row[0],
+            &row[1],
+            "1",
+            "--json",
+            "--limits=,-90:90,",
+        ]);
+        assert_eq!(
+            c["cuspidal_within_limits"].as_bool().unwrap(),
+            row[9] == "1",
+            "{row:?}"
+        );
+    }
+    let j = json(&with(&["--json", "--limits=,-90:90,"]));
+    assert_eq!(j["limits"][1], serde_json::json!([-90.0, 90.0]));
+    assert!(j["cells"][0]["max_solutions_within_limits"].is_u64());
+    assert!(j["boundaries_within_limits"].is_array());
+    let o = run(&with(&[
+        "--plot",
+        "/tmp/ortho3r-map-limits.svg",
+        "--limits=,-90:90,",
+    ]));
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--plot draws the map without limits"));
+}

@@ -152,7 +152,7 @@ pub fn kinv_in_box_tol(r: &Robot, limits: &Limits, tol: f64) -> BoxKinv {
 
 /// The measure of the azimuths φ ∈ [0, 2π) at which exactly `k` of the
 /// arcs `[a_i, a_i + w]` (mod 2π) hold φ, for k = 0..=4.
-fn arc_counts(starts: &[f64], w: f64) -> [f64; 5] {
+pub(crate) fn arc_counts(starts: &[f64], w: f64) -> [f64; 5] {
     let tau = 2.0 * PI;
     let mut events: Vec<(f64, i32)> = Vec::with_capacity(2 * starts.len());
     let mut at_zero = 0i32;

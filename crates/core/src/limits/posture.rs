@@ -147,6 +147,23 @@ pub fn within_limits_sampled(
     cells: usize,
     samples: usize,
 ) -> Option<PostureChange> {
+    scan(r, limits, cells, samples, false).change
+}
+
+/// What the section's sampling finds within the limits.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Scan {
+    /// The most solutions inside the box of one workspace point (over the
+    /// sampled points, with θ1 stops at the azimuth that keeps the most).
+    pub max_inside: usize,
+    /// A posture change inside the box, if one was found.
+    pub change: Option<PostureChange>,
+}
+
+/// The sampling of [`within_limits_sampled`], which stops at the first
+/// posture change unless `count` asks for [`Scan::max_inside`] too (then
+/// it stops only once a change is found and some point keeps 4 solutions).
+pub fn scan(r: &Robot, limits: &Limits, cells: usize, samples: usize, count: bool) -> Scan {
     let aspects = BoxAspects::new(r, limits, cells);
     let tol = crate::path::DET_TOL * r.d4() * r.length_scale().powi(2);
     let rm = crate::general::indices::rho_max(r);
@@ -155,6 +172,10 @@ pub fn within_limits_sampled(
         [1, 2]
             .into_iter()
             .all(|k| limits.joints[k].is_none_or(|g| g.holds(q[k])))
+    };
+    let mut out = Scan {
+        max_inside: 0,
+        change: None,
     };
     for j in 0..nz {
         for i in 0..nr {
@@ -166,29 +187,69 @@ pub fn within_limits_sampled(
             if !s.degenerate.is_empty() {
                 continue;
             }
-            let labelled: Vec<(usize, Joints)> = s
+            let kept: Vec<Joints> = s
                 .solutions
                 .iter()
-                .filter(|q| inside23(**q))
-                .filter_map(|q| {
-                    let d = det_j(r, q[1], q[2]);
-                    if d.abs() <= tol {
-                        return None;
-                    }
-                    aspects
-                        .label(q[1], q[2], if d > 0.0 { 1 } else { -1 })
-                        .map(|l| (l, *q))
-                })
+                .copied()
+                .filter(|q| inside23(*q))
                 .collect();
-            for a in 0..labelled.len() {
-                for b in a + 1..labelled.len() {
-                    if labelled[a].0 != labelled[b].0 {
-                        continue;
-                    }
-                    if let Some(c) = turned(limits, rho, z, labelled[a].1, labelled[b].1) {
-                        return Some(c);
-                    }
-                }
+            if count {
+                out.max_inside = out.max_inside.max(most_inside(limits, &kept));
+            }
+            if out.change.is_none() {
+                out.change = change_among(r, limits, &aspects, tol, rho, z, &kept);
+            }
+            if out.change.is_some() && (!count || out.max_inside >= 4) {
+                return out;
+            }
+        }
+    }
+    out
+}
+
+/// The most of `kept` (solutions with θ2, θ3 inside their stops) whose θ1
+/// is inside its stops at one azimuth of the point.
+fn most_inside(limits: &Limits, kept: &[Joints]) -> usize {
+    match limits.joints[0] {
+        None => kept.len(),
+        Some(g) => {
+            let starts: Vec<f64> = kept.iter().map(|q| g.min - q[0]).collect();
+            let m = super::indices::arc_counts(&starts, g.width());
+            (0..5).rev().find(|&k| m[k] > 1e-12).unwrap_or(0)
+        }
+    }
+}
+
+/// Two of `kept` in one aspect of the box, off the singular set, with
+/// compatible θ1: a posture change at `(ρ, z)`.
+fn change_among(
+    r: &Robot,
+    limits: &Limits,
+    aspects: &BoxAspects,
+    tol: f64,
+    rho: f64,
+    z: f64,
+    kept: &[Joints],
+) -> Option<PostureChange> {
+    let labelled: Vec<(usize, Joints)> = kept
+        .iter()
+        .filter_map(|q| {
+            let d = det_j(r, q[1], q[2]);
+            if d.abs() <= tol {
+                return None;
+            }
+            aspects
+                .label(q[1], q[2], if d > 0.0 { 1 } else { -1 })
+                .map(|l| (l, *q))
+        })
+        .collect();
+    for a in 0..labelled.len() {
+        for b in a + 1..labelled.len() {
+            if labelled[a].0 != labelled[b].0 {
+                continue;
+            }
+            if let Some(c) = turned(limits, rho, z, labelled[a].1, labelled[b].1) {
+                return Some(c);
             }
         }
     }

@@ -1,7 +1,10 @@
-//! Maps over the `(d3, d4)` parameter plane for a fixed `r2`.
+//! Maps over the `(d3, d4)` parameter plane for a fixed `r2`; over any two
+//! parameters in [`classes`] (read within joint stops in [`within`]); the
+//! progressive engine of the page's overlays in [`progressive`].
 
 pub mod classes;
 pub mod progressive;
+pub mod within;
 
 use crate::classify::{classify, Topology};
 use crate::error::{Error, Result};
