@@ -527,5 +527,6 @@ fn _ortho3r(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(robot::ik_robot, m)?)?;
     m.add_function(wrap_pyfunction!(limits::ik_limited, m)?)?;
     m.add_function(wrap_pyfunction!(limits::within, m)?)?;
+    m.add_function(wrap_pyfunction!(limits::indices_limited, m)?)?;
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! Joint limits from Python: `ik(…, limits=…)` keeps the solutions inside
 //! the stops and counts the others; `cuspidal_within_limits` says whether a
-//! posture change without singularity stays inside them. Limits are three
+//! posture change without singularity stays inside them; `indices(…,
+//! limits=…)` takes the indices over the joint box. Limits are three
 //! `(min, max)` pairs in degrees (`None` = a free joint; 360° or more =
 //! free), checked by the core.
 
@@ -83,5 +84,77 @@ pub fn within<'py>(
         "postures",
         found.map(|c| c.postures.iter().map(|q| q.to_vec()).collect::<Vec<_>>()),
     )?;
+    Ok(d)
+}
+
+/// The indices over the joint box of flat arrays of robots (one stop box
+/// for all): the columns of `ortho3r indices --limits --json`.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+pub fn indices_limited<'py>(
+    py: Python<'py>,
+    d3: Vec<f64>,
+    d4: Vec<f64>,
+    r2: Vec<f64>,
+    alpha2: Vec<f64>,
+    alpha3: Vec<f64>,
+    r3: Vec<f64>,
+    stops: [Option<(f64, f64)>; 3],
+) -> PyResult<Bound<'py, PyDict>> {
+    use ortho3r_core::limits::indices::{kinv_in_box, proportions_in_box};
+    use rayon::prelude::*;
+    let l = limits(stops)?;
+    let robots = (0..d3.len())
+        .map(|k| robot(d3[k], d4[k], r2[k], alpha2[k], alpha3[k], r3[k]))
+        .collect::<PyResult<Vec<Robot>>>()?;
+    const NAMES: [&str; 15] = [
+        "kinv_mean",
+        "kinv_max",
+        "kinv_max_theta2",
+        "kinv_max_theta3",
+        "prop4",
+        "prop3",
+        "prop2",
+        "prop1",
+        "prop_reachable",
+        "vol4",
+        "vol3",
+        "vol2",
+        "vol1",
+        "vol_reachable",
+        "change",
+    ];
+    let rows: Vec<[f64; 15]> = py.detach(|| {
+        robots
+            .par_iter()
+            .map(|r| {
+                let k = kinv_in_box(r, &l);
+                let p = proportions_in_box(r, &l);
+                let (a, v) = (p.area, p.volume);
+                [
+                    k.mean,
+                    k.max,
+                    k.max_at[0],
+                    k.max_at[1],
+                    a[4],
+                    a[3],
+                    a[2],
+                    a[1],
+                    p.area_reachable(),
+                    v[4],
+                    v[3],
+                    v[2],
+                    v[1],
+                    p.volume_reachable(),
+                    p.change,
+                ]
+            })
+            .collect()
+    });
+    let d = PyDict::new(py);
+    for (c, name) in NAMES.iter().enumerate() {
+        let col: Vec<f64> = rows.iter().map(|r| r[c]).collect();
+        d.set_item(*name, numpy::PyArray1::from_vec(py, col))?;
+    }
     Ok(d)
 }

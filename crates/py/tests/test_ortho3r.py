@@ -291,3 +291,23 @@ def test_joint_limits_through_the_keyword_agree_with_the_cli():
         ortho3r.ik(2, 1.5, 1, 2, 0.5, 0.3, limits=[(5, 1), None, None])
     with pytest.raises(ValueError, match="three"):
         ortho3r.cuspidal_within_limits(2, 1.5, 1, [(0, 1)])
+
+
+def test_indices_within_limits_agree_with_the_cli_and_broadcast():
+    stops = [None, (-90, 90), None]
+    got = ortho3r.indices([2.0, 2.5], 1.5, 1, limits=stops)
+    for k, d3 in enumerate([2.0, 2.5]):
+        j = json.loads(cli("indices", d3, 1.5, 1, "--limits=,-90:90,", "--json"))
+        for key in ["kinv_mean", "kinv_max", "prop4", "prop3", "prop2", "prop1",
+                    "prop_reachable", "vol4", "vol2", "vol_reachable"]:
+            assert got[key][k] == pytest.approx(j[key], abs=1e-12), key
+    one = ortho3r.indices(2, 1.5, 1, alpha3=87, limits=stops)
+    assert isinstance(one["kinv_mean"], float)
+    free = ortho3r.indices(2, 1.5, 1)
+    # the box keeps less of the workspace than the free joints
+    assert one["prop_reachable"] < free["prop_reachable"]
+    # stops of a full turn are none: the unlimited answer
+    wide = ortho3r.indices(2, 1.5, 1, limits=[(-180, 180), None, (0, 360)])
+    assert wide == free
+    with pytest.raises(ValueError, match="MIN < MAX"):
+        ortho3r.indices(2, 1.5, 1, limits=[(5, 1), None, None])

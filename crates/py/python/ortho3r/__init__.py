@@ -121,7 +121,7 @@ def classify(d3, d4, r2, alpha2=-90.0, alpha3=90.0, r3=0.0):
     return _shape_out(_ortho3r.classify_robot(*flat), shape, scalar)
 
 
-def indices(d3, d4, r2, alpha2=-90.0, alpha3=90.0, r3=0.0):
+def indices(d3, d4, r2, alpha2=-90.0, alpha3=90.0, r3=0.0, limits=None):
     """Performance indices (broadcast): ``kinv_mean``, ``kinv_max`` (the
     inverse condition number of the Jacobian, mean and max over joint space,
     to 1e-4; higher is better), ``kinv_max_theta2``/``kinv_max_theta3``
@@ -129,7 +129,24 @@ def indices(d3, d4, r2, alpha2=-90.0, alpha3=90.0, r3=0.0):
     ``prop2``, ``prop_reachable`` and the volume ratios ``vol4``, ``vol2``,
     ``vol_reachable`` (to 1e-3). ``alpha2``, ``alpha3``, ``r3``: any 3R
     robot, as in :func:`classify` (outside the family the proportions come
-    from a grid of the half-section, to about 1e-3)."""
+    from a grid of the half-section, to about 1e-3).
+
+    ``limits``: the joint stops, three ``(min, max)`` pairs in degrees
+    (``None`` for a free joint), the same for every robot. Then K⁻¹ is over
+    the (θ2, θ3) box and the ratios count the solutions *inside* the box:
+    ``prop4``, ``prop3``, ``prop2``, ``prop1``, ``prop_reachable`` and the
+    volumes likewise (``ortho3r indices --limits``), plus ``change`` (the
+    largest change from the grid of half the resolution); about 0.7 s a
+    robot. Stops of a full turn give the unlimited answer."""
+    if limits is not None:
+        stops = _limits(limits)
+        flat, shape, scalar = _broadcast(d3, d4, r2, alpha2, alpha3, r3, names=_ROBOT)
+        if all(p is None or p[1] - p[0] >= 360 for p in stops):
+            if _is_family(alpha2, alpha3, r3):
+                return indices(d3, d4, r2)
+            return indices(d3, d4, r2, alpha2, alpha3, r3)
+        cols = [[float(v) for v in np.ravel(a)] for a in flat]
+        return _shape_out(_ortho3r.indices_limited(*cols, stops), shape, scalar)
     if _is_family(alpha2, alpha3, r3):
         (a, b, c), shape, scalar = _broadcast(d3, d4, r2)
         return _shape_out(_ortho3r.indices(a, b, c), shape, scalar)
