@@ -28,6 +28,7 @@ pub mod iso;
 pub mod joint_space;
 pub mod labels;
 pub mod legend;
+pub mod limits;
 pub mod palette;
 pub mod param_map;
 pub mod path_lab;

@@ -928,6 +928,22 @@ fn general(man: &Manipulator, rho: f64, z: f64, skip: Vec<f64>, col: &mut Collec
     }
 }
 
+/// The isolated solutions of an IK answer: without the representatives of
+/// its continua.
+pub fn isolated(s: &IkSolutions) -> Vec<Joints> {
+    let reps: Vec<usize> = s
+        .degenerate
+        .iter()
+        .flat_map(|d| d.representatives.iter().copied())
+        .collect();
+    s.solutions
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !reps.contains(k))
+        .map(|(_, q)| *q)
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -153,6 +153,10 @@ pub fn bracket(man: &Manipulator, theta2: f64, theta3: f64) -> f64 {
     s3 + (man.d3 * s3 - man.r2 * c3) * theta2.cos()
 }
 
+/// Relative singular tolerance: a posture with
+/// `|det J| <= DET_TOL·d4·L²` is on a singular curve.
+pub const DET_TOL: f64 = 1e-7;
+
 #[cfg(test)]
 mod tests {
     use super::*;

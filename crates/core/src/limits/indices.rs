@@ -23,7 +23,7 @@
 use super::Limits;
 use crate::general::ik::solve_robot;
 use crate::general::indices::{kinv, rho_max, KINV_TOL, PROPORTION_GRID};
-use crate::path::isolated;
+use crate::kinematics::ik::isolated;
 use crate::robot::Robot;
 use serde::Serialize;
 use std::f64::consts::PI;

@@ -165,7 +165,7 @@ pub struct Scan {
 /// it stops only once a change is found and some point keeps 4 solutions).
 pub fn scan(r: &Robot, limits: &Limits, cells: usize, samples: usize, count: bool) -> Scan {
     let aspects = BoxAspects::new(r, limits, cells);
-    let tol = crate::path::DET_TOL * r.d4() * r.length_scale().powi(2);
+    let tol = crate::kinematics::DET_TOL * r.d4() * r.length_scale().powi(2);
     let rm = crate::general::indices::rho_max(r);
     let (nr, nz) = (samples.max(2), 2 * samples.max(2));
     let inside23 = |q: Joints| {

@@ -61,9 +61,7 @@ pub use track::{
 pub use tracking::{Branch, Event, Sample, Tracking};
 pub use waypoints::Path;
 
-/// Relative singular tolerance: a posture with
-/// `|det J| <= DET_TOL·d4·L²` is on a singular curve.
-pub const DET_TOL: f64 = 1e-7;
+pub use crate::kinematics::DET_TOL;
 /// Smallest continuation step, as end-point motion relative to `L`.
 pub const STEP_MIN: f64 = 1e-10;
 /// Most waypoints accepted in one path.

@@ -80,21 +80,7 @@ pub fn joint_distance(a: Joints, b: Joints) -> f64 {
     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
 }
 
-/// The isolated solutions of an IK answer: without the representatives of
-/// its continua.
-pub fn isolated(s: &crate::kinematics::ik::IkSolutions) -> Vec<Joints> {
-    let reps: Vec<usize> = s
-        .degenerate
-        .iter()
-        .flat_map(|d| d.representatives.iter().copied())
-        .collect();
-    s.solutions
-        .iter()
-        .enumerate()
-        .filter(|(k, _)| !reps.contains(k))
-        .map(|(_, q)| *q)
-        .collect()
-}
+pub use crate::kinematics::ik::isolated;
 
 /// Solves `J(q)·dq = dp` (`None` when `J` is singular).
 fn joint_step<C: Chain>(c: &C, q: Joints, dp: [f64; 3]) -> Option<[f64; 3]> {

@@ -1,7 +1,8 @@
 //! The panels of a robot outside the family: the section and the joint
 //! space as its general analysis finds them ([`ortho3r_plot::robot`]), with
 //! the page's marks (the section's zoom, the clicked point, its postures),
-//! and the title of their exports.
+//! and the title of their exports; the joint stops over either robot's
+//! section and joint space ([`ortho3r_plot::limits`]).
 
 use crate::model::robot_edit::General;
 use crate::model::state::PageState;
@@ -66,4 +67,35 @@ pub fn export_title(what: &str, m: Manipulator, g: &General) -> String {
             "not cuspidal".to_string()
         }
     )
+}
+
+/// Over a drawn section (`drawn`, its transform): the veil of the
+/// solutions lost to the stops and the images of the stops' faces
+/// (nothing more without stops).
+pub fn section_stops<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    drawn: ortho3r_plot::PlotResult<View>,
+) -> ortho3r_plot::PlotResult<Option<View>> {
+    let view = drawn?;
+    if let Some(t) = &s.stops {
+        ortho3r_plot::limits::section_veil(root, &view, &t.veil)?;
+        let w = (2.0 * s.dpr).round().max(1.0) as u32;
+        ortho3r_plot::limits::lines(root, &view, &t.faces, w)?;
+    }
+    Ok(Some(view))
+}
+
+/// Over a drawn joint space: the veil outside the (θ2, θ3) box and its
+/// edges.
+pub fn joint_stops<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    drawn: ortho3r_plot::PlotResult<View>,
+) -> ortho3r_plot::PlotResult<Option<View>> {
+    let view = drawn?;
+    if let Some(t) = &s.stops {
+        ortho3r_plot::limits::joint_box(root, &view, t.box23())?;
+    }
+    Ok(Some(view))
 }

@@ -3,7 +3,7 @@
 //! the sentence as their tooltip and open the glossary at it.
 
 /// `(key, term, definition)`.
-pub const TERMS: [(&str, &str, &str); 32] = [
+pub const TERMS: [(&str, &str, &str); 33] = [
     ("d3", "d3", "Distance between axes 2 and 3, in units of d2 (> 0)."),
     ("d4", "d4", "Distance from axis 3 to the end point P, in units of d2 (> 0)."),
     ("r2", "r2", "Offset along axis 2 between the d2 and d3 links, in units of d2 (≥ 0); r2 = 0 is non-generic."),
@@ -13,6 +13,7 @@ pub const TERMS: [(&str, &str, &str); 32] = [
     ("surface", "nearest surface", "The classification surface closest to this manipulator and the relative change of d4 that would reach it: how far manufacturing error may go before the topology changes."),
     ("cuspidal", "cuspidal", "Having a cusp point: for a generic robot, exactly the robots that can move between two inverse solutions without meeting a singularity (any 3R, after Salunkhe et al. 2022)."),
     ("twists", "twists α2, α3 and offset r3", "The angles between axes 1 and 2 (α2) and axes 2 and 3 (α3), in degrees, and the offset r3 along axis 3: −90°, 90°, 0 is the orthogonal family of the paper; any other values make a general 3R robot, analysed by sampling."),
+    ("stops", "joint stops", "A real robot's limits, θk in [MIN, MAX] degrees: within them a point keeps only the solutions inside the box, and the robot is cuspidal within the stops when two postures of a point are joined inside the box without a singularity (grey in the section: solutions lost to the stops; orange: the images of the stops)."),
     ("cusps", "cusp", "A point of the section where three inverse solutions merge; a manipulator with cusps is cuspidal: it can change posture without meeting a singularity."),
     ("nodes", "node", "A point of the section where two singular curves cross: two pairs of solutions merge at once."),
     ("aspects", "aspect", "A connected region of the joint torus without singularity (det J keeps its sign): the arm moves freely inside one."),
@@ -59,6 +60,7 @@ mod tests {
             "generic",
             "surface",
             "cuspidal",
+            "stops",
             "cusps",
             "nodes",
             "aspects",

@@ -11,6 +11,26 @@ use ortho3r_plot::palette::{self, Rgb};
 /// The entries `(label, colour)` of legend `id` (`wt-legend`,
 /// `section-legend`, `joint-legend`, `posture-legend`) for the state.
 pub fn shown(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
+    let mut out = unlimited(id, s);
+    if s.stops.is_some() {
+        let stop = ortho3r_plot::limits::STOP;
+        match id {
+            "section-legend" => out.extend([
+                (
+                    "grey: solutions lost to the stops (dark: all)".to_string(),
+                    (150, 150, 150),
+                ),
+                ("images of the stops (θ2, θ3 at a stop)".to_string(), stop),
+            ]),
+            "joint-legend" => out.extend([("the stops' box (grey: outside it)".to_string(), stop)]),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The entries without the stops' marks.
+fn unlimited(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
     let all: Vec<(String, Rgb)> = palette::legend()
         .into_iter()
         .find(|(k, _)| *k == id)

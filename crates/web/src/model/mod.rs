@@ -14,6 +14,7 @@ pub mod general_panels;
 pub mod gesture;
 pub mod glossary;
 pub mod hash;
+pub mod joint_stops;
 pub mod legends;
 pub mod map_base;
 pub mod overlay;

@@ -1,8 +1,8 @@
-//! The panels drawn from the page state with `ortho3r-plot`, on any
-//! plotters backend: the scenes, the drawing, the export's legend strip and
-//! the SVG document (backgrounds as rectangles). The browser draws the same
-//! scenes on its canvases (`crate::browser::view::panels`).
+//! The panels drawn from the page state with `ortho3r-plot` on any backend:
+//! scenes, drawing (the joint stops over them), the export's legend strip, the
+//! SVG document; the browser draws the same scenes (`crate::browser::view`).
 
+use crate::model::general_panels::{joint_stops, section_stops};
 use crate::model::state::PageState;
 use ortho3r_core::kinematics::Joints;
 use ortho3r_plot::arm::{self, ArmScene};
@@ -153,8 +153,8 @@ pub fn draw_on<DB: DrawingBackend>(
                 Ok(None)
             }
         },
-        Panel::Section => draw_section(root, s, bg).map(Some).map_err(e),
-        Panel::Joint => draw_joint(root, s, bg).map(Some).map_err(e),
+        Panel::Section => section_stops(root, s, draw_section(root, s, bg)).map_err(e),
+        Panel::Joint => joint_stops(root, s, draw_joint(root, s, bg)).map_err(e),
         Panel::Arm => draw_arm(root, s).map(|()| None).map_err(e),
     }
 }

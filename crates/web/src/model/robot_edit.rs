@@ -202,6 +202,7 @@ mod tests {
                 d4: f(m.d4()),
                 r2: f(m.r2()),
                 twist: [a2.into(), a3.into(), r3.into()],
+                limits: Default::default(),
             },
             0.0,
         );

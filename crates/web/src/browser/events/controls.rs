@@ -23,6 +23,7 @@ fn apply_msg(doc: &Document) -> Msg {
             field(doc, "a3-input"),
             field(doc, "r3-input"),
         ],
+        limits: crate::model::joint_stops::FIELDS.map(|id| field(doc, id)),
     }
 }
 
@@ -41,7 +42,15 @@ pub fn attach(app: &Shared) -> Result<(), String> {
     });
     on(app, "family", "click", |app, _| dispatch(app, Msg::Family));
     for id in [
-        "d3-input", "d4-input", "r2-input", "a2-input", "a3-input", "r3-input",
+        "d3-input",
+        "d4-input",
+        "r2-input",
+        "a2-input",
+        "a3-input",
+        "r3-input",
+        "lim1-input",
+        "lim2-input",
+        "lim3-input",
     ] {
         on(app, id, "keydown", |app, e| {
             if is_key(e, "Enter") {

@@ -9,7 +9,7 @@ use web_sys::Document;
 /// while a choice waits for the keyboard to rest (`overlay_pending`).
 pub fn render(doc: &Document, s: &PageState, overlay_pending: bool) {
     // a rejected length field is marked until a valid Apply
-    for f in ["d3", "d4", "r2", "a2", "a3", "r3"] {
+    for f in ["d3", "d4", "r2", "a2", "a3", "r3", "lim1", "lim2", "lim3"] {
         if let Some(e) = doc.get_element_by_id(&format!("{f}-input")) {
             let bad = s.invalid == Some(f);
             let _ = e.set_attribute("aria-invalid", if bad { "true" } else { "false" });

@@ -141,7 +141,7 @@ pub const NEAR_BOUNDARY_IDS: [&str; 4] = ["val-cusps", "val-nodes", "val-wt", "v
 /// The values the input fields show for the selection.
 pub fn inputs(s: &PageState) -> Vec<(&'static str, String)> {
     let m = s.man();
-    vec![
+    let mut out = vec![
         ("d3-input", fmt4(m.d3())),
         ("d4-input", fmt4(m.d4())),
         ("r2-input", fmt4(m.r2())),
@@ -149,7 +149,12 @@ pub fn inputs(s: &PageState) -> Vec<(&'static str, String)> {
         ("a2-input", short(s.twist.alpha2)),
         ("a3-input", short(s.twist.alpha3)),
         ("r3-input", short(s.twist.r3)),
-    ]
+    ];
+    let lim = crate::model::joint_stops::fields(&s.limits);
+    for (id, text) in crate::model::joint_stops::FIELDS.into_iter().zip(lim) {
+        out.push((id, text));
+    }
+    out
 }
 
 /// A twist or offset as a field shows it (shortest form, to 1e-6).

@@ -55,7 +55,29 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
         ("val-agree", agree_text),
         ("ik-out", ik),
         ("val-cuspidal", yes(g.cusps > 0).to_string()),
+        ("val-cuspidal-limits", within_stops(s)),
     ]
+}
+
+/// Whether the robot is cuspidal within its stops: `yes` / `no` (with the
+/// posture change found), `—` without stops.
+fn within_stops(s: &PageState) -> String {
+    match &s.stops {
+        None => "— (no stops)".to_string(),
+        Some(t) => match &t.change {
+            Some(c) => {
+                let deg = |q: [f64; 3]| q.map(|v| format!("{:.1}°", v.to_degrees())).join(", ");
+                format!(
+                    "yes: ({}) to ({}) at ρ = {:.3}, z = {:.3}",
+                    deg(c.postures[0]),
+                    deg(c.postures[1]),
+                    c.point[0].hypot(c.point[1]),
+                    c.point[2]
+                )
+            }
+            None => "no: every posture change meets a singularity or a stop".to_string(),
+        },
+    }
 }
 
 /// The read-outs of a robot outside the family: what the general analysis
@@ -115,6 +137,7 @@ fn general_texts(
         ),
         ("ik-out", solutions(s)),
         ("val-cuspidal", yes(g.cuspidal).to_string()),
+        ("val-cuspidal-limits", within_stops(s)),
     ]
 }
 
@@ -159,17 +182,23 @@ fn solutions(s: &PageState) -> String {
                 .iter()
                 .enumerate()
                 .map(|(k, q)| {
+                    let out = s.stops.as_ref().is_some_and(|t| !t.limits.holds(*q));
                     format!(
-                        "#{}: θ1 = {:.1}°, θ2 = {:.1}°, θ3 = {:.1}°",
+                        "#{}: θ1 = {:.1}°, θ2 = {:.1}°, θ3 = {:.1}°{}",
                         k + 1,
                         q[0].to_degrees(),
                         q[1].to_degrees(),
-                        q[2].to_degrees()
+                        q[2].to_degrees(),
+                        if out { " (outside the stops)" } else { "" }
                     )
                 })
                 .collect();
+            let within = s.stops.as_ref().map_or(String::new(), |t| {
+                let k = t.count_within(&p.solutions);
+                format!(" ({k} within the stops)")
+            });
             format!(
-                "ρ = {:.3}, z = {:.3}: {} solution{}. {}",
+                "ρ = {:.3}, z = {:.3}: {} solution{}{within}. {}",
                 p.point.0,
                 p.point.1,
                 p.solutions.count(),

@@ -146,6 +146,10 @@ pub struct PageState {
     /// The general analysis of the selected lengths with `twist`, when
     /// `twist` is not the family's.
     pub general: Option<crate::model::robot_edit::General>,
+    /// The robot's joint stops (none by default).
+    pub limits: ortho3r_core::limits::Limits,
+    /// What the stops do to the selected robot, when it has stops.
+    pub stops: Option<crate::model::joint_stops::Stops>,
 }
 
 /// Rows of the overlay grid for a width of 200 columns (the map panel's
@@ -202,6 +206,8 @@ impl PageState {
             fixed_scale: false,
             twist: Default::default(),
             general: None,
+            limits: Default::default(),
+            stops: None,
         }
     }
 
@@ -244,6 +250,7 @@ impl PageState {
     pub fn hash(&self) -> String {
         let mut h = hash::format(&self.sel.man);
         h.push_str(&self.twist.hash_part());
+        h.push_str(&crate::model::joint_stops::hash_part(&self.limits));
         if let Some(d) = &self.design {
             h.push('&');
             h.push_str(&ortho3r_core::design::syntax::to_hash(&d.search.query));

@@ -22,6 +22,8 @@ pub enum Msg {
         r2: String,
         /// The α2, α3 (degrees) and r3 fields (empty: the family's).
         twist: [String; 3],
+        /// The joint stops' fields `MIN:MAX` (degrees; empty: free).
+        limits: [String; 3],
     },
     /// Back to the orthogonal family (the twists −90°, 90°, r3 = 0), the
     /// lengths kept.

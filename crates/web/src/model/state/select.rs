@@ -4,6 +4,7 @@
 use super::handlers::{reject, stop_anim, write_hash};
 use super::overlay_handlers::restart_overlay;
 use super::*;
+use ortho3r_core::limits::Limits;
 
 pub(super) fn try_select(
     s: &mut PageState,
@@ -30,7 +31,8 @@ pub(super) fn try_select(
 pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) -> Update {
     let shown = s.general.as_ref().map(|g| g.twist);
     let wanted = (!s.twist.is_family()).then_some(s.twist);
-    if s.sel.man == man && shown == wanted {
+    let stops_shown = s.stops.as_ref().map_or(Limits::NONE, |t| t.limits);
+    if s.sel.man == man && shown == wanted && stops_shown == s.limits {
         let mut u = if hash {
             write_hash(s)
         } else {
@@ -61,6 +63,7 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
             }
         },
     };
+    s.stops = stops_of(s);
     // a new workspace: the section shows all of it
     s.section_view = Default::default();
     // a message about the path belongs to the manipulator it was said of
@@ -83,4 +86,21 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
         },
         effects,
     }
+}
+
+/// What the stops do to the selected robot (none without stops).
+fn stops_of(s: &PageState) -> Option<crate::model::joint_stops::Stops> {
+    if s.limits.is_none() {
+        return None;
+    }
+    let (robot, cuspidal) = match &s.general {
+        Some(g) => (g.robot, g.scene.geometry.cuspidal),
+        None => (
+            ortho3r_core::Robot::family(&s.sel.man),
+            s.sel.geometry.cusps > 0,
+        ),
+    };
+    Some(crate::model::joint_stops::Stops::compute(
+        &robot, s.limits, cuspidal,
+    ))
 }

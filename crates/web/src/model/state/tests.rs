@@ -9,6 +9,7 @@ fn apply(d3: &str, d4: &str, r2: &str) -> Msg {
         d4: d4.into(),
         r2: r2.into(),
         twist: Default::default(),
+        limits: Default::default(),
     }
 }
 
@@ -1305,6 +1306,7 @@ fn compare_without_a_path_says_why_that_manipulator() {
             d4: "1.7".into(),
             r2: "1".into(),
             twist: Default::default(),
+            limits: Default::default(),
         },
         0.0,
     );

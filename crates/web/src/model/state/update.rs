@@ -43,7 +43,7 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
     }
     match msg {
         Msg::Hash(h) => on_hash(s, &h, now),
-        Msg::Apply { d3, d4, r2, twist } => apply(s, &d3, &d4, &r2, &twist, now),
+        m @ Msg::Apply { .. } => apply(s, m, now),
         Msg::Family => to_family(s, now),
         Msg::MapPointer { input, map } => map_pointer(s, input, map, now),
         Msg::SectionPointer { input, map } => section_pointer(s, input, map, now),
@@ -169,14 +169,16 @@ fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
     s.tour = step;
     let twist = crate::model::robot_edit::Twist::from_hash(h)
         .and_then(|t| hash::parse(h).map_or(Ok(t), |m| t.robot(&m).map(|_| t)));
+    let twist = crate::model::joint_stops::from_hash(h).and_then(|l| twist.map(|t| (t, l)));
     let mut u = match (hash::parse(h), twist) {
         (Ok(_), Err(e)) => {
             s.error = format!("{e} — showing the last valid robot");
             return Update::texts();
         }
-        (Ok(man), Ok(t)) => {
+        (Ok(man), Ok((t, l))) => {
             s.error.clear();
             s.twist = t;
+            s.limits = l;
             select(s, man, false, now)
         }
         // no hash at all (Back to the page's first entry): the page as it
@@ -184,6 +186,7 @@ fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
         (Err(_), _) if h.trim_start_matches('#').is_empty() => {
             s.error.clear();
             s.twist = Default::default();
+            s.limits = Default::default();
             select(s, super::default_manipulator(), false, now)
         }
         (Err(e), _) => {
@@ -221,8 +224,29 @@ fn section_zoom(s: &mut PageState, v: crate::model::section_view::SectionView) -
 }
 
 /// Apply (the button or Enter in a field): the fields as typed.
-fn apply(s: &mut PageState, d3: &str, d4: &str, r2: &str, twist: &[String; 3], now: f64) -> Update {
+fn apply(s: &mut PageState, m: Msg, now: f64) -> Update {
+    use crate::model::joint_stops;
+    let Msg::Apply {
+        d3,
+        d4,
+        r2,
+        twist,
+        limits,
+    } = m
+    else {
+        return Update::default();
+    };
+    let (d3, d4, r2, limits) = (d3.as_str(), d4.as_str(), r2.as_str(), &limits);
     use crate::model::robot_edit::Twist;
+    // the stops first: a box that is not one is refused whole
+    match joint_stops::parse_fields(limits) {
+        Ok(l) => s.limits = l,
+        Err(e) => {
+            let u = reject(s, e);
+            s.invalid = joint_stops::field_of(&s.error);
+            return u;
+        }
+    }
     // the twists first: a robot outside the domain is refused whole
     let t = Twist::parse(&twist[0], &twist[1], &twist[2]).and_then(|t| {
         let lengths = (
