@@ -378,6 +378,74 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   await done(page);
 });
 
+/** The RGB of a canvas at the value (x, y) of its plot (its data-view). */
+async function pixelAt(page, id, x, y) {
+  return page.evaluate(([id, x, y]) => {
+    const c = document.getElementById(id);
+    const [x0, x1, y0, y1, px0, px1, py0, py1] = c.dataset.view.split(',').map(Number);
+    const u = Math.round(px0 + (x - x0) / (x1 - x0) * (px1 - px0));
+    const v = Math.round(py0 + (y1 - y) / (y1 - y0) * (py1 - py0));
+    return Array.from(c.getContext('2d').getImageData(u, v, 1, 1).data.slice(0, 3));
+  }, [id, x, y]);
+}
+
+test('joint stops: typed and applied, the box and the lost solutions drawn, both counts read out, Back', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  const shot = id => page.evaluate(i => document.getElementById(i).toDataURL(), id);
+  const before = { section: await shot('section'), outside: await pixelAt(page, 'joint-space', 150, 20), inside: await pixelAt(page, 'joint-space', 10, 20) };
+  assert.match(await text(page, 'val-cuspidal-limits'), /^— \(no stops\)/);
+  await page.fill('#lim2-input', '−90:90');
+  await page.press('#lim2-input', 'Enter');
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && location.hash.includes('lim=,-90:90,'));
+  const c = cli('classify', '2', '1.5', '1', '--limits=,-90:90,', '--json');
+  assert.equal(c.cuspidal_within_limits, false);
+  assert.equal(await text(page, 'val-cuspidal'), 'yes', 'the robot itself is cuspidal');
+  assert.match(await text(page, 'val-cuspidal-limits'), /^no/, 'not within θ2 in [−90°, 90°], as the CLI says');
+  assert.equal(await page.inputValue('#lim2-input'), '-90:90');
+  // joint space: outside the box veiled (darker), inside untouched
+  const out = await pixelAt(page, 'joint-space', 150, 20);
+  const inn = await pixelAt(page, 'joint-space', 10, 20);
+  assert.ok(out.reduce((a, b) => a + b) < before.outside.reduce((a, b) => a + b) - 60, `θ2 = 150° is veiled: ${before.outside} -> ${out}`);
+  assert.deepEqual(inn, before.inside, 'θ2 = 10° is inside the box, drawn as before');
+  assert.notEqual(await shot('section'), before.section, 'the section shows the stops');
+  assert.match((await page.locator('#section-legend').textContent()), /lost to the stops/);
+  // a click counts the solutions within the stops, as the CLI does
+  const p = await toClient(page, 'section', 2.2, 0.3);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => document.getElementById('ik-out').textContent.includes('within the stops'));
+  const listed = await text(page, 'ik-out');
+  const [, rho, z] = listed.match(/ρ = ([-\d.]+), z = ([-\d.]+)/);
+  const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--limits=,-90:90,', '--json');
+  assert.ok(listed.includes(`(${ik.count} within the stops)`), listed);
+  assert.equal((listed.match(/outside the stops/g) ?? []).length, ik.outside_limits, listed);
+  await page.screenshot({ path: path.join(SHOTS, 'joint-stops.png') });
+  // wider stops: a posture change survives (the CLI's example)
+  await page.fill('#lim1-input', '-120:60');
+  await page.fill('#lim2-input', '-120:120');
+  await page.click('#apply');
+  await page.waitForFunction(() => location.hash.includes('lim=-120:60,-120:120,') && document.body.dataset.state === 'ready');
+  const w = cli('classify', '2', '1.5', '1', '--limits=-120:60,-120:120,', '--json');
+  assert.equal(w.cuspidal_within_limits, true);
+  assert.match(await text(page, 'val-cuspidal-limits'), /^yes: \(/);
+  // a box that is not one: refused, the field marked, the stops kept
+  await page.fill('#lim3-input', '90:-90');
+  await page.press('#lim3-input', 'Enter');
+  await page.waitForFunction(() => document.getElementById('lim3-input').getAttribute('aria-invalid') === 'true');
+  assert.match(await text(page, 'error'), /MIN < MAX/);
+  assert.ok((await page.evaluate(() => location.hash)).includes('lim=-120:60,-120:120,'));
+  // Back: the first stops again, then none
+  await page.goBack();
+  await page.waitForFunction(() => location.hash.includes('lim=,-90:90,') && document.body.dataset.state === 'ready');
+  await page.waitForFunction(() => /^no/.test(document.getElementById('val-cuspidal-limits').textContent.trim()));
+  assert.equal(await page.inputValue('#lim1-input'), '');
+  await page.goBack();
+  await page.waitForFunction(() => !location.hash.includes('lim=') && document.body.dataset.state === 'ready');
+  await page.waitForFunction(() => /no stops/.test(document.getElementById('val-cuspidal-limits').textContent));
+  assert.deepEqual(await pixelAt(page, 'joint-space', 150, 20), before.outside, 'no veil without stops');
+  await done(page);
+});
+
 test('section click lists every inverse solution and draws the postures', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1');

@@ -31,6 +31,7 @@ test('the package: its manifest, TypeScript types and files', () => {
   assert.match(dts, /export function ik\(d3: number, d4: number, r2: number, x: number, y: number, z: number, alpha2\?: number \| null/);
   assert.match(dts, /r3\?: number \| null, limits\?: Array<any> \| null\): IkSolutions;/);
   assert.match(dts, /export function cuspidalWithinLimits\(d3: number, d4: number, r2: number, limits: /);
+  assert.match(dts, /export function indicesWithinLimits\(d3: number, d4: number, r2: number, limits: .*\): IndicesWithinLimits;/);
   assert.match(dts, /export function trackPath\(d3: number, d4: number, r2: number, points: Float64Array \| number\[\]\): PathResult;/);
 });
 
@@ -125,6 +126,13 @@ test('joint limits: ik keeps the solutions inside the stops, the posture change 
     assert.equal(w.cuspidal_within_limits, c.cuspidal_within_limits, flag);
     assert.deepEqual(w.limits, c.limits, flag);
   }
+  const box = m.indicesWithinLimits(2, 1.5, 1, [null, [-90, 90], null]);
+  const j = cli('indices', 2, 1.5, 1, '--limits=,-90:90,', '--json');
+  for (const key of ['kinv_mean', 'kinv_max', 'prop4', 'prop3', 'prop2', 'prop1', 'prop_reachable', 'vol4', 'vol2', 'vol_reachable']) {
+    // wasm's libm may differ from the native one in the last bit: a grid cell may flip
+    assert.ok(Math.abs(box[key] - j[key]) < 1e-4, `${key}: ${box[key]} vs ${j[key]}`);
+  }
+  assert.deepEqual(box.limits, j.limits);
   const free = m.cuspidalWithinLimits(2, 1.5, 1, null, -90, 87);
   assert.equal(free.cuspidal_within_limits, free.cuspidal);
   assert.throws(() => m.ik(2, 1.5, 1, 2, 0.5, 0.3, undefined, undefined, undefined, [[5, 1], null, null]), /MIN < MAX/);

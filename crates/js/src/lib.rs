@@ -71,6 +71,18 @@ export interface WithinLimits {
   point: [number, number, number] | null;
   postures: [[number, number, number], [number, number, number]] | null;
 }
+/** The indices over a joint box (as `ortho3r indices --limits --json`). */
+export interface IndicesWithinLimits {
+  /** the stops in degrees, or null for none */
+  limits: [[number, number], [number, number], [number, number]] | null;
+  kinv_mean: number; kinv_max: number;
+  /** [θ2, θ3] of the max inside the box, radians */
+  kinv_max_at: [number, number];
+  /** area ratios by the number of solutions inside the box */
+  prop4: number; prop3: number; prop2: number; prop1: number; prop_reachable: number;
+  /** volume ratios likewise */
+  vol4: number; vol3: number; vol2: number; vol1: number; vol_reachable: number;
+}
 /** The geometry of a manipulator, ready for drawing. */
 export interface AnalysisResult {
   wt: string;

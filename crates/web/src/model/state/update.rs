@@ -239,14 +239,14 @@ fn apply(s: &mut PageState, m: Msg, now: f64) -> Update {
     let (d3, d4, r2, limits) = (d3.as_str(), d4.as_str(), r2.as_str(), &limits);
     use crate::model::robot_edit::Twist;
     // the stops first: a box that is not one is refused whole
-    match joint_stops::parse_fields(limits) {
-        Ok(l) => s.limits = l,
+    let lim = match joint_stops::parse_fields(limits) {
+        Ok(l) => l,
         Err(e) => {
             let u = reject(s, e);
             s.invalid = joint_stops::field_of(&s.error);
             return u;
         }
-    }
+    };
     // the twists first: a robot outside the domain is refused whole
     let t = Twist::parse(&twist[0], &twist[1], &twist[2]).and_then(|t| {
         let lengths = (
@@ -281,7 +281,13 @@ fn apply(s: &mut PageState, m: Msg, now: f64) -> Update {
             .find(|f| e.starts_with(&format!("{f} ")))
     };
     let u = match vals {
-        (Ok(d3), Ok(d4), Ok(r2)) => try_select(s, d3, d4, r2, true, now),
+        (Ok(d3), Ok(d4), Ok(r2)) => {
+            // the stops go with a robot that is selected
+            if ortho3r_core::Manipulator::new(d3, d4, r2).is_ok() {
+                s.limits = lim;
+            }
+            try_select(s, d3, d4, r2, true, now)
+        }
         (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => reject(s, e),
     };
     s.invalid = if s.error.is_empty() {
