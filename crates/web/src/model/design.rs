@@ -202,7 +202,7 @@ impl DesignRun {
                 self.evaluated,
                 f / 1e3,
                 self.search.query.tolerance,
-                self.tiny_lengths_note()
+                self.tiny_lengths_note() + &self.stops_note()
             ),
             None => format!(
                 "searching: round {} of at most {rounds}, {} evaluated, {} designs on the front so far",
@@ -215,6 +215,20 @@ impl DesignRun {
 }
 
 impl DesignRun {
+    /// With the robot's joint stops: what the study read within them.
+    pub fn stops_note(&self) -> String {
+        let l = &self.search.query.limits;
+        if l.is_none() {
+            return String::new();
+        }
+        let d = l.degrees();
+        format!(
+            "; within the robot's stops θ1 [{}, {}]°, θ2 [{}, {}]°, θ3 [{}, {}]°: the indices \
+             over the joint box, “cuspidal” within the stops, the task disc reached inside them",
+            d[0][0], d[0][1], d[1][0], d[1][1], d[2][0], d[2][1]
+        )
+    }
+
     /// A word on designs at a tiny lower face of the box (d3 or d4 below
     /// 0.05): what such an arm is, and that its "best" is the box's edge.
     pub fn tiny_lengths_note(&self) -> String {

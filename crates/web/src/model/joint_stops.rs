@@ -312,4 +312,42 @@ mod tests {
         assert!(s.stops.is_none() && s.limits.is_none());
         assert!(!s.hash().contains("lim="));
     }
+
+    #[test]
+    fn a_design_study_takes_the_robots_stops_and_goes_stale_when_they_change() {
+        use crate::model::state::{update, Effect, Msg, PageState};
+        use ortho3r_core::design::syntax::QueryText;
+        let mut s = PageState::new(2);
+        let stops = |l: &str| Msg::Apply {
+            d3: "2".into(),
+            d4: "1.5".into(),
+            r2: "1".into(),
+            twist: Default::default(),
+            limits: ["".into(), l.into(), "".into()],
+        };
+        update(&mut s, stops("0:180"), 0.0);
+        let text = QueryText {
+            maximize: "kinv_mean".into(),
+            cuspidal: "yes".into(),
+            d3: "1.5:2.5".into(),
+            d4: "1:2".into(),
+            r2: "1:1".into(),
+            ..QueryText::default()
+        };
+        let u = update(&mut s, Msg::DesignRun(text), 0.0);
+        let jobs: Vec<_> = u
+            .effects
+            .iter()
+            .filter_map(|e| match e {
+                Effect::PostDesign { job, .. } => Some(job),
+                _ => None,
+            })
+            .collect();
+        assert!(!jobs.is_empty());
+        assert!(jobs.iter().all(|j| j.query.limits == s.limits));
+        assert!(!s.design_stale);
+        // other stops: the study no longer answers for the robot
+        update(&mut s, stops("-90:90"), 0.0);
+        assert!(s.design_stale);
+    }
 }

@@ -104,6 +104,8 @@ pub(crate) mod nan_evaluations {
         cuspidal: bool,
         values: [Option<f64>; 10],
         feasible: bool,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        within: Option<bool>,
     }
 
     pub fn serialize<S: Serializer>(
@@ -121,6 +123,7 @@ pub(crate) mod nan_evaluations {
                     cuspidal: e.cuspidal,
                     values: e.values.map(|x| x.is_finite().then_some(x)),
                     feasible: e.feasible,
+                    within: e.cuspidal_within_limits,
                 })
                 .collect()),
             Err(e) => Err(e),
@@ -142,7 +145,7 @@ pub(crate) mod nan_evaluations {
                     cuspidal: w.cuspidal,
                     values: w.values.map(|x| x.unwrap_or(f64::NAN)),
                     feasible: w.feasible,
-                    cuspidal_within_limits: None,
+                    cuspidal_within_limits: w.within,
                 })
                 .collect()
         }))
@@ -235,6 +238,42 @@ mod tests {
             want[0].values.iter().any(|v| v.is_nan()),
             "some not computed"
         );
+    }
+
+    #[test]
+    fn a_design_job_within_stops_crosses_with_its_stops_and_answers() {
+        let mut query = Query::new(vec![Goal {
+            objective: Objective::KinvMean,
+            sense: Sense::Maximize,
+        }]);
+        query.cuspidal = Some(true);
+        query.limits = ortho3r_core::limits::Limits::parse(",0:180,").unwrap();
+        let job = DesignJob {
+            gen: 1,
+            start: 0,
+            query,
+            points: vec![[2.0, 1.5, 1.0], [0.5, 2.0, 1.0]],
+        };
+        let ToWorker::Design(back) =
+            ToWorker::from_wire(&ToWorker::Design(job.clone()).to_wire()).unwrap()
+        else {
+            panic!("not a design job");
+        };
+        assert_eq!(back.query.limits, job.query.limits);
+        let FromWorker::Design(r) = through(&ToWorker::Design(job.clone())) else {
+            panic!("not a design reply");
+        };
+        let got = r.evals.unwrap();
+        // (2, 1.5, 1) keeps a posture change within θ2 in [0°, 180°]; the
+        // non-cuspidal (0.5, 2, 1) cannot
+        assert_eq!(got[0].cuspidal_within_limits, Some(true));
+        assert!(got[0].feasible && !got[1].feasible);
+        for (a, b) in got.iter().zip(design::answer(&job).evals.unwrap()) {
+            assert_eq!(
+                (a.feasible, a.cuspidal_within_limits),
+                (b.feasible, b.cuspidal_within_limits)
+            );
+        }
     }
 
     #[test]

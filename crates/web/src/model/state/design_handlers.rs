@@ -63,10 +63,12 @@ pub(super) fn design_edited(
 
 /// Starts a run of `text`'s query (cancelling any), writes the hash.
 pub(super) fn design_run(s: &mut PageState, text: QueryText, now: f64) -> Update {
-    let q = match text.query() {
+    let mut q = match text.query() {
         Ok(q) => q,
         Err(e) => return design_refused(s, crate::model::design_form::plain_error(&e)),
     };
+    // the robot's stops go with its study
+    q.limits = s.limits;
     s.design_error.clear();
     s.design_stale = false;
     s.design_text = QueryText::of(&q);

@@ -64,6 +64,12 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
         },
     };
     s.stops = stops_of(s);
+    // a study of other stops no longer answers for this robot
+    let restale = !s.design_stale
+        && s.design
+            .as_ref()
+            .is_some_and(|d| d.search.query.limits != s.limits);
+    s.design_stale |= restale;
     // a new workspace: the section shows all of it
     s.section_view = Default::default();
     // a message about the path belongs to the manipulator it was said of
@@ -81,7 +87,7 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
     Update {
         // the design panel does not depend on the selection (a pick redraws it)
         redraw: Redraw {
-            front: false,
+            front: restale,
             ..Redraw::ALL
         },
         effects,
