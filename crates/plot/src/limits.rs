@@ -99,6 +99,35 @@ pub fn lines<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Squares in the stops' ink at values `points` (where a path's branch
+/// ends at a stop), `size` pixels across, inside the plot area only.
+pub fn marks<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    view: &View,
+    points: &[[f64; 2]],
+    size: i32,
+) -> PlotResult<()> {
+    let h = size / 2;
+    for p in points {
+        if !((view.x.0..=view.x.1).contains(&p[0]) && (view.y.0..=view.y.1).contains(&p[1])) {
+            continue;
+        }
+        let (u, v) = view.to_pixel(p[0], p[1]);
+        let (u, v) = (u.round() as i32, v.round() as i32);
+        root.draw(&Rectangle::new(
+            [(u - h, v - h), (u + h, v + h)],
+            rgb(STOP).filled(),
+        ))
+        .map_err(pe)?;
+        root.draw(&Rectangle::new(
+            [(u - h, v - h), (u + h, v + h)],
+            BLACK.stroke_width(1),
+        ))
+        .map_err(pe)?;
+    }
+    Ok(())
+}
+
 /// Joint space in degrees: a veil over the `(θ2, θ3)` outside the box and
 /// the box's edges. `box23`: θ2's and θ3's stops in degrees (`None`:
 /// free), any representative (`[100, 300]` is drawn as `[100, 180]` and

@@ -52,6 +52,15 @@ pub fn event_points(t: &Tracking) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
     (ends, births)
 }
 
+/// The `[ρ, z]` where branches end at a joint stop (the event `limit`).
+pub fn limit_points(t: &Tracking) -> Vec<[f64; 2]> {
+    t.branches
+        .iter()
+        .filter_map(|b| b.limit_at)
+        .map(|q| [q[0].hypot(q[1]), q[2]])
+        .collect()
+}
+
 /// The waypoints `[ρ, z]` of a path.
 pub fn section_line(p: &Path) -> Vec<[f64; 2]> {
     p.points()

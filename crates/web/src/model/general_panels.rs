@@ -82,6 +82,10 @@ pub fn section_stops<DB: DrawingBackend>(
         ortho3r_plot::limits::section_veil(root, &view, &t.veil)?;
         let w = (2.0 * s.dpr).round().max(1.0) as u32;
         ortho3r_plot::limits::lines(root, &view, &t.faces, w)?;
+        if let Some((_, tr)) = &s.lab.tracked {
+            let at = ortho3r_plot::path_lab::limit_points(tr);
+            ortho3r_plot::limits::marks(root, &view, &at, (9.0 * s.dpr) as i32)?;
+        }
     }
     Ok(Some(view))
 }

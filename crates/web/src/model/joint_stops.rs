@@ -350,4 +350,39 @@ mod tests {
         update(&mut s, stops("-90:90"), 0.0);
         assert!(s.design_stale);
     }
+
+    #[test]
+    fn a_path_lab_branch_ends_at_a_stop_and_says_so() {
+        use crate::model::state::{update, Msg, PageState};
+        // a closed 16-gon round (1.3555, -0.5047), radius 0.4
+        let pts: Vec<String> = (0..16)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / 16.0;
+                format!(
+                    "{:.4},{:.4}",
+                    1.3555 + 0.4 * a.cos(),
+                    -0.5047 + 0.4 * a.sin()
+                )
+            })
+            .collect();
+        let path = format!("path={}&pclosed=1", pts.join(";"));
+        let mut s = PageState::new(0);
+        update(&mut s, Msg::Hash(format!("#d3=2&d4=1.5&r2=1&{path}")), 0.0);
+        let (_, free) = s.lab.tracked.clone().expect("tracked");
+        assert!(free.branches.iter().all(|b| b.limit_at.is_none()));
+        let lim = "&lim=,-120:120,-150:150";
+        update(
+            &mut s,
+            Msg::Hash(format!("#d3=2&d4=1.5&r2=1{lim}&{path}")),
+            0.0,
+        );
+        let (_, t) = s.lab.tracked.clone().expect("tracked within the stops");
+        let stopped: Vec<_> = t.branches.iter().filter_map(|b| b.limit_at).collect();
+        assert!(!stopped.is_empty(), "{:?}", t.branches);
+        let texts: std::collections::HashMap<_, _> =
+            crate::model::readouts::texts(&s).into_iter().collect();
+        let all = texts.values().cloned().collect::<Vec<_>>().join("\n");
+        assert!(all.contains("stops at a joint stop"), "{all}");
+        assert!(all.contains("joint stop"), "{all}");
+    }
 }

@@ -3,7 +3,7 @@
 //! keys `path=ρ,z;ρ,z;…`, `pclosed=1`, `pposture=K` (K from 1, as the page
 //! numbers postures).
 
-use ortho3r_core::path::{track, Path, Polyline, Preset, Tracking};
+use ortho3r_core::path::{track_within, Path, Polyline, Preset, Tracking};
 use ortho3r_core::topology::Analysis;
 
 /// Waypoints of the resampled path (the CLI presets' default).
@@ -47,6 +47,8 @@ pub struct PathLab {
     pub compared_from: Option<(Lengths, Lengths)>,
     /// The lab's message ("" = none).
     pub message: String,
+    /// The robot's joint stops: a branch that reaches one ends there.
+    pub limits: ortho3r_core::limits::Limits,
 }
 
 impl PathLab {
@@ -58,7 +60,8 @@ impl PathLab {
             return Ok(());
         }
         let path = self.poly.path(SAMPLES).map_err(|e| e.to_string())?;
-        let t = track(&a.manipulator, &a.aspect_map, &path);
+        let label = |t2, t3| a.aspect_map.label(t2, t3);
+        let t = track_within(&a.manipulator, label, &path, &self.limits);
         if !self.pinned || self.chosen >= t.branches.len() {
             self.chosen = default_posture(&t);
             self.pinned = false;

@@ -91,6 +91,13 @@ fn path_branches(s: &PageState) -> String {
                     p[0].hypot(p[1]),
                     p[2]
                 )
+            } else if let Some(p) = b.limit_at {
+                format!(
+                    "stops at a joint stop after waypoint {} at (ρ, z) = ({:.3}, {:.3})",
+                    b.end_i,
+                    p[0].hypot(p[1]),
+                    p[2]
+                )
             } else if t.closed && b.start_i > 0 {
                 // born on the way: it does not go all the way round
                 match t.permutation.get(b.branch).copied().flatten() {

@@ -74,6 +74,7 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
     s.section_view = Default::default();
     // a message about the path belongs to the manipulator it was said of
     s.lab.message.clear();
+    s.lab.limits = s.limits;
     if let Err(e) = s.lab.retrack(&s.sel.analysis) {
         s.lab.message = e;
     }
