@@ -439,8 +439,13 @@ test('joint stops: typed and applied, the box and the lost solutions drawn, both
   await page.waitForFunction(() => location.hash.includes('lim=,-90:90,') && document.body.dataset.state === 'ready');
   await page.waitForFunction(() => /^no/.test(document.getElementById('val-cuspidal-limits').textContent.trim()));
   assert.equal(await page.inputValue('#lim1-input'), '');
-  await page.goBack();
-  await page.waitForFunction(() => !location.hash.includes('lim=') && document.body.dataset.state === 'ready');
+  // (the click on the section was a history entry of its own: pick=)
+  for (let k = 0; k < 3 && (await page.evaluate(() => location.hash)).includes('lim='); k++) {
+    const from = await page.evaluate(() => location.hash);
+    await page.goBack();
+    await page.waitForFunction(h => location.hash !== h && document.body.dataset.state === 'ready', from);
+  }
+  assert.ok(!(await page.evaluate(() => location.hash)).includes('lim='), 'Back reaches the page without stops');
   await page.waitForFunction(() => /no stops/.test(document.getElementById('val-cuspidal-limits').textContent));
   assert.deepEqual(await pixelAt(page, 'joint-space', 150, 20), before.outside, 'no veil without stops');
   await done(page);
