@@ -12,12 +12,18 @@ use ortho3r_plot::palette::{self, Rgb};
 /// `section-legend`, `joint-legend`, `posture-legend`) for the state.
 pub fn shown(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
     let mut out = unlimited(id, s);
-    if s.stops.is_some() {
+    if let Some(t) = &s.stops {
         let stop = ortho3r_plot::limits::STOP;
+        // θ1's stops depend on the azimuth: the section is the plane y = 0
+        let at = if t.limits.joints[0].is_some() {
+            " in this plane (y = 0, x ≥ 0)"
+        } else {
+            ""
+        };
         match id {
             "section-legend" => out.extend([
                 (
-                    "grey: solutions lost to the stops (dark: all)".to_string(),
+                    format!("grey: solutions lost to the stops{at} (dark: all)"),
                     (150, 150, 150),
                 ),
                 ("images of the stops (θ2, θ3 at a stop)".to_string(), stop),
