@@ -12,7 +12,7 @@ use ortho3r_core::design::syntax::QueryText;
 use ortho3r_core::indices::indices as compute_indices;
 use ortho3r_core::kinematics::ik::solve;
 use ortho3r_core::maps::{plane_cells, plane_size, PlaneIndex};
-use ortho3r_core::path::{track, Path};
+use ortho3r_core::path::{track_within, Path};
 use ortho3r_core::singular::{joint_polylines, Branch};
 use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;
@@ -385,14 +385,20 @@ fn line<'py>(
 /// the summary of `ortho3r path --json` plus, per branch, its postures at
 /// the waypoints (`i`, `joints`) and its dense joint curve (`trace`).
 #[pyfunction]
+#[pyo3(signature = (d3, d4, r2, points, stops=None))]
 fn track_path<'py>(
     py: Python<'py>,
     d3: f64,
     d4: f64,
     r2: f64,
     points: PyReadonlyArray2<'py, f64>,
+    stops: Option<[Option<(f64, f64)>; 3]>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = Manipulator::new(d3, d4, r2).map_err(value_error)?;
+    let lim = match stops {
+        Some(p) => limits::box_of(p)?,
+        None => ortho3r_core::limits::Limits::NONE,
+    };
     let p = points.as_array();
     if p.ncols() != 3 {
         return Err(value_error("points must be an (n, 3) array of x, y, z"));
@@ -401,7 +407,8 @@ fn track_path<'py>(
     let path = Path::polyline(pts).map_err(value_error)?;
     let t = py.detach(|| {
         let a = Analysis::new(&m);
-        track(&m, &a.aspect_map, &path)
+        let label = |t2, t3| a.aspect_map.label(t2, t3);
+        track_within(&m, label, &path, &lim)
     });
     let d = PyDict::new(py);
     d.set_item("closed", t.closed)?;
@@ -419,6 +426,9 @@ fn track_path<'py>(
         bd.set_item("end", b.end.to_vec())?;
         bd.set_item("singular_at", b.singular_at.map(|v| v.to_vec()))?;
         bd.set_item("born_at", b.born_at.map(|v| v.to_vec()))?;
+        if !lim.is_none() {
+            bd.set_item("limit_at", b.limit_at.map(|v| v.to_vec()))?;
+        }
         bd.set_item(
             "i",
             arr1(py, b.samples.iter().map(|s| s.i as i64).collect()),
@@ -440,7 +450,7 @@ fn track_path<'py>(
 /// returns the reported front (dicts of the CLI's JSON keys), the number of
 /// designs evaluated and the tolerance.
 #[pyfunction]
-#[pyo3(signature = (maximize="", minimize="", wt="", cuspidal="", no_cavity=false, no_axial_void=false, min=Vec::new(), max=Vec::new(), task="", d3="", d4="", r2="", tolerance=""))]
+#[pyo3(signature = (maximize="", minimize="", wt="", cuspidal="", no_cavity=false, no_axial_void=false, min=Vec::new(), max=Vec::new(), task="", d3="", d4="", r2="", tolerance="", stops=None))]
 #[allow(clippy::too_many_arguments)]
 fn design<'py>(
     py: Python<'py>,
@@ -457,6 +467,7 @@ fn design<'py>(
     d4: &str,
     r2: &str,
     tolerance: &str,
+    stops: Option<[Option<(f64, f64)>; 3]>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let text = QueryText {
         maximize: if maximize.is_empty() && minimize.is_empty() {
@@ -477,7 +488,10 @@ fn design<'py>(
         r2: r2.into(),
         tolerance: tolerance.into(),
     };
-    let q = text.query().map_err(value_error)?;
+    let mut q = text.query().map_err(value_error)?;
+    if let Some(p) = stops {
+        q.limits = limits::box_of(p)?;
+    }
     let (report, evaluated, tol) = py
         .detach(|| -> Result<_, String> {
             let mut s = ortho3r_core::design::Search::new(q.clone()).map_err(|e| e.to_string())?;
@@ -497,6 +511,9 @@ fn design<'py>(
         d.set_item("cuspidal", e.cuspidal)?;
         for o in ortho3r_core::design::Objective::ALL {
             d.set_item(o.name(), e.value(o))?;
+        }
+        if let Some(w) = e.cuspidal_within_limits {
+            d.set_item("cuspidal_within_limits", w)?;
         }
         d.set_item("on_bound", r.on_bound.clone())?;
         rows.push(d);

@@ -12,6 +12,11 @@ use ortho3r_core::Robot;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+/// The box of three optional pairs (degrees), for the other functions.
+pub fn box_of(pairs: [Option<(f64, f64)>; 3]) -> PyResult<Limits> {
+    limits(pairs)
+}
+
 /// The box of three optional pairs (degrees).
 fn limits(pairs: [Option<(f64, f64)>; 3]) -> PyResult<Limits> {
     Limits::from_degrees(pairs.map(|p| p.unwrap_or((-180.0, 180.0)))).map_err(value_error)

@@ -311,3 +311,30 @@ def test_indices_within_limits_agree_with_the_cli_and_broadcast():
     assert wide == free
     with pytest.raises(ValueError, match="MIN < MAX"):
         ortho3r.indices(2, 1.5, 1, limits=[(5, 1), None, None])
+
+
+def test_paths_and_designs_within_limits_equal_the_cli():
+    stops = [None, (-120, 120), (-150, 150)]
+    pts = ortho3r.circle(1.3555, -0.5047, 0.4, 120)
+    t = ortho3r.track_path(2, 1.5, 1, pts, limits=stops)
+    j = json.loads(cli("path", 2, 1.5, 1, "--circle", "1.3555,-0.5047,0.4", "--samples", 120,
+                       "--limits=,-120:120,-150:150", "--json"))
+    assert t["verdict"] == j["verdict"] and "joint stop" in t["verdict"]
+    assert len(t["branches"]) == len(j["branches"])
+    for a, b in zip(t["branches"], j["branches"]):
+        if b.get("limit_at") is None:
+            assert a["limit_at"] is None
+        else:
+            assert np.allclose(a["limit_at"], b["limit_at"], atol=1e-12)
+            assert a["events"][-1] == "limit"
+    # no stops: the unlimited tracking, without the key
+    free = ortho3r.track_path(2, 1.5, 1, pts)
+    assert "limit_at" not in free["branches"][0]
+    py = ortho3r.design(maximize="kinv_mean", cuspidal="yes", d3="2:2.6", d4="1.2:1.8", r2="1:1",
+                        limits=[None, (0, 180), None])
+    jd = json.loads(cli("design", "--maximize", "kinv_mean", "--cuspidal", "yes", "--d3", "2:2.6",
+                        "--d4", "1.2:1.8", "--r2", "1:1", "--limits=,0:180,", "--json"))
+    assert len(py["front"]) == len(jd["front"]) and py["evaluated"] == jd["evaluated"]
+    for a, b in zip(py["front"], jd["front"]):
+        assert a["cuspidal_within_limits"] is True is b["cuspidal_within_limits"]
+        assert abs(a["prop_reachable"] - b["prop_reachable"]) < 1e-12

@@ -282,7 +282,7 @@ def line(rho0, z0, rho1, z1, samples=200):
     return _ortho3r.line(*v, _number("samples", samples))
 
 
-def track_path(d3, d4, r2, points):
+def track_path(d3, d4, r2, points, limits=None):
     """Follow every inverse branch along a path of waypoints (an ``(n, 3)``
     array of x, y, z; closed when the last repeats the first).
 
@@ -290,11 +290,17 @@ def track_path(d3, d4, r2, points):
     ``waypoints``, ``branches``, ``permutation``, ``verdict``); each branch
     also has ``i`` (its waypoints), ``joints`` (``(k, 3)`` postures there),
     ``events`` and ``trace`` (its dense joint curve, for plotting).
+
+    ``limits``: the joint stops, three ``(min, max)`` pairs in degrees
+    (``None`` for a free joint): only postures inside them start or appear,
+    a branch that reaches one ends there with the event ``limit`` and its
+    ``limit_at`` (as ``ortho3r path --limits``).
     """
     p = np.ascontiguousarray(np.asarray(points, dtype=np.float64))
     if p.ndim != 2 or p.shape[1] != 3:
         raise ValueError("points must be an (n, 3) array of x, y, z")
-    return _ortho3r.track_path(_number("d3", d3), _number("d4", d4), _number("r2", r2), p)
+    stops = None if limits is None else _limits(limits)
+    return _ortho3r.track_path(_number("d3", d3), _number("d4", d4), _number("r2", r2), p, stops)
 
 
 def _names(name, v):
@@ -334,7 +340,7 @@ def _flag(name, v):
 
 
 def design(maximize="", minimize="", wt="", cuspidal="", no_cavity=False, no_axial_void=False,
-           min=(), max=(), task="", d3="", d4="", r2="", tolerance=""):
+           min=(), max=(), task="", d3="", d4="", r2="", tolerance="", limits=None):
     """The Pareto front of a design study, with ``ortho3r design``'s syntax:
     ``design(maximize="kinv_mean,prop4", wt="WT3", r2="1:1",
     min=["prop4=0.3"], task="2,0.2,0.1,four")``. Lists of names are
@@ -343,10 +349,14 @@ def design(maximize="", minimize="", wt="", cuspidal="", no_cavity=False, no_axi
     fixed) or a pair (``d3=(0.5, 3)``). Returns ``{"front": [dict, …],
     "evaluated": n, "tolerance": t}``, each design with the CLI's JSON keys.
     Raises ``ValueError`` for a bad query or an empty feasible set,
-    ``TypeError`` for an argument of the wrong kind."""
+    ``TypeError`` for an argument of the wrong kind. ``limits``: joint stops
+    for every design (three ``(min, max)`` pairs in degrees, ``None`` free),
+    as ``ortho3r design --limits``: the indices over the joint box,
+    ``cuspidal`` within the stops, each design's ``cuspidal_within_limits``."""
     tol = tolerance if isinstance(tolerance, str) else repr(_number("tolerance", tolerance))
     return _ortho3r.design(_names("maximize", maximize), _names("minimize", minimize),
                            _names("wt", wt), str(cuspidal), _flag("no_cavity", no_cavity),
                            _flag("no_axial_void", no_axial_void), _bounds("min", min),
                            _bounds("max", max), str(task), _range("d3", d3), _range("d4", d4),
-                           _range("r2", r2), tol)
+                           _range("r2", r2), tol,
+                           None if limits is None else _limits(limits))
