@@ -32,7 +32,7 @@ test('the package: its manifest, TypeScript types and files', () => {
   assert.match(dts, /r3\?: number \| null, limits\?: Array<any> \| null\): IkSolutions;/);
   assert.match(dts, /export function cuspidalWithinLimits\(d3: number, d4: number, r2: number, limits: /);
   assert.match(dts, /export function indicesWithinLimits\(d3: number, d4: number, r2: number, limits: .*\): IndicesWithinLimits;/);
-  assert.match(dts, /export function trackPath\(d3: number, d4: number, r2: number, points: Float64Array \| number\[\]\): PathResult;/);
+  assert.match(dts, /export function trackPath\(d3: number, d4: number, r2: number, points: Float64Array \| number\[\], limits\?: Array<any> \| null\): PathResult;/);
 });
 
 test('classify and indices equal the CLI on random manipulators', () => {
@@ -77,6 +77,14 @@ test('ik, analysis, map and trackPath equal the CLI; errors are thrown with the 
   const jp = JSON.parse(execFileSync(CLI, ['path', '2', '1.5', '1', '--csv', '-', '--json'], { input: csv, encoding: 'utf8' }));
   assert.deepEqual(t.permutation, jp.permutation);
   assert.equal(t.verdict, jp.verdict);
+  // within stops: the branches that reach one end there, as the CLI's
+  const tl = m.trackPath(2, 1.5, 1, new Float64Array(pts), [null, [-120, 120], [-150, 150]]);
+  const jl = JSON.parse(execFileSync(CLI, ['path', '2', '1.5', '1', '--csv', '-', '--json', '--limits=,-120:120,-150:150'], { input: csv, encoding: 'utf8' }));
+  assert.equal(tl.verdict, jl.verdict);
+  assert.match(tl.verdict, /joint stop/);
+  assert.deepEqual(tl.branches.map(b => b.limit_at ?? null).map(v => v && v.map(x => x.toFixed(9))),
+    jl.branches.map(b => b.limit_at ?? null).map(v => v && v.map(x => x.toFixed(9))));
+  assert.ok(t.branches.every(b => b.limit_at === undefined), 'no stops: no limit_at');
   assert.throws(() => m.classify(-1, 1, 1), /d3 must be > 0 \(got -1\)/);
   assert.throws(() => m.map('banana', 1, 0, 5, 0, 5, 4, 4), /unknown map index/);
   // sizes are whole numbers (not truncated) and the cap is the Python package's
@@ -127,12 +135,12 @@ test('joint limits: ik keeps the solutions inside the stops, the posture change 
     assert.deepEqual(w.limits, c.limits, flag);
   }
   const box = m.indicesWithinLimits(2, 1.5, 1, [null, [-90, 90], null]);
-  const j = cli('indices', 2, 1.5, 1, '--limits=,-90:90,', '--json');
+  const ji = cli('indices', 2, 1.5, 1, '--limits=,-90:90,', '--json');
   for (const key of ['kinv_mean', 'kinv_max', 'prop4', 'prop3', 'prop2', 'prop1', 'prop_reachable', 'vol4', 'vol2', 'vol_reachable']) {
     // wasm's libm may differ from the native one in the last bit: a grid cell may flip
-    assert.ok(Math.abs(box[key] - j[key]) < 1e-4, `${key}: ${box[key]} vs ${j[key]}`);
+    assert.ok(Math.abs(box[key] - ji[key]) < 1e-4, `${key}: ${box[key]} vs ${ji[key]}`);
   }
-  assert.deepEqual(box.limits, j.limits);
+  assert.deepEqual(box.limits, ji.limits);
   const free = m.cuspidalWithinLimits(2, 1.5, 1, null, -90, 87);
   assert.equal(free.cuspidal_within_limits, free.cuspidal);
   assert.throws(() => m.ik(2, 1.5, 1, 2, 0.5, 0.3, undefined, undefined, undefined, [[5, 1], null, null]), /MIN < MAX/);

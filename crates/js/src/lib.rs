@@ -9,7 +9,7 @@
 use ortho3r_core::classify::{classify as analytic, nearest_surface};
 use ortho3r_core::indices::indices as compute_indices;
 use ortho3r_core::maps::{plane_cells, plane_size, PlaneIndex};
-use ortho3r_core::path::{track, Path};
+use ortho3r_core::path::Path;
 use ortho3r_core::singular::{joint_polylines, Branch};
 use ortho3r_core::topology::Analysis;
 use ortho3r_core::Manipulator;
@@ -112,6 +112,8 @@ export interface PathResult {
     branch: number; start_i: number; end_i: number; completes: boolean;
     start: [number, number, number]; end: [number, number, number];
     singular_at?: [number, number, number]; born_at?: [number, number, number];
+    /** with `limits`: where the branch ends at a joint stop */
+    limit_at?: [number, number, number];
   }[];
 }
 "#;
@@ -400,6 +402,8 @@ struct BranchOut {
     singular_at: Option<[f64; 3]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     born_at: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    limit_at: Option<[f64; 3]>,
 }
 
 #[derive(Serialize)]
@@ -412,17 +416,29 @@ struct PathOut {
 }
 
 /// Every inverse branch along a path: `points` is a flat `[x, y, z, …]`
-/// array of waypoints (closed when the last repeats the first).
+/// array of waypoints (closed when the last repeats the first); `limits`
+/// (optional, three `[min, max]` pairs in degrees, `null` free): only
+/// postures inside the stops start or appear, a branch that reaches one
+/// ends there (`limit_at`), as `ortho3r path --limits`.
 #[wasm_bindgen(js_name = trackPath, unchecked_return_type = "PathResult")]
-pub fn track_path(d3: f64, d4: f64, r2: f64, points: &[f64]) -> Result<JsValue, JsError> {
+pub fn track_path(
+    d3: f64,
+    d4: f64,
+    r2: f64,
+    points: &[f64],
+    limits: Option<js_sys::Array>,
+) -> Result<JsValue, JsError> {
     let m = man(d3, d4, r2)?;
+    let stops = limits::read(&limits.map_or(JsValue::UNDEFINED, JsValue::from))?
+        .unwrap_or(ortho3r_core::limits::Limits::NONE);
     if !points.len().is_multiple_of(3) {
         return Err(err("points must hold x, y, z triples"));
     }
     let pts: Vec<[f64; 3]> = points.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
     let path = Path::polyline(pts).map_err(err)?;
     let a = Analysis::new(&m);
-    let t = track(&m, &a.aspect_map, &path);
+    let label = |t2, t3| a.aspect_map.label(t2, t3);
+    let t = ortho3r_core::path::track_within(&m, label, &path, &stops);
     to_js(&PathOut {
         closed: t.closed,
         waypoints: t.waypoints,
@@ -440,6 +456,7 @@ pub fn track_path(d3: f64, d4: f64, r2: f64, points: &[f64]) -> Result<JsValue, 
                 end: b.end,
                 singular_at: b.singular_at,
                 born_at: b.born_at,
+                limit_at: b.limit_at,
             })
             .collect(),
     })
