@@ -419,6 +419,13 @@ test('joint stops: typed and applied, the box and the lost solutions drawn, both
   const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--limits=,-90:90,', '--json');
   assert.ok(listed.includes(`(${ik.count} within the stops)`), listed);
   assert.equal((listed.match(/outside the stops/g) ?? []).length, ik.outside_limits, listed);
+  // the hover counts both too
+  await page.mouse.move(p.x + 1, p.y);
+  await page.waitForFunction(() => /within the stops/.test(document.getElementById('section-hover').textContent));
+  const hv = await text(page, 'section-hover');
+  const [, hr, hz, hn, hk] = hv.match(/ρ = ([-\d.]+), z = ([-\d.]+): (\d+) inverse solutions?, (\d+) within the stops/);
+  const hik = cli('ik', '2', '1.5', '1', hr, '0', hz, '--limits=,-90:90,', '--json');
+  assert.deepEqual([Number(hn), Number(hk)], [hik.count + hik.outside_limits, hik.count], hv);
   await page.screenshot({ path: path.join(SHOTS, 'joint-stops.png') });
   // wider stops: a posture change survives (the CLI's example)
   await page.fill('#lim1-input', '-120:60');

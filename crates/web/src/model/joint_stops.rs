@@ -299,6 +299,9 @@ mod tests {
             4 - inside,
             "{ik}"
         );
+        update(&mut s, Msg::SectionHover(Some((2.2, 0.3))), 0.0);
+        let want = format!("4 inverse solutions, {inside} within the stops");
+        assert!(s.hover[1].ends_with(&want), "{}", s.hover[1]);
         // wider stops: cuspidal within them again
         update(&mut s, apply(["-120:60", "-120:120", ""]), 0.0);
         assert!(read(&s)["val-cuspidal-limits"].starts_with("yes"));

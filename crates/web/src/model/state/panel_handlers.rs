@@ -70,8 +70,15 @@ pub(super) fn panel_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
                         Some(g) => ortho3r_core::general::ik::solution_count(&g.robot, rho, z),
                         None => ik::solution_count(&s.sel.man, rho, z),
                     };
+                    // with stops: how many of them are inside the box
+                    let within = match (&s.stops, solve_here(s, [rho, 0.0, z])) {
+                        (Some(t), Ok(all)) => {
+                            format!(", {} within the stops", t.count_within(&all))
+                        }
+                        _ => String::new(),
+                    };
                     format!(
-                        "ρ = {rho:.3}, z = {z:.3}: {n} inverse solution{}",
+                        "ρ = {rho:.3}, z = {z:.3}: {n} inverse solution{}{within}",
                         if n == 1 { "" } else { "s" }
                     )
                 }
