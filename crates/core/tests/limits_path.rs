@@ -136,3 +136,73 @@ fn random_boxes_keep_every_tracked_posture_inside() {
     }
     assert!(limited_ends > 0);
 }
+
+/// A branch's θk along its dense trace, unwrapped (each step the short
+/// way), in degrees from the representative of its first value in `[a, b]`.
+fn unwrapped_deg(trace: &[[f64; 3]], k: usize, (a, _b): (f64, f64)) -> Vec<f64> {
+    let mut out = Vec::with_capacity(trace.len());
+    let first = a + (trace[0][k].to_degrees() - a).rem_euclid(360.0);
+    out.push(first);
+    for w in trace.windows(2) {
+        let d = (w[1][k] - w[0][k]).to_degrees();
+        let d = (d + 180.0).rem_euclid(360.0) - 180.0;
+        out.push(out.last().unwrap() + d);
+    }
+    out
+}
+
+#[test]
+fn a_branch_never_jumps_across_a_stop_between_samples() {
+    // the point turned about axis 1 by 180° in 18° steps: θ1 must turn as
+    // much, through θ1 = ±179° for every posture
+    let pts: Vec<[f64; 3]> = (0..11)
+        .map(|k| {
+            let a = (9.0 + 18.0 * k as f64).to_radians();
+            [2.5 * a.cos(), 2.5 * a.sin(), 0.3]
+        })
+        .collect();
+    let path = Path::polyline(pts).unwrap();
+    let boxed = [(-179.0, 179.0), (-180.0, 180.0), (-180.0, 180.0)];
+    let limits = Limits::from_degrees([(-179.0, 179.0), (-180.0, 180.0), (-180.0, 180.0)]).unwrap();
+    for r in [family(), twisted()] {
+        let t = track_robot_within(&r, &path, &limits);
+        let free = track_robot(&r, &path);
+        for b in &t.branches {
+            // the continuous θ1 stays inside the stops, step by step
+            let th = unwrapped_deg(&b.trace, 0, boxed[0]);
+            assert!(
+                th.iter()
+                    .all(|v| (-179.0 - 1e-6..=179.0 + 1e-6).contains(v)),
+                "branch #{} passes a stop: {:?}",
+                b.branch + 1,
+                th.iter()
+                    .cloned()
+                    .fold((f64::MAX, f64::MIN), |m, v| (m.0.min(v), m.1.max(v)))
+            );
+        }
+        // a turn about axis 1 meets no singularity: every free posture
+        // follows it, θ1 turning by 180°; within the stops exactly those
+        // whose free θ1 stays within ±179° all the way do
+        assert!(free.branches.iter().all(|b| b.completes));
+        let mut stopped = 0;
+        for f in free.branches.iter().filter(|b| b.start_i == 0) {
+            let th = unwrapped_deg(&f.trace, 0, boxed[0]);
+            let stays = th.iter().all(|v| (-179.0..=179.0).contains(v));
+            let l = t
+                .branches
+                .iter()
+                .find(|b| b.start_i == 0 && (0..3).all(|k| (b.start[k] - f.start[k]).abs() < 1e-9))
+                .expect("the same posture starts within the stops");
+            assert_eq!(
+                l.completes,
+                stays,
+                "posture #{}: {}",
+                f.branch + 1,
+                t.verdict()
+            );
+            assert_eq!(l.limit_at.is_some(), !stays);
+            stopped += usize::from(!stays);
+        }
+        assert!(stopped > 0, "some posture meets the stop: {}", t.verdict());
+    }
+}

@@ -156,6 +156,23 @@ impl Limits {
             .all(|(r, t)| r.is_none_or(|r| r.holds(t)))
     }
 
+    /// Whether a short move from `from` (inside the box) to `to` stays
+    /// inside it all the way: each limited joint turns the short way
+    /// (`to − from` wrapped into `(−π, π]`, a continuation step) and must not
+    /// pass a stop — `to` alone may be inside modulo a turn after jumping
+    /// across the gap between `max` and `min + 2π`.
+    pub fn moves_within(&self, from: Joints, to: Joints) -> bool {
+        self.joints.iter().enumerate().all(|(k, r)| {
+            r.is_none_or(|r| match r.unwrap(from[k]) {
+                Some(a) => {
+                    let b = a + crate::math::angle::wrap(to[k] - from[k]);
+                    b >= r.min - 1e-12 && b <= r.max + 1e-12
+                }
+                None => false,
+            })
+        })
+    }
+
     /// The box in degrees (to 1e-9°: the radians' round trip), unlimited
     /// joints as `[-180, 180]`.
     pub fn degrees(&self) -> [[f64; 2]; 3] {

@@ -176,10 +176,12 @@ impl<C: Chain> Tracker<'_, C> {
             let sols = self.solutions(p);
             let dp = [p[0] - p_cur[0], p[1] - p_cur[1], p[2] - p_cur[2]];
             let matches = self.match_all(live, &sols, dp);
-            // a match outside the box is a branch at its stop
-            let inside: Vec<bool> = matches
+            // a match outside the box, or one reached across a stop, is a
+            // branch at its stop
+            let inside: Vec<bool> = live
                 .iter()
-                .map(|m| m.is_none_or(|j| self.limits.holds(sols[j])))
+                .zip(&matches)
+                .map(|(c, m)| m.is_none_or(|j| self.limits.moves_within(c.q, sols[j])))
                 .collect();
             if matches.iter().all(Option::is_some) && inside.iter().all(|&k| k) {
                 for (c, m) in live.iter_mut().zip(&matches) {
