@@ -395,14 +395,14 @@ test('joint stops: typed and applied, the box and the lost solutions drawn, both
   const shot = id => page.evaluate(i => document.getElementById(i).toDataURL(), id);
   const before = { section: await shot('section'), outside: await pixelAt(page, 'joint-space', 150, 20), inside: await pixelAt(page, 'joint-space', 10, 20) };
   assert.match(await text(page, 'val-cuspidal-limits'), /^— \(no stops\)/);
-  await page.fill('#lim2-input', '−90:90');
+  await page.fill('#lim2-input', '−60:60');
   await page.press('#lim2-input', 'Enter');
-  await page.waitForFunction(() => document.body.dataset.state === 'ready' && location.hash.includes('lim=,-90:90,'));
-  const c = cli('classify', '2', '1.5', '1', '--limits=,-90:90,', '--json');
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && location.hash.includes('lim=,-60:60,'));
+  const c = cli('classify', '2', '1.5', '1', '--limits=,-60:60,', '--json');
   assert.equal(c.cuspidal_within_limits, false);
   assert.equal(await text(page, 'val-cuspidal'), 'yes', 'the robot itself is cuspidal');
-  assert.match(await text(page, 'val-cuspidal-limits'), /^no/, 'not within θ2 in [−90°, 90°], as the CLI says');
-  assert.equal(await page.inputValue('#lim2-input'), '-90:90');
+  assert.match(await text(page, 'val-cuspidal-limits'), /^no/, 'not within θ2 in [−60°, 60°], as the CLI says');
+  assert.equal(await page.inputValue('#lim2-input'), '-60:60');
   // joint space: outside the box veiled (darker), inside untouched
   const out = await pixelAt(page, 'joint-space', 150, 20);
   const inn = await pixelAt(page, 'joint-space', 10, 20);
@@ -416,7 +416,7 @@ test('joint stops: typed and applied, the box and the lost solutions drawn, both
   await page.waitForFunction(() => document.getElementById('ik-out').textContent.includes('within the stops'));
   const listed = await text(page, 'ik-out');
   const [, rho, z] = listed.match(/ρ = ([-\d.]+), z = ([-\d.]+)/);
-  const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--limits=,-90:90,', '--json');
+  const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--limits=,-60:60,', '--json');
   assert.ok(listed.includes(`(${ik.count} within the stops)`), listed);
   assert.equal((listed.match(/outside the stops/g) ?? []).length, ik.outside_limits, listed);
   // the hover counts both too
@@ -424,7 +424,7 @@ test('joint stops: typed and applied, the box and the lost solutions drawn, both
   await page.waitForFunction(() => /within the stops/.test(document.getElementById('section-hover').textContent));
   const hv = await text(page, 'section-hover');
   const [, hr, hz, hn, hk] = hv.match(/ρ = ([-\d.]+), z = ([-\d.]+): (\d+) inverse solutions?, (\d+) within the stops/);
-  const hik = cli('ik', '2', '1.5', '1', hr, '0', hz, '--limits=,-90:90,', '--json');
+  const hik = cli('ik', '2', '1.5', '1', hr, '0', hz, '--limits=,-60:60,', '--json');
   assert.deepEqual([Number(hn), Number(hk)], [hik.count + hik.outside_limits, hik.count], hv);
   await page.screenshot({ path: path.join(SHOTS, 'joint-stops.png') });
   // wider stops: a posture change survives (the CLI's example)
@@ -443,7 +443,7 @@ test('joint stops: typed and applied, the box and the lost solutions drawn, both
   assert.ok((await page.evaluate(() => location.hash)).includes('lim=-120:60,-120:120,'));
   // Back: the first stops again, then none
   await page.goBack();
-  await page.waitForFunction(() => location.hash.includes('lim=,-90:90,') && document.body.dataset.state === 'ready');
+  await page.waitForFunction(() => location.hash.includes('lim=,-60:60,') && document.body.dataset.state === 'ready');
   await page.waitForFunction(() => /^no/.test(document.getElementById('val-cuspidal-limits').textContent.trim()));
   assert.equal(await page.inputValue('#lim1-input'), '');
   // (the click on the section was a history entry of its own: pick=)

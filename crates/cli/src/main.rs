@@ -45,7 +45,8 @@ struct Input {
     #[command(flatten)]
     twists: general::Twists,
     /// Joint stops T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX in degrees (a range
-    /// of 360 or more, or an empty pair, is unlimited): classify and ik.
+    /// of 360 or more, or an empty pair, is unlimited): the solutions, the
+    /// posture changes, the indices within them (docs/cli.md).
     #[arg(
         long,
         value_name = "T1MIN:T1MAX,T2MIN:T2MAX,T3MIN:T3MAX",

@@ -137,7 +137,8 @@ pub fn run(a: MapArgs) -> Result<String, String> {
         Some(l) => Limits::parse(l).map_err(|e| e.to_string())?,
         None => Limits::NONE,
     };
-    if a.limits.is_some() && a.plot.is_some() {
+    // stops of a full turn (or empty pairs) are none: the unlimited output
+    if !limits.is_none() && a.plot.is_some() {
         return Err(
             "--plot draws the map without limits (for now): use --csv or --json \
                     with --limits, or --plot without it"
@@ -145,7 +146,7 @@ pub fn run(a: MapArgs) -> Result<String, String> {
         );
     }
     let map = ClassMap::compute(spec).map_err(|e| e.to_string())?;
-    let within = a.limits.is_some().then(|| cells_within(&map, &limits));
+    let within = (!limits.is_none()).then(|| cells_within(&map, &limits));
     if a.csv {
         return Ok(csv(&map, within.as_deref()));
     }

@@ -73,11 +73,20 @@ fn classify_says_whether_the_posture_change_survives_the_stops() {
     ]);
     assert_eq!(free["limits"], serde_json::Value::Null);
     assert_eq!(free["cuspidal_within_limits"], free["cuspidal"]);
-    // the worked example: θ2 in [-90°, 90°] leaves no posture change
+    // the worked example: θ2 in [-60°, 60°] leaves no posture change;
+    // [-90°, 90°] one, next to a cusp whose posture has θ2 ≈ −78.6°
+    let narrow = json(&["classify", "2", "1.5", "1", "--json", "--limits=,-60:60,"]);
+    assert_eq!(narrow["cuspidal"], true);
+    assert_eq!(narrow["cuspidal_within_limits"], false);
+    assert_eq!(narrow["limits"][1], serde_json::json!([-60.0, 60.0]));
     let half = json(&["classify", "2", "1.5", "1", "--json", "--limits=,-90:90,"]);
-    assert_eq!(half["cuspidal"], true);
-    assert_eq!(half["cuspidal_within_limits"], false);
-    assert_eq!(half["limits"][1], serde_json::json!([-90.0, 90.0]));
+    assert_eq!(half["cuspidal_within_limits"], true);
+    let pt = &half["posture_change_within_limits"]["point"];
+    let rho = pt[0].as_f64().unwrap().hypot(pt[1].as_f64().unwrap());
+    assert!(
+        (rho - 1.3555).abs() < 0.05 && (pt[2].as_f64().unwrap() - 0.5047).abs() < 0.05,
+        "{pt}"
+    );
     // [-120°, 120°] with θ1 in [-120°, 60°] keeps one, and shows it
     let wider = json(&[
         "classify",
@@ -172,8 +181,8 @@ fn design_within_limits_reads_the_constraints_inside_the_box() {
         a.extend_from_slice(extra);
         a
     };
-    // with θ2 in [-90°, 90°] no robot of this box keeps a posture change
-    // (WT3 robots, whose posture changes pass θ2 = ±90°)
+    // with θ2 in [-45°, 45°] no robot of this box keeps a posture change
+    // (WT3 robots, whose cusps' postures have |θ2| beyond 45°)
     let o = run(&[
         "design",
         "--d3",
@@ -186,12 +195,12 @@ fn design_within_limits_reads_the_constraints_inside_the_box() {
         "kinv_mean",
         "--cuspidal",
         "yes",
-        "--limits=,-90:90,",
+        "--limits=,-45:45,",
     ]);
     assert!(!o.status.success());
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(
-        e.contains("cuspidal within the limits") && e.contains("theta2 [-90, 90]"),
+        e.contains("cuspidal within the limits") && e.contains("theta2 [-45, 45]"),
         "{e}"
     );
     // with θ2 in [0°, 180°] some do, and each is said to be

@@ -177,12 +177,10 @@ fn cuspidal_within_the_limits_is_backed_by_a_posture_change_in_the_box() {
         assert!((0..3).any(|k| (a[k] - b[k]).abs() > 1e-3));
         assert!(det_j(&r, a[1], a[2]) * det_j(&r, b[1], b[2]) > 0.0);
     }
-    // and at θ2 in [-90°, 90°] no cuspidal design among these WT3 robots
-    // (2 ≤ d3 ≤ 3, 1 ≤ d4 ≤ 2: their posture changes need θ2 beyond ±90°,
-    // the brute force of limits::posture's tests); some WT4 robots near
-    // (1.46, 1.51) keep one
+    // and at θ2 in [-45°, 45°] no cuspidal design among these WT3 robots
+    // (2 ≤ d3 ≤ 3, 1 ≤ d4 ≤ 2: their posture changes need θ2 beyond ±45°)
     q.boxes = [(2.0, 3.0), (1.0, 2.0), (1.0, 1.0)];
-    q.limits = Limits::parse(",-90:90,").unwrap();
+    q.limits = Limits::parse(",-45:45,").unwrap();
     let mut s = Search::new(q).unwrap();
     s.run().unwrap();
     assert!(s.report().is_err());

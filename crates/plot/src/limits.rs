@@ -188,12 +188,35 @@ pub fn joint_box<DB: DrawingBackend>(
             .map(|r| Rectangle::new(r, veil))
             .collect(),
     )?;
+    // the edges: only where a stop is (a range across ±180° has none at
+    // the seam)
     let edge = rgb(STOP).stroke_width(2);
-    for a in &p2 {
+    let wrap = |v: f64| (v + 180.0).rem_euclid(360.0) - 180.0;
+    let stops = |r: Option<(f64, f64)>| -> Vec<f64> {
+        // a max stop at ±180° is drawn at the right edge
+        r.map_or(Vec::new(), |(a, b)| {
+            let hi = wrap(b);
+            vec![wrap(a), if hi == -180.0 { 180.0 } else { hi }]
+        })
+    };
+    let seg = |p: (f64, f64), q: (f64, f64)| {
+        let (a, b) = (view.to_pixel(p.0, p.1), view.to_pixel(q.0, q.1));
+        PathElement::new(
+            vec![
+                (a.0.round() as i32, a.1.round() as i32),
+                (b.0.round() as i32, b.1.round() as i32),
+            ],
+            edge,
+        )
+    };
+    for t2 in stops(box23[0]) {
         for b in &p3 {
-            if let Some(r) = rect(view, *a, *b) {
-                root.draw(&Rectangle::new(r, edge)).map_err(pe)?;
-            }
+            root.draw(&seg((t2, b.0), (t2, b.1))).map_err(pe)?;
+        }
+    }
+    for t3 in stops(box23[1]) {
+        for a in &p2 {
+            root.draw(&seg((a.0, t3), (a.1, t3))).map_err(pe)?;
         }
     }
     Ok(())

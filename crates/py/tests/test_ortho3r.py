@@ -311,6 +311,9 @@ def test_indices_within_limits_agree_with_the_cli_and_broadcast():
     assert wide == free
     with pytest.raises(ValueError, match="MIN < MAX"):
         ortho3r.indices(2, 1.5, 1, limits=[(5, 1), None, None])
+    for bad in [(-np.inf, 0), (1e308, np.inf)]:
+        with pytest.raises(ValueError, match="finite"):
+            ortho3r.indices(2, 1.5, 1, limits=[bad, None, None])
 
 
 def test_paths_and_designs_within_limits_equal_the_cli():

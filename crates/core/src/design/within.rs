@@ -14,9 +14,9 @@
 //!   ([`crate::limits::posture`]); only a cuspidal robot can be one;
 //! - **the task disc**: besides lying in one region crossed by no singular
 //!   curve ([`super::task_fits`]), every sampled point of the disc (its
-//!   centre and 12 points on each of the circles of half and full radius,
-//!   in the half-plane y = 0) has at least 1 solution inside the box
-//!   (`four`: all 4).
+//!   centre and rings at `R·j/8` of `4j + 4` points, in the plane y = 0)
+//!   has at least 1 solution inside the box (`four`: all 4), with room to
+//!   spare ([`disc_reached`]).
 //!
 //! During the search every one of these at a quicker resolution (K⁻¹ to
 //! 1e-3, proportions on an 80 × 160 grid, posture changes on 160² cells and

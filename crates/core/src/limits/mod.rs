@@ -93,10 +93,15 @@ impl Limits {
                 )));
             }
             if b - a < 360.0 {
-                joints[k] = Some(Range {
-                    min: a.to_radians(),
-                    max: b.to_radians(),
-                });
+                let (min, max) = (a.to_radians(), b.to_radians());
+                if min >= max {
+                    return Err(Error::InvalidLimits(format!(
+                        "the stops of {name} are too close to tell apart (got {}:{})",
+                        crate::error::short(a),
+                        crate::error::short(b)
+                    )));
+                }
+                joints[k] = Some(Range { min, max });
             }
         }
         Ok(Limits { joints })

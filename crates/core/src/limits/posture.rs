@@ -204,7 +204,170 @@ pub fn scan(r: &Robot, limits: &Limits, cells: usize, samples: usize, count: boo
             }
         }
     }
+    if out.change.is_none() {
+        out.change = near_cusps(r, limits, &aspects, tol);
+    }
     out
+}
+
+/// Relative radii (of the length scale) of the circles searched round a
+/// cusp's image.
+const CUSP_RADII: [f64; 12] = [
+    3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9,
+];
+
+/// A posture change next to a cusp whose posture is inside the θ2 and θ3
+/// stops. Near a cusp three postures of a point merge; the two on one side
+/// of `det J = 0` are joined there without a singularity, and their θ1
+/// differ by as little as the point is close to the cusp — so such a robot
+/// keeps a posture change within any θ1 range, however narrow, that a
+/// grid of the section may never sample. Searched on circles round the
+/// cusp's image ([`CUSP_RADII`], 24 points each); a pair is joined when
+/// the sampling's aspects say so or, closer to the cusp than the cells
+/// resolve, when `det J` keeps its sign along the straight segment between
+/// their `(θ2, θ3)` inside the stops ([`joined_straight`]).
+fn near_cusps(r: &Robot, limits: &Limits, aspects: &BoxAspects, tol: f64) -> Option<PostureChange> {
+    use crate::general::singular::{curves, cusps_by_turning};
+    let inside23 = |t2: f64, t3: f64| {
+        [(1, t2), (2, t3)]
+            .into_iter()
+            .all(|(k, t)| limits.joints[k].is_none_or(|g| g.holds(t)))
+    };
+    let l = r.length_scale();
+    for c in cusps_by_turning(r, &curves(r, crate::general::TORUS_GRID)) {
+        if !inside23(c.joints[0], c.joints[1]) {
+            continue;
+        }
+        // circles round the sampled cusp, then its refined axis, where
+        // the wedge of more solutions is too thin for a circle's points
+        let axis = refined_cusp(r, c.joints);
+        let mut points = Vec::new();
+        for f in CUSP_RADII {
+            for k in 0..24 {
+                let a = 2.0 * PI * k as f64 / 24.0;
+                points.push((c.point[0] + f * l * a.cos(), c.point[1] + f * l * a.sin()));
+            }
+            if let Some((p, u)) = axis {
+                points.push((p[0] + f * l * u[0], p[1] + f * l * u[1]));
+            }
+        }
+        for (rho, z) in points {
+            {
+                let Ok(s) = solve(r, [rho, 0.0, z]) else {
+                    continue;
+                };
+                if rho <= 0.0 || !s.degenerate.is_empty() {
+                    continue;
+                }
+                let kept: Vec<Joints> = s
+                    .solutions
+                    .iter()
+                    .copied()
+                    .filter(|q| inside23(q[1], q[2]))
+                    .collect();
+                if let Some(ch) = change_among(r, limits, aspects, tol, rho, z, &kept) {
+                    return Some(ch);
+                }
+                for a in 0..kept.len() {
+                    for b in a + 1..kept.len() {
+                        // next to the cusp |det J| is small but its sign is
+                        // sure far below the singular tolerance
+                        if !joined_straight(r, limits, kept[a], kept[b], 1e-6 * tol) {
+                            continue;
+                        }
+                        if let Some(ch) = turned(limits, rho, z, kept[a], kept[b]) {
+                            return Some(ch);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// A cusp of the section refined from `(θ2, θ3)` near it: Newton on
+/// `det J = 0` and `∇det J · v = 0` (`v` the null vector of the section's
+/// Jacobian: the curve's image stops there), returning its image and the
+/// unit direction of its axis (both branches leave the cusp along it; the
+/// wedge between them is the side with two more solutions).
+pub fn refined_cusp(r: &Robot, start: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
+    use crate::general::kinematics::{det_gradient, section_jacobian, section_point};
+    let null = |t2: f64, t3: f64| {
+        let j = section_jacobian(r, t2, t3);
+        let (a, b) = ([-j[0][1], j[0][0]], [-j[1][1], j[1][0]]);
+        if a[0].hypot(a[1]) >= b[0].hypot(b[1]) {
+            a
+        } else {
+            b
+        }
+    };
+    let f = |t: [f64; 2]| {
+        let g = det_gradient(r, t[0], t[1]);
+        let v = null(t[0], t[1]);
+        [det_j(r, t[0], t[1]), g[0] * v[0] + g[1] * v[1]]
+    };
+    let mut t = start;
+    for _ in 0..30 {
+        let f0 = f(t);
+        let h = 1e-7;
+        let fa = f([t[0] + h, t[1]]);
+        let fb = f([t[0], t[1] + h]);
+        let m = [
+            [(fa[0] - f0[0]) / h, (fb[0] - f0[0]) / h],
+            [(fa[1] - f0[1]) / h, (fb[1] - f0[1]) / h],
+        ];
+        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        if !det.is_finite() || det.abs() < 1e-300 {
+            return None;
+        }
+        let dx = [
+            (f0[0] * m[1][1] - f0[1] * m[0][1]) / det,
+            (m[0][0] * f0[1] - m[1][0] * f0[0]) / det,
+        ];
+        t = [t[0] - dx[0], t[1] - dx[1]];
+        if dx[0].hypot(dx[1]) < 1e-13 {
+            break;
+        }
+    }
+    if (t[0] - start[0]).hypot(t[1] - start[1]) > 0.1 || !t.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let p = section_point(r, t[0], t[1]);
+    let v = null(t[0], t[1]);
+    let n = v[0].hypot(v[1]);
+    let s = 1e-3 / n.max(1e-300);
+    let pa = section_point(r, t[0] + s * v[0], t[1] + s * v[1]);
+    let pb = section_point(r, t[0] - s * v[0], t[1] - s * v[1]);
+    let u = [pa[0] + pb[0] - 2.0 * p[0], pa[1] + pb[1] - 2.0 * p[1]];
+    let un = u[0].hypot(u[1]);
+    (un > 0.0).then(|| (p, [u[0] / un, u[1] / un]))
+}
+
+/// Points checked along a straight joint segment.
+const SEGMENT_POINTS: usize = 256;
+
+/// Two postures whose `(θ2, θ3)` are joined by the straight segment (each
+/// joint the short way) inside the θ2 and θ3 stops with `|det J| > tol` and
+/// one sign all along it (checked at [`SEGMENT_POINTS`] points).
+pub fn joined_straight(r: &Robot, limits: &Limits, qa: Joints, qb: Joints, tol: f64) -> bool {
+    let free1 = Limits {
+        joints: [None, limits.joints[1], limits.joints[2]],
+    };
+    if !free1.holds(qa) || !free1.moves_within(qa, qb) {
+        return false;
+    }
+    let d2 = wrap(qb[1] - qa[1]);
+    let d3 = wrap(qb[2] - qa[2]);
+    let d0 = det_j(r, qa[1], qa[2]);
+    if d0.abs() <= tol {
+        return false;
+    }
+    (1..=SEGMENT_POINTS).all(|i| {
+        let t = i as f64 / SEGMENT_POINTS as f64;
+        let d = det_j(r, qa[1] + t * d2, qa[2] + t * d3);
+        d.abs() > tol && (d > 0.0) == (d0 > 0.0)
+    })
 }
 
 /// The most of `kept` (solutions with θ2, θ3 inside their stops) whose θ1
@@ -318,43 +481,54 @@ mod tests {
     #[test]
     fn the_postures_found_are_inside_the_box_and_joined_by_a_regular_path() {
         let r = robot(2.0, 1.5, 1.0);
-        // the worked example: with θ2 in [-90°, 90°] no posture change is
-        // left; with [-120°, 120°] (and θ1 in [-120°, 60°]) there is one
-        assert_eq!(within_limits(&r, &Limits::parse(",-90:90,").unwrap()), None);
-        let l = Limits::parse("-120:60,-120:120,").unwrap();
-        let Some(c) = within_limits(&r, &l) else {
-            panic!("(2, 1.5, 1) changes posture within θ2 in [-120°, 120°]");
-        };
-        for q in c.postures {
-            assert!(l.holds(q), "{q:?} is inside the stops");
-            let p = forward(&r, q);
-            assert!((0..3).all(|k| (p[k] - c.point[k]).abs() < 1e-8));
+        // the worked example: with θ2 in [-60°, 60°] no posture change is
+        // left; with [-90°, 90°] one is, next to the cusp near (1.355,
+        // 0.505) whose posture has θ2 ≈ −78.6°; with [-120°, 120°] (and θ1
+        // in [-120°, 60°]) a larger one
+        assert_eq!(within_limits(&r, &Limits::parse(",-60:60,").unwrap()), None);
+        for text in [",-90:90,", "-120:60,-120:120,"] {
+            let l = Limits::parse(text).unwrap();
+            let Some(c) = within_limits(&r, &l) else {
+                panic!("(2, 1.5, 1) changes posture within {text}");
+            };
+            for q in c.postures {
+                assert!(l.holds(q), "{q:?} is inside the stops");
+                let p = forward(&r, q);
+                assert!((0..3).all(|k| (p[k] - c.point[k]).abs() < 1e-8));
+            }
+            assert!(
+                flood_joins(&r, &l, c.postures),
+                "{text}: the flood fill joins them"
+            );
         }
-        // brute force: a flood fill of det J's sign on a finer grid of the
-        // (θ2, θ3) box (θ3 unlimited: across its ±180° seam) joins them
+    }
+
+    /// Brute force: a flood fill of det J's sign on a 600² grid of the
+    /// (θ2, θ3) box (across a free joint's ±180° seam) joins the postures.
+    fn flood_joins(r: &Robot, l: &Limits, postures: [Joints; 2]) -> bool {
         let n = 600;
         let full = super::super::Range { min: -PI, max: PI };
-        let (g2, g3) = (l.joints[1].unwrap(), l.joints[2].unwrap_or(full));
-        let wraps = [false, l.joints[2].is_none()];
+        let (g2, g3) = (l.joints[1].unwrap_or(full), l.joints[2].unwrap_or(full));
+        let wraps = [l.joints[1].is_none(), l.joints[2].is_none()];
         let at = |g: super::super::Range, i: usize| g.min + g.width() * (i as f64 + 0.5) / n as f64;
         let cell = |g: super::super::Range, t: f64| {
             let u = (t - g.min).rem_euclid(2.0 * PI) / g.width();
             ((u * n as f64).floor() as usize).min(n - 1)
         };
-        let sign = |i: usize, j: usize| det_j(&r, at(g2, i), at(g3, j)) > 0.0;
-        let [a, b] = c.postures;
+        let sign = |i: usize, j: usize| det_j(r, at(g2, i), at(g3, j)) > 0.0;
+        let [a, b] = postures;
         let start = (cell(g2, a[1]), cell(g3, a[2]));
         let goal = (cell(g2, b[1]), cell(g3, b[2]));
         let s0 = sign(start.0, start.1);
-        assert_eq!(sign(goal.0, goal.1), s0, "one sign of det J");
+        if sign(goal.0, goal.1) != s0 {
+            return false;
+        }
         let mut seen = vec![false; n * n];
         let mut stack = vec![start];
         seen[start.1 * n + start.0] = true;
-        let mut reached = false;
         while let Some((i, j)) = stack.pop() {
             if (i, j) == goal {
-                reached = true;
-                break;
+                return true;
             }
             for (di, dj) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
                 let (x, y) = (i as i64 + di, j as i64 + dj);
@@ -372,10 +546,39 @@ mod tests {
                 }
             }
         }
-        assert!(
-            reached,
-            "the flood fill inside the box joins the two postures"
-        );
+        false
+    }
+
+    #[test]
+    fn a_cusp_inside_the_box_keeps_a_posture_change_within_narrow_theta1_stops() {
+        let r = robot(2.0, 1.5, 1.0);
+        for text in ["-10:10,,", "0:1,,", "0:0.1,,", "30:30.05,,"] {
+            let l = Limits::parse(text).unwrap();
+            let c = within_limits(&r, &l).unwrap_or_else(|| panic!("{text}"));
+            // the point turned into the θ1 stops; both postures reach it,
+            // inside them, on one side of det J = 0
+            for q in c.postures {
+                assert!(l.holds(q), "{text}: {q:?}");
+                let p = forward(&r, q);
+                assert!((0..3).all(|k| (p[k] - c.point[k]).abs() < 1e-8), "{text}");
+            }
+            let [a, b] = c.postures;
+            assert!(
+                (0..3).any(|k| (a[k] - b[k]).abs() > 1e-9),
+                "{text}: two postures"
+            );
+            let (da, db) = (det_j(&r, a[1], a[2]), det_j(&r, b[1], b[2]));
+            assert!(da * db > 0.0, "{text}");
+            // joined without singularity: the straight joint segment (or the
+            // flood fill, farther from the cusp) keeps det J's sign
+            let seg = (0..=2000).all(|i| {
+                let t = i as f64 / 2000.0;
+                let d2 = crate::math::angle::wrap(b[1] - a[1]);
+                let d3 = crate::math::angle::wrap(b[2] - a[2]);
+                det_j(&r, a[1] + t * d2, a[2] + t * d3) * da > 0.0
+            });
+            assert!(seg || flood_joins(&r, &l, c.postures), "{text}");
+        }
     }
 
     #[test]

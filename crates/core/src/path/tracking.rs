@@ -166,7 +166,11 @@ impl Tracking {
                      no posture starts there; {appeared} appear on the way, {done} of them reach the end"
                 );
             }
-            return if appeared == 0 {
+            return if appeared == 0 && self.limited {
+                "no posture inside the joint stops reaches any point of the path (without the \
+                 stops some may)"
+                    .into()
+            } else if appeared == 0 {
                 "the path is unreachable: no posture reaches any of its points".into()
             } else {
                 format!(

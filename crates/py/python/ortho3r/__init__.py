@@ -141,7 +141,8 @@ def indices(d3, d4, r2, alpha2=-90.0, alpha3=90.0, r3=0.0, limits=None):
     if limits is not None:
         stops = _limits(limits)
         flat, shape, scalar = _broadcast(d3, d4, r2, alpha2, alpha3, r3, names=_ROBOT)
-        if all(p is None or p[1] - p[0] >= 360 for p in stops):
+        # stops of a full turn are none (non-finite ones go on, to be refused)
+        if all(p is None or (np.isfinite(p).all() and p[1] - p[0] >= 360) for p in stops):
             if _is_family(alpha2, alpha3, r3):
                 return indices(d3, d4, r2)
             return indices(d3, d4, r2, alpha2, alpha3, r3)

@@ -61,8 +61,9 @@ pub fn field_of(error: &str) -> Option<&'static str> {
 
 /// The fields' texts of `l` (empty for a free joint).
 pub fn fields(l: &Limits) -> [String; 3] {
+    // to the 1e-9° of `degrees` (narrow stops survive the URL)
     let d = l.degrees();
-    let f = |v: f64| ortho3r_core::error::short((v * 1e6).round() / 1e6);
+    let f = ortho3r_core::error::short;
     [0, 1, 2].map(|k| match l.joints[k] {
         None => String::new(),
         Some(_) => format!("{}:{}", f(d[k][0]), f(d[k][1])),
@@ -232,8 +233,11 @@ mod tests {
         let r = Robot::family(&ortho3r_core::Manipulator::new(2.0, 1.5, 1.0).unwrap());
         let l = Limits::parse(",-90:90,").unwrap();
         let s = Stops::compute(&r, l, true);
-        // the worked example: no posture change is left within θ2 ∈ [−90°, 90°]
-        assert!(s.change.is_none());
+        // the worked example: within θ2 ∈ [−90°, 90°] a posture change is
+        // left next to a cusp; within [−60°, 60°] none
+        assert!(s.change.is_some());
+        let narrow = Stops::compute(&r, Limits::parse(",-60:60,").unwrap(), true);
+        assert!(narrow.change.is_none());
         assert_eq!(s.faces.len(), 2);
         // every face point is a point of the section at θ2 = ±90°
         for (line, t2) in s.faces.iter().zip([-PI / 2.0, PI / 2.0]) {
@@ -268,9 +272,9 @@ mod tests {
         };
         let mut s = PageState::new(0);
         assert!(read(&s)["val-cuspidal-limits"].starts_with("—"));
-        update(&mut s, apply(["", "-90:90", ""]), 0.0);
+        update(&mut s, apply(["", "-60:60", ""]), 0.0);
         assert!(s.error.is_empty(), "{}", s.error);
-        assert!(s.hash().contains("&lim=,-90:90,"), "{}", s.hash());
+        assert!(s.hash().contains("&lim=,-60:60,"), "{}", s.hash());
         let t = read(&s);
         assert_eq!(t["val-cuspidal"], "yes");
         assert!(
@@ -280,13 +284,13 @@ mod tests {
         );
         let inputs: std::collections::HashMap<_, _> =
             crate::model::readouts::inputs(&s).into_iter().collect();
-        assert_eq!(inputs["lim2-input"], "-90:90");
+        assert_eq!(inputs["lim2-input"], "-60:60");
         // a click lists both counts
         update(&mut s, Msg::SectionClick(2.2, 0.3), 0.0);
         let sols = &s.picked.as_ref().unwrap().solutions.solutions;
         let inside = sols
             .iter()
-            .filter(|q| q[1].to_degrees().abs() <= 90.0)
+            .filter(|q| q[1].to_degrees().abs() <= 60.0)
             .count();
         assert!(sols.len() == 4 && (1..4).contains(&inside), "{sols:?}");
         let ik = read(&s)["ik-out"].clone();
@@ -349,6 +353,13 @@ mod tests {
         assert!(!jobs.is_empty());
         assert!(jobs.iter().all(|j| j.query.limits == s.limits));
         assert!(!s.design_stale);
+        // a hash of the same study and stops (Back from a click's entry)
+        // does not run it again
+        let gen = s.design_gen;
+        let h = s.hash();
+        assert!(h.contains("&lim=,0:180,") && h.contains("dmax="), "{h}");
+        update(&mut s, Msg::Hash(h), 0.0);
+        assert_eq!(s.design_gen, gen, "the study is not restarted");
         // other stops: the study no longer answers for the robot
         update(&mut s, stops("-90:90"), 0.0);
         assert!(s.design_stale);

@@ -291,7 +291,9 @@ pub(super) fn task_disc(s: &mut PageState, disc: Option<(f64, f64, f64)>) -> Upd
 pub(super) fn design_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
     match ortho3r_core::design::syntax::from_hash(h) {
         None => Update::default(),
-        Some(Ok(q)) => {
+        Some(Ok(mut q)) => {
+            // the study's stops are the robot's (the `lim` key)
+            q.limits = s.limits;
             let same = s.design.as_ref().is_some_and(|d| d.search.query == q);
             if same {
                 Update::default()
