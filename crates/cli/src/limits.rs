@@ -62,6 +62,9 @@ pub fn run(
                     json!(limits.degrees())
                 };
                 j["cuspidal_within_limits"] = json!(within);
+                if !limits.is_none() {
+                    j["aspects_within_limits"] = json!(aspects(&r, &limits));
+                }
                 if let Some(c) = change {
                     j["posture_change_within_limits"] = json!({
                         "point": c.point,
@@ -82,9 +85,14 @@ pub fn run(
                         c.point[2]
                     )
                 });
+                let pieces = if limits.is_none() {
+                    String::new()
+                } else {
+                    format!("aspects within the limits: {}\n", aspects(&r, &limits))
+                };
                 format!(
                     "{base}limits: theta1 [{}, {}], theta2 [{}, {}], theta3 [{}, {}] degrees\n\
-                     cuspidal within the limits: {}{example}\n",
+                     {pieces}cuspidal within the limits: {}{example}\n",
                     d[0][0],
                     d[0][1],
                     d[1][0],
@@ -96,6 +104,13 @@ pub fn run(
             })
         }
     }
+}
+
+/// The aspects within the limits: the connected pieces of the (θ2, θ3)
+/// box cut by det J = 0.
+fn aspects(r: &ortho3r_core::Robot, limits: &Limits) -> usize {
+    use ortho3r_core::limits::posture::{BoxAspects, BOX_GRID};
+    BoxAspects::new(r, limits, BOX_GRID).count
 }
 
 /// `indices --limits`: K⁻¹ over the (θ2, θ3) box and the proportions by

@@ -79,6 +79,17 @@ fn classify_says_whether_the_posture_change_survives_the_stops() {
     assert_eq!(narrow["cuspidal"], true);
     assert_eq!(narrow["cuspidal_within_limits"], false);
     assert_eq!(narrow["limits"][1], serde_json::json!([-60.0, 60.0]));
+    // stops on θ2 and θ3 cut the two aspects into five pieces
+    let cut = json(&[
+        "classify",
+        "2",
+        "1.5",
+        "1",
+        "--json",
+        "--limits=-120:60,-120:120,-170:170",
+    ]);
+    assert_eq!(cut["aspects_within_limits"], 5);
+    assert!(free.get("aspects_within_limits").is_none());
     let half = json(&["classify", "2", "1.5", "1", "--json", "--limits=,-90:90,"]);
     assert_eq!(half["cuspidal_within_limits"], true);
     let pt = &half["posture_change_within_limits"]["point"];

@@ -96,6 +96,9 @@ pub struct Stops {
     /// A posture change inside the box, if the sampling finds one (the
     /// robot is then cuspidal within the stops).
     pub change: Option<PostureChange>,
+    /// The aspects within the stops: the pieces of the (θ2, θ3) box cut by
+    /// det J = 0.
+    pub aspects: usize,
     /// The section's cells by what the stops take (azimuth 0).
     pub veil: Veil,
     /// Images in the section of the faces θ2 = a stop and θ3 = a stop.
@@ -111,9 +114,11 @@ impl Stops {
         } else {
             None
         };
+        use ortho3r_core::limits::posture::{BoxAspects, BOX_GRID};
         Stops {
             limits,
             change,
+            aspects: BoxAspects::new(r, &limits, BOX_GRID).count,
             veil: veil(r, &limits),
             faces: faces(r, &limits),
         }
@@ -279,6 +284,19 @@ mod tests {
         assert_eq!(t["val-cuspidal"], "yes");
         assert!(
             t["val-cuspidal-limits"].starts_with("no"),
+            "{}",
+            t["val-cuspidal-limits"]
+        );
+        // the pieces of the box (the core's count, checked against a
+        // flood fill in its tests)
+        let pieces = ortho3r_core::limits::posture::BoxAspects::new(
+            &Robot::family(&s.sel.man),
+            &s.limits,
+            ortho3r_core::limits::posture::BOX_GRID,
+        )
+        .count;
+        assert!(
+            t["val-cuspidal-limits"].ends_with(&format!("· {pieces} aspects within them")),
             "{}",
             t["val-cuspidal-limits"]
         );

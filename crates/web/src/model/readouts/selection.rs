@@ -64,19 +64,28 @@ pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
 fn within_stops(s: &PageState) -> String {
     match &s.stops {
         None => "— (no stops)".to_string(),
-        Some(t) => match &t.change {
-            Some(c) => {
-                let deg = |q: [f64; 3]| q.map(|v| format!("{:.1}°", v.to_degrees())).join(", ");
-                format!(
-                    "yes: ({}) to ({}) at ρ = {:.3}, z = {:.3}",
-                    deg(c.postures[0]),
-                    deg(c.postures[1]),
-                    c.point[0].hypot(c.point[1]),
-                    c.point[2]
-                )
-            }
-            None => "no: every posture change meets a singularity or a stop".to_string(),
-        },
+        Some(t) => {
+            let n = t.aspects;
+            let pieces = format!(" · {n} aspect{} within them", if n == 1 { "" } else { "s" });
+            stops_change(t) + &pieces
+        }
+    }
+}
+
+/// Whether a posture change is left within the stops, with the one found.
+fn stops_change(t: &crate::model::joint_stops::Stops) -> String {
+    match &t.change {
+        Some(c) => {
+            let deg = |q: [f64; 3]| q.map(|v| format!("{:.1}°", v.to_degrees())).join(", ");
+            format!(
+                "yes: ({}) to ({}) at ρ = {:.3}, z = {:.3}",
+                deg(c.postures[0]),
+                deg(c.postures[1]),
+                c.point[0].hypot(c.point[1]),
+                c.point[2]
+            )
+        }
+        None => "no: every posture change meets a singularity or a stop".to_string(),
     }
 }
 
