@@ -345,7 +345,7 @@ pub fn refined_cusp(r: &Robot, start: [f64; 2]) -> Option<([f64; 2], [f64; 2])> 
 }
 
 /// Points checked along a straight joint segment.
-const SEGMENT_POINTS: usize = 256;
+pub const SEGMENT_POINTS: usize = 256;
 
 /// Two postures whose `(θ2, θ3)` are joined by the straight segment (each
 /// joint the short way) inside the θ2 and θ3 stops with `|det J| > tol` and
