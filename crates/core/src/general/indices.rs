@@ -64,33 +64,59 @@ pub struct GeneralKinv {
 
 /// Mean and max of K⁻¹ (see the module doc).
 pub fn kinv_stats(r: &Robot) -> GeneralKinv {
-    let grid_values = |n: usize| -> Vec<f64> {
-        let h = 2.0 * PI / n as f64;
+    kinv_over(r, [-PI, -PI], [2.0 * PI, 2.0 * PI], 0.0, KINV_TOL, |p| p)
+}
+
+/// K⁻¹ over the `(θ2, θ3)` rectangle from `lo` of sides `width`: the mean
+/// on `n × n` points `lo + width·(i + offset)/n` (n from 64 doubled until
+/// the mean moves by less than `tol`, at most 1024; `offset` 0 on the
+/// periodic torus, ½ for the midpoint rule on a box), the max the best
+/// point polished by a compass search whose points `clamp` keeps inside
+/// the rectangle (the identity on the torus). Angles of the max wrapped
+/// into `(−π, π]`.
+pub(crate) fn kinv_over(
+    r: &Robot,
+    lo: [f64; 2],
+    width: [f64; 2],
+    offset: f64,
+    tol: f64,
+    clamp: impl Fn([f64; 2]) -> [f64; 2],
+) -> GeneralKinv {
+    let at = |n: usize, k: usize| {
+        let (h2, h3) = (width[0] / n as f64, width[1] / n as f64);
+        [
+            lo[0] + h2 * ((k % n) as f64 + offset),
+            lo[1] + h3 * ((k / n) as f64 + offset),
+        ]
+    };
+    let values = |n: usize| -> Vec<f64> {
         (0..n * n)
-            .map(|k| kinv(r, -PI + h * (k % n) as f64, -PI + h * (k / n) as f64))
+            .map(|k| {
+                let p = at(n, k);
+                kinv(r, p[0], p[1])
+            })
             .collect()
     };
     let mut n = 64;
-    let mut v = grid_values(n);
+    let mut v = values(n);
     let mut mean = v.iter().sum::<f64>() / (n * n) as f64;
     while n < 1024 {
-        let w = grid_values(2 * n);
+        let w = values(2 * n);
         let m2 = w.iter().sum::<f64>() / (4 * n * n) as f64;
         let change = (m2 - mean).abs();
         n *= 2;
         v = w;
         mean = m2;
-        if change < KINV_TOL {
+        if change < tol {
             break;
         }
     }
-    let h = 2.0 * PI / n as f64;
     let best = (0..v.len())
         .max_by(|&a, &b| v[a].total_cmp(&v[b]))
         .unwrap_or(0);
-    let mut at = [-PI + h * (best % n) as f64, -PI + h * (best / n) as f64];
+    let mut at = at(n, best);
     let mut max = v[best];
-    let mut step = h;
+    let mut step = (width[0] / n as f64).max(width[1] / n as f64);
     while step > 1e-7 {
         let mut moved = false;
         for d in [
@@ -103,7 +129,7 @@ pub fn kinv_stats(r: &Robot) -> GeneralKinv {
             [1.0, -1.0],
             [-1.0, 1.0],
         ] {
-            let p = [at[0] + step * d[0], at[1] + step * d[1]];
+            let p = clamp([at[0] + step * d[0], at[1] + step * d[1]]);
             let k = kinv(r, p[0], p[1]);
             if k > max {
                 max = k;

@@ -22,24 +22,15 @@
 
 use super::Limits;
 use crate::general::ik::solve_robot;
-use crate::general::indices::{kinv, rho_max, KINV_TOL, PROPORTION_GRID};
+use crate::general::indices::{rho_max, KINV_TOL, PROPORTION_GRID};
 use crate::kinematics::ik::isolated;
 use crate::robot::Robot;
 use serde::Serialize;
 use std::f64::consts::PI;
 
-/// K⁻¹ over the (θ2, θ3) box.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct BoxKinv {
-    /// Mean over the box.
-    pub mean: f64,
-    /// Maximum over the box.
-    pub max: f64,
-    /// `[θ2, θ3]` of the maximum (radians, inside the box).
-    pub max_at: [f64; 2],
-    /// Cells per side of the grid that met the tolerance.
-    pub grid: usize,
-}
+/// K⁻¹ over the (θ2, θ3) box: its mean and max, where the max is (inside
+/// the box), the grid that met the tolerance.
+pub use crate::general::indices::GeneralKinv as BoxKinv;
 
 /// The proportions of the workspace within the limits, indexed by the
 /// count of solutions inside the box (0 to 4).
@@ -82,72 +73,9 @@ pub fn kinv_in_box(r: &Robot, limits: &Limits) -> BoxKinv {
 /// than `tol` (the design search's 1e-3).
 pub fn kinv_in_box_tol(r: &Robot, limits: &Limits, tol: f64) -> BoxKinv {
     let b = box23(limits);
-    let (w2, w3) = (b[0][1] - b[0][0], b[1][1] - b[1][0]);
-    let values = |n: usize| -> Vec<f64> {
-        let (h2, h3) = (w2 / n as f64, w3 / n as f64);
-        (0..n * n)
-            .map(|k| {
-                let t2 = b[0][0] + h2 * ((k % n) as f64 + 0.5);
-                let t3 = b[1][0] + h3 * ((k / n) as f64 + 0.5);
-                kinv(r, t2, t3)
-            })
-            .collect()
-    };
-    let mut n = 64;
-    let mut v = values(n);
-    let mut mean = v.iter().sum::<f64>() / (n * n) as f64;
-    while n < 1024 {
-        let w = values(2 * n);
-        let m2 = w.iter().sum::<f64>() / (4 * n * n) as f64;
-        let change = (m2 - mean).abs();
-        n *= 2;
-        v = w;
-        mean = m2;
-        if change < tol {
-            break;
-        }
-    }
-    let best = (0..v.len())
-        .max_by(|&a, &c| v[a].total_cmp(&v[c]))
-        .unwrap_or(0);
-    let (h2, h3) = (w2 / n as f64, w3 / n as f64);
-    let mut at = [
-        b[0][0] + h2 * ((best % n) as f64 + 0.5),
-        b[1][0] + h3 * ((best / n) as f64 + 0.5),
-    ];
-    let mut max = v[best];
     let clamp = |p: [f64; 2]| [p[0].clamp(b[0][0], b[0][1]), p[1].clamp(b[1][0], b[1][1])];
-    let mut step = h2.max(h3);
-    while step > 1e-7 {
-        let mut moved = false;
-        for d in [
-            [1.0, 0.0],
-            [-1.0, 0.0],
-            [0.0, 1.0],
-            [0.0, -1.0],
-            [1.0, 1.0],
-            [-1.0, -1.0],
-            [1.0, -1.0],
-            [-1.0, 1.0],
-        ] {
-            let p = clamp([at[0] + step * d[0], at[1] + step * d[1]]);
-            let k = kinv(r, p[0], p[1]);
-            if k > max {
-                max = k;
-                at = p;
-                moved = true;
-            }
-        }
-        if !moved {
-            step *= 0.5;
-        }
-    }
-    BoxKinv {
-        mean,
-        max,
-        max_at: at.map(crate::math::angle::wrap),
-        grid: n,
-    }
+    let (lo, width) = ([b[0][0], b[1][0]], [b[0][1] - b[0][0], b[1][1] - b[1][0]]);
+    crate::general::indices::kinv_over(r, lo, width, 0.5, tol, clamp)
 }
 
 /// The measure of the azimuths φ ∈ [0, 2π) at which exactly `k` of the
