@@ -7,7 +7,7 @@
 use crate::commands::{ik_json, ik_text, numbers};
 use crate::general::Twists;
 use crate::kind::Kind;
-use ortho3r_core::limits::{posture::within_limits, Limits};
+use ortho3r_core::limits::{posture::within_limits_scan, Limits};
 use serde_json::{json, Value};
 
 /// Runs `kind` for one robot with the stops of `text`.
@@ -44,11 +44,8 @@ pub fn run(
             let r = tw.robot(v[0], v[1], v[2])?;
             let base = crate::general::run(kind, params, as_json, tw)?;
             let cuspidal = ortho3r_core::general::analyse(&r).cuspidal;
-            let change = if limits.is_none() {
-                None
-            } else {
-                within_limits(&r, &limits)
-            };
+            let scanned = (!limits.is_none()).then(|| within_limits_scan(&r, &limits));
+            let change = scanned.and_then(|s| s.change);
             let within = if limits.is_none() {
                 cuspidal
             } else {
@@ -62,8 +59,8 @@ pub fn run(
                     json!(limits.degrees())
                 };
                 j["cuspidal_within_limits"] = json!(within);
-                if !limits.is_none() {
-                    j["aspects_within_limits"] = json!(aspects(&r, &limits));
+                if let Some(s) = scanned {
+                    j["aspects_within_limits"] = json!(s.aspects);
                 }
                 if let Some(c) = change {
                     j["posture_change_within_limits"] = json!({
@@ -85,11 +82,9 @@ pub fn run(
                         c.point[2]
                     )
                 });
-                let pieces = if limits.is_none() {
-                    String::new()
-                } else {
-                    format!("aspects within the limits: {}\n", aspects(&r, &limits))
-                };
+                let pieces = scanned.map_or(String::new(), |s| {
+                    format!("aspects within the limits: {}\n", s.aspects)
+                });
                 format!(
                     "{base}limits: theta1 [{}, {}], theta2 [{}, {}], theta3 [{}, {}] degrees\n\
                      {pieces}cuspidal within the limits: {}{example}\n",
@@ -104,13 +99,6 @@ pub fn run(
             })
         }
     }
-}
-
-/// The aspects within the limits: the connected pieces of the (θ2, θ3)
-/// box cut by det J = 0.
-fn aspects(r: &ortho3r_core::Robot, limits: &Limits) -> usize {
-    use ortho3r_core::limits::posture::{BoxAspects, BOX_GRID};
-    BoxAspects::new(r, limits, BOX_GRID).count
 }
 
 /// `indices --limits`: K⁻¹ over the (θ2, θ3) box and the proportions by

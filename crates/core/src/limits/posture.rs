@@ -158,6 +158,15 @@ pub struct Scan {
     pub max_inside: usize,
     /// A posture change inside the box, if one was found.
     pub change: Option<PostureChange>,
+    /// The aspects within the limits: the pieces of the `(θ2, θ3)` box
+    /// cut by `det J = 0` ([`BoxAspects`]).
+    pub aspects: usize,
+}
+
+/// [`within_limits`]'s sampling, with the aspects it labelled: one pass
+/// for a caller that reports both.
+pub fn within_limits_scan(r: &Robot, limits: &Limits) -> Scan {
+    scan(r, limits, BOX_GRID, SECTION_SAMPLES, false)
 }
 
 /// The sampling of [`within_limits_sampled`], which stops at the first
@@ -176,6 +185,7 @@ pub fn scan(r: &Robot, limits: &Limits, cells: usize, samples: usize, count: boo
     let mut out = Scan {
         max_inside: 0,
         change: None,
+        aspects: aspects.count,
     };
     for j in 0..nz {
         for i in 0..nr {

@@ -11,7 +11,7 @@ use crate::model::hash::parse_number;
 use ortho3r_core::general::ik::solve_robot;
 use ortho3r_core::general::kinematics::section_point;
 use ortho3r_core::kinematics::ik::IkSolutions;
-use ortho3r_core::limits::posture::{within_limits, PostureChange};
+use ortho3r_core::limits::posture::{within_limits_scan, PostureChange};
 use ortho3r_core::limits::Limits;
 use ortho3r_core::Robot;
 use ortho3r_plot::limits::Veil;
@@ -109,16 +109,19 @@ impl Stops {
     /// The stops `limits` of the robot `r` (`cuspidal`: the robot's own
     /// answer; only a cuspidal robot can be one within stops). About 0.1 s.
     pub fn compute(r: &Robot, limits: Limits, cuspidal: bool) -> Stops {
-        let change = if cuspidal {
-            within_limits(r, &limits)
-        } else {
-            None
-        };
         use ortho3r_core::limits::posture::{BoxAspects, BOX_GRID};
+        // one pass gives the change and the aspects; without a cusp there
+        // is no change to look for
+        let (change, aspects) = if cuspidal {
+            let s = within_limits_scan(r, &limits);
+            (s.change, s.aspects)
+        } else {
+            (None, BoxAspects::new(r, &limits, BOX_GRID).count)
+        };
         Stops {
             limits,
             change,
-            aspects: BoxAspects::new(r, &limits, BOX_GRID).count,
+            aspects,
             veil: veil(r, &limits),
             faces: faces(r, &limits),
         }
