@@ -4,9 +4,9 @@
 //! one.
 
 use ortho3r_core::classify::Topology;
-use ortho3r_core::design::{
-    dominates_by, evaluate, pareto, Evaluation, Goal, Objective, Query, Search, Sense,
-};
+mod common;
+
+use ortho3r_core::design::{evaluate, Evaluation, Goal, Objective, Query, Search, Sense};
 
 fn goal(objective: Objective, sense: Sense) -> Goal {
     Goal { objective, sense }
@@ -21,52 +21,8 @@ fn check_against_grid(query: &Query, n: usize) -> (usize, usize) {
         .into_iter()
         .map(|r| r.eval)
         .collect();
-    let t = query.tolerance;
-    let [b3, b4, br] = query.boxes;
-    let axis = |(lo, hi): (f64, f64), n: usize| -> Vec<f64> {
-        if hi > lo {
-            (0..n)
-                .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
-                .collect()
-        } else {
-            vec![lo]
-        }
-    };
-    let mut grid = Vec::new();
-    for &a in &axis(b3, n) {
-        for &b in &axis(b4, n) {
-            for &c in &axis(br, 5) {
-                grid.push(evaluate(query, [a, b, c], false));
-            }
-        }
-    }
-    for r in &reported {
-        assert!(r.feasible, "a reported design is infeasible: {r:?}");
-        if let Some(g) = grid
-            .iter()
-            .find(|g| g.feasible && dominates_by(&query.goals, g, r, t))
-        {
-            panic!("grid design {g:?} dominates reported {r:?} by more than {t}");
-        }
-    }
-    let front = pareto(&query.goals, &grid);
-    for &k in &front {
-        let g = &grid[k];
-        let matched = reported.iter().any(|r| {
-            query.goals.iter().all(|q| {
-                let s = match q.sense {
-                    Sense::Maximize => 1.0,
-                    Sense::Minimize => -1.0,
-                };
-                s * r.value(q.objective) >= s * g.value(q.objective) - t
-            })
-        });
-        assert!(
-            matched,
-            "non-dominated grid design {g:?} not matched within {t}"
-        );
-    }
-    (search.evals.len(), grid.len())
+    let grid = common::check_front(query, &reported, n);
+    (search.evals.len(), grid)
 }
 
 #[test]

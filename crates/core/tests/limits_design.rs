@@ -3,9 +3,9 @@
 //! at densely sampled points (each solution forward-checked and its angles
 //! compared with the stops in degrees here), and "cuspidal within the
 //! limits" of every front design backed by a posture change found again.
-use ortho3r_core::design::{
-    dominates_by, evaluate, pareto, Evaluation, Goal, Objective, Query, Search, Sense, TaskDisc,
-};
+mod common;
+
+use ortho3r_core::design::{evaluate, Evaluation, Goal, Objective, Query, Search, Sense, TaskDisc};
 use ortho3r_core::general::ik::solve_robot;
 use ortho3r_core::general::{forward, kinematics::det_j};
 use ortho3r_core::limits::{posture::within_limits, Limits};
@@ -78,33 +78,8 @@ fn a_limited_front_matches_a_dense_grid() {
     q.boxes = [(0.5, 3.0), (0.5, 3.0), (1.0, 1.0)];
     q.limits = Limits::parse(",0:180,").unwrap();
     let (front, evaluated) = search(&q);
-    let t = q.tolerance;
-    let n = 21;
-    let at = |i: usize| 0.5 + 2.5 * i as f64 / (n - 1) as f64;
-    let grid: Vec<Evaluation> = (0..n * n)
-        .map(|k| evaluate(&q, [at(k % n), at(k / n), 1.0], false))
-        .collect();
-    for r in &front {
-        assert!(r.feasible);
-        if let Some(g) = grid
-            .iter()
-            .find(|g| g.feasible && dominates_by(&q.goals, g, r, t))
-        {
-            panic!("grid design {g:?} dominates reported {r:?} by more than {t}");
-        }
-    }
-    for &k in &pareto(&q.goals, &grid) {
-        let g = &grid[k];
-        let matched = front.iter().any(|r| {
-            q.goals
-                .iter()
-                .all(|o| r.value(o.objective) >= g.value(o.objective) - t)
-        });
-        assert!(
-            matched,
-            "non-dominated grid design {g:?} not matched within {t}"
-        );
-    }
+    // the same check as the unlimited search's, on 21 × 21 designs
+    common::check_front(&q, &front, 21);
     eprintln!("front of {} designs, {evaluated} evaluated", front.len());
 }
 
