@@ -135,32 +135,15 @@ pub fn disc_reached(r: &Robot, limits: &Limits, t: TaskDisc) -> bool {
 /// `q` is inside the stops, each limited joint at least `2·h·‖row of J⁻¹‖`
 /// (x and z columns) from them; never at a singularity.
 fn with_room(r: &Robot, limits: &Limits, q: crate::kinematics::Joints, h: f64) -> bool {
-    let j = crate::general::kinematics::jacobian(r, q);
-    let det = j[0][0] * (j[1][1] * j[2][2] - j[1][2] * j[2][1])
-        - j[0][1] * (j[1][0] * j[2][2] - j[1][2] * j[2][0])
-        + j[0][2] * (j[1][0] * j[2][1] - j[1][1] * j[2][0]);
-    if det.abs() < 1e-12 {
+    if crate::general::kinematics::det_j(r, q[1], q[2]).abs() < 1e-12 {
         return false;
     }
-    // rows of J⁻¹ = adj(J)/det; only the x (column 0) and z (column 2)
-    // entries of each row: cofactors C_0k and C_2k
-    let cof = |a: usize, b: usize| {
-        let (r0, r1) = (
-            [0, 1, 2]
-                .into_iter()
-                .filter(|&i| i != a)
-                .collect::<Vec<_>>(),
-            [0, 1, 2]
-                .into_iter()
-                .filter(|&i| i != b)
-                .collect::<Vec<_>>(),
-        );
-        let m = j[r0[0]][r1[0]] * j[r0[1]][r1[1]] - j[r0[0]][r1[1]] * j[r0[1]][r1[0]];
-        if (a + b).is_multiple_of(2) {
-            m
-        } else {
-            -m
-        }
+    // the x and z columns of J⁻¹: the joints' rates for a unit motion of
+    // the end point along x and along z
+    let j = crate::general::kinematics::jacobian(r, q);
+    let solve = |b| crate::kinematics::ik::solve3(j, b);
+    let (Some(dx), Some(dz)) = (solve([1.0, 0.0, 0.0]), solve([0.0, 0.0, 1.0])) else {
+        return false;
     };
     (0..3).all(|k| {
         let Some(g) = limits.joints[k] else {
@@ -169,8 +152,7 @@ fn with_room(r: &Robot, limits: &Limits, q: crate::kinematics::Joints, h: f64) -
         let Some(t) = g.unwrap(q[k]) else {
             return false;
         };
-        // (J⁻¹)_{k,c} = C_{c,k} / det
-        let rate = (cof(0, k).powi(2) + cof(2, k).powi(2)).sqrt() / det.abs();
+        let rate = dx[k].hypot(dz[k]);
         let room = 2.0 * h * rate;
         t - g.min >= room && g.max - t >= room
     })
