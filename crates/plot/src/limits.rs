@@ -78,22 +78,16 @@ pub fn lines<DB: DrawingBackend>(
     width: u32,
 ) -> PlotResult<()> {
     let style = rgb(STOP).stroke_width(width);
-    let inside = |p: &[f64; 2]| {
-        (view.x.0..=view.x.1).contains(&p[0]) && (view.y.0..=view.y.1).contains(&p[1])
-    };
     for line in polylines {
-        let mut run: Vec<(i32, i32)> = Vec::new();
-        for p in line.iter().chain(std::iter::once(&[f64::NAN, f64::NAN])) {
-            if p[0].is_finite() && inside(p) {
-                let (u, v) = view.to_pixel(p[0], p[1]);
-                run.push((u.round() as i32, v.round() as i32));
-                continue;
-            }
-            if run.len() > 1 {
-                root.draw(&PathElement::new(std::mem::take(&mut run), style))
-                    .map_err(pe)?;
-            }
-            run.clear();
+        for run in crate::clip_polyline(line, view.x, view.y) {
+            let px: Vec<(i32, i32)> = run
+                .iter()
+                .map(|&(x, y)| {
+                    let (u, v) = view.to_pixel(x, y);
+                    (u.round() as i32, v.round() as i32)
+                })
+                .collect();
+            root.draw(&PathElement::new(px, style)).map_err(pe)?;
         }
     }
     Ok(())
