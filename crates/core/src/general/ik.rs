@@ -25,8 +25,8 @@
 use super::kinematics::{forward, frame2, jacobian, planar};
 use crate::error::{finite, Error, Result};
 use crate::kinematics::ik::{
-    roots_from, solve3, DegeneracyKind, Degenerate, IkSolutions, Joint, Theta3Roots, FK_TOL,
-    MAX_COORD,
+    root_count_from, roots_from, solve3, DegeneracyKind, Degenerate, IkSolutions, Joint,
+    Theta3Roots, FK_TOL, MAX_COORD,
 };
 use crate::math::angle::{angle_dist, wrap};
 use crate::robot::Robot;
@@ -147,6 +147,13 @@ impl Quartic {
     pub fn roots(&self, rho: f64, z: f64) -> Theta3Roots {
         let (c, natural) = self.coefficients(rho, z);
         roots_from(&c, natural)
+    }
+
+    /// The number of real roots θ3 of `F` at `(ρ, z)` — `roots(ρ, z).len()`
+    /// without refining the roots (the section's region counts).
+    pub fn count(&self, rho: f64, z: f64) -> usize {
+        let (c, natural) = self.coefficients(rho, z);
+        root_count_from(&c, natural)
     }
 }
 

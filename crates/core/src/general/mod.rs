@@ -101,6 +101,36 @@ fn of_family(man: &crate::Manipulator) -> GeneralGeometry {
     }
 }
 
+/// What a class map asks of a robot outside the family: the counts of
+/// [`GeneralGeometry`] that make its class, without the aspects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SectionClass {
+    /// Cusps of the section.
+    pub cusps: usize,
+    /// Nodes (ρ > 0).
+    pub nodes: usize,
+    /// The most solutions a point has.
+    pub max_solutions: usize,
+    /// A toroidal cavity.
+    pub cavity: bool,
+}
+
+/// The cusps, nodes, most solutions and cavity of `r` by the sampled
+/// analysis — the same numbers as [`sampled`], a third faster (the aspects
+/// are not counted).
+pub fn section_class(r: &Robot) -> SectionClass {
+    let curves = singular::curves(r, TORUS_GRID);
+    let cusps = singular::cusps_by_turning(r, &curves);
+    let nodes = singular::nodes(r, &curves, &cusps).len();
+    let (regions, counts) = regions::section_regions(r, &curves);
+    SectionClass {
+        cusps: cusps.len(),
+        nodes,
+        max_solutions: counts.iter().copied().max().unwrap_or(0),
+        cavity: regions.3,
+    }
+}
+
 /// The sampled analysis of any robot (the family's too, for the tests).
 pub fn sampled(r: &Robot) -> GeneralGeometry {
     let curves = singular::curves(r, TORUS_GRID);
@@ -186,6 +216,18 @@ mod tests {
             (5..40).contains(&cuspidal) && total >= 20,
             "{cuspidal} cuspidal, {total} cusps"
         );
+    }
+
+    #[test]
+    fn the_class_of_a_map_cell_is_the_full_analysiss() {
+        for r in kinematics::tests::robots(30) {
+            let (c, g) = (section_class(&r), sampled(&r));
+            assert_eq!(
+                (c.cusps, c.nodes, c.max_solutions, c.cavity),
+                (g.cusps, g.nodes, g.max_solutions, g.cavity),
+                "{r:?}"
+            );
+        }
     }
 
     #[test]

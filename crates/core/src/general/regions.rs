@@ -3,20 +3,18 @@
 //! joined into connected regions.
 //!
 //! The count changes only across the images of the singular curves (by 2),
-//! so a block of the grid that no image passes through has one count: the
-//! grid is cut into blocks of [`BLOCK`] × [`BLOCK`] cells, the blocks within
-//! a cell of an image point (the images sampled at most half a cell apart)
-//! are counted cell by cell, every other block once at its centre. This
-//! counts about a fifth of the cells and gives the same counts as all of
-//! them (tested on random robots).
+//! so two side by side cells have one count unless an image passes between
+//! their centres. The cells an image passes through and their neighbours
+//! (the images sampled at most half a cell apart) are counted one by one;
+//! every other cell takes the count of its connected piece of such cells,
+//! flooded from a counted neighbour (a piece with none is counted once).
+//! This counts about a tenth of the cells and gives the same counts as all
+//! of them (tested on random robots).
 
 use super::ik::Quartic;
 use super::singular::Curve;
 use super::SECTION_GRID;
 use crate::robot::Robot;
-
-/// Side of a block, in cells.
-pub const BLOCK: usize = 4;
 
 /// The grid: `nr × nz` cells over `[0, rmax] × [−zmax, zmax]`, row-major
 /// from `z = −zmax`, counts at the cell centres.
@@ -60,18 +58,65 @@ impl SectionGrid {
 
     /// [`SectionGrid::counts`] and how many points it solved.
     pub fn counts_solving(&self, r: &Robot, curves: &[Curve]) -> (Vec<usize>, usize) {
-        let (bw, bh) = (self.nr.div_ceil(BLOCK), self.nz.div_ceil(BLOCK));
-        let cell = (self.rmax / self.nr as f64, 2.0 * self.zmax / self.nz as f64);
-        let mut near = vec![false; bw * bh];
-        let mut mark = |rho: f64, z: f64| {
-            for (dr, dz) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
-                let i = ((rho + dr * cell.0) / cell.0).floor();
-                let j = ((z + self.zmax + dz * cell.1) / cell.1).floor();
-                if i >= 0.0 && j >= 0.0 {
-                    let (bi, bj) = (i as usize / BLOCK, j as usize / BLOCK);
-                    if bi < bw && bj < bh {
-                        near[bj * bw + bi] = true;
+        let (nr, nz) = (self.nr, self.nz);
+        let near = self.near_cells(curves);
+        let q = Quartic::new(r);
+        const UNSET: usize = usize::MAX;
+        let mut out = vec![UNSET; nr * nz];
+        let mut solved = 0;
+        for k in 0..nr * nz {
+            if near[k] {
+                let (rho, z) = self.centre(k % nr, k / nr);
+                out[k] = q.count(rho, z);
+                solved += 1;
+            }
+        }
+        // the far cells: one count per connected piece, flooded from a
+        // near neighbour's count or, for a piece with none, its first cell's
+        let mut stack = Vec::new();
+        for k0 in 0..nr * nz {
+            if out[k0] != UNSET {
+                continue;
+            }
+            let n = match self.neighbours(k0).find(|&m| near[m]) {
+                Some(m) => out[m],
+                None => {
+                    let (rho, z) = self.centre(k0 % nr, k0 / nr);
+                    solved += 1;
+                    q.count(rho, z)
+                }
+            };
+            out[k0] = n;
+            stack.push(k0);
+            while let Some(k) = stack.pop() {
+                for m in self.neighbours(k) {
+                    if out[m] == UNSET {
+                        out[m] = n;
+                        stack.push(m);
                     }
+                }
+            }
+        }
+        (out, solved)
+    }
+
+    /// The cells an image passes through and their eight neighbours (the
+    /// images sampled at most half a cell apart): no image crosses the
+    /// segment between two side by side centres unless both are near.
+    fn near_cells(&self, curves: &[Curve]) -> Vec<bool> {
+        let (nr, nz) = (self.nr, self.nz);
+        let cell = (self.rmax / nr as f64, 2.0 * self.zmax / nz as f64);
+        let mut near = vec![false; nr * nz];
+        let mut mark = |rho: f64, z: f64| {
+            let i = (rho / cell.0).floor();
+            let j = ((z + self.zmax) / cell.1).floor();
+            if !(i > -2.0 && j > -2.0 && i < nr as f64 + 1.0 && j < nz as f64 + 1.0) {
+                return;
+            }
+            let (i, j) = (i as i64, j as i64);
+            for jj in (j - 1).max(0)..=(j + 1).min(nz as i64 - 1) {
+                for ii in (i - 1).max(0)..=(i + 1).min(nr as i64 - 1) {
+                    near[jj as usize * nr + ii as usize] = true;
                 }
             }
         };
@@ -89,32 +134,21 @@ impl SectionGrid {
                 }
             }
         }
-        let q = Quartic::new(r);
-        let mut out = vec![0; self.nr * self.nz];
-        let mut solved = 0;
-        for bj in 0..bh {
-            for bi in 0..bw {
-                let (i0, j0) = (bi * BLOCK, bj * BLOCK);
-                let (i1, j1) = ((i0 + BLOCK).min(self.nr), (j0 + BLOCK).min(self.nz));
-                if near[bj * bw + bi] {
-                    for j in j0..j1 {
-                        for i in i0..i1 {
-                            let (rho, z) = self.centre(i, j);
-                            out[j * self.nr + i] = q.roots(rho, z).len();
-                        }
-                    }
-                    solved += (i1 - i0) * (j1 - j0);
-                } else {
-                    let (rho, z) = self.centre((i0 + i1 - 1) / 2, (j0 + j1 - 1) / 2);
-                    let n = q.roots(rho, z).len();
-                    solved += 1;
-                    for j in j0..j1 {
-                        out[j * self.nr + i0..j * self.nr + i1].fill(n);
-                    }
-                }
-            }
-        }
-        (out, solved)
+        near
+    }
+
+    /// The cells side by side with cell `k` (row-major index).
+    fn neighbours(&self, k: usize) -> impl Iterator<Item = usize> {
+        let (nr, nz) = (self.nr, self.nz);
+        let (i, j) = (k % nr, k / nr);
+        [
+            (i > 0).then(|| k - 1),
+            (i + 1 < nr).then(|| k + 1),
+            (j > 0).then(|| k - nr),
+            (j + 1 < nz).then(|| k + nr),
+        ]
+        .into_iter()
+        .flatten()
     }
 }
 

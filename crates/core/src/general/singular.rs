@@ -77,43 +77,54 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     let hid = |i: usize, j: usize| 2 * ((j % n) * n + (i % n));
     let vid = |i: usize, j: usize| 2 * ((j % n) * n + (i % n)) + 1;
     let cut = |a: f64, b: f64| (a < 0.0) != (b < 0.0);
-    let mut links: Vec<Vec<usize>> = vec![Vec::new(); 2 * n * n];
+    // each crossing joins at most two others (one per cell of its edge)
+    const NONE: usize = usize::MAX;
+    let mut links: Vec<[usize; 2]> = vec![[NONE; 2]; 2 * n * n];
+    let mut link = |a: usize, b: usize| {
+        for (x, y) in [(a, b), (b, a)] {
+            let l = &mut links[x];
+            if l[0] == NONE {
+                l[0] = y;
+            } else {
+                l[1] = y;
+            }
+        }
+    };
     for j in 0..n {
         for i in 0..n {
             let (v00, v10, v11, v01) = (val(i, j), val(i + 1, j), val(i + 1, j + 1), val(i, j + 1));
             // the cell's crossings, counter-clockwise from the bottom edge
-            let mut e = Vec::with_capacity(4);
-            if cut(v00, v10) {
-                e.push(hid(i, j));
+            let mut e = [0usize; 4];
+            let mut ne = 0;
+            for (cuts, id) in [
+                (cut(v00, v10), hid(i, j)),
+                (cut(v10, v11), vid(i + 1, j)),
+                (cut(v11, v01), hid(i, j + 1)),
+                (cut(v01, v00), vid(i, j)),
+            ] {
+                if cuts {
+                    e[ne] = id;
+                    ne += 1;
+                }
             }
-            if cut(v10, v11) {
-                e.push(vid(i + 1, j));
-            }
-            if cut(v11, v01) {
-                e.push(hid(i, j + 1));
-            }
-            if cut(v01, v00) {
-                e.push(vid(i, j));
-            }
-            let pairs: Vec<(usize, usize)> = match e.len() {
-                2 => vec![(e[0], e[1])],
+            match ne {
+                2 => link(e[0], e[1]),
                 4 => {
                     // a saddle: the centre's sign says which corners connect
                     let c = 0.25 * (v00 + v10 + v11 + v01);
                     if (c < 0.0) == (v00 < 0.0) {
-                        vec![(e[0], e[1]), (e[2], e[3])]
+                        link(e[0], e[1]);
+                        link(e[2], e[3]);
                     } else {
-                        vec![(e[0], e[3]), (e[1], e[2])]
+                        link(e[0], e[3]);
+                        link(e[1], e[2]);
                     }
                 }
-                _ => vec![],
-            };
-            for (a, b) in pairs {
-                links[a].push(b);
-                links[b].push(a);
+                _ => {}
             }
         }
     }
+    let degree = |l: &[usize; 2]| l.iter().filter(|&&x| x != NONE).count();
     let point = |id: usize| -> [f64; 2] {
         let k = id / 2;
         let (i, j) = (k % n, k / n);
@@ -128,13 +139,13 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     let mut seen = vec![false; 2 * n * n];
     let mut out = Vec::new();
     for start in 0..2 * n * n {
-        if seen[start] || links[start].len() != 2 {
+        if seen[start] || degree(&links[start]) != 2 {
             continue;
         }
         let mut ids = vec![start];
         seen[start] = true;
         let (mut prev, mut cur) = (start, links[start][0]);
-        while cur != start && !seen[cur] && links[cur].len() == 2 {
+        while cur != start && !seen[cur] && degree(&links[cur]) == 2 {
             seen[cur] = true;
             ids.push(cur);
             let next = if links[cur][0] == prev {
@@ -425,21 +436,26 @@ impl AspectGrid {
                 }
             }
         }
-        let mut names: std::collections::HashMap<usize, usize> = Default::default();
+        // each root's label, in the order the roots are first met
+        let mut names = vec![usize::MAX; n * n];
+        let mut count = 0;
         let labels = (0..n * n)
             .map(|k| {
                 if sign[k] == 0 {
                     return usize::MAX;
                 }
                 let root = uf.find(k);
-                let next = names.len();
-                *names.entry(root).or_insert(next)
+                if names[root] == usize::MAX {
+                    names[root] = count;
+                    count += 1;
+                }
+                names[root]
             })
             .collect();
         AspectGrid {
             n,
             labels,
-            count: names.len(),
+            count,
             sign,
         }
     }

@@ -166,6 +166,7 @@ fn noise_scale(man: &Manipulator, rho: f64, z: f64, c: &[f64; 5]) -> f64 {
 }
 
 /// `(F(θ), F'(θ))`.
+#[cfg(test)]
 pub(crate) fn eval_trig(c: &[f64; 5], th: f64) -> (f64, f64) {
     let (s, co) = th.sin_cos();
     let (s2, c2) = (2.0 * s * co, co * co - s * s);
@@ -277,18 +278,15 @@ fn cubic_real_roots(b: [f64; 3]) -> ([f64; 3], usize) {
     let pts = &xs[..=nx];
     let mut out = [0.0; 3];
     let mut n = 0;
-    let vals: Vec<f64> = pts
-        .iter()
-        .enumerate()
-        .map(|(i, &x)| {
-            let v = f(x);
-            if i > 0 && i < nx && v.abs() <= noise(x) {
-                0.0
-            } else {
-                v
-            }
-        })
-        .collect();
+    let mut vals = [0.0; 4];
+    for (i, &x) in pts.iter().enumerate() {
+        let v = f(x);
+        vals[i] = if i > 0 && i < nx && v.abs() <= noise(x) {
+            0.0
+        } else {
+            v
+        };
+    }
     let mut g = f;
     for i in 0..nx {
         let (a, fa, c, fc) = (pts[i], vals[i], pts[i + 1], vals[i + 1]);
@@ -304,6 +302,143 @@ fn cubic_real_roots(b: [f64; 3]) -> ([f64; 3], usize) {
     (out, n)
 }
 
+/// One candidate φ = kπ/4 of the half-angle substitution, its sines and
+/// cosines (of φ and 2φ) and those of φ + π (the point t = ∞), computed
+/// once.
+#[derive(Clone, Copy)]
+struct PhiCandidate {
+    phi: f64,
+    sc1: (f64, f64),
+    sc2: (f64, f64),
+    /// `(sin, cos, sin 2θ, cos 2θ)` at θ = φ + π, as `F` is evaluated
+    /// at θ (sin 2θ and cos 2θ formed from sin θ and cos θ).
+    at_opposite: [f64; 4],
+}
+
+/// The eight candidates (the same numbers `sin_cos` gives on each call:
+/// the roots are unchanged, bit for bit, from evaluating them per call).
+fn phi_table() -> &'static [PhiCandidate; 8] {
+    static TABLE: std::sync::OnceLock<[PhiCandidate; 8]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        std::array::from_fn(|k| {
+            let phi = k as f64 * PI / 4.0;
+            let (s, co) = (phi + PI).sin_cos();
+            PhiCandidate {
+                phi,
+                sc1: phi.sin_cos(),
+                sc2: (2.0 * phi).sin_cos(),
+                at_opposite: [s, co, 2.0 * s * co, co * co - s * s],
+            }
+        })
+    })
+}
+
+/// `F(θ)` from the tabulated `[sin θ, cos θ, sin 2θ, cos 2θ]`.
+fn trig_value(c: &[f64; 5], t: [f64; 4]) -> f64 {
+    let [s, co, s2, c2] = t;
+    c[0] + c[1] * co + c[2] * s + c[3] * c2 + c[4] * s2
+}
+
+/// The half-angle quartic of `F` bracketed: `t = tan((θ3 − φ)/2)` with φ
+/// chosen so that θ3 = φ + π (t = ∞) is far from a root, the monic quartic
+/// `a`, and its values `vs` at `xs`: −bound, its critical points (values
+/// within rounding of zero set to 0) and +bound.
+struct Bracketed {
+    phi: f64,
+    a: [f64; 4],
+    xs: [f64; 5],
+    vs: [f64; 5],
+    is_crit: [bool; 5],
+    nx: usize,
+}
+
+impl Bracketed {
+    /// `None` when `F ≡ 0` within rounding (every θ3 is a root).
+    fn new(c: &[f64; 5], natural: f64) -> Option<Bracketed> {
+        // φ maximising |F(φ + π)| among 8 candidates
+        let table = phi_table();
+        let mut best_k = 0;
+        let mut best = -1.0;
+        for (k, p) in table.iter().enumerate() {
+            let v = trig_value(c, p.at_opposite).abs();
+            if v > best {
+                best = v;
+                best_k = k;
+            }
+        }
+        if best <= 16.0 * f64::EPSILON * natural {
+            // a degree-2 trigonometric polynomial vanishing at 8 points is ≡ 0
+            return None;
+        }
+        let PhiCandidate {
+            phi,
+            sc1: (s1, c1),
+            sc2: (s2, c2),
+            ..
+        } = table[best_k];
+        let a0 = c[0];
+        let a1 = c[1] * c1 + c[2] * s1;
+        let b1 = c[2] * c1 - c[1] * s1;
+        let a2 = c[3] * c2 + c[4] * s2;
+        let b2 = c[4] * c2 - c[3] * s2;
+        let q4 = a0 - a1 + a2;
+        let a = [
+            (2.0 * b1 - 4.0 * b2) / q4,
+            (2.0 * a0 - 6.0 * a2) / q4,
+            (2.0 * b1 + 4.0 * b2) / q4,
+            (a0 + a1 + a2) / q4,
+        ];
+        // rounding noise of q(t)/q4: F's terms are of order `natural`
+        let rel = natural / q4.abs();
+        let noise = |t: f64, mag: f64| 2.0 * f64::EPSILON * (mag + rel * (1.0 + t * t).powi(2));
+        let (crit, nc) = cubic_real_roots([0.75 * a[0], 0.5 * a[1], 0.25 * a[2]]);
+        let bound = 1.0 + a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut xs = [0.0; 5];
+        let mut vs = [0.0; 5];
+        let mut is_crit = [false; 5];
+        xs[0] = -bound;
+        vs[0] = monic4(&a, -bound).0;
+        let mut nx = 1;
+        for &x in &crit[..nc] {
+            let (v, mag) = monic4(&a, x);
+            xs[nx] = x;
+            vs[nx] = if v.abs() <= noise(x, mag) { 0.0 } else { v };
+            is_crit[nx] = true;
+            nx += 1;
+        }
+        xs[nx] = bound;
+        vs[nx] = monic4(&a, bound).0;
+        nx += 1;
+        Some(Bracketed {
+            phi,
+            a,
+            xs,
+            vs,
+            is_crit,
+            nx,
+        })
+    }
+
+    /// The number of distinct real roots: double roots at critical points
+    /// and sign changes between the bracket points (at most 4).
+    fn count(&self) -> usize {
+        let vs = &self.vs;
+        let doubles = (0..self.nx)
+            .filter(|&i| self.is_crit[i] && vs[i] == 0.0)
+            .count();
+        let changes = (0..self.nx - 1)
+            .filter(|&i| vs[i] * vs[i + 1] < 0.0)
+            .count();
+        (doubles + changes).min(4)
+    }
+}
+
+/// The number of distinct real roots of `F` with coefficients `c` (what
+/// [`roots_from`] would list, without refining them; 0 when `F ≡ 0`).
+pub(crate) fn root_count_from(c: &[f64; 5], natural: f64) -> usize {
+    Bracketed::new(c, natural).map_or(0, |b| b.count())
+}
+
 pub(crate) fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
     let mut out = Theta3Roots {
         values: [0.0; 4],
@@ -313,57 +448,18 @@ pub(crate) fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
         near: [0.0; 3],
         nnear: 0,
     };
-    // φ maximising |F(φ + π)| among 8 candidates
-    let mut phi = 0.0;
-    let mut best = -1.0;
-    for k in 0..8 {
-        let cand = k as f64 * PI / 4.0;
-        let v = eval_trig(c, cand + PI).0.abs();
-        if v > best {
-            best = v;
-            phi = cand;
-        }
-    }
-    if best <= 16.0 * f64::EPSILON * natural {
-        // a degree-2 trigonometric polynomial vanishing at 8 points is ≡ 0
+    let Some(Bracketed {
+        phi,
+        a,
+        xs,
+        vs,
+        is_crit,
+        nx,
+    }) = Bracketed::new(c, natural)
+    else {
         out.vanishes = true;
         return out;
-    }
-    let (s1, c1) = phi.sin_cos();
-    let (s2, c2) = (2.0 * phi).sin_cos();
-    let a0 = c[0];
-    let a1 = c[1] * c1 + c[2] * s1;
-    let b1 = c[2] * c1 - c[1] * s1;
-    let a2 = c[3] * c2 + c[4] * s2;
-    let b2 = c[4] * c2 - c[3] * s2;
-    let q4 = a0 - a1 + a2;
-    let a = [
-        (2.0 * b1 - 4.0 * b2) / q4,
-        (2.0 * a0 - 6.0 * a2) / q4,
-        (2.0 * b1 + 4.0 * b2) / q4,
-        (a0 + a1 + a2) / q4,
-    ];
-    // rounding noise of q(t)/q4: F's terms are of order `natural`
-    let rel = natural / q4.abs();
-    let noise = |t: f64, mag: f64| 2.0 * f64::EPSILON * (mag + rel * (1.0 + t * t).powi(2));
-    let (crit, nc) = cubic_real_roots([0.75 * a[0], 0.5 * a[1], 0.25 * a[2]]);
-    let bound = 1.0 + a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let mut xs = [0.0; 5];
-    let mut vs = [0.0; 5];
-    let mut is_crit = [false; 5];
-    xs[0] = -bound;
-    vs[0] = monic4(&a, -bound).0;
-    let mut nx = 1;
-    for &x in &crit[..nc] {
-        let (v, mag) = monic4(&a, x);
-        xs[nx] = x;
-        vs[nx] = if v.abs() <= noise(x, mag) { 0.0 } else { v };
-        is_crit[nx] = true;
-        nx += 1;
-    }
-    xs[nx] = bound;
-    vs[nx] = monic4(&a, bound).0;
-    nx += 1;
+    };
     let mut g = |t: f64| monic4(&a, t).0;
     let push = |t: f64, double: bool, out: &mut Theta3Roots| {
         let th = wrap(phi + 2.0 * t.atan());

@@ -18,12 +18,12 @@
 
 use crate::classify::{classify, Topology};
 use crate::error::{Error, Result};
-use crate::general::analyse;
+use crate::general::section_class;
 use crate::robot::Robot;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A robot parameter a map can run along.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Param {
     /// d3 (units of d2).
@@ -94,7 +94,7 @@ impl Param {
 }
 
 /// A robot's six parameters as a map holds them (α in degrees).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RobotParams {
     /// d3.
     pub d3: f64,
@@ -212,7 +212,7 @@ impl Axis {
 }
 
 /// The class of one robot of a map.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct CellClass {
     /// Cusps of the section.
     pub cusps: usize,
@@ -234,18 +234,19 @@ impl CellClass {
     /// The class of `r`: for a robot of the family, its workspace topology
     /// by the closed form and that topology's cusps, nodes, cavity and
     /// solutions (exact, as the family's map); for any other robot, the
-    /// general analysis ([`analyse`]).
+    /// general analysis ([`section_class`]: the numbers of
+    /// [`crate::general::analyse`]).
     pub fn of(r: &Robot) -> CellClass {
         if let Some(man) = r.as_family() {
             return CellClass::of_topology(classify(&man).wt);
         }
-        let g = analyse(r);
+        let g = section_class(r);
         CellClass {
             cusps: g.cusps,
             nodes: g.nodes,
             max_solutions: g.max_solutions,
             cavity: g.cavity,
-            cuspidal: g.cuspidal,
+            cuspidal: g.cusps > 0,
             wt: None,
         }
     }

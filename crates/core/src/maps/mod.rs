@@ -2,6 +2,7 @@
 //! parameters in [`classes`] (read within joint stops in [`within`]); the
 //! progressive engine of the page's overlays in [`progressive`].
 
+pub mod class_plan;
 pub mod classes;
 pub mod progressive;
 pub mod within;
