@@ -138,6 +138,7 @@ fn effect(app: &Shared, e: Effect) {
         }
         Effect::Post { worker, job } => post(app, worker, ToWorker::Map(job)),
         Effect::PostDesign { worker, job } => post(app, worker, ToWorker::Design(job)),
+        Effect::PostClasses { worker, job } => post(app, worker, ToWorker::Classes(job)),
         Effect::StartTimer => {
             let app2 = app.clone();
             let t = Interval::new(30, move || dispatch(&app2, Msg::AnimTick));

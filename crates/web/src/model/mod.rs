@@ -8,6 +8,7 @@
 //! selections, drags and pinches; [`panels`] builds the panels' scenes and
 //! draws them on any plotters backend.
 
+pub mod class_map;
 pub mod design;
 pub mod design_form;
 pub mod general_panels;

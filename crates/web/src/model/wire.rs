@@ -8,6 +8,7 @@
 //! domain, an objective not computed) travel as `null` and come back `NaN`.
 //! Floats cross bit for bit (serde_json's `float_roundtrip`).
 
+use crate::model::class_map::{self, ClassJob, ClassReply};
 use crate::model::design::{self, DesignJob, DesignReply};
 use crate::model::overlay::{self, Job, Reply};
 use serde::{Deserialize, Serialize};
@@ -19,6 +20,8 @@ pub enum ToWorker {
     Map(Job),
     /// Points of a design search.
     Design(DesignJob),
+    /// Cells of a class map.
+    Classes(ClassJob),
 }
 
 /// A worker's answer.
@@ -28,6 +31,8 @@ pub enum FromWorker {
     Map(Reply),
     /// To a design job.
     Design(DesignReply),
+    /// To a class-map job.
+    Classes(ClassReply),
     /// To a job the worker could not read or compute at all (which of the
     /// two it was is unknown): why.
     Failed(String),
@@ -63,6 +68,7 @@ pub fn work(job: &str) -> String {
     match ToWorker::from_wire(job) {
         Ok(ToWorker::Map(j)) => FromWorker::Map(overlay::answer(&j)),
         Ok(ToWorker::Design(j)) => FromWorker::Design(design::answer(&j)),
+        Ok(ToWorker::Classes(j)) => FromWorker::Classes(class_map::answer(&j)),
         Err(e) => FromWorker::Failed(e),
     }
     .to_wire()

@@ -25,6 +25,7 @@ pub fn attach(app: &Shared) {
             let msg = match reply {
                 Ok(FromWorker::Map(r)) => Msg::Worker(k, r),
                 Ok(FromWorker::Design(r)) => Msg::DesignWorker(k, r),
+                Ok(FromWorker::Classes(r)) => Msg::ClassWorker(k, r),
                 Ok(FromWorker::Failed(error)) | Err(error) => {
                     Msg::WorkerGarbled { worker: k, error }
                 }

@@ -1,6 +1,7 @@
 //! The parameter map's messages: presses, drags, nudges, zooms, the r2
 //! slider, and the view keys of a hash.
 
+use super::class_handlers::{self, hover_text, select_at, wants_classes};
 use super::handlers::*;
 use super::overlay_handlers::restart_overlay;
 use super::select::try_select;
@@ -17,6 +18,30 @@ pub(super) fn map_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
             }
             Err(e) => reject(s, e),
         },
+        Msg::MapDown(x, y) if wants_classes(s) => {
+            s.dragging = true;
+            s.drag_moved = false;
+            select_at(s, x, y, false, now)
+        }
+        Msg::MapMove(p) if wants_classes(s) => {
+            s.hover[0] = p.map(|(x, y)| hover_text(s, x, y)).unwrap_or_default();
+            let mut u = Update::texts();
+            if let (true, Some((x, y))) = (s.dragging, p) {
+                s.drag_moved = true;
+                let sel = select_at(s, x, y, false, now);
+                u.redraw = u.redraw.or(sel.redraw);
+                u.effects.extend(sel.effects);
+            }
+            u
+        }
+        Msg::MapUp(p) if wants_classes(s) => {
+            let moved = std::mem::take(&mut s.drag_moved);
+            s.dragging = false;
+            match p.filter(|_| moved) {
+                Some((x, y)) => select_at(s, x, y, true, now),
+                None => write_hash(s),
+            }
+        }
         Msg::MapDown(d3, d4) => {
             s.dragging = true;
             s.drag_moved = false;
@@ -64,6 +89,16 @@ pub(super) fn map_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
 
 /// The map's view: nudges of the selection, zooms, the default window.
 fn view_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
+    if wants_classes(s) {
+        return match msg {
+            Msg::Nudge { dx, dy, big } => {
+                let u = class_handlers::nudge(s, dx, dy, big, now);
+                step_hash(s, u, now)
+            }
+            Msg::Zoom(cx, cy, f) => class_handlers::zoom(s, cx, cy, f, now),
+            _ => update(s, Msg::MapAxesDefault, now),
+        };
+    }
     match msg {
         Msg::Nudge { dx, dy, big } => {
             let m = s.man();

@@ -150,6 +150,13 @@ pub struct PageState {
     pub limits: ortho3r_core::limits::Limits,
     /// What the stops do to the selected robot, when it has stops.
     pub stops: Option<crate::model::joint_stops::Stops>,
+    /// The parameter map's axes (d3 × d4 by default).
+    pub axes: crate::model::class_map::MapAxes,
+    /// The class map shown instead of the family's map (other axes, or a
+    /// robot outside the family), computed or being computed.
+    pub classes: Option<crate::model::class_map::ClassRun>,
+    /// Generation of the class map (bumped on every restart).
+    pub class_gen: u32,
 }
 
 /// Rows of the overlay grid for a width of 200 columns (the map panel's
@@ -208,6 +215,9 @@ impl PageState {
             general: None,
             limits: Default::default(),
             stops: None,
+            axes: crate::model::class_map::MapAxes::DEFAULT,
+            classes: None,
+            class_gen: 0,
         }
     }
 
@@ -251,6 +261,7 @@ impl PageState {
         let mut h = hash::format(&self.sel.man);
         h.push_str(&self.twist.hash_part());
         h.push_str(&crate::model::joint_stops::hash_part(&self.limits));
+        h.push_str(&self.axes.hash_part());
         if let Some(d) = &self.design {
             h.push('&');
             h.push_str(&ortho3r_core::design::syntax::to_hash(&d.search.query));
@@ -384,6 +395,7 @@ impl PageState {
     }
 }
 
+mod class_handlers;
 mod design_handlers;
 mod gestures;
 mod map_handlers;

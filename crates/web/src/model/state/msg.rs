@@ -28,6 +28,18 @@ pub enum Msg {
     /// Back to the orthogonal family (the twists −90°, 90°, r3 = 0), the
     /// lengths kept.
     Family,
+    /// The map's axes as typed: for each axis its parameter's name, MIN
+    /// and MAX (the map's Apply or Enter in its fields).
+    MapAxes {
+        /// Horizontal: name, min, max.
+        x: [String; 3],
+        /// Vertical: name, min, max.
+        y: [String; 3],
+    },
+    /// The map's axes back to d3 × d4.
+    MapAxesDefault,
+    /// A worker's answer to a class-map job.
+    ClassWorker(usize, crate::model::class_map::ClassReply),
     /// The r2 slider moved (d3 and d4 stay).
     R2Slider(String),
     /// A pointer event on the map, in client pixels, with the map's
@@ -329,6 +341,13 @@ pub enum Effect {
         worker: usize,
         /// The job.
         job: Job,
+    },
+    /// Post a class-map job to worker `worker`.
+    PostClasses {
+        /// Worker index.
+        worker: usize,
+        /// The job.
+        job: crate::model::class_map::ClassJob,
     },
     /// Post a design job to worker `worker`.
     PostDesign {

@@ -65,6 +65,10 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     let Some(index) = s.overlay_choice else {
         return Update::texts();
     };
+    if super::class_handlers::wants_classes(s) {
+        // the class map is shown: overlays are of the family's d3 × d4 map
+        return Update::texts();
+    }
     if !s.workers_available() {
         s.error = NO_WORKERS.into();
         return Update::texts();
@@ -109,7 +113,10 @@ pub(super) fn free_slot(s: &mut PageState, worker: usize) {
 pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> Update {
     free_slot(s, worker);
     let Some(o) = s.overlay.as_mut() else {
-        return Update::default();
+        return Update {
+            redraw: Redraw::default(),
+            effects: super::class_handlers::refill(s),
+        };
     };
     if r.gen != o.gen {
         // a cancelled map
@@ -153,6 +160,10 @@ pub(super) fn overlay_failed(s: &mut PageState, why: String) -> Update {
     if let Some(o) = s.overlay.as_mut() {
         o.fail(format!("a worker failed ({why})"));
         s.error = format!("the iso-value map stopped: a worker failed ({why})");
+    }
+    if let Some(c) = s.classes.as_mut() {
+        c.fail(format!("a worker failed ({why})"));
+        s.error = format!("the class map stopped: a worker failed ({why})");
     }
     Update {
         redraw: Redraw {

@@ -1,6 +1,7 @@
 //! [`update`]: the one place the page state changes. It routes each
 //! message to the handlers of its feature.
 
+use super::class_handlers::{class_msg, sync_classes};
 use super::design_handlers::*;
 use super::gestures::{map_pointer, section_pointer};
 use super::handlers::*;
@@ -36,8 +37,17 @@ fn to_family(s: &mut PageState, now: f64) -> Update {
     try_select(s, m.d3(), m.d4(), m.r2(), true, now)
 }
 
-/// Applies `msg` at time `now` (ms).
+/// Applies `msg` at time `now` (ms); the class map follows.
 pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
+    let mut u = route(s, msg, now);
+    let c = sync_classes(s, now);
+    u.redraw = u.redraw.or(c.redraw);
+    u.effects.extend(c.effects);
+    u
+}
+
+/// Routes `msg` to its feature's handlers.
+fn route(s: &mut PageState, msg: Msg, now: f64) -> Update {
     if let Some(u) = family_only(s, &msg) {
         return u;
     }
@@ -45,6 +55,9 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::Hash(h) => on_hash(s, &h, now),
         m @ Msg::Apply { .. } => apply(s, m, now),
         Msg::Family => to_family(s, now),
+        m @ (Msg::MapAxes { .. } | Msg::MapAxesDefault | Msg::ClassWorker(..)) => {
+            class_msg(s, m, now)
+        }
         Msg::MapPointer { input, map } => map_pointer(s, input, map, now),
         Msg::SectionPointer { input, map } => section_pointer(s, input, map, now),
         Msg::PlaceTask(on) => {
@@ -192,6 +205,14 @@ fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
         (Err(e), _) => {
             s.error = format!("{e} — showing the last valid manipulator");
             Update::texts()
+        }
+    };
+    s.axes = match crate::model::class_map::MapAxes::from_hash(h) {
+        None => crate::model::class_map::MapAxes::DEFAULT,
+        Some(Ok(a)) => a,
+        Some(Err(e)) => {
+            s.error = format!("{e} — showing the d3 × d4 map");
+            crate::model::class_map::MapAxes::DEFAULT
         }
     };
     let d = design_from_hash(s, h, now);

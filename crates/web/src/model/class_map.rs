@@ -1,0 +1,451 @@
+//! The parameter map over any two of d3, d4, r2, r3, α2, α3: its axes as
+//! the page and the URL hold them (`mx=NAME:MIN:MAX&my=NAME:MIN:MAX`,
+//! absent: d3 × d4), and the class map computed in the web workers, coarse
+//! first and refined where the class changes.
+//!
+//! The main thread keeps the plan (a core [`ClassPlan`]) and hands out
+//! chunks of its order to the idle workers as [`ClassJob`]s; each worker
+//! classifies its cells ([`answer`], core only) and replies with a
+//! [`ClassReply`]. A generation number drops the replies of a cancelled
+//! map (the axes or a parameter not mapped changed).
+//!
+//! The map is shown instead of the family's d3 × d4 map when its axes are
+//! not the default or the robot is not of the family (its d3 × d4 plane is
+//! then a class map too: the family's WT regions do not apply).
+
+use crate::model::overlay::{COARSE_JOBS, IN_FLIGHT};
+use ortho3r_core::maps::class_plan::ClassPlan;
+use ortho3r_core::maps::classes::{Axis, CellClass, ClassMap, MapSpec, Param, RobotParams};
+use serde::{Deserialize, Serialize};
+
+/// Cells of the map (the panel's aspect, as the family's overlays).
+pub const COLUMNS: usize = 200;
+/// Rows.
+pub const ROWS: usize = 162;
+
+/// Cells in a job after the first level (a few tens of milliseconds each).
+const CHUNK: usize = 6;
+
+/// One axis as chosen: a parameter and its range (degrees for α).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AxisRange {
+    /// The parameter.
+    pub param: Param,
+    /// Low edge.
+    pub min: f64,
+    /// High edge.
+    pub max: f64,
+}
+
+impl AxisRange {
+    /// `NAME:MIN:MAX` (the hash's form; the core checks it).
+    pub fn parse(spec: &str) -> Result<AxisRange, String> {
+        let spec = spec.replace("%3A", ":").replace("%3a", ":");
+        let a = Axis::parse(&spec, 1).map_err(|e| e.to_string())?;
+        Ok(AxisRange {
+            param: a.param,
+            min: a.min,
+            max: a.max,
+        })
+    }
+
+    /// `NAME:MIN:MAX`.
+    pub fn format(&self) -> String {
+        format!(
+            "{}:{}:{}",
+            self.param.name(),
+            trim(self.min),
+            trim(self.max)
+        )
+    }
+
+    fn axis(&self, n: usize) -> Result<Axis, String> {
+        Axis::new(self.param, self.min, self.max, n).map_err(|e| e.to_string())
+    }
+}
+
+fn trim(v: f64) -> String {
+    let s = format!("{:.6}", v);
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
+}
+
+/// The two axes of the map.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MapAxes {
+    /// Horizontal.
+    pub x: AxisRange,
+    /// Vertical.
+    pub y: AxisRange,
+}
+
+impl MapAxes {
+    /// d3 × d4 over the family map's default window, `[0, 5]²`.
+    pub const DEFAULT: MapAxes = MapAxes {
+        x: AxisRange {
+            param: Param::D3,
+            min: 0.0,
+            max: 5.0,
+        },
+        y: AxisRange {
+            param: Param::D4,
+            min: 0.0,
+            max: 5.0,
+        },
+    };
+
+    /// The axes as typed (`mx`, `my` of the hash; two different
+    /// parameters).
+    pub fn parse(mx: &str, my: &str) -> Result<MapAxes, String> {
+        let (x, y) = (AxisRange::parse(mx)?, AxisRange::parse(my)?);
+        if x.param == y.param {
+            return Err(format!(
+                "the map's two axes are both {}: choose two different parameters",
+                x.param.name()
+            ));
+        }
+        Ok(MapAxes { x, y })
+    }
+
+    /// The axes of a hash: `None` without `mx`/`my` (both are needed),
+    /// `Some(Err)` when they do not make a map.
+    pub fn from_hash(h: &str) -> Option<Result<MapAxes, String>> {
+        let (mut mx, mut my) = (None, None);
+        for part in h.trim_start_matches('#').split('&') {
+            match part.split_once('=') {
+                Some(("mx", v)) => mx = Some(v),
+                Some(("my", v)) => my = Some(v),
+                _ => {}
+            }
+        }
+        match (mx, my) {
+            (None, None) => None,
+            (Some(x), Some(y)) => Some(MapAxes::parse(x, y)),
+            _ => Some(Err("a map needs both axes, mx and my".into())),
+        }
+    }
+
+    /// `&mx=…&my=…`, or nothing for the default axes.
+    pub fn hash_part(&self) -> String {
+        if *self == MapAxes::DEFAULT {
+            return String::new();
+        }
+        format!("&mx={}&my={}", self.x.format(), self.y.format())
+    }
+
+    /// The map of these axes with the other parameters of `fixed`, at
+    /// [`COLUMNS`] × [`ROWS`] cells.
+    pub fn spec(&self, fixed: RobotParams) -> Result<MapSpec, String> {
+        MapSpec::new(self.x.axis(COLUMNS)?, self.y.axis(ROWS)?, fixed).map_err(|e| e.to_string())
+    }
+}
+
+/// A job for a worker: cells of a class map.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ClassJob {
+    /// Generation of the map.
+    pub gen: u32,
+    /// Horizontal axis and its cells.
+    pub x: (AxisRange, usize),
+    /// Vertical axis and its cells.
+    pub y: (AxisRange, usize),
+    /// The parameters not mapped.
+    pub fixed: RobotParams,
+    /// Position of the chunk's first cell in the plan's order.
+    pub start: usize,
+    /// The cells as flattened `(column, row)` pairs.
+    pub cells: Vec<u32>,
+}
+
+/// A worker's answer to a [`ClassJob`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ClassReply {
+    /// Generation of the job.
+    pub gen: u32,
+    /// Position of the chunk in the plan's order.
+    pub start: usize,
+    /// The cells' classes, or why there are none.
+    pub classes: Result<Vec<CellClass>, String>,
+}
+
+/// The worker's side: classifies the job's cells (the spec validated
+/// again: a job is data from outside the worker).
+pub fn answer(job: &ClassJob) -> ClassReply {
+    let classes = (|| {
+        let spec = MapSpec::new(job.x.0.axis(job.x.1)?, job.y.0.axis(job.y.1)?, job.fixed)
+            .map_err(|e| e.to_string())?;
+        job.cells
+            .chunks_exact(2)
+            .map(|c| {
+                let (i, j) = (c[0] as usize, c[1] as usize);
+                if i >= spec.x.n || j >= spec.y.n {
+                    return Err(format!("cell ({i}, {j}) is outside the map"));
+                }
+                let p = spec.params_at(spec.x.centre(i), spec.y.centre(j));
+                let r = p.robot().map_err(|e| e.to_string())?;
+                Ok(CellClass::of(&r))
+            })
+            .collect()
+    })();
+    ClassReply {
+        gen: job.gen,
+        start: job.start,
+        classes,
+    }
+}
+
+/// A class map being computed or computed.
+#[derive(Debug, Clone)]
+pub struct ClassRun {
+    /// The plan and the classes.
+    pub plan: ClassPlan,
+    /// The axes.
+    pub axes: MapAxes,
+    /// Generation.
+    pub gen: u32,
+    next: usize,
+    first: usize,
+    received: usize,
+    workers: usize,
+    t0: f64,
+    /// Time to the first picture (ms): the first level received.
+    pub first_ms: Option<f64>,
+    /// Time to the full map (ms).
+    pub full_ms: Option<f64>,
+    /// Why the map stopped, if it did.
+    pub failed: Option<String>,
+    /// The picture so far (kept between replies).
+    picture: Option<ClassMap>,
+}
+
+impl ClassRun {
+    /// A new run of `spec` (of `axes`) for `workers` workers.
+    pub fn new(axes: MapAxes, spec: MapSpec, gen: u32, t0: f64, workers: usize) -> ClassRun {
+        let plan = ClassPlan::new(spec);
+        ClassRun {
+            first: plan.available(),
+            plan,
+            axes,
+            gen,
+            next: 0,
+            received: 0,
+            workers: workers.max(1),
+            t0,
+            first_ms: None,
+            full_ms: None,
+            failed: None,
+            picture: None,
+        }
+    }
+
+    /// Jobs for every worker with room (see `Overlay::dispatch`: the same
+    /// limits, the same shared `load`).
+    pub fn dispatch(&mut self, load: &mut [u8]) -> Vec<(usize, ClassJob)> {
+        let mut out = Vec::new();
+        if self.failed.is_some() {
+            return out;
+        }
+        loop {
+            let mut gave = false;
+            for (k, l) in load.iter_mut().enumerate() {
+                let limit = if self.next < self.first {
+                    COARSE_JOBS
+                } else {
+                    IN_FLIGHT
+                };
+                if *l >= limit {
+                    continue;
+                }
+                let Some(job) = self.next_job() else {
+                    return out;
+                };
+                *l += 1;
+                out.push((k, job));
+                gave = true;
+            }
+            if !gave {
+                return out;
+            }
+        }
+    }
+
+    fn next_job(&mut self) -> Option<ClassJob> {
+        let total = self.plan.available();
+        if self.next >= total {
+            return None;
+        }
+        let n = if self.next < self.first {
+            let jobs = COARSE_JOBS as usize * self.workers;
+            (self.first - self.next).min(self.first.div_ceil(jobs))
+        } else {
+            CHUNK
+        }
+        .min(total - self.next);
+        let spec = self.plan.spec;
+        let cells = self.plan.order()[self.next..self.next + n]
+            .iter()
+            .flat_map(|&(i, j)| [i, j])
+            .collect();
+        let job = ClassJob {
+            gen: self.gen,
+            x: (self.axes.x, spec.x.n),
+            y: (self.axes.y, spec.y.n),
+            fixed: spec.fixed,
+            start: self.next,
+            cells,
+        };
+        self.next += n;
+        Some(job)
+    }
+
+    /// Stores the classes of the job starting at `start`; `true` when the
+    /// picture changed enough to redraw (a level completed).
+    pub fn receive(
+        &mut self,
+        start: usize,
+        classes: &[CellClass],
+        now: f64,
+    ) -> Result<bool, String> {
+        if start + classes.len() > self.next {
+            return Err(format!(
+                "a reply for cells {start}..{} of {} handed out",
+                start + classes.len(),
+                self.next
+            ));
+        }
+        let mut level = false;
+        for (k, c) in classes.iter().enumerate() {
+            level |= self.plan.set(start + k, *c).map_err(|e| e.to_string())?;
+        }
+        self.received += classes.len();
+        if self.first_ms.is_none() && self.received >= self.first {
+            self.first_ms = Some(now - self.t0);
+        }
+        if self.full_ms.is_none() && self.plan.is_done() {
+            self.full_ms = Some(now - self.t0);
+        }
+        self.picture = self.plan.picture();
+        Ok(level)
+    }
+
+    /// Stops the map (the cells so far stay).
+    pub fn fail(&mut self, why: String) {
+        self.failed.get_or_insert(why);
+    }
+
+    /// The map as far as it is known (`None` before the first level).
+    pub fn picture(&self) -> Option<&ClassMap> {
+        self.picture.as_ref()
+    }
+
+    /// Every cell final.
+    pub fn done(&self) -> bool {
+        self.full_ms.is_some()
+    }
+
+    /// The status line.
+    pub fn status(&self) -> String {
+        let total = self.plan.spec.x.n * self.plan.spec.y.n;
+        let secs = |t: Option<f64>| t.map(|t| format!("{:.2} s", t / 1000.0));
+        let mut s = format!(
+            "class map {} × {}: {} of {total} cells classified",
+            self.axes.x.param.name(),
+            self.axes.y.param.name(),
+            self.plan.computed()
+        );
+        if let Some(t) = secs(self.first_ms) {
+            s.push_str(&format!(" · first picture {t}"));
+        }
+        match (secs(self.full_ms), &self.failed) {
+            (_, Some(why)) => s.push_str(&format!(" · stopped: {why}")),
+            (Some(t), None) => s.push_str(&format!(" · full map {t}")),
+            (None, None) => s.push_str(" · refining where the class changes…"),
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axes_round_trip_through_the_hash_and_refuse_nonsense() {
+        let a = MapAxes::parse("d3:0.5:4", "alpha3:60:120").unwrap();
+        let h = a.hash_part();
+        assert_eq!(h, "&mx=d3:0.5:4&my=alpha3:60:120");
+        assert_eq!(MapAxes::from_hash(&format!("#d3=2{h}")), Some(Ok(a)));
+        assert_eq!(MapAxes::from_hash("#d3=2&d4=1"), None);
+        assert_eq!(MapAxes::DEFAULT.hash_part(), "");
+        for (x, y) in [
+            ("d3:1:1", "d4:0:2"),
+            ("d3:0:2", "d3:1:2"),
+            ("q:0:1", "d4:0:1"),
+            ("d3:0", "d4:0:1"),
+        ] {
+            assert!(MapAxes::parse(x, y).is_err(), "{x} {y}");
+        }
+        assert!(MapAxes::from_hash("#mx=d3:0:2").unwrap().is_err());
+        // a colon escaped by the address bar
+        assert_eq!(
+            MapAxes::from_hash("#mx=d3%3A0.5%3A4&my=alpha3:60:120"),
+            Some(Ok(a))
+        );
+    }
+
+    #[test]
+    fn a_run_hands_out_every_cell_once_and_its_classes_equal_the_cores() {
+        let axes = MapAxes::parse("d3:0.5:4", "alpha3:40:140").unwrap();
+        let spec = MapSpec::new(
+            axes.x.axis(40).unwrap(),
+            axes.y.axis(30).unwrap(),
+            RobotParams::DEFAULT,
+        )
+        .unwrap();
+        let mut run = ClassRun::new(axes, spec, 7, 0.0, 2);
+        let mut load = vec![0u8; 2];
+        let mut queue: Vec<(usize, ClassJob)> = run.dispatch(&mut load);
+        let mut t = 0.0;
+        while let Some((w, job)) = queue.pop() {
+            load[w] -= 1;
+            let wire = crate::model::wire::ToWorker::Classes(job.clone()).to_wire();
+            let reply =
+                match crate::model::wire::FromWorker::from_wire(&crate::model::wire::work(&wire)) {
+                    Ok(crate::model::wire::FromWorker::Classes(r)) => r,
+                    other => panic!("{other:?}"),
+                };
+            assert_eq!((reply.gen, reply.start), (7, job.start));
+            t += 10.0;
+            run.receive(reply.start, &reply.classes.unwrap(), t)
+                .unwrap();
+            queue.extend(run.dispatch(&mut load));
+        }
+        assert!(run.done() && run.first_ms.is_some(), "{}", run.status());
+        let mut direct = ClassPlan::new(spec);
+        direct.run().unwrap();
+        assert_eq!(run.picture(), direct.picture().as_ref());
+        // a job from outside: cells off the map, a broken spec
+        let mut job = run.next_job_for_test();
+        job.cells = vec![999, 0];
+        assert!(answer(&job).classes.is_err());
+        job.x.0.min = f64::NAN;
+        assert!(answer(&job).classes.is_err());
+    }
+
+    impl ClassRun {
+        fn next_job_for_test(&self) -> ClassJob {
+            ClassJob {
+                gen: self.gen,
+                x: (self.axes.x, self.plan.spec.x.n),
+                y: (self.axes.y, self.plan.spec.y.n),
+                fixed: self.plan.spec.fixed,
+                start: 0,
+                cells: vec![0, 0],
+            }
+        }
+    }
+}

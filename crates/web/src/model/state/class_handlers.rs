@@ -1,0 +1,285 @@
+//! The class map's messages (its axes, the workers' replies) and keeping
+//! it in step with the selected robot: [`sync_classes`] runs after every
+//! message and restarts the map when its axes or a parameter it does not
+//! map changed, or drops it when the family's map is shown again.
+
+use super::handlers::{reject, round4};
+use super::overlay_handlers::{free_slot, restart_overlay};
+use super::select::try_select;
+use super::*;
+use crate::model::class_map::{AxisRange, ClassReply, ClassRun, MapAxes};
+use crate::model::robot_edit::Twist;
+use ortho3r_core::maps::classes::{Param, RobotParams};
+
+/// Routes a class-map message.
+pub(super) fn class_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
+    match msg {
+        Msg::MapAxes { x, y } => match typed_axes(&x, &y) {
+            Ok(a) => set_axes(s, a, now),
+            Err((e, field)) => {
+                let u = reject(s, e);
+                s.invalid = Some(field);
+                u
+            }
+        },
+        Msg::MapAxesDefault => set_axes(s, MapAxes::DEFAULT, now),
+        Msg::ClassWorker(k, r) => on_class_reply(s, k, r, now),
+        other => unreachable!("not a class-map message: {other:?}"),
+    }
+}
+
+/// The axes as typed: a parameter's name, MIN and MAX each (decimal
+/// commas too); the error names the axis's fields (`mx`, `my`).
+fn typed_axes(x: &[String; 3], y: &[String; 3]) -> Result<MapAxes, (String, &'static str)> {
+    let one = |a: &[String; 3], field: &'static str| {
+        let param = Param::from_name(&a[0]).map_err(|e| (e.to_string(), field))?;
+        let num =
+            |t: &str| crate::model::hash::parse_number(param.name(), t).map_err(|e| (e, field));
+        let (min, max) = (num(&a[1])?, num(&a[2])?);
+        AxisRange::parse(&format!("{}:{min}:{max}", param.name())).map_err(|e| (e, field))
+    };
+    let (ax, ay) = (one(x, "mx")?, one(y, "my")?);
+    if ax.param == ay.param {
+        return Err((
+            format!(
+                "the map's two axes are both {}: choose two different parameters",
+                ax.param.name()
+            ),
+            "my",
+        ));
+    }
+    Ok(MapAxes { x: ax, y: ay })
+}
+
+/// New axes: checked against the selected robot (every robot of the map
+/// valid), shown, in the URL.
+fn set_axes(s: &mut PageState, a: MapAxes, now: f64) -> Update {
+    if let Err(e) = a.spec(params_of(s)) {
+        let u = reject(s, e);
+        s.invalid = Some("mx");
+        return u;
+    }
+    s.error.clear();
+    s.invalid = None;
+    s.axes = a;
+    let mut u = sync_classes(s, now);
+    u.redraw.map = true;
+    u.redraw.texts = true;
+    u.effects.push(Effect::WriteHash(s.hash()));
+    u
+}
+
+/// The selected robot's six parameters (α in degrees).
+pub(super) fn params_of(s: &PageState) -> RobotParams {
+    let m = s.man();
+    RobotParams {
+        d3: m.d3(),
+        d4: m.d4(),
+        r2: m.r2(),
+        r3: s.twist.r3,
+        alpha2: s.twist.alpha2,
+        alpha3: s.twist.alpha3,
+    }
+}
+
+/// The class map is shown instead of the family's: other axes, or a robot
+/// outside the family.
+pub fn wants_classes(s: &PageState) -> bool {
+    s.axes != MapAxes::DEFAULT || !s.twist.is_family()
+}
+
+/// Starts, keeps or drops the class map so that it is the map of the
+/// page's axes for the selected robot's other parameters.
+pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
+    if !wants_classes(s) {
+        if s.classes.take().is_none() {
+            return Update::default();
+        }
+        s.class_gen = s.class_gen.wrapping_add(1);
+        // the family's map again, with its overlay if one is chosen
+        let mut u = restart_overlay(s, now);
+        u.redraw.map = true;
+        return u;
+    }
+    let fixed = params_of(s);
+    let key =
+        |axes: &MapAxes, p: RobotParams| (*axes, p.with(axes.x.param, 0.0).with(axes.y.param, 0.0));
+    if let Some(run) = &s.classes {
+        if key(&run.axes, run.plan.spec.fixed) == key(&s.axes, fixed) {
+            return Update::default();
+        }
+    }
+    s.class_gen = s.class_gen.wrapping_add(1);
+    let mut u = Update {
+        redraw: Redraw {
+            map: true,
+            status: true,
+            ..Redraw::default()
+        },
+        effects: Vec::new(),
+    };
+    if s.overlay.take().is_some() {
+        s.gen = s.gen.wrapping_add(1);
+    }
+    match s.axes.spec(fixed) {
+        Ok(spec) if s.workers_available() => {
+            let mut run = ClassRun::new(s.axes, spec, s.class_gen, now, s.workers);
+            u.effects = class_posts(run.dispatch(&mut s.map_load));
+            s.classes = Some(run);
+            s.last_overlay_draw = now;
+        }
+        Ok(_) => {
+            s.classes = None;
+            s.error = "web workers are unavailable: the class map is off".into();
+            u.redraw.texts = true;
+        }
+        Err(e) => {
+            s.classes = None;
+            s.error = format!("no class map for this robot: {e}");
+            u.redraw.texts = true;
+        }
+    }
+    u
+}
+
+/// The class-map jobs as effects.
+pub(super) fn class_posts(jobs: Vec<(usize, crate::model::class_map::ClassJob)>) -> Vec<Effect> {
+    jobs.into_iter()
+        .map(|(worker, job)| Effect::PostClasses { worker, job })
+        .collect()
+}
+
+/// A worker answered a class-map job: the next job to it (a cancelled
+/// map's reply frees its slot for the current map or overlay).
+fn on_class_reply(s: &mut PageState, worker: usize, r: ClassReply, now: f64) -> Update {
+    free_slot(s, worker);
+    let Some(run) = s.classes.as_mut().filter(|c| c.gen == r.gen) else {
+        return Update {
+            redraw: Redraw::default(),
+            effects: refill(s),
+        };
+    };
+    let level = match r.classes {
+        Ok(c) => run.receive(r.start, &c, now),
+        Err(e) => Err(e),
+    };
+    let level = match level {
+        Ok(l) => l,
+        Err(e) => {
+            run.fail(format!("a worker failed ({e})"));
+            s.error = format!("the class map stopped: a worker failed ({e})");
+            return Update {
+                redraw: Redraw {
+                    map: true,
+                    ..Redraw::TEXTS
+                },
+                effects: Vec::new(),
+            };
+        }
+    };
+    let effects = class_posts(run.dispatch(&mut s.map_load));
+    let redraw_map = level || run.done() || now - s.last_overlay_draw > 400.0;
+    if redraw_map {
+        s.last_overlay_draw = now;
+    }
+    Update {
+        redraw: Redraw {
+            map: redraw_map,
+            status: true,
+            ..Redraw::default()
+        },
+        effects,
+    }
+}
+
+/// Jobs for the workers' free slots, of whichever map is running.
+pub(super) fn refill(s: &mut PageState) -> Vec<Effect> {
+    let mut out = Vec::new();
+    if let Some(run) = s.classes.as_mut() {
+        out.extend(class_posts(run.dispatch(&mut s.map_load)));
+    }
+    if let Some(o) = s.overlay.as_mut() {
+        out.extend(
+            o.dispatch(&mut s.map_load)
+                .into_iter()
+                .map(|(worker, job)| Effect::Post { worker, job }),
+        );
+    }
+    out
+}
+
+/// A press, drag or release on the class map at `(x, y)` (the map's axes'
+/// values): the robot of that point, its other parameters kept.
+pub(super) fn select_at(s: &mut PageState, x: f64, y: f64, hash: bool, now: f64) -> Update {
+    let a = s.axes;
+    let p = params_of(s)
+        .with(a.x.param, round4(x))
+        .with(a.y.param, round4(y));
+    select_params(s, p, hash, now)
+}
+
+/// Selects the robot of `p` (lengths and twists).
+fn select_params(s: &mut PageState, p: RobotParams, hash: bool, now: f64) -> Update {
+    if let Err(e) = p.robot() {
+        return reject(s, e.to_string());
+    }
+    s.twist = Twist {
+        alpha2: p.alpha2,
+        alpha3: p.alpha3,
+        r3: p.r3 + 0.0,
+    };
+    try_select(s, p.d3, p.d4, p.r2, hash, now)
+}
+
+/// The arrow keys on the class map: a step of a hundredth (a tenth with
+/// Shift) of each axis's range.
+pub(super) fn nudge(s: &mut PageState, dx: i32, dy: i32, big: bool, now: f64) -> Update {
+    let (a, p) = (s.axes, params_of(s));
+    let f = if big { 0.1 } else { 0.01 };
+    let step = |r: &AxisRange, k: i32| k as f64 * f * (r.max - r.min);
+    let p = p
+        .with(a.x.param, round4(p.get(a.x.param) + step(&a.x, dx)))
+        .with(a.y.param, round4(p.get(a.y.param) + step(&a.y, dy)));
+    select_params(s, p, true, now)
+}
+
+/// The wheel on the class map: both ranges scaled by `f` about `(cx, cy)`
+/// (a map whose robots are not all valid is not zoomed to).
+pub(super) fn zoom(s: &mut PageState, cx: f64, cy: f64, f: f64, now: f64) -> Update {
+    let scale = |r: AxisRange, c: f64| AxisRange {
+        param: r.param,
+        min: round4(c + (r.min - c) * f),
+        max: round4(c + (r.max - c) * f),
+    };
+    let a = MapAxes {
+        x: scale(s.axes.x, cx),
+        y: scale(s.axes.y, cy),
+    };
+    let ok = |r: &AxisRange| r.max - r.min >= 1e-3 && r.max - r.min <= 1e3;
+    if a == s.axes || !ok(&a.x) || !ok(&a.y) || a.spec(params_of(s)).is_err() {
+        return Update::default();
+    }
+    set_axes(s, a, now)
+}
+
+/// The hover read-out of the class map at `(x, y)`: the class of its cell
+/// as computed so far.
+pub(super) fn hover_text(s: &PageState, x: f64, y: f64) -> String {
+    let a = s.axes;
+    let name = |r: &AxisRange, v: f64| match r.param {
+        Param::Alpha2 => format!("α2 = {v:.2}°"),
+        Param::Alpha3 => format!("α3 = {v:.2}°"),
+        p => format!("{} = {v:.3}", p.name()),
+    };
+    let class = s.classes.as_ref().and_then(|c| c.picture()).and_then(|m| {
+        let cell = |v: f64, ax: &ortho3r_core::maps::classes::Axis| {
+            let k = ((v - ax.min) / (ax.max - ax.min) * ax.n as f64).floor();
+            (k >= 0.0 && k < ax.n as f64).then_some(k as usize)
+        };
+        Some(m.at(cell(x, &m.spec.x)?, cell(y, &m.spec.y)?).describe())
+    });
+    match class {
+        Some(c) => format!("{}, {}: {c} (map)", name(&a.x, x), name(&a.y, y)),
+        None => format!("{}, {}", name(&a.x, x), name(&a.y, y)),
+    }
+}
