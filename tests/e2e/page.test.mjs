@@ -339,8 +339,9 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--alpha3', '87', '--json');
   assert.equal(Number(n), ik.count, `the hover counts the robot's solutions at (${rho}, ${z})`);
   await page.screenshot({ path: path.join(SHOTS, 'general-robot.png') });
-  // the map says it is the family's plane; family-only values are not claimed
-  assert.match(await text(page, 'map-note'), /family's plane/);
+  // the map is the robot's neighbours' classes, not the family's plane;
+  // family-only values are not claimed
+  assert.match(await text(page, 'map-heading'), /Classes over d3 \/ d2 × d4 \/ d2 \(r2 = 1, r3 = 0, α2 = -90°, α3 = 87°\)/);
   assert.equal(await text(page, 'val-axial-void'), '—');
   // the section zooms for this robot too
   const unzoomed = await shot('section');
@@ -375,6 +376,99 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   await page.waitForFunction(() => location.hash.includes('a3=87') && document.body.dataset.state === 'ready');
   await page.waitForFunction(() => document.getElementById('val-wt').textContent.trim() === '—');
   assert.equal(await page.inputValue('#a3-input'), '87');
+  await done(page);
+});
+
+/** The class-map read-out under the pointer at the map's values (x, y). */
+async function hoverClass(page, x, y) {
+  const p = await mapPoint(page, x, y);
+  await page.mouse.move(p.x, p.y);
+  await page.waitForFunction(() => / \(map\)$/.test(document.getElementById('hover').textContent.trim()));
+  return (await text(page, 'hover')).replace(/^.*?: /, '').replace(/ \(map\)$/, '');
+}
+
+test('a map over any two parameters: typed axes, drawn coarse to fine in the workers, classes equal the CLI, click, keys, Back (timing reported)', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1');
+  assert.equal(await text(page, 'map-heading'), 'Parameter plane (d3, d4) for the current r2');
+  // choosing a parameter fills in its range; typed ranges take decimal commas
+  await page.selectOption('#my-param', 'alpha3');
+  assert.equal(await page.inputValue('#my-min'), '1');
+  assert.equal(await page.inputValue('#my-max'), '179');
+  await page.fill('#mx-min', '0,5');
+  await page.fill('#mx-max', '4');
+  await page.fill('#my-min', '40');
+  await page.fill('#my-max', '140');
+  const t0 = Date.now();
+  await page.press('#my-max', 'Enter');
+  await page.waitForFunction(() => location.hash.includes('&mx=d3:0.5:4&my=alpha3:40:140'));
+  await page.waitForFunction(() => document.getElementById('overlay-status').hasAttribute('data-class-first-ms'));
+  const first = Date.now() - t0;
+  await page.waitForFunction(() => document.getElementById('overlay-status').hasAttribute('data-class-full-ms'),
+    null, { timeout: 600000 });
+  const st = await page.evaluate(() => ({ ...document.getElementById('overlay-status').dataset }));
+  console.log(`class map d3 × α3 (200 × 162 cells, ${st.workers} workers): first picture ${st.classFirstMs} ms ` +
+    `(${first} ms from Enter), full map ${st.classFullMs} ms, ${st.classComputed} of 32400 cells classified`);
+  assert.match(await text(page, 'overlay-status'), /full map/);
+  assert.match(await text(page, 'map-heading'), /Classes over d3 \/ d2 × α3 \(°\) \(d4 = 1.5, r2 = 1, r3 = 0, α2 = -90°\)/);
+  // the legend lists the classes present, each in words
+  const legend = await page.locator('#wt-legend li').allTextContents();
+  assert.ok(legend.length >= 2, `classes listed: ${legend}`);
+  for (const l of legend) assert.match(l, /\d+ cusps?, \d+ nodes?, [24] solutions/);
+  // sampled cells: where the map's class is the same two cells either way,
+  // it is the CLI's class of the robot there
+  let compared = 0;
+  for (const [x, y] of [[1.2, 60], [2.0, 87], [3.5, 120], [0.8, 130], [2.8, 50], [1.6, 100]]) {
+    const dx = 3.5 / 200 * 2, dy = 100 / 162 * 2;
+    const here = await hoverClass(page, x, y);
+    const around = [];
+    for (const [u, v] of [[x - dx, y], [x + dx, y], [x, y - dy], [x, y + dy]]) around.push(await hoverClass(page, u, v));
+    if (around.some(a => a !== here)) continue;
+    const c = cli('classify', String(x), '1.5', '1', '--alpha3', String(y), '--json');
+    const sol = c.geometry.max_solutions ?? (c.geometry.four_solution_region ? 4 : 2);
+    const want = `${c.geometry.cusps} cusp`;
+    assert.ok(here.startsWith(want), `(${x}, ${y}): map says "${here}", classify ${JSON.stringify(c.geometry)}`);
+    assert.ok(here.includes(`${c.geometry.nodes} node`) && here.includes(`${sol} solutions`), `(${x}, ${y}): ${here}`);
+    compared++;
+  }
+  assert.ok(compared >= 4, `${compared} cells compared`);
+  // a click selects the robot of the point: every panel follows it
+  const p = await mapPoint(page, 2.5, 87);
+  await page.mouse.click(p.x, p.y);
+  await page.waitForFunction(() => location.hash.includes('a3=87') && document.body.dataset.state === 'ready');
+  const [d3, a3] = [await page.inputValue('#d3-input'), await page.inputValue('#a3-input')];
+  assert.ok(Math.abs(Number(d3) - 2.5) < 0.03 && Math.abs(Number(a3) - 87) < 0.7, `clicked (${d3}, ${a3})`);
+  const c = cli('classify', d3, '1.5', '1', '--alpha3', a3, '--json');
+  assert.equal(await text(page, 'val-cusps'), String(c.geometry.cusps));
+  assert.equal(await text(page, 'val-cuspidal'), c.cuspidal ? 'yes' : 'no');
+  assert.equal(await text(page, 'val-wt'), '—');
+  assert.equal(await page.getAttribute('#overlay-status', 'data-class-gen'), st.classGen, 'the map stays: only its axes\' values changed');
+  // the arrow keys step along the axes
+  await page.focus('#param-map');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(d3 => Math.abs(document.getElementById('d3-input').value - d3 - 0.035) < 1e-9, Number(d3));
+  await page.keyboard.press('ArrowUp');
+  await page.waitForFunction(a3 => Math.abs(document.getElementById('a3-input').value - a3 - 1) < 1e-9, Number(a3));
+  await page.screenshot({ path: path.join(SHOTS, 'class-map.png') });
+  const box = await page.locator('#param-map').boundingBox();
+  assert.ok(box.width > 300 && box.height > 250, 'the map is drawn at its size');
+  // axes that make no map are refused, their fields marked, the map kept
+  await page.fill('#mx-min', '5');
+  await page.click('#map-axes-apply');
+  await page.waitForFunction(() => document.getElementById('mx-min').getAttribute('aria-invalid') === 'true');
+  assert.match(await text(page, 'error'), /MIN < MAX/);
+  assert.ok((await page.evaluate(() => location.hash)).includes('mx=d3:0.5:4'));
+  // Back, through the key steps and the click, to the family's map
+  while ((await page.evaluate(() => location.hash)).includes('mx=')) {
+    const h = await page.evaluate(() => location.hash);
+    await page.goBack();
+    await page.waitForFunction(h => location.hash !== h, h);
+  }
+  await page.waitForFunction(() => document.body.dataset.state === 'ready'
+    && document.getElementById('map-heading').textContent.startsWith('Parameter plane (d3, d4)'));
+  assert.equal(await page.inputValue('#my-param'), 'd4');
+  assert.equal(await page.inputValue('#mx-min'), '0');
+  assert.equal(await text(page, 'val-wt'), 'WT3');
   await done(page);
 });
 

@@ -32,7 +32,13 @@ const OTHER: [Rgb; 10] = [
     (153, 153, 51),
 ];
 
-/// The colour of each class of `map`, in the order of its classes.
+/// The colour of the classes beyond the palette's (the rarest, drawn
+/// alike; the legend lumps them together).
+pub const RARE: Rgb = (190, 190, 190);
+
+/// The colour of each class of `map`, in the order of its classes: a
+/// topology's own, or the next of the palette; once the palette is used
+/// up, [`RARE`] (never one colour for two listed classes).
 pub fn class_colours(map: &ClassMap) -> Vec<(CellClass, Rgb)> {
     let mut k = 0;
     map.classes()
@@ -40,22 +46,51 @@ pub fn class_colours(map: &ClassMap) -> Vec<(CellClass, Rgb)> {
         .map(|(c, _)| {
             let col = match c.wt {
                 Some(t) => palette::topology(t),
-                None => {
+                None if k < OTHER.len() => {
                     k += 1;
-                    OTHER[(k - 1) % OTHER.len()]
+                    OTHER[k - 1]
                 }
+                None => RARE,
             };
             (c, col)
         })
         .collect()
 }
 
-/// The legend's entries: each class in words with its colour.
+/// The legend's entries: each class in words with its colour, the rare
+/// ones (beyond the palette) in one entry with their number of cells.
 pub fn legend_entries(map: &ClassMap) -> Vec<(String, Rgb)> {
-    class_colours(map)
-        .into_iter()
-        .map(|(c, col)| (c.describe(), col))
-        .collect()
+    let counts = map.classes();
+    let mut out = Vec::new();
+    let (mut rare, mut cells) = (0, 0);
+    for ((c, col), (_, n)) in class_colours(map).into_iter().zip(counts) {
+        if col == RARE && c.wt.is_none() {
+            rare += 1;
+            cells += n;
+        } else {
+            out.push((c.describe(), col));
+        }
+    }
+    if rare > 0 {
+        out.push((
+            format!(
+                "{rare} rarer class{} ({cells} cell{}: hover to read)",
+                if rare == 1 { "" } else { "es" },
+                if cells == 1 { "" } else { "s" }
+            ),
+            RARE,
+        ));
+    }
+    out
+}
+
+/// The legend's title.
+pub fn title(map: &ClassMap) -> String {
+    format!(
+        "classes over {} × {} (the other parameters fixed)",
+        map.spec.x.param.name(),
+        map.spec.y.param.name()
+    )
 }
 
 /// Draws `map` on `root` (the plot above, its legend strip below); returns
@@ -64,21 +99,42 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &ClassMap,
     style: FrameStyle,
-    mut bg: Background,
+    bg: Background,
 ) -> PlotResult<View> {
     root.fill(&WHITE).map_err(pe)?;
     let (w, h) = root.dim_in_pixel();
     let entries = legend_entries(map);
-    let title = format!(
-        "classes over {} × {} (the other parameters fixed)",
-        map.spec.x.param.name(),
-        map.spec.y.param.name()
-    );
+    let title = title(map);
     let strip = strip_height(&title, &entries, w, style.font).min(h / 2);
     let (top, bottom) = root.split_vertically(h - strip);
+    let view = draw_plot(&top, map, style, bg)?;
+    draw_strip(&bottom, &title, &entries, style.font)?;
+    root.present().map_err(pe)?;
+    Ok(view)
+}
+
+/// Draws the plot of `map` on `root` (no legend, no `present`: the page
+/// lists the classes beside it); returns the transform of the plot area.
+pub fn draw_plot<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &ClassMap,
+    style: FrameStyle,
+    mut bg: Background,
+) -> PlotResult<View> {
+    root.fill(&WHITE).map_err(pe)?;
+    let top = root;
     let (x, y) = (map.spec.x, map.spec.y);
+    // tick labels of three digits or a sign (degrees) need a wider margin
+    let style = if y.min < 0.0 || y.max >= 100.0 {
+        FrameStyle {
+            y_label_area: style.y_label_area + style.font,
+            ..style
+        }
+    } else {
+        style
+    };
     let (mut chart, view) = frame(
-        &top,
+        top,
         (x.min, x.max),
         (y.min, y.max),
         (x.param.label(), y.param.label()),
@@ -114,8 +170,6 @@ pub fn draw<DB: DrawingBackend>(
                 .map_err(pe)?;
         }
     }
-    draw_strip(&bottom, &title, &entries, style.font)?;
-    root.present().map_err(pe)?;
     Ok(view)
 }
 
@@ -137,7 +191,12 @@ mod tests {
         let cols = class_colours(&map);
         for (i, a) in cols.iter().enumerate() {
             for b in &cols[i + 1..] {
-                assert_ne!(a.1, b.1, "{:?} and {:?} share a colour", a.0, b.0);
+                assert!(
+                    a.1 != b.1 || a.1 == RARE,
+                    "{:?} and {:?} share a colour",
+                    a.0,
+                    b.0
+                );
             }
         }
         crate::register_system_font().expect("a TrueType font for the tests");
@@ -152,5 +211,37 @@ mod tests {
             let found = buf.chunks_exact(3).any(|p| (p[0], p[1], p[2]) == *col);
             assert!(found, "{} not drawn", c.describe());
         }
+    }
+
+    #[test]
+    fn classes_beyond_the_palette_share_one_grey_and_one_legend_entry() {
+        let spec = MapSpec::new(
+            Axis::parse("d3:1:2", 14).unwrap(),
+            Axis::parse("alpha3:80:100", 1).unwrap(),
+            RobotParams::DEFAULT,
+        )
+        .unwrap();
+        // 14 made-up classes, one cell each
+        let cells = (0..14)
+            .map(|k| CellClass {
+                cusps: k,
+                nodes: 0,
+                max_solutions: 4,
+                cavity: false,
+                cuspidal: k > 0,
+                wt: None,
+            })
+            .collect();
+        let map = ClassMap { spec, cells };
+        let cols = class_colours(&map);
+        assert_eq!(cols.iter().filter(|c| c.1 == RARE).count(), 4);
+        let entries = legend_entries(&map);
+        assert_eq!(entries.len(), OTHER.len() + 1);
+        assert_eq!(
+            entries.last().unwrap().0,
+            "4 rarer classes (4 cells: hover to read)"
+        );
+        let distinct: std::collections::HashSet<_> = entries.iter().map(|e| e.1).collect();
+        assert_eq!(distinct.len(), entries.len(), "one colour per entry");
     }
 }

@@ -297,9 +297,11 @@ pub struct MapSpec {
 
 impl MapSpec {
     /// A map; the axes are two different parameters and every robot of the
-    /// map is valid (checked at the four corner cells' centres: the
-    /// validated domain of each parameter is an interval, and the map's
-    /// robots are those of the cell centres, so an edge at d3 = 0 is fine).
+    /// map (every cell centre) is valid. The domain is a product of one
+    /// condition per parameter (d3, d4 > 0, r2 ≥ 0, |r3| bounded, α2 away
+    /// from 0° and 180°, α3 not 0° or 180°), so the centres of each axis
+    /// are checked with the other at one of its centres: an α2 axis across
+    /// 0° is refused, an edge at d3 = 0 is fine.
     pub fn new(x: Axis, y: Axis, fixed: RobotParams) -> Result<MapSpec> {
         if x.param == y.param {
             return Err(Error::InvalidMap(format!(
@@ -308,13 +310,10 @@ impl MapSpec {
             )));
         }
         let s = MapSpec { x, y, fixed };
-        let (x0, x1, y0, y1) = (
-            x.centre(0),
-            x.centre(x.n - 1),
-            y.centre(0),
-            y.centre(y.n - 1),
-        );
-        for (a, b) in [(x0, y0), (x1, y0), (x0, y1), (x1, y1)] {
+        let (x0, y0) = (x.centre(0), y.centre(0));
+        let along_x = (0..x.n).map(|i| (x.centre(i), y0));
+        let along_y = (0..y.n).map(|j| (x0, y.centre(j)));
+        for (a, b) in along_x.chain(along_y) {
             s.params_at(a, b).robot().map_err(|e| {
                 Error::InvalidMap(format!(
                     "at {} = {}, {} = {}: {e}",
@@ -538,6 +537,16 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(e.contains("d3 = -0.625"), "{e}");
+        // an α2 axis across 0° (axes 1 and 2 parallel in its middle cells)
+        // is refused although its corners are valid robots
+        let e = MapSpec::new(
+            Axis::parse("alpha2:-30:30", 5).unwrap(),
+            Axis::parse("d4:1:2", 4).unwrap(),
+            RobotParams::DEFAULT,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("alpha2 = 0"), "{e}");
         // an edge at d3 = 0 is fine: the robots are the cells' centres
         assert!(MapSpec::new(
             Axis::parse("d3:0:5", 4).unwrap(),

@@ -64,6 +64,20 @@ impl AxisRange {
     }
 }
 
+/// The range an axis takes when its parameter is chosen, for a robot whose
+/// value of it is `v`: the family map's [0, 5] for d3 and d4, [0, 3] for
+/// r2, [−1, 1] for r3, and the side of 0° that holds `v` for the twists
+/// (1° to 179°: an axis across 0° would hold robots outside the domain).
+pub fn default_range(p: Param, v: f64) -> (f64, f64) {
+    match p {
+        Param::D3 | Param::D4 => (0.0, 5.0),
+        Param::R2 => (0.0, 3.0),
+        Param::R3 => (-1.0, 1.0),
+        Param::Alpha2 | Param::Alpha3 if v < 0.0 => (-179.0, -1.0),
+        Param::Alpha2 | Param::Alpha3 => (1.0, 179.0),
+    }
+}
+
 fn trim(v: f64) -> String {
     let s = format!("{:.6}", v);
     let s = s.trim_end_matches('0').trim_end_matches('.');

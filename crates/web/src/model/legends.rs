@@ -11,6 +11,9 @@ use ortho3r_plot::palette::{self, Rgb};
 /// The entries `(label, colour)` of legend `id` (`wt-legend`,
 /// `section-legend`, `joint-legend`, `posture-legend`) for the state.
 pub fn shown(id: &str, s: &PageState) -> Vec<(String, Rgb)> {
+    if id == "wt-legend" && s.shows_classes() {
+        return crate::model::class_panel::legend(s);
+    }
     let mut out = unlimited(id, s);
     if let Some(t) = &s.stops {
         let stop = ortho3r_plot::limits::STOP;

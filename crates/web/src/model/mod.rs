@@ -9,6 +9,7 @@
 //! draws them on any plotters backend.
 
 pub mod class_map;
+pub mod class_panel;
 pub mod design;
 pub mod design_form;
 pub mod general_panels;

@@ -135,12 +135,10 @@ pub fn draw_on<DB: DrawingBackend>(
 ) -> Result<Option<View>, String> {
     let e = |e: ortho3r_plot::PlotError| e.to_string();
     match panel {
-        Panel::Map => {
-            let markers = s.design_markers();
-            param_map::draw(root, &map_scene(s, cached, &markers), bg)
-                .map(Some)
-                .map_err(e)
-        }
+        Panel::Map if s.shows_classes() => crate::model::class_panel::draw(root, s, bg),
+        Panel::Map => param_map::draw(root, &map_scene(s, cached, &s.design_markers()), bg)
+            .map(Some)
+            .map_err(e),
         Panel::Front => match front_data(s) {
             Some(f) => {
                 let selected = s.design_selected.or(s.design_hover);

@@ -4,7 +4,7 @@
 
 use super::{is_key, listen, on};
 use crate::browser::app::{dispatch, Shared};
-use crate::browser::dom::{checked, field, select_value};
+use crate::browser::dom::{checked, field, select_value, set_field};
 use crate::model::state::Msg;
 use gloo_timers::callback::Timeout;
 use ortho3r_core::maps::MapIndex;
@@ -24,6 +24,57 @@ fn apply_msg(doc: &Document) -> Msg {
             field(doc, "r3-input"),
         ],
         limits: crate::model::joint_stops::FIELDS.map(|id| field(doc, id)),
+    }
+}
+
+/// The map axes' controls: Map, the reset, Enter in a range field, a
+/// parameter chosen.
+fn attach_axes(app: &Shared) {
+    on(app, "map-axes-apply", "click", |app, _| {
+        let m = axes_msg(&app.borrow().screen.doc);
+        dispatch(app, m);
+    });
+    on(app, "map-axes-reset", "click", |app, _| {
+        dispatch(app, Msg::MapAxesDefault)
+    });
+    for id in ["mx-min", "mx-max", "my-min", "my-max"] {
+        on(app, id, "keydown", |app, e| {
+            if is_key(e, "Enter") {
+                let m = axes_msg(&app.borrow().screen.doc);
+                dispatch(app, m);
+            }
+        });
+    }
+    // a parameter chosen: its range filled in, drawn on Map or Enter
+    on(app, "mx-param", "change", |app, _| fill_range(app, "mx"));
+    on(app, "my-param", "change", |app, _| fill_range(app, "my"));
+}
+
+/// The range fields of `axis` (`mx`, `my`) set to its new parameter's
+/// default range.
+fn fill_range(app: &Shared, axis: &str) {
+    let a = app.borrow();
+    let doc = &a.screen.doc;
+    let name = select_value(doc, &format!("{axis}-param"));
+    if let Ok(p) = ortho3r_core::maps::classes::Param::from_name(&name) {
+        let v = a.state.robot_params().get(p);
+        let (lo, hi) = crate::model::class_map::default_range(p, v);
+        set_field(doc, &format!("{axis}-min"), &lo.to_string());
+        set_field(doc, &format!("{axis}-max"), &hi.to_string());
+    }
+}
+
+fn axes_msg(doc: &Document) -> Msg {
+    let axis = |a: &str| {
+        [
+            select_value(doc, &format!("{a}-param")),
+            field(doc, &format!("{a}-min")),
+            field(doc, &format!("{a}-max")),
+        ]
+    };
+    Msg::MapAxes {
+        x: axis("mx"),
+        y: axis("my"),
     }
 }
 
@@ -59,6 +110,7 @@ pub fn attach(app: &Shared) -> Result<(), String> {
             }
         });
     }
+    attach_axes(app);
     on(app, "r2-slider", "input", |app, _| {
         let v = field(&app.borrow().screen.doc, "r2-slider");
         dispatch(app, Msg::R2Slider(v));

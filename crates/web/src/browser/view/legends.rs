@@ -1,4 +1,4 @@
-//! The section's and joint space's legends follow what they draw
+//! The section's, the joint space's and the map's legends follow what they draw
 //! ([`crate::model::legends`]): rewritten only when their entries change.
 
 use crate::browser::view::setup::fill_legend;
@@ -8,7 +8,7 @@ use web_sys::Document;
 
 /// Rewrites the legends whose entries changed.
 pub fn render(doc: &Document, s: &PageState) {
-    for id in ["section-legend", "joint-legend"] {
+    for id in ["section-legend", "joint-legend", "wt-legend"] {
         let Some(ul) = doc.get_element_by_id(id) else {
             continue;
         };

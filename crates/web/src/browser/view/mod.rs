@@ -35,6 +35,8 @@ pub struct Screen {
     map_base: Option<panels::MapBase>,
     tour_shown: Option<usize>,
     form: QueryText,
+    /// The map's axes the axis controls last showed.
+    axes: Option<crate::model::class_map::MapAxes>,
 }
 
 /// What a render learned for the state.
@@ -56,6 +58,7 @@ impl Screen {
             cache: None,
             map_base: None,
             tour_shown: None,
+            axes: None,
             form: QueryText::default(),
         }
     }
@@ -91,8 +94,14 @@ pub fn render(
         tour::render(&sc.doc, s, &mut sc.tour_shown);
         glossary::render(&sc.doc, s);
         controls::render(&sc.doc, s, overlay_pending);
+        // the axis controls show the state's axes when they changed (a
+        // link, Back, the reset; what is being typed stays otherwise)
+        if sc.axes != Some(s.axes) {
+            controls::axes(&sc.doc, s);
+            sc.axes = Some(s.axes);
+        }
     }
-    if r.section || r.joint {
+    if r.section || r.joint || r.map {
         legends::render(&sc.doc, s);
     }
     if r.texts || r.status {

@@ -40,6 +40,11 @@ pub fn draw_map(
     cache: &mut Option<ClassCache>,
     base: &mut Option<MapBase>,
 ) -> Result<Option<View>, String> {
+    if s.shows_classes() {
+        // a class map: drawn whole (its picture changes as it refines)
+        *base = None;
+        return draw_canvas(canvas, Panel::Map, s, cache);
+    }
     let key = (map_base_key(s), canvas.width(), canvas.height());
     if base.as_ref().map(|b| b.key) != Some(key) {
         *base = None;
@@ -92,7 +97,7 @@ pub fn draw_canvas(
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
     let root = backend.into_drawing_area();
     let mut painter = |r: &Raster, at: (i32, i32)| blit(canvas, r, at);
-    let cached = if panel == Panel::Map && s.overlay.is_none() {
+    let cached = if panel == Panel::Map && s.overlay.is_none() && !s.shows_classes() {
         let (w, h) = param_map::plot_size(canvas.width(), canvas.height(), s.style());
         let key = (s.man().r2().to_bits(), s.window, w, h);
         if cache.as_ref().map(|c| c.key) != Some(key) {
@@ -111,7 +116,7 @@ pub fn draw_canvas(
     } else {
         None
     };
-    if panel == Panel::Map {
+    if panel == Panel::Map && !s.shows_classes() {
         return draw_map_base(&root, s, cached, Background::Painter(&mut painter)).map(Some);
     }
     draw_on(&root, panel, s, cached, Background::Painter(&mut painter))

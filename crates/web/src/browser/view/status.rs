@@ -14,6 +14,29 @@ pub fn render(doc: &Document, s: &PageState) {
     let _ = el.set_attribute("data-gen", &s.gen.to_string());
     let _ = el.set_attribute("data-workers", &s.live_workers().to_string());
     set_text(doc, "overlay-status", &readouts::overlay_status(s));
+    // the class map's progress (the e2e test reports its timings)
+    let class = s.classes.as_ref();
+    let attrs = [
+        ("data-class-gen", class.map(|c| c.gen.to_string())),
+        (
+            "data-class-computed",
+            class.map(|c| c.plan.computed().to_string()),
+        ),
+        (
+            "data-class-first-ms",
+            class.and_then(|c| c.first_ms).map(|t| format!("{t:.0}")),
+        ),
+        (
+            "data-class-full-ms",
+            class.and_then(|c| c.full_ms).map(|t| format!("{t:.0}")),
+        ),
+    ];
+    for (k, v) in attrs {
+        let _ = match v {
+            Some(v) => el.set_attribute(k, &v),
+            None => el.remove_attribute(k),
+        };
+    }
     let Some(o) = &s.overlay else {
         // no overlay: nothing is computed, nothing is done
         for k in ["data-index", "data-coarse-ms", "data-full-ms"] {

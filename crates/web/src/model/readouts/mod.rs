@@ -29,11 +29,24 @@ pub(crate) fn yes(b: bool) -> &'static str {
 
 /// The overlay's status line: its progress, or why there is none.
 pub fn overlay_status(s: &PageState) -> String {
+    if let Some(c) = &s.classes {
+        return c.status();
+    }
     match (&s.overlay, s.overlay_choice) {
         (Some(o), _) => o.status(),
         // chosen but not computable: said where the map's progress goes
         (None, Some(_)) if !s.workers_available() => crate::model::state::NO_WORKERS.to_string(),
         _ => String::new(),
+    }
+}
+
+/// The map panel's heading: the family's plane, or the class map's axes
+/// and fixed parameters.
+fn map_heading(s: &PageState) -> String {
+    if s.shows_classes() {
+        crate::model::class_panel::heading(s)
+    } else {
+        "Parameter plane (d3, d4) for the current r2".into()
     }
 }
 
@@ -69,6 +82,7 @@ fn messages(s: &PageState) -> Vec<(&'static str, String)> {
         ("overlay-name", overlay_name),
         ("overlay-max", overlay_max),
         ("hover", s.hover[0].clone()),
+        ("map-heading", map_heading(s)),
         ("section-hover", s.hover[1].clone()),
         ("joint-hover", s.hover[2].clone()),
         (

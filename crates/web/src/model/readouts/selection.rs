@@ -139,8 +139,8 @@ fn general_texts(
             "val-agree",
             format!(
                 "a robot outside the orthogonal family (α2 = {}°, α3 = {}°, r3 = {}): its sampled \
-                 analysis — no WT label or surfaces (the family's), and the map shows the \
-                 family's plane",
+                 analysis — no WT label or surfaces (the family's); the map shows the \
+                 classes of its neighbours",
                 t.alpha2, t.alpha3, t.r3
             ),
         ),

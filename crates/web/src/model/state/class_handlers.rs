@@ -4,7 +4,7 @@
 //! map changed, or drops it when the family's map is shown again.
 
 use super::handlers::{reject, round4};
-use super::overlay_handlers::{free_slot, restart_overlay};
+use super::overlay_handlers::{class_posts, free_slot, refill, restart_overlay};
 use super::select::try_select;
 use super::*;
 use crate::model::class_map::{AxisRange, ClassReply, ClassRun, MapAxes};
@@ -69,23 +69,35 @@ fn set_axes(s: &mut PageState, a: MapAxes, now: f64) -> Update {
     u
 }
 
-/// The selected robot's six parameters (α in degrees).
-pub(super) fn params_of(s: &PageState) -> RobotParams {
-    let m = s.man();
-    RobotParams {
-        d3: m.d3(),
-        d4: m.d4(),
-        r2: m.r2(),
-        r3: s.twist.r3,
-        alpha2: s.twist.alpha2,
-        alpha3: s.twist.alpha3,
+impl PageState {
+    /// The selected robot's six parameters (α in degrees).
+    pub fn robot_params(&self) -> RobotParams {
+        let m = self.man();
+        RobotParams {
+            d3: m.d3(),
+            d4: m.d4(),
+            r2: m.r2(),
+            r3: self.twist.r3,
+            alpha2: self.twist.alpha2,
+            alpha3: self.twist.alpha3,
+        }
+    }
+
+    /// The class map is shown instead of the family's: other axes, or a
+    /// robot outside the family.
+    pub fn shows_classes(&self) -> bool {
+        self.axes != MapAxes::DEFAULT || !self.twist.is_family()
     }
 }
 
-/// The class map is shown instead of the family's: other axes, or a robot
-/// outside the family.
-pub fn wants_classes(s: &PageState) -> bool {
-    s.axes != MapAxes::DEFAULT || !s.twist.is_family()
+/// [`PageState::shows_classes`].
+pub(super) fn wants_classes(s: &PageState) -> bool {
+    s.shows_classes()
+}
+
+/// [`PageState::robot_params`].
+fn params_of(s: &PageState) -> RobotParams {
+    s.robot_params()
 }
 
 /// Starts, keeps or drops the class map so that it is the map of the
@@ -142,13 +154,6 @@ pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
     u
 }
 
-/// The class-map jobs as effects.
-pub(super) fn class_posts(jobs: Vec<(usize, crate::model::class_map::ClassJob)>) -> Vec<Effect> {
-    jobs.into_iter()
-        .map(|(worker, job)| Effect::PostClasses { worker, job })
-        .collect()
-}
-
 /// A worker answered a class-map job: the next job to it (a cancelled
 /// map's reply frees its slot for the current map or overlay).
 fn on_class_reply(s: &mut PageState, worker: usize, r: ClassReply, now: f64) -> Update {
@@ -190,22 +195,6 @@ fn on_class_reply(s: &mut PageState, worker: usize, r: ClassReply, now: f64) -> 
         },
         effects,
     }
-}
-
-/// Jobs for the workers' free slots, of whichever map is running.
-pub(super) fn refill(s: &mut PageState) -> Vec<Effect> {
-    let mut out = Vec::new();
-    if let Some(run) = s.classes.as_mut() {
-        out.extend(class_posts(run.dispatch(&mut s.map_load)));
-    }
-    if let Some(o) = s.overlay.as_mut() {
-        out.extend(
-            o.dispatch(&mut s.map_load)
-                .into_iter()
-                .map(|(worker, job)| Effect::Post { worker, job }),
-        );
-    }
-    out
 }
 
 /// A press, drag or release on the class map at `(x, y)` (the map's axes'
@@ -281,5 +270,158 @@ pub(super) fn hover_text(s: &PageState, x: f64, y: f64) -> String {
     match class {
         Some(c) => format!("{}, {}: {c} (map)", name(&a.x, x), name(&a.y, y)),
         None => format!("{}, {}", name(&a.x, x), name(&a.y, y)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::wire::{work, FromWorker, ToWorker};
+
+    fn axes(x: [&str; 3], y: [&str; 3]) -> Msg {
+        Msg::MapAxes {
+            x: x.map(String::from),
+            y: y.map(String::from),
+        }
+    }
+
+    /// Runs every class job posted (and those they lead to) through the
+    /// workers' code, as the page's workers would; returns the replies.
+    fn serve(s: &mut PageState, mut effects: Vec<Effect>, now: f64) -> usize {
+        let mut n = 0;
+        while let Some(e) = effects.pop() {
+            if let Effect::PostClasses { worker, job } = e {
+                let wire = work(&ToWorker::Classes(job).to_wire());
+                let Ok(FromWorker::Classes(r)) = FromWorker::from_wire(&wire) else {
+                    panic!("not a class reply: {wire}");
+                };
+                n += 1;
+                effects.extend(update(s, Msg::ClassWorker(worker, r), now + n as f64).effects);
+            }
+        }
+        n
+    }
+
+    #[test]
+    fn a_map_of_other_axes_is_computed_in_the_workers_and_a_click_selects_its_robot() {
+        let mut s = PageState::new(2);
+        let u = update(
+            &mut s,
+            axes(["d3", "0,5", "4"], ["alpha3", "40", "140"]),
+            0.0,
+        );
+        assert_eq!(s.error, "");
+        assert!(s.shows_classes() && u.redraw.map);
+        let h = s.hash();
+        assert!(h.ends_with("&mx=d3:0.5:4&my=alpha3:40:140"), "{h}");
+        assert!(u.effects.contains(&Effect::WriteHash(h)));
+        // the first level goes out at once, to both workers
+        let posted: Vec<usize> = u
+            .effects
+            .iter()
+            .filter_map(|e| match e {
+                Effect::PostClasses { worker, .. } => Some(*worker),
+                _ => None,
+            })
+            .collect();
+        assert!(posted.contains(&0) && posted.contains(&1), "{posted:?}");
+        serve(&mut s, u.effects, 0.0);
+        let run = s.classes.as_ref().expect("a class map");
+        assert!(run.done(), "{}", run.status());
+        // the classes at sampled cells are the core's, away from a change
+        let map = run.picture().unwrap();
+        for (i, j) in [(20, 20), (150, 40), (100, 140), (5, 80)] {
+            let (x, y) = (map.spec.x.centre(i), map.spec.y.centre(j));
+            let r = ortho3r_core::Robot::from_degrees(-90.0, y, x, 1.5, 1.0, 0.0).unwrap();
+            let near = |di: i64, dj: i64| {
+                let (a, b) = ((i as i64 + di) as usize, (j as i64 + dj) as usize);
+                map.at(a, b) == map.at(i, j)
+            };
+            if (-2..=2).all(|d| near(d, 0) && near(0, d)) {
+                assert_eq!(
+                    *map.at(i, j),
+                    ortho3r_core::maps::classes::CellClass::of(&r),
+                    "({x}, {y})"
+                );
+            }
+        }
+        // a click selects the robot of the point; the map stays (its other
+        // parameters did not change)
+        let gen = s.class_gen;
+        update(&mut s, Msg::MapDown(2.5, 87.0), 1.0);
+        update(&mut s, Msg::MapUp(Some((2.5, 87.0))), 1.0);
+        assert_eq!((s.man().d3(), s.twist.alpha3), (2.5, 87.0));
+        assert!(s.general.is_some(), "α3 = 87° is not of the family");
+        assert_eq!(s.class_gen, gen);
+        assert!(s.hover[0].is_empty());
+        update(&mut s, Msg::MapMove(Some((2.0, 90.5))), 2.0);
+        assert!(s.hover[0].contains("α3 = 90.50°") && s.hover[0].contains("cusp"));
+        // another r2 is another map
+        update(&mut s, Msg::R2Slider("0.5".into()), 3.0);
+        assert_ne!(s.class_gen, gen);
+        // back to d3 × d4 with the family's twists: the family's map
+        update(&mut s, Msg::Family, 4.0);
+        update(&mut s, Msg::MapAxesDefault, 4.0);
+        assert!(!s.shows_classes() && s.classes.is_none());
+        assert!(!s.hash().contains("mx="));
+    }
+
+    #[test]
+    fn axes_that_make_no_map_are_refused_with_their_fields_marked() {
+        let mut s = PageState::new(2);
+        for (x, y, field, want) in [
+            (["d3", "4", "1"], ["d4", "0", "5"], "mx", "MIN < MAX"),
+            (["d3", "0", "x"], ["d4", "0", "5"], "mx", "not a number"),
+            (["d4", "0", "5"], ["d4", "0", "2"], "my", "both d4"),
+            (
+                ["alpha2", "-30", "30"],
+                ["d4", "0", "5"],
+                "mx",
+                "axes 1 and 2",
+            ),
+            (
+                ["theta", "0", "1"],
+                ["d4", "0", "5"],
+                "mx",
+                "unknown map parameter",
+            ),
+        ] {
+            update(&mut s, axes(x, y), 0.0);
+            assert!(s.error.contains(want), "{x:?} {y:?}: {}", s.error);
+            assert_eq!(s.invalid, Some(field));
+            assert!(!s.shows_classes() && s.classes.is_none());
+        }
+        // a link with broken axes shows the d3 × d4 map and says why
+        update(&mut s, Msg::Hash("#d3=2&d4=1.5&r2=1&mx=d3:0:2".into()), 0.0);
+        assert!(s.error.contains("both axes"), "{}", s.error);
+        assert!(!s.shows_classes());
+        // a link with axes draws them
+        let u = update(
+            &mut s,
+            Msg::Hash("#d3=2&d4=1.5&r2=1&mx=r2:0:2&my=alpha2:-120:-60".into()),
+            0.0,
+        );
+        assert!(s.classes.is_some());
+        assert!(u
+            .effects
+            .iter()
+            .any(|e| matches!(e, Effect::PostClasses { .. })));
+    }
+
+    #[test]
+    fn a_robot_outside_the_family_gets_its_d3_d4_class_map_and_no_overlay() {
+        let mut s = PageState::new(2);
+        update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0);
+        assert!(s.overlay.is_some());
+        update(
+            &mut s,
+            Msg::Hash("#d3=2&d4=1.5&r2=1&a3=87&ov=kinv-mean".into()),
+            0.0,
+        );
+        assert!(s.shows_classes() && s.classes.is_some() && s.overlay.is_none());
+        assert_eq!(s.overlay_choice, Some(MapIndex::KinvMean));
+        // the family again: its map and its overlay
+        update(&mut s, Msg::Family, 1.0);
+        assert!(s.classes.is_none() && s.overlay.is_some());
     }
 }

@@ -221,24 +221,6 @@ impl PageState {
         }
     }
 
-    /// The overlay's colour range.
-    pub fn overlay_range(&self) -> (f64, f64) {
-        match (&self.overlay, self.fixed_scale) {
-            (_, true) => (0.0, 1.0),
-            (Some(o), false) => o.range(),
-            (None, false) => (0.0, 1.0),
-        }
-    }
-
-    /// The colour scale has values to show: fixed, or a value arrived.
-    pub fn overlay_scale_known(&self) -> bool {
-        self.fixed_scale
-            || self
-                .overlay
-                .as_ref()
-                .is_some_and(|o| o.plan.values.iter().any(|v| v.is_finite()))
-    }
-
     /// At least one web worker can compute (none at all, or every one
     /// stopped: the overlays are off).
     pub fn workers_available(&self) -> bool {
@@ -304,13 +286,8 @@ impl PageState {
         let m = self.man();
         let w = self.window;
         let mut notes = Vec::new();
-        if let Some(g) = &self.general {
-            notes.push(format!(
-                "the map is the orthogonal family's plane (α2 = −90°, α3 = 90°, r3 = 0): its \
-                 colours are not the classes of the selected robot (α2 = {}°, α3 = {}°, r3 = {}); \
-                 `ortho3r map` maps any two parameters",
-                g.twist.alpha2, g.twist.alpha3, g.twist.r3
-            ));
+        if self.shows_classes() {
+            return crate::model::class_panel::note(self);
         }
         if !(w.d3.0..=w.d3.1).contains(&m.d3()) || !(w.d4.0..=w.d4.1).contains(&m.d4()) {
             notes.push(format!(

@@ -65,7 +65,7 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     let Some(index) = s.overlay_choice else {
         return Update::texts();
     };
-    if super::class_handlers::wants_classes(s) {
+    if s.shows_classes() {
         // the class map is shown: overlays are of the family's d3 × d4 map
         return Update::texts();
     }
@@ -115,7 +115,7 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
     let Some(o) = s.overlay.as_mut() else {
         return Update {
             redraw: Redraw::default(),
-            effects: super::class_handlers::refill(s),
+            effects: refill(s),
         };
     };
     if r.gen != o.gen {
@@ -171,5 +171,48 @@ pub(super) fn overlay_failed(s: &mut PageState, why: String) -> Update {
             ..Redraw::TEXTS
         },
         effects: Vec::new(),
+    }
+}
+
+/// The class-map jobs as effects.
+pub(super) fn class_posts(jobs: Vec<(usize, crate::model::class_map::ClassJob)>) -> Vec<Effect> {
+    jobs.into_iter()
+        .map(|(worker, job)| Effect::PostClasses { worker, job })
+        .collect()
+}
+
+/// Jobs for the workers' free slots, of whichever map is running.
+pub(super) fn refill(s: &mut PageState) -> Vec<Effect> {
+    let mut out = Vec::new();
+    if let Some(run) = s.classes.as_mut() {
+        out.extend(class_posts(run.dispatch(&mut s.map_load)));
+    }
+    if let Some(o) = s.overlay.as_mut() {
+        out.extend(
+            o.dispatch(&mut s.map_load)
+                .into_iter()
+                .map(|(worker, job)| Effect::Post { worker, job }),
+        );
+    }
+    out
+}
+
+impl PageState {
+    /// The overlay's colour range.
+    pub fn overlay_range(&self) -> (f64, f64) {
+        match (&self.overlay, self.fixed_scale) {
+            (_, true) => (0.0, 1.0),
+            (Some(o), false) => o.range(),
+            (None, false) => (0.0, 1.0),
+        }
+    }
+
+    /// The colour scale has values to show: fixed, or a value arrived.
+    pub fn overlay_scale_known(&self) -> bool {
+        self.fixed_scale
+            || self
+                .overlay
+                .as_ref()
+                .is_some_and(|o| o.plan.values.iter().any(|v| v.is_finite()))
     }
 }

@@ -46,6 +46,19 @@ pub fn update(s: &mut PageState, msg: Msg, now: f64) -> Update {
     u
 }
 
+/// A setting that redraws nothing: placing the task disc, the PNG scale.
+fn setting(s: &mut PageState, m: Msg) -> Update {
+    match m {
+        Msg::PlaceTask(on) => {
+            s.placing_task = on;
+            s.task_anchor = None;
+        }
+        Msg::PngScale(k) => s.png_scale = k.clamp(1, 3),
+        _ => {}
+    }
+    Update::default()
+}
+
 /// Routes `msg` to its feature's handlers.
 fn route(s: &mut PageState, msg: Msg, now: f64) -> Update {
     if let Some(u) = family_only(s, &msg) {
@@ -60,21 +73,13 @@ fn route(s: &mut PageState, msg: Msg, now: f64) -> Update {
         }
         Msg::MapPointer { input, map } => map_pointer(s, input, map, now),
         Msg::SectionPointer { input, map } => section_pointer(s, input, map, now),
-        Msg::PlaceTask(on) => {
-            s.placing_task = on;
-            s.task_anchor = None;
-            Update::default()
-        }
+        m @ (Msg::PlaceTask(_) | Msg::PngScale(_)) => setting(s, m),
         Msg::SectionZoom {
             at,
             factor,
             current,
         } => section_zoom(s, s.section_view.zoom(current, at, factor)),
         Msg::SectionZoomReset => section_zoom(s, Default::default()),
-        Msg::PngScale(k) => {
-            s.png_scale = k.clamp(1, 3);
-            Update::default()
-        }
         Msg::ExportFailed(e) | Msg::Notice(e) | Msg::DrawFailed(e) => {
             s.error = e;
             Update::texts()

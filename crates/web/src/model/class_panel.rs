@@ -1,0 +1,103 @@
+//! The map panel when it shows a class map (other axes, or a robot outside
+//! the family): the picture so far, the selected robot's ring, its legend
+//! (the classes present) and its title.
+
+use crate::model::state::PageState;
+use ortho3r_plot::palette::Rgb;
+use ortho3r_plot::raster::Background;
+use ortho3r_plot::view::{View, Window};
+use ortho3r_plot::{class_map, param_map};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Draws the class map on `root`: its picture and the ring of the selected
+/// robot, or, before its first cells arrive, a line saying so (`None`: no
+/// transform for the pointer yet).
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    bg: Background,
+) -> Result<Option<View>, String> {
+    let e = |e: ortho3r_plot::PlotError| e.to_string();
+    let Some(map) = s.classes.as_ref().and_then(|c| c.picture()) else {
+        root.fill(&WHITE).map_err(|x| x.to_string())?;
+        let a = s.axes;
+        let text = match &s.classes {
+            Some(_) => format!(
+                "classifying the first robots of the {} × {} map…",
+                a.x.param.name(),
+                a.y.param.name()
+            ),
+            None => "no class map (see the message above)".to_string(),
+        };
+        let font = ("sans-serif", 14.0 * s.dpr).into_font().color(&BLACK);
+        root.draw(&Text::new(text, (12, 24), font))
+            .map_err(|x| x.to_string())?;
+        return Ok(None);
+    };
+    let view = class_map::draw_plot(root, map, s.style(), bg).map_err(e)?;
+    let (x, y) = (map.spec.x, map.spec.y);
+    let p = s.robot_params();
+    let win = Window {
+        d3: (x.min, x.max),
+        d4: (y.min, y.max),
+    };
+    param_map::draw_selection(root, &view, win, (p.get(x.param), p.get(y.param))).map_err(e)?;
+    Ok(Some(view))
+}
+
+/// The legend's entries: the classes present, in their colours (none
+/// before the first picture).
+pub fn legend(s: &PageState) -> Vec<(String, Rgb)> {
+    s.classes
+        .as_ref()
+        .and_then(|c| c.picture())
+        .map(class_map::legend_entries)
+        .unwrap_or_default()
+}
+
+/// The panel's heading: the axes and what the other parameters are.
+pub fn heading(s: &PageState) -> String {
+    let a = s.axes;
+    let p = s.robot_params();
+    let others: Vec<String> = ortho3r_core::maps::classes::Param::ALL
+        .into_iter()
+        .filter(|q| *q != a.x.param && *q != a.y.param)
+        .map(|q| match q {
+            ortho3r_core::maps::classes::Param::Alpha2 => format!("α2 = {}°", p.alpha2),
+            ortho3r_core::maps::classes::Param::Alpha3 => format!("α3 = {}°", p.alpha3),
+            q => format!("{} = {}", q.name(), p.get(q)),
+        })
+        .collect();
+    format!(
+        "Classes over {} × {} ({})",
+        a.x.param.label(),
+        a.y.param.label(),
+        others.join(", ")
+    )
+}
+
+/// The notes under a class map: the selected robot outside the axes'
+/// ranges, an overlay chosen (overlays are of the family's map).
+pub fn note(s: &PageState) -> String {
+    let (a, p) = (s.axes, s.robot_params());
+    let mut notes = Vec::new();
+    let inside = |r: &crate::model::class_map::AxisRange| (r.min..=r.max).contains(&p.get(r.param));
+    if !inside(&a.x) || !inside(&a.y) {
+        notes.push(format!(
+            "the selected robot ({} = {}, {} = {}) is outside the map's ranges",
+            a.x.param.name(),
+            p.get(a.x.param),
+            a.y.param.name(),
+            p.get(a.y.param)
+        ));
+    }
+    if s.overlay_choice.is_some() {
+        notes.push(
+            "iso-value overlays are drawn on the family's d3 × d4 map only, for now (press d3 × d4 \
+             and “family”)"
+                .to_string(),
+        );
+    }
+    notes.join("; ")
+}
