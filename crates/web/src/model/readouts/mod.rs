@@ -105,7 +105,14 @@ fn messages(s: &PageState) -> Vec<(&'static str, String)> {
             },
         ),
         ("design-hover", design_hover(s)),
-        ("map-note", s.map_note()),
+        (
+            "map-note",
+            if s.shows_classes() {
+                crate::model::class_panel::note(s)
+            } else {
+                s.map_note()
+            },
+        ),
         ("tour-title", tour(|k| STEPS[k].title.to_string())),
         ("tour-text", tour(|k| STEPS[k].text.to_string())),
         (

@@ -280,15 +280,12 @@ impl PageState {
         }
     }
 
-    /// Notes under the map: a selection outside the window, an r2 beyond
-    /// the slider.
+    /// Notes under the family's map: a selection outside the window, an r2
+    /// beyond the slider (a class map's: `class_panel::note`).
     pub fn map_note(&self) -> String {
         let m = self.man();
         let w = self.window;
         let mut notes = Vec::new();
-        if self.shows_classes() {
-            return crate::model::class_panel::note(self);
-        }
         if !(w.d3.0..=w.d3.1).contains(&m.d3()) || !(w.d4.0..=w.d4.1).contains(&m.d4()) {
             notes.push(format!(
                 "(d3, d4) = ({}, {}) is outside the map's window: zoom out (wheel) or Reset view",
