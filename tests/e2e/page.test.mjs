@@ -414,7 +414,8 @@ test('a map over any two parameters: typed axes, drawn coarse to fine in the wor
   // the legend lists the classes present, each in words
   const legend = await page.locator('#wt-legend li').allTextContents();
   assert.ok(legend.length >= 2, `classes listed: ${legend}`);
-  for (const l of legend) assert.match(l, /\d+ cusps?, \d+ nodes?, [24] solutions/);
+  for (const l of legend) assert.match(l, /^(\d+ cusps?, \d+ nodes?, [24] solutions|\d+ rarer class(es)? \(\d+ cells?: hover to read\))/);
+  assert.ok(legend.length <= 11, 'one colour per entry: at most ten classes and the rarer ones');
   // sampled cells: where the map's class is the same two cells either way,
   // it is the CLI's class of the robot there
   let compared = 0;
