@@ -1050,6 +1050,10 @@ test('the guided tour: eleven steps with next/previous, a deep link, leave anywh
       assert.equal(await text(page, 'val-cuspidal'), c.cuspidal ? 'yes' : 'no');
       assert.equal(await text(page, 'val-cusps'), String(c.geometry.cusps));
       assert.equal(await page.inputValue('#a3-input'), '87');
+      // the map runs over the robot's neighbours, d3 × α3
+      assert.match(await text(page, 'map-heading'), /^Classes over d3 \/ d2 × α3 \(°\)/);
+      await page.waitForFunction(() => document.getElementById('overlay-status').hasAttribute('data-class-first-ms'));
+      assert.match((await page.locator('#wt-legend li').allTextContents()).join('|'), /2 cusps.*\|.*4 cusps|4 cusps.*\|.*2 cusps/);
     }
     if (k < STEPS) await page.click('#tour-next');
   }
@@ -1311,6 +1315,14 @@ for (const [name, options] of [
         && document.getElementById('tour-count').textContent.trim() === `step ${k} of 11`, k);
       const want = await page.evaluate(() => document.querySelectorAll('.tour-look').length);
       assert.ok(want >= 1, `step ${k} names something`);
+      // the map of step 11 drawn whole before the picture is taken (its
+      // speed on this screen reported)
+      if (k === 11) {
+        await page.waitForFunction(() => document.getElementById('overlay-status').hasAttribute('data-class-full-ms'),
+          null, { timeout: 600000 });
+        const st = await page.evaluate(() => ({ ...document.getElementById('overlay-status').dataset }));
+        console.log(`${name}, step 11: class map d3 × α3 first picture ${st.classFirstMs} ms, full ${st.classFullMs} ms, ${st.classComputed} cells`);
+      }
       const bx = await tourBoxes(page);
       await page.screenshot({ path: path.join(SHOTS, `tour-${tag}-step${k}.png`) });
       assert.deepEqual(tourFaults(bx), [], `${name}, step ${k} (${await text(page, 'tour-title')})`);

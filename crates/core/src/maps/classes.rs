@@ -80,6 +80,15 @@ impl Param {
         }
     }
 
+    /// Its symbol in a sentence: `d3`, …, `α2`, `α3`.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Param::Alpha2 => "α2",
+            Param::Alpha3 => "α3",
+            p => p.name(),
+        }
+    }
+
     /// How an axis shows it: `d3 / d2`, `α2 (°)`.
     pub fn label(self) -> &'static str {
         match self {

@@ -367,8 +367,8 @@ impl ClassRun {
         let secs = |t: Option<f64>| t.map(|t| format!("{:.2} s", t / 1000.0));
         let mut s = format!(
             "class map {} × {}: {} of {total} cells classified",
-            self.axes.x.param.name(),
-            self.axes.y.param.name(),
+            self.axes.x.param.symbol(),
+            self.axes.y.param.symbol(),
             self.plan.computed()
         );
         if let Some(t) = secs(self.first_ms) {

@@ -25,12 +25,14 @@ pub fn draw<DB: DrawingBackend>(
         let text = match &s.classes {
             Some(_) => format!(
                 "classifying the first robots of the {} × {} map…",
-                a.x.param.name(),
-                a.y.param.name()
+                a.x.param.symbol(),
+                a.y.param.symbol()
             ),
             None => "no class map (see the message above)".to_string(),
         };
-        let font = ("sans-serif", 14.0 * s.dpr).into_font().color(&BLACK);
+        let font = ("sans-serif", f64::from(s.style().font))
+            .into_font()
+            .color(&BLACK);
         root.draw(&Text::new(text, (12, 24), font))
             .map_err(|x| x.to_string())?;
         return Ok(None);

@@ -134,12 +134,13 @@ pub const STEPS: [Step; 11] = [
     Step {
         title: "When the axes are not exactly orthogonal",
         text: "A real robot's axes are never exactly at right angles: this one has α3 = 87° \
-               instead of 90°. The WT labels and the surfaces belong to the family, so there \
-               is none here, but its section still has 4 cusps ▲: it is still cuspidal. Its \
-               neighbours (the command ortho3r map --x d3:1:3 --y alpha3:80:100) are \
-               cuspidal throughout, with 2 cusps below d3 ≈ 1.2–1.4 and 4 above.",
-        hash: "d3=2&d4=1.5&r2=1&a2=-90&a3=87&r3=0",
-        look_at: &["section", "val-cuspidal", "val-cusps"],
+               instead of 90°. The WT labels and the surfaces belong to the family, so there is \
+               none here, but it still has 4 cusps: it is still cuspidal. The map now runs over \
+               its neighbours, d3 × α3 from 80° to 100° (the other parameters its own), coloured \
+               by class, the black lines where the class changes: cuspidal throughout, with 2 \
+               cusps below d3 ≈ 1.2–1.4 and 4 above.",
+        hash: "d3=2&d4=1.5&r2=1&a2=-90&a3=87&r3=0&mx=d3:1:3&my=alpha3:80:100",
+        look_at: &["param-map", "val-cuspidal", "val-cusps"],
         animate: false,
     },
 ];
