@@ -158,6 +158,16 @@ impl MapAxes {
     }
 }
 
+/// A class map that cannot be shown: why, and what it was asked for (the
+/// axes, the parameters not mapped), so that it is not asked again.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClassOff {
+    /// The axes and the parameters (the mapped ones zeroed).
+    pub key: (MapAxes, RobotParams),
+    /// Why.
+    pub why: String,
+}
+
 /// A job for a worker: cells of a class map.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ClassJob {

@@ -28,7 +28,11 @@ pub fn draw<DB: DrawingBackend>(
                 a.x.param.symbol(),
                 a.y.param.symbol()
             ),
-            None => "no class map (see the message above)".to_string(),
+            None => s
+                .class_off
+                .as_ref()
+                .map(|o| o.why.clone())
+                .unwrap_or_default(),
         };
         let font = ("sans-serif", f64::from(s.style().font))
             .into_font()
@@ -83,7 +87,7 @@ pub fn heading(s: &PageState) -> String {
 /// ranges, an overlay chosen (overlays are of the family's map).
 pub fn note(s: &PageState) -> String {
     let (a, p) = (s.axes, s.robot_params());
-    let mut notes = Vec::new();
+    let mut notes: Vec<String> = s.class_off.iter().map(|o| o.why.clone()).collect();
     let inside = |r: &crate::model::class_map::AxisRange| (r.min..=r.max).contains(&p.get(r.param));
     if !inside(&a.x) || !inside(&a.y) {
         notes.push(format!(

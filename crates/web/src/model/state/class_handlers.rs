@@ -7,7 +7,7 @@ use super::handlers::{reject, round4};
 use super::overlay_handlers::{class_posts, free_slot, refill, restart_overlay};
 use super::select::try_select;
 use super::*;
-use crate::model::class_map::{AxisRange, ClassReply, ClassRun, MapAxes};
+use crate::model::class_map::{AxisRange, ClassOff, ClassReply, ClassRun, MapAxes};
 use crate::model::robot_edit::Twist;
 use ortho3r_core::maps::classes::{Param, RobotParams};
 
@@ -104,6 +104,7 @@ fn params_of(s: &PageState) -> RobotParams {
 /// page's axes for the selected robot's other parameters.
 pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
     if !wants_classes(s) {
+        s.class_off = None;
         if s.classes.take().is_none() {
             return Update::default();
         }
@@ -116,12 +117,14 @@ pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
     let fixed = params_of(s);
     let key =
         |axes: &MapAxes, p: RobotParams| (*axes, p.with(axes.x.param, 0.0).with(axes.y.param, 0.0));
-    if let Some(run) = &s.classes {
-        if key(&run.axes, run.plan.spec.fixed) == key(&s.axes, fixed) {
-            return Update::default();
-        }
+    let wanted = key(&s.axes, fixed);
+    let running = s.classes.as_ref().map(|r| key(&r.axes, r.plan.spec.fixed));
+    let off = s.class_off.as_ref().map(|o| o.key);
+    if running == Some(wanted) || off == Some(wanted) {
+        return Update::default();
     }
     s.class_gen = s.class_gen.wrapping_add(1);
+    s.class_off = None;
     let mut u = Update {
         redraw: Redraw {
             map: true,
@@ -142,12 +145,14 @@ pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
         }
         Ok(_) => {
             s.classes = None;
-            s.error = "web workers are unavailable: the class map is off".into();
+            let why = "web workers are unavailable: the class map is off".into();
+            s.class_off = Some(ClassOff { key: wanted, why });
             u.redraw.texts = true;
         }
         Err(e) => {
             s.classes = None;
-            s.error = format!("no class map for this robot: {e}");
+            let why = format!("no class map for this robot: {e}");
+            s.class_off = Some(ClassOff { key: wanted, why });
             u.redraw.texts = true;
         }
     }
@@ -423,5 +428,19 @@ mod tests {
         // the family again: its map and its overlay
         update(&mut s, Msg::Family, 1.0);
         assert!(s.classes.is_none() && s.overlay.is_some());
+    }
+
+    #[test]
+    fn without_workers_the_map_says_why_once_and_the_robot_is_still_shown() {
+        let mut s = PageState::new(0);
+        update(&mut s, Msg::Hash("#d3=2&d4=1.5&r2=1&a3=87".into()), 0.0);
+        assert_eq!(s.error, "", "not an input error");
+        assert!(s.general.is_some() && s.classes.is_none());
+        let why = &s.class_off.as_ref().expect("the reason").why;
+        assert!(why.contains("web workers are unavailable"), "{why}");
+        assert!(crate::model::class_panel::note(&s).contains("unavailable"));
+        // it is not asked again on every message
+        let u = update(&mut s, Msg::MapMove(Some((2.0, 88.0))), 1.0);
+        assert!(!u.redraw.map, "a hover does not redraw the map");
     }
 }

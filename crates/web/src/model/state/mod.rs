@@ -157,6 +157,9 @@ pub struct PageState {
     pub classes: Option<crate::model::class_map::ClassRun>,
     /// Generation of the class map (bumped on every restart).
     pub class_gen: u32,
+    /// Why the class map that should be shown is not (no workers, robots
+    /// outside the domain), with the axes and the parameters it was for.
+    pub class_off: Option<crate::model::class_map::ClassOff>,
 }
 
 /// Rows of the overlay grid for a width of 200 columns (the map panel's
@@ -218,6 +221,7 @@ impl PageState {
             axes: crate::model::class_map::MapAxes::DEFAULT,
             classes: None,
             class_gen: 0,
+            class_off: None,
         }
     }
 
