@@ -168,35 +168,35 @@ pub fn section_regions(
     }
     let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
     let (nr, nz) = (SECTION_GRID, 2 * SECTION_GRID);
-    let count = SectionGrid { nr, nz, rmax, zmax }.counts(r, curves);
-    let mut uf = crate::math::unionfind::UnionFind::new(nr * nz);
-    for j in 0..nz {
-        for i in 0..nr {
-            let k = j * nr + i;
-            if i + 1 < nr && count[k] == count[k + 1] {
-                uf.union(k, k + 1);
-            }
-            if j + 1 < nz && count[k] == count[k + nr] {
-                uf.union(k, k + nr);
+    let grid = SectionGrid { nr, nz, rmax, zmax };
+    let count = grid.counts(r, curves);
+    // connected pieces of one count: (count, touches the outside, touches
+    // axis 1), by flooding
+    let mut comps: Vec<(usize, bool, bool)> = Vec::new();
+    let mut seen = vec![false; nr * nz];
+    let mut stack = Vec::new();
+    for k0 in 0..nr * nz {
+        if seen[k0] {
+            continue;
+        }
+        seen[k0] = true;
+        stack.push(k0);
+        let mut e = (count[k0], false, false);
+        while let Some(k) = stack.pop() {
+            let (i, j) = (k % nr, k / nr);
+            e.1 |= i + 1 == nr || j == 0 || j + 1 == nz;
+            e.2 |= i == 0;
+            for m in grid.neighbours(k) {
+                if !seen[m] && count[m] == e.0 {
+                    seen[m] = true;
+                    stack.push(m);
+                }
             }
         }
-    }
-    let mut comps: std::collections::BTreeMap<usize, (usize, bool, bool)> = Default::default();
-    for j in 0..nz {
-        for i in 0..nr {
-            let k = j * nr + i;
-            let root = uf.find(k);
-            let e = comps.entry(root).or_insert((count[k], false, false));
-            if i + 1 == nr || j == 0 || j + 1 == nz {
-                e.1 = true; // touches the outside
-            }
-            if i == 0 {
-                e.2 = true; // touches axis 1
-            }
-        }
+        comps.push(e);
     }
     let (mut zero, mut two, mut four, mut cavity, mut void) = (0, 0, 0, false, false);
-    for &(c, outside, axis) in comps.values() {
+    for &(c, outside, axis) in &comps {
         match c {
             0 if !outside => {
                 if axis {
