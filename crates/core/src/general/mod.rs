@@ -134,7 +134,8 @@ pub fn section_class(r: &Robot) -> SectionClass {
 /// The sampled analysis of any robot (the family's too, for the tests).
 pub fn sampled(r: &Robot) -> GeneralGeometry {
     let curves = singular::curves(r, TORUS_GRID);
-    sampled_with(r, &curves, singular::aspects(r, TORUS_GRID))
+    let aspects = singular::aspects_of_curves(&curves);
+    sampled_with(r, &curves, aspects)
 }
 
 /// [`sampled`] from the robot's curves ([`singular::curves`] on the
@@ -216,6 +217,20 @@ mod tests {
             (5..40).contains(&cuspidal) && total >= 20,
             "{cuspidal} cuspidal, {total} cusps"
         );
+    }
+
+    #[test]
+    fn the_curves_topology_counts_the_aspects_of_the_sign_grid() {
+        let mut winding = 0;
+        let robots = kinematics::tests::robots(40);
+        let family = family_away(0.02, 15).into_iter().map(|m| Robot::family(&m));
+        for r in robots.into_iter().chain(family) {
+            let c = singular::curves(&r, TORUS_GRID);
+            let grid = singular::aspects(&r, TORUS_GRID);
+            assert_eq!(singular::aspects_of_curves(&c), grid, "{r:?}");
+            winding += c.iter().filter(|c| singular::winding(c) != (0, 0)).count();
+        }
+        assert!(winding > 0, "curves that wind round the torus among them");
     }
 
     #[test]

@@ -395,6 +395,33 @@ pub fn aspects(r: &Robot, n: usize) -> usize {
     AspectGrid::new(r, n).count
 }
 
+/// The winding of a closed curve of the torus: how many times it turns
+/// round in θ2 and in θ3 (the sum of its steps, each wrapped to (−π, π]:
+/// consecutive points are a grid cell apart).
+pub fn winding(c: &Curve) -> (i64, i64) {
+    let n = c.joints.len();
+    let mut sum = [0.0f64; 2];
+    for k in 0..n {
+        let (a, b) = (c.joints[k], c.joints[(k + 1) % n]);
+        for (s, (x, y)) in sum.iter_mut().zip(a.into_iter().zip(b)) {
+            *s += crate::math::angle::wrap(y - x);
+        }
+    }
+    let turns = |v: f64| (v / (2.0 * PI)).round() as i64;
+    (turns(sum[0]), turns(sum[1]))
+}
+
+/// The number of aspects from the singular curves alone, when they are
+/// disjoint simple closed curves (a generic robot): the torus cut along
+/// `m` curves that wind round it (disjoint ones are parallel) falls into
+/// `m` pieces (one if `m ≤ 1`), and each curve that does not wind round
+/// (it bounds a disc) adds one piece: `max(m, 1) + contractible`. Checked
+/// against the sign regions of a grid ([`AspectGrid`]) on random robots.
+pub fn aspects_of_curves(curves: &[Curve]) -> usize {
+    let winding_ones = curves.iter().filter(|c| winding(c) != (0, 0)).count();
+    winding_ones.max(1) + (curves.len() - winding_ones)
+}
+
 /// The aspects of a robot on an `n × n` cell grid of the torus: each cell
 /// (sampled at its centre) labelled by its connected sign region of
 /// `det J` (0-based, in the order of the cells; a cell exactly on
