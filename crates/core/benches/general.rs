@@ -14,6 +14,10 @@ fn benches(c: &mut Criterion) {
     c.bench_function("general: full analysis, (-80, 95, r3 = 0.2)", |b| {
         b.iter(|| general::analyse(black_box(&off)))
     });
+    c.bench_function(
+        "general: class of a map cell (section_class), alpha3 = 87",
+        |b| b.iter(|| general::section_class(black_box(&r))),
+    );
     c.bench_function("general: ik (one point)", |b| {
         b.iter(|| ik::solve(black_box(&r), black_box([2.0, 0.5, 0.3])))
     });
