@@ -382,6 +382,8 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
 /** The class-map read-out under the pointer at the map's values (x, y). */
 async function hoverClass(page, x, y) {
   const p = await mapPoint(page, x, y);
+  // the read-out emptied first: the wait is for this point's text
+  await page.evaluate(() => { document.getElementById('hover').textContent = ''; });
   await page.mouse.move(p.x, p.y);
   await page.waitForFunction(() => / \(map\)$/.test(document.getElementById('hover').textContent.trim()));
   return (await text(page, 'hover')).replace(/^.*?: /, '').replace(/ \(map\)$/, '');
@@ -435,8 +437,10 @@ test('a map over any two parameters: typed axes, drawn coarse to fine in the wor
   assert.ok(compared >= 4, `${compared} cells compared`);
   // a click selects the robot of the point: every panel follows it
   const p = await mapPoint(page, 2.5, 87);
+  const before = await page.evaluate(() => location.hash);
   await page.mouse.click(p.x, p.y);
-  await page.waitForFunction(() => location.hash.includes('a3=87') && document.body.dataset.state === 'ready');
+  await page.waitForFunction(h => location.hash !== h && location.hash.includes('a3=')
+    && document.body.dataset.state === 'ready', before);
   const [d3, a3] = [await page.inputValue('#d3-input'), await page.inputValue('#a3-input')];
   assert.ok(Math.abs(Number(d3) - 2.5) < 0.03 && Math.abs(Number(a3) - 87) < 0.7, `clicked (${d3}, ${a3})`);
   const c = cli('classify', d3, '1.5', '1', '--alpha3', a3, '--json');

@@ -5,8 +5,8 @@
 //! the stride `s_k = FIRST_STRIDE/2^k` (or the last column), and likewise
 //! for rows; each lattice refines the one before, so a *square* of `L_k`
 //! (four neighbouring lattice cells) holds four squares of `L_{k+1}`. `L_0`
-//! is classified whole. A square of `L_k` whose four corners were all
-//! classified is
+//! is classified whole. A square of `L_k` (its corners classified, or
+//! filled by a settled neighbour) is
 //! - *settled* when its corners and the lattice cells round it (its eight
 //!   neighbour squares' corners, at strides of [`WIDE_STRIDE`] or more) are
 //!   of one class: every cell inside takes that class, and nothing in it is
@@ -185,13 +185,10 @@ impl ClassPlan {
                 let corners = [(a, b), (a + 1, b), (a + 1, b + 1), (a, b + 1)];
                 let classes: Vec<Option<CellClass>> = corners
                     .iter()
-                    .map(|&(p, q)| match self.cells[self.idx(xs[p], ys[q])] {
-                        Cell::Computed(c) => Some(c),
-                        _ => None,
-                    })
+                    .map(|&(p, q)| self.cells[self.idx(xs[p], ys[q])].class())
                     .collect();
                 if classes.iter().any(|c| c.is_none()) {
-                    continue; // inside a settled square
+                    continue; // not reached (every lattice cell is known by now)
                 }
                 let first = classes[0].expect("checked");
                 let mut uniform = classes.iter().all(|c| *c == Some(first));
@@ -332,6 +329,8 @@ mod tests {
             let mut plan = ClassPlan::new(s);
             plan.run().unwrap();
             assert!(plan.is_done());
+            let left = plan.cells.iter().filter(|c| c.class().is_none()).count();
+            assert_eq!(left, 0, "{x} × {y}: every cell classified or filled");
             let (got, want) = (plan.picture().unwrap(), ClassMap::compute(s).unwrap());
             let wrong = got
                 .cells

@@ -81,10 +81,12 @@ pub fn dispatch(app: &Shared, msg: Msg) {
 /// draws), then the redraws, then the other effects; what the drawing
 /// learned (errors, when the map was drawn) goes back through `update`.
 pub(crate) fn apply(app: &Shared, u: Update, times: (f64, f64)) {
-    let (posts, rest): (Vec<Effect>, Vec<Effect>) = u
-        .effects
-        .into_iter()
-        .partition(|e| matches!(e, Effect::Post { .. } | Effect::PostDesign { .. }));
+    let (posts, rest): (Vec<Effect>, Vec<Effect>) = u.effects.into_iter().partition(|e| {
+        matches!(
+            e,
+            Effect::Post { .. } | Effect::PostDesign { .. } | Effect::PostClasses { .. }
+        )
+    });
     for e in posts {
         effect(app, e);
     }

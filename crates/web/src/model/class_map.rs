@@ -78,14 +78,10 @@ pub fn default_range(p: Param, v: f64) -> (f64, f64) {
     }
 }
 
+/// The shortest form that reads back to the same number (the page's own
+/// hash coming back must not look like other axes).
 fn trim(v: f64) -> String {
-    let s = format!("{:.6}", v);
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".into()
-    } else {
-        s.into()
-    }
+    format!("{}", v + 0.0)
 }
 
 /// The two axes of the map.

@@ -138,7 +138,8 @@ pub const STEPS: [Step; 11] = [
                none here, but it still has 4 cusps: it is still cuspidal. The map now runs over \
                its neighbours, d3 × α3 from 80° to 100° (the other parameters its own), coloured \
                by class, the black lines where the class changes: cuspidal throughout, with 2 \
-               cusps below d3 ≈ 1.2–1.4 and 4 above.",
+               cusps below d3 ≈ 1.2–1.4 and 4 above (in a thin band along the change, and at \
+               α3 = 90° where the family's lines open, the counts vary: hover to read them).",
         hash: "d3=2&d4=1.5&r2=1&a2=-90&a3=87&r3=0&mx=d3:1:3&my=alpha3:80:100",
         look_at: &["param-map", "val-cuspidal", "val-cusps"],
         animate: false,

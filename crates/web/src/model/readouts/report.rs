@@ -100,9 +100,10 @@ pub fn report_html(
         ));
     }
     h.push_str("<h2>Panels</h2>");
+    let heading = t["map-heading"].clone();
     for (p, svg) in panels {
         let caption = match p {
-            crate::model::panels::Panel::Map => "Parameter plane (d3, d4) for the current r2",
+            crate::model::panels::Panel::Map => heading.as_str(),
             crate::model::panels::Panel::Section => "Workspace half-section (ρ, z)",
             crate::model::panels::Panel::Joint => "Joint space (θ2, θ3)",
             _ => "",

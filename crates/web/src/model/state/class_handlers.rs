@@ -16,11 +16,7 @@ pub(super) fn class_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
     match msg {
         Msg::MapAxes { x, y } => match typed_axes(&x, &y) {
             Ok(a) => set_axes(s, a, now),
-            Err((e, field)) => {
-                let u = reject(s, e);
-                s.invalid = Some(field);
-                u
-            }
+            Err((e, field)) => refuse_axes(s, e, field),
         },
         Msg::MapAxesDefault => set_axes(s, MapAxes::DEFAULT, now),
         Msg::ClassWorker(k, r) => on_class_reply(s, k, r, now),
@@ -51,13 +47,18 @@ fn typed_axes(x: &[String; 3], y: &[String; 3]) -> Result<MapAxes, (String, &'st
     Ok(MapAxes { x: ax, y: ay })
 }
 
+/// Axes refused: why, the axis's fields marked, the map shown kept.
+fn refuse_axes(s: &mut PageState, e: String, field: &'static str) -> Update {
+    s.error = format!("{e} — keeping the map shown");
+    s.invalid = Some(field);
+    Update::texts()
+}
+
 /// New axes: checked against the selected robot (every robot of the map
 /// valid), shown, in the URL.
 fn set_axes(s: &mut PageState, a: MapAxes, now: f64) -> Update {
     if let Err(e) = a.spec(params_of(s)) {
-        let u = reject(s, e);
-        s.invalid = Some("mx");
-        return u;
+        return refuse_axes(s, e, "mx");
     }
     s.error.clear();
     s.invalid = None;
@@ -237,23 +238,42 @@ pub(super) fn nudge(s: &mut PageState, dx: i32, dy: i32, big: bool, now: f64) ->
     select_params(s, p, true, now)
 }
 
-/// The wheel on the class map: both ranges scaled by `f` about `(cx, cy)`
-/// (a map whose robots are not all valid is not zoomed to).
+/// The wheel on the class map: both ranges scaled by `f` about `(cx, cy)`,
+/// kept within each parameter's domain (a twist on its side of 0°).
 pub(super) fn zoom(s: &mut PageState, cx: f64, cy: f64, f: f64, now: f64) -> Update {
-    let scale = |r: AxisRange, c: f64| AxisRange {
-        param: r.param,
-        min: round4(c + (r.min - c) * f),
-        max: round4(c + (r.max - c) * f),
+    let scale = |r: AxisRange, c: f64| {
+        let (lo, hi) = domain(r);
+        AxisRange {
+            param: r.param,
+            min: round4(c + (r.min - c) * f).max(lo),
+            max: round4(c + (r.max - c) * f).min(hi),
+        }
     };
     let a = MapAxes {
         x: scale(s.axes.x, cx),
         y: scale(s.axes.y, cy),
     };
-    let ok = |r: &AxisRange| r.max - r.min >= 1e-3 && r.max - r.min <= 1e3;
+    let ok = |r: &AxisRange| r.max - r.min >= 1e-3;
     if a == s.axes || !ok(&a.x) || !ok(&a.y) || a.spec(params_of(s)).is_err() {
         return Update::default();
     }
     set_axes(s, a, now)
+}
+
+/// The widest range of an axis's parameter: [0, 100] for d3, d4, r2,
+/// ±100 for r3; for a twist the side of 0° its range is on, α2 within
+/// 1°–179° of it, α3 within 0°–180° (no cell centre lands on 0° or 180°).
+fn domain(r: AxisRange) -> (f64, f64) {
+    let max = ortho3r_core::params::MAX_LENGTH;
+    let up = r.min + r.max > 0.0;
+    match (r.param, up) {
+        (Param::D3 | Param::D4 | Param::R2, _) => (0.0, max),
+        (Param::R3, _) => (-max, max),
+        (Param::Alpha2, true) => (1.0, 179.0),
+        (Param::Alpha2, false) => (-179.0, -1.0),
+        (Param::Alpha3, true) => (0.0, 180.0),
+        (Param::Alpha3, false) => (-180.0, 0.0),
+    }
 }
 
 /// The hover read-out of the class map at `(x, y)`: the class of its cell
@@ -442,5 +462,48 @@ mod tests {
         // it is not asked again on every message
         let u = update(&mut s, Msg::MapMove(Some((2.0, 88.0))), 1.0);
         assert!(!u.redraw.map, "a hover does not redraw the map");
+    }
+
+    #[test]
+    fn our_own_hash_coming_back_a_refused_apply_and_zooms_keep_the_map_as_it_should_be() {
+        let mut s = PageState::new(2);
+        update(
+            &mut s,
+            axes(["d3", "0.1234567", "4"], ["alpha3", "40", "140"]),
+            0.0,
+        );
+        let gen = s.class_gen;
+        let h = s.hash();
+        assert!(h.contains("mx=d3:0.1234567:4"), "{h}");
+        update(&mut s, Msg::Hash(h), 1.0);
+        assert_eq!(
+            s.class_gen, gen,
+            "the page's own hash does not restart the map"
+        );
+        // a refused Apply keeps the twists shown, and the map with them
+        let bad = Msg::Apply {
+            d3: "x".into(),
+            d4: "1.5".into(),
+            r2: "1".into(),
+            twist: ["-90".into(), "60".into(), "0".into()],
+            limits: Default::default(),
+        };
+        update(&mut s, bad, 2.0);
+        assert!(s.error.contains("d3"), "{}", s.error);
+        assert_eq!((s.twist.alpha3, s.class_gen), (90.0, gen));
+        // zooming out stops at the domain: d3 from 0, α3 within 0°–180°
+        for _ in 0..20 {
+            update(&mut s, Msg::Zoom(2.0, 90.0, 1.25), 3.0);
+        }
+        let a = s.axes;
+        assert_eq!((a.x.min, a.y.min, a.y.max), (0.0, 0.0, 180.0), "{a:?}");
+        assert!(a.x.max > 4.0);
+        // a zoomed d3 × d4 class map of a twisted robot gives way to the
+        // family's plane when the family is chosen
+        update(&mut s, Msg::Hash("#d3=2&d4=1.5&r2=1&a3=87".into()), 4.0);
+        update(&mut s, Msg::Zoom(2.0, 1.5, 0.8), 5.0);
+        assert!(s.axes != MapAxes::DEFAULT && s.shows_classes());
+        update(&mut s, Msg::Family, 6.0);
+        assert!(!s.shows_classes() && s.axes == MapAxes::DEFAULT);
     }
 }

@@ -33,6 +33,11 @@ fn family_only(s: &mut PageState, msg: &Msg) -> Option<Update> {
 fn to_family(s: &mut PageState, now: f64) -> Update {
     s.twist = Default::default();
     s.invalid = None;
+    // a d3 × d4 class map (zoomed or not) gives way to the family's plane
+    use ortho3r_core::maps::classes::Param;
+    if (s.axes.x.param, s.axes.y.param) == (Param::D3, Param::D4) {
+        s.axes = crate::model::class_map::MapAxes::DEFAULT;
+    }
     let m = s.sel.man;
     try_select(s, m.d3(), m.d4(), m.r2(), true, now)
 }
@@ -287,6 +292,7 @@ fn apply(s: &mut PageState, m: Msg, now: f64) -> Update {
         }
         Ok(t)
     });
+    let before = s.twist;
     match t {
         Ok(t) => s.twist = t,
         Err(e) => {
@@ -319,6 +325,9 @@ fn apply(s: &mut PageState, m: Msg, now: f64) -> Update {
     s.invalid = if s.error.is_empty() {
         None
     } else {
+        // a refused robot keeps the twists shown with it (the class map
+        // follows the twists)
+        s.twist = before;
         field(&s.error)
     };
     u
