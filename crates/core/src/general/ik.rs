@@ -473,4 +473,41 @@ mod tests {
         assert!(solve(&r, [f64::NAN, 0.0, 0.0]).is_err());
         assert!(solve(&r, [1e9, 0.0, 0.0]).is_err());
     }
+
+    #[test]
+    fn the_count_is_the_number_of_roots_found_even_next_to_the_images() {
+        // (points, decided by the bracketing) on a grid and next to the images
+        let (mut grid_n, mut near_n) = ((0, 0), (0, 0));
+        for r in crate::general::kinematics::tests::robots(40) {
+            let q = Quartic::new(&r);
+            let curves = crate::general::singular::curves(&r, 128);
+            let l = r.length_scale();
+            let grid = (0..40 * 40).map(|k| {
+                let (i, j) = ((k % 40) as f64, (k / 40) as f64);
+                [l * (i + 0.5) / 40.0, l * (2.0 * (j + 0.5) / 40.0 - 1.0)]
+            });
+            let near = curves.iter().flat_map(|c| c.image.iter()).flat_map(|p| {
+                [0.0, 1e-12, -1e-9, 1e-6, -1e-3].map(|e| [p[0] + e * l, p[1] - e * l])
+            });
+            let points = grid.map(|p| (p, false)).chain(near.map(|p| (p, true)));
+            for (p, is_near) in points.filter(|(p, _)| p[0] >= 0.0) {
+                let (c, natural) = q.coefficients(p[0], p[1]);
+                let (slow, decided) = crate::kinematics::ik::count_two_ways(&c, natural);
+                assert_eq!(
+                    q.count(p[0], p[1]),
+                    q.roots(p[0], p[1]).len(),
+                    "{r:?} at {p:?}"
+                );
+                assert_eq!(q.count(p[0], p[1]), slow, "{r:?} at {p:?}");
+                let n = if is_near { &mut near_n } else { &mut grid_n };
+                n.0 += 1;
+                n.1 += usize::from(!decided);
+            }
+        }
+        // the discriminant decides nearly everywhere, the bracketing next to
+        // the images
+        println!("bracketing: grid {grid_n:?}, near the images {near_n:?}");
+        assert!(grid_n.1 * 50 < grid_n.0, "grid {grid_n:?}");
+        assert!(near_n.1 * 20 > near_n.0, "near {near_n:?}");
+    }
 }

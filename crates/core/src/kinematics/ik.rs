@@ -352,9 +352,20 @@ struct Bracketed {
     nx: usize,
 }
 
-impl Bracketed {
+/// The half-angle substitution of `F`: `t = tan((θ3 − φ)/2)` with the φ
+/// of the eight candidates farthest from a root at t = ∞, the monic quartic
+/// `t⁴ + a0·t³ + a1·t² + a2·t + a3` it gives, and `F`'s rounding scale over
+/// its leading coefficient.
+#[derive(Clone, Copy)]
+struct Rotated {
+    phi: f64,
+    a: [f64; 4],
+    rel: f64,
+}
+
+impl Rotated {
     /// `None` when `F ≡ 0` within rounding (every θ3 is a root).
-    fn new(c: &[f64; 5], natural: f64) -> Option<Bracketed> {
+    fn new(c: &[f64; 5], natural: f64) -> Option<Rotated> {
         // φ maximising |F(φ + π)| among 8 candidates
         let table = phi_table();
         let mut best_k = 0;
@@ -390,6 +401,79 @@ impl Bracketed {
         ];
         // rounding noise of q(t)/q4: F's terms are of order `natural`
         let rel = natural / q4.abs();
+        Some(Rotated { phi, a, rel })
+    }
+
+    /// The number of distinct real roots from the quartic's discriminant
+    /// Δ and the signs of `P = 8c − 3b²` and `D = 64e − 16c² + 16b²c −
+    /// 16bd − 3b⁴` (monic `t⁴ + b t³ + c t² + d t + e`): Δ < 0, two; Δ > 0,
+    /// four when P < 0 and D < 0, else none. `None` when the rounding of
+    /// the coefficients could change the sign of Δ, P or D (a root nearly
+    /// double, or coefficients at the rounding level: the bracketing
+    /// decides).
+    fn discriminant_count(&self) -> Option<usize> {
+        let [b, c, d, e] = self.a;
+        // each coefficient is known to η (F's rounding over its leading
+        // coefficient, with a margin): a value is trusted when it exceeds
+        // four times what η can move it by
+        let eta = 64.0 * f64::EPSILON * (1.0 + self.rel);
+        let up = [b.abs() + eta, c.abs() + eta, d.abs() + eta, e.abs() + eta];
+        let at = [b.abs(), c.abs(), d.abs(), e.abs()];
+        let sure = |v: f64, f: &dyn Fn([f64; 4]) -> f64| {
+            let (reach, size) = (f(up), f(at));
+            v.is_finite() && v.abs() > 4.0 * (reach - size) + 1e-12 * size
+        };
+        let delta = discriminant([b, c, d, e], 1.0);
+        if !sure(delta, &|v| discriminant(v, -1.0)) {
+            return None;
+        }
+        if delta < 0.0 {
+            return Some(2);
+        }
+        let p = 8.0 * c - 3.0 * b * b;
+        let dd = 64.0 * e - 16.0 * c * c + 16.0 * b * b * c - 16.0 * b * d - 3.0 * b * b * b * b;
+        let p_size = |[b, c, ..]: [f64; 4]| 8.0 * c + 3.0 * b * b;
+        let d_size = |[b, c, d, e]: [f64; 4]| {
+            64.0 * e + 16.0 * c * c + 16.0 * b * b * c + 16.0 * b * d + 3.0 * b * b * b * b
+        };
+        if !sure(p, &p_size) || !sure(dd, &d_size) {
+            return None;
+        }
+        Some(if p < 0.0 && dd < 0.0 { 4 } else { 0 })
+    }
+}
+
+/// The discriminant of the monic quartic `t⁴ + b t³ + c t² + d t + e`
+/// (`sign = 1`), or, for `sign = −1` and non-negative arguments, the sum
+/// of its terms' sizes.
+fn discriminant([b, c, d, e]: [f64; 4], sign: f64) -> f64 {
+    let s = |k: f64| if sign < 0.0 { k.abs() } else { k };
+    s(256.0) * e * e * e
+        + s(-192.0) * b * d * e * e
+        + s(-128.0) * c * c * e * e
+        + s(144.0) * c * d * d * e
+        + s(-27.0) * d * d * d * d
+        + s(144.0) * b * b * c * e * e
+        + s(-6.0) * b * b * d * d * e
+        + s(-80.0) * b * c * c * d * e
+        + s(18.0) * b * c * d * d * d
+        + s(16.0) * c * c * c * c * e
+        + s(-4.0) * c * c * c * d * d
+        + s(-27.0) * b * b * b * b * e * e
+        + s(18.0) * b * b * b * c * d * e
+        + s(-4.0) * b * b * b * d * d * d
+        + s(-4.0) * b * b * c * c * c * e
+        + b * b * c * c * d * d
+}
+
+impl Bracketed {
+    /// `None` when `F ≡ 0` within rounding (every θ3 is a root).
+    fn new(c: &[f64; 5], natural: f64) -> Option<Bracketed> {
+        Rotated::new(c, natural).map(Bracketed::of)
+    }
+
+    /// The bracket points of a rotated quartic.
+    fn of(Rotated { phi, a, rel }: Rotated) -> Bracketed {
         let noise = |t: f64, mag: f64| 2.0 * f64::EPSILON * (mag + rel * (1.0 + t * t).powi(2));
         let (crit, nc) = cubic_real_roots([0.75 * a[0], 0.5 * a[1], 0.25 * a[2]]);
         let bound = 1.0 + a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -409,14 +493,14 @@ impl Bracketed {
         xs[nx] = bound;
         vs[nx] = monic4(&a, bound).0;
         nx += 1;
-        Some(Bracketed {
+        Bracketed {
             phi,
             a,
             xs,
             vs,
             is_crit,
             nx,
-        })
+        }
     }
 
     /// The number of distinct real roots: double roots at critical points
@@ -436,7 +520,21 @@ impl Bracketed {
 /// The number of distinct real roots of `F` with coefficients `c` (what
 /// [`roots_from`] would list, without refining them; 0 when `F ≡ 0`).
 pub(crate) fn root_count_from(c: &[f64; 5], natural: f64) -> usize {
-    Bracketed::new(c, natural).map_or(0, |b| b.count())
+    let Some(r) = Rotated::new(c, natural) else {
+        return 0;
+    };
+    r.discriminant_count()
+        .unwrap_or_else(|| Bracketed::of(r).count())
+}
+
+/// The count by the bracketing alone, and whether the discriminant
+/// decided it (the tests of [`root_count_from`]).
+#[cfg(test)]
+pub(crate) fn count_two_ways(c: &[f64; 5], natural: f64) -> (usize, bool) {
+    Rotated::new(c, natural).map_or((0, false), |r| {
+        let decided = r.discriminant_count().is_some();
+        (Bracketed::of(r).count(), decided)
+    })
 }
 
 pub(crate) fn roots_from(c: &[f64; 5], natural: f64) -> Theta3Roots {
