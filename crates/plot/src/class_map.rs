@@ -40,18 +40,30 @@ pub const RARE: Rgb = (190, 190, 190);
 /// topology's own, or the next of the palette; once the palette is used
 /// up, [`RARE`] (never one colour for two listed classes).
 pub fn class_colours(map: &ClassMap) -> Vec<(CellClass, Rgb)> {
-    let mut k = 0;
+    keep_colours(&[], map)
+}
+
+/// The colours of `map`'s classes keeping those of `kept` (a map being
+/// refined keeps its colours): a class not kept takes its topology's
+/// colour, or the next colour of the palette not used yet (by cell count),
+/// or [`RARE`]; in the order of the map's classes.
+pub fn keep_colours(kept: &[(CellClass, Rgb)], map: &ClassMap) -> Vec<(CellClass, Rgb)> {
+    let mut used: Vec<Rgb> = kept.iter().map(|e| e.1).collect();
     map.classes()
         .into_iter()
         .map(|(c, _)| {
+            if let Some(e) = kept.iter().find(|e| e.0 == c) {
+                return *e;
+            }
             let col = match c.wt {
                 Some(t) => palette::topology(t),
-                None if k < OTHER.len() => {
-                    k += 1;
-                    OTHER[k - 1]
-                }
-                None => RARE,
+                None => OTHER
+                    .iter()
+                    .copied()
+                    .find(|o| !used.contains(o))
+                    .unwrap_or(RARE),
             };
+            used.push(col);
             (c, col)
         })
         .collect()
@@ -60,10 +72,16 @@ pub fn class_colours(map: &ClassMap) -> Vec<(CellClass, Rgb)> {
 /// The legend's entries: each class in words with its colour, the rare
 /// ones (beyond the palette) in one entry with their number of cells.
 pub fn legend_entries(map: &ClassMap) -> Vec<(String, Rgb)> {
+    legend_with(map, &class_colours(map))
+}
+
+/// [`legend_entries`] with the colours `colours` (those of
+/// [`keep_colours`] for this map, in the order of its classes).
+pub fn legend_with(map: &ClassMap, colours: &[(CellClass, Rgb)]) -> Vec<(String, Rgb)> {
     let counts = map.classes();
     let mut out = Vec::new();
     let (mut rare, mut cells) = (0, 0);
-    for ((c, col), (_, n)) in class_colours(map).into_iter().zip(counts) {
+    for ((c, col), (_, n)) in colours.iter().copied().zip(counts) {
         if col == RARE && c.wt.is_none() {
             rare += 1;
             cells += n;
@@ -119,6 +137,17 @@ pub fn draw_plot<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &ClassMap,
     style: FrameStyle,
+    bg: Background,
+) -> PlotResult<View> {
+    draw_plot_with(root, map, &class_colours(map), style, bg)
+}
+
+/// [`draw_plot`] in the colours `colours` (see [`keep_colours`]).
+pub fn draw_plot_with<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &ClassMap,
+    colours: &[(CellClass, Rgb)],
+    style: FrameStyle,
     mut bg: Background,
 ) -> PlotResult<View> {
     root.fill(&WHITE).map_err(pe)?;
@@ -140,7 +169,6 @@ pub fn draw_plot<DB: DrawingBackend>(
         (x.param.label(), y.param.label()),
         style,
     )?;
-    let colours = class_colours(map);
     let colour_of = |c: &CellClass| {
         colours
             .iter()
@@ -243,5 +271,45 @@ mod tests {
         );
         let distinct: std::collections::HashSet<_> = entries.iter().map(|e| e.1).collect();
         assert_eq!(distinct.len(), entries.len(), "one colour per entry");
+    }
+
+    #[test]
+    fn a_refined_map_keeps_its_classes_colours() {
+        let spec = MapSpec::new(
+            Axis::parse("d3:1:2", 4).unwrap(),
+            Axis::parse("alpha3:80:100", 1).unwrap(),
+            RobotParams::DEFAULT,
+        )
+        .unwrap();
+        let class = |k: usize| CellClass {
+            cusps: k,
+            nodes: 0,
+            max_solutions: 4,
+            cavity: false,
+            cuspidal: k > 0,
+            wt: None,
+        };
+        let first = ClassMap {
+            spec,
+            cells: vec![class(1), class(1), class(1), class(2)],
+        };
+        let kept = class_colours(&first);
+        // the second class grows past the first: its colour stays, and a
+        // new class takes a colour neither has
+        let later = ClassMap {
+            spec,
+            cells: vec![class(1), class(2), class(2), class(3)],
+        };
+        let now = keep_colours(&kept, &later);
+        for (c, col) in &kept {
+            assert_eq!(now.iter().find(|e| e.0 == *c).unwrap().1, *col);
+        }
+        let new = now.iter().find(|e| e.0 == class(3)).unwrap().1;
+        assert!(kept.iter().all(|e| e.1 != new));
+        assert_ne!(
+            class_colours(&later),
+            now,
+            "by count alone the colours swap"
+        );
     }
 }

@@ -240,6 +240,8 @@ pub struct ClassRun {
     pub failed: Option<String>,
     /// The picture so far (kept between replies).
     picture: Option<ClassMap>,
+    /// Its classes' colours, kept while it refines.
+    colours: Vec<(CellClass, ortho3r_plot::palette::Rgb)>,
 }
 
 impl ClassRun {
@@ -259,6 +261,7 @@ impl ClassRun {
             full_ms: None,
             failed: None,
             picture: None,
+            colours: Vec::new(),
         }
     }
 
@@ -349,6 +352,9 @@ impl ClassRun {
             self.full_ms = Some(now - self.t0);
         }
         self.picture = self.plan.picture();
+        if let Some(p) = &self.picture {
+            self.colours = ortho3r_plot::class_map::keep_colours(&self.colours, p);
+        }
         Ok(level)
     }
 
@@ -360,6 +366,12 @@ impl ClassRun {
     /// The map as far as it is known (`None` before the first level).
     pub fn picture(&self) -> Option<&ClassMap> {
         self.picture.as_ref()
+    }
+
+    /// The colours of the picture's classes (in the order of its classes;
+    /// a class keeps its colour while the map refines).
+    pub fn colours(&self) -> &[(CellClass, ortho3r_plot::palette::Rgb)] {
+        &self.colours
     }
 
     /// Every cell final.

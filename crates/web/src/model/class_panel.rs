@@ -19,7 +19,11 @@ pub fn draw<DB: DrawingBackend>(
     bg: Background,
 ) -> Result<Option<View>, String> {
     let e = |e: ortho3r_plot::PlotError| e.to_string();
-    let Some(map) = s.classes.as_ref().and_then(|c| c.picture()) else {
+    let Some((map, colours)) = s
+        .classes
+        .as_ref()
+        .and_then(|c| c.picture().map(|p| (p, c.colours())))
+    else {
         root.fill(&WHITE).map_err(|x| x.to_string())?;
         let a = s.axes;
         let text = match &s.classes {
@@ -41,7 +45,7 @@ pub fn draw<DB: DrawingBackend>(
             .map_err(|x| x.to_string())?;
         return Ok(None);
     };
-    let view = class_map::draw_plot(root, map, s.style(), bg).map_err(e)?;
+    let view = class_map::draw_plot_with(root, map, colours, s.style(), bg).map_err(e)?;
     let (x, y) = (map.spec.x, map.spec.y);
     let p = s.robot_params();
     let win = Window {
@@ -57,8 +61,7 @@ pub fn draw<DB: DrawingBackend>(
 pub fn legend(s: &PageState) -> Vec<(String, Rgb)> {
     s.classes
         .as_ref()
-        .and_then(|c| c.picture())
-        .map(class_map::legend_entries)
+        .and_then(|c| c.picture().map(|p| class_map::legend_with(p, c.colours())))
         .unwrap_or_default()
 }
 
