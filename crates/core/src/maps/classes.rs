@@ -179,21 +179,12 @@ pub struct Axis {
 pub const MAX_CELLS: usize = 2000;
 
 impl Axis {
-    /// An axis; `min < max`, both finite (within ±360° for a twist),
-    /// `1 ≤ n ≤ MAX_CELLS`.
+    /// An axis; `min < max`, both finite, `1 ≤ n ≤ MAX_CELLS`.
     pub fn new(param: Param, min: f64, max: f64, n: usize) -> Result<Axis> {
         let name = param.name();
         if !(min.is_finite() && max.is_finite()) || min >= max {
             return Err(Error::InvalidMap(format!(
                 "the {name} axis needs finite MIN < MAX (got {}:{})",
-                crate::error::short(min),
-                crate::error::short(max)
-            )));
-        }
-        let twist = matches!(param, Param::Alpha2 | Param::Alpha3);
-        if twist && (min < -360.0 || max > 360.0) {
-            return Err(Error::InvalidMap(format!(
-                "the {name} axis runs within −360° to 360° (got {}:{})",
                 crate::error::short(min),
                 crate::error::short(max)
             )));
@@ -540,10 +531,6 @@ mod tests {
             assert!(!e.is_empty(), "{bad}");
         }
         assert!(Axis::parse("d3:0:5", 0).is_err());
-        assert!(
-            Axis::parse("alpha3:1:1e6", 10).is_err(),
-            "a twist runs within ±360°"
-        );
         let same = MapSpec::new(
             Axis::parse("d3:1:2", 4).unwrap(),
             Axis::parse("d3:1:2", 4).unwrap(),

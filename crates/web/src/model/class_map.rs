@@ -13,146 +13,14 @@
 //! not the default or the robot is not of the family (its d3 × d4 plane is
 //! then a class map too: the family's WT regions do not apply).
 
+pub use crate::model::map_axes::{default_range, AxisRange, MapAxes, COLUMNS, ROWS};
 use crate::model::overlay::{COARSE_JOBS, IN_FLIGHT};
 use ortho3r_core::maps::class_plan::ClassPlan;
-use ortho3r_core::maps::classes::{Axis, CellClass, ClassMap, MapSpec, Param, RobotParams};
+use ortho3r_core::maps::classes::{CellClass, ClassMap, MapSpec, RobotParams};
 use serde::{Deserialize, Serialize};
-
-/// Cells of the map (the panel's aspect, as the family's overlays).
-pub const COLUMNS: usize = 200;
-/// Rows.
-pub const ROWS: usize = 162;
 
 /// Cells in a job after the first level (a few tens of milliseconds each).
 const CHUNK: usize = 6;
-
-/// One axis as chosen: a parameter and its range (degrees for α).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct AxisRange {
-    /// The parameter.
-    pub param: Param,
-    /// Low edge.
-    pub min: f64,
-    /// High edge.
-    pub max: f64,
-}
-
-impl AxisRange {
-    /// `NAME:MIN:MAX` (the hash's form; the core checks it).
-    pub fn parse(spec: &str) -> Result<AxisRange, String> {
-        let spec = spec.replace("%3A", ":").replace("%3a", ":");
-        let a = Axis::parse(&spec, 1).map_err(|e| e.to_string())?;
-        Ok(AxisRange {
-            param: a.param,
-            min: a.min,
-            max: a.max,
-        })
-    }
-
-    /// `NAME:MIN:MAX`.
-    pub fn format(&self) -> String {
-        format!(
-            "{}:{}:{}",
-            self.param.name(),
-            trim(self.min),
-            trim(self.max)
-        )
-    }
-
-    fn axis(&self, n: usize) -> Result<Axis, String> {
-        Axis::new(self.param, self.min, self.max, n).map_err(|e| e.to_string())
-    }
-}
-
-/// The range an axis takes when its parameter is chosen, for a robot whose
-/// value of it is `v`: the family map's [0, 5] for d3 and d4, [0, 3] for
-/// r2, [−1, 1] for r3, and the side of 0° that holds `v` for the twists
-/// (1° to 179°: an axis across 0° would hold robots outside the domain).
-pub fn default_range(p: Param, v: f64) -> (f64, f64) {
-    match p {
-        Param::D3 | Param::D4 => (0.0, 5.0),
-        Param::R2 => (0.0, 3.0),
-        Param::R3 => (-1.0, 1.0),
-        Param::Alpha2 | Param::Alpha3 if v < 0.0 => (-179.0, -1.0),
-        Param::Alpha2 | Param::Alpha3 => (1.0, 179.0),
-    }
-}
-
-/// The shortest form that reads back to the same number (the page's own
-/// hash coming back must not look like other axes).
-fn trim(v: f64) -> String {
-    format!("{}", v + 0.0)
-}
-
-/// The two axes of the map.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct MapAxes {
-    /// Horizontal.
-    pub x: AxisRange,
-    /// Vertical.
-    pub y: AxisRange,
-}
-
-impl MapAxes {
-    /// d3 × d4 over the family map's default window, `[0, 5]²`.
-    pub const DEFAULT: MapAxes = MapAxes {
-        x: AxisRange {
-            param: Param::D3,
-            min: 0.0,
-            max: 5.0,
-        },
-        y: AxisRange {
-            param: Param::D4,
-            min: 0.0,
-            max: 5.0,
-        },
-    };
-
-    /// The axes as typed (`mx`, `my` of the hash; two different
-    /// parameters).
-    pub fn parse(mx: &str, my: &str) -> Result<MapAxes, String> {
-        let (x, y) = (AxisRange::parse(mx)?, AxisRange::parse(my)?);
-        if x.param == y.param {
-            return Err(format!(
-                "the map's two axes are both {}: choose two different parameters",
-                x.param.name()
-            ));
-        }
-        Ok(MapAxes { x, y })
-    }
-
-    /// The axes of a hash: `None` without `mx`/`my` (both are needed),
-    /// `Some(Err)` when they do not make a map.
-    pub fn from_hash(h: &str) -> Option<Result<MapAxes, String>> {
-        let (mut mx, mut my) = (None, None);
-        for part in h.trim_start_matches('#').split('&') {
-            match part.split_once('=') {
-                Some(("mx", v)) => mx = Some(v),
-                Some(("my", v)) => my = Some(v),
-                _ => {}
-            }
-        }
-        match (mx, my) {
-            (None, None) => None,
-            (Some(x), Some(y)) => Some(MapAxes::parse(x, y)),
-            _ => Some(Err("a map needs both axes, mx and my".into())),
-        }
-    }
-
-    /// `&mx=…&my=…`, or nothing for the default axes.
-    pub fn hash_part(&self) -> String {
-        if *self == MapAxes::DEFAULT {
-            return String::new();
-        }
-        format!("&mx={}&my={}", self.x.format(), self.y.format())
-    }
-
-    /// The map of these axes with the other parameters of `fixed`, at
-    /// [`COLUMNS`] × [`ROWS`] cells.
-    pub fn spec(&self, fixed: RobotParams) -> Result<MapSpec, String> {
-        MapSpec::new(self.x.axis(COLUMNS)?, self.y.axis(ROWS)?, fixed).map_err(|e| e.to_string())
-    }
-}
 
 /// A class map that cannot be shown: why, and what it was asked for (the
 /// axes, the parameters not mapped), so that it is not asked again.
@@ -418,6 +286,7 @@ mod tests {
             ("d3:0:2", "d3:1:2"),
             ("q:0:1", "d4:0:1"),
             ("d3:0", "d4:0:1"),
+            ("alpha3:1:1e6", "d4:0:1"),
         ] {
             assert!(MapAxes::parse(x, y).is_err(), "{x} {y}");
         }

@@ -18,6 +18,7 @@ pub mod glossary;
 pub mod hash;
 pub mod joint_stops;
 pub mod legends;
+pub mod map_axes;
 pub mod map_base;
 pub mod overlay;
 pub mod panels;
