@@ -55,7 +55,8 @@ pub fn work(job: &str) -> String {
 }
 
 /// Worker start-up, round `k` of `rounds`: one evaluation of every map
-/// index at a point of the default box, so that the engine's JIT has its
+/// index at a point of the default box (and, in the first six rounds, the
+/// class of a robot outside the family), so that the engine's JIT has its
 /// optimised code before the first overlay (the first jobs ran 2–3×
 /// slower without); the values are thrown away. worker.js runs the rounds
 /// one by one between messages and stops at the first job.
@@ -65,5 +66,11 @@ pub fn warm_up(k: u32, rounds: u32) {
     let (d3, d4) = (0.3 + 4.4 * t, 4.7 - 4.2 * (t * 7.0).fract());
     for index in ortho3r_core::maps::MapIndex::ALL {
         let _ = index.value_from(d3, d4, 1.0, &[]);
+    }
+    // the class map's cells (the general analysis), a few rounds only
+    if k < 6 {
+        if let Ok(r) = ortho3r_core::Robot::from_degrees(-90.0, 80.0 + 20.0 * t, d3, d4, 1.0, 0.0) {
+            let _ = ortho3r_core::maps::classes::CellClass::of(&r);
+        }
     }
 }
