@@ -411,12 +411,13 @@ test('a map over any two parameters: typed axes, drawn coarse to fine in the wor
   const st = await page.evaluate(() => ({ ...document.getElementById('overlay-status').dataset }));
   console.log(`class map d3 × α3 (200 × 162 cells, ${st.workers} workers): first picture ${st.classFirstMs} ms ` +
     `(${first} ms from Enter), full map ${st.classFullMs} ms, ${st.classComputed} of 32400 cells classified`);
-  assert.match(await text(page, 'overlay-status'), /full map/);
+  assert.match(await text(page, 'overlay-status'), /^class map d3 × α3 complete in [\d.]+ s, first picture [\d.]+ s \(adaptive: \d+ of 32400 cells classified/);
   assert.match(await text(page, 'map-heading'), /Classes over d3 \/ d2 × α3 \(°\) \(d4 = 1.5, r2 = 1, r3 = 0, α2 = -90°\)/);
   // the legend lists the classes present, each in words
   const legend = await page.locator('#wt-legend li').allTextContents();
   assert.ok(legend.length >= 2, `classes listed: ${legend}`);
-  for (const l of legend) assert.match(l, /^(\d+ cusps?, \d+ nodes?, [24] solutions|\d+ rarer class(es)? \(\d+ cells?: hover to read\))/);
+  for (const l of legend) assert.match(l, /^(\d+ cusps?, \d+ nodes?, [24] solutions|\d+ rarer class(es)? \(\d+ cells?\))/);
+  assert.match(await text(page, 'map-help'), /Black lines trace where the class changes/);
   assert.ok(legend.length <= 11, 'one colour per entry: at most ten classes and the rarer ones');
   // sampled cells: where the map's class is the same two cells either way,
   // it is the CLI's class of the robot there

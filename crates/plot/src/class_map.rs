@@ -13,6 +13,7 @@ use crate::palette::{self, rgb, Rgb};
 use crate::raster::{lattice, paint, Background, Raster};
 use crate::view::View;
 use crate::{clip_polyline, pe, PlotResult};
+use ortho3r_core::classify::Topology;
 use ortho3r_core::maps::classes::{CellClass, ClassMap};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -36,34 +37,67 @@ const OTHER: [Rgb; 10] = [
 /// alike; the legend lumps them together).
 pub const RARE: Rgb = (190, 190, 190);
 
-/// The colour of each class of `map`, in the order of its classes: a
-/// topology's own, or the next of the palette; once the palette is used
-/// up, [`RARE`] (never one colour for two listed classes).
+/// How many classes outside the family's counts get a colour of their own
+/// (the commonest; the others share [`RARE`]).
+pub const COLOURED: usize = OTHER.len();
+
+/// The colour of each class of `map`, in the order of its classes (see
+/// [`keep_colours`]).
 pub fn class_colours(map: &ClassMap) -> Vec<(CellClass, Rgb)> {
     keep_colours(&[], map)
 }
 
-/// The colours of `map`'s classes keeping those of `kept` (a map being
-/// refined keeps its colours): a class not kept takes its topology's
-/// colour, or the next colour of the palette not used yet (by cell count),
-/// or [`RARE`]; in the order of the map's classes.
+/// The topology whose counts a class has (cusps, nodes, most solutions,
+/// cavity): a robot of the family, or any robot with a WT's counts, is
+/// drawn in that WT's colour on every map.
+pub fn topology_like(c: &CellClass) -> Option<Topology> {
+    c.wt.or_else(|| {
+        Topology::ALL.into_iter().find(|&t| {
+            let w = CellClass::of_topology(t);
+            (w.cusps, w.nodes, w.max_solutions, w.cavity)
+                == (c.cusps, c.nodes, c.max_solutions, c.cavity)
+        })
+    })
+}
+
+/// The colours of `map`'s classes, keeping those of `kept` where it can (a
+/// map being refined): a class with a topology's counts takes that WT's
+/// colour; of the others, the [`COLOURED`] commonest (by cells) keep their
+/// colour or take the first one of the palette not in use, and the rest are
+/// [`RARE`] — never a common class in grey because rarer ones came first.
+/// In the order of the map's classes.
 pub fn keep_colours(kept: &[(CellClass, Rgb)], map: &ClassMap) -> Vec<(CellClass, Rgb)> {
-    let mut used: Vec<Rgb> = kept.iter().map(|e| e.1).collect();
-    map.classes()
+    let classes = map.classes();
+    let common: Vec<CellClass> = classes
+        .iter()
+        .map(|e| e.0)
+        .filter(|c| topology_like(c).is_none())
+        .take(COLOURED)
+        .collect();
+    let kept_of = |c: &CellClass| {
+        kept.iter()
+            .find(|e| e.0 == *c && e.1 != RARE)
+            .map(|e| e.1)
+            .filter(|_| common.contains(c))
+    };
+    let mut used: Vec<Rgb> = common.iter().filter_map(kept_of).collect();
+    classes
         .into_iter()
         .map(|(c, _)| {
-            if let Some(e) = kept.iter().find(|e| e.0 == c) {
-                return *e;
-            }
-            let col = match c.wt {
-                Some(t) => palette::topology(t),
-                None => OTHER
-                    .iter()
-                    .copied()
-                    .find(|o| !used.contains(o))
-                    .unwrap_or(RARE),
+            let col = match (topology_like(&c), kept_of(&c)) {
+                (Some(t), _) => palette::topology(t),
+                (None, Some(col)) => col,
+                (None, None) if common.contains(&c) => {
+                    let col = OTHER
+                        .iter()
+                        .copied()
+                        .find(|o| !used.contains(o))
+                        .unwrap_or(RARE);
+                    used.push(col);
+                    col
+                }
+                (None, None) => RARE,
             };
-            used.push(col);
             (c, col)
         })
         .collect()
@@ -92,7 +126,7 @@ pub fn legend_with(map: &ClassMap, colours: &[(CellClass, Rgb)]) -> Vec<(String,
     if rare > 0 {
         out.push((
             format!(
-                "{rare} rarer class{} ({cells} cell{}: hover to read)",
+                "{rare} rarer class{} ({cells} cell{})",
                 if rare == 1 { "" } else { "es" },
                 if cells == 1 { "" } else { "s" }
             ),
@@ -153,14 +187,23 @@ pub fn draw_plot_with<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(pe)?;
     let top = root;
     let (x, y) = (map.spec.x, map.spec.y);
-    // tick labels of three digits or a sign (degrees) need a wider margin
-    let style = if y.min < 0.0 || y.max >= 100.0 {
-        FrameStyle {
-            y_label_area: style.y_label_area + style.font,
-            ..style
-        }
-    } else {
-        style
+    // the left label area holds the widest tick label and the axis title;
+    // the margin half the widest bottom label (its ends are centred on the
+    // plot's edges)
+    let chars = |a: &ortho3r_core::maps::classes::Axis| {
+        [a.min, a.max, 0.5 * (a.min + a.max)]
+            .iter()
+            .map(|v| format!("{v:.1}").chars().count())
+            .max()
+            .unwrap_or(3) as f64
+    };
+    let font = f64::from(style.font);
+    let style = FrameStyle {
+        y_label_area: style
+            .y_label_area
+            .max((0.62 * font * chars(&y) + 2.2 * font).ceil() as u32),
+        margin: style.margin.max((0.34 * font * chars(&x)).ceil() as u32),
+        ..style
     };
     let (mut chart, view) = frame(
         top,
@@ -262,12 +305,20 @@ mod tests {
             .collect();
         let map = ClassMap { spec, cells };
         let cols = class_colours(&map);
-        assert_eq!(cols.iter().filter(|c| c.1 == RARE).count(), 4);
+        // those with a topology's counts take its colour, ten others theirs
+        let like = map
+            .cells
+            .iter()
+            .filter(|c| topology_like(c).is_some())
+            .count();
+        assert!(like >= 1, "4 cusps, 0 nodes is WT3's");
+        let rare = 14 - like - COLOURED;
+        assert_eq!(cols.iter().filter(|c| c.1 == RARE).count(), rare);
         let entries = legend_entries(&map);
-        assert_eq!(entries.len(), OTHER.len() + 1);
+        assert_eq!(entries.len(), like + COLOURED + 1);
         assert_eq!(
             entries.last().unwrap().0,
-            "4 rarer classes (4 cells: hover to read)"
+            format!("{rare} rarer classes ({rare} cells)")
         );
         let distinct: std::collections::HashSet<_> = entries.iter().map(|e| e.1).collect();
         assert_eq!(distinct.len(), entries.len(), "one colour per entry");
@@ -311,5 +362,47 @@ mod tests {
             now,
             "by count alone the colours swap"
         );
+    }
+
+    #[test]
+    fn a_common_class_is_never_grey_and_a_wts_counts_keep_its_colour() {
+        let spec = MapSpec::new(
+            Axis::parse("d3:1:2", 40).unwrap(),
+            Axis::parse("alpha3:80:100", 1).unwrap(),
+            RobotParams::DEFAULT,
+        )
+        .unwrap();
+        let class = |k: usize| CellClass {
+            cusps: k,
+            nodes: 9,
+            max_solutions: 4,
+            cavity: false,
+            cuspidal: k > 0,
+            wt: None,
+        };
+        // twelve rare classes first (one cell each), then one big class
+        let rare: Vec<CellClass> = (0..12).map(class).collect();
+        let first = ClassMap {
+            spec,
+            cells: [rare.clone(), vec![class(12); 28]].concat(),
+        };
+        let kept = class_colours(&first);
+        let later = ClassMap {
+            spec,
+            cells: [vec![class(20); 28], rare].concat(),
+        };
+        let now = keep_colours(&kept, &later);
+        let big = now.iter().find(|e| e.0 == class(20)).unwrap().1;
+        assert_ne!(big, RARE, "the commonest class has a colour");
+        // a general robot with WT3's counts is drawn in WT3's colour
+        let wt3 = CellClass {
+            wt: None,
+            ..CellClass::of_topology(Topology::WT3)
+        };
+        let m = ClassMap {
+            spec,
+            cells: vec![wt3; 40],
+        };
+        assert_eq!(class_colours(&m)[0].1, palette::topology(Topology::WT3));
     }
 }

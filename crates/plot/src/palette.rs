@@ -148,8 +148,9 @@ pub fn legend() -> Vec<(&'static str, Vec<(String, Rgb)>)> {
                 (true, true) => "; cavity",
                 _ => "",
             };
+            let s = |k: u32| if k == 1 { "" } else { "s" };
             (
-                format!("{} ({c} cusps, {n} nodes{extra})", t.label()),
+                format!("{} ({c} cusp{}, {n} node{}{extra})", t.label(), s(c), s(n)),
                 topology(t),
             )
         })

@@ -251,21 +251,19 @@ impl ClassRun {
     pub fn status(&self) -> String {
         let total = self.plan.spec.x.n * self.plan.spec.y.n;
         let secs = |t: Option<f64>| t.map(|t| format!("{:.2} s", t / 1000.0));
-        let mut s = format!(
-            "class map {} × {}: {} of {total} cells classified",
-            self.axes.x.param.symbol(),
-            self.axes.y.param.symbol(),
-            self.plan.computed()
-        );
-        if let Some(t) = secs(self.first_ms) {
-            s.push_str(&format!(" · first picture {t}"));
-        }
+        let (x, y) = (self.axes.x.param.symbol(), self.axes.y.param.symbol());
+        let n = self.plan.computed();
+        let first = secs(self.first_ms).map_or(String::new(), |t| format!(", first picture {t}"));
         match (secs(self.full_ms), &self.failed) {
-            (_, Some(why)) => s.push_str(&format!(" · stopped: {why}")),
-            (Some(t), None) => s.push_str(&format!(" · full map {t}")),
-            (None, None) => s.push_str(" · refining where the class changes…"),
+            (_, Some(why)) => format!("class map {x} × {y} stopped ({n} robots classified): {why}"),
+            (Some(t), None) => format!(
+                "class map {x} × {y} complete in {t}{first} (adaptive: {n} of {total} cells \
+                 classified, the others filled between them)"
+            ),
+            (None, None) => format!(
+                "class map {x} × {y}: refining where the class changes… ({n} robots classified{first})"
+            ),
         }
-        s
     }
 }
 

@@ -95,9 +95,9 @@ pub fn note(s: &PageState) -> String {
     if !inside(&a.x) || !inside(&a.y) {
         notes.push(format!(
             "the selected robot ({} = {}, {} = {}) is outside the map's ranges",
-            a.x.param.name(),
+            a.x.param.symbol(),
             p.get(a.x.param),
-            a.y.param.name(),
+            a.y.param.symbol(),
             p.get(a.y.param)
         ));
     }

@@ -139,6 +139,37 @@ impl MapAxes {
         format!("&mx={}&my={}", self.x.format(), self.y.format())
     }
 
+    /// Why these axes make no map with the other parameters of `fixed`:
+    /// the axis at fault (`mx`, `my`) and a sentence, when one of them holds
+    /// robots outside the domain on its own (else the map's own error).
+    pub fn fault(&self, fixed: RobotParams) -> Option<(&'static str, String)> {
+        let e = self.spec(fixed).err()?;
+        for (field, which, a, other) in [
+            ("mx", "horizontal", self.x, self.y),
+            ("my", "vertical", self.y, self.x),
+        ] {
+            let here = fixed.get(other.param);
+            let (Ok(pin), Ok(axis)) = (
+                Axis::new(other.param, here - 1e-9, here + 1e-9, 1),
+                a.axis(COLUMNS),
+            ) else {
+                continue;
+            };
+            if let Err(why) = MapSpec::new(axis, pin, fixed) {
+                return Some((
+                    field,
+                    format!(
+                        "the {which} axis, {} from {} to {}, holds robots outside the domain ({why})",
+                        a.param.symbol(),
+                        trim(a.min),
+                        trim(a.max)
+                    ),
+                ));
+            }
+        }
+        Some(("mx", e))
+    }
+
     /// The map of these axes with the other parameters of `fixed`, at
     /// [`COLUMNS`] × [`ROWS`] cells.
     pub fn spec(&self, fixed: RobotParams) -> Result<MapSpec, String> {

@@ -50,6 +50,26 @@ fn map_heading(s: &PageState) -> String {
     }
 }
 
+/// The map's "What am I looking at?" text.
+fn map_help(s: &PageState) -> String {
+    if s.shows_classes() {
+        "Each point is a robot (d2 = 1) whose two mapped parameters are the point's and whose \
+         others are the selected robot's. Its colour is its class: the number of cusps and \
+         nodes of its workspace section, the most inverse solutions a point has, a toroidal \
+         cavity — in a WT's colour when it has that topology's counts. Black lines trace where \
+         the class changes. The map is computed coarse first, then refined where the class \
+         changes; thin bands of other counts along a change are robots near a transition. \
+         Click or drag to select a robot, the arrow keys to nudge it, the wheel to zoom."
+            .into()
+    } else {
+        "Each point is a manipulator with d2 = 1. Black curves C1–C4 are the cusp surfaces, \
+         grey curves E1–E3 the node surfaces; together they cut the plane into the nine \
+         workspace topologies WTi (number of cusps, number of nodes). Click or drag to select \
+         a manipulator, use the arrow keys to nudge it, the wheel to zoom."
+            .into()
+    }
+}
+
 /// `(element id, text)` of every read-out and message.
 pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
     let mut t = selection::texts(s);
@@ -83,6 +103,7 @@ fn messages(s: &PageState) -> Vec<(&'static str, String)> {
         ("overlay-max", overlay_max),
         ("hover", s.hover[0].clone()),
         ("map-heading", map_heading(s)),
+        ("map-help", map_help(s)),
         ("section-hover", s.hover[1].clone()),
         ("joint-hover", s.hover[2].clone()),
         (

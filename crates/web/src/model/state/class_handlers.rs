@@ -57,8 +57,8 @@ fn refuse_axes(s: &mut PageState, e: String, field: &'static str) -> Update {
 /// New axes: checked against the selected robot (every robot of the map
 /// valid), shown, in the URL.
 fn set_axes(s: &mut PageState, a: MapAxes, now: f64) -> Update {
-    if let Err(e) = a.spec(params_of(s)) {
-        return refuse_axes(s, e, "mx");
+    if let Some((field, e)) = a.fault(params_of(s)) {
+        return refuse_axes(s, e, field);
     }
     s.error.clear();
     s.invalid = None;
