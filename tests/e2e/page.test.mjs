@@ -418,7 +418,8 @@ test('a map over any two parameters: typed axes, drawn coarse to fine in the wor
   assert.ok(legend.length >= 2, `classes listed: ${legend}`);
   for (const l of legend) assert.match(l, /^(\d+ cusps?, \d+ nodes?, [24] solutions|\d+ rarer class(es)? \(\d+ cells?\))/);
   assert.match(await text(page, 'map-help'), /Black lines trace where the class changes/);
-  assert.ok(legend.length <= 11, 'one colour per entry: at most ten classes and the rarer ones');
+  const swatches = await page.locator('#wt-legend li i').evaluateAll(is => is.map(i => i.dataset.color));
+  assert.equal(new Set(swatches).size, legend.length, `one colour per entry: ${swatches}`);
   // sampled cells: where the map's class is the same two cells either way,
   // it is the CLI's class of the robot there
   let compared = 0;
