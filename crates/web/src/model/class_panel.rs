@@ -86,6 +86,16 @@ pub fn heading(s: &PageState) -> String {
     )
 }
 
+/// What an export of the class map is of: its heading, and "partial"
+/// while it is still being computed.
+pub fn export_what(s: &PageState) -> String {
+    let h = heading(s).to_lowercase();
+    match &s.classes {
+        Some(c) if !c.done() => format!("{h} — partial, still being computed"),
+        _ => h,
+    }
+}
+
 /// The notes under a class map: the selected robot outside the axes'
 /// ranges, an overlay chosen (overlays are of the family's map).
 pub fn note(s: &PageState) -> String {

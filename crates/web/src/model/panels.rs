@@ -294,7 +294,7 @@ pub fn export_legend(
 ) -> (String, Vec<(String, ortho3r_plot::palette::Rgb)>) {
     use ortho3r_plot::palette;
     let m = s.man();
-    let classes = crate::model::class_panel::heading(s).to_lowercase();
+    let classes = crate::model::class_panel::export_what(s);
     let what = match panel {
         Panel::Map if s.shows_classes() => classes.as_str(),
         Panel::Map => "parameter plane (d3, d4)",

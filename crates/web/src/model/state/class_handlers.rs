@@ -301,6 +301,7 @@ pub(super) fn hover_text(s: &PageState, x: f64, y: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::panels::Panel;
     use crate::model::wire::{work, FromWorker, ToWorker};
 
     fn axes(x: [&str; 3], y: [&str; 3]) -> Msg {
@@ -350,7 +351,19 @@ mod tests {
             })
             .collect();
         assert!(posted.contains(&0) && posted.contains(&1), "{posted:?}");
+        let title = |s: &PageState| crate::model::panels::export_legend(Panel::Map, s).0;
+        assert!(
+            title(&s).contains("partial, still being computed"),
+            "{}",
+            title(&s)
+        );
         serve(&mut s, u.effects, 0.0);
+        assert!(
+            title(&s).contains("classes over d3 / d2 × α3 (°)"),
+            "{}",
+            title(&s)
+        );
+        assert!(!title(&s).contains("partial"));
         let run = s.classes.as_ref().expect("a class map");
         assert!(run.done(), "{}", run.status());
         // the classes at sampled cells are the core's, away from a change
