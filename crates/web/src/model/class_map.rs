@@ -106,8 +106,9 @@ pub struct ClassRun {
     pub full_ms: Option<f64>,
     /// Why the map stopped, if it did.
     pub failed: Option<String>,
-    /// The picture so far (kept between replies).
+    /// The picture so far (kept between replies), and when it was built.
     picture: Option<ClassMap>,
+    picture_at: f64,
     /// Its classes' colours, kept while it refines.
     colours: Vec<(CellClass, ortho3r_plot::palette::Rgb)>,
 }
@@ -129,6 +130,7 @@ impl ClassRun {
             full_ms: None,
             failed: None,
             picture: None,
+            picture_at: f64::NEG_INFINITY,
             colours: Vec::new(),
         }
     }
@@ -219,9 +221,14 @@ impl ClassRun {
         if self.full_ms.is_none() && self.plan.is_done() {
             self.full_ms = Some(now - self.t0);
         }
-        self.picture = self.plan.picture();
-        if let Some(p) = &self.picture {
-            self.colours = ortho3r_plot::class_map::keep_colours(&self.colours, p);
+        // the picture (32,400 cells and their classes' colours) is rebuilt
+        // when a level completes, and at most every 300 ms between
+        if level || self.plan.is_done() || self.picture.is_none() || now - self.picture_at > 300.0 {
+            self.picture = self.plan.picture();
+            self.picture_at = now;
+            if let Some(p) = &self.picture {
+                self.colours = ortho3r_plot::class_map::keep_colours(&self.colours, p);
+            }
         }
         Ok(level)
     }
