@@ -519,4 +519,48 @@ mod tests {
         update(&mut s, Msg::Family, 6.0);
         assert!(!s.shows_classes() && s.axes == MapAxes::DEFAULT);
     }
+
+    #[test]
+    fn a_tap_on_a_class_map_leaves_its_read_out_for_a_touch_screen() {
+        use crate::model::gesture::{Phase, PixelMap, PointerInput};
+        use ortho3r_plot::view::View;
+        let mut s = PageState::new(2);
+        let u = update(
+            &mut s,
+            axes(["d3", "0.5", "4"], ["alpha3", "40", "140"]),
+            0.0,
+        );
+        serve(&mut s, u.effects, 0.0);
+        // the plot fills a 350 × 200 canvas at the client's origin
+        let map = PixelMap {
+            origin: (0.0, 0.0),
+            scale: (1.0, 1.0),
+            view: View {
+                x: (0.5, 4.0),
+                y: (40.0, 140.0),
+                px: (0, 350),
+                py: (0, 200),
+            },
+        };
+        for touch in [true, false] {
+            for phase in [Phase::Down, Phase::Up, Phase::Leave] {
+                let input = PointerInput {
+                    phase,
+                    id: 7,
+                    x: 150.0,
+                    y: 100.0,
+                    touch,
+                };
+                update(&mut s, Msg::MapPointer { input, map }, 1.0);
+            }
+            // (2.0, 90°): its class stays read out after a finger lifts;
+            // a mouse that leaves clears it
+            assert_eq!(
+                s.hover[0].contains(" cusp"),
+                touch,
+                "touch {touch}: {:?}",
+                s.hover[0]
+            );
+        }
+    }
 }

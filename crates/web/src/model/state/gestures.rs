@@ -22,6 +22,9 @@ fn all(s: &mut PageState, msgs: Vec<Msg>, now: f64) -> Update {
 /// A pointer event on the map: a press selects, a drag moves the
 /// selection, two fingers zoom about their middle.
 pub(super) fn map_pointer(s: &mut PageState, p: PointerInput, map: PixelMap, now: f64) -> Update {
+    // a finger lifted off a class map keeps the read-out of what it tapped
+    // (a touch screen has no hover)
+    let keep_readout = p.touch && s.shows_classes() && !s.dragging;
     let msgs = s
         .map_gesture
         .step(p)
@@ -33,6 +36,7 @@ pub(super) fn map_pointer(s: &mut PageState, p: PointerInput, map: PixelMap, now
             GestureOut::Pinch { factor, mid } => map
                 .value(mid.0, mid.1)
                 .map(|(cx, cy)| Msg::Zoom(cx, cy, factor)),
+            GestureOut::Leave if keep_readout => None,
             GestureOut::Leave => Some(Msg::MapLeave),
         })
         .collect();

@@ -21,6 +21,8 @@ pub(super) fn map_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
         Msg::MapDown(x, y) if wants_classes(s) => {
             s.dragging = true;
             s.drag_moved = false;
+            // the class under a press (a tap's only read-out on a phone)
+            s.hover[0] = hover_text(s, x, y);
             select_at(s, x, y, false, now)
         }
         Msg::MapMove(p) if wants_classes(s) => {
