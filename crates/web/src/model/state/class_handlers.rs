@@ -391,7 +391,8 @@ mod tests {
         assert_eq!((s.man().d3(), s.twist.alpha3), (2.5, 87.0));
         assert!(s.general.is_some(), "α3 = 87° is not of the family");
         assert_eq!(s.class_gen, gen);
-        assert!(s.hover[0].is_empty());
+        // the press reads out the class it selected
+        assert!(s.hover[0].starts_with("d3 = 2.500, α3 = 87.00°: "), "{}", s.hover[0]);
         update(&mut s, Msg::MapMove(Some((2.0, 90.5))), 2.0);
         assert!(s.hover[0].contains("α3 = 90.50°") && s.hover[0].contains("cusp"));
         // another r2 is another map
