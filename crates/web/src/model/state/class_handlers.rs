@@ -392,7 +392,11 @@ mod tests {
         assert!(s.general.is_some(), "α3 = 87° is not of the family");
         assert_eq!(s.class_gen, gen);
         // the press reads out the class it selected
-        assert!(s.hover[0].starts_with("d3 = 2.500, α3 = 87.00°: "), "{}", s.hover[0]);
+        assert!(
+            s.hover[0].starts_with("d3 = 2.500, α3 = 87.00°: "),
+            "{}",
+            s.hover[0]
+        );
         update(&mut s, Msg::MapMove(Some((2.0, 90.5))), 2.0);
         assert!(s.hover[0].contains("α3 = 90.50°") && s.hover[0].contains("cusp"));
         // another r2 is another map
