@@ -14,7 +14,7 @@
 //! then a class map too: the family's WT regions do not apply).
 
 pub use crate::model::map_axes::{default_range, AxisRange, MapAxes, COLUMNS, ROWS};
-use crate::model::overlay::{COARSE_JOBS, IN_FLIGHT};
+use crate::model::overlay::{deal, Dealer, COARSE_JOBS};
 use ortho3r_core::maps::class_plan::ClassPlan;
 use ortho3r_core::maps::classes::{CellClass, ClassMap, MapSpec, RobotParams};
 use serde::{Deserialize, Serialize};
@@ -138,61 +138,10 @@ impl ClassRun {
     /// Jobs for every worker with room (see `Overlay::dispatch`: the same
     /// limits, the same shared `load`).
     pub fn dispatch(&mut self, load: &mut [u8]) -> Vec<(usize, ClassJob)> {
-        let mut out = Vec::new();
         if self.failed.is_some() {
-            return out;
+            return Vec::new();
         }
-        loop {
-            let mut gave = false;
-            for (k, l) in load.iter_mut().enumerate() {
-                let limit = if self.next < self.first {
-                    COARSE_JOBS
-                } else {
-                    IN_FLIGHT
-                };
-                if *l >= limit {
-                    continue;
-                }
-                let Some(job) = self.next_job() else {
-                    return out;
-                };
-                *l += 1;
-                out.push((k, job));
-                gave = true;
-            }
-            if !gave {
-                return out;
-            }
-        }
-    }
-
-    fn next_job(&mut self) -> Option<ClassJob> {
-        let total = self.plan.available();
-        if self.next >= total {
-            return None;
-        }
-        let n = if self.next < self.first {
-            let jobs = COARSE_JOBS as usize * self.workers;
-            (self.first - self.next).min(self.first.div_ceil(jobs))
-        } else {
-            CHUNK
-        }
-        .min(total - self.next);
-        let spec = self.plan.spec;
-        let cells = self.plan.order()[self.next..self.next + n]
-            .iter()
-            .flat_map(|&(i, j)| [i, j])
-            .collect();
-        let job = ClassJob {
-            gen: self.gen,
-            x: (self.axes.x, spec.x.n),
-            y: (self.axes.y, spec.y.n),
-            fixed: spec.fixed,
-            start: self.next,
-            cells,
-        };
-        self.next += n;
-        Some(job)
+        deal(self, load)
     }
 
     /// Stores the classes of the job starting at `start`; `true` when the
@@ -271,6 +220,43 @@ impl ClassRun {
                 "class map {x} × {y}: refining where the class changes… ({n} robots classified{first})"
             ),
         }
+    }
+}
+
+impl Dealer for ClassRun {
+    type Job = ClassJob;
+
+    fn coarse_left(&self) -> bool {
+        self.next < self.first
+    }
+
+    fn next_job(&mut self) -> Option<ClassJob> {
+        let total = self.plan.available();
+        if self.next >= total {
+            return None;
+        }
+        let n = if self.next < self.first {
+            let jobs = COARSE_JOBS as usize * self.workers;
+            (self.first - self.next).min(self.first.div_ceil(jobs))
+        } else {
+            CHUNK
+        }
+        .min(total - self.next);
+        let spec = self.plan.spec;
+        let cells = self.plan.order()[self.next..self.next + n]
+            .iter()
+            .flat_map(|&(i, j)| [i, j])
+            .collect();
+        let job = ClassJob {
+            gen: self.gen,
+            x: (self.axes.x, spec.x.n),
+            y: (self.axes.y, spec.y.n),
+            fixed: spec.fixed,
+            start: self.next,
+            cells,
+        };
+        self.next += n;
+        Some(job)
     }
 }
 

@@ -64,6 +64,46 @@ pub struct Reply {
     pub peaks: Vec<Maxima>,
 }
 
+/// A map computed by the workers in jobs: the overlay's and the class
+/// map's plans hand out their jobs alike ([`deal`]).
+pub(crate) trait Dealer {
+    /// What a worker gets.
+    type Job;
+    /// The coarse level is still being handed out.
+    fn coarse_left(&self) -> bool;
+    /// The next job, if the plan has work to hand out now.
+    fn next_job(&mut self) -> Option<Self::Job>;
+}
+
+/// Jobs for every worker with fewer than [`IN_FLIGHT`] map jobs out (while
+/// the coarse level lasts: [`COARSE_JOBS`]), as far as `d` has work:
+/// `(worker, job)`, round robin; `load` is raised for each job.
+pub(crate) fn deal<D: Dealer>(d: &mut D, load: &mut [u8]) -> Vec<(usize, D::Job)> {
+    let mut out = Vec::new();
+    loop {
+        let mut gave = false;
+        for (k, l) in load.iter_mut().enumerate() {
+            let limit = if d.coarse_left() {
+                COARSE_JOBS
+            } else {
+                IN_FLIGHT
+            };
+            if *l >= limit {
+                continue;
+            }
+            let Some(job) = d.next_job() else {
+                return out;
+            };
+            *l += 1;
+            out.push((k, job));
+            gave = true;
+        }
+        if !gave {
+            return out;
+        }
+    }
+}
+
 /// The state of one overlay map.
 #[derive(Debug, Clone)]
 pub struct Overlay {
@@ -133,79 +173,16 @@ impl Overlay {
     /// still occupy the worker until answered); it is raised here and
     /// lowered by the page for every reply.
     pub fn dispatch(&mut self, load: &mut [u8]) -> Vec<(usize, Job)> {
-        let mut out = Vec::new();
         if self.failed.is_some() {
-            return out;
+            return Vec::new();
         }
-        loop {
-            let mut gave = false;
-            for (k, l) in load.iter_mut().enumerate() {
-                let limit = if self.next < self.coarse {
-                    COARSE_JOBS
-                } else {
-                    IN_FLIGHT
-                };
-                if *l >= limit {
-                    continue;
-                }
-                match self.next_job() {
-                    Some(job) => {
-                        *l += 1;
-                        out.push((k, job));
-                        gave = true;
-                    }
-                    None => return out,
-                }
-            }
-            if !gave {
-                return out;
-            }
-        }
+        deal(self, load)
     }
 
     /// Stops the map: a worker failed on one of its jobs (the values so far
     /// stay; the status says why).
     pub fn fail(&mut self, why: String) {
         self.failed.get_or_insert(why);
-    }
-
-    /// The next job, if a pixel of the plan is left to hand out now.
-    fn next_job(&mut self) -> Option<Job> {
-        let total = self.plan.available();
-        if self.next >= total {
-            return None;
-        }
-        // the coarse level goes out whole at the start, COARSE_JOBS pieces
-        // a worker: the workers compute it while the main thread redraws
-        // the map (a reply waits for that redraw anyway); pieces small
-        // enough that the costly corners of the plane spread over both
-        let n = if self.next < self.coarse {
-            let jobs = COARSE_JOBS as usize * self.workers;
-            (self.coarse - self.next).min(self.coarse.div_ceil(jobs))
-        } else {
-            self.chunk
-        }
-        .min(total - self.next);
-        let pixels = self.plan.order()[self.next..self.next + n]
-            .iter()
-            .flat_map(|&(i, j)| [i, j])
-            .collect();
-        let hints = none_if_empty(
-            (self.next..self.next + n)
-                .map(|k| finite(self.plan.hints(k)))
-                .collect(),
-        );
-        let job = Job {
-            gen: self.gen,
-            index: self.plan.index,
-            r2: self.plan.r2,
-            grid: self.plan.grid,
-            start: self.next,
-            pixels,
-            hints,
-        };
-        self.next += n;
-        Some(job)
     }
 
     /// Stores the values of the job starting at `start`; returns `true`
@@ -308,6 +285,53 @@ impl Overlay {
             (Some(c), None) => format!("{} % (coarse picture after {c:.0} ms)", self.percent()),
             _ => format!("{} %", self.percent()),
         }
+    }
+}
+
+impl Dealer for Overlay {
+    type Job = Job;
+
+    fn coarse_left(&self) -> bool {
+        self.next < self.coarse
+    }
+
+    /// The next job, if a pixel of the plan is left to hand out now.
+    fn next_job(&mut self) -> Option<Job> {
+        let total = self.plan.available();
+        if self.next >= total {
+            return None;
+        }
+        // the coarse level goes out whole at the start, COARSE_JOBS pieces
+        // a worker: the workers compute it while the main thread redraws
+        // the map (a reply waits for that redraw anyway); pieces small
+        // enough that the costly corners of the plane spread over both
+        let n = if self.next < self.coarse {
+            let jobs = COARSE_JOBS as usize * self.workers;
+            (self.coarse - self.next).min(self.coarse.div_ceil(jobs))
+        } else {
+            self.chunk
+        }
+        .min(total - self.next);
+        let pixels = self.plan.order()[self.next..self.next + n]
+            .iter()
+            .flat_map(|&(i, j)| [i, j])
+            .collect();
+        let hints = none_if_empty(
+            (self.next..self.next + n)
+                .map(|k| finite(self.plan.hints(k)))
+                .collect(),
+        );
+        let job = Job {
+            gen: self.gen,
+            index: self.plan.index,
+            r2: self.plan.r2,
+            grid: self.plan.grid,
+            start: self.next,
+            pixels,
+            hints,
+        };
+        self.next += n;
+        Some(job)
     }
 }
 

@@ -57,7 +57,7 @@ fn refuse_axes(s: &mut PageState, e: String, field: &'static str) -> Update {
 /// New axes: checked against the selected robot (every robot of the map
 /// valid), shown, in the URL.
 fn set_axes(s: &mut PageState, a: MapAxes, now: f64) -> Update {
-    if let Some((field, e)) = a.fault(params_of(s)) {
+    if let Some((field, e)) = a.fault(s.robot_params()) {
         return refuse_axes(s, e, field);
     }
     s.error.clear();
@@ -91,20 +91,10 @@ impl PageState {
     }
 }
 
-/// [`PageState::shows_classes`].
-pub(super) fn wants_classes(s: &PageState) -> bool {
-    s.shows_classes()
-}
-
-/// [`PageState::robot_params`].
-fn params_of(s: &PageState) -> RobotParams {
-    s.robot_params()
-}
-
 /// Starts, keeps or drops the class map so that it is the map of the
 /// page's axes for the selected robot's other parameters.
 pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
-    if !wants_classes(s) {
+    if !s.shows_classes() {
         s.class_off = None;
         if s.classes.take().is_none() {
             return Update::default();
@@ -115,7 +105,7 @@ pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
         u.redraw.map = true;
         return u;
     }
-    let fixed = params_of(s);
+    let fixed = s.robot_params();
     let key =
         |axes: &MapAxes, p: RobotParams| (*axes, p.with(axes.x.param, 0.0).with(axes.y.param, 0.0));
     let wanted = key(&s.axes, fixed);
@@ -207,7 +197,8 @@ fn on_class_reply(s: &mut PageState, worker: usize, r: ClassReply, now: f64) -> 
 /// values): the robot of that point, its other parameters kept.
 pub(super) fn select_at(s: &mut PageState, x: f64, y: f64, hash: bool, now: f64) -> Update {
     let a = s.axes;
-    let p = params_of(s)
+    let p = s
+        .robot_params()
         .with(a.x.param, round4(x))
         .with(a.y.param, round4(y));
     select_params(s, p, hash, now)
@@ -229,7 +220,7 @@ fn select_params(s: &mut PageState, p: RobotParams, hash: bool, now: f64) -> Upd
 /// The arrow keys on the class map: a step of a hundredth (a tenth with
 /// Shift) of each axis's range.
 pub(super) fn nudge(s: &mut PageState, dx: i32, dy: i32, big: bool, now: f64) -> Update {
-    let (a, p) = (s.axes, params_of(s));
+    let (a, p) = (s.axes, s.robot_params());
     let f = if big { 0.1 } else { 0.01 };
     let step = |r: &AxisRange, k: i32| k as f64 * f * (r.max - r.min);
     let p = p
@@ -254,7 +245,7 @@ pub(super) fn zoom(s: &mut PageState, cx: f64, cy: f64, f: f64, now: f64) -> Upd
         y: scale(s.axes.y, cy),
     };
     let ok = |r: &AxisRange| r.max - r.min >= 1e-3;
-    if a == s.axes || !ok(&a.x) || !ok(&a.y) || a.spec(params_of(s)).is_err() {
+    if a == s.axes || !ok(&a.x) || !ok(&a.y) || a.spec(s.robot_params()).is_err() {
         return Update::default();
     }
     set_axes(s, a, now)

@@ -1,7 +1,7 @@
 //! The parameter map's messages: presses, drags, nudges, zooms, the r2
 //! slider, and the view keys of a hash.
 
-use super::class_handlers::{self, hover_text, select_at, wants_classes};
+use super::class_handlers::{self, hover_text, select_at};
 use super::handlers::*;
 use super::overlay_handlers::restart_overlay;
 use super::select::try_select;
@@ -18,14 +18,14 @@ pub(super) fn map_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
             }
             Err(e) => reject(s, e),
         },
-        Msg::MapDown(x, y) if wants_classes(s) => {
+        Msg::MapDown(x, y) if s.shows_classes() => {
             s.dragging = true;
             s.drag_moved = false;
             // the class under a press (a tap's only read-out on a phone)
             s.hover[0] = hover_text(s, x, y);
             select_at(s, x, y, false, now)
         }
-        Msg::MapMove(p) if wants_classes(s) => {
+        Msg::MapMove(p) if s.shows_classes() => {
             s.hover[0] = p.map(|(x, y)| hover_text(s, x, y)).unwrap_or_default();
             let mut u = Update::texts();
             if let (true, Some((x, y))) = (s.dragging, p) {
@@ -36,7 +36,7 @@ pub(super) fn map_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
             }
             u
         }
-        Msg::MapUp(p) if wants_classes(s) => {
+        Msg::MapUp(p) if s.shows_classes() => {
             let moved = std::mem::take(&mut s.drag_moved);
             s.dragging = false;
             match p.filter(|_| moved) {
@@ -91,7 +91,7 @@ pub(super) fn map_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
 
 /// The map's view: nudges of the selection, zooms, the default window.
 fn view_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
-    if wants_classes(s) {
+    if s.shows_classes() {
         return match msg {
             Msg::Nudge { dx, dy, big } => {
                 let u = class_handlers::nudge(s, dx, dy, big, now);
