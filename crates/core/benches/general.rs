@@ -29,6 +29,9 @@ fn benches(c: &mut Criterion) {
     c.bench_function("general: K⁻¹ mean and max", |b| {
         b.iter(|| indices::kinv_stats(black_box(&r)))
     });
+    c.bench_function("general: K⁻¹ mean and max, (-80, 95, r3 = 0.2)", |b| {
+        b.iter(|| indices::kinv_stats(black_box(&off)))
+    });
 }
 
 criterion_group! {

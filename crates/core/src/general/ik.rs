@@ -35,11 +35,16 @@ use std::f64::consts::PI;
 /// The trigonometric coefficients `[c0, c1, s1]` (degree 1) or
 /// `[c0, c1, s1, c2, s2]` (degree 2) of `f(θ)` from its values at the
 /// eight angles `2πk/8` (exact for these degrees).
-fn fourier<const N: usize>(f: impl Fn(f64) -> f64) -> [f64; N] {
+pub(crate) fn fourier<const N: usize>(f: impl Fn(f64) -> f64) -> [f64; N] {
+    fourier_of(std::array::from_fn(|k| f(2.0 * PI * k as f64 / 8.0)))
+}
+
+/// [`fourier`] from the values `f(2πk/8)`, `k = 0..8`.
+pub(crate) fn fourier_of<const N: usize>(values: [f64; 8]) -> [f64; N] {
     let mut c = [0.0; N];
-    for k in 0..8 {
+    for (k, value) in values.iter().enumerate() {
         let th = 2.0 * PI * k as f64 / 8.0;
-        let v = f(th) / 8.0;
+        let v = value / 8.0;
         let (s1, c1) = th.sin_cos();
         let (s2, c2) = (2.0 * th).sin_cos();
         let basis = [1.0, 2.0 * c1, 2.0 * s1, 2.0 * c2, 2.0 * s2];

@@ -1,71 +1,26 @@
 //! The performance indices of any 3R robot (docs/model.md §6 and §8): K⁻¹
-//! mean and max over the joint torus, the workspace's proportions.
+//! over the joint torus (module [`super::kinv`], re-exported here) or a box
+//! of it, the workspace's proportions.
 //!
-//! K⁻¹ (smallest over largest singular value of J) does not depend on θ1;
-//! its mean is the periodic trapezoidal rule on an `n × n` grid of
-//! (θ2, θ3), `n` doubled from 64 until the mean changes by less than
-//! [`KINV_TOL`] (K⁻¹ has kinks on the singular curves: the rule converges
-//! as `h²` there), its max the grid's best point polished by a compass
-//! search. The proportions count the inverse solutions on a grid of the
-//! half-section `[0, ρmax] × [−ρmax, ρmax]` (the section of a general
-//! robot is not symmetric in z): areas over `π·ρmax²/2`, volumes of
+//! Over a box of joint stops, K⁻¹'s mean is the midpoint rule on an
+//! `n × n` grid, `n` doubled from 64 until the mean changes by less than
+//! the tolerance (the box's edges and K⁻¹'s kinks make it converge as
+//! `h²`), its max the grid's best point polished by a compass search
+//! kept inside the box. The proportions count the inverse solutions on a
+//! grid of the half-section `[0, ρmax] × [−ρmax, ρmax]` (the section of a
+//! general robot is not symmetric in z): areas over `π·ρmax²/2`, volumes of
 //! revolution over `4/3·π·ρmax³`, `ρmax` the radius of the smallest sphere
 //! about the base holding the workspace (the family's normalisation).
 
 use super::ik::solution_count;
-use super::kinematics::{frame2, jacobian};
+use super::kinematics::frame2;
+pub use super::kinv::{kinv, kinv_stats, GeneralKinv, KINV_TOL};
 use crate::indices::proportions::Proportions;
-use crate::math::eigen::sym3_top_two;
 use crate::robot::Robot;
-use serde::Serialize;
 use std::f64::consts::PI;
 
-/// Accuracy of the K⁻¹ mean.
-pub const KINV_TOL: f64 = 1e-4;
 /// Cells of the proportions' grid along ρ (z has twice as many).
 pub const PROPORTION_GRID: usize = 400;
-
-/// K⁻¹ at `(θ2, θ3)`, in `[0, 1]`.
-pub fn kinv(r: &Robot, theta2: f64, theta3: f64) -> f64 {
-    let j = jacobian(r, [0.0, theta2, theta3]);
-    let col = |c: usize| [j[0][c], j[1][c], j[2][c]];
-    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let (a, b, c) = (col(0), col(1), col(2));
-    let g = [
-        dot(a, a),
-        dot(b, b),
-        dot(c, c),
-        dot(a, b),
-        dot(a, c),
-        dot(b, c),
-    ];
-    let det = super::kinematics::det_j(r, theta2, theta3);
-    let (mid, max) = sym3_top_two(g, det * det);
-    if max <= 0.0 || mid <= 0.0 {
-        return 0.0;
-    }
-    // λmin = det² / (λmid·λmax)
-    let min = (det * det / (mid * max)).max(0.0);
-    (min / max).sqrt().clamp(0.0, 1.0)
-}
-
-/// K⁻¹'s mean and maximum.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct GeneralKinv {
-    /// Mean over the torus.
-    pub mean: f64,
-    /// Maximum.
-    pub max: f64,
-    /// `[θ2, θ3]` of the maximum (radians).
-    pub max_at: [f64; 2],
-    /// The grid that met the tolerance.
-    pub grid: usize,
-}
-
-/// Mean and max of K⁻¹ (see the module doc).
-pub fn kinv_stats(r: &Robot) -> GeneralKinv {
-    kinv_over(r, [-PI, -PI], [2.0 * PI, 2.0 * PI], 0.0, KINV_TOL, |p| p)
-}
 
 /// K⁻¹ over the `(θ2, θ3)` rectangle from `lo` of sides `width`: the mean
 /// on `n × n` points `lo + width·(i + offset)/n` (n from 64 doubled until
@@ -281,53 +236,6 @@ mod tests {
                 (p.vol_reachable, q.vol_reachable, "vol_reachable"),
             ] {
                 assert!((a - b).abs() < 3e-3, "{m:?} {what}: {a} vs {b}");
-            }
-        }
-    }
-
-    #[test]
-    fn k_inverse_is_one_over_the_condition_number() {
-        for r in super::super::kinematics::tests::robots(10) {
-            for k in 0..10 {
-                let (t2, t3) = (0.6 * k as f64 - 3.0, 0.9 * k as f64 - 2.0);
-                // the singular values from JᵀJ by power iteration, independently
-                let j = jacobian(&r, [0.0, t2, t3]);
-                let mut g = [[0.0; 3]; 3];
-                for a in 0..3 {
-                    for b in 0..3 {
-                        g[a][b] = (0..3).map(|i| j[i][a] * j[i][b]).sum();
-                    }
-                }
-                // cyclic Jacobi rotations: the eigenvalues of G, independently
-                let mut a = g;
-                for _ in 0..50 {
-                    for (p, q) in [(0, 1), (0, 2), (1, 2)] {
-                        if a[p][q].abs() < 1e-300 {
-                            continue;
-                        }
-                        let th = 0.5 * (2.0 * a[p][q]).atan2(a[q][q] - a[p][p]);
-                        let (sn, cs) = th.sin_cos();
-                        let mut b = a;
-                        for k in 0..3 {
-                            b[k][p] = cs * a[k][p] - sn * a[k][q];
-                            b[k][q] = sn * a[k][p] + cs * a[k][q];
-                        }
-                        let mut c = b;
-                        for k in 0..3 {
-                            c[p][k] = cs * b[p][k] - sn * b[q][k];
-                            c[q][k] = sn * b[p][k] + cs * b[q][k];
-                        }
-                        a = c;
-                    }
-                }
-                let ev = [a[0][0], a[1][1], a[2][2]];
-                let lmax = ev.iter().copied().fold(f64::MIN, f64::max);
-                let lmin = ev.iter().copied().fold(f64::MAX, f64::min).max(0.0);
-                let want = (lmin / lmax).sqrt();
-                assert!(
-                    (kinv(&r, t2, t3) - want).abs() < 1e-6,
-                    "{r:?} at ({t2}, {t3})"
-                );
             }
         }
     }

@@ -32,6 +32,11 @@ use crate::robot::Robot;
 /// The end point in frame 2 and its θ3-derivative: `([u, v, w], [u', v', w'])`.
 pub fn frame2(r: &Robot, theta3: f64) -> ([f64; 3], [f64; 3]) {
     let (s3, c3) = theta3.sin_cos();
+    frame2_sc(r, s3, c3)
+}
+
+/// [`frame2`] from `(sin θ3, cos θ3)`.
+pub fn frame2_sc(r: &Robot, s3: f64, c3: f64) -> ([f64; 3], [f64; 3]) {
     let (sa, ca) = r.alpha3.sin_cos();
     let u = r.d3 + r.d4 * c3;
     let v = r.d4 * s3 * ca - r.r3 * sa;
@@ -102,14 +107,22 @@ pub struct DetColumn {
     dg0: f64,
     sa: f64,
     ca: f64,
+    /// `w + r2`
+    wr: f64,
 }
 
 impl DetColumn {
     /// The column θ3 of robot `r`.
     pub fn new(r: &Robot, theta3: f64) -> DetColumn {
-        let ([u, v, _], [du, dv, dw]) = frame2(r, theta3);
+        let (s3, c3) = theta3.sin_cos();
+        DetColumn::from_sc(r, s3, c3)
+    }
+
+    /// The column of `(sin θ3, cos θ3)`.
+    pub fn from_sc(r: &Robot, s3: f64, c3: f64) -> DetColumn {
+        let ([u, v, w], [du, dv, dw]) = frame2_sc(r, s3, c3);
         let (sa, ca) = r.alpha2.sin_cos();
-        let dg0 = -2.0 * r.d3 * r.d4 * theta3.sin() + 2.0 * r.r2 * dw;
+        let dg0 = -2.0 * r.d3 * r.d4 * s3 + 2.0 * r.r2 * dw;
         DetColumn {
             u,
             v,
@@ -119,7 +132,34 @@ impl DetColumn {
             dg0,
             sa,
             ca,
+            wr: w + r.r2,
         }
+    }
+
+    /// `G = JᵀJ` (θ1-free) as `[g11, g22, g33, g12, g13, g23]`, and
+    /// `det J`, at the θ2 of `(sin θ2, cos θ2)`. The columns of `J` at
+    /// θ1 = 0 are `(−y1, x1, 0)`, `(−Q, cα2·P, sα2·P)` and
+    /// `(P', cα2·Q' − sα2·w', sα2·Q' + cα2·w')`, so `g22 = P² + Q²`,
+    /// `g33 = P'² + Q'² + w'²` and `g23 = P·Q' − Q·P'`.
+    pub fn gram_det(&self, s2: f64, c2: f64) -> ([f64; 6], f64) {
+        let p = c2 * self.u - s2 * self.v;
+        let q = s2 * self.u + c2 * self.v;
+        let dp = c2 * self.du - s2 * self.dv;
+        let dq = s2 * self.du + c2 * self.dv;
+        let x1 = 1.0 + p;
+        let y1 = self.ca * q - self.sa * self.wr;
+        let c3y = self.ca * dq - self.sa * self.dw;
+        let g = [
+            x1 * x1 + y1 * y1,
+            p * p + q * q,
+            dp * dp + dq * dq + self.dw * self.dw,
+            y1 * q + self.ca * x1 * p,
+            -y1 * dp + x1 * c3y,
+            p * dq - q * dp,
+        ];
+        let det =
+            q * (self.sa * dq + self.ca * self.dw) + 0.5 * self.sa * p * (self.dg0 + 2.0 * dp);
+        (g, det)
     }
 
     /// `det J` at the θ2 of `(sin θ2, cos θ2)`.

@@ -24,6 +24,7 @@
 pub mod ik;
 pub mod indices;
 pub mod kinematics;
+pub mod kinv;
 pub mod regions;
 pub mod singular;
 

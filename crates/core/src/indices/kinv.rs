@@ -12,6 +12,7 @@
 use super::KINV_TOL;
 use crate::kinematics::gram_sc;
 use crate::math::eigen::sym3_top_two_from;
+use crate::math::periodic::{bernoulli2, kink_correction};
 use crate::params::Manipulator;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -152,11 +153,6 @@ fn row_kinks(man: &Manipulator, s2: f64, c2: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// `B2(φ) = φ² − φ + 1/6`, the second Bernoulli polynomial.
-fn bernoulli2(phi: f64) -> f64 {
-    phi * phi - phi + 1.0 / 6.0
-}
-
 impl KGrid {
     fn new(man: &Manipulator, n: usize) -> KGrid {
         KGrid::build(man, n, true)
@@ -221,22 +217,12 @@ impl KGrid {
         for i in (0..=half).step_by(step) {
             let w = if i == 0 || i == half { 1.0 } else { 2.0 };
             let row: f64 = self.vals[i * n..(i + 1) * n].iter().step_by(step).sum();
-            let corr: f64 = self.kinks[i]
-                .iter()
-                .map(|&(s, jump)| {
-                    let phi = ((s + PI) / hs).rem_euclid(1.0);
-                    0.5 * jump * hs * hs * bernoulli2(phi)
-                })
-                .sum();
+            let corr = kink_correction(&self.kinks[i], -PI, hs);
             sum += w * (row / m as f64 + corr / (2.0 * PI));
         }
         // the same correction along θ2 for a singular row (at ±θ2*)
         let outer: f64 = self.row_kink.map_or(0.0, |(t2, jump)| {
-            [t2, -t2]
-                .iter()
-                .map(|&t| 0.5 * jump * hs * hs * bernoulli2((t / hs).rem_euclid(1.0)))
-                .sum::<f64>()
-                / (2.0 * PI)
+            kink_correction(&[(t2, jump), (-t2, jump)], 0.0, hs) / (2.0 * PI)
         });
         sum / m as f64 + outer
     }
@@ -614,76 +600,16 @@ fn golden_max(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> (f64,
     }
 }
 
-/// Compass search for a local maximum of K⁻¹ from `p` (value `v`): poll the
-/// 8 neighbours at distance `step` (the last successful direction first),
-/// move to the first better one, halve the step when none is; stop below
-/// `stop`. Works at conical maxima, where K⁻¹ is not smooth.
-fn compass(
-    man: &Manipulator,
-    mut v: f64,
-    mut p: [f64; 2],
-    mut step: f64,
-    stop: f64,
-) -> (f64, [f64; 2]) {
-    const H: f64 = std::f64::consts::FRAC_1_SQRT_2;
-    // (sign of the θ2 offset, of the θ3 offset, diagonal)
-    let dirs: [(f64, f64, bool); 8] = [
-        (1.0, 0.0, false),
-        (-1.0, 0.0, false),
-        (0.0, 1.0, false),
-        (0.0, -1.0, false),
-        (1.0, 1.0, true),
-        (-1.0, 1.0, true),
-        (1.0, -1.0, true),
-        (-1.0, -1.0, true),
-    ];
-    // sin/cos of the current point, moved by the angle-addition formulas
-    // (no sin/cos per poll: in wasm they are the larger part of a poll)
-    let (mut s2, mut c2) = p[0].sin_cos();
-    let (mut s3, mut c3) = p[1].sin_cos();
-    let rotate = |s: f64, c: f64, sign: f64, (sa, ca): (f64, f64)| {
-        (s * ca + sign * c * sa, c * ca - sign * s * sa)
-    };
-    let mut last = 0;
-    let mut iter = 0;
-    let mut trig = (step.sin_cos(), (step * H).sin_cos());
-    while step > stop && iter < 2000 {
-        iter += 1;
-        let mut moved = false;
-        for k in 0..dirs.len() {
-            let i = (last + k) % dirs.len();
-            let (a, b, diag) = dirs[i];
-            let (off, t) = if diag {
-                (step * H, trig.1)
-            } else {
-                (step, trig.0)
-            };
-            let (ns2, nc2) = if a == 0.0 {
-                (s2, c2)
-            } else {
-                rotate(s2, c2, a, t)
-            };
-            let (ns3, nc3) = if b == 0.0 {
-                (s3, c3)
-            } else {
-                rotate(s3, c3, b, t)
-            };
-            let w = kinv_sc(man, ns2, nc2, ns3, nc3);
-            if w > v {
-                v = w;
-                p = [p[0] + off * a, p[1] + off * b];
-                (s2, c2, s3, c3) = (ns2, nc2, ns3, nc3);
-                last = i;
-                moved = true;
-                break;
-            }
-        }
-        if !moved {
-            step *= 0.5;
-            trig = (step.sin_cos(), (step * H).sin_cos());
-        }
-    }
-    (v, p)
+/// Compass search for a local maximum of K⁻¹ from `p` (value `v`), see
+/// [`crate::math::periodic::compass`].
+fn compass(man: &Manipulator, v: f64, p: [f64; 2], step: f64, stop: f64) -> (f64, [f64; 2]) {
+    crate::math::periodic::compass(
+        |s2, c2, s3, c3| kinv_sc(man, s2, c2, s3, c3),
+        v,
+        p,
+        step,
+        stop,
+    )
 }
 
 /// Final step of the compass search (rad): the maximum is then within

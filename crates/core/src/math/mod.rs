@@ -4,6 +4,7 @@
 
 pub mod angle;
 pub mod eigen;
+pub(crate) mod periodic;
 pub mod quadrature;
 pub(crate) mod roots;
 pub(crate) mod unionfind;
