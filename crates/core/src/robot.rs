@@ -29,6 +29,12 @@ pub struct Robot {
     pub(crate) d4: f64,
     pub(crate) r2: f64,
     pub(crate) r3: f64,
+    /// `(sin α2, cos α2)`, read once (the kinematics' inner loops use them).
+    #[serde(skip)]
+    pub(crate) sc2: (f64, f64),
+    /// `(sin α3, cos α3)`.
+    #[serde(skip)]
+    pub(crate) sc3: (f64, f64),
 }
 
 impl Robot {
@@ -75,6 +81,8 @@ impl Robot {
             d4: man.d4,
             r2: man.r2,
             r3,
+            sc2: alpha2.sin_cos(),
+            sc3: alpha3.sin_cos(),
         })
     }
 
@@ -100,6 +108,8 @@ impl Robot {
             d4: man.d4,
             r2: man.r2,
             r3: 0.0,
+            sc2: (-FRAC_PI_2).sin_cos(),
+            sc3: FRAC_PI_2.sin_cos(),
         }
     }
 

@@ -99,7 +99,7 @@ impl Quartic {
                 + 2.0 * r.d3 * r.d4 * t.cos()
                 + 2.0 * r.r2 * w
         };
-        let (sa, ca) = r.alpha2.sin_cos();
+        let (sa, ca) = r.sc2;
         let mut basis = [[0.0; 4]; 8];
         for (k, b) in basis.iter_mut().enumerate() {
             let th = 2.0 * PI * k as f64 / 8.0;
@@ -173,7 +173,7 @@ fn abn(r: &Robot, g: f64, z: f64, theta3: f64) -> (f64, f64, f64) {
         + r.r2 * r.r2
         + 2.0 * r.d3 * r.d4 * c3
         + 2.0 * r.r2 * w;
-    let (sa, ca) = r.alpha2.sin_cos();
+    let (sa, ca) = r.sc2;
     (0.5 * (g - g0), (z - ca * (w + r.r2)) / sa, u * u + v * v)
 }
 

@@ -23,8 +23,14 @@
 //! det J = Q·(sα2·Q' + cα2·w') + ½·sα2·P·(G0' + 2P')
 //! ```
 //!
-//! (primes: ∂/∂θ3 at fixed θ2), a trigonometric polynomial of degree 2 in
-//! θ2 for a fixed θ3. Radians everywhere.
+//! (primes: ∂/∂θ3 at fixed θ2). Since `P·P' + Q·Q' = u·u' + v·v'` does not
+//! depend on θ2, this is of degree 1 in θ2 at a fixed θ3,
+//!
+//! ```text
+//! det J = sα2·(u·u' + v·v') + (cα2·w'·v + ½·sα2·G0'·u)·c2 + (cα2·w'·u − ½·sα2·G0'·v)·s2,
+//! ```
+//!
+//! and of degree 2 in θ3 at a fixed θ2. Radians everywhere.
 
 use crate::kinematics::Joints;
 use crate::robot::Robot;
@@ -37,7 +43,7 @@ pub fn frame2(r: &Robot, theta3: f64) -> ([f64; 3], [f64; 3]) {
 
 /// [`frame2`] from `(sin θ3, cos θ3)`.
 pub fn frame2_sc(r: &Robot, s3: f64, c3: f64) -> ([f64; 3], [f64; 3]) {
-    let (sa, ca) = r.alpha3.sin_cos();
+    let (sa, ca) = r.sc3;
     let u = r.d3 + r.d4 * c3;
     let v = r.d4 * s3 * ca - r.r3 * sa;
     let w = r.d4 * s3 * sa + r.r3 * ca;
@@ -48,7 +54,7 @@ pub fn frame2_sc(r: &Robot, s3: f64, c3: f64) -> ([f64; 3], [f64; 3]) {
 pub fn planar(r: &Robot, theta2: f64, theta3: f64) -> [f64; 3] {
     let ([u, v, w], _) = frame2(r, theta3);
     let (s2, c2) = theta2.sin_cos();
-    let (sa, ca) = r.alpha2.sin_cos();
+    let (sa, ca) = r.sc2;
     let p = c2 * u - s2 * v;
     let q = s2 * u + c2 * v;
     [1.0 + p, ca * q - sa * (w + r.r2), sa * q + ca * (w + r.r2)]
@@ -72,7 +78,7 @@ pub fn jacobian(r: &Robot, q: Joints) -> [[f64; 3]; 3] {
     let ([u, v, w], [du, dv, dw]) = frame2(r, q[2]);
     let (s1, c1) = q[0].sin_cos();
     let (s2, c2) = q[1].sin_cos();
-    let (sa, ca) = r.alpha2.sin_cos();
+    let (sa, ca) = r.sc2;
     let p = c2 * u - s2 * v;
     let qq = s2 * u + c2 * v;
     let dp3 = c2 * du - s2 * dv;
@@ -109,6 +115,10 @@ pub struct DetColumn {
     ca: f64,
     /// `w + r2`
     wr: f64,
+    /// Second θ3-derivatives `u'', v'', w'', G0''`.
+    dd: [f64; 4],
+    /// `det J` along the column, `[a0, a1, b1]` of `a0 + a1·c2 + b1·s2`.
+    trig: [f64; 3],
 }
 
 impl DetColumn {
@@ -121,8 +131,10 @@ impl DetColumn {
     /// The column of `(sin θ3, cos θ3)`.
     pub fn from_sc(r: &Robot, s3: f64, c3: f64) -> DetColumn {
         let ([u, v, w], [du, dv, dw]) = frame2_sc(r, s3, c3);
-        let (sa, ca) = r.alpha2.sin_cos();
+        let (sa, ca) = r.sc2;
         let dg0 = -2.0 * r.d3 * r.d4 * s3 + 2.0 * r.r2 * dw;
+        let (sa3, ca3) = r.sc3;
+        let (v_dd, w_dd) = (-r.d4 * s3 * ca3, -r.d4 * s3 * sa3);
         DetColumn {
             u,
             v,
@@ -133,6 +145,17 @@ impl DetColumn {
             sa,
             ca,
             wr: w + r.r2,
+            dd: [
+                -r.d4 * c3,
+                v_dd,
+                w_dd,
+                -2.0 * r.d3 * r.d4 * c3 + 2.0 * r.r2 * w_dd,
+            ],
+            trig: [
+                sa * (u * du + v * dv),
+                ca * dw * v + 0.5 * sa * dg0 * u,
+                ca * dw * u - 0.5 * sa * dg0 * v,
+            ],
         }
     }
 
@@ -157,29 +180,44 @@ impl DetColumn {
             -y1 * dp + x1 * c3y,
             p * dq - q * dp,
         ];
-        let det =
-            q * (self.sa * dq + self.ca * self.dw) + 0.5 * self.sa * p * (self.dg0 + 2.0 * dp);
-        (g, det)
+        (g, self.at(s2, c2))
     }
 
-    /// `det J` at the θ2 of `(sin θ2, cos θ2)`.
-    pub fn at(&self, s2: f64, c2: f64) -> f64 {
+    /// The gradient `(∂/∂θ2, ∂/∂θ3)` of `det J` at `(sin θ2, cos θ2)`. Along
+    /// θ2, `P → −Q`, `Q → P` (and the same for `P'`, `Q'`), which leaves
+    /// `∂det/∂θ2 = cα2·P·w' − ½·sα2·Q·G0'`; along θ3 each factor is
+    /// differentiated once more (`u'' = −d4·c3`, `v'' = −d4·s3·cα3`,
+    /// `w'' = −d4·s3·sα3`, `G0'' = −2·d3·d4·c3 + 2·r2·w''`).
+    pub fn gradient(&self, s2: f64, c2: f64) -> [f64; 2] {
         let p = c2 * self.u - s2 * self.v;
         let q = s2 * self.u + c2 * self.v;
         let dp = c2 * self.du - s2 * self.dv;
         let dq = s2 * self.du + c2 * self.dv;
-        q * (self.sa * dq + self.ca * self.dw) + 0.5 * self.sa * p * (self.dg0 + 2.0 * dp)
+        let [ddu, ddv, ddw, ddg0] = self.dd;
+        let ddp = c2 * ddu - s2 * ddv;
+        let ddq = s2 * ddu + c2 * ddv;
+        let (sa, ca) = (self.sa, self.ca);
+        [
+            ca * p * self.dw - 0.5 * sa * q * self.dg0,
+            dq * (sa * dq + ca * self.dw)
+                + q * (sa * ddq + ca * ddw)
+                + 0.5 * sa * dp * (self.dg0 + 2.0 * dp)
+                + 0.5 * sa * p * (ddg0 + 2.0 * ddp),
+        ]
+    }
+
+    /// `det J` at the θ2 of `(sin θ2, cos θ2)`: `a0 + a1·c2 + b1·s2` (the
+    /// module doc).
+    pub fn at(&self, s2: f64, c2: f64) -> f64 {
+        let [a0, a1, b1] = self.trig;
+        a0 + a1 * c2 + b1 * s2
     }
 }
 
-/// The gradient `(∂/∂θ2, ∂/∂θ3)` of [`det_j`], by central differences of
-/// step `1e-6` (the curves' refinement and tangents need no more).
+/// The gradient `(∂/∂θ2, ∂/∂θ3)` of [`det_j`] (see [`DetColumn::gradient`]).
 pub fn det_gradient(r: &Robot, theta2: f64, theta3: f64) -> [f64; 2] {
-    let h = 1e-6;
-    [
-        (det_j(r, theta2 + h, theta3) - det_j(r, theta2 - h, theta3)) / (2.0 * h),
-        (det_j(r, theta2, theta3 + h) - det_j(r, theta2, theta3 - h)) / (2.0 * h),
-    ]
+    let (s2, c2) = theta2.sin_cos();
+    DetColumn::new(r, theta3).gradient(s2, c2)
 }
 
 /// `∂(ρ, z)/∂(θ2, θ3)` at `(θ2, θ3)`: `[[ρ2, ρ3], [z2, z3]]`.
@@ -295,6 +333,15 @@ pub(crate) mod tests {
                     "{d} vs {}",
                     det_j(&r, q[1], q[2])
                 );
+                // the closed-form gradient of det J against central differences
+                let g = det_gradient(&r, q[1], q[2]);
+                let fd = [
+                    (det_j(&r, q[1] + h, q[2]) - det_j(&r, q[1] - h, q[2])) / (2.0 * h),
+                    (det_j(&r, q[1], q[2] + h) - det_j(&r, q[1], q[2] - h)) / (2.0 * h),
+                ];
+                for (a, b) in g.iter().zip(fd) {
+                    assert!((a - b).abs() < 1e-7 * scale, "{r:?}: {g:?} vs {fd:?}");
+                }
             }
         }
     }

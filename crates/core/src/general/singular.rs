@@ -91,15 +91,24 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
         }
     };
     for j in 0..n {
+        let j1 = if j + 1 == n { 0 } else { j + 1 };
+        let (row0, row1) = (&d[j * n..(j + 1) * n], &d[j1 * n..(j1 + 1) * n]);
         for i in 0..n {
-            let (v00, v10, v11, v01) = (val(i, j), val(i + 1, j), val(i + 1, j + 1), val(i, j + 1));
+            let i1 = if i + 1 == n { 0 } else { i + 1 };
+            let (v00, v10, v11, v01) = (row0[i], row0[i1], row1[i1], row1[i]);
+            // most cells hold no crossing: one test for all four corners
+            let negative =
+                (v00 < 0.0) as u8 + (v10 < 0.0) as u8 + (v11 < 0.0) as u8 + (v01 < 0.0) as u8;
+            if negative == 0 || negative == 4 {
+                continue;
+            }
             // the cell's crossings, counter-clockwise from the bottom edge
             let mut e = [0usize; 4];
             let mut ne = 0;
             for (cuts, id) in [
                 (cut(v00, v10), hid(i, j)),
-                (cut(v10, v11), vid(i + 1, j)),
-                (cut(v11, v01), hid(i, j + 1)),
+                (cut(v10, v11), vid(i1, j)),
+                (cut(v11, v01), hid(i, j1)),
                 (cut(v01, v00), vid(i, j)),
             ] {
                 if cuts {
