@@ -206,6 +206,35 @@ impl DetColumn {
         ]
     }
 
+    /// The θ1-free end point's `(x1, y1)` at `(sin θ2, cos θ2)` (see
+    /// [`planar`]).
+    pub fn planar_xy(&self, s2: f64, c2: f64) -> (f64, f64) {
+        let p = c2 * self.u - s2 * self.v;
+        let q = s2 * self.u + c2 * self.v;
+        (1.0 + p, self.ca * q - self.sa * self.wr)
+    }
+
+    /// `∂(ρ, z)/∂(θ2, θ3)` at the θ2 of `(sin θ2, cos θ2)`,
+    /// `[[ρ2, ρ3], [z2, z3]]`: with the columns of [`DetColumn::gram_det`]
+    /// and `(x, y) = (x1, y1)` at θ1 = 0, `ρ' = (x1·x' + y1·y')/ρ`.
+    pub fn section_jacobian(&self, s2: f64, c2: f64) -> [[f64; 2]; 2] {
+        let p = c2 * self.u - s2 * self.v;
+        let q = s2 * self.u + c2 * self.v;
+        let dp = c2 * self.du - s2 * self.dv;
+        let dq = s2 * self.du + c2 * self.dv;
+        let (sa, ca) = (self.sa, self.ca);
+        let x1 = 1.0 + p;
+        let y1 = ca * q - sa * self.wr;
+        let rho = (x1 * x1 + y1 * y1).sqrt().max(1e-300);
+        [
+            [
+                (-x1 * q + y1 * ca * p) / rho,
+                (x1 * dp + y1 * (ca * dq - sa * self.dw)) / rho,
+            ],
+            [sa * p, sa * dq + ca * self.dw],
+        ]
+    }
+
     /// `det J` at the θ2 of `(sin θ2, cos θ2)`: `a0 + a1·c2 + b1·s2` (the
     /// module doc).
     pub fn at(&self, s2: f64, c2: f64) -> f64 {
@@ -220,14 +249,17 @@ pub fn det_gradient(r: &Robot, theta2: f64, theta3: f64) -> [f64; 2] {
     DetColumn::new(r, theta3).gradient(s2, c2)
 }
 
+/// `det J` and its gradient at `(θ2, θ3)`, from one column.
+pub fn det_with_gradient(r: &Robot, theta2: f64, theta3: f64) -> (f64, [f64; 2]) {
+    let (s2, c2) = theta2.sin_cos();
+    let col = DetColumn::new(r, theta3);
+    (col.at(s2, c2), col.gradient(s2, c2))
+}
+
 /// `∂(ρ, z)/∂(θ2, θ3)` at `(θ2, θ3)`: `[[ρ2, ρ3], [z2, z3]]`.
 pub fn section_jacobian(r: &Robot, theta2: f64, theta3: f64) -> [[f64; 2]; 2] {
-    let j = jacobian(r, [0.0, theta2, theta3]);
-    let [x1, y1, _] = planar(r, theta2, theta3);
-    let rho = (x1 * x1 + y1 * y1).sqrt().max(1e-300);
-    // at θ1 = 0, (x, y) = (x1, y1): ρ' = (x1·x' + y1·y')/ρ
-    let d = |k: usize| (x1 * j[0][k] + y1 * j[1][k]) / rho;
-    [[d(1), d(2)], [j[2][1], j[2][2]]]
+    let (s2, c2) = theta2.sin_cos();
+    DetColumn::new(r, theta3).section_jacobian(s2, c2)
 }
 
 #[cfg(test)]
@@ -341,6 +373,31 @@ pub(crate) mod tests {
                 ];
                 for (a, b) in g.iter().zip(fd) {
                     assert!((a - b).abs() < 1e-7 * scale, "{r:?}: {g:?} vs {fd:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_section_jacobian_matches_finite_differences_of_the_section_point() {
+        for r in robots(30) {
+            for k in 0..10 {
+                let (t2, t3) = (0.9 * k as f64 - 4.0, PI - 0.7 * k as f64);
+                let j = section_jacobian(&r, t2, t3);
+                let h = 1e-6;
+                let d2 = [section_point(&r, t2 + h, t3), section_point(&r, t2 - h, t3)];
+                let d3 = [section_point(&r, t2, t3 + h), section_point(&r, t2, t3 - h)];
+                for row in 0..2 {
+                    let fd = [
+                        (d2[0][row] - d2[1][row]) / (2.0 * h),
+                        (d3[0][row] - d3[1][row]) / (2.0 * h),
+                    ];
+                    for c in 0..2 {
+                        assert!(
+                            (fd[c] - j[row][c]).abs() < 1e-6 * r.length_scale(),
+                            "{r:?} at ({t2}, {t3}): {j:?}"
+                        );
+                    }
                 }
             }
         }

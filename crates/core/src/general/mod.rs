@@ -150,7 +150,7 @@ pub fn sampled_with(r: &Robot, curves: &[singular::Curve], aspects: usize) -> Ge
     let generic = curves.iter().all(|c| {
         c.joints.iter().all(|p| {
             let g = kinematics::det_gradient(r, p[0], p[1]);
-            g[0].hypot(g[1]) > 1e-6 * l.powi(3)
+            g[0] * g[0] + g[1] * g[1] > (1e-6 * l.powi(3)).powi(2)
         })
     });
     GeneralGeometry {

@@ -58,41 +58,59 @@ impl SectionGrid {
 
     /// [`SectionGrid::counts`] and how many points it solved.
     pub fn counts_solving(&self, r: &Robot, curves: &[Curve]) -> (Vec<usize>, usize) {
+        let (padded, solved) = self.padded_counts(r, curves);
+        let w = self.nr + 2;
+        let counts = (0..self.nz)
+            .flat_map(|j| padded[(j + 1) * w + 1..(j + 1) * w + 1 + self.nr].iter())
+            .map(|&c| c as usize)
+            .collect();
+        (counts, solved)
+    }
+
+    /// The counts on the padded grid (see [`Padded`]) and how many points
+    /// were solved.
+    fn padded_counts(&self, r: &Robot, curves: &[Curve]) -> (Vec<u8>, usize) {
         let (nr, nz) = (self.nr, self.nz);
         let near = self.near_cells(curves);
         let q = Quartic::new(r);
-        const UNSET: usize = usize::MAX;
-        let mut out = vec![UNSET; nr * nz];
+        let pad = Padded::new(nr, nz);
+        let mut out = pad.cells(Padded::UNSET);
         let mut solved = 0;
-        for k in 0..nr * nz {
-            if near[k] {
-                let (rho, z) = self.centre(k % nr, k / nr);
-                out[k] = q.count(rho, z);
-                solved += 1;
+        for j in 0..nz {
+            for i in 0..nr {
+                if near[j * nr + i] {
+                    let (rho, z) = self.centre(i, j);
+                    out[pad.index(i, j)] = q.count(rho, z) as u8;
+                    solved += 1;
+                }
             }
         }
         // the far cells: one count per connected piece, flooded from a
-        // near neighbour's count or, for a piece with none, its first cell's
+        // near neighbour's count (the only cells set beside an unset one)
+        // or, for a piece with none, its first cell's
         let mut stack = Vec::new();
-        for k0 in 0..nr * nz {
-            if out[k0] != UNSET {
-                continue;
-            }
-            let n = match self.neighbours(k0).find(|&m| near[m]) {
-                Some(m) => out[m],
-                None => {
-                    let (rho, z) = self.centre(k0 % nr, k0 / nr);
-                    solved += 1;
-                    q.count(rho, z)
+        for j0 in 0..nz {
+            for i0 in 0..nr {
+                let k0 = pad.index(i0, j0);
+                if out[k0] != Padded::UNSET {
+                    continue;
                 }
-            };
-            out[k0] = n;
-            stack.push(k0);
-            while let Some(k) = stack.pop() {
-                for m in self.neighbours(k) {
-                    if out[m] == UNSET {
-                        out[m] = n;
-                        stack.push(m);
+                let n = match pad.beside(k0).into_iter().find(|&m| out[m] < Padded::AXIS) {
+                    Some(m) => out[m],
+                    None => {
+                        let (rho, z) = self.centre(i0, j0);
+                        solved += 1;
+                        q.count(rho, z) as u8
+                    }
+                };
+                out[k0] = n;
+                stack.push(k0);
+                while let Some(k) = stack.pop() {
+                    for m in pad.beside(k) {
+                        if out[m] == Padded::UNSET {
+                            out[m] = n;
+                            stack.push(m);
+                        }
                     }
                 }
             }
@@ -136,19 +154,50 @@ impl SectionGrid {
         }
         near
     }
+}
 
-    /// The cells side by side with cell `k` (row-major index).
-    fn neighbours(&self, k: usize) -> impl Iterator<Item = usize> {
-        let (nr, nz) = (self.nr, self.nz);
-        let (i, j) = (k % nr, k / nr);
-        [
-            (i > 0).then(|| k - 1),
-            (i + 1 < nr).then(|| k + 1),
-            (j > 0).then(|| k - nr),
-            (j + 1 < nz).then(|| k + nr),
-        ]
-        .into_iter()
-        .flatten()
+/// The section grid with a frame of marker cells: cell `(i, j)` at
+/// `(j + 1)·(nr + 2) + i + 1`, the column left of the grid (axis 1)
+/// holding [`Padded::AXIS`], the other frame cells [`Padded::OUTSIDE`], so
+/// that every grid cell has four neighbours and a flood needs no bounds
+/// test. Counts (at most 4) and markers share one byte.
+#[derive(Debug, Clone, Copy)]
+struct Padded {
+    nr: usize,
+    nz: usize,
+}
+
+impl Padded {
+    /// A cell not counted yet.
+    const UNSET: u8 = u8::MAX;
+    /// The frame beyond `ρ = rmax` and `|z| = zmax`.
+    const OUTSIDE: u8 = u8::MAX - 1;
+    /// The frame at `ρ < 0`: axis 1.
+    const AXIS: u8 = u8::MAX - 2;
+
+    fn new(nr: usize, nz: usize) -> Padded {
+        Padded { nr, nz }
+    }
+
+    /// Every grid cell set to `value`, the frame to its markers.
+    fn cells(&self, value: u8) -> Vec<u8> {
+        let w = self.nr + 2;
+        let mut v = vec![Padded::OUTSIDE; w * (self.nz + 2)];
+        for j in 0..self.nz {
+            v[(j + 1) * w] = Padded::AXIS;
+            v[(j + 1) * w + 1..(j + 1) * w + 1 + self.nr].fill(value);
+        }
+        v
+    }
+
+    fn index(&self, i: usize, j: usize) -> usize {
+        (j + 1) * (self.nr + 2) + i + 1
+    }
+
+    /// The four cells side by side with the grid cell at index `k`.
+    fn beside(&self, k: usize) -> [usize; 4] {
+        let w = self.nr + 2;
+        [k - 1, k + 1, k - w, k + w]
     }
 }
 
@@ -169,31 +218,37 @@ pub fn section_regions(
     let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
     let (nr, nz) = (SECTION_GRID, 2 * SECTION_GRID);
     let grid = SectionGrid { nr, nz, rmax, zmax };
-    let count = grid.counts(r, curves);
+    let (count, _) = grid.padded_counts(r, curves);
+    let pad = Padded::new(nr, nz);
     // connected pieces of one count: (count, touches the outside, touches
     // axis 1), by flooding
-    let mut comps: Vec<(usize, bool, bool)> = Vec::new();
-    let mut seen = vec![false; nr * nz];
+    let mut comps: Vec<(u8, bool, bool)> = Vec::new();
+    let mut seen = vec![false; count.len()];
     let mut stack = Vec::new();
-    for k0 in 0..nr * nz {
-        if seen[k0] {
-            continue;
-        }
-        seen[k0] = true;
-        stack.push(k0);
-        let mut e = (count[k0], false, false);
-        while let Some(k) = stack.pop() {
-            let (i, j) = (k % nr, k / nr);
-            e.1 |= i + 1 == nr || j == 0 || j + 1 == nz;
-            e.2 |= i == 0;
-            for m in grid.neighbours(k) {
-                if !seen[m] && count[m] == e.0 {
-                    seen[m] = true;
-                    stack.push(m);
+    for j0 in 0..nz {
+        for i0 in 0..nr {
+            let k0 = pad.index(i0, j0);
+            if seen[k0] {
+                continue;
+            }
+            seen[k0] = true;
+            stack.push(k0);
+            let mut e = (count[k0], false, false);
+            while let Some(k) = stack.pop() {
+                for m in pad.beside(k) {
+                    let c = count[m];
+                    if c == Padded::OUTSIDE {
+                        e.1 = true;
+                    } else if c == Padded::AXIS {
+                        e.2 = true;
+                    } else if c == e.0 && !seen[m] {
+                        seen[m] = true;
+                        stack.push(m);
+                    }
                 }
             }
+            comps.push(e);
         }
-        comps.push(e);
     }
     let (mut zero, mut two, mut four, mut cavity, mut void) = (0, 0, 0, false, false);
     for &(c, outside, axis) in &comps {
@@ -211,9 +266,12 @@ pub fn section_regions(
             _ => {}
         }
     }
-    let mut seen = count;
-    seen.sort_unstable();
-    seen.dedup();
+    // the counts seen (at most 4), ascending
+    let mut present = [false; 5];
+    for &c in count.iter().filter(|&&c| c <= 4) {
+        present[c as usize] = true;
+    }
+    let seen = (0..5).filter(|&c| present[c]).collect();
     ((zero, two, four, cavity, void), seen)
 }
 

@@ -19,7 +19,7 @@
 //! from cusps and from axis 1 (`ρ > 1e-6·L`).
 
 use super::ik::trig_coefficients;
-use super::kinematics::{det_gradient, det_j, section_jacobian, section_point, DetColumn};
+use super::kinematics::{det_j, det_with_gradient, section_point, DetColumn};
 use crate::math::angle::wrap;
 use crate::robot::Robot;
 use serde::Serialize;
@@ -181,18 +181,19 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
 /// Newton steps along the gradient from `p` onto `det J = 0`.
 fn onto_curve(r: &Robot, mut p: [f64; 2]) -> [f64; 2] {
     for _ in 0..4 {
-        let d = det_j(r, p[0], p[1]);
-        let g = det_gradient(r, p[0], p[1]);
+        let (d, g) = det_with_gradient(r, p[0], p[1]);
         let gg = g[0] * g[0] + g[1] * g[1];
         if gg == 0.0 || !gg.is_finite() {
             break;
         }
         let step = [d * g[0] / gg, d * g[1] / gg];
-        if step[0].hypot(step[1]) > 0.05 {
+        // |step| > 0.05: too far to trust; < 1e-13: there
+        let len2 = step[0] * step[0] + step[1] * step[1];
+        if len2 > 0.05 * 0.05 {
             break;
         }
         p = [p[0] - step[0], p[1] - step[1]];
-        if step[0].hypot(step[1]) < 1e-13 {
+        if len2 < 1e-26 {
             break;
         }
     }
@@ -216,7 +217,9 @@ fn image_velocities(r: &Robot, c: &Curve) -> (Vec<[f64; 2]>, f64) {
     let mut first_phi = 0.0;
     for k in 0..n {
         let p = c.joints[k];
-        let [x1, y1, _] = super::kinematics::planar(r, p[0], p[1]);
+        let (s2, c2) = p[0].sin_cos();
+        let col = DetColumn::new(r, p[1]);
+        let (x1, y1) = col.planar_xy(s2, c2);
         let phi = y1.atan2(x1);
         if last_phi.is_some_and(|q| wrap(phi - q).abs() > 0.5 * PI) {
             sign = -sign;
@@ -225,14 +228,14 @@ fn image_velocities(r: &Robot, c: &Curve) -> (Vec<[f64; 2]>, f64) {
             first_phi = phi;
         }
         last_phi = Some(phi);
-        let g = det_gradient(r, p[0], p[1]);
-        let nt = g[0].hypot(g[1]).max(1e-300);
+        let g = col.gradient(s2, c2);
+        let nt = (g[0] * g[0] + g[1] * g[1]).sqrt().max(1e-300);
         let mut t = [-g[1] / nt, g[0] / nt];
         // along the loop's order: the central step (the points are in order)
         let (a, b) = (c.joints[(k + n - 1) % n], c.joints[(k + 1) % n]);
         let step = [wrap(b[0] - a[0]), wrap(b[1] - a[1])];
         let along = t[0] * step[0] + t[1] * step[1];
-        let flip = if along.abs() > 1e-3 * step[0].hypot(step[1]) {
+        let flip = if along.abs() > 1e-3 * (step[0] * step[0] + step[1] * step[1]).sqrt() {
             along < 0.0
         } else {
             prev.is_some_and(|q| t[0] * q[0] + t[1] * q[1] < 0.0)
@@ -241,7 +244,7 @@ fn image_velocities(r: &Robot, c: &Curve) -> (Vec<[f64; 2]>, f64) {
             t = [-t[0], -t[1]];
         }
         prev = Some(t);
-        let j = section_jacobian(r, p[0], p[1]);
+        let j = col.section_jacobian(s2, c2);
         out.push([
             sign * (j[0][0] * t[0] + j[0][1] * t[1]),
             j[1][0] * t[0] + j[1][1] * t[1],
