@@ -78,15 +78,19 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     let vid = |i: usize, j: usize| 2 * ((j % n) * n + (i % n)) + 1;
     let cut = |a: f64, b: f64| (a < 0.0) != (b < 0.0);
     // each crossing joins at most two others (one per cell of its edge)
-    const NONE: usize = usize::MAX;
-    let mut links: Vec<[usize; 2]> = vec![[NONE; 2]; 2 * n * n];
+    // (u32 ids: half the memory to clear; 2n² < 2³² for any grid used)
+    const NONE: u32 = u32::MAX;
+    let mut links: Vec<[u32; 2]> = vec![[NONE; 2]; 2 * n * n];
+    // the crossings linked, in the order first met
+    let mut touched: Vec<usize> = Vec::new();
     let mut link = |a: usize, b: usize| {
         for (x, y) in [(a, b), (b, a)] {
             let l = &mut links[x];
             if l[0] == NONE {
-                l[0] = y;
+                l[0] = y as u32;
+                touched.push(x);
             } else {
-                l[1] = y;
+                l[1] = y as u32;
             }
         }
     };
@@ -133,7 +137,7 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
             }
         }
     }
-    let degree = |l: &[usize; 2]| l.iter().filter(|&&x| x != NONE).count();
+    let degree = |l: &[u32; 2]| l.iter().filter(|&&x| x != NONE).count();
     let point = |id: usize| -> [f64; 2] {
         let k = id / 2;
         let (i, j) = (k % n, k / n);
@@ -147,20 +151,22 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     };
     let mut seen = vec![false; 2 * n * n];
     let mut out = Vec::new();
-    for start in 0..2 * n * n {
+    // every crossing once, by increasing id (the curves' order and starts)
+    touched.sort_unstable();
+    for &start in &touched {
         if seen[start] || degree(&links[start]) != 2 {
             continue;
         }
         let mut ids = vec![start];
         seen[start] = true;
-        let (mut prev, mut cur) = (start, links[start][0]);
+        let (mut prev, mut cur) = (start, links[start][0] as usize);
         while cur != start && !seen[cur] && degree(&links[cur]) == 2 {
             seen[cur] = true;
             ids.push(cur);
-            let next = if links[cur][0] == prev {
-                links[cur][1]
+            let next = if links[cur][0] as usize == prev {
+                links[cur][1] as usize
             } else {
-                links[cur][0]
+                links[cur][0] as usize
             };
             prev = cur;
             cur = next;

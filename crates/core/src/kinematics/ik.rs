@@ -419,12 +419,11 @@ impl Rotated {
         let eta = 64.0 * f64::EPSILON * (1.0 + self.rel);
         let up = [b.abs() + eta, c.abs() + eta, d.abs() + eta, e.abs() + eta];
         let at = [b.abs(), c.abs(), d.abs(), e.abs()];
-        let sure = |v: f64, f: &dyn Fn([f64; 4]) -> f64| {
-            let (reach, size) = (f(up), f(at));
+        fn sure(v: f64, reach: f64, size: f64) -> bool {
             v.is_finite() && v.abs() > 4.0 * (reach - size) + 1e-12 * size
-        };
+        }
         let delta = discriminant([b, c, d, e], 1.0);
-        if !sure(delta, &|v| discriminant(v, -1.0)) {
+        if !sure(delta, discriminant(up, -1.0), discriminant(at, -1.0)) {
             return None;
         }
         if delta < 0.0 {
@@ -436,7 +435,7 @@ impl Rotated {
         let d_size = |[b, c, d, e]: [f64; 4]| {
             64.0 * e + 16.0 * c * c + 16.0 * b * b * c + 16.0 * b * d + 3.0 * b * b * b * b
         };
-        if !sure(p, &p_size) || !sure(dd, &d_size) {
+        if !sure(p, p_size(up), p_size(at)) || !sure(dd, d_size(up), d_size(at)) {
             return None;
         }
         Some(if p < 0.0 && dd < 0.0 { 4 } else { 0 })
