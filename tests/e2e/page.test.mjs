@@ -328,7 +328,7 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   assert.equal(await text(page, 'val-quaternary'), c.geometry.max_solutions === 4 ? 'quaternary' : 'binary');
   assert.notEqual(await shot('section'), before.section, 'the section is redrawn for the robot');
   assert.notEqual(await shot('joint-space'), before.joint, 'the joint space is redrawn');
-  assert.match(await page.getAttribute('#arm', 'data-caption'), /family's robots only/, 'the arm says what it cannot draw');
+  assert.match(await page.getAttribute('#arm', 'data-caption'), /max K⁻¹/, 'the arm draws the robot at its best-conditioned posture');
   assert.match(await text(page, 'path-verdict'), /orthogonal family/, 'the path lab says so too');
   // hovering the section counts the robot's own solutions
   const box = await page.locator('#section').boundingBox();
@@ -338,6 +338,14 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   const [, rho, z, n] = hover.match(/ρ = ([-\d.]+), z = ([-\d.]+): (\d+) inverse/);
   const ik = cli('ik', '2', '1.5', '1', rho, '0', z, '--alpha3', '87', '--json');
   assert.equal(Number(n), ik.count, `the hover counts the robot's solutions at (${rho}, ${z})`);
+  // a click there: the arm draws each of the robot's postures of the point
+  const armBefore = await shot('arm');
+  await page.mouse.down();
+  await page.mouse.up();
+  await page.waitForFunction(() => / of the point$/.test(document.getElementById('arm').dataset.caption || ''));
+  const caption = await page.getAttribute('#arm', 'data-caption');
+  assert.equal(Number(caption.match(/^(\d+) posture/)[1]), ik.count, `the arm shows every posture: ${caption}`);
+  assert.notEqual(await shot('arm'), armBefore, 'the arm is redrawn in the postures');
   await page.screenshot({ path: path.join(SHOTS, 'general-robot.png') });
   // the map is the robot's neighbours' classes, not the family's plane;
   // family-only values are not claimed

@@ -3,8 +3,9 @@
 
 use crate::palette::{self, rgb};
 use crate::{pe, PlotResult};
-use ortho3r_core::kinematics::{arm_points, Joints};
-use ortho3r_core::Manipulator;
+use ortho3r_core::general::kinematics::arm_points;
+use ortho3r_core::kinematics::Joints;
+use ortho3r_core::Robot;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -20,8 +21,8 @@ pub fn project(p: [f64; 3]) -> (f64, f64) {
 /// What the panel shows.
 #[derive(Debug, Clone, Copy)]
 pub struct ArmScene<'a> {
-    /// The manipulator.
-    pub manipulator: &'a Manipulator,
+    /// The robot (a family manipulator as [`Robot::family`]).
+    pub robot: &'a Robot,
     /// Its postures, in the colours [`palette::posture`] by index (plus
     /// `color_offset`).
     pub postures: &'a [Joints],
@@ -36,8 +37,8 @@ pub struct ArmScene<'a> {
 
 /// Draws the panel on `root`.
 pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, scene: &ArmScene) -> PlotResult<()> {
-    let man = scene.manipulator;
-    let r = man.rho_max() * 1.05;
+    let man = scene.robot;
+    let r = ortho3r_core::general::indices::rho_max(man) * 1.05;
     let (w, h) = root.dim_in_pixel();
     let aspect = w as f64 / h.max(1) as f64;
     // the view fits the drawn postures (and the base), not the whole
@@ -93,13 +94,13 @@ mod tests {
 
     #[test]
     fn each_posture_is_drawn_in_its_colour() {
-        let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let man = Robot::family(&ortho3r_core::Manipulator::new(2.0, 1.5, 1.0).unwrap());
         let qs = [[0.0, 0.3, 0.5], [1.0, -2.0, 2.5]];
         let buf = bitmap(420, 360, |root| {
             draw(
                 root,
                 &ArmScene {
-                    manipulator: &man,
+                    robot: &man,
                     postures: &qs,
                     color_offset: 0,
                     caption: "t",
@@ -117,14 +118,14 @@ mod tests {
 
     #[test]
     fn the_postures_fill_the_panel() {
-        let man = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let man = Robot::family(&ortho3r_core::Manipulator::new(2.0, 1.5, 1.0).unwrap());
         let qs = [[0.0, 0.3, 0.5]];
         let (w, h) = (420u32, 360u32);
         let buf = bitmap(w, h, |root| {
             draw(
                 root,
                 &ArmScene {
-                    manipulator: &man,
+                    robot: &man,
                     postures: &qs,
                     color_offset: 0,
                     caption: "",

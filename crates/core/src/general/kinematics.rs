@@ -73,6 +73,34 @@ pub fn forward(r: &Robot, q: Joints) -> [f64; 3] {
     [c1 * x1 - s1 * y1, s1 * x1 + c1 * y1, z]
 }
 
+/// The arm's polyline for drawing, in the base frame: `[O1, A, O2, O3, B, P]`
+/// with `O1` the origin (on axis 1), `A = d2` along `x1`, `O2 = A + r2`
+/// along axis 2 (the origin of frame 2), `O3 = O2 + d3` along `x3` (the
+/// foot of the common normal on axis 3), `B = O3 + r3` along axis 3 and
+/// `P` the end point. A point `p` of frame 2 is
+/// `RotX(α2)·((1, 0, 0) + RotZ(θ2)·(p + (0, 0, r2)))` in frame 1; `B` is
+/// `(d3, −sα3·r3, cα3·r3)` and `P` is `(u, v, w)` in frame 2.
+pub fn arm_points(r: &Robot, q: Joints) -> [[f64; 3]; 6] {
+    let (s1, c1) = q[0].sin_cos();
+    let (s2, c2) = q[1].sin_cos();
+    let (sa, ca) = r.sc2;
+    let (sa3, ca3) = r.sc3;
+    let ([u, v, w], _) = frame2(r, q[2]);
+    let in_base = |[x, y, z]: [f64; 3]| {
+        let (px, py, pz) = (1.0 + c2 * x - s2 * y, s2 * x + c2 * y, z + r.r2);
+        let (x1, y1, z1) = (px, ca * py - sa * pz, sa * py + ca * pz);
+        [c1 * x1 - s1 * y1, s1 * x1 + c1 * y1, z1]
+    };
+    [
+        [0.0, 0.0, 0.0],
+        [c1, s1, 0.0],
+        in_base([0.0, 0.0, 0.0]),
+        in_base([r.d3, 0.0, 0.0]),
+        in_base([r.d3, -sa3 * r.r3, ca3 * r.r3]),
+        in_base([u, v, w]),
+    ]
+}
+
 /// Positional Jacobian `∂(x, y, z)/∂(θ1, θ2, θ3)`, row-major.
 pub fn jacobian(r: &Robot, q: Joints) -> [[f64; 3]; 3] {
     let ([u, v, w], [du, dv, dw]) = frame2(r, q[2]);
@@ -376,6 +404,51 @@ pub(crate) mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_arm_points_are_the_origins_of_the_dh_frames() {
+        for r in robots(20) {
+            for k in 0..6 {
+                let q = [
+                    0.7 * k as f64 - 2.0,
+                    1.1 * k as f64 - 3.0,
+                    PI - 0.9 * k as f64,
+                ];
+                let t1 = dh(0.0, 0.0, q[0], 0.0);
+                let t12 = mul(t1, dh(r.alpha2, 1.0, q[1], r.r2));
+                let t123 = mul(t12, dh(r.alpha3, r.d3, q[2], r.r3));
+                // A: after TransX(d2) of frame 2 (before its rotation and offset)
+                let a = mul(t1, dh(r.alpha2, 1.0, 0.0, 0.0));
+                let o3 = mul(t12, dh(r.alpha3, r.d3, 0.0, 0.0));
+                let at = |t: [[f64; 4]; 4], p: [f64; 3]| {
+                    [0, 1, 2].map(|i| t[i][0] * p[0] + t[i][1] * p[1] + t[i][2] * p[2] + t[i][3])
+                };
+                let want = [
+                    [0.0; 3],
+                    at(a, [0.0; 3]),
+                    at(t12, [0.0; 3]),
+                    at(o3, [0.0; 3]),
+                    at(t123, [0.0; 3]),
+                    at(t123, [r.d4, 0.0, 0.0]),
+                ];
+                let pts = arm_points(&r, q);
+                for (p, w) in pts.iter().zip(want) {
+                    for i in 0..3 {
+                        assert!(
+                            (p[i] - w[i]).abs() < 1e-12,
+                            "{r:?} {q:?}: {pts:?} vs {want:?}"
+                        );
+                    }
+                }
+            }
+        }
+        // the family's: B = O3 (r3 = 0), and the family's links
+        let m = crate::Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        let pts = arm_points(&Robot::family(&m), [0.3, -1.2, 2.0]);
+        assert_eq!(pts[3], pts[4]);
+        let p = crate::kinematics::forward(&m, [0.3, -1.2, 2.0]);
+        assert!((0..3).all(|i| (pts[5][i] - p[i]).abs() < 1e-12));
     }
 
     #[test]

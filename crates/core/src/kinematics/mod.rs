@@ -58,22 +58,6 @@ pub fn forward(man: &Manipulator, q: Joints) -> [f64; 3] {
     [c1 * p.x - s1 * p.y, s1 * p.x + c1 * p.y, p.z]
 }
 
-/// The arm's polyline for drawing: `[O1, A, O2, O3, P]` in the base frame,
-/// where `O1` is the origin (on axis 1), `A = d2` along `x1`, `O2 = A + r2`
-/// along axis 2, `O3` the origin of frame 3 (on axis 3) and `P` the end point.
-pub fn arm_points(man: &Manipulator, q: Joints) -> [[f64; 3]; 5] {
-    let (s1, c1) = q[0].sin_cos();
-    let (s2, c2) = q[1].sin_cos();
-    let rot = |v: [f64; 3]| [c1 * v[0] - s1 * v[1], s1 * v[0] + c1 * v[1], v[2]];
-    [
-        [0.0, 0.0, 0.0],
-        rot([Manipulator::D2, 0.0, 0.0]),
-        rot([Manipulator::D2, man.r2, 0.0]),
-        rot([Manipulator::D2 + c2 * man.d3, man.r2, -s2 * man.d3]),
-        forward(man, q),
-    ]
-}
-
 /// Positional Jacobian `∂(x, y, z)/∂(θ1, θ2, θ3)`, row-major (`j[row][col]`).
 pub fn jacobian(man: &Manipulator, q: Joints) -> [[f64; 3]; 3] {
     let (s1, c1) = q[0].sin_cos();
@@ -288,25 +272,6 @@ mod tests {
             for (k, (r, c)) in idx.iter().enumerate() {
                 assert!((g[(*r, *c)] - ours[k]).abs() < 1e-10);
             }
-        }
-    }
-
-    #[test]
-    fn arm_points_follow_the_dh_frames() {
-        for (man, q) in samples() {
-            let pts = arm_points(&man, q);
-            let p = fk_dh(&man, q);
-            for i in 0..3 {
-                assert!((pts[4][i] - p[i]).abs() < 1e-12);
-            }
-            // link lengths: |A − O1| = d2, |O2 − A| = r2, |O3 − O2| = d3, |P − O3| = d4
-            let d = |a: [f64; 3], b: [f64; 3]| {
-                ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-            };
-            assert!((d(pts[1], pts[0]) - 1.0).abs() < 1e-12);
-            assert!((d(pts[2], pts[1]) - man.r2).abs() < 1e-12);
-            assert!((d(pts[3], pts[2]) - man.d3).abs() < 1e-12);
-            assert!((d(pts[4], pts[3]) - man.d4).abs() < 1e-12);
         }
     }
 }

@@ -225,17 +225,14 @@ fn draw_joint<DB: DrawingBackend>(
 
 /// The postures the arm view shows and its caption saying which.
 pub fn arm_postures(s: &PageState) -> (Vec<Joints>, String) {
-    if s.general.is_some() {
-        return (
-            Vec::new(),
-            "the arm view draws the orthogonal family's robots only (for now)".to_string(),
-        );
-    }
     let mut postures = s.postures();
     let plural = |n: usize| if n == 1 { "" } else { "s" };
     let caption = if postures.is_empty() {
         // by default, the best-conditioned posture
-        let m = s.sel.kinv.max_at;
+        let m = match &s.general {
+            Some(g) => g.kinv.max_at,
+            None => s.sel.kinv.max_at,
+        };
         postures = vec![[0.0, m[0], m[1]]];
         "the posture of max K⁻¹ (click the section for others)".to_string()
     } else if let Some(a) = &s.anim {
@@ -261,23 +258,14 @@ fn draw_arm<DB: DrawingBackend>(
     s: &PageState,
 ) -> ortho3r_plot::PlotResult<()> {
     let (postures, caption) = arm_postures(s);
-    if s.general.is_some() {
-        // the arm view draws the family's links: no postures of another robot
-        return arm::draw(
-            root,
-            &ArmScene {
-                manipulator: &s.sel.man,
-                postures: &[],
-                color_offset: 0,
-                caption: &caption,
-                font: s.style().font,
-            },
-        );
-    }
+    let robot = match &s.general {
+        Some(g) => g.robot,
+        None => ortho3r_core::Robot::family(&s.sel.man),
+    };
     arm::draw(
         root,
         &ArmScene {
-            manipulator: &s.sel.man,
+            robot: &robot,
             postures: &postures,
             color_offset: s.lab.animated.unwrap_or(0),
             caption: &caption,

@@ -6,9 +6,10 @@
 //! With the family's twists everything is the family's closed forms, as
 //! before; with others the section and the joint space draw the general
 //! analysis ([`ortho3r_plot::robot`]), the read-outs give its counts and
-//! say *cuspidal* or not (no WT label, no surfaces), and the panels that
-//! follow the family's kinematics only (the arm, the path lab) say so
-//! instead of showing the family's answer.
+//! say *cuspidal* or not (no WT label, no surfaces), the arm draws its
+//! links in the postures shown, and the panels that follow the family's
+//! kinematics only (the path lab, the posture change) say so instead of
+//! showing the family's answer.
 
 use crate::model::hash::parse_number;
 use ortho3r_core::general::indices::{kinv_stats, GeneralKinv};
@@ -231,9 +232,29 @@ mod tests {
         // the panels that follow the family's kinematics say so
         update(&mut s, Msg::PathPreset("cusp".into()), 1.0);
         assert!(read(&s)["path-verdict"].contains("orthogonal family"));
-        assert!(crate::model::panels::arm_postures(&s)
-            .1
-            .contains("orthogonal family"));
+        // the arm draws the general robot's postures: by default its max K⁻¹
+        let (postures, caption) = crate::model::panels::arm_postures(&s);
+        let k = s.general.as_ref().unwrap().kinv;
+        assert_eq!(postures, vec![[0.0, k.max_at[0], k.max_at[1]]]);
+        assert!(caption.contains("max K⁻¹"), "{caption}");
+        // a click on the section: the arm shows every posture of the point,
+        // each reaching it by the DH chain of the general robot
+        update(&mut s, Msg::SectionClick(2.2, 0.3), 1.5);
+        let (postures, caption) = crate::model::panels::arm_postures(&s);
+        assert!(postures.len() >= 2, "{postures:?}");
+        assert!(
+            caption.contains(&format!("{} postures", postures.len())),
+            "{caption}"
+        );
+        let robot = s.general.as_ref().unwrap().robot;
+        for q in postures {
+            let p = ortho3r_core::general::kinematics::arm_points(&robot, q)[5];
+            let rho = p[0].hypot(p[1]);
+            assert!(
+                (rho - 2.2).abs() < 1e-6 && (p[2] - 0.3).abs() < 1e-6,
+                "{q:?}: {p:?}"
+            );
+        }
         // a refused twist keeps the robot and marks its field
         apply(&mut s, "0", "87", "0");
         assert_eq!(s.invalid, Some("a2"));
