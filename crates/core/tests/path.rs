@@ -631,3 +631,52 @@ fn the_comparison_manipulator_reaches_the_loop_and_keeps_every_posture() {
         .filter(|b| b.start_i == 0)
         .all(|b| b.completes || b.singular_at.is_some()));
 }
+
+/// The presets of robots outside the family: the cusp loop changes posture
+/// (tracked again, with the robot's own aspects), the node segment passes
+/// through a node, the free loop keeps one count on a denser sampling.
+#[test]
+fn the_presets_of_a_general_robot_do_what_they_say() {
+    use ortho3r_core::general::{self, singular::AspectGrid, TORUS_GRID};
+    use ortho3r_core::path::{preset_robot, track_robot, Preset};
+    use ortho3r_core::Robot;
+    for (a2, a3, r3) in [(-90.0, 87.0, 0.0), (-80.0, 95.0, 0.2)] {
+        let r = Robot::from_degrees(a2, a3, 2.0, 1.5, 1.0, r3).unwrap();
+        let g = general::analyse(&r);
+        assert!(g.cuspidal, "{r:?}");
+        let grid = AspectGrid::new(&r, TORUS_GRID);
+        let label = |t2: f64, t3: f64| grid.label(&r, t2, t3);
+        let cusp = preset_robot(&r, &g, &label, Preset::AroundCusp).unwrap();
+        let path = cusp.path(120).unwrap();
+        assert!(track_robot(&r, &path).changes_posture(), "{r:?}");
+        let free = preset_robot(&r, &g, &label, Preset::NoCusp).unwrap();
+        let c = [
+            free.vertices.iter().map(|v| v[0]).sum::<f64>() / free.vertices.len() as f64,
+            free.vertices.iter().map(|v| v[1]).sum::<f64>() / free.vertices.len() as f64,
+        ];
+        let rad = (free.vertices[0][0] - c[0]).hypot(free.vertices[0][1] - c[1]);
+        let n0 = general::ik::solution_count(&r, c[0], c[1]);
+        assert!(n0 > 0);
+        for i in 1..=30 {
+            for k in 0..120 {
+                let a = 2.0 * std::f64::consts::PI * k as f64 / 120.0;
+                let rr = rad * i as f64 / 30.0;
+                let n = general::ik::solution_count(&r, c[0] + rr * a.cos(), c[1] + rr * a.sin());
+                assert_eq!(n, n0, "{r:?}: the free loop crosses a singular curve");
+            }
+        }
+        match preset_robot(&r, &g, &label, Preset::ThroughNode) {
+            Ok(seg) => {
+                let [p, q] = [seg.vertices[0], seg.vertices[1]];
+                let m = [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])];
+                assert!(
+                    g.node_points
+                        .iter()
+                        .any(|n| (n[0] - m[0]).hypot(n[1] - m[1]) < 1e-9),
+                    "{r:?}: the segment is centred on a node"
+                );
+            }
+            Err(e) => assert!(g.nodes == 0, "{r:?}: {e}"),
+        }
+    }
+}

@@ -53,7 +53,9 @@ pub mod tracking;
 pub mod waypoints;
 
 pub use plan::{end_points, plan, NoPlan};
-pub use presets::{disc_in_one_region, preset, Polyline, Preset};
+pub use presets::{
+    disc_in_one_region, preset, preset_at, preset_robot, Polyline, Preset, PresetSite,
+};
 pub use track::{
     isolated, joint_distance, track, track_chain, track_path, track_robot, track_robot_within,
     track_within, Chain,

@@ -126,18 +126,88 @@ impl Polyline {
 /// section: the solution count is the same on a dense polar sampling (12
 /// rings × 48 angles), so no singular curve crosses it.
 pub fn disc_in_one_region(man: &Manipulator, c: [f64; 2], r: f64) -> bool {
-    let n0 = crate::kinematics::ik::solution_count(man, c[0], c[1]);
+    disc_in_one_region_by(
+        &|rho, z| crate::kinematics::ik::solution_count(man, rho, z),
+        c,
+        r,
+    )
+}
+
+/// [`disc_in_one_region`] for the solution count `count(ρ, z)`.
+fn disc_in_one_region_by(count: &dyn Fn(f64, f64) -> usize, c: [f64; 2], r: f64) -> bool {
+    let n0 = count(c[0], c[1]);
     (1..=12).all(|i| {
         let rr = r * i as f64 / 12.0;
         (0..48).all(|k| {
             let a = 2.0 * PI * k as f64 / 48.0;
-            crate::kinematics::ik::solution_count(man, c[0] + rr * a.cos(), c[1] + rr * a.sin())
-                == n0
+            count(c[0] + rr * a.cos(), c[1] + rr * a.sin()) == n0
         })
     })
 }
 
+/// What a preset needs of a robot: its cusps and nodes in the section, its
+/// reach `ρmax`, its solution count at a section point, and whether a
+/// closed path makes it change posture.
+pub struct PresetSite<'a> {
+    /// The cusps' section points.
+    pub cusps: Vec<[f64; 2]>,
+    /// The nodes' section points.
+    pub nodes: Vec<[f64; 2]>,
+    /// The radius of the smallest sphere about the base holding the workspace.
+    pub rho_max: f64,
+    /// The number of inverse solutions at `(ρ, z)`.
+    pub count: &'a dyn Fn(f64, f64) -> usize,
+    /// Whether some branch along the path returns as another posture.
+    pub changes: &'a dyn Fn(&Path) -> bool,
+}
+
 /// The preset path of an analysed manipulator, or why there is none
+/// ([`Error::NoPreset`], a sentence): [`preset_at`] with the family's
+/// closed forms.
+pub fn preset(a: &crate::topology::Analysis, p: Preset) -> Result<Polyline> {
+    let man = &a.manipulator;
+    let count = |rho, z| crate::kinematics::ik::solution_count(man, rho, z);
+    let changes = |path: &Path| track(man, &a.aspect_map, path).changes_posture();
+    preset_at(
+        &PresetSite {
+            cusps: a.cusps.iter().map(|c| c.point).collect(),
+            nodes: a.nodes.iter().map(|n| n.point).collect(),
+            rho_max: man.rho_max(),
+            count: &count,
+            changes: &changes,
+        },
+        p,
+    )
+}
+
+/// The preset path of any robot from its general analysis `g` and its
+/// aspects' labels on the torus (`label(θ2, θ3)`): [`preset_at`], each
+/// posture change tracked by the general chain. For a robot of the family
+/// it is [`preset`]'s.
+pub fn preset_robot(
+    r: &crate::Robot,
+    g: &crate::general::GeneralGeometry,
+    label: &dyn Fn(f64, f64) -> usize,
+    p: Preset,
+) -> Result<Polyline> {
+    if let Some(man) = r.as_family() {
+        return preset(&crate::topology::Analysis::new(&man), p);
+    }
+    let count = |rho, z| crate::general::ik::solution_count(r, rho, z);
+    let changes = |path: &Path| super::track::track_chain(r, label, path).changes_posture();
+    preset_at(
+        &PresetSite {
+            cusps: g.cusp_points.clone(),
+            nodes: g.node_points.clone(),
+            rho_max: crate::general::indices::rho_max(r),
+            count: &count,
+            changes: &changes,
+        },
+        p,
+    )
+}
+
+/// The preset path at a robot's site, or why there is none
 /// ([`Error::NoPreset`], a sentence).
 ///
 /// * [`Preset::AroundCusp`]: a 32-gon centred on a cusp, of radius
@@ -147,12 +217,12 @@ pub fn disc_in_one_region(man: &Manipulator, c: [f64; 2], r: f64) -> bool {
 ///   through the first node;
 /// * [`Preset::NoCusp`]: a 32-gon of radius 5 % of ρmax (or less) in one
 ///   region, the 4-solution region when there is one.
-pub fn preset(a: &crate::topology::Analysis, p: Preset) -> Result<Polyline> {
-    let man = &a.manipulator;
-    let rm = man.rho_max();
+pub fn preset_at(site: &PresetSite, p: Preset) -> Result<Polyline> {
+    let rm = site.rho_max;
+    let count = site.count;
     match p {
         Preset::AroundCusp => {
-            if a.cusps.is_empty() {
+            if site.cusps.is_empty() {
                 return Err(Error::NoPreset(
                     "this manipulator has no cusp (it is not cuspidal)".into(),
                 ));
@@ -160,37 +230,30 @@ pub fn preset(a: &crate::topology::Analysis, p: Preset) -> Result<Polyline> {
             // the largest radius that encloses one cusp and no node
             let near = |p: [f64; 2], q: [f64; 2], r: f64| (p[0] - q[0]).hypot(p[1] - q[1]) < r;
             for f in [0.08, 0.05, 0.03, 0.02] {
-                for c in &a.cusps {
-                    let r = (f * rm).min(0.9 * c.point[0]);
-                    let others = a
-                        .cusps
-                        .iter()
-                        .filter(|k| near(k.point, c.point, 1.2 * r))
-                        .count();
-                    if r <= 0.0
-                        || others > 1
-                        || a.nodes.iter().any(|n| near(n.point, c.point, 1.2 * r))
-                    {
+                for c in &site.cusps {
+                    let r = (f * rm).min(0.9 * c[0]);
+                    let others = site.cusps.iter().filter(|k| near(**k, *c, 1.2 * r)).count();
+                    if r <= 0.0 || others > 1 || site.nodes.iter().any(|n| near(*n, *c, 1.2 * r)) {
                         continue;
                     }
-                    let poly = Polyline::circle(c.point, r, 32);
+                    let poly = Polyline::circle(*c, r, 32);
                     let Ok(path) = poly.path(120) else { continue };
-                    if track(man, &a.aspect_map, &path).changes_posture() {
+                    if (site.changes)(&path) {
                         return Ok(poly);
                     }
                 }
             }
-            let c = a.cusps[0].point;
+            let c = site.cusps[0];
             Ok(Polyline::circle(c, (0.03 * rm).min(0.9 * c[0]), 32))
         }
         Preset::ThroughNode => {
-            let Some(n) = a.nodes.first() else {
+            let Some(&n) = site.nodes.first() else {
                 return Err(Error::NoPreset("this manipulator has no node".into()));
             };
             // the direction whose ends see the most solutions, starting
             // in the workspace when one does
             let h = 0.1 * rm;
-            let c = n.point;
+            let c = n;
             let mut best: Option<((usize, usize), Polyline)> = None;
             for k in 0..8 {
                 let a = PI * k as f64 / 8.0;
@@ -200,8 +263,8 @@ pub fn preset(a: &crate::topology::Analysis, p: Preset) -> Result<Polyline> {
                     if s[0] < 0.0 || e[0] < 0.0 {
                         continue;
                     }
-                    let ns = crate::kinematics::ik::solution_count(man, s[0], s[1]);
-                    let ne = crate::kinematics::ik::solution_count(man, e[0], e[1]);
+                    let ns = count(s[0], s[1]);
+                    let ne = count(e[0], e[1]);
                     let score = (ns + ne, ns);
                     if best.as_ref().is_none_or(|b| score > b.0) {
                         let poly = Polyline {
@@ -226,11 +289,11 @@ pub fn preset(a: &crate::topology::Analysis, p: Preset) -> Result<Polyline> {
                         if c[0] - r <= 0.0 || c[0].hypot(c[1]) + r >= rm {
                             continue;
                         }
-                        let n = crate::kinematics::ik::solution_count(man, c[0], c[1]);
+                        let n = count(c[0], c[1]);
                         if n == 0 || best.is_some_and(|b| b.0 >= n) {
                             continue;
                         }
-                        if disc_in_one_region(man, c, r) {
+                        if disc_in_one_region_by(count, c, r) {
                             best = Some((n, c, r));
                         }
                     }
