@@ -6,7 +6,8 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
 import { createServer } from 'node:net';
-import { mkdirSync, existsSync } from 'node:fs';
+import { mkdirSync, existsSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
 
@@ -329,7 +330,7 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   assert.notEqual(await shot('section'), before.section, 'the section is redrawn for the robot');
   assert.notEqual(await shot('joint-space'), before.joint, 'the joint space is redrawn');
   assert.match(await page.getAttribute('#arm', 'data-caption'), /max K⁻¹/, 'the arm draws the robot at its best-conditioned posture');
-  assert.match(await text(page, 'path-verdict'), /orthogonal family/, 'the path lab says so too');
+  assert.match(await text(page, 'path-verdict'), /Pick a preset/, 'the path lab is ready for the robot');
   // hovering the section counts the robot's own solutions
   const box = await page.locator('#section').boundingBox();
   await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.5);
@@ -346,6 +347,21 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   const caption = await page.getAttribute('#arm', 'data-caption');
   assert.equal(Number(caption.match(/^(\d+) posture/)[1]), ik.count, `the arm shows every posture: ${caption}`);
   assert.notEqual(await shot('arm'), armBefore, 'the arm is redrawn in the postures');
+  // the path lab follows the robot: its cusp loop changes posture, drawn on
+  // both panels, and the CLI says the same of the same points
+  const [sectionBefore, jointBefore] = [await shot('section'), await shot('joint-space')];
+  await page.selectOption('#path-preset', 'cusp');
+  await page.waitForFunction(() => location.hash.includes('path=') && document.body.dataset.state === 'ready');
+  assert.match(await text(page, 'path-verdict'), /changes posture/);
+  assert.notEqual(await shot('section'), sectionBefore, 'the loop is drawn on the section');
+  assert.notEqual(await shot('joint-space'), jointBefore, 'its branches are drawn in joint space');
+  const pts = (await page.inputValue('#path-points')).split(';').map(q => q.trim().split(',').map(Number));
+  const csv = path.join(tmpdir(), `ortho3r-general-loop-${process.pid}.csv`);
+  writeFileSync(csv, 'x,y,z\n' + [...pts, pts[0]].map(([r, z]) => `${r},0,${z}`).join('\n') + '\n');
+  const lab = cli('path', '2', '1.5', '1', '--csv', csv, '--alpha3', '87', '--json');
+  assert.match(lab.verdict, /changes posture/, `the CLI on the page's loop: ${lab.verdict}`);
+  await page.click('#path-clear');
+  await page.waitForFunction(() => !location.hash.includes('path='));
   await page.screenshot({ path: path.join(SHOTS, 'general-robot.png') });
   // the map is the robot's neighbours' classes, not the family's plane;
   // family-only values are not claimed

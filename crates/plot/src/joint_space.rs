@@ -58,6 +58,45 @@ pub struct BranchCurve {
     pub ends: bool,
 }
 
+/// Draws the path lab's branches (the chosen one thicker, ▵ where one is
+/// born, ■ where one ends) and a joint path in black, any robot's
+/// (radians in, degrees drawn).
+pub(crate) fn lab_lines<
+    DB: DrawingBackend,
+    CT: plotters::coord::CoordTranslate<From = (f64, f64)>,
+>(
+    chart: &mut ChartContext<DB, CT>,
+    branches: &[BranchCurve],
+    path: &[[f64; 2]],
+) -> PlotResult<()> {
+    for b in branches {
+        let c = rgb(b.color);
+        let w = if b.chosen { 4 } else { 2 };
+        torus_line(chart, &b.curve, ShapeStyle::from(&c).stroke_width(w))?;
+        let deg = |p: &[f64; 2]| (wrap(p[0]).to_degrees(), wrap(p[1]).to_degrees());
+        // a birth: a hollow triangle (○ is the max of K⁻¹ in this panel)
+        if let (true, Some(p)) = (b.born, b.curve.first()) {
+            chart
+                .draw_series([TriangleMarker::new(
+                    deg(p),
+                    6,
+                    ShapeStyle::from(&BLACK).stroke_width(2),
+                )])
+                .map_err(pe)?;
+        }
+        if let (true, Some(p)) = (b.ends, b.curve.last()) {
+            chart
+                .draw_series([EmptyElement::at(deg(p))
+                    + Rectangle::new([(-4, -4), (4, 4)], ShapeStyle::from(&BLACK).filled())])
+                .map_err(pe)?;
+        }
+    }
+    if path.len() > 1 {
+        torus_line(chart, path, ShapeStyle::from(&BLACK).stroke_width(1))?;
+    }
+    Ok(())
+}
+
 /// Draws a wrapped polyline on the torus (radians in, degrees drawn).
 /// Where it leaves the square it is drawn to the edge and goes on from the
 /// opposite edge, both edge points marked ◦: one point of the torus, so a
@@ -224,35 +263,7 @@ pub fn draw<DB: DrawingBackend>(
             )])
             .map_err(pe)?;
     }
-    for b in scene.branches {
-        let c = rgb(b.color);
-        let w = if b.chosen { 4 } else { 2 };
-        torus_line(&mut chart, &b.curve, ShapeStyle::from(&c).stroke_width(w))?;
-        let deg = |p: &[f64; 2]| (wrap(p[0]).to_degrees(), wrap(p[1]).to_degrees());
-        // a birth: a hollow triangle (○ is the max of K⁻¹ in this panel)
-        if let (true, Some(p)) = (b.born, b.curve.first()) {
-            chart
-                .draw_series([TriangleMarker::new(
-                    deg(p),
-                    6,
-                    ShapeStyle::from(&BLACK).stroke_width(2),
-                )])
-                .map_err(pe)?;
-        }
-        if let (true, Some(p)) = (b.ends, b.curve.last()) {
-            chart
-                .draw_series([EmptyElement::at(deg(p))
-                    + Rectangle::new([(-4, -4), (4, 4)], ShapeStyle::from(&BLACK).filled())])
-                .map_err(pe)?;
-        }
-    }
-    if scene.path.len() > 1 {
-        torus_line(
-            &mut chart,
-            scene.path,
-            ShapeStyle::from(&BLACK).stroke_width(1),
-        )?;
-    }
+    lab_lines(&mut chart, scene.branches, scene.path)?;
     for (k, m) in scene.marks.iter().enumerate() {
         let c = rgb(palette::posture(k + scene.mark_offset));
         chart

@@ -22,8 +22,9 @@ use plotters::prelude::*;
 use std::f64::consts::PI;
 
 /// What is marked on a robot's panels: the section's window (`None`: the
-/// whole workspace), a picked point ×, and postures × in joint space
-/// (radians, in the posture colours).
+/// whole workspace), a picked point ×, postures × in joint space
+/// (radians, in the posture colours), and the path lab's path and
+/// branches, as on the family's panels.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RobotMarks<'a> {
     /// The section's window `(ρ range, z range)`.
@@ -32,6 +33,15 @@ pub struct RobotMarks<'a> {
     pub picked: Option<(f64, f64)>,
     /// Postures `[θ2, θ3]` to mark in joint space.
     pub postures: &'a [[f64; 2]],
+    /// Added to each posture's colour index (an animated branch keeps its
+    /// colour).
+    pub mark_offset: usize,
+    /// An end-point trail `[ρ, z]` in the section.
+    pub trail: &'a [[f64; 2]],
+    /// The path lab's path in the section.
+    pub path: crate::section::PathMarks<'a>,
+    /// The path lab's branches in joint space.
+    pub branches: &'a [crate::joint_space::BranchCurve],
 }
 
 /// What the panels of a robot are drawn from.
@@ -142,8 +152,9 @@ pub fn joint_space<DB: DrawingBackend>(
             )
         }))
         .map_err(pe)?;
+    crate::joint_space::lab_lines(&mut chart, marks.branches, &[])?;
     for (k, m) in marks.postures.iter().enumerate() {
-        let c = rgb(palette::posture(k));
+        let c = rgb(palette::posture(k + marks.mark_offset));
         chart
             .draw_series([Cross::new(
                 (m[0].to_degrees(), m[1].to_degrees()),
@@ -204,6 +215,8 @@ pub fn section<DB: DrawingBackend>(
             .draw_series(LineSeries::new(piece, rgb(palette::GUIDE)))
             .map_err(pe)?;
     }
+    crate::section::trail_line(&mut chart, marks.trail)?;
+    crate::section::path_marks(&mut chart, &marks.path, x, y)?;
     if let Some(p) = marks.picked {
         chart
             .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])

@@ -120,6 +120,61 @@ pub(crate) fn features<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Draws the posture change's end-point trail (`[ρ, z]`), any robot's.
+pub(crate) fn trail_line<DB: DrawingBackend>(
+    chart: &mut crate::chart::Chart<DB>,
+    trail: &[[f64; 2]],
+) -> PlotResult<()> {
+    if trail.len() > 1 {
+        chart
+            .draw_series(LineSeries::new(
+                trail.iter().map(|p| (p[0], p[1])),
+                rgb(palette::INK).stroke_width(1),
+            ))
+            .map_err(pe)?;
+    }
+    Ok(())
+}
+
+/// Draws the path lab's marks (clipped to the window `x × y`), any robot's.
+pub(crate) fn path_marks<DB: DrawingBackend>(
+    chart: &mut crate::chart::Chart<DB>,
+    pm: &PathMarks,
+    x: (f64, f64),
+    y: (f64, f64),
+) -> PlotResult<()> {
+    let ink = rgb(palette::PATH);
+    if pm.line.len() > 1 {
+        for piece in clip_polyline(pm.line, x, y) {
+            chart
+                .draw_series(LineSeries::new(piece, ink.stroke_width(2)))
+                .map_err(pe)?;
+        }
+    }
+    chart
+        .draw_series(pm.vertices.iter().enumerate().map(|(k, v)| {
+            let r = if k == 0 { 5 } else { 3 };
+            EmptyElement::at((v[0], v[1]))
+                + Rectangle::new([(-r, -r), (r, r)], ShapeStyle::from(&ink).filled())
+        }))
+        .map_err(pe)?;
+    chart
+        .draw_series(
+            pm.ends
+                .iter()
+                .map(|p| Cross::new((p[0], p[1]), 5, ShapeStyle::from(&BLACK).stroke_width(2))),
+        )
+        .map_err(pe)?;
+    chart
+        .draw_series(
+            pm.births
+                .iter()
+                .map(|p| Circle::new((p[0], p[1]), 5, ShapeStyle::from(&BLACK).stroke_width(2))),
+        )
+        .map_err(pe)?;
+    Ok(())
+}
+
 /// Draws the panel on `root`; returns the transform of its plot area.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -176,14 +231,7 @@ pub fn draw<DB: DrawingBackend>(
         a.cusps.iter().map(|c| c.point),
         a.nodes.iter().map(|n| n.point),
     )?;
-    if scene.trail.len() > 1 {
-        chart
-            .draw_series(LineSeries::new(
-                scene.trail.iter().map(|p| (p[0], p[1])),
-                rgb(palette::INK).stroke_width(1),
-            ))
-            .map_err(pe)?;
-    }
+    trail_line(&mut chart, scene.trail)?;
     if let Some((rho, z, r)) = scene.disc {
         let circle: Vec<[f64; 2]> = (0..=96)
             .map(|k| {
@@ -200,36 +248,7 @@ pub fn draw<DB: DrawingBackend>(
             .draw_series([Cross::new((rho, z), 4, rgb(palette::TASK).stroke_width(1))])
             .map_err(pe)?;
     }
-    let pm = scene.path;
-    let ink = rgb(palette::PATH);
-    if pm.line.len() > 1 {
-        for piece in clip_polyline(pm.line, x, y) {
-            chart
-                .draw_series(LineSeries::new(piece, ink.stroke_width(2)))
-                .map_err(pe)?;
-        }
-    }
-    chart
-        .draw_series(pm.vertices.iter().enumerate().map(|(k, v)| {
-            let r = if k == 0 { 5 } else { 3 };
-            EmptyElement::at((v[0], v[1]))
-                + Rectangle::new([(-r, -r), (r, r)], ShapeStyle::from(&ink).filled())
-        }))
-        .map_err(pe)?;
-    chart
-        .draw_series(
-            pm.ends
-                .iter()
-                .map(|p| Cross::new((p[0], p[1]), 5, ShapeStyle::from(&BLACK).stroke_width(2))),
-        )
-        .map_err(pe)?;
-    chart
-        .draw_series(
-            pm.births
-                .iter()
-                .map(|p| Circle::new((p[0], p[1]), 5, ShapeStyle::from(&BLACK).stroke_width(2))),
-        )
-        .map_err(pe)?;
+    path_marks(&mut chart, &scene.path, x, y)?;
     if let Some(p) = scene.picked {
         chart
             .draw_series([Cross::new(p, 6, ShapeStyle::from(&BLACK).stroke_width(2))])

@@ -9,11 +9,13 @@ use crate::model::state::PageState;
 use ortho3r_core::Manipulator;
 use ortho3r_plot::raster::Background;
 use ortho3r_plot::robot::{self, RobotMarks};
+use ortho3r_plot::section::PathMarks;
 use ortho3r_plot::view::View;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// The section: regions, images, cusps, nodes, the clicked point ×, in the
+/// The section: regions, images, cusps, nodes, the clicked point ×, the
+/// path lab's path and its events, the animation's trail, in the
 /// section's zoom window.
 pub fn section<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -21,29 +23,49 @@ pub fn section<DB: DrawingBackend>(
     g: &General,
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
+    let trail = s.trail();
+    let tracked = s.lab.tracked.as_ref();
+    let line = tracked
+        .map(|(p, _)| ortho3r_plot::path_lab::section_line(p))
+        .unwrap_or_default();
+    let (ends, births) = tracked
+        .map(|(_, t)| ortho3r_plot::path_lab::event_points(t))
+        .unwrap_or_default();
     let marks = RobotMarks {
         window: s.section_view.window,
         picked: s.section_mark(),
-        postures: &[],
+        trail: &trail,
+        path: PathMarks {
+            line: &line,
+            vertices: &s.lab.poly.vertices,
+            ends: &ends,
+            births: &births,
+        },
+        ..Default::default()
     };
     robot::section(root, &g.scene, s.style(), marks, bg)
 }
 
-/// The joint space: aspects, curves, cusps' postures and the clicked
-/// point's postures ×.
+/// The joint space: aspects, curves, cusps' postures, the postures shown ×
+/// (a clicked point's, a path's first point's, an animated branch's) and
+/// the path lab's branches.
 pub fn joint<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &PageState,
     g: &General,
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
-    let postures: Vec<[f64; 2]> = s
-        .picked
-        .iter()
-        .flat_map(|p| p.solutions.solutions.iter().map(|q| [q[1], q[2]]))
-        .collect();
+    let postures: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
+    let branches = s
+        .lab
+        .tracked
+        .as_ref()
+        .map(|(_, t)| ortho3r_plot::path_lab::branch_curves(t, Some(s.lab.chosen)))
+        .unwrap_or_default();
     let marks = RobotMarks {
         postures: &postures,
+        mark_offset: s.lab.animated.unwrap_or(0),
+        branches: &branches,
         ..Default::default()
     };
     robot::joint_space(root, &g.scene, s.style(), marks, bg)

@@ -3,8 +3,63 @@
 //! keys `path=ρ,z;ρ,z;…`, `pclosed=1`, `pposture=K` (K from 1, as the page
 //! numbers postures).
 
+use crate::model::robot_edit::General;
+use ortho3r_core::limits::Limits;
 use ortho3r_core::path::{track_within, Path, Polyline, Preset, Tracking};
 use ortho3r_core::topology::Analysis;
+
+/// The robot whose branches the lab follows: the family's analysed
+/// manipulator, or a robot outside the family with its aspects.
+#[derive(Debug, Clone, Copy)]
+pub enum LabRobot<'a> {
+    /// The family's closed forms.
+    Family(&'a Analysis),
+    /// The general chain.
+    General(&'a General),
+}
+
+impl<'a> LabRobot<'a> {
+    /// The robot shown: the general one when there is one.
+    pub fn of(a: &'a Analysis, g: Option<&'a General>) -> LabRobot<'a> {
+        g.map_or(LabRobot::Family(a), LabRobot::General)
+    }
+
+    /// Every branch along `path` inside the stops `limits`.
+    fn track(&self, path: &Path, limits: &Limits) -> Tracking {
+        match self {
+            LabRobot::Family(a) => {
+                let label = |t2, t3| a.aspect_map.label(t2, t3);
+                track_within(&a.manipulator, label, path, limits)
+            }
+            LabRobot::General(g) => {
+                let label = |t2, t3| g.scene.aspects.label(&g.robot, t2, t3);
+                track_within(&g.robot, label, path, limits)
+            }
+        }
+    }
+
+    /// The preset `p` of this robot.
+    fn preset(&self, p: Preset) -> ortho3r_core::Result<Polyline> {
+        match self {
+            LabRobot::Family(a) => ortho3r_core::path::preset(a, p),
+            LabRobot::General(g) => {
+                let label = |t2, t3| g.scene.aspects.label(&g.robot, t2, t3);
+                ortho3r_core::path::preset_robot(&g.robot, &g.scene.geometry, &label, p)
+            }
+        }
+    }
+
+    /// The section point `(ρ, z)` of each posture of `path`.
+    pub fn trajectory(&self, path: &[ortho3r_core::kinematics::Joints]) -> Vec<[f64; 2]> {
+        match self {
+            LabRobot::Family(a) => ortho3r_core::posture::section_trajectory(&a.manipulator, path),
+            LabRobot::General(g) => path
+                .iter()
+                .map(|q| ortho3r_core::general::section_point(&g.robot, q[1], q[2]))
+                .collect(),
+        }
+    }
+}
 
 /// Waypoints of the resampled path (the CLI presets' default).
 pub const SAMPLES: usize = ortho3r_core::path::DEFAULT_SAMPLES;
@@ -54,14 +109,13 @@ pub struct PathLab {
 impl PathLab {
     /// Follows the path's branches for the analysed manipulator (clears the
     /// tracking below two vertices). Returns the error of a bad path.
-    pub fn retrack(&mut self, a: &Analysis) -> Result<(), String> {
+    pub fn retrack(&mut self, robot: LabRobot) -> Result<(), String> {
         if self.poly.vertices.len() < 2 {
             self.tracked = None;
             return Ok(());
         }
         let path = self.poly.path(SAMPLES).map_err(|e| e.to_string())?;
-        let label = |t2, t3| a.aspect_map.label(t2, t3);
-        let t = track_within(&a.manipulator, label, &path, &self.limits);
+        let t = robot.track(&path, &self.limits);
         if !self.pinned || self.chosen >= t.branches.len() {
             self.chosen = default_posture(&t);
             self.pinned = false;
@@ -83,13 +137,13 @@ impl PathLab {
     }
 
     /// Sets a preset of the analysed manipulator.
-    pub fn set_preset(&mut self, a: &Analysis, p: Preset) -> Result<(), String> {
-        let poly = ortho3r_core::path::preset(a, p).map_err(|e| e.to_string())?;
+    pub fn set_preset(&mut self, robot: LabRobot, p: Preset) -> Result<(), String> {
+        let poly = robot.preset(p).map_err(|e| e.to_string())?;
         self.poly = poly;
         self.finished = true;
         self.drag = None;
         self.pinned = false;
-        self.retrack(a)
+        self.retrack(robot)
     }
 
     /// The hash keys of the path (empty without one).

@@ -229,9 +229,21 @@ mod tests {
         assert_eq!(t["val-nodes"], want.nodes.to_string());
         assert_eq!(t["val-cuspidal"], if want.cuspidal { "yes" } else { "no" });
         assert!(s.hash().contains("&a2=-90&a3=87&r3=0"), "{}", s.hash());
-        // the panels that follow the family's kinematics say so
+        // the path lab follows the robot: its cusp loop changes posture
         update(&mut s, Msg::PathPreset("cusp".into()), 1.0);
-        assert!(read(&s)["path-verdict"].contains("orthogonal family"));
+        let (path, t) = s.lab.tracked.clone().expect("a tracked cusp loop");
+        assert!(t.changes_posture(), "{}", read(&s)["path-verdict"]);
+        let again = ortho3r_core::path::track_robot(&s.general.as_ref().unwrap().robot, &path);
+        assert_eq!(again.changes_posture(), t.changes_posture());
+        assert!(!read(&s)["path-verdict"].contains("orthogonal family"));
+        // the comparison with the family's neighbours says it cannot
+        update(&mut s, Msg::PathCompare, 1.2);
+        assert!(
+            read(&s)["path-msg"].contains("orthogonal family"),
+            "{}",
+            read(&s)["path-msg"]
+        );
+        update(&mut s, Msg::PathClear, 1.3);
         // the arm draws the general robot's postures: by default its max K⁻¹
         let (postures, caption) = crate::model::panels::arm_postures(&s);
         let k = s.general.as_ref().unwrap().kinv;

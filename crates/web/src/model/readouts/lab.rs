@@ -5,16 +5,6 @@ use crate::model::state::PageState;
 
 /// `(element id, text)` of the path lab.
 pub fn texts(s: &PageState) -> Vec<(&'static str, String)> {
-    if s.general.is_some() {
-        let say = format!("The path lab {}.", crate::model::robot_edit::FAMILY_ONLY);
-        return vec![
-            ("path-verdict", say),
-            ("path-branches", String::new()),
-            ("path-msg", String::new()),
-            ("path-compare", path_compare_label(s)),
-            ("section-path", String::new()),
-        ];
-    }
     vec![
         ("path-verdict", path_verdict(s)),
         ("path-branches", path_branches(s)),

@@ -3,6 +3,7 @@
 use super::handlers::{stop_anim, write_hash};
 use super::select::select;
 use super::*;
+use crate::model::path_lab::LabRobot;
 use crate::model::path_lab::{parse_points, MAX_VERTICES};
 use ortho3r_core::path::Preset;
 
@@ -26,7 +27,10 @@ fn lab_update(s: &PageState, hash: bool) -> Update {
 /// Retracks after an edit; a bad path becomes the lab's message.
 fn retrack(s: &mut PageState) {
     s.lab.message.clear();
-    if let Err(e) = s.lab.retrack(&s.sel.analysis) {
+    if let Err(e) = s
+        .lab
+        .retrack(LabRobot::of(&s.sel.analysis, s.general.as_ref()))
+    {
         s.lab.message = e;
     }
 }
@@ -152,7 +156,10 @@ pub(super) fn path_preset(s: &mut PageState, name: &str) -> Update {
         return Update::texts();
     };
     let mut effects = edit(s);
-    match s.lab.set_preset(&s.sel.analysis, p) {
+    match s
+        .lab
+        .set_preset(LabRobot::of(&s.sel.analysis, s.general.as_ref()), p)
+    {
         Ok(()) => {
             s.lab.message.clear();
             let mut u = lab_update(s, true);
@@ -236,7 +243,7 @@ pub(super) fn path_animate(s: &mut PageState) -> Update {
     s.picked = None;
     s.posture_pair.clear();
     s.lab.animated = Some(branch);
-    let trajectory = section_trajectory(&s.sel.man, &path);
+    let trajectory = LabRobot::of(&s.sel.analysis, s.general.as_ref()).trajectory(&path);
     s.anim = Some(Anim {
         path,
         trajectory,

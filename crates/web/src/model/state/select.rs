@@ -4,6 +4,7 @@
 use super::handlers::{reject, stop_anim, write_hash};
 use super::overlay_handlers::restart_overlay;
 use super::*;
+use crate::model::path_lab::LabRobot;
 use ortho3r_core::limits::Limits;
 
 pub(super) fn try_select(
@@ -75,7 +76,10 @@ pub(super) fn select(s: &mut PageState, man: Manipulator, hash: bool, now: f64) 
     // a message about the path belongs to the manipulator it was said of
     s.lab.message.clear();
     s.lab.limits = s.limits;
-    if let Err(e) = s.lab.retrack(&s.sel.analysis) {
+    if let Err(e) = s
+        .lab
+        .retrack(LabRobot::of(&s.sel.analysis, s.general.as_ref()))
+    {
         s.lab.message = e;
     }
     if !same_r2 {

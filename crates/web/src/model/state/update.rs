@@ -12,20 +12,21 @@ use super::path_handlers::*;
 use super::select::{select, try_select};
 use super::*;
 
-/// The path lab and the posture change follow the family's kinematics: for
-/// another robot they say so rather than answer for the family.
+/// The posture change and the path lab's comparison (a move to a
+/// non-cuspidal neighbour in the family's plane) follow the family's
+/// kinematics: for another robot they say so rather than answer for the
+/// family. (The path lab itself follows any robot.)
 fn family_only(s: &mut PageState, msg: &Msg) -> Option<Update> {
-    let asks = msg.is_path()
-        || matches!(
-            msg,
-            Msg::PathDraw(true) | Msg::PathPosture(_) | Msg::PathAnimate | Msg::PostureChange
-        );
+    let asks = matches!(msg, Msg::PathCompare | Msg::PostureChange);
     if s.general.is_none() || !asks {
         return None;
     }
     let say = crate::model::robot_edit::FAMILY_ONLY;
-    s.lab.message = format!("The path lab {say}");
-    s.posture_msg = format!("The posture change {say}");
+    if matches!(msg, Msg::PathCompare) {
+        s.lab.message = format!("The comparison with a non-cuspidal neighbour {say}");
+    } else {
+        s.posture_msg = format!("The posture change {say}");
+    }
     Some(Update::texts())
 }
 
