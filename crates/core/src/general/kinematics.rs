@@ -263,6 +263,22 @@ impl DetColumn {
         ]
     }
 
+    /// The zeros of `det J` along the column, `(θ2, |∂det/∂θ2|)` each: with
+    /// `a1·c2 + b1·s2 = R·cos(θ2 − φ)`, `θ2 = φ ± acos(−a0/R)` where
+    /// `|a0| < R`, and `|∂det/∂θ2| = R·sin(acos(−a0/R))` there (none when the
+    /// column misses or touches `det J = 0`).
+    pub fn theta2_zeros(&self) -> Vec<(f64, f64)> {
+        let [a0, a1, b1] = self.trig;
+        let rr = (a1 * a1 + b1 * b1).sqrt();
+        if !(rr > a0.abs()) {
+            return Vec::new();
+        }
+        let c = -a0 / rr;
+        let (phi, d) = (b1.atan2(a1), c.acos());
+        let slope = rr * (1.0 - c * c).sqrt();
+        vec![(phi + d, slope), (phi - d, slope)]
+    }
+
     /// `det J` at the θ2 of `(sin θ2, cos θ2)`: `a0 + a1·c2 + b1·s2` (the
     /// module doc).
     pub fn at(&self, s2: f64, c2: f64) -> f64 {

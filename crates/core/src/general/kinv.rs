@@ -26,9 +26,12 @@ use std::f64::consts::PI;
 /// Accuracy of the K⁻¹ mean.
 pub const KINV_TOL: f64 = 1e-4;
 
-/// Final step of the maximum's compass search (rad): the maximum is then
-/// within about 1e-7 of the local supremum (K⁻¹ changes by less than one
-/// per radian near its maxima).
+/// Final step of the maximum's compass search (rad). The maximum is then
+/// within about 1e-7 of the local supremum where K⁻¹ is smooth or conical
+/// (it changes by less than one per radian near its maxima); on a crest
+/// where two singular values cross, which none of the compass's 8
+/// directions climbs, it can stop short by a few 1e-7 (tested to 1e-6
+/// against a scan of 1e-4 rad steps).
 const COMPASS_STOP: f64 = 1e-7;
 
 /// K⁻¹ and `λmax` on one θ3 column at `(sin θ2, cos θ2)`, Newton for `λmax`
@@ -75,6 +78,23 @@ struct TorusGrid {
     vals: Vec<f64>,
     /// Per row, the kinks `(θ3, J)` of K⁻¹ along θ3 (see [`row_kinks`]).
     kinks: Vec<Vec<(f64, f64)>>,
+    /// Per column, the kinks `(θ2, J)` of K⁻¹ along θ2 (see [`column_kinks`]).
+    col_kinks: Vec<Vec<(f64, f64)>>,
+}
+
+/// The kinks of K⁻¹ along the column `col` (θ3 fixed, `(sin θ3, cos θ3)`):
+/// the zeros of `det J`, of degree 1 in θ2 ([`DetColumn::theta2_zeros`]),
+/// with the jumps `2·|∂det/∂θ2|·g`.
+fn column_kinks(col: &DetColumn) -> Vec<(f64, f64)> {
+    col.theta2_zeros()
+        .into_iter()
+        .filter_map(|(t2, slope)| {
+            let (s2, c2) = t2.sin_cos();
+            let (g, _) = col.gram_det(s2, c2);
+            let (mid, max) = sym3_top_two_from(g, 0.0, f64::INFINITY);
+            (mid > 0.0 && max > 0.0).then(|| (t2, 2.0 * slope / (max * mid.sqrt())))
+        })
+        .collect()
 }
 
 /// The kinks of K⁻¹ along the row `(sin θ2, cos θ2)`: the simple zeros `s`
@@ -122,28 +142,56 @@ impl TorusGrid {
             }));
             kinks.push(row_kinks(r, &samples, s2, c2));
         }
-        TorusGrid { n, vals, kinks }
+        let col_kinks = cols.iter().map(column_kinks).collect();
+        TorusGrid {
+            n,
+            vals,
+            kinks,
+            col_kinks,
+        }
     }
 
     /// The kink-corrected periodic trapezoidal mean on every `step`-th
-    /// node (1 or 2) of both axes.
-    fn mean(&self, step: usize) -> f64 {
+    /// node (1 or 2) of both axes, by rows (corrected at the kinks along
+    /// θ3) and by columns (along θ2): `(rows, columns)`. Both sum the same
+    /// nodes; each correction misses what runs along its own lines — a
+    /// whole row (or column) nearly singular, as with `r2 = 0` near the
+    /// family (or on the family's m = 0 lines) — which the other sees.
+    fn means(&self, step: usize) -> (f64, f64) {
         let n = self.n;
         let m = n / step;
         let hs = 2.0 * PI / m as f64;
-        let mut sum = 0.0;
-        for i in (0..n).step_by(step) {
-            let row: f64 = self.vals[i * n..(i + 1) * n].iter().step_by(step).sum();
-            sum += row / m as f64 + kink_correction(&self.kinks[i], -PI, hs) / (2.0 * PI);
-        }
-        sum / m as f64
+        let plain: f64 = (0..n)
+            .step_by(step)
+            .map(|i| {
+                self.vals[i * n..(i + 1) * n]
+                    .iter()
+                    .step_by(step)
+                    .sum::<f64>()
+            })
+            .sum::<f64>()
+            / (m * m) as f64;
+        let fix = |kinks: &[Vec<(f64, f64)>]| {
+            (0..n)
+                .step_by(step)
+                .map(|i| kink_correction(&kinks[i], -PI, hs))
+                .sum::<f64>()
+                / (2.0 * PI * m as f64)
+        };
+        (plain + fix(&self.kinks), plain + fix(&self.col_kinks))
     }
 
-    /// The corrected mean clamped to `[0, 1]` (K⁻¹'s range) and its change
-    /// against the nested half grid.
+    /// The row or the column estimate, whichever changes less against its
+    /// nested half grid, clamped to `[0, 1]` (K⁻¹'s range), and how far it
+    /// can be off: the larger of that change and of twice the two
+    /// estimates' difference (so that a change small by chance — the
+    /// leftover error swings with the kinks' phases — is not enough: the
+    /// other estimate must agree within half the tolerance).
     fn estimate(&self) -> (f64, f64) {
-        let (fine, half) = (self.mean(1), self.mean(2));
-        (fine.clamp(0.0, 1.0), (fine - half).abs())
+        let ((a1, b1), (a2, b2)) = (self.means(1), self.means(2));
+        let (ca, cb) = ((a1 - a2).abs(), (b1 - b2).abs());
+        let (best, change) = if ca <= cb { (a1, ca) } else { (b1, cb) };
+        (best.clamp(0.0, 1.0), change.max(2.0 * (a1 - b1).abs()))
     }
 
     /// Local maxima `(value, θ2, θ3)`, best first: nodes no lower than
@@ -204,6 +252,13 @@ pub fn kinv_stats(r: &Robot) -> GeneralKinv {
             best = (v, p);
         }
     }
+    // once more from the best with a fresh step: a compass search can stall
+    // on a crest (1.1e-6 short on a test robot; 2e-7 after this)
+    let f = |s2, c2, s3, c3| kinv_sc(r, s2, c2, s3, c3);
+    let (v, p) = compass(f, best.0, best.1, 0.05 * h, COMPASS_STOP);
+    if v > best.0 {
+        best = (v, p);
+    }
     GeneralKinv {
         mean,
         max: best.0,
@@ -242,10 +297,16 @@ mod tests {
         let mut all = robots(8);
         all.push(Robot::from_degrees(-90.0, 89.99, 2.5, 1.5, 0.0, 1e-4).unwrap());
         all.push(Robot::from_degrees(-90.0, 87.0, 2.0, 1.5, 1.0, 0.0).unwrap());
+        // (a review's: r2 = 0 and d4 small near the family, where the rows
+        // alone missed the nearly singular row by 1.2e-4 to 1.6e-4)
+        for (d3, d4) in [(1.5, 0.05), (3.0, 0.2), (2.0, 0.05)] {
+            all.push(Robot::from_degrees(-90.0, 90.001, d3, d4, 0.0, 1e-6).unwrap());
+        }
         for r in all {
             let k = kinv_stats(&r);
             let want = plain_mean(&r, 1536);
             worst = worst.max((k.mean - want).abs());
+            eprintln!("grid {} diff {:.2e}", k.grid, k.mean - want);
             assert!(
                 (k.mean - want).abs() < 1e-4,
                 "{r:?}: {} vs {want} (grid {})",
@@ -303,6 +364,19 @@ mod tests {
                         right - left
                     );
                 }
+                // the column through (t2, t2): its kinks, by the same checks
+                let col = DetColumn::new(&r, t2);
+                for (s, jump) in column_kinks(&col) {
+                    assert!(det_j(&r, s, t2).abs() < 1e-9, "{r:?} at ({s}, {t2})");
+                    let d = 1e-6;
+                    let right = (kinv(&r, s + 2.0 * d, t2) - kinv(&r, s + d, t2)) / d;
+                    let left = (kinv(&r, s - d, t2) - kinv(&r, s - 2.0 * d, t2)) / d;
+                    assert!(
+                        (right - left - jump).abs() < 1e-4 * (1.0 + jump),
+                        "{r:?} at ({s}, {t2}): {} vs {jump}",
+                        right - left
+                    );
+                }
                 // and every sign change of det J along the row is a kink
                 let m = 2000;
                 let changes = (0..m)
@@ -350,7 +424,11 @@ mod tests {
 
     #[test]
     fn the_maximum_is_not_beaten_by_a_dense_scan() {
-        for r in robots(6) {
+        // random robots and two (from a review) whose maximum is on a ridge
+        let mut all = robots(6);
+        all.push(Robot::from_degrees(1.0, 1.0, 1.0, 1.0, 0.0, 0.0).unwrap());
+        all.push(Robot::from_degrees(-60.0, 45.0, 1.0, 1.0, 0.0, 100.0).unwrap());
+        for r in all {
             let k = kinv_stats(&r);
             let at = kinv(&r, k.max_at[0], k.max_at[1]);
             // (the compass moves sines by angle addition: its point drifts by ~1e-9)
@@ -361,6 +439,16 @@ mod tests {
                 .map(|q| kinv(&r, -PI + (q / n) as f64 * h, -PI + (q % n) as f64 * h))
                 .fold(0.0f64, f64::max);
             assert!(k.max >= scan - 1e-9, "{r:?}: {} < {scan}", k.max);
+            // and a fine scan round it (steps of 1e-4 rad)
+            let local = (0..n * n)
+                .map(|q| {
+                    let d = |i: usize| -0.02 + 1e-4 * i as f64;
+                    kinv(&r, k.max_at[0] + d(q / n), k.max_at[1] + d(q % n))
+                })
+                .fold(0.0f64, f64::max);
+            // (a crest where two singular values cross, climbed by none of
+            // the compass's 8 directions, can stop it short by 2e-7)
+            assert!(k.max >= local - 1e-6, "{r:?}: {} < {local} nearby", k.max);
         }
     }
 
@@ -409,5 +497,16 @@ mod tests {
                 );
             }
         }
+    }
+}
+#[cfg(test)]
+mod tmp {
+    #[test]
+    fn grids() {
+        let mut h = std::collections::BTreeMap::new();
+        for r in super::super::kinematics::tests::robots(200) {
+            *h.entry(super::kinv_stats(&r).grid).or_insert(0) += 1;
+        }
+        eprintln!("{h:?}");
     }
 }

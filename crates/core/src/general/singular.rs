@@ -78,7 +78,11 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     let vid = |i: usize, j: usize| 2 * ((j % n) * n + (i % n)) + 1;
     let cut = |a: f64, b: f64| (a < 0.0) != (b < 0.0);
     // each crossing joins at most two others (one per cell of its edge)
-    // (u32 ids: half the memory to clear; 2n² < 2³² for any grid used)
+    // (u32 ids: half the memory to clear)
+    assert!(
+        2 * n * n < u32::MAX as usize,
+        "a torus grid of {n}² is too large"
+    );
     const NONE: u32 = u32::MAX;
     let mut links: Vec<[u32; 2]> = vec![[NONE; 2]; 2 * n * n];
     // the crossings linked, in the order first met
