@@ -270,7 +270,8 @@ impl DetColumn {
     pub fn theta2_zeros(&self) -> Vec<(f64, f64)> {
         let [a0, a1, b1] = self.trig;
         let rr = (a1 * a1 + b1 * b1).sqrt();
-        if !(rr > a0.abs()) {
+        // (NaN coefficients: no zeros either)
+        if rr.partial_cmp(&a0.abs()) != Some(std::cmp::Ordering::Greater) {
             return Vec::new();
         }
         let c = -a0 / rr;
