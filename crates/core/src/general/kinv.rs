@@ -10,7 +10,7 @@
 //! polynomial of degree 2 in θ3 (module [`super::kinematics`]): its zeros
 //! `s` are the real roots of one quartic, and at each the derivative of
 //! K⁻¹ along the row jumps by `J = 2·|∂det/∂θ3|·g`. The trapezoidal rule
-//! errs there by `−J·h²·B2(φ)/2` (see [`crate::math::periodic`]); adding
+//! errs there by `−J·h²·B2(φ)/2` (Euler–Maclaurin, docs/model.md §8); adding
 //! it back leaves the error of the smooth part. Unlike the family's, a
 //! general robot's K⁻¹ has no θ2 symmetry: the grid covers the torus.
 
