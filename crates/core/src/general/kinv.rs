@@ -11,8 +11,12 @@
 //! `s` are the real roots of one quartic, and at each the derivative of
 //! K⁻¹ along the row jumps by `J = 2·|∂det/∂θ3|·g`. The trapezoidal rule
 //! errs there by `−J·h²·B2(φ)/2` (Euler–Maclaurin, docs/model.md §8); adding
-//! it back leaves the error of the smooth part. Unlike the family's, a
-//! general robot's K⁻¹ has no θ2 symmetry: the grid covers the torus.
+//! it back leaves the error of the smooth part. The same is done along
+//! the columns (θ3 fixed), where det J is of degree 1 in θ2: each
+//! correction misses a whole row (or column) nearly singular, which the
+//! other sees, and the steadier of the two is kept when they agree (see
+//! `TorusGrid::estimate`). Unlike the family's, a general robot's K⁻¹ has
+//! no θ2 symmetry: the grid covers the torus.
 
 use super::ik::fourier_of;
 use super::kinematics::DetColumn;
