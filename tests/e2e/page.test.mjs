@@ -362,6 +362,11 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   assert.match(lab.verdict, /changes posture/, `the CLI on the page's loop: ${lab.verdict}`);
   await page.click('#path-clear');
   await page.waitForFunction(() => !location.hash.includes('path='));
+  // the posture change: the robot's own, animated (the arm moves)
+  await page.click('#posture');
+  assert.match(await text(page, 'posture-msg'), /Cuspidal: .*without meeting det J = 0/);
+  const still = await shot('arm');
+  await page.waitForFunction(s => document.getElementById('arm').toDataURL() !== s, still);
   await page.screenshot({ path: path.join(SHOTS, 'general-robot.png') });
   // the map is the robot's neighbours' classes, not the family's plane;
   // family-only values are not claimed

@@ -10,9 +10,11 @@
 //! A non-cuspidal manipulator has at most one solution of each point in each
 //! aspect, so no such path exists.
 
+use crate::general::singular::AspectGrid;
 use crate::kinematics::ik::solve;
 use crate::kinematics::{axis2_factor, bracket, forward, Joints};
 use crate::params::Manipulator;
+use crate::robot::Robot;
 use crate::singular::aspects::AspectMap;
 use crate::topology::Analysis;
 use serde::Serialize;
@@ -44,6 +46,55 @@ fn signature(man: &Manipulator, t2: f64, t3: f64) -> (bool, bool) {
     (axis2_factor(man, t3) > 0.0, bracket(man, t2, t3) > 0.0)
 }
 
+/// What the search needs of a robot: its aspects' labels on the torus, the
+/// signs that must hold along a path (the family's two factors of `det J`;
+/// any robot's `det J`), `det J`, and its inverse solutions.
+trait Aspects {
+    fn label(&self, t2: f64, t3: f64) -> usize;
+    fn signature(&self, t2: f64, t3: f64) -> (bool, bool);
+    fn det(&self, t2: f64, t3: f64) -> f64;
+    /// The inverse solutions of `(ρ, 0, z)`, when it has 4.
+    fn four(&self, rho: f64, z: f64) -> Option<Vec<Joints>>;
+}
+
+/// The family's closed forms.
+struct FamilyAspects<'a>(&'a Manipulator, &'a AspectMap);
+
+impl Aspects for FamilyAspects<'_> {
+    fn label(&self, t2: f64, t3: f64) -> usize {
+        self.1.label(t2, t3)
+    }
+    fn signature(&self, t2: f64, t3: f64) -> (bool, bool) {
+        signature(self.0, t2, t3)
+    }
+    fn det(&self, t2: f64, t3: f64) -> f64 {
+        crate::kinematics::det_j(self.0, t2, t3)
+    }
+    fn four(&self, rho: f64, z: f64) -> Option<Vec<Joints>> {
+        let sol = solve(self.0, [rho, 0.0, z]).ok()?;
+        (sol.count() == 4).then_some(sol.solutions)
+    }
+}
+
+/// Any robot, its aspects labelled on a torus grid.
+struct RobotAspects<'a>(&'a Robot, &'a AspectGrid);
+
+impl Aspects for RobotAspects<'_> {
+    fn label(&self, t2: f64, t3: f64) -> usize {
+        self.1.label(self.0, t2, t3)
+    }
+    fn signature(&self, t2: f64, t3: f64) -> (bool, bool) {
+        (true, self.det(t2, t3) > 0.0)
+    }
+    fn det(&self, t2: f64, t3: f64) -> f64 {
+        crate::general::det_j(self.0, t2, t3)
+    }
+    fn four(&self, rho: f64, z: f64) -> Option<Vec<Joints>> {
+        let sol = crate::general::ik::solve(self.0, [rho, 0.0, z]).ok()?;
+        (sol.count() == 4).then_some(sol.solutions)
+    }
+}
+
 /// Finds a posture change for `man` (see the module doc).
 pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChange> {
     posture_change_in(&Analysis::new(man))
@@ -52,35 +103,63 @@ pub fn posture_change(man: &Manipulator) -> Result<PostureChange, NoPostureChang
 /// [`posture_change`] from an analysis already computed for the
 /// manipulator (a front end keeps one for its selection).
 pub fn posture_change_in(analysis: &Analysis) -> Result<PostureChange, NoPostureChange> {
-    let aspects = &analysis.aspect_map;
-    if analysis.cusps.is_empty() {
+    let man = &analysis.manipulator;
+    let cusps: Vec<[f64; 2]> = analysis.cusps.iter().map(|c| c.point).collect();
+    search(
+        &FamilyAspects(man, &analysis.aspect_map),
+        &cusps,
+        man.rho_max(),
+    )
+}
+
+/// [`posture_change`] for any robot, from its general analysis `g` and its
+/// aspects on a torus grid: the same search, with its own inverse
+/// solutions and `det J`. For a robot of the family it is the family's.
+pub fn posture_change_robot(
+    r: &Robot,
+    g: &crate::general::GeneralGeometry,
+    grid: &AspectGrid,
+) -> Result<PostureChange, NoPostureChange> {
+    if let Some(man) = r.as_family() {
+        return posture_change(&man);
+    }
+    search(
+        &RobotAspects(r, grid),
+        &g.cusp_points,
+        crate::general::indices::rho_max(r),
+    )
+}
+
+/// Round each cusp, on circles of 0.2 %–2 % of `scale`, the first point
+/// with 4 solutions two of which share an aspect and are joined by a
+/// verified path.
+fn search(
+    asp: &impl Aspects,
+    cusps: &[[f64; 2]],
+    scale: f64,
+) -> Result<PostureChange, NoPostureChange> {
+    if cusps.is_empty() {
         return Err(NoPostureChange::NotCuspidal);
     }
-    let man = &analysis.manipulator;
-    let scale = man.rho_max();
-    for cusp in &analysis.cusps {
+    for cusp in cusps {
         for r in [0.02, 0.05, 0.1, 0.2] {
             for k in 0..16 {
                 let a = 2.0 * PI * k as f64 / 16.0;
-                let rho = cusp.point[0] + r * scale * a.cos() * 0.1;
-                let z = cusp.point[1] + r * scale * a.sin() * 0.1;
+                let rho = cusp[0] + r * scale * a.cos() * 0.1;
+                let z = cusp[1] + r * scale * a.sin() * 0.1;
                 if rho <= 0.0 {
                     continue;
                 }
-                let Ok(sol) = solve(man, [rho, 0.0, z]) else {
+                let Some(q) = asp.four(rho, z) else {
                     continue;
                 };
-                if sol.count() != 4 {
-                    continue;
-                }
-                let q = &sol.solutions;
                 for i in 0..q.len() {
                     for j in i + 1..q.len() {
-                        let ai = aspects.label(q[i][1], q[i][2]);
-                        if ai != aspects.label(q[j][1], q[j][2]) {
+                        let ai = asp.label(q[i][1], q[i][2]);
+                        if ai != asp.label(q[j][1], q[j][2]) {
                             continue;
                         }
-                        if let Some(path) = joint_path(man, aspects, ai, q[i], q[j]) {
+                        if let Some(path) = search_path(asp, ai, q[i], q[j]) {
                             return Ok(PostureChange {
                                 target: [rho, z],
                                 aspect: ai,
@@ -95,7 +174,8 @@ pub fn posture_change_in(analysis: &Analysis) -> Result<PostureChange, NoPosture
     Err(NoPostureChange::NotFound)
 }
 
-/// BFS on an `n × n` torus grid restricted to `aspect`, then verification.
+/// A verified joint path between `a` and `b` in `aspect` of the family's
+/// manipulator (see [`search_path`]).
 pub(crate) fn joint_path(
     man: &Manipulator,
     asp: &AspectMap,
@@ -103,8 +183,24 @@ pub(crate) fn joint_path(
     a: Joints,
     b: Joints,
 ) -> Option<Vec<Joints>> {
-    let sig = signature(man, a[1], a[2]);
-    if signature(man, b[1], b[2]) != sig {
+    search_path(&FamilyAspects(man, asp), aspect, a, b)
+}
+
+/// [`joint_path`] for any robot, its aspects on `grid`.
+pub fn joint_path_robot(
+    r: &Robot,
+    grid: &AspectGrid,
+    aspect: usize,
+    a: Joints,
+    b: Joints,
+) -> Option<Vec<Joints>> {
+    search_path(&RobotAspects(r, grid), aspect, a, b)
+}
+
+/// BFS on an `n × n` torus grid restricted to `aspect`, then verification.
+fn search_path(asp: &impl Aspects, aspect: usize, a: Joints, b: Joints) -> Option<Vec<Joints>> {
+    let sig = asp.signature(a[1], a[2]);
+    if asp.signature(b[1], b[2]) != sig {
         return None;
     }
     for n in [128usize, 256, 512] {
@@ -115,7 +211,7 @@ pub(crate) fn joint_path(
             .map(|k| {
                 let (i, j) = (k % n, k / n);
                 asp.label(centre(i), centre(j)) == aspect
-                    && signature(man, centre(i), centre(j)) == sig
+                    && asp.signature(centre(i), centre(j)) == sig
             })
             .collect();
         let start = cell(a[1]) + n * cell(a[2]);
@@ -165,9 +261,9 @@ pub(crate) fn joint_path(
                 let t = s as f64 / samples as f64;
                 let q2 = p[0] + t * (q[0] - p[0]);
                 let q3 = p[1] + t * (q[1] - p[1]);
-                signature(man, q2, q3) == sig
+                asp.signature(q2, q3) == sig
                     && asp.label(q2, q3) == aspect
-                    && crate::kinematics::det_j(man, q2, q3) != 0.0
+                    && asp.det(q2, q3) != 0.0
             })
         };
         if !pts.windows(2).all(|w| free_segment(w[0], w[1], 16)) {

@@ -680,3 +680,53 @@ fn the_presets_of_a_general_robot_do_what_they_say() {
         }
     }
 }
+
+/// A robot outside the family changes posture without a singularity: the
+/// path's ends are two distinct postures of one point, and det J keeps its
+/// sign at 20 sub-samples of every step.
+#[test]
+fn a_general_robot_changes_posture_without_meeting_a_singularity() {
+    use ortho3r_core::general::{self, singular::AspectGrid, TORUS_GRID};
+    use ortho3r_core::posture::posture_change_robot;
+    use ortho3r_core::Robot;
+    for (a2, a3, r3) in [(-90.0, 87.0, 0.0), (-80.0, 95.0, 0.2)] {
+        let r = Robot::from_degrees(a2, a3, 2.0, 1.5, 1.0, r3).unwrap();
+        let g = general::analyse(&r);
+        let grid = AspectGrid::new(&r, TORUS_GRID);
+        let pc = posture_change_robot(&r, &g, &grid).expect("a cuspidal robot changes posture");
+        let (a, b) = (pc.path[0], *pc.path.last().unwrap());
+        for q in [a, b] {
+            let p = general::forward(&r, q);
+            assert!(
+                (p[0].hypot(p[1]) - pc.target[0]).abs() < 1e-9
+                    && (p[2] - pc.target[1]).abs() < 1e-9
+            );
+        }
+        assert!(
+            angle_dist(a[1], b[1]) + angle_dist(a[2], b[2]) > 1e-3,
+            "two distinct postures: {a:?} {b:?}"
+        );
+        let sign = general::det_j(&r, a[1], a[2]).signum();
+        for w in pc.path.windows(2) {
+            for k in 0..=20 {
+                let t = k as f64 / 20.0;
+                let (t2, t3) = (
+                    w[0][1] + t * (w[1][1] - w[0][1]),
+                    w[0][2] + t * (w[1][2] - w[0][2]),
+                );
+                assert_eq!(
+                    general::det_j(&r, t2, t3).signum(),
+                    sign,
+                    "{r:?} at ({t2}, {t3})"
+                );
+            }
+        }
+    }
+    // a robot that is not cuspidal has none
+    let r = Robot::from_degrees(-90.0, 90.0, 0.55, 1.5, 1.0, 0.0).unwrap();
+    let g = general::analyse(&r);
+    if !g.cuspidal {
+        let grid = AspectGrid::new(&r, TORUS_GRID);
+        assert!(posture_change_robot(&r, &g, &grid).is_err());
+    }
+}

@@ -267,6 +267,22 @@ mod tests {
                 "{q:?}: {p:?}"
             );
         }
+        // the posture change too: an animation between two postures of one
+        // point, det J keeping its sign
+        update(&mut s, Msg::PostureChange, 1.4);
+        assert!(s.posture_msg.starts_with("Cuspidal"), "{}", s.posture_msg);
+        let a = s.anim.as_ref().expect("an animation");
+        let robot = s.general.as_ref().unwrap().robot;
+        let sign = ortho3r_core::general::det_j(&robot, a.path[0][1], a.path[0][2]).signum();
+        assert!(a
+            .path
+            .iter()
+            .all(|q| ortho3r_core::general::det_j(&robot, q[1], q[2]).signum() == sign));
+        let ends = [a.trajectory[0], *a.trajectory.last().unwrap()];
+        assert!(
+            (ends[0][0] - ends[1][0]).hypot(ends[0][1] - ends[1][1]) < 1e-9,
+            "{ends:?}"
+        );
         // a refused twist keeps the robot and marks its field
         apply(&mut s, "0", "87", "0");
         assert_eq!(s.invalid, Some("a2"));

@@ -13,7 +13,7 @@ use ortho3r_core::design::syntax::QueryText;
 use ortho3r_core::kinematics::ik::{self, IkSolutions};
 use ortho3r_core::kinematics::Joints;
 use ortho3r_core::maps::{Grid, MapIndex};
-use ortho3r_core::posture::{posture_change_in, section_trajectory, NoPostureChange};
+use ortho3r_core::posture::{posture_change_in, NoPostureChange};
 use ortho3r_core::Manipulator;
 use ortho3r_plot::view::Window;
 

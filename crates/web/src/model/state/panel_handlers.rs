@@ -3,6 +3,7 @@
 
 use super::handlers::*;
 use super::*;
+use crate::model::path_lab::LabRobot;
 
 /// Every inverse solution of `p` for the robot shown (the family's or the
 /// general one).
@@ -117,22 +118,55 @@ pub(super) fn panel_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
 /// of them share an aspect: `(i, j, aspect, joint path)`.
 fn clicked_pair(s: &PageState) -> Option<(usize, usize, usize, Vec<Joints>)> {
     let p = s.picked.as_ref()?;
-    let a = &s.sel.analysis.aspect_map;
     let q = &p.solutions.solutions;
     if !p.solutions.degenerate.is_empty() {
         return None;
     }
+    // the robot's aspects, and a verified path inside one
+    let label = |t2: f64, t3: f64| match &s.general {
+        Some(g) => g.scene.aspects.label(&g.robot, t2, t3),
+        None => s.sel.analysis.aspect_map.label(t2, t3),
+    };
+    let join = |a: Joints, b: Joints, aspect: usize| match &s.general {
+        Some(g) => {
+            ortho3r_core::posture::joint_path_robot(&g.robot, &g.scene.aspects, aspect, a, b)
+        }
+        None => ortho3r_core::path::plan(&s.sel.man, &s.sel.analysis.aspect_map, a, b).ok(),
+    };
     for i in 0..q.len() {
         for j in i + 1..q.len() {
-            if a.label(q[i][1], q[i][2]) != a.label(q[j][1], q[j][2]) {
+            let aspect = label(q[i][1], q[i][2]);
+            if aspect != label(q[j][1], q[j][2]) {
                 continue;
             }
-            if let Ok(path) = ortho3r_core::path::plan(&s.sel.man, a, q[i], q[j]) {
-                return Some((i, j, a.label(q[i][1], q[i][2]), path));
+            if let Some(path) = join(q[i], q[j], aspect) {
+                return Some((i, j, aspect, path));
             }
         }
     }
     None
+}
+
+/// A posture change of the robot shown, near one of its cusps.
+fn posture_change_here(
+    s: &PageState,
+) -> Result<ortho3r_core::posture::PostureChange, NoPostureChange> {
+    match &s.general {
+        Some(g) => ortho3r_core::posture::posture_change_robot(
+            &g.robot,
+            &g.scene.geometry,
+            &g.scene.aspects,
+        ),
+        None => posture_change_in(&s.sel.analysis),
+    }
+}
+
+/// The robot shown has a cusp.
+fn cuspidal(s: &PageState) -> bool {
+    match &s.general {
+        Some(g) => g.scene.geometry.cuspidal,
+        None => !s.sel.analysis.cusps.is_empty(),
+    }
 }
 
 pub(super) fn start_posture_change(s: &mut PageState) -> Update {
@@ -140,7 +174,7 @@ pub(super) fn start_posture_change(s: &mut PageState) -> Update {
     // the clicked point first, as the help text promises
     if let Some((i, j, aspect, path)) = clicked_pair(s) {
         let (rho, z) = s.picked.as_ref().map(|p| p.point).unwrap_or_default();
-        let trajectory = section_trajectory(&s.sel.man, &path);
+        let trajectory = LabRobot::of(&s.sel.analysis, s.general.as_ref()).trajectory(&path);
         s.posture_msg = format!(
             "Cuspidal: postures #{} and #{} of the clicked point (ρ, z) = ({rho:.3}, {z:.3}) \
              lie in aspect {}; the joint path joins them without meeting det J = 0.",
@@ -165,16 +199,16 @@ pub(super) fn start_posture_change(s: &mut PageState) -> Update {
         };
     }
     let note = match &s.picked {
-        Some(p) if !s.sel.analysis.cusps.is_empty() => format!(
+        Some(p) if cuspidal(s) => format!(
             "The clicked point ({:.3}, {:.3}) has no two postures in one aspect (changing \
              posture there needs a singularity); here is a point near a cusp instead. ",
             p.point.0, p.point.1
         ),
         _ => String::new(),
     };
-    match posture_change_in(&s.sel.analysis) {
+    match posture_change_here(s) {
         Ok(pc) => {
-            let trajectory = section_trajectory(&s.sel.man, &pc.path);
+            let trajectory = LabRobot::of(&s.sel.analysis, s.general.as_ref()).trajectory(&pc.path);
             s.posture_msg = format!(
                 "{note}Cuspidal: two postures of (ρ, z) = ({:.3}, {:.3}) lie in aspect {}; the \
                  path joins them without meeting det J = 0 (the end point loops around a cusp).",

@@ -12,21 +12,16 @@ use super::path_handlers::*;
 use super::select::{select, try_select};
 use super::*;
 
-/// The posture change and the path lab's comparison (a move to a
-/// non-cuspidal neighbour in the family's plane) follow the family's
-/// kinematics: for another robot they say so rather than answer for the
-/// family. (The path lab itself follows any robot.)
+/// The path lab's comparison (a move to a non-cuspidal neighbour in the
+/// family's plane) follows the family: for another robot it says so
+/// rather than answer for the family. (The path lab and the posture change
+/// follow any robot.)
 fn family_only(s: &mut PageState, msg: &Msg) -> Option<Update> {
-    let asks = matches!(msg, Msg::PathCompare | Msg::PostureChange);
-    if s.general.is_none() || !asks {
+    if s.general.is_none() || !matches!(msg, Msg::PathCompare) {
         return None;
     }
     let say = crate::model::robot_edit::FAMILY_ONLY;
-    if matches!(msg, Msg::PathCompare) {
-        s.lab.message = format!("The comparison with a non-cuspidal neighbour {say}");
-    } else {
-        s.posture_msg = format!("The posture change {say}");
-    }
+    s.lab.message = format!("The comparison with a non-cuspidal neighbour {say}");
     Some(Update::texts())
 }
 
