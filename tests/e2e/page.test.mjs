@@ -449,6 +449,22 @@ test('a map over any two parameters: typed axes, drawn coarse to fine in the wor
   assert.match(await text(page, 'map-help'), /Black lines trace where the class changes/);
   const swatches = await page.locator('#wt-legend li i').evaluateAll(is => is.map(i => i.dataset.color));
   assert.equal(new Set(swatches).size, legend.length, `one colour per entry: ${swatches}`);
+  // each class has a sample sketch: its robot's images, as many cusps ▲
+  // and nodes ● as the words say, inside the viewport beside them
+  await page.waitForFunction(() => document.querySelector('#wt-legend li .sketch svg') !== null);
+  const sketches = await page.locator('#wt-legend li').evaluateAll(lis => lis.map(li => {
+    const svg = li.querySelector('.sketch svg');
+    return svg && { text: li.textContent, cusps: svg.querySelectorAll('.cusp').length,
+      nodes: svg.querySelectorAll('.node').length, lines: svg.querySelectorAll('polyline').length };
+  }));
+  for (const [k, sk] of sketches.entries()) {
+    if (!sk) { assert.match(legend[k], /rarer/, `only the rarer classes lack a sketch: ${legend[k]}`); continue; }
+    const [, c, n] = sk.text.match(/^(\d+) cusps?, (\d+) nodes?/);
+    assert.deepEqual([sk.cusps, sk.nodes], [Number(c), Number(n)], `the sketch of "${sk.text}"`);
+    assert.ok(sk.lines > 0, `the sketch of "${sk.text}" draws the images`);
+  }
+  const sketchBox = await page.locator('#wt-legend li .sketch svg').first().boundingBox();
+  assert.ok(sketchBox.width >= 40 && sketchBox.height >= 40, `a sketch is drawn at its size: ${JSON.stringify(sketchBox)}`);
   // sampled cells: where the map's class is the same two cells either way,
   // it is the CLI's class of the robot there
   let compared = 0;

@@ -112,6 +112,18 @@ pub fn legend_entries(map: &ClassMap) -> Vec<(String, Rgb)> {
 /// [`legend_entries`] with the colours `colours` (those of
 /// [`keep_colours`] for this map, in the order of its classes).
 pub fn legend_with(map: &ClassMap, colours: &[(CellClass, Rgb)]) -> Vec<(String, Rgb)> {
+    legend_rows(map, colours)
+        .into_iter()
+        .map(|(label, col, _)| (label, col))
+        .collect()
+}
+
+/// [`legend_with`]'s entries with the class each stands for (`None` for
+/// the rarer classes together).
+pub fn legend_rows(
+    map: &ClassMap,
+    colours: &[(CellClass, Rgb)],
+) -> Vec<(String, Rgb, Option<CellClass>)> {
     let counts = map.classes();
     let mut out = Vec::new();
     let (mut rare, mut cells) = (0, 0);
@@ -120,7 +132,7 @@ pub fn legend_with(map: &ClassMap, colours: &[(CellClass, Rgb)]) -> Vec<(String,
             rare += 1;
             cells += n;
         } else {
-            out.push((c.describe(), col));
+            out.push((c.describe(), col, Some(c)));
         }
     }
     if rare > 0 {
@@ -131,6 +143,7 @@ pub fn legend_with(map: &ClassMap, colours: &[(CellClass, Rgb)]) -> Vec<(String,
                 if cells == 1 { "" } else { "s" }
             ),
             RARE,
+            None,
         ));
     }
     out

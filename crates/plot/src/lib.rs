@@ -22,6 +22,7 @@
 pub mod arm;
 pub mod chart;
 pub mod class_map;
+pub mod class_sketch;
 pub mod figures;
 pub mod front;
 pub mod iso;

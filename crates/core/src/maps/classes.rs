@@ -382,6 +382,49 @@ impl ClassMap {
         &self.cells[j * self.spec.x.n + i]
     }
 
+    /// The cell `(i, j)` of class `class` deepest inside its region: the
+    /// farthest (in steps between side-by-side cells) from any cell of
+    /// another class and from the map's edge, the first such in cell order
+    /// (a robot to show for the class, away from where it changes). `None`
+    /// when no cell has that class.
+    pub fn representative(&self, class: &CellClass) -> Option<(usize, usize)> {
+        let (nx, ny) = (self.spec.x.n, self.spec.y.n);
+        let n = nx * ny;
+        // breadth-first from the cells on a change or on the edge
+        let mut depth = vec![usize::MAX; n];
+        let mut queue = std::collections::VecDeque::new();
+        for (k, d) in depth.iter_mut().enumerate() {
+            let (i, j) = (k % nx, k / nx);
+            let edge = i == 0 || j == 0 || i + 1 == nx || j + 1 == ny;
+            let change = [(i > 0, k.wrapping_sub(1)), (i + 1 < nx, k + 1)]
+                .into_iter()
+                .chain([(j > 0, k.wrapping_sub(nx)), (j + 1 < ny, k + nx)])
+                .any(|(inside, m)| inside && self.cells[m] != self.cells[k]);
+            if edge || change {
+                *d = 0;
+                queue.push_back(k);
+            }
+        }
+        while let Some(k) = queue.pop_front() {
+            let (i, j) = (k % nx, k / nx);
+            for (inside, m) in [
+                (i > 0, k.wrapping_sub(1)),
+                (i + 1 < nx, k + 1),
+                (j > 0, k.wrapping_sub(nx)),
+                (j + 1 < ny, k + nx),
+            ] {
+                if inside && depth[m] == usize::MAX {
+                    depth[m] = depth[k] + 1;
+                    queue.push_back(m);
+                }
+            }
+        }
+        (0..n)
+            .filter(|&k| self.cells[k] == *class)
+            .max_by_key(|&k| (depth[k], std::cmp::Reverse(k)))
+            .map(|k| (k % nx, k / nx))
+    }
+
     /// The distinct classes with their number of cells, most cells first.
     pub fn classes(&self) -> Vec<(CellClass, usize)> {
         let mut out: Vec<(CellClass, usize)> = Vec::new();
@@ -563,6 +606,31 @@ mod tests {
             RobotParams::DEFAULT
         )
         .is_ok());
+    }
+
+    #[test]
+    fn a_representative_cell_is_deep_inside_its_class() {
+        // two classes split by the line i = 3 on a 10 × 7 map
+        let sp = spec("d3:0:5", 10, "d4:0:5", 7);
+        let c = |cusps| CellClass {
+            cusps,
+            nodes: 0,
+            max_solutions: 4,
+            cavity: false,
+            cuspidal: cusps > 0,
+            wt: None,
+        };
+        let cells = (0..70)
+            .map(|k| if k % 10 < 3 { c(0) } else { c(4) })
+            .collect();
+        let map = ClassMap { spec: sp, cells };
+        // the 4-cusp side (i ≥ 3): as far from i = 2, the right edge and the
+        // top and bottom as it gets
+        let (i, j) = map.representative(&c(4)).unwrap();
+        assert!((5..=7).contains(&i) && j == 3, "({i}, {j})");
+        let (i, j) = map.representative(&c(0)).unwrap();
+        assert!(i == 1 && (1..=5).contains(&j), "({i}, {j})");
+        assert!(map.representative(&c(2)).is_none());
     }
 
     #[test]

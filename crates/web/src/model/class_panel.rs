@@ -65,6 +65,35 @@ pub fn legend(s: &PageState) -> Vec<(String, Rgb)> {
         .unwrap_or_default()
 }
 
+/// Beside each legend entry of a complete class map, the sample sketch of
+/// its class ([`ortho3r_plot::class_sketch`]): the robot of the cell
+/// deepest inside the class ([`ClassMap::representative`]); `None` for the
+/// rarer classes together, and every entry while the map is refining (a
+/// sketch costs an analysis).
+///
+/// [`ClassMap::representative`]: ortho3r_core::maps::classes::ClassMap::representative
+pub fn sketches(s: &PageState, size: u32) -> Vec<Option<String>> {
+    let Some(c) = s.classes.as_ref() else {
+        return Vec::new();
+    };
+    let Some(map) = c.picture() else {
+        return Vec::new();
+    };
+    let done = c.done();
+    class_map::legend_rows(map, c.colours())
+        .into_iter()
+        .map(|(_, _, class)| {
+            let (i, j) = map.representative(&class.filter(|_| done)?)?;
+            let spec = &map.spec;
+            let robot = spec
+                .params_at(spec.x.centre(i), spec.y.centre(j))
+                .robot()
+                .ok()?;
+            Some(ortho3r_plot::class_sketch::sketch(&robot, size))
+        })
+        .collect()
+}
+
 /// The panel's heading: the axes and what the other parameters are.
 pub fn heading(s: &PageState) -> String {
     let a = s.axes;

@@ -374,6 +374,30 @@ mod tests {
                 );
             }
         }
+        // the legend's sketches: one per class, of a robot of that class
+        // (its cusps and nodes marked as many times as the class says)
+        let rows = crate::model::class_panel::legend(&s);
+        let sketches = crate::model::class_panel::sketches(&s, 44);
+        assert_eq!(rows.len(), sketches.len());
+        for ((label, _), svg) in rows.iter().zip(&sketches) {
+            let Some(svg) = svg else {
+                assert!(label.contains("rarer"), "{label} has no sketch");
+                continue;
+            };
+            let count = |what: &str| svg.matches(&format!("class=\"{what}\"")).count();
+            let said = |what: &str| -> usize {
+                let w: Vec<&str> = label.split([' ', ',', ':']).collect();
+                w.windows(2)
+                    .find(|p| p[1].starts_with(what))
+                    .and_then(|p| p[0].parse().ok())
+                    .unwrap()
+            };
+            assert_eq!(
+                (count("cusp"), count("node")),
+                (said("cusp"), said("node")),
+                "{label}"
+            );
+        }
         // a click selects the robot of the point; the map stays (its other
         // parameters did not change)
         let gen = s.class_gen;
