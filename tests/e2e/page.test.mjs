@@ -451,9 +451,9 @@ test('a map over any two parameters: typed axes, drawn coarse to fine in the wor
   assert.equal(new Set(swatches).size, legend.length, `one colour per entry: ${swatches}`);
   // each class has a sample sketch: its robot's images, as many cusps ▲
   // and nodes ● as the words say, inside the viewport beside them
-  await page.waitForFunction(() => document.querySelector('#wt-legend li .sketch svg') !== null);
+  await page.waitForFunction(() => document.querySelector('#wt-legend li .class-sketch svg') !== null);
   const sketches = await page.locator('#wt-legend li').evaluateAll(lis => lis.map(li => {
-    const svg = li.querySelector('.sketch svg');
+    const svg = li.querySelector('.class-sketch svg');
     return svg && { text: li.textContent, cusps: svg.querySelectorAll('.cusp').length,
       nodes: svg.querySelectorAll('.node').length, lines: svg.querySelectorAll('polyline').length };
   }));
@@ -463,8 +463,8 @@ test('a map over any two parameters: typed axes, drawn coarse to fine in the wor
     assert.deepEqual([sk.cusps, sk.nodes], [Number(c), Number(n)], `the sketch of "${sk.text}"`);
     assert.ok(sk.lines > 0, `the sketch of "${sk.text}" draws the images`);
   }
-  const sketchBox = await page.locator('#wt-legend li .sketch svg').first().boundingBox();
-  assert.ok(sketchBox.width >= 40 && sketchBox.height >= 40, `a sketch is drawn at its size: ${JSON.stringify(sketchBox)}`);
+  const sketchBox = await page.locator('#wt-legend li .class-sketch svg').first().boundingBox();
+  assert.ok(Math.abs(sketchBox.width - 44) <= 3 && Math.abs(sketchBox.height - 44) <= 3, `a sketch is drawn at its size: ${JSON.stringify(sketchBox)}`);
   // sampled cells: where the map's class is the same two cells either way,
   // it is the CLI's class of the robot there
   let compared = 0;

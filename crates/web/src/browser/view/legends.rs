@@ -51,7 +51,7 @@ fn add_sketches(
         };
         if let Some(svg) = svg {
             let span = doc.create_element("span")?;
-            span.set_class_name("sketch");
+            span.set_class_name("class-sketch");
             span.set_inner_html(svg);
             li.append_child(&span)?;
         }
