@@ -192,6 +192,12 @@ impl ClassRun {
         self.picture.as_ref()
     }
 
+    /// Which picture [`ClassRun::picture`] is: its generation and when it
+    /// was built (equal versions, equal pictures).
+    pub fn picture_version(&self) -> (u32, u64) {
+        (self.gen, self.picture_at.to_bits())
+    }
+
     /// The colours of the picture's classes (in the order of its classes;
     /// a class keeps its colour while the map refines).
     pub fn colours(&self) -> &[(CellClass, ortho3r_plot::palette::Rgb)] {

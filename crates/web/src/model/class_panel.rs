@@ -18,6 +18,51 @@ pub fn draw<DB: DrawingBackend>(
     s: &PageState,
     bg: Background,
 ) -> Result<Option<View>, String> {
+    let view = draw_base(root, s, bg)?;
+    if let Some(v) = &view {
+        draw_ring(root, s, v)?;
+    }
+    Ok(view)
+}
+
+/// The selected robot's ring on a drawn class map (`view`, its transform).
+pub fn draw_ring<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    view: &View,
+) -> Result<(), String> {
+    let Some(map) = s.classes.as_ref().and_then(|c| c.picture()) else {
+        return Ok(());
+    };
+    let (x, y) = (map.spec.x, map.spec.y);
+    let p = s.robot_params();
+    let win = Window {
+        d3: (x.min, x.max),
+        d4: (y.min, y.max),
+    };
+    param_map::draw_selection(root, view, win, (p.get(x.param), p.get(y.param)))
+        .map_err(|e| e.to_string())
+}
+
+/// A key of the class map's picture without its ring: the picture's
+/// version, the device pixel ratio and the style (equal keys on the same
+/// canvas size draw the same picture, so a new selection is a copy of it
+/// and a ring).
+pub fn base_key(s: &PageState) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    s.classes.as_ref().map(|c| c.picture_version()).hash(&mut h);
+    (s.class_gen, s.dpr.to_bits(), format!("{:?}", s.style())).hash(&mut h);
+    h.finish()
+}
+
+/// The class map without the selection's ring (or, before its first
+/// level, what it is waiting for).
+pub fn draw_base<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &PageState,
+    bg: Background,
+) -> Result<Option<View>, String> {
     let e = |e: ortho3r_plot::PlotError| e.to_string();
     let Some((map, colours)) = s
         .classes
@@ -46,13 +91,6 @@ pub fn draw<DB: DrawingBackend>(
         return Ok(None);
     };
     let view = class_map::draw_plot_with(root, map, colours, s.style(), bg).map_err(e)?;
-    let (x, y) = (map.spec.x, map.spec.y);
-    let p = s.robot_params();
-    let win = Window {
-        d3: (x.min, x.max),
-        d4: (y.min, y.max),
-    };
-    param_map::draw_selection(root, &view, win, (p.get(x.param), p.get(y.param))).map_err(e)?;
     Ok(Some(view))
 }
 

@@ -6,6 +6,7 @@
 
 use crate::browser::canvas::{blit, clear, context};
 use crate::browser::dom::js_err;
+use crate::model::class_panel;
 use crate::model::map_base::map_base_key;
 use crate::model::panels::{draw_map_base, draw_on, export_legend, Panel};
 use crate::model::state::PageState;
@@ -40,12 +41,12 @@ pub fn draw_map(
     cache: &mut Option<ClassCache>,
     base: &mut Option<MapBase>,
 ) -> Result<Option<View>, String> {
-    if s.shows_classes() {
-        // a class map: drawn whole (its picture changes as it refines)
-        *base = None;
-        return draw_canvas(canvas, Panel::Map, s, cache);
-    }
-    let key = (map_base_key(s), canvas.width(), canvas.height());
+    // a class map's picture changes as it refines: its key says which
+    let key = if s.shows_classes() {
+        (class_panel::base_key(s), canvas.width(), canvas.height())
+    } else {
+        (map_base_key(s), canvas.width(), canvas.height())
+    };
     if base.as_ref().map(|b| b.key) != Some(key) {
         *base = None;
         let Some(view) = draw_canvas(canvas, Panel::Map, s, cache)? else {
@@ -75,6 +76,10 @@ pub fn draw_map(
     };
     let m = s.man();
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
+    if s.shows_classes() {
+        class_panel::draw_ring(&backend.into_drawing_area(), s, &b.view)?;
+        return Ok(Some(b.view));
+    }
     param_map::draw_selection(
         &backend.into_drawing_area(),
         &b.view,
@@ -116,7 +121,10 @@ pub fn draw_canvas(
     } else {
         None
     };
-    if panel == Panel::Map && !s.shows_classes() {
+    if panel == Panel::Map && s.shows_classes() {
+        return class_panel::draw_base(&root, s, Background::Painter(&mut painter));
+    }
+    if panel == Panel::Map {
         return draw_map_base(&root, s, cached, Background::Painter(&mut painter)).map(Some);
     }
     draw_on(&root, panel, s, cached, Background::Painter(&mut painter))

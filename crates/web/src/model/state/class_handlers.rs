@@ -348,7 +348,10 @@ mod tests {
             "{}",
             title(&s)
         );
+        let waiting = crate::model::class_panel::base_key(&s);
         serve(&mut s, u.effects, 0.0);
+        let complete = crate::model::class_panel::base_key(&s);
+        assert_ne!(waiting, complete, "a new picture is a new key");
         assert!(
             title(&s).contains("classes over d3 / d2 × α3 (°)"),
             "{}",
@@ -406,6 +409,8 @@ mod tests {
         assert_eq!((s.man().d3(), s.twist.alpha3), (2.5, 87.0));
         assert!(s.general.is_some(), "α3 = 87° is not of the family");
         assert_eq!(s.class_gen, gen);
+        // the same picture under a new ring: kept, not drawn again
+        assert_eq!(crate::model::class_panel::base_key(&s), complete);
         // the press reads out the class it selected
         assert!(
             s.hover[0].starts_with("d3 = 2.500, α3 = 87.00°: "),
