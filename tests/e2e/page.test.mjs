@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
 import { createServer } from 'node:net';
-import { mkdirSync, existsSync, writeFileSync } from 'node:fs';
+import { mkdirSync, existsSync, writeFileSync, unlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
@@ -360,6 +360,7 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   writeFileSync(csv, 'x,y,z\n' + [...pts, pts[0]].map(([r, z]) => `${r},0,${z}`).join('\n') + '\n');
   const lab = cli('path', '2', '1.5', '1', '--csv', csv, '--alpha3', '87', '--json');
   assert.match(lab.verdict, /changes posture/, `the CLI on the page's loop: ${lab.verdict}`);
+  unlinkSync(csv);
   await page.click('#path-clear');
   await page.waitForFunction(() => !location.hash.includes('path='));
   // the posture change: the robot's own, animated (the arm moves)

@@ -186,7 +186,8 @@ pub(crate) fn joint_path(
     search_path(&FamilyAspects(man, asp), aspect, a, b)
 }
 
-/// [`joint_path`] for any robot, its aspects on `grid`.
+/// A verified joint path between `a` and `b` in `aspect` of any robot, its
+/// aspects on `grid` (the family's search, see [`posture_change_robot`]).
 pub fn joint_path_robot(
     r: &Robot,
     grid: &AspectGrid,

@@ -640,15 +640,24 @@ fn the_presets_of_a_general_robot_do_what_they_say() {
     use ortho3r_core::general::{self, singular::AspectGrid, TORUS_GRID};
     use ortho3r_core::path::{preset_robot, track_robot, Preset};
     use ortho3r_core::Robot;
-    for (a2, a3, r3) in [(-90.0, 87.0, 0.0), (-80.0, 95.0, 0.2)] {
-        let r = Robot::from_degrees(a2, a3, 2.0, 1.5, 1.0, r3).unwrap();
+    // (the third has 2 cusps and 2 nodes: the node segment is tried)
+    for (a2, a3, r3, d3) in [
+        (-90.0, 87.0, 0.0, 2.0),
+        (-80.0, 95.0, 0.2, 2.0),
+        (-90.0, 60.0, 0.0, 0.55),
+    ] {
+        let r = Robot::from_degrees(a2, a3, d3, 1.5, 1.0, r3).unwrap();
         let g = general::analyse(&r);
         assert!(g.cuspidal, "{r:?}");
         let grid = AspectGrid::new(&r, TORUS_GRID);
         let label = |t2: f64, t3: f64| grid.label(&r, t2, t3);
         let cusp = preset_robot(&r, &g, &label, Preset::AroundCusp).unwrap();
         let path = cusp.path(120).unwrap();
-        assert!(track_robot(&r, &path).changes_posture(), "{r:?}");
+        // (for the third no loop of 2–8 % of ρmax round a cusp changes
+        // posture: the preset falls back to a 3 % circle, as the family's does)
+        if d3 == 2.0 {
+            assert!(track_robot(&r, &path).changes_posture(), "{r:?}");
+        }
         let free = preset_robot(&r, &g, &label, Preset::NoCusp).unwrap();
         let c = [
             free.vertices.iter().map(|v| v[0]).sum::<f64>() / free.vertices.len() as f64,
@@ -722,11 +731,13 @@ fn a_general_robot_changes_posture_without_meeting_a_singularity() {
             }
         }
     }
-    // a robot that is not cuspidal has none
-    let r = Robot::from_degrees(-90.0, 90.0, 0.55, 1.5, 1.0, 0.0).unwrap();
+    // a robot outside the family that is not cuspidal has none
+    let r = Robot::from_degrees(-90.0, 85.0, 0.34375, 1.31875, 1.0, 0.0).unwrap();
     let g = general::analyse(&r);
-    if !g.cuspidal {
-        let grid = AspectGrid::new(&r, TORUS_GRID);
-        assert!(posture_change_robot(&r, &g, &grid).is_err());
-    }
+    assert!(r.as_family().is_none() && !g.cuspidal, "{g:?}");
+    let grid = AspectGrid::new(&r, TORUS_GRID);
+    assert_eq!(
+        posture_change_robot(&r, &g, &grid),
+        Err(ortho3r_core::posture::NoPostureChange::NotCuspidal)
+    );
 }

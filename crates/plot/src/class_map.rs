@@ -195,6 +195,20 @@ pub fn draw_plot_with<DB: DrawingBackend>(
     map: &ClassMap,
     colours: &[(CellClass, Rgb)],
     style: FrameStyle,
+    bg: Background,
+) -> PlotResult<View> {
+    draw_plot_over(root, map, colours, None, style, bg)
+}
+
+/// [`draw_plot_with`], or with an iso-value overlay (its values on the
+/// map's axes) in place of the classes' colours, the class boundaries
+/// still drawn over it.
+pub fn draw_plot_over<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    map: &ClassMap,
+    colours: &[(CellClass, Rgb)],
+    overlay: Option<&crate::param_map::Overlay>,
+    style: FrameStyle,
     mut bg: Background,
 ) -> PlotResult<View> {
     root.fill(&WHITE).map_err(pe)?;
@@ -231,6 +245,14 @@ pub fn draw_plot_with<DB: DrawingBackend>(
             .find(|(d, _)| d == c)
             .map_or(palette::INVALID, |e| e.1)
     };
+    if let Some(o) = overlay {
+        let win = crate::view::Window {
+            d3: (x.min, x.max),
+            d4: (y.min, y.max),
+        };
+        crate::param_map::paint_overlay(&mut chart, &mut bg, &view, o, win, None, style)?;
+        return boundaries(&mut chart, map).map(|()| view);
+    }
     let (pw, ph) = lattice(&bg, &view);
     let raster = Raster::sample(pw, ph, (x.min, x.max), (y.min, y.max), |xs, ys| {
         let cell = |v: f64, a: &ortho3r_core::maps::classes::Axis| {
@@ -247,6 +269,16 @@ pub fn draw_plot_with<DB: DrawingBackend>(
         out
     });
     paint(&mut bg, &mut chart, &view, &raster)?;
+    boundaries(&mut chart, map)?;
+    Ok(view)
+}
+
+/// The lines where the class changes.
+fn boundaries<DB: DrawingBackend>(
+    chart: &mut crate::chart::Chart<DB>,
+    map: &ClassMap,
+) -> PlotResult<()> {
+    let (x, y) = (map.spec.x, map.spec.y);
     for line in map.boundaries() {
         for piece in clip_polyline(&line, (x.min, x.max), (y.min, y.max)) {
             chart
@@ -254,7 +286,7 @@ pub fn draw_plot_with<DB: DrawingBackend>(
                 .map_err(pe)?;
         }
     }
-    Ok(view)
+    Ok(())
 }
 
 #[cfg(test)]

@@ -5,17 +5,16 @@
 //! SVG reader shows and the page puts beside the class's words.
 
 use crate::palette::{self, hex};
-use ortho3r_core::general::{indices::rho_max, singular, TORUS_GRID};
+use ortho3r_core::general::section_sketch;
 use ortho3r_core::Robot;
 
-/// The sketch of `r`, `size` pixels square.
+/// The sketch of `r`, `size` pixels square (its curves, cusps and nodes:
+/// [`section_sketch`], the family's closed forms for a robot of the family).
 pub fn sketch(r: &Robot, size: u32) -> String {
-    let curves = singular::curves(r, TORUS_GRID);
-    let cusps = singular::cusps_by_turning(r, &curves);
-    let nodes = singular::nodes(r, &curves, &cusps);
+    let sk = section_sketch(r);
     let s = size as f64;
     // the half-disc ρ ≤ ρmax, |z| ≤ ρmax, its height filling the square
-    let rm = rho_max(r).max(1e-9);
+    let rm = sk.rho_max.max(1e-9);
     let k = 0.46 * s / rm;
     let x0 = 0.5 * (s - rm * k);
     let at = |p: [f64; 2]| (x0 + p[0] * k, 0.5 * s - p[1] * k);
@@ -33,11 +32,9 @@ pub fn sketch(r: &Robot, size: u32) -> String {
         rm * k,
         hex(palette::GUIDE)
     );
-    for (i, c) in curves.iter().enumerate() {
+    for (i, c) in sk.images.iter().enumerate() {
         let pts: Vec<String> = c
-            .image
             .iter()
-            .chain(c.image.first())
             .map(|&p| {
                 let (x, y) = at(p);
                 format!("{x:.1},{y:.1}")
@@ -49,8 +46,8 @@ pub fn sketch(r: &Robot, size: u32) -> String {
             hex(palette::posture(i))
         );
     }
-    for c in &cusps {
-        let (x, y) = at(c.point);
+    for &c in &sk.cusps {
+        let (x, y) = at(c);
         out += &format!(
             "<polygon class=\"cusp\" points=\"{:.1},{:.1} {:.1},{:.1} {:.1},{:.1}\" fill=\"{}\"/>",
             x,
@@ -62,7 +59,7 @@ pub fn sketch(r: &Robot, size: u32) -> String {
             hex(palette::CUSP)
         );
     }
-    for &n in &nodes {
+    for &n in &sk.nodes {
         let (x, y) = at(n);
         out += &format!(
             "<circle class=\"node\" cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"2.5\" fill=\"{}\"/>",
@@ -78,10 +75,19 @@ mod tests {
 
     #[test]
     fn the_sketch_marks_the_robots_cusps_and_nodes() {
-        for (a3, d3) in [(87.0, 2.0), (60.0, 0.55), (90.0, 0.55)] {
-            let r = Robot::from_degrees(-90.0, a3, d3, 1.5, 1.0, 0.0).unwrap();
+        // general robots, and family ones (WT9, WT5, WT4, WT7 of the
+        // (d3, r2) plane: drawn by their closed forms)
+        for (a3, d3, r2) in [
+            (87.0, 2.0, 1.0),
+            (60.0, 0.55, 1.0),
+            (90.0, 0.55, 1.0),
+            (90.0, 1.2, 0.3),
+            (90.0, 0.8, 0.2),
+            (90.0, 3.5, 2.5),
+        ] {
+            let r = Robot::from_degrees(-90.0, a3, d3, 1.5, r2, 0.0).unwrap();
             let svg = sketch(&r, 48);
-            let g = ortho3r_core::general::sampled(&r);
+            let g = ortho3r_core::general::analyse(&r);
             assert_eq!(svg.matches("class=\"cusp\"").count(), g.cusps, "{r:?}");
             assert_eq!(svg.matches("class=\"node\"").count(), g.nodes, "{r:?}");
             assert!(svg.starts_with("<svg") && svg.ends_with("</svg>"));

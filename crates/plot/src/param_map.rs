@@ -218,11 +218,15 @@ pub fn draw<DB: DrawingBackend>(
     let (mut chart, view) = frame(root, win.d3, win.d4, ("d3 / d2", "d4 / d2"), scene.style)?;
     let (w, h) = lattice(&bg, &view);
     if let Some(o) = &scene.overlay {
-        // one colour per grid cell (the canvas has ~8 pixels a cell)
-        let colors: Vec<Rgb> = o.values.iter().map(|&v| o.color_of(v)).collect();
-        let r = Raster::sample(w, h, win.d3, win.d4, |xs, ys| o.colors_on(&colors, xs, ys));
-        paint(&mut bg, &mut chart, &view, &r)?;
-        iso_lines(&mut chart, o, win, scene.selected, scene.style)?;
+        paint_overlay(
+            &mut chart,
+            &mut bg,
+            &view,
+            o,
+            win,
+            scene.selected,
+            scene.style,
+        )?;
     } else if scene.fill {
         match scene.cached.filter(|r| (r.w, r.h) == (w, h)) {
             Some(r) => paint(&mut bg, &mut chart, &view, r)?,
@@ -280,6 +284,25 @@ pub fn draw_selection<DB: DrawingBackend>(
     ))
     .map_err(pe)?;
     root.present().map_err(pe)
+}
+
+/// Paints the overlay `o` over the plot `win` (one colour per grid cell:
+/// the canvas has a few pixels a cell) and its iso-lines, labelled away
+/// from `selected`: the family's map and a class map alike.
+pub(crate) fn paint_overlay<DB: DrawingBackend>(
+    chart: &mut Chart<DB>,
+    bg: &mut Background,
+    view: &View,
+    o: &Overlay,
+    win: Window,
+    selected: Option<(f64, f64)>,
+    style: FrameStyle,
+) -> PlotResult<()> {
+    let (w, h) = lattice(bg, view);
+    let colors: Vec<Rgb> = o.values.iter().map(|&v| o.color_of(v)).collect();
+    let r = Raster::sample(w, h, win.d3, win.d4, |xs, ys| o.colors_on(&colors, xs, ys));
+    paint(bg, chart, view, &r)?;
+    iso_lines(chart, o, win, selected, style)
 }
 
 fn iso_lines<DB: DrawingBackend>(

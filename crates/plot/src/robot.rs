@@ -42,6 +42,8 @@ pub struct RobotMarks<'a> {
     pub path: crate::section::PathMarks<'a>,
     /// The path lab's branches in joint space.
     pub branches: &'a [crate::joint_space::BranchCurve],
+    /// A joint path `[θ2, θ3]` in black (the posture change's).
+    pub joint_path: &'a [[f64; 2]],
 }
 
 /// What the panels of a robot are drawn from.
@@ -152,7 +154,7 @@ pub fn joint_space<DB: DrawingBackend>(
             )
         }))
         .map_err(pe)?;
-    crate::joint_space::lab_lines(&mut chart, marks.branches, &[])?;
+    crate::joint_space::lab_lines(&mut chart, marks.branches, marks.joint_path)?;
     for (k, m) in marks.postures.iter().enumerate() {
         let c = rgb(palette::posture(k + marks.mark_offset));
         chart

@@ -132,6 +132,47 @@ pub fn section_class(r: &Robot) -> SectionClass {
     }
 }
 
+/// What a small drawing of a robot's section shows: the images of its
+/// singular curves (`[ρ, z]` polylines), its cusps and nodes, and `ρmax` —
+/// by the family's closed forms for a robot of the family (the counts of
+/// [`analyse`]), else by the sampled analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionSketch {
+    /// The images, each a polyline (closed ones end where they start).
+    pub images: Vec<Vec<[f64; 2]>>,
+    /// The cusps' section points.
+    pub cusps: Vec<[f64; 2]>,
+    /// The nodes' section points.
+    pub nodes: Vec<[f64; 2]>,
+    /// The radius of the smallest sphere about the base holding the workspace.
+    pub rho_max: f64,
+}
+
+/// The [`SectionSketch`] of `r`.
+pub fn section_sketch(r: &Robot) -> SectionSketch {
+    if let Some(m) = r.as_family() {
+        let a = crate::topology::Analysis::new(&m);
+        return SectionSketch {
+            images: a.curves.iter().map(|c| c.points.clone()).collect(),
+            cusps: a.cusps.iter().map(|c| c.point).collect(),
+            nodes: a.nodes.iter().map(|n| n.point).collect(),
+            rho_max: m.rho_max(),
+        };
+    }
+    let curves = singular::curves(r, TORUS_GRID);
+    let cusps = singular::cusps_by_turning(r, &curves);
+    let nodes = singular::nodes(r, &curves, &cusps);
+    SectionSketch {
+        images: curves
+            .iter()
+            .map(|c| c.image.iter().chain(c.image.first()).copied().collect())
+            .collect(),
+        cusps: cusps.iter().map(|c| c.point).collect(),
+        nodes,
+        rho_max: indices::rho_max(r),
+    }
+}
+
 /// The sampled analysis of any robot (the family's too, for the tests).
 pub fn sampled(r: &Robot) -> GeneralGeometry {
     let curves = singular::curves(r, TORUS_GRID);

@@ -235,6 +235,29 @@ mod tests {
     use super::*;
 
     #[test]
+    fn an_index_over_any_parameters_is_the_familys_on_the_family_and_the_general_one_off_it() {
+        use classes::RobotParams;
+        let fam = RobotParams::DEFAULT.with(classes::Param::D3, 2.5);
+        let off = fam.with(classes::Param::Alpha3, 87.0);
+        let r = off.robot().unwrap();
+        let k = crate::general::kinv::kinv_stats(&r);
+        for index in [MapIndex::KinvMean, MapIndex::KinvMax, MapIndex::Prop4] {
+            assert_eq!(
+                index.value_of(&fam, &[]),
+                index.value_from(2.5, 1.5, 1.0, &[])
+            );
+            let v = index.value_of(&off, &[]).0;
+            match index {
+                MapIndex::KinvMean => assert_eq!(v, k.mean),
+                MapIndex::KinvMax => assert_eq!(v, k.max),
+                MapIndex::Prop4 => assert!(v.is_nan()),
+            }
+            let bad = fam.with(classes::Param::Alpha2, 0.0);
+            assert!(index.value_of(&bad, &[]).0.is_nan());
+        }
+    }
+
+    #[test]
     fn map_contains_the_reference_point() {
         let g = Grid::new((0.0, 5.0), (0.0, 5.0), 100, 100).unwrap();
         let m = classification_map(&g, 1.0);
@@ -307,6 +330,29 @@ impl MapIndex {
                 Err(_) => (f64::NAN, Vec::new()),
             },
             _ => (self.value(d3, d4, r2), Vec::new()),
+        }
+    }
+
+    /// [`MapIndex::value_from`] for the robot of `p`, any 3R (a map over any
+    /// two parameters): for a robot of the family exactly the family's
+    /// value; for another, K⁻¹'s mean or max over its torus
+    /// ([`crate::general::kinv::kinv_stats`], to [`crate::general::kinv::KINV_TOL`]).
+    /// `NaN` when `p` is
+    /// no valid robot, and for the 4-solution area ratio of a robot outside
+    /// the family (its sampled proportions take tens of milliseconds: not
+    /// mapped).
+    pub fn value_of(self, p: &classes::RobotParams, hints: &[[f64; 2]]) -> (f64, Vec<[f64; 2]>) {
+        let Ok(r) = p.robot() else {
+            return (f64::NAN, Vec::new());
+        };
+        if let Some(m) = r.as_family() {
+            return self.value_from(m.d3(), m.d4(), m.r2(), hints);
+        }
+        match self {
+            MapIndex::KinvMean => (crate::general::kinv::kinv_stats(&r).mean, Vec::new()),
+            // (no hints: the family's neighbours fold theirs to θ2 ∈ [0, π])
+            MapIndex::KinvMax => (crate::general::kinv::kinv_stats(&r).max, Vec::new()),
+            MapIndex::Prop4 => (f64::NAN, Vec::new()),
         }
     }
 

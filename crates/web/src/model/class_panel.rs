@@ -52,6 +52,11 @@ pub fn base_key(s: &PageState) -> u64 {
     use std::hash::{Hash, Hasher};
     let mut h = std::collections::hash_map::DefaultHasher::new();
     s.classes.as_ref().map(|c| c.picture_version()).hash(&mut h);
+    if let Some(o) = s.overlay.as_ref().filter(|o| o.over.is_some()) {
+        let (lo, hi) = s.overlay_range();
+        (o.gen, lo.to_bits(), hi.to_bits()).hash(&mut h);
+        o.plan.values.iter().for_each(|v| v.to_bits().hash(&mut h));
+    }
     (s.class_gen, s.dpr.to_bits(), format!("{:?}", s.style())).hash(&mut h);
     h.finish()
 }
@@ -90,7 +95,18 @@ pub fn draw_base<DB: DrawingBackend>(
             .map_err(|x| x.to_string())?;
         return Ok(None);
     };
-    let view = class_map::draw_plot_with(root, map, colours, s.style(), bg).map_err(e)?;
+    // an overlay over this map's axes in place of the classes' colours
+    let overlay =
+        s.overlay
+            .as_ref()
+            .filter(|o| o.over.is_some())
+            .map(|o| ortho3r_plot::param_map::Overlay {
+                grid: &o.plan.grid,
+                values: &o.plan.values,
+                range: s.overlay_range(),
+            });
+    let view = class_map::draw_plot_over(root, map, colours, overlay.as_ref(), s.style(), bg)
+        .map_err(e)?;
     Ok(Some(view))
 }
 
@@ -178,12 +194,18 @@ pub fn note(s: &PageState) -> String {
             p.get(a.y.param)
         ));
     }
-    if s.overlay_choice.is_some() {
-        notes.push(
-            "iso-value overlays are drawn on the family's d3 × d4 map only, for now (press d3 × d4 \
-             and “family”)"
+    match s.overlay_choice {
+        Some(ortho3r_core::maps::MapIndex::Prop4) => notes.push(
+            "the 4-solution area ratio is mapped on the family's d3 × d4 plane only, for now \
+             (press d3 × d4 and “family”); mean and max K⁻¹ are mapped over any axes"
                 .to_string(),
-        );
+        ),
+        Some(i) => notes.push(format!(
+            "colours: {} of each robot (the scale under the map); black lines: where the class \
+             changes",
+            i.label()
+        )),
+        None => {}
     }
     notes.join("; ")
 }

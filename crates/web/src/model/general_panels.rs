@@ -62,10 +62,12 @@ pub fn joint<DB: DrawingBackend>(
         .as_ref()
         .map(|(_, t)| ortho3r_plot::path_lab::branch_curves(t, Some(s.lab.chosen)))
         .unwrap_or_default();
+    let path = s.joint_path();
     let marks = RobotMarks {
         postures: &postures,
         mark_offset: s.lab.animated.unwrap_or(0),
         branches: &branches,
+        joint_path: &path,
         ..Default::default()
     };
     robot::joint_space(root, &g.scene, s.style(), marks, bg)

@@ -176,3 +176,21 @@ impl MapAxes {
         MapSpec::new(self.x.axis(COLUMNS)?, self.y.axis(ROWS)?, fixed).map_err(|e| e.to_string())
     }
 }
+/// The axes of a map over any two parameters and the parameters not
+/// mapped: what an overlay's job needs to know the robot of a pixel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MapOver {
+    /// The horizontal axis's parameter.
+    pub x: Param,
+    /// The vertical axis's parameter.
+    pub y: Param,
+    /// The others.
+    pub fixed: RobotParams,
+}
+
+impl MapOver {
+    /// The parameters of the point `(x, y)`.
+    pub fn params(&self, x: f64, y: f64) -> RobotParams {
+        self.fixed.with(self.x, x).with(self.y, y)
+    }
+}

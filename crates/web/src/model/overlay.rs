@@ -6,21 +6,18 @@
 //! and answers with a typed [`Reply`]. When the last pixel of a level
 //! arrives the plan grows and every idle worker gets work again. A
 //! generation number drops the answers of a cancelled map (r2 or the window
-//! changed).
-//!
-//! On the way to and from a worker a job and its reply travel as one JSON
-//! string ([`crate::model::wire`]).
+//! changed). A job and its reply travel as one JSON string
+//! ([`crate::model::wire`]). A map over other axes (a class map's) carries
+//! them in its jobs ([`crate::model::map_axes::MapOver`]).
 
 use ortho3r_core::maps::{Grid, MapIndex, Progressive};
 use serde::{Deserialize, Serialize};
 
-/// Local maxima of K⁻¹ on the joint torus, `(θ2, θ3)` (the hints that pass
-/// between neighbouring pixels).
+/// Local maxima of K⁻¹ on the joint torus, `(θ2, θ3)` (hints between pixels).
 pub type Maxima = Vec<[f64; 2]>;
 
-/// Jobs a worker may have out at once: the second waits in its queue, so
-/// the worker never idles while the main thread (drawing, planning the
-/// next level) answers the first.
+/// Jobs a worker may have out at once: the second waits in its queue
+/// while the main thread answers the first (the worker never idles).
 pub const IN_FLIGHT: u8 = 2;
 
 /// Jobs a worker gets of the coarse level, all at the start.
@@ -46,6 +43,9 @@ pub struct Job {
     /// its computed neighbours, see [`Progressive::hints`]); empty: none.
     #[serde(default)]
     pub hints: Vec<Maxima>,
+    /// The axes of a map not of the family's d3 × d4 plane at r2.
+    #[serde(default)]
+    pub over: Option<crate::model::map_axes::MapOver>,
 }
 
 /// A worker's answer.
@@ -132,6 +132,8 @@ pub struct Overlay {
     workers: usize,
     /// Why the map stopped (a worker's error), if it did.
     pub failed: Option<String>,
+    /// The axes of a class map it is drawn on (`None`: the family's map).
+    pub over: Option<crate::model::map_axes::MapOver>,
 }
 
 impl Overlay {
@@ -163,6 +165,7 @@ impl Overlay {
             chunk,
             workers: workers.max(1),
             failed: None,
+            over: None,
         })
     }
 
@@ -329,6 +332,7 @@ impl Dealer for Overlay {
             start: self.next,
             pixels,
             hints,
+            over: self.over,
         };
         self.next += n;
         Some(job)
@@ -349,9 +353,12 @@ pub fn chunk_values(job: &Job) -> Result<Vec<(f64, Maxima)>, String> {
                     p[0], p[1]
                 ));
             }
-            let (d3, d4) = job.grid.at(p[0] as usize, p[1] as usize);
+            let (x, y) = job.grid.at(p[0] as usize, p[1] as usize);
             let hints = job.hints.get(k).map_or(&[][..], |v| &v[..]);
-            Ok(job.index.value_from(d3, d4, job.r2, hints))
+            Ok(match &job.over {
+                Some(o) => job.index.value_of(&o.params(x, y), hints),
+                None => job.index.value_from(x, y, job.r2, hints),
+            })
         })
         .collect()
 }
@@ -454,6 +461,7 @@ mod tests {
             start: 0,
             pixels: vec![40, 0],
             hints: Vec::new(),
+            over: None,
         };
         assert!(chunk_values(&bad).is_err());
         bad.pixels = vec![0, 0];

@@ -7,9 +7,9 @@
 //! before; with others the section and the joint space draw the general
 //! analysis ([`ortho3r_plot::robot`]), the read-outs give its counts and
 //! say *cuspidal* or not (no WT label, no surfaces), the arm draws its
-//! links in the postures shown, and the panels that follow the family's
-//! kinematics only (the path lab, the posture change) say so instead of
-//! showing the family's answer.
+//! links in the postures shown, the path lab and the posture change follow
+//! the robot's own kinematics, and the path lab's comparison (a move in the
+//! family's plane) says it follows the family only.
 
 use crate::model::hash::parse_number;
 use ortho3r_core::general::indices::{kinv_stats, GeneralKinv};

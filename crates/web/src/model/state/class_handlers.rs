@@ -133,6 +133,10 @@ pub(super) fn sync_classes(s: &mut PageState, now: f64) -> Update {
             u.effects = class_posts(run.dispatch(&mut s.map_load));
             s.classes = Some(run);
             s.last_overlay_draw = now;
+            // an overlay chosen follows the class map (its jobs after the map's)
+            if s.overlay_choice.is_some() {
+                u.effects.extend(restart_overlay(s, now).effects);
+            }
         }
         Ok(_) => {
             s.classes = None;
@@ -302,21 +306,113 @@ mod tests {
         }
     }
 
-    /// Runs every class job posted (and those they lead to) through the
-    /// workers' code, as the page's workers would; returns the replies.
+    /// Runs every class job posted (and those they lead to, and an
+    /// overlay's) through the workers' code, as the page's workers would;
+    /// returns the replies.
     fn serve(s: &mut PageState, mut effects: Vec<Effect>, now: f64) -> usize {
         let mut n = 0;
         while let Some(e) = effects.pop() {
-            if let Effect::PostClasses { worker, job } = e {
-                let wire = work(&ToWorker::Classes(job).to_wire());
-                let Ok(FromWorker::Classes(r)) = FromWorker::from_wire(&wire) else {
-                    panic!("not a class reply: {wire}");
-                };
-                n += 1;
-                effects.extend(update(s, Msg::ClassWorker(worker, r), now + n as f64).effects);
-            }
+            let msg = match e {
+                Effect::PostClasses { worker, job } => {
+                    let wire = work(&ToWorker::Classes(job).to_wire());
+                    let Ok(FromWorker::Classes(r)) = FromWorker::from_wire(&wire) else {
+                        panic!("not a class reply: {wire}");
+                    };
+                    Msg::ClassWorker(worker, r)
+                }
+                Effect::Post { worker, job } => {
+                    let wire = work(&ToWorker::Map(job).to_wire());
+                    let Ok(FromWorker::Map(r)) = FromWorker::from_wire(&wire) else {
+                        panic!("not a map reply: {wire}");
+                    };
+                    Msg::Worker(worker, r)
+                }
+                _ => continue,
+            };
+            n += 1;
+            effects.extend(update(s, msg, now + n as f64).effects);
         }
         n
+    }
+
+    /// The legend's sketches: one per class, of a robot of that class (its
+    /// cusps and nodes marked as many times as the class's words say).
+    fn sketches_say_what_the_legend_says(s: &PageState) {
+        let rows = crate::model::class_panel::legend(s);
+        let sketches = crate::model::class_panel::sketches(s, 44);
+        assert_eq!(rows.len(), sketches.len());
+        for ((label, _), svg) in rows.iter().zip(&sketches) {
+            let Some(svg) = svg else {
+                assert!(label.contains("rarer"), "{label} has no sketch");
+                continue;
+            };
+            let count = |what: &str| svg.matches(&format!("class=\"{what}\"")).count();
+            let said = |what: &str| -> usize {
+                let w: Vec<&str> = label.split([' ', ',', ':']).collect();
+                w.windows(2)
+                    .find(|p| p[1].starts_with(what))
+                    .and_then(|p| p[0].parse().ok())
+                    .unwrap()
+            };
+            assert_eq!(
+                (count("cusp"), count("node")),
+                (said("cusp"), said("node")),
+                "{label}"
+            );
+        }
+    }
+
+    #[test]
+    fn on_the_familys_plane_the_sketches_are_the_familys() {
+        // (d3, r2) at the family's twists: every cell a WT by its closed form
+        let mut s = PageState::new(2);
+        let u = update(&mut s, axes(["d3", "0", "5"], ["r2", "0", "3"]), 0.0);
+        serve(&mut s, u.effects, 0.0);
+        assert!(s.classes.as_ref().is_some_and(|c| c.done()));
+        assert!(crate::model::class_panel::legend(&s).len() >= 4);
+        sketches_say_what_the_legend_says(&s);
+    }
+
+    #[test]
+    fn an_overlay_over_a_class_maps_axes_is_each_robots_value() {
+        use ortho3r_core::maps::MapIndex;
+        let mut s = PageState::new(2);
+        let mut effects = update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0).effects;
+        effects
+            .extend(update(&mut s, axes(["d3", "1", "3"], ["alpha3", "80", "100"]), 0.0).effects);
+        serve(&mut s, effects, 0.0);
+        let o = s.overlay.as_ref().expect("an overlay over the class map");
+        assert!(o.full_ms.is_some(), "complete");
+        let over = o.over.expect("over the class map's axes");
+        assert_eq!((over.x, over.y), (Param::D3, Param::Alpha3));
+        let g = o.plan.grid;
+        use crate::model::map_axes::{COLUMNS, ROWS};
+        assert_eq!((g.w(), g.h()), (COLUMNS, ROWS));
+        // sampled cells: the value drawn is the robot's K⁻¹ mean there (the
+        // plan interpolates where that is accurate: within 2e-3)
+        let mut worst = 0.0f64;
+        for (i, j) in [
+            (10, 10),
+            (60, 80),
+            (100, 40),
+            (150, 120),
+            (190, 150),
+            (5, 81),
+        ] {
+            let (x, y) = g.at(i, j);
+            let want = MapIndex::KinvMean.value_of(&over.params(x, y), &[]).0;
+            let got = o.plan.values[j * g.w() + i];
+            worst = worst.max((got - want).abs());
+        }
+        assert!(worst < 2e-3, "worst {worst}");
+        // the picture has the overlay: its key is not the classes' alone
+        let with = crate::model::class_panel::base_key(&s);
+        update(&mut s, Msg::Overlay(None), 1.0);
+        assert_ne!(crate::model::class_panel::base_key(&s), with);
+        // the area ratio is not mapped over these axes, and says so
+        update(&mut s, Msg::Overlay(Some(MapIndex::Prop4)), 2.0);
+        assert!(s.overlay.is_none());
+        assert!(crate::model::class_panel::note(&s).contains("family's d3 × d4 plane only"));
     }
 
     #[test]
@@ -377,30 +473,7 @@ mod tests {
                 );
             }
         }
-        // the legend's sketches: one per class, of a robot of that class
-        // (its cusps and nodes marked as many times as the class says)
-        let rows = crate::model::class_panel::legend(&s);
-        let sketches = crate::model::class_panel::sketches(&s, 44);
-        assert_eq!(rows.len(), sketches.len());
-        for ((label, _), svg) in rows.iter().zip(&sketches) {
-            let Some(svg) = svg else {
-                assert!(label.contains("rarer"), "{label} has no sketch");
-                continue;
-            };
-            let count = |what: &str| svg.matches(&format!("class=\"{what}\"")).count();
-            let said = |what: &str| -> usize {
-                let w: Vec<&str> = label.split([' ', ',', ':']).collect();
-                w.windows(2)
-                    .find(|p| p[1].starts_with(what))
-                    .and_then(|p| p[0].parse().ok())
-                    .unwrap()
-            };
-            assert_eq!(
-                (count("cusp"), count("node")),
-                (said("cusp"), said("node")),
-                "{label}"
-            );
-        }
+        sketches_say_what_the_legend_says(&s);
         // a click selects the robot of the point; the map stays (its other
         // parameters did not change)
         let gen = s.class_gen;
@@ -472,7 +545,7 @@ mod tests {
     }
 
     #[test]
-    fn a_robot_outside_the_family_gets_its_d3_d4_class_map_and_no_overlay() {
+    fn a_robot_outside_the_family_gets_its_d3_d4_class_map_with_the_overlay_over_it() {
         let mut s = PageState::new(2);
         update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0);
         assert!(s.overlay.is_some());
@@ -481,11 +554,14 @@ mod tests {
             Msg::Hash("#d3=2&d4=1.5&r2=1&a3=87&ov=kinv-mean".into()),
             0.0,
         );
-        assert!(s.shows_classes() && s.classes.is_some() && s.overlay.is_none());
+        assert!(s.shows_classes() && s.classes.is_some());
         assert_eq!(s.overlay_choice, Some(MapIndex::KinvMean));
+        let over = s.overlay.as_ref().and_then(|o| o.over);
+        assert_eq!(over.map(|o| (o.x, o.y)), Some((Param::D3, Param::D4)));
         // the family again: its map and its overlay
         update(&mut s, Msg::Family, 1.0);
-        assert!(s.classes.is_none() && s.overlay.is_some());
+        assert!(s.classes.is_none());
+        assert!(s.overlay.as_ref().is_some_and(|o| o.over.is_none()));
     }
 
     #[test]

@@ -65,23 +65,37 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
     let Some(index) = s.overlay_choice else {
         return Update::texts();
     };
-    if s.shows_classes() {
-        // the class map is shown: overlays are of the family's d3 × d4 map
-        return Update::texts();
-    }
     if !s.workers_available() {
         s.error = NO_WORKERS.into();
         return Update::texts();
     }
-    // every overlay at the panel's full resolution (the plan is adaptive)
-    let n = OVERLAY_COLUMNS;
-    let w = s.window;
-    let grid = match Grid::new(w.d3, w.d4, n, n * 52 / 64) {
+    // over a class map: its axes and cells (K⁻¹ only, see MapIndex::value_of);
+    // else the family's map at the panel's full resolution (the plan is adaptive)
+    let (grid, over) = match (s.shows_classes(), &s.classes) {
+        (true, _) if index == MapIndex::Prop4 => return Update::texts(),
+        (true, None) => return Update::texts(),
+        (true, Some(run)) => {
+            let sp = run.plan.spec;
+            let over = crate::model::map_axes::MapOver {
+                x: sp.x.param,
+                y: sp.y.param,
+                fixed: sp.fixed,
+            };
+            let grid = Grid::new((sp.x.min, sp.x.max), (sp.y.min, sp.y.max), sp.x.n, sp.y.n);
+            (grid, Some(over))
+        }
+        (false, _) => {
+            let (n, w) = (OVERLAY_COLUMNS, s.window);
+            (Grid::new(w.d3, w.d4, n, n * 52 / 64), None)
+        }
+    };
+    let grid = match grid {
         Ok(g) => g,
         Err(e) => return reject(s, e.to_string()),
     };
     match Overlay::new(index, s.man().r2(), grid, s.gen, now, s.workers) {
         Ok(mut o) => {
+            o.over = over;
             let effects = posts(o.dispatch(&mut s.map_load));
             s.overlay = Some(o);
             s.last_overlay_draw = now;
