@@ -419,6 +419,39 @@ async function hoverClass(page, x, y) {
   return (await text(page, 'hover')).replace(/^.*?: /, '').replace(/ \(map\)$/, '');
 }
 
+test('an iso-value overlay over a class map: each robot\'s mean K⁻¹ under the classes\' boundaries, its value in the hover equal to the CLI (timing reported)', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1&mx=d3:1:3&my=alpha3:80:100');
+  await page.waitForFunction(() => document.getElementById('overlay-status').hasAttribute('data-class-full-ms'),
+    null, { timeout: 600000 });
+  const classes = await page.evaluate(() => document.getElementById('param-map').toDataURL());
+  await page.selectOption('#overlay', 'kinv-mean');
+  await page.waitForFunction(() => location.hash.includes('ov=kinv-mean'));
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.fullMs !== undefined,
+    null, { timeout: 600000 });
+  console.log(`mean K⁻¹ over the class map d3 × α3 (200 × 162): full ${await page.getAttribute('#overlay-status', 'data-full-ms')} ms`);
+  assert.match(await text(page, 'map-note'), /colours: mean K⁻¹ of each robot/);
+  assert.match(await text(page, 'map-heading'), /^Classes over d3/, 'still the class map');
+  await page.waitForFunction(c => document.getElementById('param-map').toDataURL() !== c, classes);
+  // the value under the pointer is the robot's mean K⁻¹ (the adaptive map
+  // interpolates where that is accurate)
+  for (const [x, y] of [[2.5, 87], [1.4, 95]]) {
+    const p = await mapPoint(page, x, y);
+    await page.evaluate(() => { document.getElementById('hover').textContent = ''; });
+    await page.mouse.move(p.x, p.y);
+    await page.waitForFunction(() => /\(map\) · mean K⁻¹ = [\d.]+$/.test(document.getElementById('hover').textContent.trim()));
+    const hover = await text(page, 'hover');
+    const [, hx, hy] = hover.match(/^d3 = ([\d.]+), α3 = ([\d.]+)°/);
+    const v = Number(hover.match(/mean K⁻¹ = ([\d.]+)$/)[1]);
+    const ix = cli('indices', hx, '1.5', '1', '--alpha3', hy, '--json');
+    assert.ok(Math.abs(v - ix.kinv_mean) < 3e-3, `(${hx}, ${hy}): the map ${v}, indices ${ix.kinv_mean}`);
+  }
+  // the area ratio says where it is mapped
+  await page.selectOption('#overlay', 'prop4');
+  await page.waitForFunction(() => /family's d3 × d4 plane only/.test(document.getElementById('map-note').textContent));
+  await done(page);
+});
+
 test('a map over any two parameters: typed axes, drawn coarse to fine in the workers, classes equal the CLI, click, keys, Back (timing reported)', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1');

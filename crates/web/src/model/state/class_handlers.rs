@@ -182,8 +182,10 @@ fn on_class_reply(s: &mut PageState, worker: usize, r: ClassReply, now: f64) -> 
             };
         }
     };
-    let effects = class_posts(run.dispatch(&mut s.map_load));
-    let redraw_map = level || run.done() || now - s.last_overlay_draw > 400.0;
+    let done = run.done();
+    // the class map's next jobs, then an overlay's over it
+    let effects = refill(s);
+    let redraw_map = level || done || now - s.last_overlay_draw > 400.0;
     if redraw_map {
         s.last_overlay_draw = now;
     }
@@ -280,15 +282,29 @@ pub(super) fn hover_text(s: &PageState, x: f64, y: f64) -> String {
         Param::Alpha3 => format!("α3 = {v:.2}°"),
         p => format!("{} = {v:.3}", p.name()),
     };
-    let class = s.classes.as_ref().and_then(|c| c.picture()).and_then(|m| {
-        let cell = |v: f64, ax: &ortho3r_core::maps::classes::Axis| {
-            let k = ((v - ax.min) / (ax.max - ax.min) * ax.n as f64).floor();
-            (k >= 0.0 && k < ax.n as f64).then_some(k as usize)
-        };
-        Some(m.at(cell(x, &m.spec.x)?, cell(y, &m.spec.y)?).describe())
-    });
-    match class {
-        Some(c) => format!("{}, {}: {c} (map)", name(&a.x, x), name(&a.y, y)),
+    let cell = |v: f64, ax: &ortho3r_core::maps::classes::Axis| {
+        let k = ((v - ax.min) / (ax.max - ax.min) * ax.n as f64).floor();
+        (k >= 0.0 && k < ax.n as f64).then_some(k as usize)
+    };
+    let picture = s.classes.as_ref().and_then(|c| c.picture());
+    let at = picture.and_then(|m| Some((m, cell(x, &m.spec.x)?, cell(y, &m.spec.y)?)));
+    // an overlay over the map: its value there (its rows from the top)
+    let value = at
+        .zip(s.overlay.as_ref().filter(|o| o.over.is_some()))
+        .and_then(|((_, i, j), o)| {
+            let g = o.plan.grid;
+            let v = *o.plan.values.get((g.h().checked_sub(j + 1)?) * g.w() + i)?;
+            v.is_finite()
+                .then(|| format!(" · {} = {v:.4}", o.plan.index.label()))
+        })
+        .unwrap_or_default();
+    match at {
+        Some((m, i, j)) => format!(
+            "{}, {}: {} (map){value}",
+            name(&a.x, x),
+            name(&a.y, y),
+            m.at(i, j).describe()
+        ),
         None => format!("{}, {}", name(&a.x, x), name(&a.y, y)),
     }
 }
@@ -405,10 +421,28 @@ mod tests {
             worst = worst.max((got - want).abs());
         }
         assert!(worst < 2e-3, "worst {worst}");
+        // the hover reads the value under the pointer
+        let (x, y) = g.at(60, 80);
+        let text = hover_text(&s, x, y);
+        let want = o.plan.values[80 * g.w() + 60];
+        assert!(text.ends_with(&format!("mean K⁻¹ = {want:.4}")), "{text}");
         // the picture has the overlay: its key is not the classes' alone
         let with = crate::model::class_panel::base_key(&s);
         update(&mut s, Msg::Overlay(None), 1.0);
         assert_ne!(crate::model::class_panel::base_key(&s), with);
+        // a link with both: the class map's jobs go first, the overlay's after
+        let mut t = PageState::new(2);
+        let u = update(
+            &mut t,
+            Msg::Hash("#d3=2&d4=1.5&r2=1&mx=d3:1:3&my=alpha3:80:100&ov=kinv-max".into()),
+            0.0,
+        );
+        serve(&mut t, u.effects, 0.0);
+        assert!(t.classes.as_ref().is_some_and(|c| c.done()));
+        assert!(t
+            .overlay
+            .as_ref()
+            .is_some_and(|o| o.full_ms.is_some() && o.over.is_some()));
         // the area ratio is not mapped over these axes, and says so
         update(&mut s, Msg::Overlay(Some(MapIndex::Prop4)), 2.0);
         assert!(s.overlay.is_none());

@@ -133,10 +133,10 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
         };
     };
     if r.gen != o.gen {
-        // a cancelled map
+        // a cancelled map: its slot to the class map first, then the overlay
         return Update {
             redraw: Redraw::default(),
-            effects: posts(o.dispatch(&mut s.map_load)),
+            effects: refill(s),
         };
     }
     let values = match r.values {
@@ -147,10 +147,11 @@ pub(super) fn on_reply(s: &mut PageState, worker: usize, r: Reply, now: f64) -> 
         Ok(m) => m,
         Err(e) => return overlay_failed(s, e),
     };
-    // a worker has at most IN_FLIGHT jobs out; a completed level gives work to every
-    // idle worker
-    let effects = posts(o.dispatch(&mut s.map_load));
-    let redraw_map = milestone || o.done() || now - s.last_overlay_draw > 400.0;
+    let (done, drawn_at) = (o.done(), s.last_overlay_draw);
+    // a worker has at most IN_FLIGHT jobs out; a completed level gives work to
+    // every idle worker (a class map shown with the overlay is served first)
+    let effects = refill(s);
+    let redraw_map = milestone || done || now - drawn_at > 400.0;
     if redraw_map {
         s.last_overlay_draw = now;
     }
