@@ -113,6 +113,16 @@ impl Robot {
         }
     }
 
+    /// `ρmax`, the radius of the smallest sphere about the base holding the
+    /// workspace: the family's closed form for a robot of the family, else
+    /// the general search ([`crate::general::indices::rho_max`]).
+    pub fn rho_max(&self) -> f64 {
+        match self.as_family() {
+            Some(m) => m.rho_max(),
+            None => crate::general::indices::rho_max(self),
+        }
+    }
+
     /// The orthogonal manipulator this robot is, when it is exactly one of
     /// the family (`α2 = −π/2`, `α3 = π/2`, `r3 = 0`): its answers are the
     /// family's closed forms.
@@ -194,6 +204,16 @@ pub fn degrees(v: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_reach_is_the_familys_closed_form_on_the_family() {
+        let m = Manipulator::new(2.0, 1.5, 1.0).unwrap();
+        assert_eq!(Robot::family(&m).rho_max(), m.rho_max());
+        let r = Robot::from_degrees(-90.0, 87.0, 2.0, 1.5, 1.0, 0.0).unwrap();
+        assert_eq!(r.rho_max(), crate::general::indices::rho_max(&r));
+        // near the family the two agree
+        assert!((r.rho_max() - m.rho_max()).abs() < 1e-2);
+    }
 
     #[test]
     fn twists_reduce_exactly_in_degrees_and_parallel_axes_are_refused() {

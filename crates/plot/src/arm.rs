@@ -38,7 +38,7 @@ pub struct ArmScene<'a> {
 /// Draws the panel on `root`.
 pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, scene: &ArmScene) -> PlotResult<()> {
     let man = scene.robot;
-    let r = ortho3r_core::general::indices::rho_max(man) * 1.05;
+    let r = man.rho_max() * 1.05;
     let (w, h) = root.dim_in_pixel();
     let aspect = w as f64 / h.max(1) as f64;
     // the view fits the drawn postures (and the base), not the whole
