@@ -9,7 +9,6 @@ use crate::model::state::PageState;
 use ortho3r_core::Manipulator;
 use ortho3r_plot::raster::Background;
 use ortho3r_plot::robot::{self, RobotMarks};
-use ortho3r_plot::section::PathMarks;
 use ortho3r_plot::view::View;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -24,23 +23,12 @@ pub fn section<DB: DrawingBackend>(
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
     let trail = s.trail();
-    let tracked = s.lab.tracked.as_ref();
-    let line = tracked
-        .map(|(p, _)| ortho3r_plot::path_lab::section_line(p))
-        .unwrap_or_default();
-    let (ends, births) = tracked
-        .map(|(_, t)| ortho3r_plot::path_lab::event_points(t))
-        .unwrap_or_default();
+    let lab = s.lab.drawing();
     let marks = RobotMarks {
         window: s.section_view.window,
         picked: s.section_mark(),
         trail: &trail,
-        path: PathMarks {
-            line: &line,
-            vertices: &s.lab.poly.vertices,
-            ends: &ends,
-            births: &births,
-        },
+        path: s.lab.marks(&lab),
         ..Default::default()
     };
     robot::section(root, &g.scene, s.style(), marks, bg)
@@ -56,12 +44,7 @@ pub fn joint<DB: DrawingBackend>(
     bg: Background,
 ) -> ortho3r_plot::PlotResult<View> {
     let postures: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
-    let branches = s
-        .lab
-        .tracked
-        .as_ref()
-        .map(|(_, t)| ortho3r_plot::path_lab::branch_curves(t, Some(s.lab.chosen)))
-        .unwrap_or_default();
+    let branches = s.lab.branch_curves();
     let path = s.joint_path();
     let marks = RobotMarks {
         postures: &postures,

@@ -10,7 +10,7 @@ use ortho3r_plot::front::{self, FrontData, FrontPoint};
 use ortho3r_plot::joint_space::{self, JointScene};
 use ortho3r_plot::param_map::{self, MapScene, Overlay};
 use ortho3r_plot::raster::{Background, Raster};
-use ortho3r_plot::section::{self, PathMarks, SectionScene};
+use ortho3r_plot::section::{self, SectionScene};
 use ortho3r_plot::view::View;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -168,23 +168,12 @@ fn draw_section<DB: DrawingBackend>(
         return crate::model::general_panels::section(root, s, g, bg);
     }
     let trail = s.trail();
-    let tracked = s.lab.tracked.as_ref();
-    let line = tracked
-        .map(|(p, _)| ortho3r_plot::path_lab::section_line(p))
-        .unwrap_or_default();
-    let (ends, births) = tracked
-        .map(|(_, t)| ortho3r_plot::path_lab::event_points(t))
-        .unwrap_or_default();
+    let lab = s.lab.drawing();
     let scene = SectionScene {
         picked: s.section_mark(),
         trail: &trail,
         disc: s.task_disc(),
-        path: PathMarks {
-            line: &line,
-            vertices: &s.lab.poly.vertices,
-            ends: &ends,
-            births: &births,
-        },
+        path: s.lab.marks(&lab),
         style: s.style(),
         window: s.section_view.window,
         ..SectionScene::of(&s.sel.analysis)
@@ -204,12 +193,7 @@ fn draw_joint<DB: DrawingBackend>(
     }
     let marks: Vec<[f64; 2]> = s.postures().iter().map(|q| [q[1], q[2]]).collect();
     let path = s.joint_path();
-    let branches = s
-        .lab
-        .tracked
-        .as_ref()
-        .map(|(_, t)| ortho3r_plot::path_lab::branch_curves(t, Some(s.lab.chosen)))
-        .unwrap_or_default();
+    let branches = s.lab.branch_curves();
     let scene = JointScene {
         max_at: Some(s.sel.kinv.max_at),
         marks: &marks,

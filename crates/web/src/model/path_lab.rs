@@ -293,6 +293,51 @@ pub fn from_hash(h: &str) -> Option<Result<HashPath, String>> {
     )
 }
 
+/// What the section draws of the lab, for either robot: the path's line
+/// and where its branches end and are born.
+#[derive(Debug, Clone, Default)]
+pub struct LabDrawing {
+    /// The waypoints `[ρ, z]`.
+    pub line: Vec<[f64; 2]>,
+    /// Where branches end.
+    pub ends: Vec<[f64; 2]>,
+    /// Where branches are born.
+    pub births: Vec<[f64; 2]>,
+}
+
+impl PathLab {
+    /// The section's marks of the tracked path (empty without one).
+    pub fn drawing(&self) -> LabDrawing {
+        let Some((p, t)) = &self.tracked else {
+            return LabDrawing::default();
+        };
+        let (ends, births) = ortho3r_plot::path_lab::event_points(t);
+        LabDrawing {
+            line: ortho3r_plot::path_lab::section_line(p),
+            ends,
+            births,
+        }
+    }
+
+    /// The section's path marks of `d` (the vertices are the lab's).
+    pub fn marks<'a>(&'a self, d: &'a LabDrawing) -> ortho3r_plot::section::PathMarks<'a> {
+        ortho3r_plot::section::PathMarks {
+            line: &d.line,
+            vertices: &self.poly.vertices,
+            ends: &d.ends,
+            births: &d.births,
+        }
+    }
+
+    /// The branches in joint space, the chosen one marked (none without a
+    /// tracked path).
+    pub fn branch_curves(&self) -> Vec<ortho3r_plot::joint_space::BranchCurve> {
+        self.tracked.as_ref().map_or_else(Vec::new, |(_, t)| {
+            ortho3r_plot::path_lab::branch_curves(t, Some(self.chosen))
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
