@@ -14,7 +14,7 @@
 //! then a class map too: the family's WT regions do not apply).
 
 pub use crate::model::map_axes::{default_range, AxisRange, MapAxes, COLUMNS, ROWS};
-use crate::model::overlay::{deal, Dealer, COARSE_JOBS};
+use crate::model::overlay::{deal, job_len, Dealer};
 use ortho3r_core::maps::class_plan::ClassPlan;
 use ortho3r_core::maps::classes::{CellClass, ClassMap, MapSpec, RobotParams};
 use serde::{Deserialize, Serialize};
@@ -241,13 +241,7 @@ impl Dealer for ClassRun {
         if self.next >= total {
             return None;
         }
-        let n = if self.next < self.first {
-            let jobs = COARSE_JOBS as usize * self.workers;
-            (self.first - self.next).min(self.first.div_ceil(jobs))
-        } else {
-            CHUNK
-        }
-        .min(total - self.next);
+        let n = job_len(self.next, self.first, total, CHUNK, self.workers);
         let spec = self.plan.spec;
         let cells = self.plan.order()[self.next..self.next + n]
             .iter()

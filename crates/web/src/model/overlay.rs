@@ -75,6 +75,26 @@ pub(crate) trait Dealer {
     fn next_job(&mut self) -> Option<Self::Job>;
 }
 
+/// The pixels of the next job from position `next` of a plan with
+/// `total` available and a coarse level of `coarse`: the coarse level goes
+/// out whole at the start, [`COARSE_JOBS`] pieces a worker (the workers
+/// compute it while the main thread redraws the map; pieces small enough
+/// that the costly corners spread over all workers), then `chunk` at a time.
+pub(crate) fn job_len(
+    next: usize,
+    coarse: usize,
+    total: usize,
+    chunk: usize,
+    workers: usize,
+) -> usize {
+    if next < coarse {
+        (coarse - next).min(coarse.div_ceil(COARSE_JOBS as usize * workers))
+    } else {
+        chunk
+    }
+    .min(total - next)
+}
+
 /// Jobs for every worker with fewer than [`IN_FLIGHT`] map jobs out (while
 /// the coarse level lasts: [`COARSE_JOBS`]), as far as `d` has work:
 /// `(worker, job)`, round robin; `load` is raised for each job.
@@ -304,17 +324,7 @@ impl Dealer for Overlay {
         if self.next >= total {
             return None;
         }
-        // the coarse level goes out whole at the start, COARSE_JOBS pieces
-        // a worker: the workers compute it while the main thread redraws
-        // the map (a reply waits for that redraw anyway); pieces small
-        // enough that the costly corners of the plane spread over both
-        let n = if self.next < self.coarse {
-            let jobs = COARSE_JOBS as usize * self.workers;
-            (self.coarse - self.next).min(self.coarse.div_ceil(jobs))
-        } else {
-            self.chunk
-        }
-        .min(total - self.next);
+        let n = job_len(self.next, self.coarse, total, self.chunk, self.workers);
         let pixels = self.plan.order()[self.next..self.next + n]
             .iter()
             .flat_map(|&(i, j)| [i, j])
