@@ -13,8 +13,8 @@
 //! not the default or the robot is not of the family (its d3 × d4 plane is
 //! then a class map too: the family's WT regions do not apply).
 
+use crate::model::dealer::{deal, job_len, Dealer};
 pub use crate::model::map_axes::{default_range, AxisRange, MapAxes, COLUMNS, ROWS};
-use crate::model::overlay::{deal, job_len, Dealer};
 use ortho3r_core::maps::class_plan::ClassPlan;
 use ortho3r_core::maps::classes::{CellClass, ClassMap, MapSpec, RobotParams};
 use serde::{Deserialize, Serialize};

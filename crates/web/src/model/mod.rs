@@ -10,6 +10,7 @@
 
 pub mod class_map;
 pub mod class_panel;
+pub mod dealer;
 pub mod design;
 pub mod design_form;
 pub mod general_panels;

@@ -187,8 +187,8 @@ fn the_overlay_runs_in_workers_and_drops_stale_replies() {
     let mut s = PageState::new(2);
     let u = update(&mut s, Msg::Overlay(Some(MapIndex::KinvMax)), 0.0);
     let jobs = posts(&u);
-    let in_flight = crate::model::overlay::IN_FLIGHT as usize;
-    let coarse_jobs = crate::model::overlay::COARSE_JOBS as usize;
+    let in_flight = crate::model::dealer::IN_FLIGHT as usize;
+    let coarse_jobs = crate::model::dealer::COARSE_JOBS as usize;
     let coarse = s.overlay.as_ref().unwrap().coarse;
     assert_eq!(
         jobs.len(),
@@ -323,7 +323,7 @@ fn a_wheel_step_restarts_the_overlay_once_and_the_status_clears_when_off() {
 
 #[test]
 fn a_restart_waits_for_the_workers_and_a_failed_job_stops_the_map_with_a_message() {
-    let coarse_jobs = crate::model::overlay::COARSE_JOBS as usize;
+    let coarse_jobs = crate::model::dealer::COARSE_JOBS as usize;
     let mut s = PageState::new(2);
     let first = posts(&update(&mut s, Msg::Overlay(Some(MapIndex::KinvMean)), 0.0));
     assert_eq!(first.len(), 2 * coarse_jobs);
