@@ -123,6 +123,32 @@ impl Robot {
         }
     }
 
+    /// The lines `θ3 = β` of the torus on which the end point lies on axis
+    /// 2 whatever θ2 (radians, in `(−π, π]`), for a robot with `α3 = ±90°`
+    /// and `r3 = 0` (to 1e-9) and `d4 ≥ d3`: `β = ±acos(−d3/d4)`, one line
+    /// `β = π` when `d3 = d4`; none otherwise. In frame 2 the end point is
+    /// then `(u, v, w) = (d3 + d4·c3, 0, ±d4·s3)`, so the column of θ2 in
+    /// `J` is `u` times a vector of θ2 alone: `det J = u·B` and the lines
+    /// `u = 0` are singular for every θ2, each mapped to one section point
+    /// (the family's, docs/model.md §3).
+    pub fn axis2_lines(&self) -> Vec<f64> {
+        if !self.reaches_axis2() {
+            return Vec::new();
+        }
+        let beta = (-self.d3 / self.d4).clamp(-1.0, 1.0).acos();
+        if beta >= PI {
+            vec![PI]
+        } else {
+            vec![-beta, beta]
+        }
+    }
+
+    /// Whether the end point reaches axis 2 along whole lines of the torus
+    /// ([`Robot::axis2_lines`] is not empty).
+    pub fn reaches_axis2(&self) -> bool {
+        self.sc3.1.abs() < 1e-9 && self.r3.abs() < 1e-9 * self.length_scale() && self.d4 >= self.d3
+    }
+
     /// The orthogonal manipulator this robot is, when it is exactly one of
     /// the family (`α2 = −π/2`, `α3 = π/2`, `r3 = 0`): its answers are the
     /// family's closed forms.

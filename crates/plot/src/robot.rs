@@ -144,6 +144,17 @@ pub fn joint_space<DB: DrawingBackend>(
                 .map_err(pe)?;
         }
     }
+    // where the end reaches axis 2: the lines θ3 = β, singular for every θ2
+    // (each maps to one section point), not among the curves
+    for beta in s.robot.axis2_lines() {
+        let d = beta.to_degrees().min(180.0);
+        chart
+            .draw_series(LineSeries::new(
+                [(-180.0, d), (180.0, d)],
+                rgb(palette::AXIS2_LINES).stroke_width(2),
+            ))
+            .map_err(pe)?;
+    }
     let cusps = ortho3r_core::general::singular::cusps_by_turning(&s.robot, &s.curves);
     chart
         .draw_series(cusps.iter().map(|c| {

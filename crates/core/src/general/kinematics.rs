@@ -147,6 +147,10 @@ pub struct DetColumn {
     dd: [f64; 4],
     /// `det J` along the column, `[a0, a1, b1]` of `a0 + a1·c2 + b1·s2`.
     trig: [f64; 3],
+    /// For a robot whose end reaches axis 2 ([`Robot::reaches_axis2`]):
+    /// `B = det J / u` along the column (`[b0, b1, b2]` of `b0 + b1·c2 +
+    /// b2·s2`) and the θ3-derivatives of those coefficients.
+    factored: Option<([f64; 3], [f64; 3])>,
 }
 
 impl DetColumn {
@@ -184,6 +188,59 @@ impl DetColumn {
                 ca * dw * v + 0.5 * sa * dg0 * u,
                 ca * dw * u - 0.5 * sa * dg0 * v,
             ],
+            // v = 0 there: each coefficient of `trig` is u times these
+            factored: r.reaches_axis2().then(|| {
+                let dd_g0 = -2.0 * r.d3 * r.d4 * c3 + 2.0 * r.r2 * w_dd;
+                (
+                    [sa * du, 0.5 * sa * dg0, ca * dw],
+                    [-sa * r.d4 * c3, 0.5 * sa * dd_g0, ca * w_dd],
+                )
+            }),
+        }
+    }
+
+    /// The function whose zeros are the singular curves drawn in the
+    /// section: `det J`, or `B = det J / u` for a robot whose end reaches
+    /// axis 2 (the lines `u = 0` left out: each maps to one section
+    /// point). At `(sin θ2, cos θ2)`.
+    pub fn curve_at(&self, s2: f64, c2: f64) -> f64 {
+        match &self.factored {
+            Some(([b0, b1, b2], _)) => b0 + b1 * c2 + b2 * s2,
+            None => self.at(s2, c2),
+        }
+    }
+
+    /// Which side of the singular set `(sin θ2, cos θ2)` is on: the sign of
+    /// `det J` (±1), or for a robot whose end reaches axis 2 `sign B +
+    /// 2·sign u` (±1, ±3); 0 on the set.
+    pub fn side(&self, s2: f64, c2: f64) -> i8 {
+        let sign = |x: f64| {
+            if x > 0.0 {
+                1
+            } else if x < 0.0 {
+                -1
+            } else {
+                0
+            }
+        };
+        match &self.factored {
+            Some(_) => {
+                let (b, u) = (sign(self.curve_at(s2, c2)), sign(self.u));
+                if b == 0 || u == 0 {
+                    0
+                } else {
+                    b + 2 * u
+                }
+            }
+            None => sign(self.at(s2, c2)),
+        }
+    }
+
+    /// The gradient `(∂/∂θ2, ∂/∂θ3)` of [`DetColumn::curve_at`].
+    pub fn curve_gradient(&self, s2: f64, c2: f64) -> [f64; 2] {
+        match &self.factored {
+            Some(([_, b1, b2], [e0, e1, e2])) => [-b1 * s2 + b2 * c2, e0 + e1 * c2 + e2 * s2],
+            None => self.gradient(s2, c2),
         }
     }
 
@@ -294,6 +351,15 @@ pub fn det_gradient(r: &Robot, theta2: f64, theta3: f64) -> [f64; 2] {
     DetColumn::new(r, theta3).gradient(s2, c2)
 }
 
+/// [`DetColumn::curve_at`] and [`DetColumn::curve_gradient`] at
+/// `(θ2, θ3)`: `det J` and its gradient, or `det J / u` and its gradient
+/// for a robot whose end reaches axis 2.
+pub fn curve_with_gradient(r: &Robot, theta2: f64, theta3: f64) -> (f64, [f64; 2]) {
+    let (s2, c2) = theta2.sin_cos();
+    let col = DetColumn::new(r, theta3);
+    (col.curve_at(s2, c2), col.curve_gradient(s2, c2))
+}
+
 /// `det J` and its gradient at `(θ2, θ3)`, from one column.
 pub fn det_with_gradient(r: &Robot, theta2: f64, theta3: f64) -> (f64, [f64; 2]) {
     let (s2, c2) = theta2.sin_cos();
@@ -358,6 +424,46 @@ pub(crate) mod tests {
                 .unwrap()
             })
             .collect()
+    }
+
+    /// Where the end reaches axis 2, `det J = u·B` with `u = d3 + d4·c3`
+    /// (the determinant of the DH Jacobian by the closed form, itself
+    /// checked below), and `B`'s gradient is its finite differences.
+    #[test]
+    fn where_the_end_reaches_axis_2_det_j_is_u_times_the_curve_function() {
+        for (k, r) in robots(20).into_iter().enumerate() {
+            let a3 = if k % 2 == 0 { PI / 2.0 } else { -PI / 2.0 };
+            let r = Robot::new(r.alpha2, a3, r.d3, r.d3 + r.d4, r.r2, 0.0).unwrap();
+            assert!(r.reaches_axis2() && r.axis2_lines().len() == 2);
+            for beta in r.axis2_lines() {
+                assert!((r.d3 + r.d4 * beta.cos()).abs() < 1e-12, "{r:?}");
+            }
+            for i in 0..15 {
+                let (t2, t3) = (0.43 * i as f64 - 3.0, -0.71 * i as f64 + 2.5);
+                let col = DetColumn::new(&r, t3);
+                let (s2, c2) = t2.sin_cos();
+                let u = r.d3 + r.d4 * t3.cos();
+                let scale = r.length_scale().powi(3);
+                let b = col.curve_at(s2, c2);
+                assert!((u * b - det_j(&r, t2, t3)).abs() < 1e-12 * scale, "{r:?}");
+                let h = 1e-6;
+                let f = |a: f64, c: f64| curve_with_gradient(&r, a, c).0;
+                let fd = [
+                    (f(t2 + h, t3) - f(t2 - h, t3)) / (2.0 * h),
+                    (f(t2, t3 + h) - f(t2, t3 - h)) / (2.0 * h),
+                ];
+                let g = col.curve_gradient(s2, c2);
+                for d in 0..2 {
+                    assert!((g[d] - fd[d]).abs() < 1e-6 * scale, "{r:?} {g:?} {fd:?}");
+                }
+            }
+        }
+        // any other robot: the curve function is det J itself
+        for r in robots(10) {
+            assert!(!r.reaches_axis2());
+            let col = DetColumn::new(&r, 0.7);
+            assert_eq!(col.curve_at(0.3, 0.2), col.at(0.3, 0.2));
+        }
     }
 
     #[test]

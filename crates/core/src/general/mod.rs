@@ -176,7 +176,13 @@ pub fn section_sketch(r: &Robot) -> SectionSketch {
 /// The sampled analysis of any robot (the family's too, for the tests).
 pub fn sampled(r: &Robot) -> GeneralGeometry {
     let curves = singular::curves(r, TORUS_GRID);
-    let aspects = singular::aspects_of_curves(&curves);
+    // the lines where the end is on axis 2 bound aspects too, and are not
+    // among the curves
+    let aspects = if r.reaches_axis2() {
+        singular::AspectGrid::new(r, TORUS_GRID).count
+    } else {
+        singular::aspects_of_curves(&curves)
+    };
     sampled_with(r, &curves, aspects)
 }
 
@@ -188,10 +194,12 @@ pub fn sampled_with(r: &Robot, curves: &[singular::Curve], aspects: usize) -> Ge
     let node_points = singular::nodes(r, curves, &cusps);
     let (regions, counts) = regions::section_regions(r, curves);
     let l = r.length_scale();
+    // det J scales as L³; B = det J / u as L²
+    let scale = if r.reaches_axis2() { l * l } else { l.powi(3) };
     let generic = curves.iter().all(|c| {
         c.joints.iter().all(|p| {
-            let g = kinematics::det_gradient(r, p[0], p[1]);
-            g[0] * g[0] + g[1] * g[1] > (1e-6 * l.powi(3)).powi(2)
+            let (_, g) = kinematics::curve_with_gradient(r, p[0], p[1]);
+            g[0] * g[0] + g[1] * g[1] > (1e-6 * scale).powi(2)
         })
     });
     GeneralGeometry {
@@ -218,6 +226,12 @@ mod tests {
     /// Family manipulators at least `margin` from every surface, with
     /// d3 > d4 (no m = 0 lines: see [`super`]'s note on them).
     fn family_away(margin: f64, n: usize) -> Vec<Manipulator> {
+        family_where(margin, n, |m| m.d3() > m.d4())
+    }
+
+    /// Family manipulators at least `margin` from every surface for which
+    /// `keep` holds.
+    fn family_where(margin: f64, n: usize, keep: fn(&Manipulator) -> bool) -> Vec<Manipulator> {
         let mut out = Vec::new();
         let mut k = 0u32;
         while out.len() < n && k < 10_000 {
@@ -229,7 +243,7 @@ mod tests {
                 0.1 + 2.0 * f(k + 11, 53),
             )
             .unwrap();
-            if m.d3() > m.d4() && crate::classify::nearest_surface(&m).distance() >= margin {
+            if keep(&m) && crate::classify::nearest_surface(&m).distance() >= margin {
                 out.push(m);
             }
         }
@@ -259,6 +273,39 @@ mod tests {
             (5..40).contains(&cuspidal) && total >= 20,
             "{cuspidal} cuspidal, {total} cusps"
         );
+    }
+
+    /// Robots whose end point reaches axis 2 (`α3 = ±90°`, `r3 = 0`,
+    /// `d4 > d3`, any α2): `det J` vanishes on whole lines θ3 = const, each
+    /// mapped to one section point. Contouring `det J` itself, the turning
+    /// method found 12–24 "cusps" there (noise along the lines and corners
+    /// at their crossings) where the triple roots found 2–4.
+    #[test]
+    fn the_two_cusp_methods_agree_where_the_end_reaches_axis_2() {
+        let mut total = 0;
+        for r in kinematics::tests::robots(30) {
+            let mut d3 = r.d3().min(2.0);
+            if (d3 - 1.0).abs() < 0.1 {
+                d3 += 0.2; // d3 = d2 is a crossing of the bracket's branches
+            }
+            let d4 = d3 * (1.1 + 0.4 * r.d4().fract());
+            let a3 = if r.alpha3() > 0.0 { 0.5 } else { -0.5 } * std::f64::consts::PI;
+            let r = Robot::new(r.alpha2(), a3, d3, d4, r.r2(), 0.0).unwrap();
+            assert_eq!(r.axis2_lines().len(), 2, "{r:?}");
+            let c = singular::curves(&r, TORUS_GRID);
+            let a = singular::cusps_by_turning(&r, &c);
+            let b = singular::cusps_by_triple_roots(&r, &c);
+            assert_eq!(a.len(), b.len(), "{r:?}");
+            total += a.len();
+            for p in &a {
+                let close = b.iter().any(|q| {
+                    (p.point[0] - q.point[0]).hypot(p.point[1] - q.point[1])
+                        < 1e-2 * r.length_scale()
+                });
+                assert!(close, "{r:?}: cusp {p:?} not found by the triple roots");
+            }
+        }
+        assert!(total >= 10, "{total} cusps to compare");
     }
 
     #[test]
@@ -300,6 +347,32 @@ mod tests {
             assert_eq!(a.four_solution_region, g.four_solution_region, "{m:?}");
             assert_eq!(a.cavity, g.cavity, "{m:?}");
         }
+    }
+
+    /// With d3 < d4 the family's end reaches axis 2 on the lines
+    /// `θ3 = ±acos(−d3/d4)`: the closed forms (which factor `m` out and
+    /// count each line's section point as a node) against the sampled
+    /// analysis of `B = det J / u`.
+    #[test]
+    fn where_the_end_reaches_axis_2_the_sampled_analysis_finds_the_familys_counts() {
+        let family = family_where(0.02, 25, |m| m.d3() < 0.97 * m.d4() && m.d3() > 0.1);
+        assert_eq!(family.len(), 25);
+        let mut cusps = 0;
+        for m in family {
+            let g = crate::topology::geometry(&m);
+            let r = Robot::family(&m);
+            assert_eq!(r.axis2_lines().len(), 2, "{m:?}");
+            let a = sampled(&r);
+            assert_eq!(
+                (a.cusps, a.nodes, a.aspects),
+                (g.cusps, g.nodes, g.aspects),
+                "{m:?}"
+            );
+            assert_eq!(a.four_solution_region, g.four_solution_region, "{m:?}");
+            assert_eq!(a.cavity, g.cavity, "{m:?}");
+            cusps += a.cusps;
+        }
+        assert!(cusps >= 20, "{cusps} cusps");
     }
 
     #[test]

@@ -5,7 +5,13 @@
 //! **Curves.** `det J` is sampled on an `n × n` grid of the torus and
 //! contoured (marching squares, saddle cells split by the cell's centre
 //! value); every crossing is moved onto `det J = 0` by Newton steps along
-//! the gradient. Each curve is a closed loop on the torus.
+//! the gradient. Each curve is a closed loop on the torus. For a robot
+//! whose end point reaches axis 2 along whole lines of the torus
+//! ([`Robot::axis2_lines`]: `det J = u·B`), `B` is contoured instead: the
+//! lines are singular (they bound aspects, [`AspectGrid`]) but each maps to
+//! one section point, and contouring `det J` across them would trace
+//! stationary runs and corners at their crossings with `B = 0`, where the
+//! image's velocity is noise.
 //!
 //! **Cusps, two ways.** Along a curve the image moves with velocity
 //! `J₂·t` (`J₂ = ∂(ρ, z)/∂(θ2, θ3)`, `t` the curve's tangent); at a cusp it
@@ -19,7 +25,7 @@
 //! from cusps and from axis 1 (`ρ > 1e-6·L`).
 
 use super::ik::trig_coefficients;
-use super::kinematics::{det_j, det_with_gradient, section_point, DetColumn};
+use super::kinematics::{curve_with_gradient, section_point, DetColumn};
 use crate::math::angle::wrap;
 use crate::robot::Robot;
 use serde::Serialize;
@@ -53,6 +59,16 @@ pub struct CuspPoint {
 /// `h = 2π/n`, row-major with θ2 along the rows and θ3 down the columns
 /// (one [`DetColumn`] per θ3, one `sin_cos` per θ2).
 pub fn det_grid(r: &Robot, n: usize, offset: f64) -> Vec<f64> {
+    grid_of(r, n, offset, DetColumn::at)
+}
+
+/// [`DetColumn::curve_at`] on the grid of [`det_grid`]: what the curves
+/// are contoured from.
+fn curve_grid(r: &Robot, n: usize) -> Vec<f64> {
+    grid_of(r, n, 0.0, DetColumn::curve_at)
+}
+
+fn grid_of<T>(r: &Robot, n: usize, offset: f64, f: fn(&DetColumn, f64, f64) -> T) -> Vec<T> {
     let h = 2.0 * PI / n as f64;
     let trig: Vec<(f64, f64)> = (0..n)
         .map(|i| (-PI + h * i as f64 + offset).sin_cos())
@@ -60,7 +76,7 @@ pub fn det_grid(r: &Robot, n: usize, offset: f64) -> Vec<f64> {
     let mut d = Vec::with_capacity(n * n);
     for j in 0..n {
         let col = DetColumn::new(r, -PI + h * j as f64 + offset);
-        d.extend(trig.iter().map(|&(s2, c2)| col.at(s2, c2)));
+        d.extend(trig.iter().map(|&(s2, c2)| f(&col, s2, c2)));
     }
     d
 }
@@ -70,7 +86,7 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     let n = n.max(16);
     let h = 2.0 * PI / n as f64;
     let at = |i: usize| -PI + h * (i % n) as f64;
-    let d = det_grid(r, n, 0.0);
+    let d = curve_grid(r, n);
     let val = |i: usize, j: usize| d[(j % n) * n + (i % n)];
     // crossing ids: horizontal edge (i, j)-(i+1, j) is 2(j·n + i), vertical
     // edge (i, j)-(i, j+1) is 2(j·n + i) + 1
@@ -188,10 +204,11 @@ pub fn curves(r: &Robot, n: usize) -> Vec<Curve> {
     out
 }
 
-/// Newton steps along the gradient from `p` onto `det J = 0`.
+/// Newton steps along the gradient from `p` onto the curves
+/// ([`DetColumn::curve_at`] = 0).
 fn onto_curve(r: &Robot, mut p: [f64; 2]) -> [f64; 2] {
     for _ in 0..4 {
-        let (d, g) = det_with_gradient(r, p[0], p[1]);
+        let (d, g) = curve_with_gradient(r, p[0], p[1]);
         let gg = g[0] * g[0] + g[1] * g[1];
         if gg == 0.0 || !gg.is_finite() {
             break;
@@ -238,7 +255,7 @@ fn image_velocities(r: &Robot, c: &Curve) -> (Vec<[f64; 2]>, f64) {
             first_phi = phi;
         }
         last_phi = Some(phi);
-        let g = col.gradient(s2, c2);
+        let g = col.curve_gradient(s2, c2);
         let nt = (g[0] * g[0] + g[1] * g[1]).sqrt().max(1e-300);
         let mut t = [-g[1] / nt, g[0] / nt];
         // along the loop's order: the central step (the points are in order)
@@ -447,7 +464,11 @@ pub fn aspects_of_curves(curves: &[Curve]) -> usize {
 /// The aspects of a robot on an `n × n` cell grid of the torus: each cell
 /// (sampled at its centre) labelled by its connected sign region of
 /// `det J` (0-based, in the order of the cells; a cell exactly on
-/// `det J = 0` is `usize::MAX`).
+/// `det J = 0` is `usize::MAX`). For a robot whose end reaches axis 2
+/// (`det J = u·B`) the regions are those of the pair of signs of `B` and
+/// `u` ([`DetColumn::side`]): where a line `u = 0` crosses a curve `B = 0`
+/// the opposite quadrants share the sign of `det J`, and a sign grid joins
+/// them through the crossing's cells.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AspectGrid {
     n: usize,
@@ -462,18 +483,7 @@ impl AspectGrid {
     pub fn new(r: &Robot, n: usize) -> AspectGrid {
         let n = n.max(16);
         let h = 2.0 * PI / n as f64;
-        let sign: Vec<i8> = det_grid(r, n, 0.5 * h)
-            .into_iter()
-            .map(|d| {
-                if d > 0.0 {
-                    1
-                } else if d < 0.0 {
-                    -1
-                } else {
-                    0
-                }
-            })
-            .collect();
+        let sign: Vec<i8> = grid_of(r, n, 0.5 * h, DetColumn::side);
         let mut uf = crate::math::unionfind::UnionFind::new(n * n);
         for j in 0..n {
             for i in 0..n {
@@ -534,14 +544,8 @@ impl AspectGrid {
         let h = 2.0 * PI / self.n as f64;
         let cell = |t: f64| (((t + PI) / h).floor() as i64).rem_euclid(n);
         let (i, j) = (cell(theta2), cell(theta3));
-        let d = det_j(r, theta2, theta3);
-        let want: i8 = if d > 0.0 {
-            1
-        } else if d < 0.0 {
-            -1
-        } else {
-            0
-        };
+        let (s2, c2) = theta2.sin_cos();
+        let want = DetColumn::new(r, theta3).side(s2, c2);
         let at = |i: i64, j: i64| (j.rem_euclid(n) * n + i.rem_euclid(n)) as usize;
         for ring in 0..=3i64 {
             for dj in -ring..=ring {

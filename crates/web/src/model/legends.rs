@@ -88,6 +88,9 @@ fn general(id: &str, g: &crate::model::robot_edit::General) -> Vec<(String, Rgb)
         .map(|k| (format!("singular curve {}", k + 1), palette::posture(k)));
     if id == "joint-legend" {
         let mut out: Vec<(String, Rgb)> = curves.collect();
+        if g.scene.robot.reaches_axis2() {
+            out.push(("m = 0 lines (end on axis 2)".into(), palette::AXIS2_LINES));
+        }
         out.push(("aspects: one pastel each".into(), palette::aspect(0)));
         if geo.cusps > 0 {
             out.push(("▲ cusp postures".into(), palette::CUSP));
