@@ -60,6 +60,12 @@ pub struct DesignArgs {
         allow_hyphen_values = true
     )]
     limits: Option<String>,
+    /// The twists and offset of every design (absent: the family's):
+    /// outside the family no --wt and no margin; a class constraint
+    /// (--cuspidal, --no-cavity, --no-axial-void) must hold at each
+    /// design's neighbours at ±0.1 % of d3, d4, r2 too.
+    #[command(flatten)]
+    twists: crate::general::Twists,
     /// Objective tolerance of the front (default 0.005).
     #[arg(long, value_name = "T", allow_negative_numbers = true)]
     tolerance: Option<f64>,
@@ -112,6 +118,16 @@ impl DesignArgs {
         let mut q = text.query().map_err(|e| e.to_string())?;
         if let Some(l) = &self.limits {
             q.limits = ortho3r_core::limits::Limits::parse(l).map_err(|e| e.to_string())?;
+        }
+        if self.twists.given() {
+            let t = &self.twists;
+            let deg = ortho3r_core::robot::degrees;
+            q.twists = Some(ortho3r_core::design::Twists {
+                alpha2: deg(t.alpha2.unwrap_or(-90.0)),
+                alpha3: deg(t.alpha3.unwrap_or(90.0)),
+                r3: t.r3.unwrap_or(0.0),
+            });
+            q.validate().map_err(|e| e.to_string())?;
         }
         Ok(q)
     }
@@ -167,9 +183,16 @@ pub fn run(args: DesignArgs) -> Result<String, String> {
         let mut v = v;
         if let Some(q) = v["query"].as_object_mut() {
             q.remove("limits");
+            q.remove("twists");
         }
         if !s.query.limits.is_none() {
             v["limits"] = serde_json::json!(s.query.limits.degrees());
+        }
+        // the twists in degrees, as every command writes them
+        if let Some(t) = s.query.general_twists() {
+            v["alpha2"] = t.alpha2.to_degrees().into();
+            v["alpha3"] = t.alpha3.to_degrees().into();
+            v["r3"] = t.r3.into();
         }
         return Ok(format!(
             "{}\n",
@@ -208,7 +231,8 @@ fn row_json(r: &Reported) -> serde_json::Value {
     m.insert("d3".into(), e.d3.into());
     m.insert("d4".into(), e.d4.into());
     m.insert("r2".into(), e.r2.into());
-    m.insert("wt".into(), e.wt.label().into());
+    // null outside the family
+    m.insert("wt".into(), e.wt.map(|t| t.label()).into());
     m.insert("cuspidal".into(), e.cuspidal.into());
     for o in Objective::ALL {
         m.insert(o.name().into(), e.value(o).into());
@@ -274,7 +298,7 @@ fn text(s: &Search, front: &[Reported], ms: f64) -> String {
             e.d3,
             e.d4,
             e.r2,
-            e.wt.label(),
+            e.wt.map_or("—", |t| t.label()),
             if e.cuspidal { "yes" } else { "no" },
             in_box,
             s.query

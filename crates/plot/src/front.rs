@@ -20,8 +20,11 @@ pub struct FrontPoint {
     pub y: f64,
     /// Third objective (colour), if any.
     pub c: Option<f64>,
-    /// Its topology (the colour without a third objective).
-    pub wt: Topology,
+    /// Its topology (the colour without a third objective; none outside
+    /// the family, where [`FrontPoint::cuspidal`] colours it).
+    pub wt: Option<Topology>,
+    /// It has cusps.
+    pub cuspidal: bool,
     /// On a face of the parameter box: drawn hollow.
     pub on_bound: bool,
 }
@@ -85,6 +88,7 @@ impl FrontData {
                 y: r.eval.value(y),
                 c: c.map(|c| r.eval.value(c)),
                 wt: r.eval.wt,
+                cuspidal: r.eval.cuspidal,
                 on_bound: !r.on_bound.is_empty(),
             })
             .collect();
@@ -173,7 +177,7 @@ pub fn draw<DB: DrawingBackend>(
     for p in scene.points {
         let col = match p.c {
             Some(c) => palette::scale(((c - c0) / (c1 - c0).max(1e-12)).clamp(0.0, 1.0)),
-            None => palette::topology(p.wt),
+            None => class_colour(p),
         };
         // filled in its colour; a thick black outline when on a face of
         // the box, a thin grey one otherwise
@@ -203,6 +207,15 @@ pub fn draw<DB: DrawingBackend>(
     Ok(view)
 }
 
+/// A design's colour without a colour objective: its topology's, or
+/// outside the family whether it is cuspidal (two posture colours).
+fn class_colour(p: &FrontPoint) -> palette::Rgb {
+    match p.wt {
+        Some(t) => palette::topology(t),
+        None => palette::posture(if p.cuspidal { 1 } else { 0 }),
+    }
+}
+
 /// The legend: the topologies on the front (without a colour objective)
 /// and what a black ring means, in the corner of the plot area that covers
 /// the fewest designs (the front itself is never under it).
@@ -214,14 +227,31 @@ fn legend<DB: DrawingBackend>(
 ) -> PlotResult<()> {
     let mut entries: Vec<(RGBColor, ShapeStyle, String)> = Vec::new();
     if scene.points.iter().all(|p| p.c.is_none()) {
-        let mut wts: Vec<Topology> = scene.points.iter().map(|p| p.wt).collect();
-        wts.sort();
-        wts.dedup();
-        for wt in wts {
+        let mut classes: Vec<(Option<Topology>, bool)> = scene
+            .points
+            .iter()
+            .map(|p| (p.wt, p.wt.is_none() && p.cuspidal))
+            .collect();
+        classes.sort();
+        classes.dedup();
+        for (wt, cuspidal) in classes {
+            let label = match wt {
+                Some(t) => t.label(),
+                None if cuspidal => "cuspidal",
+                None => "not cuspidal",
+            };
+            let p = FrontPoint {
+                x: 0.0,
+                y: 0.0,
+                c: None,
+                wt,
+                cuspidal,
+                on_bound: false,
+            };
             entries.push((
-                rgb(palette::topology(wt)),
+                rgb(class_colour(&p)),
                 rgb(palette::GUIDE).stroke_width(1),
-                wt.label().to_string(),
+                label.to_string(),
             ));
         }
     }
@@ -324,7 +354,8 @@ mod tests {
             x,
             y,
             c: None,
-            wt: Topology::WT3,
+            wt: Some(Topology::WT3),
+            cuspidal: true,
             on_bound: false,
         };
         let inside = |(lx, ly): (i32, i32), p: &FrontPoint| {
@@ -367,14 +398,16 @@ mod tests {
                 x: 0.1,
                 y: 0.5,
                 c: None,
-                wt: Topology::WT3,
+                wt: Some(Topology::WT3),
+                cuspidal: true,
                 on_bound: false,
             },
             FrontPoint {
                 x: 0.2,
                 y: 0.3,
                 c: None,
-                wt: Topology::WT8,
+                wt: Some(Topology::WT8),
+                cuspidal: true,
                 on_bound: true,
             },
         ];

@@ -507,7 +507,7 @@ fn design<'py>(
         d.set_item("d3", e.d3)?;
         d.set_item("d4", e.d4)?;
         d.set_item("r2", e.r2)?;
-        d.set_item("wt", e.wt.label())?;
+        d.set_item("wt", e.wt.map(|t| t.label()))?;
         d.set_item("cuspidal", e.cuspidal)?;
         for o in ortho3r_core::design::Objective::ALL {
             d.set_item(o.name(), e.value(o))?;

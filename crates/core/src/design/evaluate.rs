@@ -1,55 +1,29 @@
 //! One design evaluated: the values of every objective a query needs and
 //! whether it satisfies the constraints.
 
+use super::evaluation::bounds_hold;
+pub use super::evaluation::Evaluation;
 use super::query::{Objective, Query, TaskDisc};
 use crate::classify::{classify, nearest_surface, Topology};
 use crate::indices::{kinv_max_map, kinv_mean_tol, kinv_stats, proportions, proportions_search};
 use crate::maps::{MAP_KINV_TOL, MAP_QUAD_TOL};
 use crate::params::Manipulator;
 use crate::topology::Analysis;
-use serde::{Deserialize, Serialize};
-
-/// One evaluated design.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Evaluation {
-    /// d3.
-    pub d3: f64,
-    /// d4.
-    pub d4: f64,
-    /// r2.
-    pub r2: f64,
-    /// Analytic topology.
-    pub wt: Topology,
-    /// The topology has cusps.
-    pub cuspidal: bool,
-    /// Objective values in [`Objective::ALL`] order (`NaN`: not computed).
-    pub values: [f64; 10],
-    /// Every constraint holds.
-    pub feasible: bool,
-    /// For a query with joint stops: whether the design is cuspidal within
-    /// them (when the query needed it; [`super::within`]).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cuspidal_within_limits: Option<bool>,
-}
-
-impl Evaluation {
-    /// Value of an objective (`NaN` when not computed).
-    pub fn value(&self, o: Objective) -> f64 {
-        self.values[o.index()]
-    }
-}
 
 /// Evaluates the design `p = [d3, d4, r2]` for `query`: the indices the
 /// query needs, K⁻¹ to the maps' 1e-3 (`all`: every index, K⁻¹ to 1e-4),
 /// and the constraints.
 pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
+    if let Some(t) = query.general_twists() {
+        return super::general::evaluate_general(query, t, p, all);
+    }
     let [d3, d4, r2] = p;
     let mut values = [f64::NAN; 10];
     let infeasible = |wt, values| Evaluation {
         d3,
         d4,
         r2,
-        wt,
+        wt: Some(wt),
         cuspidal: false,
         values,
         feasible: false,
@@ -98,7 +72,7 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
         d3,
         d4,
         r2,
-        wt,
+        wt: Some(wt),
         cuspidal,
         values,
         feasible,
@@ -117,18 +91,6 @@ fn cuspidal_may_hold(query: &Query, cuspidal: bool) -> bool {
         (Some(true), false) => cuspidal,
         (Some(false), false) => true,
     }
-}
-
-/// Every bound of the query holds for `values`.
-fn bounds_hold(query: &Query, values: &[f64; 10]) -> bool {
-    query.bounds.iter().all(|b| {
-        let v = values[b.objective.index()];
-        if b.at_least {
-            v >= b.limit
-        } else {
-            v <= b.limit
-        }
-    })
 }
 
 /// The constraints that do not depend on the stops: no axial void, the

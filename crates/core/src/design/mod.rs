@@ -29,11 +29,15 @@
 //!
 //! The modules: [`query`] (objectives, senses, constraints, the box),
 //! [`syntax`] (the one text form of a query, for every front end),
-//! [`mod@evaluate`] (one design's values and feasibility), [`within`] (the
-//! same within joint stops), [`mod@pareto`]
+//! [`mod@evaluate`] (one design's values and feasibility; [`evaluation`] what
+//! they hold), [`within`] (the
+//! same within joint stops), [`general`] (a study outside the family: any
+//! twists α2, α3 and offset r3), [`mod@pareto`]
 //! (dominance and fronts) and [`search`] (the state machine).
 
 pub mod evaluate;
+pub mod evaluation;
+pub mod general;
 pub mod pareto;
 pub mod query;
 pub mod report;
@@ -43,7 +47,9 @@ pub mod within;
 
 pub use evaluate::{evaluate, task_fits, Evaluation};
 pub use pareto::{dominates, dominates_by, pareto};
-pub use query::{Bound, Goal, Objective, Query, Sense, TaskDisc, DEFAULT_BOX, DEFAULT_TOLERANCE};
+pub use query::{
+    Bound, Goal, Objective, Query, Sense, TaskDisc, Twists, DEFAULT_BOX, DEFAULT_TOLERANCE,
+};
 pub use report::Reported;
 pub use search::Search;
 

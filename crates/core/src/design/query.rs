@@ -173,6 +173,33 @@ pub struct TaskDisc {
     pub four: bool,
 }
 
+/// What a study keeps fixed besides its box of `(d3, d4, r2)`: the twists
+/// α2, α3 (radians) and the offset r3 of every design. The family's
+/// (`−π/2`, `π/2`, 0) is a family study.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Twists {
+    /// Twist between axes 1 and 2, radians.
+    pub alpha2: f64,
+    /// Twist between axes 2 and 3, radians.
+    pub alpha3: f64,
+    /// Offset along axis 3 (units of d2).
+    pub r3: f64,
+}
+
+impl Twists {
+    /// The paper's family: `α2 = −π/2`, `α3 = π/2`, `r3 = 0`.
+    pub const FAMILY: Twists = Twists {
+        alpha2: -std::f64::consts::FRAC_PI_2,
+        alpha3: std::f64::consts::FRAC_PI_2,
+        r3: 0.0,
+    };
+
+    /// The robot of these twists with lengths `p = [d3, d4, r2]`.
+    pub fn robot(&self, p: [f64; 3]) -> Result<crate::robot::Robot> {
+        crate::robot::Robot::new(self.alpha2, self.alpha3, p[0], p[1], p[2], self.r3)
+    }
+}
+
 /// A design question: objectives, constraints and the parameter box.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Query {
@@ -200,6 +227,13 @@ pub struct Query {
     /// ([`super::within`]).
     #[serde(default, skip_serializing_if = "Limits::is_none")]
     pub limits: Limits,
+    /// The twists and offset of every design (none: the family's). Outside
+    /// the family a design is analysed by the sampled analysis of any 3R
+    /// ([`super::general`]): no topology WT, no `margin` (the family's
+    /// surfaces), and a class constraint must hold at the design's
+    /// neighbours too.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub twists: Option<Twists>,
 }
 
 /// The default box of a study (the paper's range): d3, d4 ∈ (0, 5], r2 ∈ [0, 4]
@@ -236,7 +270,14 @@ impl Query {
             boxes: DEFAULT_BOX,
             tolerance: DEFAULT_TOLERANCE,
             limits: Limits::NONE,
+            twists: None,
         }
+    }
+
+    /// The twists of a study outside the family (`None` for the family's,
+    /// given or not).
+    pub fn general_twists(&self) -> Option<Twists> {
+        self.twists.filter(|t| *t != Twists::FAMILY)
     }
 
     /// Checks the query: 1–3 distinct objectives, a valid box, finite
@@ -290,6 +331,36 @@ impl Query {
         }
         if self.wt.as_ref().is_some_and(|w| w.is_empty()) {
             return bad("the topology list is empty".into());
+        }
+        if let Some(t) = self.general_twists() {
+            self.validate_general(t)?;
+        }
+        Ok(())
+    }
+
+    /// What a study outside the family cannot ask: topologies and the
+    /// margin name the family's classes and surfaces; the twists must make
+    /// a valid robot.
+    fn validate_general(&self, t: Twists) -> Result<()> {
+        let bad = |m: String| Err(Error::InvalidQuery(m));
+        let robot = format!(
+            "α2 = {}°, α3 = {}°, r3 = {}",
+            short(t.alpha2.to_degrees()),
+            short(t.alpha3.to_degrees()),
+            short(t.r3)
+        );
+        if let Err(e) = t.robot([1.0, 1.0, 1.0]) {
+            return bad(format!("the robots' twists: {e}"));
+        }
+        if self.wt.is_some() {
+            return bad(format!(
+                "topologies WT1–WT9 are the classes of the paper's family (α2 = −90°, α3 = 90°,                  r3 = 0); the robots of this study ({robot}) are outside it: constrain cuspidal,                  cavity or axial void instead"
+            ));
+        }
+        if self.uses(Objective::Margin) {
+            return bad(format!(
+                "margin is the distance to the family's classification surfaces, which robots                  with {robot} do not have: outside the family a design's class is checked at its                  neighbours instead"
+            ));
         }
         Ok(())
     }
@@ -360,10 +431,11 @@ impl Query {
                 short(b.limit)
             ));
         }
-        if !self
-            .bounds
-            .iter()
-            .any(|b| b.objective == Objective::Margin && b.at_least)
+        if self.general_twists().is_none()
+            && !self
+                .bounds
+                .iter()
+                .any(|b| b.objective == Objective::Margin && b.at_least)
         {
             parts.push(format!(
                 "margin >= {DEFAULT_MIN_MARGIN} (every design keeps its class)"
@@ -395,6 +467,15 @@ impl Query {
                 short(d[1][1]),
                 short(d[2][0]),
                 short(d[2][1])
+            ));
+        }
+        if let Some(t) = self.general_twists() {
+            parts.push(format!(
+                "robots with alpha2 = {}°, alpha3 = {}°, r3 = {} (class held at ±{} of the lengths)",
+                short(t.alpha2.to_degrees()),
+                short(t.alpha3.to_degrees()),
+                short(t.r3),
+                short(super::general::NEIGHBOUR),
             ));
         }
         let b = self.boxes;

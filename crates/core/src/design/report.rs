@@ -40,7 +40,8 @@ impl Reported {
 
     /// Its fields under [`Reported::COLUMNS`], numbers in full precision
     /// (the shortest decimals that read back the same; "" for a value not
-    /// computed), `cuspidal` as `true`/`false`, the faces joined by `;`.
+    /// computed, and for `wt` outside the family), `cuspidal` as
+    /// `true`/`false`, the faces joined by `;`.
     pub fn fields(&self) -> Vec<String> {
         let e = &self.eval;
         let num = |v: f64| {
@@ -54,7 +55,8 @@ impl Reported {
             num(e.d3),
             num(e.d4),
             num(e.r2),
-            e.wt.label().to_string(),
+            // empty outside the family, as in the class maps' CSV
+            e.wt.map_or("", |t| t.label()).to_string(),
             e.cuspidal.to_string(),
         ];
         f.extend(Objective::ALL.iter().map(|&o| num(e.value(o))));

@@ -18,7 +18,7 @@ fn with_values(values: [f64; 10], feasible: bool) -> Evaluation {
         d3: 1.0,
         d4: 1.0,
         r2: 1.0,
-        wt: Topology::WT3,
+        wt: Some(Topology::WT3),
         cuspidal: true,
         values,
         feasible,

@@ -51,7 +51,12 @@ pub(crate) fn evaluate_within(
     values: &mut [f64; 10],
 ) -> (bool, Option<bool>) {
     let l = &query.limits;
-    if all || query.uses(Objective::KinvMean) || query.uses(Objective::KinvMax) {
+    if l.is_none() && (all || query.uses(Objective::KinvMean) || query.uses(Objective::KinvMax)) {
+        // a study outside the family without stops: the whole torus
+        let k = crate::general::kinv::kinv_stats(r);
+        values[Objective::KinvMean.index()] = k.mean;
+        values[Objective::KinvMax.index()] = k.max;
+    } else if all || query.uses(Objective::KinvMean) || query.uses(Objective::KinvMax) {
         let k = if all {
             kinv_in_box(r, l)
         } else {
@@ -60,7 +65,10 @@ pub(crate) fn evaluate_within(
         values[Objective::KinvMean.index()] = k.mean;
         values[Objective::KinvMax.index()] = k.max;
     }
-    if all || query.needs_proportions() {
+    // without stops (a study outside the family) the proportions of a
+    // reported design only when the study uses one: each takes a grid of
+    // the section (about 0.3 s)
+    if query.needs_proportions() || (all && !l.is_none()) {
         let (area, volume) = if all {
             let p = proportions_in_box(r, l);
             (p.area, p.volume)
@@ -81,7 +89,8 @@ pub(crate) fn evaluate_within(
     }
     let mut ok = true;
     let mut within = None;
-    if query.cuspidal.is_some() || all {
+    // without stops the robot's cusps decide (in the caller)
+    if !l.is_none() && (query.cuspidal.is_some() || all) {
         let w = cuspidal
             && if all {
                 within_limits(r, l).is_some()

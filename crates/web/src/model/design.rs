@@ -276,7 +276,7 @@ fn cell(r: &Reported, col: &str, digits: usize) -> String {
         "d3" => num(e.d3),
         "d4" => num(e.d4),
         "r2" => num(e.r2),
-        "wt" => e.wt.label().into(),
+        "wt" => e.wt.map_or("—", |t| t.label()).into(),
         "cuspidal" => if e.cuspidal { "yes" } else { "no" }.into(),
         "on_bound" => r.on_bound.join(" "),
         o => Objective::from_name(o)
@@ -305,7 +305,7 @@ pub fn order(front: &[Reported], q: &Query, col: &str, reverse: bool) -> Vec<usi
             "d3" => e.d3,
             "d4" => e.d4,
             "r2" => e.r2,
-            "wt" => e.wt as u8 as f64,
+            "wt" => e.wt.map_or(-1.0, |t| t as u8 as f64),
             "cuspidal" => f64::from(u8::from(e.cuspidal)),
             "on_bound" => r.on_bound.len() as f64,
             o => Objective::from_name(o).map(|o| e.value(o)).unwrap_or(0.0),

@@ -144,6 +144,23 @@ pub fn humanise(text: &str) -> String {
     out
 }
 
+/// The line over the studio saying which robots it designs: the family's,
+/// or those of the robot editor's twists `t` (no WT, no margin; a class
+/// held at the neighbours; slower).
+pub fn studied_robots(t: &crate::model::robot_edit::Twist) -> String {
+    if t.is_family() {
+        return "Designs of the orthogonal family (α2 = −90°, α3 = 90°, r3 = 0) over d3, d4, r2."
+            .into();
+    }
+    let short = ortho3r_core::error::short;
+    format!(
+        "Designs robots with α2 = {}°, α3 = {}°, r3 = {} (the robot editor's) over d3, d4, r2:          no topologies WT1–WT9 (the family's classes) and no margin; a class asked for          (cuspidal, no cavity, no axial void) must hold at ±0.1 % of each length too. A study          takes seconds (the family's a fraction of one).",
+        short(t.alpha2),
+        short(t.alpha3),
+        short(t.r3)
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

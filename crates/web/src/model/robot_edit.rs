@@ -8,8 +8,9 @@
 //! analysis ([`ortho3r_plot::robot`]), the read-outs give its counts and
 //! say *cuspidal* or not (no WT label, no surfaces), the arm draws its
 //! links in the postures shown, the path lab and the posture change follow
-//! the robot's own kinematics, and the path lab's comparison (a move in the
-//! family's plane) says it follows the family only.
+//! the robot's own kinematics, the design studio designs robots of these
+//! twists (its picks keep them), and the path lab's comparison (a move in
+//! the family's plane) says it follows the family only.
 
 use crate::model::hash::parse_number;
 use ortho3r_core::general::indices::{kinv_stats, GeneralKinv};
@@ -63,6 +64,28 @@ impl Twist {
             alpha2: turn(num("alpha2", a2, -90.0)?),
             alpha3: turn(num("alpha3", a3, 90.0)?),
             r3: num("r3", r3, 0.0)? + 0.0,
+        })
+    }
+
+    /// The design studio's twists: `None` for the family's (a family
+    /// study, WT labels and margins), else the core's radians.
+    pub fn study(&self) -> Option<ortho3r_core::design::Twists> {
+        let deg = ortho3r_core::robot::degrees;
+        (!self.is_family()).then(|| ortho3r_core::design::Twists {
+            alpha2: deg(self.alpha2),
+            alpha3: deg(self.alpha3),
+            r3: self.r3,
+        })
+    }
+
+    /// The page's twists of a study's (`None`: the family's), in degrees
+    /// rounded to 1e-9 (the radians of a typed 87° read back as 87).
+    pub fn of_study(t: Option<ortho3r_core::design::Twists>) -> Twist {
+        let round = |v: f64| (v * 1e9).round() / 1e9 + 0.0;
+        t.map_or(Twist::FAMILY, |t| Twist {
+            alpha2: round(t.alpha2.to_degrees()),
+            alpha3: round(t.alpha3.to_degrees()),
+            r3: t.r3,
         })
     }
 

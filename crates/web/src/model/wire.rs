@@ -106,7 +106,7 @@ pub(crate) mod nan_evaluations {
         d3: f64,
         d4: f64,
         r2: f64,
-        wt: Topology,
+        wt: Option<Topology>,
         cuspidal: bool,
         values: [Option<f64>; 10],
         feasible: bool,

@@ -71,6 +71,27 @@ pub fn fill_form(doc: &Document, t: &QueryText) {
     set_field(doc, "design-r2", &t.r2);
 }
 
+/// Which robots the studio designs, and the margin (the family's surfaces)
+/// greyed out in the objective lists for another robot. The topology boxes
+/// stay as they are (a study refuses fewer than all nine ticked, saying
+/// why; disabled, unticked ones could not be ticked again).
+pub fn robots(doc: &Document, s: &PageState) {
+    crate::browser::dom::set_text(
+        doc,
+        "design-robots",
+        &crate::model::design_form::studied_robots(&s.twist),
+    );
+    let general = !s.twist.is_family();
+    let selector = "#design-form option[value=margin]";
+    for el in elements(doc, selector) {
+        if general {
+            let _ = el.set_attribute("disabled", "");
+        } else {
+            let _ = el.remove_attribute("disabled");
+        }
+    }
+}
+
 /// Redraws the table of the front (sorted) and the status attributes.
 pub fn render(doc: &Document, s: &PageState) {
     if let Some(el) = doc.get_element_by_id("design-status") {

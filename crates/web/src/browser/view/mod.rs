@@ -107,6 +107,9 @@ pub fn render(
     if r.texts || r.status {
         status::render(&sc.doc, s);
     }
+    if r.texts {
+        design::robots(&sc.doc, s);
+    }
     if r.section {
         lab::render(&sc.doc, s);
     }

@@ -156,15 +156,21 @@ fn design_hover(s: &PageState) -> String {
         return "Hover over the front to read a design; click to select it.".into();
     };
     let e = &r.eval;
-    let mut out = format!(
-        "d3 = {:.4}, d4 = {:.4}, r2 = {:.4}: {}",
-        e.d3,
-        e.d4,
-        e.r2,
-        e.wt.label()
-    );
-    if e.cuspidal {
-        out += " (cuspidal)";
+    let mut out = format!("d3 = {:.4}, d4 = {:.4}, r2 = {:.4}", e.d3, e.d4, e.r2);
+    match e.wt {
+        Some(t) => {
+            out += &format!(": {}", t.label());
+            if e.cuspidal {
+                out += " (cuspidal)";
+            }
+        }
+        None => {
+            out += if e.cuspidal {
+                ": cuspidal"
+            } else {
+                ": not cuspidal"
+            }
+        }
     }
     // the goals by the names people read (mean K⁻¹ = 0.2451, …)
     for g in &d.search.query.goals {

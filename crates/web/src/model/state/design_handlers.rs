@@ -67,8 +67,9 @@ pub(super) fn design_run(s: &mut PageState, text: QueryText, now: f64) -> Update
         Ok(q) => q,
         Err(e) => return design_refused(s, crate::model::design_form::plain_error(&e)),
     };
-    // the robot's stops go with its study
+    // the robot's stops and twists go with its study
     q.limits = s.limits;
+    q.twists = s.twist.study();
     s.design_error.clear();
     s.design_stale = false;
     s.design_text = QueryText::of(&q);
@@ -191,8 +192,13 @@ pub(super) fn design_pick(s: &mut PageState, k: usize, now: f64) -> Update {
     };
     let (d3, d4, r2) = (r.eval.d3, r.eval.d4, r.eval.r2);
     s.design_selected = Some(k);
-    // the studio's designs are of the orthogonal family
-    s.twist = Default::default();
+    // a design is a robot of the study's twists (the family's, or those
+    // the study was run with)
+    let twists = s
+        .design
+        .as_ref()
+        .and_then(|d| d.search.query.general_twists());
+    s.twist = crate::model::robot_edit::Twist::of_study(twists);
     let mut u = try_select(s, d3, d4, r2, true, now);
     u.redraw = u.redraw.or(front_redraw());
     u
@@ -292,8 +298,10 @@ pub(super) fn design_from_hash(s: &mut PageState, h: &str, now: f64) -> Update {
     match ortho3r_core::design::syntax::from_hash(h) {
         None => Update::default(),
         Some(Ok(mut q)) => {
-            // the study's stops are the robot's (the `lim` key)
+            // the study's stops and twists are the robot's (the `lim`,
+            // `a2`, `a3` and `r3` keys)
             q.limits = s.limits;
+            q.twists = s.twist.study();
             let same = s.design.as_ref().is_some_and(|d| d.search.query == q);
             if same {
                 Update::default()

@@ -1313,3 +1313,95 @@ fn compare_without_a_path_says_why_that_manipulator() {
     assert_eq!(s.man().d3(), 3.0);
     assert!(s.lab.message.is_empty(), "{}", s.lab.message);
 }
+
+#[test]
+fn a_design_study_of_a_twisted_robot_designs_robots_of_its_twists() {
+    use crate::model::design::answer;
+    let mut s = PageState::new(2);
+    let twisted = Msg::Apply {
+        d3: "2".into(),
+        d4: "1.5".into(),
+        r2: "1".into(),
+        twist: ["-90".into(), "87".into(), "0".into()],
+        limits: Default::default(),
+    };
+    update(&mut s, twisted, 0.0);
+    assert!(s.general.is_some());
+    let line = crate::model::design_form::studied_robots(&s.twist);
+    assert!(
+        line.contains("α3 = 87°") && line.contains("no margin"),
+        "{line}"
+    );
+    let text = QueryText {
+        maximize: "kinv_mean".into(),
+        minimize: "length".into(),
+        cuspidal: "yes".into(),
+        d3: "1.8:2.4".into(),
+        d4: "1.2:1.8".into(),
+        r2: "1:1".into(),
+        ..QueryText::default()
+    };
+    // a topology is the family's word: refused with a sentence saying so
+    let wt = QueryText {
+        wt: "WT3".into(),
+        ..text.clone()
+    };
+    update(&mut s, Msg::DesignRun(wt), 0.0);
+    assert!(
+        s.design_error.contains("family") && s.design.is_none(),
+        "{}",
+        s.design_error
+    );
+    let u = update(&mut s, Msg::DesignRun(text), 0.0);
+    assert!(s.design_error.is_empty(), "{}", s.design_error);
+    let mut pending: Vec<(usize, DesignJob)> = u
+        .effects
+        .into_iter()
+        .filter_map(|e| match e {
+            Effect::PostDesign { worker, job } => Some((worker, job)),
+            _ => None,
+        })
+        .collect();
+    // the workers are told the twists (in radians)
+    let tw = pending[0].1.query.twists.unwrap();
+    assert!((tw.alpha3.to_degrees() - 87.0).abs() < 1e-12 && tw.r3 == 0.0);
+    let mut t = 1.0;
+    while let Some((k, job)) = pending.pop() {
+        t += 1.0;
+        let u = update(&mut s, Msg::DesignWorker(k, answer(&job)), t);
+        pending.extend(u.effects.into_iter().filter_map(|e| match e {
+            Effect::PostDesign { worker, job } => Some((worker, job)),
+            _ => None,
+        }));
+    }
+    let d = s.design.as_ref().unwrap();
+    assert!(d.done() && !d.front.is_empty());
+    assert!(d
+        .front
+        .iter()
+        .all(|r| r.eval.wt.is_none() && r.eval.cuspidal));
+    let (d3, d4) = (d.front[0].eval.d3, d.front[0].eval.d4);
+    // back to the family's twists, then a pick: the design is a robot of
+    // the study's twists, not the family's
+    update(&mut s, Msg::Family, t);
+    assert!(s.general.is_none());
+    update(&mut s, Msg::DesignPick(0), t);
+    assert_eq!(
+        (s.twist.alpha2, s.twist.alpha3, s.twist.r3),
+        (-90.0, 87.0, 0.0)
+    );
+    assert!((s.man().d3() - d3).abs() < 1e-4 && (s.man().d4() - d4).abs() < 1e-4);
+    let g = s.general.as_ref().expect("the general robot is shown");
+    assert!(g.scene.geometry.cusps > 0);
+    s.design_hover = Some(0);
+    let texts = crate::model::readouts::texts(&s);
+    let hover = &texts
+        .iter()
+        .find(|(id, _)| *id == "design-hover")
+        .unwrap()
+        .1;
+    assert!(
+        hover.contains(": cuspidal") && !hover.contains("WT"),
+        "{hover}"
+    );
+}
