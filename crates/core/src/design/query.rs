@@ -354,12 +354,16 @@ impl Query {
         }
         if self.wt.is_some() {
             return bad(format!(
-                "topologies WT1–WT9 are the classes of the paper's family (α2 = −90°, α3 = 90°,                  r3 = 0); the robots of this study ({robot}) are outside it: constrain cuspidal,                  cavity or axial void instead"
+                "topologies WT1–WT9 are the classes of the paper's family (α2 = −90°, α3 = 90°, \
+                 r3 = 0); the robots of this study ({robot}) are outside it: constrain cuspidal, \
+                 cavity or axial void instead"
             ));
         }
         if self.uses(Objective::Margin) {
             return bad(format!(
-                "margin is the distance to the family's classification surfaces, which robots                  with {robot} do not have: outside the family a design's class is checked at its                  neighbours instead"
+                "margin is the distance to the family's classification surfaces, which robots \
+                 with {robot} do not have: outside the family a design's class is checked at its \
+                 neighbours instead"
             ));
         }
         Ok(())

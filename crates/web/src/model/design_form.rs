@@ -154,7 +154,10 @@ pub fn studied_robots(t: &crate::model::robot_edit::Twist) -> String {
     }
     let short = ortho3r_core::error::short;
     format!(
-        "Designs robots with α2 = {}°, α3 = {}°, r3 = {} (the robot editor's) over d3, d4, r2:          no topologies WT1–WT9 (the family's classes) and no margin; a class asked for          (cuspidal, no cavity, no axial void) must hold at ±0.1 % of each length too. A study          takes seconds (the family's a fraction of one).",
+        "Designs robots with α2 = {}°, α3 = {}°, r3 = {} (the robot editor's) over d3, d4, r2: \
+         no topologies WT1–WT9 (the family's classes) and no margin; a class asked for \
+         (cuspidal, no cavity, no axial void) must hold at ±0.1 % of each length too. A study \
+         takes seconds (the family's a fraction of one).",
         short(t.alpha2),
         short(t.alpha3),
         short(t.r3)
