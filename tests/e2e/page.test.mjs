@@ -907,6 +907,60 @@ test('design study: bad input is explained, the default search is timed (reporte
   await done(page);
 });
 
+test('design study of a twisted robot: it designs robots of the editor\'s twists, equals the CLI, a pick keeps the twists (timing reported)', async () => {
+  const page = await newPage();
+  await load(page, '#d3=2&d4=1.5&r2=1&a3=87');
+  // the studio says which robots it designs; the family's margin is greyed out
+  assert.match(await text(page, 'design-robots'), /α3 = 87°/);
+  assert.ok(await page.evaluate(() => document.querySelector('#design-obj-1 option[value="margin"]').disabled));
+  await page.selectOption('#design-obj-1', 'kinv_mean');
+  await page.selectOption('#design-sense-1', 'max');
+  await page.selectOption('#design-obj-2', 'length');
+  await page.selectOption('#design-sense-2', 'min');
+  await page.selectOption('#design-cuspidal', 'yes');
+  await page.fill('#design-d3', '1.8:2.4');
+  await page.fill('#design-d4', '1.2:1.8');
+  await page.fill('#design-r2', '1:1');
+  // a topology names the family's classes: unticking one is explained
+  await page.setChecked('#design-wt-WT5', false);
+  await page.click('#design-run');
+  await page.waitForFunction(() => /classes of the paper's family/.test(document.getElementById('design-error').textContent));
+  await page.setChecked('#design-wt-WT5', true);
+  await page.press('#design-r2', 'Enter');
+  const t = await designDone(page, 300000);
+  assert.equal(await text(page, 'design-error'), '');
+  console.log(`design search of a twisted robot (α3 = 87°) in the page (2 workers): first front ${t.first} ms, refined ${t.full} ms, ${t.front} designs`);
+  // the CLI's study of the same robots: the same best mean K⁻¹
+  const c = cli('design', '--alpha3', '87', '--maximize', 'kinv_mean', '--minimize', 'length', '--cuspidal', 'yes',
+    '--d3', '1.8:2.4', '--d4', '1.2:1.8', '--r2', '1:1', '--json');
+  assert.equal(c.alpha3, 87);
+  const best = Math.max(...c.front.map(d => d.kinv_mean));
+  const head = await page.evaluate(() => [...document.querySelectorAll('#design-table th')].map(th => th.dataset.sort));
+  const table = await page.evaluate(() => [...document.querySelectorAll('#design-rows tr')].map(tr => [...tr.children].map(td => td.textContent)));
+  assert.equal(table.length, t.front);
+  const pageBest = Math.max(...table.map(r => Number(r[head.indexOf('kinv_mean')])));
+  assert.ok(Math.abs(pageBest - best) < 1e-3, `page ${pageBest} vs CLI ${best}`);
+  assert.ok(Math.abs(t.front - c.front.length) <= Math.max(3, 0.2 * c.front.length), `fronts of ${t.front} and ${c.front.length}`);
+  // no topology outside the family: every row's WT is —, every design cuspidal
+  assert.ok(table.every(r => r[head.indexOf('wt')] === '—' && r[head.indexOf('cuspidal')] === 'yes'), JSON.stringify(table[0]));
+  // pick a design with the keyboard: the robot of the study's twists is selected
+  const second = table[1];
+  await page.focus('#design-rows tr:nth-child(2)');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(d => Math.abs(Number(document.getElementById('val-d3').textContent) - d) < 1e-3,
+    Number(second[head.indexOf('d3')]));
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  const h = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
+  assert.equal(h.get('a3'), '87', 'the pick keeps the twists');
+  assert.equal(await page.inputValue('#a3-input'), '87');
+  assert.equal(await text(page, 'val-cuspidal'), 'yes');
+  assert.equal(await text(page, 'val-wt'), '—');
+  // the read-outs of the picked robot are the CLI's
+  const k = cli('classify', String(h.get('d3')), String(h.get('d4')), '1', '--alpha3', '87', '--json');
+  assert.equal(await text(page, 'val-cusps'), String(k.geometry.cusps));
+  await done(page);
+});
+
 test('panels export as SVG and PNG files', async () => {
   const page = await newPage();
   await load(page, '#d3=2.491&d4=4.781&r2=1');
