@@ -361,6 +361,21 @@ test('any 3R: typing alpha3 = 87 redraws every panel for that robot, read-outs e
   const lab = cli('path', '2', '1.5', '1', '--csv', csv, '--alpha3', '87', '--json');
   assert.match(lab.verdict, /changes posture/, `the CLI on the page's loop: ${lab.verdict}`);
   unlinkSync(csv);
+  // Compare: the nearest non-cuspidal robot of the same twists follows the
+  // same loop and keeps every posture; the CLI agrees; again: back
+  await page.click('#path-compare');
+  await page.waitForFunction(() => document.getElementById('path-msg').textContent.includes('same twists'));
+  await page.waitForFunction(() => document.body.dataset.state === 'ready' && !location.hash.startsWith('#d3=2&d4=1.5&'));
+  assert.equal(await page.inputValue('#a3-input'), '87', 'the twists stay');
+  assert.equal(await text(page, 'val-cuspidal'), 'no');
+  assert.doesNotMatch(await text(page, 'path-verdict'), /changes posture/);
+  const hc = new URLSearchParams((await page.evaluate(() => location.hash)).slice(1));
+  const nc = cli('classify', hc.get('d3'), hc.get('d4'), '1', '--alpha3', '87', '--json');
+  assert.equal(nc.cuspidal, false, `the CLI on (${hc.get('d3')}, ${hc.get('d4')})`);
+  assert.match(await text(page, 'path-compare'), /Back to \(2, 1.5, 1\)/);
+  await page.click('#path-compare');
+  await page.waitForFunction(() => location.hash.startsWith('#d3=2&d4=1.5&r2=1') && document.body.dataset.state === 'ready');
+  assert.match(await text(page, 'path-verdict'), /changes posture/);
   await page.click('#path-clear');
   await page.waitForFunction(() => !location.hash.includes('path='));
   // the posture change: the robot's own, animated (the arm moves)

@@ -7,13 +7,15 @@
 //! ([`Robot::as_family`]), and with the sampled general analysis otherwise.
 //! Near the family the two agree (tested).
 //!
-//! **The family's m = 0 lines.** When `d3 ≤ d4` the family's end point
-//! reaches axis 2 along two whole lines of the torus (`u = v = 0`), each
-//! mapped to one section point that the family counts as a node. Any twist
-//! or offset away from the family (`v ≠ 0`) opens each line into a curve
-//! hugging it, whose image is a small closed curve about that point: the
-//! sampled analysis then counts what it finds there, which need not be the
-//! family's node. The agreement tests use `d3 > d4`.
+//! **The m = 0 lines.** When `d3 ≤ d4` the family's end point reaches
+//! axis 2 along two whole lines of the torus (`u = v = 0`), each mapped to
+//! one section point that the family counts as a node; so does any robot
+//! with `α3 = ±90°`, `r3 = 0` ([`Robot::axis2_lines`]), whose curves are
+//! then traced on `det J / u` (see [`singular`]) — the family's counts are
+//! found (tested for `d3 < d4` too). Any other twist or offset (`v ≠ 0`)
+//! opens each line into a curve hugging it, whose image is a small closed
+//! curve about that point: the sampled analysis then counts what it finds
+//! there, which need not be the family's node.
 //!
 //! **Cuspidal** means having a cusp (for a generic robot, the existence of
 //! a cusp point is necessary and sufficient for the robot to change
@@ -25,6 +27,7 @@ pub mod ik;
 pub mod indices;
 pub mod kinematics;
 pub mod kinv;
+pub mod nearest;
 pub mod regions;
 pub mod singular;
 

@@ -9,8 +9,8 @@
 //! say *cuspidal* or not (no WT label, no surfaces), the arm draws its
 //! links in the postures shown, the path lab and the posture change follow
 //! the robot's own kinematics, the design studio designs robots of these
-//! twists (its picks keep them), and the path lab's comparison (a move in
-//! the family's plane) says it follows the family only.
+//! twists (its picks keep them), and the path lab's comparison moves to the
+//! nearest non-cuspidal robot of the same twists.
 
 use crate::model::hash::parse_number;
 use ortho3r_core::general::indices::{kinv_stats, GeneralKinv};
@@ -33,9 +33,6 @@ impl Default for Twist {
         Twist::FAMILY
     }
 }
-
-/// What the page says where a panel follows the family's kinematics only.
-pub const FAMILY_ONLY: &str = "follows the orthogonal family's robots (α2 = −90°, α3 = 90°, r3 = 0) for now: press “family” to return to it";
 
 impl Twist {
     /// The family's −90°, 90°, 0.
@@ -259,13 +256,27 @@ mod tests {
         let again = ortho3r_core::path::track_robot(&s.general.as_ref().unwrap().robot, &path);
         assert_eq!(again.changes_posture(), t.changes_posture());
         assert!(!read(&s)["path-verdict"].contains("orthogonal family"));
-        // the comparison with the family's neighbours says it cannot
+        // Compare: the nearest non-cuspidal robot of the same twists (no
+        // cusp by the triple roots either), the same loop followed by it
+        // keeps every posture; again: back
         update(&mut s, Msg::PathCompare, 1.2);
-        assert!(
-            read(&s)["path-msg"].contains("orthogonal family"),
-            "{}",
-            read(&s)["path-msg"]
-        );
+        let msg = read(&s)["path-msg"].clone();
+        assert!(msg.contains("same twists"), "{msg}");
+        assert_eq!(s.twist.alpha3, 87.0);
+        let q = s.general.as_ref().expect("still a general robot").robot;
+        assert_ne!((q.d3(), q.d4()), (2.0, 1.5));
+        let c = ortho3r_core::general::singular::curves(&q, 256);
+        assert!(ortho3r_core::general::singular::cusps_by_triple_roots(&q, &c).is_empty());
+        assert!(msg.contains("reaches every point"), "{msg}");
+        let (_, t) = s
+            .lab
+            .tracked
+            .as_ref()
+            .expect("the loop, followed by the neighbour");
+        assert!(!t.changes_posture(), "{q:?}");
+        update(&mut s, Msg::PathCompare, 1.25);
+        assert_eq!((s.man().d3(), s.man().d4()), (2.0, 1.5));
+        assert_eq!(s.twist.alpha3, 87.0);
         update(&mut s, Msg::PathClear, 1.3);
         // the arm draws the general robot's postures: by default its max K⁻¹
         let (postures, caption) = crate::model::panels::arm_postures(&s);

@@ -374,6 +374,7 @@ impl PageState {
 }
 
 mod class_handlers;
+mod compare;
 mod design_handlers;
 mod gestures;
 mod map_handlers;

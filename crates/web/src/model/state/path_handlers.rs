@@ -1,7 +1,6 @@
 //! The path lab's messages (the bodies of [`super::update`]).
 
 use super::handlers::{stop_anim, write_hash};
-use super::select::select;
 use super::*;
 use crate::model::path_lab::LabRobot;
 use crate::model::path_lab::{parse_points, MAX_VERTICES};
@@ -255,73 +254,6 @@ pub(super) fn path_animate(s: &mut PageState) -> Update {
         redraw: Redraw::LAB,
         effects,
     }
-}
-
-pub(super) fn path_compare(s: &mut PageState, now: f64) -> Update {
-    let man = s.man();
-    // again: back to the manipulator the comparison came from
-    if let Some((from, to)) = s.lab.compared_from {
-        if to == (man.d3(), man.d4(), man.r2()) {
-            s.lab.compared_from = None;
-            s.lab.message.clear();
-            if let Ok(m) = Manipulator::new(from.0, from.1, from.2) {
-                let mut u = select(s, m, true, now);
-                u.redraw.texts = true;
-                return u;
-            }
-        }
-    }
-    // the nearest non-cuspidal manipulator that reaches the whole path (else
-    // the nearest at all)
-    let reaches = |n: &Manipulator| {
-        s.lab.tracked.as_ref().is_none_or(|(p, _)| {
-            p.points().iter().all(|q| {
-                ortho3r_core::kinematics::ik::solution_count(n, q[0].hypot(q[1]), q[2]) > 0
-            })
-        })
-    };
-    let has_path = s.lab.tracked.is_some();
-    let with_path = ortho3r_core::classify::nearest_non_cuspidal_with(&man, reaches);
-    let reaches_all = with_path.is_some();
-    let found = with_path.or_else(|| ortho3r_core::classify::nearest_non_cuspidal(&man));
-    match found {
-        Some(m) if m == man => {
-            s.lab.message = "this manipulator is already non-cuspidal".into();
-            Update::texts()
-        }
-        Some(m) => {
-            // the page's lengths have 4 decimals (the URL's)
-            let r4 = |v: f64| (v * 1e4).round() / 1e4;
-            let m = Manipulator::new(r4(m.d3()), r4(m.d4()), m.r2()).unwrap_or(m);
-            let mut u = select(s, m, true, now);
-            s.lab.compared_from = Some(((man.d3(), man.d4(), man.r2()), (m.d3(), m.d4(), m.r2())));
-            s.lab.message = compare_reason(&man, &m, has_path, reaches_all);
-            u.redraw.texts = true;
-            u
-        }
-        None => {
-            s.lab.message = "no non-cuspidal manipulator was found near this one".into();
-            Update::texts()
-        }
-    }
-}
-
-/// Why Compare chose `to` for `from`: the rule of
-/// [`ortho3r_core::classify::nearest_non_cuspidal`] in one sentence, with
-/// the distance in the (d3, d4) plane.
-fn compare_reason(from: &Manipulator, to: &Manipulator, has_path: bool, reaches: bool) -> String {
-    let dist = (to.d3() - from.d3()).hypot(to.d4() - from.d4());
-    let which = match (has_path, reaches) {
-        (true, true) => "that reaches every point of the path",
-        (true, false) => "(none nearby reaches the whole path: some points are out of its reach)",
-        (false, _) => "(draw a path to see how each posture follows it)",
-    };
-    format!(
-        "Compared with the nearest non-cuspidal manipulator with the same r2 = {}, \
-         {:.2} away in the (d3, d4) plane and at least 2 % from every surface, {which}",
-        (to.r2() * 1e4).round() / 1e4,
-        dist
-    )
 }
 
 /// The lab's part of a URL hash: sets the path it names, clears the path

@@ -2,6 +2,7 @@
 //! message to the handlers of its feature.
 
 use super::class_handlers::{class_msg, sync_classes};
+use super::compare::path_compare;
 use super::design_handlers::*;
 use super::gestures::{map_pointer, section_pointer};
 use super::handlers::*;
@@ -11,19 +12,6 @@ use super::panel_handlers::{panel_msg, start_posture_change};
 use super::path_handlers::*;
 use super::select::{select, try_select};
 use super::*;
-
-/// The path lab's comparison (a move to a non-cuspidal neighbour in the
-/// family's plane) follows the family: for another robot it says so
-/// rather than answer for the family. (The path lab and the posture change
-/// follow any robot.)
-fn family_only(s: &mut PageState, msg: &Msg) -> Option<Update> {
-    if s.general.is_none() || !matches!(msg, Msg::PathCompare) {
-        return None;
-    }
-    let say = crate::model::robot_edit::FAMILY_ONLY;
-    s.lab.message = format!("The comparison with a non-cuspidal neighbour {say}");
-    Some(Update::texts())
-}
 
 /// Back to the orthogonal family, the lengths kept.
 fn to_family(s: &mut PageState, now: f64) -> Update {
@@ -62,9 +50,6 @@ fn setting(s: &mut PageState, m: Msg) -> Update {
 
 /// Routes `msg` to its feature's handlers.
 fn route(s: &mut PageState, msg: Msg, now: f64) -> Update {
-    if let Some(u) = family_only(s, &msg) {
-        return u;
-    }
     match msg {
         Msg::Hash(h) => on_hash(s, &h, now),
         m @ Msg::Apply { .. } => apply(s, m, now),
