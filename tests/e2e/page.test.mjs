@@ -434,7 +434,7 @@ async function hoverClass(page, x, y) {
   return (await text(page, 'hover')).replace(/^.*?: /, '').replace(/ \(map\)$/, '');
 }
 
-test('an iso-value overlay over a class map: each robot\'s mean K⁻¹ under the classes\' boundaries, its value in the hover equal to the CLI (timing reported)', async () => {
+test('an iso-value overlay over a class map: each robot\'s mean K⁻¹ and 4-solution area under the classes\' boundaries, its value in the hover equal to the CLI (timing reported)', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1&mx=d3:1:3&my=alpha3:80:100');
   await page.waitForFunction(() => document.getElementById('overlay-status').hasAttribute('data-class-full-ms'),
@@ -461,9 +461,25 @@ test('an iso-value overlay over a class map: each robot\'s mean K⁻¹ under the
     const ix = cli('indices', hx, '1.5', '1', '--alpha3', hy, '--json');
     assert.ok(Math.abs(v - ix.kinv_mean) < 3e-3, `(${hx}, ${hy}): the map ${v}, indices ${ix.kinv_mean}`);
   }
-  // the area ratio says where it is mapped
+  // the 4-solution area ratio over the same axes: its value under the
+  // pointer is the CLI's (a fully solved grid of the section) within 5e-3
   await page.selectOption('#overlay', 'prop4');
-  await page.waitForFunction(() => /family's d3 × d4 plane only/.test(document.getElementById('map-note').textContent));
+  await page.waitForFunction(() => location.hash.includes('ov=prop4') && document.getElementById('overlay-status').dataset.fullMs === undefined);
+  await page.waitForFunction(() => document.getElementById('overlay-status').dataset.fullMs !== undefined,
+    null, { timeout: 600000 });
+  console.log(`4-solution area ratio over the class map d3 × α3 (200 × 162): full ${await page.getAttribute('#overlay-status', 'data-full-ms')} ms`);
+  assert.match(await text(page, 'map-note'), /colours: 4-solution area ratio of each robot/);
+  for (const [x, y] of [[2.5, 87], [1.4, 95]]) {
+    const p = await mapPoint(page, x, y);
+    await page.evaluate(() => { document.getElementById('hover').textContent = ''; });
+    await page.mouse.move(p.x, p.y);
+    await page.waitForFunction(() => /\(map\) · 4-solution area ratio = [\d.]+$/.test(document.getElementById('hover').textContent.trim()));
+    const hover = await text(page, 'hover');
+    const [, hx, hy] = hover.match(/^d3 = ([\d.]+), α3 = ([\d.]+)°/);
+    const v = Number(hover.match(/4-solution area ratio = ([\d.]+)$/)[1]);
+    const ix = cli('indices', hx, '1.5', '1', '--alpha3', hy, '--json');
+    assert.ok(Math.abs(v - ix.prop4) < 5e-3, `(${hx}, ${hy}): the map ${v}, indices ${ix.prop4}`);
+  }
   await done(page);
 });
 

@@ -158,6 +158,20 @@ pub fn proportions(r: &Robot) -> Proportions {
     Proportions { change, ..fine }
 }
 
+/// Cells along ρ of [`prop4_map`]'s grid.
+pub const PROP4_MAP_GRID: usize = 160;
+
+/// The 4-solution area ratio for a map: the 4-solution cells of a
+/// [`PROP4_MAP_GRID`]` × 2·`[`PROP4_MAP_GRID`] grid around the images
+/// ([`super::regions::four_solution_area`], solving about a tenth of the
+/// cells) over `π·ρmax²/2`. Within 2.5e-3 of [`proportions`] (tested), in
+/// a few milliseconds instead of about 0.4 s.
+pub fn prop4_map(r: &Robot) -> f64 {
+    let curves = super::singular::curves(r, super::TORUS_GRID);
+    let rm = r.rho_max();
+    super::regions::four_solution_area(r, &curves, PROP4_MAP_GRID) / (0.5 * PI * rm * rm)
+}
+
 fn proportions_on(r: &Robot, nr: usize) -> Proportions {
     let rm = rho_max(r);
     let nz = 2 * nr;
@@ -197,6 +211,33 @@ fn proportions_on(r: &Robot, nr: usize) -> Proportions {
 mod tests {
     use super::*;
     use crate::Manipulator;
+
+    /// The map's quick 4-solution ratio against the solved 400 × 800 grid
+    /// of [`proportions`] (every cell solved), on random robots and on the
+    /// family (whose closed-form ratio is a third reference).
+    #[test]
+    fn the_maps_prop4_is_the_solved_grids() {
+        let mut worst: f64 = 0.0;
+        let mut some_four = 0;
+        for r in super::super::kinematics::tests::robots(14) {
+            let (a, b) = (prop4_map(&r), proportions(&r).prop4);
+            worst = worst.max((a - b).abs());
+            some_four += usize::from(b > 0.01);
+            assert!((a - b).abs() < 2.5e-3, "{r:?}: {a} vs {b}");
+        }
+        for (d3, d4, r2) in [(2.0, 1.5, 1.0), (3.0, 1.7, 1.0), (1.0, 2.0, 0.5)] {
+            let m = Manipulator::new(d3, d4, r2).unwrap();
+            let f = crate::indices::indices(&m).proportions.prop4;
+            let a = prop4_map(&Robot::family(&m));
+            worst = worst.max((a - f).abs());
+            assert!(
+                (a - f).abs() < 2.5e-3,
+                "{m:?}: {a} vs the closed form's {f}"
+            );
+        }
+        assert!(some_four >= 4, "robots with a 4-solution region among them");
+        eprintln!("prop4 for maps: worst difference {worst:.2e}");
+    }
 
     #[test]
     fn on_the_family_the_indices_are_the_familys() {

@@ -201,6 +201,29 @@ impl Padded {
     }
 }
 
+/// The area of the half-section's 4-solution cells (units of d2²) on an
+/// `nr × 2·nr` grid over the images' bounding box (the counts of
+/// [`SectionGrid::counts`], about a tenth of the cells solved): the quick
+/// form of the 4-solution area, for maps.
+pub fn four_solution_area(r: &Robot, curves: &[Curve], nr: usize) -> f64 {
+    let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
+    for c in curves {
+        for p in &c.image {
+            rmax = rmax.max(p[0]);
+            zmax = zmax.max(p[1].abs());
+        }
+    }
+    let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
+    let grid = SectionGrid {
+        nr,
+        nz: 2 * nr,
+        rmax,
+        zmax,
+    };
+    let fours = grid.counts(r, curves).iter().filter(|&&c| c == 4).count();
+    fours as f64 * (rmax / nr as f64) * (2.0 * zmax / (2 * nr) as f64)
+}
+
 /// `((enclosed 0, 2-solution, 4-solution regions, cavity, axial void),
 /// every count seen)` from a grid of the half-section around the images
 /// ([`SECTION_GRID`] ρ cells, twice as many in z).

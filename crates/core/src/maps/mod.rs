@@ -250,7 +250,7 @@ mod tests {
             match index {
                 MapIndex::KinvMean => assert_eq!(v, k.mean),
                 MapIndex::KinvMax => assert_eq!(v, k.max),
-                MapIndex::Prop4 => assert!(v.is_nan()),
+                MapIndex::Prop4 => assert_eq!(v, crate::general::indices::prop4_map(&r)),
             }
             let bad = fam.with(classes::Param::Alpha2, 0.0);
             assert!(index.value_of(&bad, &[]).0.is_nan());
@@ -336,11 +336,10 @@ impl MapIndex {
     /// [`MapIndex::value_from`] for the robot of `p`, any 3R (a map over any
     /// two parameters): for a robot of the family exactly the family's
     /// value; for another, K⁻¹'s mean or max over its torus
-    /// ([`crate::general::kinv::kinv_stats`], to [`crate::general::kinv::KINV_TOL`]).
-    /// `NaN` when `p` is
-    /// no valid robot, and for the 4-solution area ratio of a robot outside
-    /// the family (its sampled proportions take tens of milliseconds: not
-    /// mapped).
+    /// ([`crate::general::kinv::kinv_stats`], to [`crate::general::kinv::KINV_TOL`]),
+    /// or its 4-solution area ratio on the section grid around its images
+    /// ([`crate::general::indices::prop4_map`], within 2.5e-3). `NaN` when
+    /// `p` is no valid robot.
     pub fn value_of(self, p: &classes::RobotParams, hints: &[[f64; 2]]) -> (f64, Vec<[f64; 2]>) {
         let Ok(r) = p.robot() else {
             return (f64::NAN, Vec::new());
@@ -352,7 +351,7 @@ impl MapIndex {
             MapIndex::KinvMean => (crate::general::kinv::kinv_stats(&r).mean, Vec::new()),
             // (no hints: the family's neighbours fold theirs to θ2 ∈ [0, π])
             MapIndex::KinvMax => (crate::general::kinv::kinv_stats(&r).max, Vec::new()),
-            MapIndex::Prop4 => (f64::NAN, Vec::new()),
+            MapIndex::Prop4 => (crate::general::indices::prop4_map(&r), Vec::new()),
         }
     }
 

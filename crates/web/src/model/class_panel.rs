@@ -195,11 +195,6 @@ pub fn note(s: &PageState) -> String {
         ));
     }
     match s.overlay_choice {
-        Some(ortho3r_core::maps::MapIndex::Prop4) => notes.push(
-            "the 4-solution area ratio is mapped on the family's d3 × d4 plane only, for now \
-             (press d3 × d4 and “family”); mean and max K⁻¹ are mapped over any axes"
-                .to_string(),
-        ),
         Some(i) => notes.push(format!(
             "colours: {} of each robot (the scale under the map); black lines: where the class \
              changes",

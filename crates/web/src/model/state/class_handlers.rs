@@ -443,10 +443,23 @@ mod tests {
             .overlay
             .as_ref()
             .is_some_and(|o| o.full_ms.is_some() && o.over.is_some()));
-        // the area ratio is not mapped over these axes, and says so
-        update(&mut s, Msg::Overlay(Some(MapIndex::Prop4)), 2.0);
-        assert!(s.overlay.is_none());
-        assert!(crate::model::class_panel::note(&s).contains("family's d3 × d4 plane only"));
+        // the 4-solution area ratio over these axes too: at sampled cells
+        // within 5e-3 of the robot's ratio on a fully solved 400 × 800 grid
+        let effects = update(&mut s, Msg::Overlay(Some(MapIndex::Prop4)), 2.0).effects;
+        serve(&mut s, effects, 2.0);
+        let o = s
+            .overlay
+            .as_ref()
+            .expect("the area ratio over the class map");
+        assert!(o.full_ms.is_some() && o.over.is_some());
+        for (i, j) in [(20, 30), (120, 100), (180, 20)] {
+            let (x, y) = g.at(i, j);
+            let r = over.params(x, y).robot().unwrap();
+            let want = ortho3r_core::general::indices::proportions(&r).prop4;
+            let got = o.plan.values[j * g.w() + i];
+            assert!((got - want).abs() < 5e-3, "({x}, {y}): {got} vs {want}");
+        }
+        assert!(crate::model::class_panel::note(&s).contains("4-solution area"));
     }
 
     #[test]

@@ -69,10 +69,9 @@ pub(super) fn restart_overlay(s: &mut PageState, now: f64) -> Update {
         s.error = NO_WORKERS.into();
         return Update::texts();
     }
-    // over a class map: its axes and cells (K⁻¹ only, see MapIndex::value_of);
-    // else the family's map at the panel's full resolution (the plan is adaptive)
+    // over a class map: its axes and cells (see MapIndex::value_of); else
+    // the family's map at the panel's full resolution (the plan is adaptive)
     let (grid, over) = match (s.shows_classes(), &s.classes) {
-        (true, _) if index == MapIndex::Prop4 => return Update::texts(),
         (true, None) => return Update::texts(),
         (true, Some(run)) => {
             let sp = run.plan.spec;
