@@ -194,13 +194,12 @@ pub fn note(s: &PageState) -> String {
             p.get(a.y.param)
         ));
     }
-    match s.overlay_choice {
-        Some(i) => notes.push(format!(
+    if let Some(i) = s.overlay_choice {
+        notes.push(format!(
             "colours: {} of each robot (the scale under the map); black lines: where the class \
              changes",
             i.label()
-        )),
-        None => {}
+        ));
     }
     notes.join("; ")
 }
