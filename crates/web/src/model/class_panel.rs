@@ -111,12 +111,29 @@ pub fn draw_base<DB: DrawingBackend>(
 }
 
 /// The legend's entries: the classes present, in their colours (none
-/// before the first picture).
+/// before the first picture). With an overlay drawn in place of the
+/// classes' colours the swatches are white (the map shows the classes only
+/// as the regions between its black lines) and a first entry says so.
 pub fn legend(s: &PageState) -> Vec<(String, Rgb)> {
-    s.classes
+    let rows = s
+        .classes
         .as_ref()
         .and_then(|c| c.picture().map(|p| class_map::legend_with(p, c.colours())))
-        .unwrap_or_default()
+        .unwrap_or_default();
+    let over = s.overlay.as_ref().filter(|o| o.over.is_some());
+    match over {
+        Some(o) if !rows.is_empty() => {
+            let head = format!(
+                "colours: {} (the scale under the map); the classes are the regions between the \
+                 black lines",
+                o.plan.index.label()
+            );
+            std::iter::once((head, ortho3r_plot::palette::INK))
+                .chain(rows.into_iter().map(|(l, _)| (l, (255, 255, 255))))
+                .collect()
+        }
+        _ => rows,
+    }
 }
 
 /// Beside each legend entry of a complete class map, the sample sketch of
@@ -134,9 +151,13 @@ pub fn sketches(s: &PageState, size: u32) -> Vec<Option<String>> {
         return Vec::new();
     };
     let done = c.done();
-    class_map::legend_rows(map, c.colours())
+    // the legend's first entry, with an overlay drawn, has no sketch
+    let head = s.overlay.as_ref().is_some_and(|o| o.over.is_some());
+    let rows = class_map::legend_rows(map, c.colours());
+    let first = (head && !rows.is_empty()).then_some(None);
+    first
         .into_iter()
-        .map(|(_, _, class)| {
+        .chain(rows.into_iter().map(|(_, _, class)| {
             let (i, j) = map.representative(&class.filter(|_| done)?)?;
             let spec = &map.spec;
             let robot = spec
@@ -144,7 +165,7 @@ pub fn sketches(s: &PageState, size: u32) -> Vec<Option<String>> {
                 .robot()
                 .ok()?;
             Some(ortho3r_plot::class_sketch::sketch(&robot, size))
-        })
+        }))
         .collect()
 }
 

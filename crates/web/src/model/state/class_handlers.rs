@@ -460,6 +460,21 @@ mod tests {
             assert!((got - want).abs() < 5e-3, "({x}, {y}): {got} vs {want}");
         }
         assert!(crate::model::class_panel::note(&s).contains("4-solution area"));
+        // the legend says the colours are the overlay's: its swatches are
+        // white (no class colour is drawn), each sketch beside its class
+        let legend = crate::model::class_panel::legend(&s);
+        assert!(
+            legend[0].0.starts_with("colours: 4-solution area ratio"),
+            "{legend:?}"
+        );
+        assert!(legend[1..].iter().all(|(_, c)| *c == (255, 255, 255)));
+        let sketches = crate::model::class_panel::sketches(&s, 40);
+        assert_eq!(sketches.len(), legend.len());
+        assert!(sketches[0].is_none() && sketches[1].is_some());
+        update(&mut s, Msg::Overlay(None), 3.0);
+        let plain = crate::model::class_panel::legend(&s);
+        assert_eq!(plain.len() + 1, legend.len());
+        assert!(plain.iter().all(|(_, c)| *c != (255, 255, 255)));
     }
 
     #[test]
