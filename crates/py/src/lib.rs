@@ -450,7 +450,7 @@ fn track_path<'py>(
 /// returns the reported front (dicts of the CLI's JSON keys), the number of
 /// designs evaluated and the tolerance.
 #[pyfunction]
-#[pyo3(signature = (maximize="", minimize="", wt="", cuspidal="", no_cavity=false, no_axial_void=false, min=Vec::new(), max=Vec::new(), task="", d3="", d4="", r2="", tolerance="", stops=None))]
+#[pyo3(signature = (maximize="", minimize="", wt="", cuspidal="", no_cavity=false, no_axial_void=false, min=Vec::new(), max=Vec::new(), task="", d3="", d4="", r2="", tolerance="", stops=None, twists=None))]
 #[allow(clippy::too_many_arguments)]
 fn design<'py>(
     py: Python<'py>,
@@ -468,6 +468,7 @@ fn design<'py>(
     r2: &str,
     tolerance: &str,
     stops: Option<[Option<(f64, f64)>; 3]>,
+    twists: Option<(f64, f64, f64)>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let text = QueryText {
         maximize: if maximize.is_empty() && minimize.is_empty() {
@@ -491,6 +492,16 @@ fn design<'py>(
     let mut q = text.query().map_err(value_error)?;
     if let Some(p) = stops {
         q.limits = limits::box_of(p)?;
+    }
+    // every design's α2, α3 (degrees) and r3, as `ortho3r design --alpha2 …`
+    if let Some((a2, a3, r3)) = twists {
+        let deg = ortho3r_core::robot::degrees;
+        q.twists = Some(ortho3r_core::design::Twists {
+            alpha2: deg(a2),
+            alpha3: deg(a3),
+            r3,
+        });
+        q.validate().map_err(value_error)?;
     }
     let (report, evaluated, tol) = py
         .detach(|| -> Result<_, String> {

@@ -152,6 +152,20 @@ def test_design_equals_the_cli():
         ortho3r.design(maximize="banana")
 
 
+def test_design_of_a_twisted_robot_equals_the_cli():
+    py = ortho3r.design(maximize="kinv_mean", minimize="length", cuspidal="yes", r2="1:1",
+                        d3="1.8:2.4", d4="1.2:1.8", tolerance="0.02", alpha3=87)
+    j = json.loads(cli("design", "--maximize", "kinv_mean", "--minimize", "length", "--cuspidal", "yes",
+                       "--r2", "1:1", "--d3", "1.8:2.4", "--d4", "1.2:1.8", "--tolerance", "0.02",
+                       "--alpha3", "87", "--json"))
+    assert j["alpha3"] == 87 and len(py["front"]) == len(j["front"])
+    for a, b in zip(py["front"], j["front"]):
+        assert a["wt"] is None and b["wt"] is None and a["cuspidal"]
+        assert abs(a["kinv_mean"] - b["kinv_mean"]) < 1e-12
+    with pytest.raises(ValueError, match="classes of the paper's family"):
+        ortho3r.design(maximize="kinv_mean", wt="WT3", alpha3=87)
+
+
 def test_numpy_conventions_broadcasting_scalars_and_errors():
     r = ortho3r.classify(np.full((3, 1), 2.0), np.linspace(1, 2, 4), 1)
     assert r["wt"].shape == (3, 4) and r["cuspidal"].dtype == bool

@@ -341,7 +341,8 @@ def _flag(name, v):
 
 
 def design(maximize="", minimize="", wt="", cuspidal="", no_cavity=False, no_axial_void=False,
-           min=(), max=(), task="", d3="", d4="", r2="", tolerance="", limits=None):
+           min=(), max=(), task="", d3="", d4="", r2="", tolerance="", limits=None,
+           alpha2=-90.0, alpha3=90.0, r3=0.0):
     """The Pareto front of a design study, with ``ortho3r design``'s syntax:
     ``design(maximize="kinv_mean,prop4", wt="WT3", r2="1:1",
     min=["prop4=0.3"], task="2,0.2,0.1,four")``. Lists of names are
@@ -353,11 +354,17 @@ def design(maximize="", minimize="", wt="", cuspidal="", no_cavity=False, no_axi
     ``TypeError`` for an argument of the wrong kind. ``limits``: joint stops
     for every design (three ``(min, max)`` pairs in degrees, ``None`` free),
     as ``ortho3r design --limits``: the indices over the joint box,
-    ``cuspidal`` within the stops, each design's ``cuspidal_within_limits``."""
+    ``cuspidal`` within the stops, each design's ``cuspidal_within_limits``.
+    ``alpha2``, ``alpha3`` (degrees) and ``r3``: every design's twists and
+    offset, as ``ortho3r design --alpha2 …`` (outside the family no ``wt``
+    and no ``margin``; each design's ``wt`` is ``None``)."""
     tol = tolerance if isinstance(tolerance, str) else repr(_number("tolerance", tolerance))
     return _ortho3r.design(_names("maximize", maximize), _names("minimize", minimize),
                            _names("wt", wt), str(cuspidal), _flag("no_cavity", no_cavity),
                            _flag("no_axial_void", no_axial_void), _bounds("min", min),
                            _bounds("max", max), str(task), _range("d3", d3), _range("d4", d4),
                            _range("r2", r2), tol,
-                           None if limits is None else _limits(limits))
+                           None if limits is None else _limits(limits),
+                           None if _is_family(alpha2, alpha3, r3) else
+                           tuple(float(_number(n, v)) for n, v in
+                                 (("alpha2", alpha2), ("alpha3", alpha3), ("r3", r3))))
