@@ -9,4 +9,5 @@ pub mod dom;
 pub mod events;
 pub(crate) mod export;
 pub mod install;
+pub mod text_canvas;
 pub mod view;

@@ -6,6 +6,7 @@
 
 use crate::browser::canvas::{blit, clear, context};
 use crate::browser::dom::js_err;
+use crate::browser::text_canvas::PageCanvas;
 use crate::model::class_panel;
 use crate::model::map_base::map_base_key;
 use crate::model::panels::{draw_map_base, draw_on, export_legend, Panel};
@@ -14,7 +15,6 @@ use ortho3r_plot::param_map;
 use ortho3r_plot::raster::{Background, Raster};
 use ortho3r_plot::view::{View, Window};
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
@@ -75,7 +75,7 @@ pub fn draw_map(
         return Ok(None);
     };
     let m = s.man();
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
+    let backend = PageCanvas::new(canvas).ok_or("no canvas backend")?;
     if s.shows_classes() {
         class_panel::draw_ring(&backend.into_drawing_area(), s, &b.view)?;
         return Ok(Some(b.view));
@@ -99,7 +99,7 @@ pub fn draw_canvas(
     cache: &mut Option<ClassCache>,
 ) -> Result<Option<View>, String> {
     clear(canvas)?;
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
+    let backend = PageCanvas::new(canvas).ok_or("no canvas backend")?;
     let root = backend.into_drawing_area();
     let mut painter = |r: &Raster, at: (i32, i32)| blit(canvas, r, at);
     let cached = if panel == Panel::Map && s.overlay.is_none() && !s.shows_classes() {
@@ -144,7 +144,7 @@ pub fn draw_with_legend(
     let strip = ortho3r_plot::legend::strip_height(&title, &entries, w, font);
     canvas.set_width(w);
     canvas.set_height(h + strip);
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no canvas backend")?;
+    let backend = PageCanvas::new(canvas).ok_or("no canvas backend")?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let (top, bottom) = root.split_vertically(h);
