@@ -159,3 +159,24 @@ fn a_task_disc_outside_the_family_lies_clear_of_every_image() {
     }
     assert!(!front.is_empty());
 }
+
+/// Where the end reaches axis 2 (α3 = 90°, r3 = 0, d4 > d3: the curves
+/// traced on det J / u): every reported cuspidal design is cuspidal by the
+/// triple roots too, and its class holds at its neighbours.
+#[test]
+fn a_study_where_the_end_reaches_axis_2_reports_cuspidal_designs() {
+    let mut q = Query::new(vec![goal(Objective::KinvMean, Sense::Maximize)]);
+    q.boxes = [(0.6, 0.9), (1.1, 1.4), (0.5, 0.5)];
+    q.cuspidal = Some(true);
+    q.twists = Some(twists(-60.0, 90.0, 0.0));
+    let mut s = Search::new(q.clone()).unwrap();
+    s.run().unwrap();
+    let front = s.report().unwrap();
+    let t = q.twists.unwrap();
+    for r in &front {
+        let robot = t.robot([r.eval.d3, r.eval.d4, r.eval.r2]).unwrap();
+        assert!(robot.reaches_axis2());
+        assert!(has_cusps(&robot), "{:?}", r.eval);
+    }
+    assert!(!front.is_empty());
+}

@@ -83,3 +83,30 @@ fn the_aspects_within_the_stops_match_a_flood_fill_of_the_box() {
     // the stops do cut aspects into pieces
     assert!(counts.iter().any(|&c| c > 2), "{counts:?}");
 }
+
+/// Where the end reaches axis 2 (the family with d3 < d4: the lines
+/// θ3 = ±acos(−d3/d4) cross S1 and S2), stops on θ1 alone cut no aspect:
+/// the box's count is the family's closed form's. A sign grid of det J
+/// joins opposite quadrants at each crossing (4 for (1, 2, 0.5) instead of
+/// 5) — what the box's aspects were before they took both factors' signs.
+#[test]
+fn stops_on_theta1_alone_keep_the_familys_aspects_where_the_end_reaches_axis_2() {
+    let limits = Limits::parse("-10:10,,").unwrap();
+    let mut crossings = 0;
+    for (d3, d4, r2) in [
+        (1.0, 2.0, 0.5),
+        (0.5, 1.5, 1.0),
+        (0.3, 0.4, 1.38),
+        (1.5, 2.5, 0.3),
+        (0.8, 3.0, 2.0),
+    ] {
+        let m = ortho3r_core::Manipulator::new(d3, d4, r2).unwrap();
+        let want = ortho3r_core::topology::geometry(&m).aspects;
+        let r = Robot::family(&m);
+        assert_eq!(r.axis2_lines().len(), 2);
+        let got = BoxAspects::new(&r, &limits, BOX_GRID).count;
+        assert_eq!(got, want, "({d3}, {d4}, {r2})");
+        crossings += usize::from(flood_count(&r, None, None) != want);
+    }
+    assert!(crossings > 0, "the sign flood differs somewhere: the test can fail");
+}

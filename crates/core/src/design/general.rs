@@ -12,7 +12,8 @@
 //!   also be that of its six neighbours at a relative change of
 //!   [`NEIGHBOUR`] in d3, d4 and r2 ([`class_holds_nearby`]), checked on
 //!   each reported design (six analyses: during the search it would
-//!   quadruple the cost); one that fails is dropped from the front.
+//!   quadruple the cost); one that fails is moved 0.2 % inward (see
+//!   [`nudged`]) or, when no move holds, dropped from the front.
 //! - **Indices** as within joint stops ([`super::within`]), over the whole
 //!   torus when the study has none: K⁻¹ by [`crate::general::kinv::kinv_stats`]
 //!   (to 1e-4), the proportions by the counts of solutions on a grid of
@@ -87,11 +88,43 @@ pub(crate) fn evaluate_general(query: &Query, t: Twists, p: [f64; 3], all: bool)
         feasible &= ok && bounds_hold(query, &e.values);
         e.cuspidal_within_limits = within;
     }
-    // the neighbours (six analyses) on a reported design only: one that
-    // fails is dropped from the front, as any design no longer feasible at
-    // full accuracy
-    e.feasible = feasible && (!all || class_holds_nearby(query, t, p, class));
+    // the neighbours (six analyses) on a reported design only; one next to
+    // a boundary is moved inward ([`nudged`]) or, if none of its moves
+    // holds, dropped
+    if all && feasible && !class_holds_nearby(query, t, p, class) {
+        return nudged(query, t, p, class).unwrap_or(Evaluation {
+            feasible: false,
+            ..e
+        });
+    }
+    e.feasible = feasible;
     e
+}
+
+/// A reported design next to a class boundary, moved inward: the first of
+/// its six moves by `2·NEIGHBOUR` of a length (inside the box) of the same
+/// constrained class whose own neighbours hold it, evaluated in full. An
+/// optimum on a boundary is thus reported 0.2 % inside its class (the
+/// family's designs keep a 0.1 % margin from every surface).
+fn nudged(query: &Query, t: Twists, p: [f64; 3], class: Class) -> Option<Evaluation> {
+    let steps = [NEIGHBOUR * p[0], NEIGHBOUR * p[1], NEIGHBOUR * p[2].max(1.0)];
+    let asks = [query.cuspidal.is_some(), query.no_cavity, query.no_axial_void];
+    let key = |c: Class| [c.cuspidal, c.cavity, c.axial_void];
+    (0..6).find_map(|k| {
+        let (axis, sign) = (k / 2, if k % 2 == 0 { -2.0 } else { 2.0 });
+        let mut q = p;
+        q[axis] += sign * steps[axis];
+        let (lo, hi) = query.boxes[axis];
+        if !(lo..=hi).contains(&q[axis]) {
+            return None;
+        }
+        let r = t.robot(q).ok()?;
+        let c = class_of(&r, &singular::curves(&r, TORUS_GRID));
+        let same = (0..3).all(|i| !asks[i] || key(c)[i] == key(class)[i]);
+        (same && class_holds_nearby(query, t, q, c))
+            .then(|| evaluate_general(query, t, q, true))
+            .filter(|e| e.feasible)
+    })
 }
 
 /// The cuspidality constraint as far as the class decides it: without
@@ -108,11 +141,14 @@ fn cuspidal_may_hold(query: &Query, cuspidal: bool) -> bool {
 
 /// The parts of `class` the query constrains are those of the six robots
 /// at `d3·(1 ± NEIGHBOUR)`, `d4·(1 ± NEIGHBOUR)`, `r2 ± NEIGHBOUR·max(r2,
-/// 1)` (r2 only upwards when that would be negative). True when the
-/// query constrains no class.
+/// 1)`; a neighbour outside the domain (a length at its smallest, r2 = 0)
+/// is not asked, the design is then judged by the others. With stops the
+/// cuspidality asked for is *within* them ([`super::within`], sampled),
+/// which a neighbour's unlimited class does not decide: only the cavity
+/// and the axial void are asked then. True when nothing is asked.
 pub fn class_holds_nearby(query: &Query, t: Twists, p: [f64; 3], class: Class) -> bool {
     let asks = [
-        query.cuspidal.is_some(),
+        query.cuspidal.is_some() && query.limits.is_none(),
         query.no_cavity,
         query.no_axial_void,
     ];
@@ -131,14 +167,10 @@ pub fn class_holds_nearby(query: &Query, t: Twists, p: [f64; 3], class: Class) -
         [-1.0, 1.0].iter().all(|&sign| {
             let mut q = p;
             q[axis] += sign * steps[axis];
-            if q[axis] < 0.0 {
-                q[axis] = p[axis] + steps[axis];
-            }
             match t.robot(q) {
                 Ok(r) => same(class_of(&r, &singular::curves(&r, TORUS_GRID))),
-                // a neighbour outside the domain (d3 at its smallest): the
-                // class is not known to hold there
-                Err(_) => false,
+                // outside the domain: no robot there to differ
+                Err(_) => true,
             }
         })
     })

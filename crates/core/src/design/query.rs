@@ -173,6 +173,11 @@ pub struct TaskDisc {
     pub four: bool,
 }
 
+/// Radians as degrees rounded to 1e-9 (a typed −60° reads back as −60).
+fn deg(v: f64) -> f64 {
+    (v.to_degrees() * 1e9).round() / 1e9 + 0.0
+}
+
 /// What a study keeps fixed besides its box of `(d3, d4, r2)`: the twists
 /// α2, α3 (radians) and the offset r3 of every design. The family's
 /// (`−π/2`, `π/2`, 0) is a family study.
@@ -345,8 +350,8 @@ impl Query {
         let bad = |m: String| Err(Error::InvalidQuery(m));
         let robot = format!(
             "α2 = {}°, α3 = {}°, r3 = {}",
-            short(t.alpha2.to_degrees()),
-            short(t.alpha3.to_degrees()),
+            short(deg(t.alpha2)),
+            short(deg(t.alpha3)),
             short(t.r3)
         );
         if let Err(e) = t.robot([1.0, 1.0, 1.0]) {
@@ -476,8 +481,8 @@ impl Query {
         if let Some(t) = self.general_twists() {
             parts.push(format!(
                 "robots with alpha2 = {}°, alpha3 = {}°, r3 = {} (class held at ±{} of the lengths)",
-                short(t.alpha2.to_degrees()),
-                short(t.alpha3.to_degrees()),
+                short(deg(t.alpha2)),
+                short(deg(t.alpha3)),
                 short(t.r3),
                 short(super::general::NEIGHBOUR),
             ));

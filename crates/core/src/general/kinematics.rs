@@ -360,6 +360,15 @@ pub fn curve_with_gradient(r: &Robot, theta2: f64, theta3: f64) -> (f64, [f64; 2
     (col.curve_at(s2, c2), col.curve_gradient(s2, c2))
 }
 
+/// Which side of the singular set `(θ2, θ3)` is on ([`DetColumn::side`]):
+/// the sign of `det J`, or for a robot whose end reaches axis 2 the pair of
+/// signs of `B` and `u` (so that regions joined only at a crossing of a
+/// line `u = 0` and a curve `B = 0` stay apart).
+pub fn side(r: &Robot, theta2: f64, theta3: f64) -> i8 {
+    let (s2, c2) = theta2.sin_cos();
+    DetColumn::new(r, theta3).side(s2, c2)
+}
+
 /// `det J` and its gradient at `(θ2, θ3)`, from one column.
 pub fn det_with_gradient(r: &Robot, theta2: f64, theta3: f64) -> (f64, [f64; 2]) {
     let (s2, c2) = theta2.sin_cos();

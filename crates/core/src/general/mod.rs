@@ -53,7 +53,8 @@ pub struct GeneralGeometry {
     pub cusp_points: Vec<[f64; 2]>,
     /// The nodes' section points `[ρ, z]`.
     pub node_points: Vec<[f64; 2]>,
-    /// Number of aspects (regions of the torus where det J keeps its sign).
+    /// Number of aspects (connected regions of the torus off the singular
+    /// set; where the end reaches axis 2 the lines `u = 0` bound them too).
     pub aspects: usize,
     /// The section's regions: `[toroidal cavities, 2-solution,
     /// 4-solution]` connected regions (the family's triplet).
@@ -71,7 +72,8 @@ pub struct GeneralGeometry {
     /// The most solutions a point has (2 or 4).
     pub max_solutions: usize,
     /// The singular curves are smooth and apart (no point where the
-    /// gradient of det J vanishes on them).
+    /// gradient of det J — of `det J / u` where the end reaches axis 2 —
+    /// vanishes on them).
     pub generic: bool,
     /// Cuspidal: has a cusp.
     pub cuspidal: bool,

@@ -11,13 +11,14 @@
 //! cuspidal robots (the family's rule is 2 % from every classification
 //! surface) — is the answer. A region of non-cuspidal robots that no
 //! candidate falls in is missed. For (2, 1.5, 1) at α3 = 87°: about 200
-//! robots' cusps, 0.13–0.16 s (native; three robots of the tests).
+//! robots' cusps, 0.13–0.16 s (native; three robots of the tests); 0.28 s when
+//! no candidate is accepted (every candidate tried).
 
 use crate::robot::Robot;
 
 /// Step along a ray (units of d2).
 pub const STEP: f64 = 0.1;
-/// How far a ray goes.
+/// How far a ray goes (units of d2).
 pub const REACH: f64 = 2.5;
 /// Rays.
 pub const DIRECTIONS: usize = 16;
@@ -102,11 +103,11 @@ mod tests {
             let dist = (q.d3 - r.d3).hypot(q.d4 - r.d4);
             assert!(dist <= REACH + 1e-9);
         }
-        // a non-cuspidal robot is its own answer; an impossible wish none
-        let flat = Robot::from_degrees(-90.0, 87.0, 0.5, 2.0, 1.0, 0.0).unwrap();
-        if cusps(&flat) == 0 && super::super::section_class(&flat).cusps == 0 {
-            assert_eq!(nearest_non_cuspidal(&flat, |_| true), Some(flat));
-        }
+        // a non-cuspidal robot (the one found for (2, 1.5, 1) at 87°) is
+        // its own answer; an impossible wish none
+        let r = Robot::from_degrees(-90.0, 87.0, 2.0, 1.5, 1.0, 0.0).unwrap();
+        let q = nearest_non_cuspidal(&r, |_| true).unwrap();
+        assert_eq!(nearest_non_cuspidal(&q, |_| true), Some(q));
         let r = Robot::from_degrees(-90.0, 87.0, 2.0, 1.5, 1.0, 0.0).unwrap();
         assert_eq!(nearest_non_cuspidal(&r, |_| false), None);
     }

@@ -428,8 +428,9 @@ fn crossing(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> Option<[f
         .then(|| [a0[0] + s * da[0], a0[1] + s * da[1]])
 }
 
-/// Number of aspects: the connected sign regions of `det J` on an `n × n`
-/// cell grid of the torus ([`AspectGrid`]).
+/// Number of aspects: the connected regions of the torus off the singular
+/// set on an `n × n` cell grid ([`AspectGrid`]: by the sign of `det J`, or
+/// of both factors where the end reaches axis 2).
 pub fn aspects(r: &Robot, n: usize) -> usize {
     AspectGrid::new(r, n).count
 }
@@ -519,8 +520,9 @@ impl AspectGrid {
         }
     }
 
-    /// The label of the cell holding `(θ2, θ3)` (by its centre's sign of
-    /// `det J`; a cell exactly on `det J = 0` takes a neighbour's): for
+    /// The label of the cell holding `(θ2, θ3)` (by its centre's side of the
+    /// singular set, [`DetColumn::side`]; a cell exactly on it takes a
+    /// neighbour's): for
     /// pictures, where a cell-wide error along the curves is drawn over.
     pub fn cell_label(&self, theta2: f64, theta3: f64) -> usize {
         let n = self.n as i64;

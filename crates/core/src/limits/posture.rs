@@ -20,7 +20,7 @@
 
 use super::Limits;
 use crate::general::ik::solve;
-use crate::general::kinematics::det_j;
+use crate::general::kinematics::{det_j, side};
 use crate::kinematics::Joints;
 use crate::math::angle::wrap;
 use crate::robot::Robot;
@@ -63,11 +63,11 @@ impl BoxAspects {
         };
         let axes = [axis(1), axis(2)];
         let at = |a: (f64, f64, bool), i: usize| a.0 + a.1 * (i as f64 + 0.5) / n as f64;
+        // the side of the singular set (det J's sign, or where the end
+        // reaches axis 2 the signs of both factors: a sign grid would join
+        // opposite quadrants through a crossing of a line and a curve)
         let sign: Vec<i8> = (0..n * n)
-            .map(|k| {
-                let d = det_j(r, at(axes[0], k % n), at(axes[1], k / n));
-                (d > 0.0) as i8 - (d < 0.0) as i8
-            })
+            .map(|k| side(r, at(axes[0], k % n), at(axes[1], k / n)))
             .collect();
         let mut uf = crate::math::unionfind::UnionFind::new(n * n);
         for j in 0..n {
@@ -101,9 +101,10 @@ impl BoxAspects {
         }
     }
 
-    /// The aspect of `(θ2, θ3)` (inside the box) whose `det J` has sign
-    /// `want`: its cell's, or the nearest cell's of that sign (the posture
-    /// is then within a cell or two of a singular curve).
+    /// The aspect of `(θ2, θ3)` (inside the box) on side `want` of the
+    /// singular set ([`crate::general::kinematics::side`]): its cell's, or
+    /// the nearest cell's of that side (the posture is then within a cell
+    /// or two of a singular curve).
     pub fn label(&self, theta2: f64, theta3: f64, want: i8) -> Option<usize> {
         let n = self.n as i64;
         let cell = |a: (f64, f64, bool), t: f64| {
@@ -412,7 +413,7 @@ fn change_among(
                 return None;
             }
             aspects
-                .label(q[1], q[2], if d > 0.0 { 1 } else { -1 })
+                .label(q[1], q[2], side(r, q[1], q[2]))
                 .map(|l| (l, *q))
         })
         .collect();

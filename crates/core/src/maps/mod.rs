@@ -250,7 +250,11 @@ mod tests {
             match index {
                 MapIndex::KinvMean => assert_eq!(v, k.mean),
                 MapIndex::KinvMax => assert_eq!(v, k.max),
-                MapIndex::Prop4 => assert_eq!(v, crate::general::indices::prop4_map(&r)),
+                // against every cell of a finer grid solved
+                MapIndex::Prop4 => {
+                    let full = crate::general::indices::proportions(&r).prop4;
+                    assert!((v - full).abs() < 2.5e-3, "{v} vs {full}");
+                }
             }
             let bad = fam.with(classes::Param::Alpha2, 0.0);
             assert!(index.value_of(&bad, &[]).0.is_nan());
