@@ -108,5 +108,8 @@ fn stops_on_theta1_alone_keep_the_familys_aspects_where_the_end_reaches_axis_2()
         assert_eq!(got, want, "({d3}, {d4}, {r2})");
         crossings += usize::from(flood_count(&r, None, None) != want);
     }
-    assert!(crossings > 0, "the sign flood differs somewhere: the test can fail");
+    assert!(
+        crossings > 0,
+        "the sign flood differs somewhere: the test can fail"
+    );
 }

@@ -13,7 +13,7 @@
 //!   [`NEIGHBOUR`] in d3, d4 and r2 ([`class_holds_nearby`]), checked on
 //!   each reported design (six analyses: during the search it would
 //!   quadruple the cost); one that fails is moved 0.2 % inward (see
-//!   [`nudged`]) or, when no move holds, dropped from the front.
+//!   `nudged`) or, when no move holds, dropped from the front.
 //! - **Indices** as within joint stops ([`super::within`]), over the whole
 //!   torus when the study has none: K⁻¹ by [`crate::general::kinv::kinv_stats`]
 //!   (to 1e-4), the proportions by the counts of solutions on a grid of
@@ -107,8 +107,16 @@ pub(crate) fn evaluate_general(query: &Query, t: Twists, p: [f64; 3], all: bool)
 /// optimum on a boundary is thus reported 0.2 % inside its class (the
 /// family's designs keep a 0.1 % margin from every surface).
 fn nudged(query: &Query, t: Twists, p: [f64; 3], class: Class) -> Option<Evaluation> {
-    let steps = [NEIGHBOUR * p[0], NEIGHBOUR * p[1], NEIGHBOUR * p[2].max(1.0)];
-    let asks = [query.cuspidal.is_some(), query.no_cavity, query.no_axial_void];
+    let steps = [
+        NEIGHBOUR * p[0],
+        NEIGHBOUR * p[1],
+        NEIGHBOUR * p[2].max(1.0),
+    ];
+    let asks = [
+        query.cuspidal.is_some(),
+        query.no_cavity,
+        query.no_axial_void,
+    ];
     let key = |c: Class| [c.cuspidal, c.cavity, c.axial_void];
     (0..6).find_map(|k| {
         let (axis, sign) = (k / 2, if k % 2 == 0 { -2.0 } else { 2.0 });
