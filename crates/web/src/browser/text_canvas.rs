@@ -7,9 +7,11 @@
 //! over the panels' labels); (2) a text's size is estimated by plotters'
 //! web font code, which puts a `<span>` in the page and reads its
 //! `offsetHeight` — a layout of the whole page each time. Here the font is
-//! set only when it changes (kept across `save`/`restore` by setting it
-//! outside them), and a size is measured on the canvas itself
-//! (`measureText`: the advance width, the font's ascent + descent).
+//! set only when it differs from the context's (read back when a drawing
+//! starts; kept across `save`/`restore` by setting it outside them), and a
+//! size is measured on the canvas itself (`measureText`: the advance
+//! width, the font's ascent + descent). A font set forces a style
+//! recalculation of the page when its texts changed (about 0.4 ms).
 
 use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::FontTransform;
@@ -37,8 +39,7 @@ fn js(e: wasm_bindgen::JsValue) -> Error {
     DrawingErrorKind::FontError(Box::new(TextError(format!("{e:?}"))))
 }
 
-/// A canvas's backend (see the module doc); one per drawing, as the
-/// context's font is only known from the first text on.
+/// A canvas's backend (see the module doc), one per drawing.
 pub struct PageCanvas {
     shapes: CanvasBackend,
     ctx: CanvasRenderingContext2d,
@@ -46,27 +47,36 @@ pub struct PageCanvas {
 }
 
 impl PageCanvas {
-    /// The backend of `canvas` (`None` without a 2-D context).
+    /// The backend of `canvas` (`None` without a 2-D context). The
+    /// context's font is read back (a getter: no parsing), so that a canvas
+    /// drawn again with its labels' font sets none.
     pub fn new(canvas: &HtmlCanvasElement) -> Option<PageCanvas> {
+        let ctx = super::canvas::context(canvas).ok()?;
         Some(PageCanvas {
             shapes: CanvasBackend::with_canvas_object(canvas.clone())?,
-            ctx: super::canvas::context(canvas).ok()?,
-            font: String::new(),
+            font: ctx.font(),
+            ctx,
         })
     }
 
     /// Sets the context's font to `style`'s unless it already is.
     fn use_font<S: BackendTextStyle>(&mut self, style: &S) {
-        let font = format!(
-            "{} {}px {}",
-            style.style().as_str(),
-            style.size(),
-            style.family().as_str()
-        );
+        let font = font_of(style);
         if font != self.font {
             self.ctx.set_font(&font);
             self.font = font;
         }
+    }
+}
+
+/// The CSS font of `style` as a canvas context reads it back (`normal`
+/// left out: "13px sans-serif", "italic 13px serif").
+fn font_of<S: BackendTextStyle>(style: &S) -> String {
+    let (kind, family) = (style.style(), style.family());
+    let size = style.size();
+    match kind.as_str() {
+        "normal" => format!("{size}px {}", family.as_str()),
+        k => format!("{k} {size}px {}", family.as_str()),
     }
 }
 
@@ -202,12 +212,7 @@ impl DrawingBackend for PageCanvas {
     ) -> Result<(u32, u32), Error> {
         // measured with the context's font set for it and then put back,
         // so that the cache of `use_font` stays true (`&self` here)
-        let font = format!(
-            "{} {}px {}",
-            style.style().as_str(),
-            style.size(),
-            style.family().as_str()
-        );
+        let font = font_of(style);
         let changed = font != self.font;
         if changed {
             self.ctx.set_font(&font);
