@@ -94,9 +94,16 @@ fn compare_general(s: &mut PageState, r: ortho3r_core::Robot, now: f64) -> Updat
             .all(|p| solution_count(q, p[0].hypot(p[1]), p[2]) > 0)
     };
     let has_path = !points.is_empty();
-    let with_path = nearest_non_cuspidal(&r, reaches);
+    // the nearest at all first: when it reaches the path it is also the
+    // nearest that does (one search instead of two, 0.13–0.28 s each)
+    let any = nearest_non_cuspidal(&r, |_| true);
+    let with_path = match any {
+        Some(q) if reaches(&q) => Some(q),
+        Some(_) => nearest_non_cuspidal(&r, reaches),
+        None => None,
+    };
     let reaches_all = with_path.is_some();
-    match with_path.or_else(|| nearest_non_cuspidal(&r, |_| true)) {
+    match with_path.or(any) {
         Some(q) if q == r => {
             s.lab.message = "this robot is already non-cuspidal".into();
             Update::texts()
