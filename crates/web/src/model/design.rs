@@ -263,13 +263,16 @@ impl DesignRun {
     }
 }
 
+/// One cell of the page's table: a value to `digits` decimals, `—` for one
+/// not computed (outside the family the proportions a study does not use,
+/// and the margin). The CSV export has its own fields (empty there).
 fn cell(r: &Reported, col: &str, digits: usize) -> String {
     let e = &r.eval;
     let num = |v: f64| {
         if v.is_finite() {
             format!("{v:.digits$}")
         } else {
-            String::new()
+            "—".to_string()
         }
     };
     match col {

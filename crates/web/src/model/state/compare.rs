@@ -122,9 +122,9 @@ fn compare_general(s: &mut PageState, r: ortho3r_core::Robot, now: f64) -> Updat
                 (false, _) => "(draw a path to see how each posture follows it)",
             };
             s.lab.message = format!(
-                "Compared with the nearest non-cuspidal robot with the same twists and r2 = {}, \
-                 {dist:.2} away in the (d3, d4) plane and non-cuspidal at ±2 % of its d3 and d4 \
-                 too, {which}",
+                "Compared with ({d3}, {d4}, {}), the nearest non-cuspidal robot with the same \
+                 twists and r2, {dist:.2} away in the (d3, d4) plane and non-cuspidal at ±2 % of \
+                 its d3 and d4 too, {which}.",
                 r4(man.r2())
             );
             u.redraw.texts = true;
