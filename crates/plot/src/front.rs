@@ -158,7 +158,13 @@ pub fn draw<DB: DrawingBackend>(
         .map(|p| p.y)
         .chain(scene.cloud.iter().map(|p| p.1));
     let (x, y) = (range(xs), range(ys));
-    let (mut chart, view) = frame(root, x, y, scene.labels, scene.style)?;
+    // objective values have up to five characters ("0.075"): a wider left
+    // label area than the panels' keeps the y title off the tick labels
+    let style = FrameStyle {
+        y_label_area: scene.style.y_label_area + scene.style.font,
+        ..scene.style
+    };
+    let (mut chart, view) = frame(root, x, y, scene.labels, style)?;
     chart
         .draw_series(
             scene
