@@ -1,8 +1,8 @@
 //! One design evaluated: the values of every objective a query needs and
 //! whether it satisfies the constraints.
 
-use super::evaluation::bounds_hold;
 pub use super::evaluation::Evaluation;
+use super::evaluation::{bounds_hold, cuspidal_may_hold};
 use super::query::{Objective, Query, TaskDisc};
 use crate::classify::{classify, nearest_surface, Topology};
 use crate::indices::{kinv_max_map, kinv_mean_tol, kinv_stats, proportions, proportions_search};
@@ -77,19 +77,6 @@ pub fn evaluate(query: &Query, p: [f64; 3], all: bool) -> Evaluation {
         values,
         feasible,
         cuspidal_within_limits,
-    }
-}
-
-/// The cheap reading of the cuspidality constraint: the robot's own, or
-/// with stops only what the limits cannot change (a robot with no cusp is
-/// not cuspidal within any limits; the rest is decided in
-/// [`super::within`]).
-fn cuspidal_may_hold(query: &Query, cuspidal: bool) -> bool {
-    match (query.cuspidal, query.limits.is_none()) {
-        (None, _) => true,
-        (Some(c), true) => c == cuspidal,
-        (Some(true), false) => cuspidal,
-        (Some(false), false) => true,
     }
 }
 

@@ -47,3 +47,16 @@ pub(crate) fn bounds_hold(query: &Query, values: &[f64; 10]) -> bool {
         }
     })
 }
+
+/// The cheap reading of the cuspidality constraint: the robot's own, or
+/// with stops only what the limits cannot change (a robot with no cusp is
+/// not cuspidal within any limits; the rest is decided in
+/// [`super::within`]).
+pub(crate) fn cuspidal_may_hold(query: &Query, cuspidal: bool) -> bool {
+    match (query.cuspidal, query.limits.is_none()) {
+        (None, _) => true,
+        (Some(c), true) => c == cuspidal,
+        (Some(true), false) => cuspidal,
+        (Some(false), false) => true,
+    }
+}

@@ -24,7 +24,7 @@
 //!   than the radius, and every sample point of the disc is reached
 //!   ([`super::within::disc_reached`]).
 
-use super::evaluation::{bounds_hold, Evaluation};
+use super::evaluation::{bounds_hold, cuspidal_may_hold, Evaluation};
 use super::query::{Objective, Query, TaskDisc, Twists};
 use crate::general::singular::{self, Curve};
 use crate::general::{regions, TORUS_GRID};
@@ -43,6 +43,26 @@ pub struct Class {
     pub cavity: bool,
     /// Has an enclosed void on axis 1.
     pub axial_void: bool,
+}
+
+impl Class {
+    /// Whether `self` and `other` agree on the parts `asks` names (cuspidal,
+    /// cavity, axial void, in that order).
+    pub fn agrees(&self, other: &Class, asks: [bool; 3]) -> bool {
+        let key = |c: &Class| [c.cuspidal, c.cavity, c.axial_void];
+        let (a, b) = (key(self), key(other));
+        (0..3).all(|k| !asks[k] || a[k] == b[k])
+    }
+}
+
+/// The change of each length that makes a neighbour of design `p`:
+/// `NEIGHBOUR` of d3 and of d4, `NEIGHBOUR·max(r2, 1)` of r2.
+fn neighbour_steps(p: [f64; 3]) -> [f64; 3] {
+    [
+        NEIGHBOUR * p[0],
+        NEIGHBOUR * p[1],
+        NEIGHBOUR * p[2].max(1.0),
+    ]
 }
 
 /// The [`Class`] of `r` from its singular curves.
@@ -107,17 +127,12 @@ pub(crate) fn evaluate_general(query: &Query, t: Twists, p: [f64; 3], all: bool)
 /// optimum on a boundary is thus reported 0.2 % inside its class (the
 /// family's designs keep a 0.1 % margin from every surface).
 fn nudged(query: &Query, t: Twists, p: [f64; 3], class: Class) -> Option<Evaluation> {
-    let steps = [
-        NEIGHBOUR * p[0],
-        NEIGHBOUR * p[1],
-        NEIGHBOUR * p[2].max(1.0),
-    ];
+    let steps = neighbour_steps(p);
     let asks = [
         query.cuspidal.is_some(),
         query.no_cavity,
         query.no_axial_void,
     ];
-    let key = |c: Class| [c.cuspidal, c.cavity, c.axial_void];
     (0..6).find_map(|k| {
         let (axis, sign) = (k / 2, if k % 2 == 0 { -2.0 } else { 2.0 });
         let mut q = p;
@@ -128,23 +143,10 @@ fn nudged(query: &Query, t: Twists, p: [f64; 3], class: Class) -> Option<Evaluat
         }
         let r = t.robot(q).ok()?;
         let c = class_of(&r, &singular::curves(&r, TORUS_GRID));
-        let same = (0..3).all(|i| !asks[i] || key(c)[i] == key(class)[i]);
-        (same && class_holds_nearby(query, t, q, c))
+        (c.agrees(&class, asks) && class_holds_nearby(query, t, q, c))
             .then(|| evaluate_general(query, t, q, true))
             .filter(|e| e.feasible)
     })
-}
-
-/// The cuspidality constraint as far as the class decides it: without
-/// stops the robot's own; with stops only a cuspidal robot can be
-/// cuspidal within them (the rest is decided in [`super::within`]).
-fn cuspidal_may_hold(query: &Query, cuspidal: bool) -> bool {
-    match (query.cuspidal, query.limits.is_none()) {
-        (None, _) => true,
-        (Some(c), true) => c == cuspidal,
-        (Some(true), false) => cuspidal,
-        (Some(false), false) => true,
-    }
 }
 
 /// The parts of `class` the query constrains are those of the six robots
@@ -163,20 +165,13 @@ pub fn class_holds_nearby(query: &Query, t: Twists, p: [f64; 3], class: Class) -
     if !asks.iter().any(|&a| a) {
         return true;
     }
-    let key = |c: Class| [c.cuspidal, c.cavity, c.axial_void];
-    let want = key(class);
-    let same = |c: Class| (0..3).all(|k| !asks[k] || key(c)[k] == want[k]);
-    let steps = [
-        NEIGHBOUR * p[0],
-        NEIGHBOUR * p[1],
-        NEIGHBOUR * p[2].max(1.0),
-    ];
+    let steps = neighbour_steps(p);
     (0..3).all(|axis| {
         [-1.0, 1.0].iter().all(|&sign| {
             let mut q = p;
             q[axis] += sign * steps[axis];
             match t.robot(q) {
-                Ok(r) => same(class_of(&r, &singular::curves(&r, TORUS_GRID))),
+                Ok(r) => class_of(&r, &singular::curves(&r, TORUS_GRID)).agrees(&class, asks),
                 // outside the domain: no robot there to differ
                 Err(_) => true,
             }

@@ -255,23 +255,29 @@ mod tests {
         out
     }
 
+    /// Asserts that the two cusp methods find as many cusps, each turning
+    /// cusp within 1 % of the length scale of a triple root; their number.
+    fn both_methods_agree(r: &Robot) -> usize {
+        let c = singular::curves(r, TORUS_GRID);
+        let a = singular::cusps_by_turning(r, &c);
+        let b = singular::cusps_by_triple_roots(r, &c);
+        assert_eq!(a.len(), b.len(), "{r:?}");
+        for p in &a {
+            let close = b.iter().any(|q| {
+                (p.point[0] - q.point[0]).hypot(p.point[1] - q.point[1]) < 1e-2 * r.length_scale()
+            });
+            assert!(close, "{r:?}: cusp {p:?} not found by the triple roots");
+        }
+        a.len()
+    }
+
     #[test]
     fn the_two_cusp_methods_agree_on_random_robots() {
         let (mut cuspidal, mut total) = (0, 0);
         for r in kinematics::tests::robots(40) {
-            let c = singular::curves(&r, TORUS_GRID);
-            let a = singular::cusps_by_turning(&r, &c);
-            let b = singular::cusps_by_triple_roots(&r, &c);
-            assert_eq!(a.len(), b.len(), "{r:?}");
-            cuspidal += usize::from(!a.is_empty());
-            total += a.len();
-            for p in &a {
-                let close = b.iter().any(|q| {
-                    (p.point[0] - q.point[0]).hypot(p.point[1] - q.point[1])
-                        < 1e-2 * r.length_scale()
-                });
-                assert!(close, "{r:?}: cusp {p:?} not found by the triple roots");
-            }
+            let n = both_methods_agree(&r);
+            cuspidal += usize::from(n > 0);
+            total += n;
         }
         // both kinds among the robots, and cusps to compare
         assert!(
@@ -297,18 +303,7 @@ mod tests {
             let a3 = if r.alpha3() > 0.0 { 0.5 } else { -0.5 } * std::f64::consts::PI;
             let r = Robot::new(r.alpha2(), a3, d3, d4, r.r2(), 0.0).unwrap();
             assert_eq!(r.axis2_lines().len(), 2, "{r:?}");
-            let c = singular::curves(&r, TORUS_GRID);
-            let a = singular::cusps_by_turning(&r, &c);
-            let b = singular::cusps_by_triple_roots(&r, &c);
-            assert_eq!(a.len(), b.len(), "{r:?}");
-            total += a.len();
-            for p in &a {
-                let close = b.iter().any(|q| {
-                    (p.point[0] - q.point[0]).hypot(p.point[1] - q.point[1])
-                        < 1e-2 * r.length_scale()
-                });
-                assert!(close, "{r:?}: cusp {p:?} not found by the triple roots");
-            }
+            total += both_methods_agree(&r);
         }
         assert!(total >= 10, "{total} cusps to compare");
     }

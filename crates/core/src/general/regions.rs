@@ -31,6 +31,23 @@ pub struct SectionGrid {
 }
 
 impl SectionGrid {
+    /// `nr × 2·nr` cells over the images' bounding box, 5 % wider.
+    pub fn around(curves: &[Curve], nr: usize) -> SectionGrid {
+        let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
+        for c in curves {
+            for p in &c.image {
+                rmax = rmax.max(p[0]);
+                zmax = zmax.max(p[1].abs());
+            }
+        }
+        SectionGrid {
+            nr,
+            nz: 2 * nr,
+            rmax: 1.05 * rmax.max(1e-3),
+            zmax: 1.05 * zmax.max(1e-3),
+        }
+    }
+
     /// The centre `(ρ, z)` of cell `(i, j)`.
     pub fn centre(&self, i: usize, j: usize) -> (f64, f64) {
         (
@@ -206,22 +223,9 @@ impl Padded {
 /// [`SectionGrid::counts`], about a tenth of the cells solved): the quick
 /// form of the 4-solution area, for maps.
 pub fn four_solution_area(r: &Robot, curves: &[Curve], nr: usize) -> f64 {
-    let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
-    for c in curves {
-        for p in &c.image {
-            rmax = rmax.max(p[0]);
-            zmax = zmax.max(p[1].abs());
-        }
-    }
-    let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
-    let grid = SectionGrid {
-        nr,
-        nz: 2 * nr,
-        rmax,
-        zmax,
-    };
+    let grid = SectionGrid::around(curves, nr);
     let fours = grid.counts(r, curves).iter().filter(|&&c| c == 4).count();
-    fours as f64 * (rmax / nr as f64) * (2.0 * zmax / (2 * nr) as f64)
+    fours as f64 * (grid.rmax / nr as f64) * (2.0 * grid.zmax / grid.nz as f64)
 }
 
 /// `((enclosed 0, 2-solution, 4-solution regions, cavity, axial void),
@@ -231,16 +235,8 @@ pub fn section_regions(
     r: &Robot,
     curves: &[Curve],
 ) -> ((usize, usize, usize, bool, bool), Vec<usize>) {
-    let (mut rmax, mut zmax) = (0.0f64, 0.0f64);
-    for c in curves {
-        for p in &c.image {
-            rmax = rmax.max(p[0]);
-            zmax = zmax.max(p[1].abs());
-        }
-    }
-    let (rmax, zmax) = (1.05 * rmax.max(1e-3), 1.05 * zmax.max(1e-3));
-    let (nr, nz) = (SECTION_GRID, 2 * SECTION_GRID);
-    let grid = SectionGrid { nr, nz, rmax, zmax };
+    let grid = SectionGrid::around(curves, SECTION_GRID);
+    let (nr, nz) = (grid.nr, grid.nz);
     let (count, _) = grid.padded_counts(r, curves);
     let pad = Padded::new(nr, nz);
     // connected pieces of one count: (count, touches the outside, touches
