@@ -13,6 +13,32 @@ fn apply(d3: &str, d4: &str, r2: &str) -> Msg {
     }
 }
 
+/// The design jobs among `effects`, with their workers.
+fn design_posts(effects: Vec<Effect>) -> Vec<(usize, DesignJob)> {
+    effects
+        .into_iter()
+        .filter_map(|e| match e {
+            Effect::PostDesign { worker, job } => Some((worker, job)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Answers `pending` and every job the answers post, as the workers would,
+/// one millisecond apart from `t`; the time of the last answer.
+fn answer_designs(s: &mut PageState, mut pending: Vec<(usize, DesignJob)>, mut t: f64) -> f64 {
+    while let Some((k, job)) = pending.pop() {
+        t += 1.0;
+        let u = update(
+            s,
+            Msg::DesignWorker(k, crate::model::design::answer(&job)),
+            t,
+        );
+        pending.extend(design_posts(u.effects));
+    }
+    t
+}
+
 #[test]
 fn apply_takes_all_three_typed_values() {
     let mut s = PageState::new(2);
@@ -504,14 +530,7 @@ fn a_design_study_runs_in_workers_selects_and_lives_in_the_hash() {
         hash.contains("&dmax=kinv_mean&dmin=length") && hash.contains("dr2=1:1"),
         "{hash}"
     );
-    let mut pending: Vec<(usize, DesignJob)> = u
-        .effects
-        .into_iter()
-        .filter_map(|e| match e {
-            Effect::PostDesign { worker, job } => Some((worker, job)),
-            _ => None,
-        })
-        .collect();
+    let pending = design_posts(u.effects);
     assert_eq!(pending.len(), 2);
     // a reply of an older generation is dropped
     let mut stale = answer(&pending[0].1);
@@ -520,15 +539,7 @@ fn a_design_study_runs_in_workers_selects_and_lives_in_the_hash() {
         update(&mut s, Msg::DesignWorker(0, stale), 1.0),
         Update::default()
     );
-    let mut t = 1.0;
-    while let Some((k, job)) = pending.pop() {
-        t += 1.0;
-        let u = update(&mut s, Msg::DesignWorker(k, answer(&job)), t);
-        pending.extend(u.effects.into_iter().filter_map(|e| match e {
-            Effect::PostDesign { worker, job } => Some((worker, job)),
-            _ => None,
-        }));
-    }
+    let t = answer_designs(&mut s, pending, 1.0);
     let d = s.design.as_ref().unwrap();
     assert!(d.done() && d.front.len() >= 3);
     // picking a design selects it (and keeps the study in the hash)
@@ -1316,7 +1327,6 @@ fn compare_without_a_path_says_why_that_manipulator() {
 
 #[test]
 fn a_design_study_of_a_twisted_robot_designs_robots_of_its_twists() {
-    use crate::model::design::answer;
     let mut s = PageState::new(2);
     let twisted = Msg::Apply {
         d3: "2".into(),
@@ -1354,26 +1364,11 @@ fn a_design_study_of_a_twisted_robot_designs_robots_of_its_twists() {
     );
     let u = update(&mut s, Msg::DesignRun(text), 0.0);
     assert!(s.design_error.is_empty(), "{}", s.design_error);
-    let mut pending: Vec<(usize, DesignJob)> = u
-        .effects
-        .into_iter()
-        .filter_map(|e| match e {
-            Effect::PostDesign { worker, job } => Some((worker, job)),
-            _ => None,
-        })
-        .collect();
+    let pending = design_posts(u.effects);
     // the workers are told the twists (in radians)
     let tw = pending[0].1.query.twists.unwrap();
     assert!((tw.alpha3.to_degrees() - 87.0).abs() < 1e-12 && tw.r3 == 0.0);
-    let mut t = 1.0;
-    while let Some((k, job)) = pending.pop() {
-        t += 1.0;
-        let u = update(&mut s, Msg::DesignWorker(k, answer(&job)), t);
-        pending.extend(u.effects.into_iter().filter_map(|e| match e {
-            Effect::PostDesign { worker, job } => Some((worker, job)),
-            _ => None,
-        }));
-    }
+    let t = answer_designs(&mut s, pending, 1.0);
     let d = s.design.as_ref().unwrap();
     assert!(d.done() && !d.front.is_empty());
     assert!(d
