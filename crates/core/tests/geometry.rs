@@ -400,3 +400,47 @@ fn piece_parameters_reproduce_their_heights() {
         &bad[..bad.len().min(5)]
     );
 }
+
+/// The raster's rows (`Sweep::rows`: warm-started, to a drawing's
+/// accuracy) are the sweep's exact intervals (`Sweep::intervals_at`, each
+/// height solved alone to rounding): the same intervals and counts, the
+/// ends within 1e-5·ρmax (a pixel is ~3e-3·ρmax), also on the critical
+/// heights themselves and on rows in no particular order.
+#[test]
+fn raster_rows_are_the_sweeps_intervals() {
+    for (d3, d4, r2) in [
+        (2.0, 1.5, 1.0),
+        (0.55, 1.5, 1.0),
+        (1.0, 2.0, 0.5),
+        (0.304, 0.397, 1.383),
+        (0.071, 0.923, 1.0),
+        (3.0, 4.0, 0.25),
+        (1.0, 2.0, 4.0),
+        (2.5, 0.3, 0.05),
+    ] {
+        let m = Manipulator::new(d3, d4, r2).unwrap();
+        let a = Analysis::new(&m);
+        let rm = m.rho_max();
+        let mut zs: Vec<f64> = (0..700)
+            .map(|j| 1.08 * rm - (j as f64 + 0.5) * 2.16 * rm / 700.0)
+            .collect();
+        let critical: Vec<f64> = a.sweep.slabs.iter().flat_map(|s| [s.lo, s.hi]).collect();
+        zs.extend(&critical);
+        zs.extend((0..50).map(|k| rm * (((k * 37) % 50) as f64 / 25.0 - 1.0)));
+        let rows = a.sweep.rows(&zs);
+        assert_eq!(rows.len(), zs.len());
+        for (z, row) in zs.iter().zip(&rows) {
+            let exact = a.sweep.intervals_at(*z);
+            assert_eq!(row.len(), exact.len(), "({d3}, {d4}, {r2}) z = {z}");
+            for (f, e) in row.iter().zip(&exact) {
+                assert_eq!(f.2, e.2, "({d3}, {d4}, {r2}) z = {z}: counts");
+                for (u, v) in [(f.0, e.0), (f.1, e.1)] {
+                    assert!(
+                        u == v || (u - v).abs() <= 1e-5 * rm,
+                        "({d3}, {d4}, {r2}) z = {z}: ρ {u} against {v}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -190,19 +190,29 @@ impl<'a> JointScene<'a> {
 
 fn cell_colors(a: &Analysis, heat: bool, xs: &[f64], ys: &[f64]) -> Vec<palette::Rgb> {
     let man = &a.manipulator;
-    let columns: Vec<Vec<(f64, usize)>> = xs
-        .iter()
-        .map(|t2| a.aspect_map.column(t2.to_radians()))
-        .collect();
-    let mut c = Vec::with_capacity(xs.len() * ys.len());
-    for &t3d in ys {
-        let t3 = t3d.to_radians();
-        for (i, &t2d) in xs.iter().enumerate() {
-            c.push(if heat {
-                palette::scale(kinv(man, t2d.to_radians(), t3))
-            } else {
-                palette::aspect(AspectMap::label_in_column(&columns[i], t3))
-            });
+    let (w, h) = (xs.len(), ys.len());
+    if heat {
+        let mut c = Vec::with_capacity(w * h);
+        for &t3d in ys {
+            let t3 = t3d.to_radians();
+            c.extend(
+                xs.iter()
+                    .map(|&t2d| palette::scale(kinv(man, t2d.to_radians(), t3))),
+            );
+        }
+        return c;
+    }
+    // the aspects column by column (a column's labels at once: its rows
+    // descend in θ3)
+    let t3: Vec<f64> = ys.iter().map(|d| d.to_radians()).collect();
+    let mut c = vec![palette::aspect(0); w * h];
+    for (i, &t2d) in xs.iter().enumerate() {
+        let column = a.aspect_map.column(t2d.to_radians());
+        for (j, l) in AspectMap::column_labels(&column, &t3)
+            .into_iter()
+            .enumerate()
+        {
+            c[j * w + i] = palette::aspect(l);
         }
     }
     c

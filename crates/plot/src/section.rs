@@ -190,14 +190,15 @@ pub fn draw<DB: DrawingBackend>(
     let (w, h) = lattice(&bg, &view);
     let regions = Raster::sample(w, h, x, y, |xs, ys| {
         let mut c = Vec::with_capacity(xs.len() * ys.len());
-        for &z in ys {
-            let row = a.sweep.intervals_at(z);
+        // every row at once (each curve solved from its root on the row
+        // above); along a row ρ grows, and so does the interval
+        for row in a.sweep.rows(ys) {
+            let mut k = 0;
             c.extend(xs.iter().map(|&rho| {
-                let n = row
-                    .iter()
-                    .find(|(l, r, _)| rho >= *l && rho < *r)
-                    .map(|t| t.2)
-                    .unwrap_or(0);
+                while k < row.len() && rho >= row[k].1 {
+                    k += 1;
+                }
+                let n = row.get(k).filter(|t| rho >= t.0).map_or(0, |t| t.2);
                 palette::solutions(n)
             }));
         }

@@ -204,11 +204,58 @@ impl AspectMap {
 
     /// Label of θ3 in a column from [`AspectMap::column`].
     pub fn label_in_column(column: &[(f64, usize)], theta3: f64) -> usize {
-        let t = theta3.rem_euclid(2.0 * PI);
+        // θ3 mod 2π; a raster's θ3 ∈ [−π, π] needs no division (the same
+        // value as `rem_euclid` there, which is a call to `fmod` in wasm)
+        let t = if (0.0..2.0 * PI).contains(&theta3) {
+            theta3
+        } else if (-2.0 * PI..0.0).contains(&theta3) {
+            theta3 + 2.0 * PI
+        } else {
+            theta3.rem_euclid(2.0 * PI)
+        };
         match column.iter().rposition(|&(s, _)| s <= t) {
             Some(k) => column[k].1,
             None => column.last().map(|c| c.1).unwrap_or(0),
         }
+    }
+
+    /// [`AspectMap::label_in_column`] of every `θ3` of `theta3`, in order:
+    /// the same labels, found by walking the column's starts when θ3
+    /// descends (a raster's rows, top to bottom: a comparison or two per
+    /// row) and by a search where it jumps up (the wrap at θ3 = 0).
+    pub fn column_labels(column: &[(f64, usize)], theta3: &[f64]) -> Vec<usize> {
+        let wrap = |x: f64| {
+            if (0.0..2.0 * PI).contains(&x) {
+                x
+            } else if (-2.0 * PI..0.0).contains(&x) {
+                x + 2.0 * PI
+            } else {
+                x.rem_euclid(2.0 * PI)
+            }
+        };
+        let last = column.last().map_or(0, |c| c.1);
+        // `k`: the last start at or below the previous row's t (None: below
+        // every start, the label of the last arc)
+        let mut k: Option<usize> = None;
+        let mut before = f64::NEG_INFINITY;
+        theta3
+            .iter()
+            .map(|&x| {
+                let t = wrap(x);
+                if t > before {
+                    k = column.iter().rposition(|&(s, _)| s <= t);
+                } else {
+                    while let Some(i) = k {
+                        if column[i].0 <= t {
+                            break;
+                        }
+                        k = i.checked_sub(1);
+                    }
+                }
+                before = t;
+                k.map_or(last, |i| column[i].1)
+            })
+            .collect()
     }
 
     /// The aspect (0-based) of the configuration `(θ2, θ3)`; points on the
@@ -334,6 +381,47 @@ mod tests {
                 for j in 0..60 {
                     let t3 = -PI + 2.0 * PI * (j as f64 + 0.37) / 60.0;
                     assert_eq!(AspectMap::label_in_column(&col, t3), map.label(t2, t3));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_columns_labels_at_once_are_its_labels_one_by_one() {
+        for (d3, d4, r2) in [
+            (0.5, 1.0, 1.0),
+            (2.0, 3.0, 1.0),
+            (2.0, 1.5, 0.0),
+            (1.0, 2.0, 0.5),
+        ] {
+            let man = Manipulator::new(d3, d4, r2).unwrap();
+            let map = AspectMap::new(&man);
+            // a raster's rows (θ3 from π down to −π), rows going up, rows
+            // in no order and beyond one turn
+            let down: Vec<f64> = (0..397)
+                .map(|j| PI - 2.0 * PI * (j as f64 + 0.5) / 397.0)
+                .collect();
+            let up: Vec<f64> = down.iter().rev().copied().collect();
+            let mixed: Vec<f64> = (0..200)
+                .map(|j| 3.0 * PI * (((j * 71) % 200) as f64 / 100.0 - 1.0))
+                .collect();
+            for i in 0..40 {
+                let t2 = -PI + 2.0 * PI * (i as f64 + 0.5) / 40.0;
+                let col = map.column(t2);
+                for rows in [&down, &up, &mixed] {
+                    let one_by_one: Vec<usize> = rows
+                        .iter()
+                        .map(|&t3| AspectMap::label_in_column(&col, t3))
+                        .collect();
+                    assert_eq!(
+                        AspectMap::column_labels(&col, rows),
+                        one_by_one,
+                        "({d3},{d4},{r2}) θ2 = {t2}"
+                    );
+                }
+                // ... and the point labels (an independent computation)
+                for (t3, l) in down.iter().zip(AspectMap::column_labels(&col, &down)) {
+                    assert_eq!(l, map.label(t2, *t3), "({d3},{d4},{r2}) at ({t2}, {t3})");
                 }
             }
         }

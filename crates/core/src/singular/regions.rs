@@ -163,6 +163,48 @@ impl Piece {
     }
 }
 
+impl Piece {
+    /// ρ where the piece meets the height `z` to a drawing's accuracy: the
+    /// root of `z(t) − z` from the guess `start` (a θ2 inside the piece),
+    /// stopped once `|z(t) − z| ≤ tol`; returns `(ρ, t, dz/dθ2)` at that t.
+    /// Newton steps are kept inside the piece's bracket (bisection
+    /// otherwise), as in [`Piece::t_at`]. From the root of a nearby height
+    /// (the row above), one or two evaluations.
+    fn rho_near(&self, man: &Manipulator, z: f64, start: f64, tol: f64) -> (f64, f64, f64) {
+        if z <= self.zmin() || z >= self.zmax() {
+            let t = self.t_at(man, z);
+            let ([rho, _], [_, dz]) = crate::singular::image_and_velocity(man, self.branch, t);
+            return (rho, t, dz);
+        }
+        let (mut a, mut b) = if self.z0 < self.z1 {
+            (self.t0, self.t1)
+        } else {
+            (self.t1, self.t0)
+        };
+        let mut t = start;
+        for _ in 0..100 {
+            let ([rho, zt], [_, dz]) = crate::singular::image_and_velocity(man, self.branch, t);
+            let f = zt - z;
+            if f.abs() <= tol {
+                return (rho, t, dz);
+            }
+            if f < 0.0 {
+                a = t;
+            } else {
+                b = t;
+            }
+            let (lo, hi) = (a.min(b), a.max(b));
+            let newton = t - f / dz;
+            t = if newton.is_finite() && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (a + b)
+            };
+        }
+        (image(man, self.branch, t)[0], t, 0.0)
+    }
+}
+
 /// Splits both image curves into z-monotone pieces.
 pub fn pieces(man: &Manipulator, crit: &[Vec<f64>; 2]) -> Vec<Piece> {
     let mut out = Vec::new();
@@ -502,6 +544,69 @@ impl Sweep {
                 })
                 .collect(),
         }
+    }
+
+    /// [`Sweep::intervals_at`] for every height of `zs`, to a drawing's
+    /// accuracy: the curves' heights within `1e-9·ρmax` of each row (ρ off
+    /// by far less than a pixel, even where a row grazes a horizontal
+    /// tangent, ~`√(1e-9)·ρmax`). A piece met by a row is solved once (an
+    /// interval's right end is the next one's left end), from its root on
+    /// the row before — `zs` in order (a raster's rows) take one or two
+    /// evaluations of the curve per piece and row, against about six for
+    /// a height alone.
+    pub fn rows(&self, zs: &[f64]) -> Vec<Vec<(f64, f64, usize)>> {
+        let tol = 1e-9 * self.man.rho_max();
+        // the last root of each piece: (its z, θ2, dz/dθ2)
+        let mut last: Vec<Option<(f64, f64, f64)>> = vec![None; self.pieces.len()];
+        let rho_of = |p: usize, z: f64, last: &mut Vec<Option<(f64, f64, f64)>>| {
+            let piece = &self.pieces[p];
+            let (lo, hi) = (piece.t0.min(piece.t1), piece.t0.max(piece.t1));
+            let start = match last[p] {
+                // a Newton step from the last root
+                Some((zl, t, dz)) if dz != 0.0 => (t + (z - zl) / dz).clamp(lo, hi),
+                Some((_, t, _)) => t,
+                None => {
+                    let (zmin, zmax) = (piece.zmin(), piece.zmax());
+                    let (a, b) = if piece.z0 < piece.z1 {
+                        (piece.t0, piece.t1)
+                    } else {
+                        (piece.t1, piece.t0)
+                    };
+                    a + (b - a) * ((z - zmin) / (zmax - zmin)).clamp(0.0, 1.0)
+                }
+            };
+            let (rho, t, dz) = piece.rho_near(&self.man, z, start, tol);
+            last[p] = Some((z, t, dz));
+            rho
+        };
+        zs.iter()
+            .map(|&z| {
+                let slab = self
+                    .slabs
+                    .iter()
+                    .find(|s| z >= s.lo && z < s.hi)
+                    .or_else(|| self.slabs.last().filter(|s| z == s.hi));
+                let Some(s) = slab else {
+                    return vec![(0.0, f64::INFINITY, 0)];
+                };
+                let mut left_rho = 0.0;
+                s.intervals
+                    .iter()
+                    .map(|iv| {
+                        let l = match iv.left {
+                            Some(_) => left_rho,
+                            None => 0.0,
+                        };
+                        let r = match iv.right {
+                            Some(p) => rho_of(p, z, &mut last),
+                            None => f64::INFINITY,
+                        };
+                        left_rho = r;
+                        (l, r, iv.count)
+                    })
+                    .collect()
+            })
+            .collect()
     }
 
     /// Integrals over the quarter section `ρ >= 0, z >= 0` (see
