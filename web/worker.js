@@ -6,23 +6,31 @@ import init, { work, warm_up } from './ortho3r-web.js';
 
 const ready = init();
 
-// the engine warmed up while the page is idle (see `warm_up`): one round
-// at a time, so that a job never waits for more than a round, and no more
-// once the first job came (it warms the engine itself); a failed warm-up
-// is only a slower first job
+// the engine warmed up while the page is idle (see `warm_up`), when the
+// page says "warm": one worker after the other (the page passes the word
+// on when a worker answers "warm"), so that the page's own thread keeps a
+// core while they do; one round at a time, so that a job never waits for
+// more than a round, and no more once the first job came (it warms the
+// engine itself); a failed warm-up is only a slower first job
 const WARM_ROUNDS = 30;
 let jobs = 0;
-ready.then(() => {
+let warming = false;
+function warm() {
+  if (warming) return;
+  warming = true;
   let k = 0;
   const round = () => {
-    if (jobs > 0 || k >= WARM_ROUNDS) return;
-    try { warm_up(k++, WARM_ROUNDS); } catch (err) { console.warn(`ortho3r worker warm-up: ${err}`); return; }
+    if (jobs > 0 || k >= WARM_ROUNDS) { self.postMessage('warm'); return; }
+    try { warm_up(k++, WARM_ROUNDS); } catch (err) {
+      console.warn(`ortho3r worker warm-up: ${err}`); self.postMessage('warm'); return;
+    }
     setTimeout(round, 0);
   };
-  setTimeout(round, 0);
-}, () => { /* init failed: every job answers with the failure */ });
+  ready.then(() => setTimeout(round, 0), () => self.postMessage('warm'));
+}
 
 self.onmessage = async (event) => {
+  if (event.data === 'warm') { warm(); return; }
   jobs += 1;
   try {
     await ready;

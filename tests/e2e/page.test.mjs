@@ -260,23 +260,38 @@ test('bad hashes and bad input show an error and keep a valid state', async () =
 test('click-to-ready latency (browser timing, reported)', async () => {
   const page = await newPage();
   await load(page, '#d3=2&d4=1.5&r2=1');
+  // a settled page: the engine's warm-up, then the workers' (crates/web/src/browser/warm.rs)
+  const t0 = Date.now();
+  await page.waitForFunction(() => document.body.dataset.engine === 'warm' && document.body.dataset.workers === 'warm');
+  console.log(`the page settled ${Date.now() - t0} ms after it was ready`);
   const times = [], syncs = [];
   for (let k = 0; k < 24; k++) {
     const p = await mapPoint(page, 0.5 + 4 * ((k * 7) % 24) / 24, 0.3 + 4 * ((k * 5) % 24) / 24);
     const ms = await page.evaluate(({ x, y }) => new Promise(resolve => {
+      const shown = () => ['val-d3', 'val-d4', 'val-time'].map(id => document.getElementById(id).textContent).join();
+      const before = shown();
       const t0 = performance.now();
       const el = document.elementFromPoint(x, y);
       for (const type of ['pointerdown', 'pointerup']) {
         el.dispatchEvent(new PointerEvent(type, { clientX: x, clientY: y, bubbles: true, buttons: 1, pointerId: 1 }));
       }
-      // the page computes and draws synchronously; ready is set at the end
+      // the page computes and draws synchronously (the URL follows after
+      // the frame): at the next frame the read-outs show the new robot
       const sync = performance.now() - t0;
-      requestAnimationFrame(() => resolve(document.body.dataset.state === 'ready' ? [performance.now() - t0, sync] : [-1, sync]));
+      requestAnimationFrame(() => resolve(shown() !== before ? [performance.now() - t0, sync] : [-1, sync]));
     }), p);
-    assert.ok(ms[0] >= 0, 'state not ready after click');
+    assert.ok(ms[0] >= 0, 'the read-outs did not change at the frame after the click');
+    // ... and the URL once the page is ready
+    await page.waitForFunction(() => document.body.dataset.state === 'ready');
     times.push(ms[0]);
     syncs.push(ms[1]);
   }
+  // the URL says what the page shows (written after the frame)
+  const [inUrl, onPage] = await page.evaluate(() => [new URLSearchParams(location.hash.slice(1)),
+    ['val-d3', 'val-d4'].map(id => Number(document.getElementById(id).textContent))].map(String));
+  const url = new URLSearchParams(inUrl);
+  assert.deepEqual([Number(url.get('d3')), Number(url.get('d4'))].map(v => v.toFixed(4)),
+    onPage.split(',').map(v => Number(v).toFixed(4)), `URL ${inUrl}, page ${onPage}`);
   const detail = await page.evaluate(() => {
     const e = document.getElementById('val-time'); return `compute=${e.dataset.computeMs} ${e.dataset.panels}`;
   });

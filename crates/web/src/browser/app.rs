@@ -1,8 +1,8 @@
 //! The app: the page state, its screen and the browser's handles, and
 //! [`dispatch`], which runs a message through the model's `update` and
 //! applies the result — redraws through [`crate::browser::view`], effects as
-//! calls (the URL hash, worker jobs, the animation timer). Listeners and
-//! timers are owned (gloo), never leaked.
+//! calls (the URL hash after the frame, worker jobs, the animation timer).
+//! Listeners and timers are owned (gloo), never leaked.
 
 use crate::browser::dom::now;
 use crate::browser::view::{self, Rendered, Screen};
@@ -36,12 +36,21 @@ pub struct App {
     /// press (`[left, top, width, height]`, client px): reading a box after
     /// a redraw forces the browser to lay the page out again.
     pub(crate) press_boxes: Vec<(crate::model::panels::Panel, [f64; 4])>,
+    /// The messages dispatched so far (the engine's warm-up stops at the
+    /// first one after it started).
+    pub(crate) messages: u64,
+    /// The pending round of the engine's warm-up (dropped: cancelled).
+    pub(crate) warm_timer: Option<Timeout>,
+    /// The URL's write, after the frame.
+    pub(crate) url: crate::browser::url::Shared,
 }
 
-/// `body[data-state]`: `busy` while a selection is computed, `ready` after.
+/// `body[data-state]`: `busy` while a selection is computed and its URL
+/// not yet written (see [`crate::browser::url`]), `ready` after.
 pub(crate) fn set_ready(app: &Shared, ready: bool) {
     if let Ok(a) = app.try_borrow() {
         if let Some(b) = a.screen.doc.body() {
+            let ready = ready && a.url.try_borrow().is_ok_and(|u| u.idle());
             let _ = b
                 .dataset()
                 .set("state", if ready { "ready" } else { "busy" });
@@ -52,6 +61,9 @@ pub(crate) fn set_ready(app: &Shared, ready: bool) {
 /// Runs `msg` through the state and applies the result.
 pub fn dispatch(app: &Shared, msg: Msg) {
     let t0 = now();
+    if let Ok(mut a) = app.try_borrow_mut() {
+        a.messages += 1;
+    }
     let path_edit = msg.is_path();
     let busy = matches!(
         msg,
@@ -128,16 +140,9 @@ fn render(app: &Shared, r: Redraw, times: (f64, f64)) -> Rendered {
 
 fn effect(app: &Shared, e: Effect) {
     match e {
-        Effect::WriteHash(h) => {
-            if let Some(w) = web_sys::window() {
-                let _ = w.location().set_hash(&h[1..]);
-            }
-        }
-        Effect::ReplaceHash(h) => {
-            if let Some(hist) = web_sys::window().and_then(|w| w.history().ok()) {
-                let _ = hist.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&h));
-            }
-        }
+        // after the frame that shows the change (see `browser::url`)
+        Effect::WriteHash(h) => url_write(app, h, true),
+        Effect::ReplaceHash(h) => url_write(app, h, false),
         Effect::Post { worker, job } => post(app, worker, ToWorker::Map(job)),
         Effect::PostDesign { worker, job } => post(app, worker, ToWorker::Design(job)),
         Effect::PostClasses { worker, job } => post(app, worker, ToWorker::Classes(job)),
@@ -150,6 +155,11 @@ fn effect(app: &Shared, e: Effect) {
             app.borrow_mut().timer = None;
         }
     }
+}
+
+fn url_write(app: &Shared, hash: String, push: bool) {
+    let url = app.borrow().url.clone();
+    crate::browser::url::write(&url, hash, push);
 }
 
 /// Posts a job to worker `worker` as its wire string.

@@ -39,7 +39,16 @@ pub fn install() -> Result<(), String> {
         timer: None,
         overlay_timer: None,
         press_boxes: Vec::new(),
+        messages: 0,
+        warm_timer: None,
+        url: crate::browser::url::Url::new(Rc::new(|| {})),
     }));
+    // once the URL is written the page is ready again
+    let app2 = app.clone();
+    let written: Rc<dyn Fn()> = Rc::new(move || set_ready(&app2, true));
+    if let Ok(mut u) = app.borrow().url.try_borrow_mut() {
+        u.on_written(written);
+    }
     crate::browser::events::attach(&app)?;
     let h = win.location().hash().unwrap_or_default();
     // the default manipulator first, then the hash (which may keep it)
@@ -56,6 +65,8 @@ pub fn install() -> Result<(), String> {
         dispatch(&app, Msg::Notice(e));
     }
     set_ready(&app, true);
+    // the engine warms up once the page is drawn, then the workers, one by one
+    crate::browser::warm::start(&app);
     Ok(())
 }
 

@@ -10,4 +10,6 @@ pub mod events;
 pub(crate) mod export;
 pub mod install;
 pub mod text_canvas;
+pub(crate) mod url;
 pub mod view;
+pub(crate) mod warm;
