@@ -45,23 +45,38 @@ fn label(name: &str) -> String {
         .unwrap_or_else(|_| name.to_string())
 }
 
+/// Whether `v` reads as a number the way the core's syntax reads it (a
+/// decimal comma is a point when there is no point), finite.
+fn is_number(v: &str) -> bool {
+    let t = if v.contains(',') && !v.contains('.') {
+        v.replace(',', ".")
+    } else {
+        v.to_string()
+    };
+    t.parse::<f64>().is_ok_and(f64::is_finite)
+}
+
 impl DesignForm {
     /// The query the form asks for, or why it asks for none.
     pub fn text(&self) -> Result<QueryText, String> {
         if self.wt.is_empty() {
             return Err("tick at least one topology: with none ticked no design qualifies".into());
         }
-        let bound = |v: &str| -> Result<Vec<String>, String> {
+        let bound = |v: &str, sign: &str| -> Result<Vec<String>, String> {
             let v = v.trim();
             match (self.bound_on.is_empty(), v.is_empty()) {
                 (_, true) => Ok(vec![]),
                 (true, false) => Err(format!(
                     "choose what the bound {v} is on (\"bound on\" is —), or clear it"
                 )),
+                (false, false) if !is_number(v) => Err(format!(
+                    "the {sign} value of the bound on {}, '{v}', is not a number",
+                    label(&self.bound_on)
+                )),
                 (false, false) => Ok(vec![format!("{}={v}", self.bound_on)]),
             }
         };
-        let (min, max) = (bound(&self.bound_min)?, bound(&self.bound_max)?);
+        let (min, max) = (bound(&self.bound_min, "≥")?, bound(&self.bound_max, "≤")?);
         if !self.bound_on.is_empty() && min.is_empty() && max.is_empty() {
             return Err(format!(
                 "type a ≥ or ≤ value for the bound on {}, or set \"bound on\" to —",
@@ -205,6 +220,14 @@ mod tests {
         assert!(e.contains("4-solution area"), "{e}");
         f.bound_min = "0.2".into();
         assert_eq!(f.text().unwrap().min, vec!["prop4=0.2".to_string()]);
+        f.bound_max = "abc".into();
+        let e = f.text().unwrap_err();
+        assert_eq!(
+            e, "the ≤ value of the bound on 4-solution area, 'abc', is not a number",
+            "the form's words, not the query syntax"
+        );
+        f.bound_max = "0,5".into();
+        assert_eq!(f.text().unwrap().max, vec!["prop4=0,5".to_string()]);
         let mut f = form();
         for g in &mut f.goals {
             g.0.clear();

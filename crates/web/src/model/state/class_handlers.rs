@@ -554,6 +554,20 @@ mod tests {
         );
         update(&mut s, Msg::MapMove(Some((2.0, 90.5))), 2.0);
         assert!(s.hover[0].contains("α3 = 90.50°") && s.hover[0].contains("cusp"));
+        // an arrow key moves the selection, and the read-out with it (the
+        // keyboard has no hover)
+        let nudge = Msg::Nudge {
+            dx: 1,
+            dy: 0,
+            big: false,
+        };
+        update(&mut s, nudge, 2.5);
+        assert!(
+            s.hover[0].starts_with(&format!("d3 = {:.3}, α3 = 87.00°: ", s.man().d3())),
+            "{}",
+            s.hover[0]
+        );
+        assert!(s.man().d3() > 2.5);
         // another r2 is another map
         update(&mut s, Msg::R2Slider("0.5".into()), 3.0);
         assert_ne!(s.class_gen, gen);

@@ -95,6 +95,9 @@ fn view_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
         return match msg {
             Msg::Nudge { dx, dy, big } => {
                 let u = class_handlers::nudge(s, dx, dy, big, now);
+                // the keyboard has no hover: the read-out is the selection's
+                let (a, p) = (s.axes, s.robot_params());
+                s.hover[0] = hover_text(s, p.get(a.x.param), p.get(a.y.param));
                 step_hash(s, u, now)
             }
             Msg::Zoom(cx, cy, f) => class_handlers::zoom(s, cx, cy, f, now),
@@ -113,6 +116,9 @@ fn view_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
                 true,
                 now,
             );
+            // the keyboard has no hover: the read-out is the selection's
+            let m = s.man();
+            hover_map(s, Some((m.d3(), m.d4())));
             step_hash(s, u, now)
         }
         Msg::Zoom(cx, cy, f) => {
