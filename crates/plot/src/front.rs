@@ -222,16 +222,18 @@ fn class_colour(p: &FrontPoint) -> palette::Rgb {
     }
 }
 
-/// The legend: the topologies on the front (without a colour objective)
-/// and what a black ring means, in the corner of the plot area that covers
-/// the fewest designs (the front itself is never under it).
+/// The legend: the topologies on the front (without a colour objective),
+/// what a black ring means and what the faint dots are, in the corner of
+/// the plot area that covers the fewest designs (the front itself is never
+/// under it).
 fn legend<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     scene: &FrontScene,
     view: &View,
     r: i32,
 ) -> PlotResult<()> {
-    let mut entries: Vec<(RGBColor, ShapeStyle, String)> = Vec::new();
+    // (fill, outline, radius, text)
+    let mut entries: Vec<(RGBColor, ShapeStyle, i32, String)> = Vec::new();
     if scene.points.iter().all(|p| p.c.is_none()) {
         let mut classes: Vec<(Option<Topology>, bool)> = scene
             .points
@@ -257,6 +259,7 @@ fn legend<DB: DrawingBackend>(
             entries.push((
                 rgb(class_colour(&p)),
                 rgb(palette::GUIDE).stroke_width(1),
+                r,
                 label.to_string(),
             ));
         }
@@ -265,7 +268,17 @@ fn legend<DB: DrawingBackend>(
         entries.push((
             WHITE,
             rgb(palette::INK).stroke_width(2),
+            r,
             "on a face of the box".into(),
+        ));
+    }
+    if !scene.cloud.is_empty() {
+        let faint = rgb(palette::light(palette::GUIDE, 0.5));
+        entries.push((
+            faint,
+            faint.stroke_width(1),
+            1,
+            "other designs evaluated".into(),
         ));
     }
     if entries.is_empty() {
@@ -275,17 +288,18 @@ fn legend<DB: DrawingBackend>(
     let row_h = font + 4;
     let chars = entries
         .iter()
-        .map(|e| e.2.chars().count())
+        .map(|e| e.3.chars().count())
         .max()
         .unwrap_or(0) as i32;
     let (w, h) = (24 + chars * font * 6 / 10, entries.len() as i32 * row_h + 8);
     let (x, y) = legend_place(scene.points, view, r, (w, h));
-    for (k, (fill, outline, text)) in entries.into_iter().enumerate() {
+    for (k, (fill, outline, radius, text)) in entries.into_iter().enumerate() {
         let cy = y + 4 + k as i32 * row_h + row_h / 2;
         let cx = x + 10;
-        root.draw(&Circle::new((cx, cy), r, fill.filled()))
+        root.draw(&Circle::new((cx, cy), radius, fill.filled()))
             .map_err(pe)?;
-        root.draw(&Circle::new((cx, cy), r, outline)).map_err(pe)?;
+        root.draw(&Circle::new((cx, cy), radius, outline))
+            .map_err(pe)?;
         root.draw(&Text::new(
             text,
             (cx + 10, cy - font / 2),
@@ -395,6 +409,36 @@ mod tests {
         .collect();
         let place = legend_place(&crowd, &view, 3, (120, 40));
         assert_eq!(crowd.iter().filter(|p| inside(place, p)).count(), 1);
+    }
+
+    #[test]
+    fn the_legend_names_the_faint_dots_when_there_are_some() {
+        let pts = [FrontPoint {
+            x: 0.1,
+            y: 0.5,
+            c: None,
+            wt: Some(Topology::WT3),
+            cuspidal: true,
+            on_bound: false,
+        }];
+        let svg = |cloud: &[(f64, f64)]| {
+            let mut out = String::new();
+            {
+                let root = SVGBackend::with_string(&mut out, (400, 300)).into_drawing_area();
+                let scene = FrontScene {
+                    points: &pts,
+                    cloud,
+                    selected: None,
+                    labels: ("kinv_mean", "prop4"),
+                    c_range: (0.0, 1.0),
+                    style: FrameStyle::PANEL,
+                };
+                draw(&root, &scene).unwrap();
+            }
+            out
+        };
+        assert!(svg(&[(0.15, 0.2), (0.12, 0.3)]).contains("other designs evaluated"));
+        assert!(!svg(&[]).contains("other designs evaluated"));
     }
 
     #[test]
