@@ -32,13 +32,16 @@ struct WarmUp {
 }
 
 /// Starts the warm-up (nothing for a class map: its clicks compute another
-/// robot's analysis, which the workers' warm-up covers).
+/// robot's analysis, which the workers' warm-up covers; nothing with the
+/// glossary open).
 pub fn start(app: &Shared) {
     let warm = {
         let Ok(a) = app.try_borrow() else {
             return;
         };
-        (!a.state.shows_classes()).then(|| WarmUp {
+        // (nor under the glossary: its term is scrolled to at each drawing)
+        let plain = !a.state.shows_classes() && a.state.glossary.is_none();
+        plain.then(|| WarmUp {
             state: a.state.clone(),
             round: 0,
             messages: a.messages,
