@@ -263,6 +263,16 @@ impl DesignRun {
     }
 }
 
+/// The faces of the box a design is on, as the page says them (`d3 min,
+/// r2 min`; the CSV keeps `d3_min r2_min`).
+pub fn faces<S: AsRef<str>>(on_bound: &[S]) -> String {
+    on_bound
+        .iter()
+        .map(|f| f.as_ref().replace('_', " "))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// One cell of the page's table: a value to `digits` decimals, `—` for one
 /// not computed (outside the family the proportions a study does not use,
 /// and the margin). The CSV export has its own fields (empty there).
@@ -281,7 +291,7 @@ fn cell(r: &Reported, col: &str, digits: usize) -> String {
         "r2" => num(e.r2),
         "wt" => e.wt.map_or("—", |t| t.label()).into(),
         "cuspidal" => if e.cuspidal { "yes" } else { "no" }.into(),
-        "on_bound" => r.on_bound.join(" "),
+        "on_bound" => faces(&r.on_bound),
         o => Objective::from_name(o)
             .map(|o| num(e.value(o)))
             .unwrap_or_default(),
@@ -415,5 +425,11 @@ mod tests {
         let mut bad = job.clone();
         bad.query.goals.clear();
         assert!(answer(&bad).evals.is_err());
+    }
+
+    #[test]
+    fn faces_read_as_words() {
+        assert_eq!(faces(&["d3_min", "r2_min"]), "d3 min, r2 min");
+        assert_eq!(faces::<&str>(&[]), "");
     }
 }

@@ -177,7 +177,10 @@ fn design_hover(s: &PageState) -> String {
         out += &format!(", {} = {:.4}", g.objective.label(), e.value(g.objective));
     }
     if !r.on_bound.is_empty() {
-        out += &format!(" — on the box's {} (widen the box?)", r.on_bound.join(", "));
+        out += &format!(
+            " — on the box's faces {} (widen the box?)",
+            crate::model::design::faces(&r.on_bound)
+        );
     }
     out
 }
