@@ -6,18 +6,13 @@ import init, { work, warm_up } from './ortho3r-web.js';
 
 const ready = init();
 
-// the engine warmed up while the page is idle (see `warm_up`), when the
-// page says "warm": one worker after the other (the page passes the word
-// on when a worker answers "warm"), so that the page's own thread keeps a
-// core while they do; one round at a time, so that a job never waits for
-// more than a round, and no more once the first job came (it warms the
-// engine itself); a failed warm-up is only a slower first job
+// the engine warmed up while the page is idle (see `warm_up`): one round
+// at a time, so that a job never waits for more than a round, and no more
+// once the first job came (it warms the engine itself); a failed warm-up
+// is only a slower first job. "warm" tells the page it is over.
 const WARM_ROUNDS = 30;
 let jobs = 0;
-let warming = false;
-function warm() {
-  if (warming) return;
-  warming = true;
+ready.then(() => {
   let k = 0;
   const round = () => {
     if (jobs > 0 || k >= WARM_ROUNDS) { self.postMessage('warm'); return; }
@@ -26,11 +21,10 @@ function warm() {
     }
     setTimeout(round, 0);
   };
-  ready.then(() => setTimeout(round, 0), () => self.postMessage('warm'));
-}
+  setTimeout(round, 0);
+}, () => { self.postMessage('warm'); /* init failed: every job answers with the failure */ });
 
 self.onmessage = async (event) => {
-  if (event.data === 'warm') { warm(); return; }
   jobs += 1;
   try {
     await ready;

@@ -41,6 +41,7 @@ pub fn install() -> Result<(), String> {
         press_boxes: Vec::new(),
         messages: 0,
         warm_timer: None,
+        warm_workers: 0,
         url: crate::browser::url::Url::new(Rc::new(|| {})),
     }));
     // once the URL is written the page is ready again
@@ -65,7 +66,7 @@ pub fn install() -> Result<(), String> {
         dispatch(&app, Msg::Notice(e));
     }
     set_ready(&app, true);
-    // the engine warms up once the page is drawn, then the workers, one by one
+    // the engine warms up once the page is drawn (the workers from their start)
     crate::browser::warm::start(&app);
     Ok(())
 }

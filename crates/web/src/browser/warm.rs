@@ -6,10 +6,12 @@
 //! optimised one for the functions that have run enough. Without the
 //! rounds the optimising compiler starts at about the tenth click, on the
 //! page's two cores, and clicks 10–16 took 30–100 ms instead of 10–20. The
-//! rounds run between events, ~10 ms each, and stop at the first message
-//! the page receives (a click warms the engine itself). When they are over
-//! `body[data-engine]` is `warm`, and the workers warm up in turn
-//! (`body[data-workers]`: a settled page, for the latency test).
+//! rounds run between events, 10–15 ms each, 25 ms apart (≈ 1.3 s in all),
+//! and stop at the first message the page receives (a click warms the
+//! engine itself). When they are over
+//! `body[data-engine]` is `warm`; the workers warm their own engines from
+//! their start (`body[data-workers]` once all have: with both, a settled
+//! page, for the latency test).
 
 use crate::browser::app::{App, Shared};
 use crate::browser::dom::now;
@@ -118,13 +120,11 @@ fn round(app: &Shared, mut w: WarmUp) {
     }
 }
 
-/// The page's thread is warm: `body[data-engine]`, and the workers'
-/// warm-up begins (after this one: the two would share the cores).
+/// The page's thread is warm: `body[data-engine]`.
 fn done(app: &Shared) {
     if let Ok(a) = app.try_borrow() {
         if let Some(b) = a.screen.doc.body() {
             let _ = b.dataset().set("engine", "warm");
         }
     }
-    crate::browser::events::workers::warm_next(app, 0);
 }

@@ -12,7 +12,7 @@ mod map;
 mod path_lab;
 mod section;
 mod tour;
-pub(crate) mod workers;
+mod workers;
 
 use crate::browser::app::Shared;
 use crate::model::gesture::{Phase, PixelMap, PointerInput};

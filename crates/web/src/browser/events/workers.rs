@@ -18,7 +18,7 @@ pub fn attach(app: &Shared) {
             // a reply that cannot be read stops what the worker was
             // computing, with a message (its values would never arrive)
             if m.data().as_string().as_deref() == Some(WARM) {
-                warm_next(app, k + 1);
+                one_warm(app);
                 return;
             }
             let reply = m
@@ -39,31 +39,26 @@ pub fn attach(app: &Shared) {
         // the worker's script failed to load or to run: it will not answer
         listen(app, &w.clone().into(), "error", true, move |app, _| {
             dispatch(app, Msg::WorkerDied(k));
-            warm_next(app, k + 1);
+            one_warm(app);
         });
     }
 }
 
-/// The word of the workers' warm-up (`web/worker.js`): the page sends it
-/// to a worker to start its warm-up rounds, the worker sends it back when
-/// they are over.
+/// What a worker says when its warm-up (`web/worker.js`, from its start)
+/// is over.
 const WARM: &str = "warm";
 
-/// Starts the warm-up of worker `k`, the workers one after the other (the
-/// page's thread keeps a core while one warms); after the last one,
-/// `body[data-workers]` is `warm` (a settled page, for the latency test).
-pub fn warm_next(app: &Shared, k: usize) {
-    let Ok(a) = app.try_borrow() else {
+/// One more worker is warm (or will never be: it stopped); after the last
+/// one, `body[data-workers]` is `warm` (a settled page, for the latency
+/// test).
+fn one_warm(app: &Shared) {
+    let Ok(mut a) = app.try_borrow_mut() else {
         return;
     };
-    match a.workers.get(k) {
-        Some(w) => {
-            let _ = w.post_message(&WARM.into());
-        }
-        None => {
-            if let Some(b) = a.screen.doc.body() {
-                let _ = b.dataset().set("workers", WARM);
-            }
+    a.warm_workers += 1;
+    if a.warm_workers >= a.workers.len() {
+        if let Some(b) = a.screen.doc.body() {
+            let _ = b.dataset().set("workers", WARM);
         }
     }
 }
