@@ -268,7 +268,8 @@ test('click-to-ready latency (browser timing, reported)', async () => {
   for (let k = 0; k < 24; k++) {
     const p = await mapPoint(page, 0.5 + 4 * ((k * 7) % 24) / 24, 0.3 + 4 * ((k * 5) % 24) / 24);
     const ms = await page.evaluate(({ x, y }) => new Promise(resolve => {
-      const shown = () => ['val-d3', 'val-d4', 'val-time'].map(id => document.getElementById(id).textContent).join();
+      // (consecutive points differ in d3: the read-outs change with the robot)
+      const shown = () => ['val-d3', 'val-d4'].map(id => document.getElementById(id).textContent).join();
       const before = shown();
       const t0 = performance.now();
       const el = document.elementFromPoint(x, y);
@@ -888,6 +889,7 @@ test('design study: typed query runs, the front appears, a click selects, the ha
   assert.ok(Math.abs(Number(await text(page, 'val-d4')) - Number(got[2])) < 1e-3);
   assert.equal(await page.evaluate(() => document.activeElement.id), 'design-front', 'the focus stays on the plot');
   // the shared URL runs the same study in a new page, form filled in
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
   const url = await page.evaluate(() => location.hash);
   const other = await newPage();
   await load(other, url);

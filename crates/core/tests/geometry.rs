@@ -404,8 +404,9 @@ fn piece_parameters_reproduce_their_heights() {
 /// The raster's rows (`Sweep::rows`: warm-started, to a drawing's
 /// accuracy) are the sweep's exact intervals (`Sweep::intervals_at`, each
 /// height solved alone to rounding): the same intervals and counts, the
-/// ends within 1e-5·ρmax (a pixel is ~3e-3·ρmax), also on the critical
-/// heights themselves and on rows in no particular order.
+/// ends within 4e-5·ρmax (the bound at a grazed horizontal tangent; a pixel
+/// is ~3e-3·ρmax), also on the critical heights themselves and on rows in
+/// no particular order.
 #[test]
 fn raster_rows_are_the_sweeps_intervals() {
     for (d3, d4, r2) in [
@@ -436,7 +437,7 @@ fn raster_rows_are_the_sweeps_intervals() {
                 assert_eq!(f.2, e.2, "({d3}, {d4}, {r2}) z = {z}: counts");
                 for (u, v) in [(f.0, e.0), (f.1, e.1)] {
                     assert!(
-                        u == v || (u - v).abs() <= 1e-5 * rm,
+                        u == v || (u - v).abs() <= 4e-5 * rm,
                         "({d3}, {d4}, {r2}) z = {z}: ρ {u} against {v}"
                     );
                 }

@@ -242,7 +242,8 @@ impl AspectMap {
             .iter()
             .map(|&x| {
                 let t = wrap(x);
-                if t > before {
+                // (a search after a θ3 that is not a number, too)
+                if t > before || before.is_nan() || t.is_nan() {
                     k = column.iter().rposition(|&(s, _)| s <= t);
                 } else {
                     while let Some(i) = k {

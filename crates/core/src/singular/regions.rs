@@ -547,9 +547,10 @@ impl Sweep {
     }
 
     /// [`Sweep::intervals_at`] for every height of `zs`, to a drawing's
-    /// accuracy: the curves' heights within `1e-9·ρmax` of each row (ρ off
-    /// by far less than a pixel, even where a row grazes a horizontal
-    /// tangent, ~`√(1e-9)·ρmax`). A piece met by a row is solved once (an
+    /// accuracy: the curves' heights within `1e-9·ρmax` of each row, so ρ
+    /// is off by about `1e-9·ρmax·|dρ/dz|` — at most ~`√(1e-9)·ρmax ≈
+    /// 3e-5·ρmax` where a row grazes a horizontal tangent, a hundredth of a
+    /// pixel. A piece met by a row is solved once (an
     /// interval's right end is the next one's left end), from its root on
     /// the row before — `zs` in order (a raster's rows) take one or two
     /// evaluations of the curve per piece and row, against about six for
@@ -561,22 +562,28 @@ impl Sweep {
         let rho_of = |p: usize, z: f64, last: &mut Vec<Option<(f64, f64, f64)>>| {
             let piece = &self.pieces[p];
             let (lo, hi) = (piece.t0.min(piece.t1), piece.t0.max(piece.t1));
-            let start = match last[p] {
+            let guess = match last[p] {
                 // a Newton step from the last root
                 Some((zl, t, dz)) if dz != 0.0 => (t + (z - zl) / dz).clamp(lo, hi),
                 Some((_, t, _)) => t,
-                None => {
+                None => f64::NAN,
+            };
+            let start = match guess {
+                g if g.is_finite() => g,
+                _ => {
                     let (zmin, zmax) = (piece.zmin(), piece.zmax());
                     let (a, b) = if piece.z0 < piece.z1 {
                         (piece.t0, piece.t1)
                     } else {
                         (piece.t1, piece.t0)
                     };
-                    a + (b - a) * ((z - zmin) / (zmax - zmin)).clamp(0.0, 1.0)
+                    let f = ((z - zmin) / (zmax - zmin)).clamp(0.0, 1.0);
+                    a + (b - a) * if f.is_finite() { f } else { 0.5 }
                 }
             };
             let (rho, t, dz) = piece.rho_near(&self.man, z, start, tol);
-            last[p] = Some((z, t, dz));
+            // (a root that is not a number is not a start for the next row)
+            last[p] = t.is_finite().then_some((z, t, dz));
             rho
         };
         zs.iter()

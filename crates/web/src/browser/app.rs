@@ -41,8 +41,8 @@ pub struct App {
     pub(crate) messages: u64,
     /// The pending round of the engine's warm-up (dropped: cancelled).
     pub(crate) warm_timer: Option<Timeout>,
-    /// The workers whose warm-up is over.
-    pub(crate) warm_workers: usize,
+    /// Which workers' warm-ups are over.
+    pub(crate) warm_workers: Vec<bool>,
     /// The URL's write, after the frame.
     pub(crate) url: crate::browser::url::Shared,
 }

@@ -41,7 +41,7 @@ pub fn install() -> Result<(), String> {
         press_boxes: Vec::new(),
         messages: 0,
         warm_timer: None,
-        warm_workers: 0,
+        warm_workers: Vec::new(),
         url: crate::browser::url::Url::new(Rc::new(|| {})),
     }));
     // once the URL is written the page is ready again

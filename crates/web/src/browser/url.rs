@@ -45,6 +45,9 @@ pub(crate) struct Url {
     /// The task that writes: after the frame, or `FALLBACK_MS` after the
     /// request.
     timer: Option<Timeout>,
+    /// The hash last pushed, as the browser reads it back (its
+    /// `hashchange` is the page's own echo).
+    pushed: Option<String>,
 }
 
 impl Url {
@@ -56,6 +59,7 @@ impl Url {
             frame: None,
             requested: false,
             timer: None,
+            pushed: None,
         }))
     }
 
@@ -68,6 +72,29 @@ impl Url {
     pub(crate) fn idle(&self) -> bool {
         self.pending.is_none()
     }
+}
+
+/// A `hashchange` to `hash`: `true` when it is the page's own push coming
+/// back (then nothing is to be done). Anything else is a navigation (Back,
+/// Forward, a typed URL): a write still pending would undo it, and is
+/// dropped (the state follows the navigation).
+pub(crate) fn navigated(url: &Shared, hash: &str) -> bool {
+    let Ok(mut a) = url.try_borrow_mut() else {
+        return false;
+    };
+    if a.pushed.as_deref() == Some(hash) {
+        a.pushed = None;
+        return true;
+    }
+    a.pushed = None;
+    a.pending = None;
+    a.timer = None;
+    false
+}
+
+/// Writes a pending hash now (the page is being left).
+pub(crate) fn flush_now(url: &Shared) {
+    flush(url);
 }
 
 /// Asks for `hash` in the URL: a new history entry when `push`, else the
@@ -95,7 +122,7 @@ pub(crate) fn write(url: &Shared, hash: String, push: bool) {
         now
     };
     if let Some(w) = first {
-        apply(&w);
+        apply(url, &w);
     }
     request_frame(url);
 }
@@ -149,7 +176,7 @@ fn flush(url: &Shared) {
         Err(_) => return,
     };
     if let Some(w) = w {
-        apply(&w);
+        apply(url, &w);
     }
     let written = url.try_borrow().map(|u| u.written.clone());
     if let Ok(f) = written {
@@ -157,12 +184,21 @@ fn flush(url: &Shared) {
     }
 }
 
-fn apply(w: &Write) {
+fn apply(url: &Shared, w: &Write) {
     let Some(window) = web_sys::window() else {
         return;
     };
     if w.push {
-        let _ = window.location().set_hash(&w.hash[1..]);
+        let location = window.location();
+        if location.hash().ok().as_deref() == Some(w.hash.as_str()) {
+            return; // already there: no entry, no echo
+        }
+        let _ = location.set_hash(&w.hash[1..]);
+        // as the browser spells it (percent-encoded): its echo will match
+        let back = location.hash().ok();
+        if let Ok(mut a) = url.try_borrow_mut() {
+            a.pushed = back;
+        }
     } else if let Ok(h) = window.history() {
         let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&w.hash));
     }

@@ -7,8 +7,8 @@
 //! rounds the optimising compiler starts at about the tenth click, on the
 //! page's two cores, and clicks 10–16 took 30–100 ms instead of 10–20. The
 //! rounds run between events, 10–15 ms each, 25 ms apart (≈ 1.3 s in all),
-//! and stop at the first message the page receives (a click warms the
-//! engine itself). When they are over
+//! and stop at the first message the page receives or the first key,
+//! press, wheel or scroll (a click warms the engine itself). When they are over
 //! `body[data-engine]` is `warm`; the workers warm their own engines from
 //! their start (`body[data-workers]` once all have: with both, a settled
 //! page, for the latency test).
@@ -50,7 +50,21 @@ pub fn start(app: &Shared) {
         })
     };
     match warm {
-        Some(w) => schedule(app, w),
+        Some(w) => {
+            // input that sends no message (typing in a field, scrolling, the
+            // wheel off the map) stops the warm-up too
+            if let Some(win) = web_sys::window() {
+                let win: web_sys::EventTarget = win.into();
+                for name in ["keydown", "pointerdown", "wheel", "scroll"] {
+                    crate::browser::events::listen(app, &win, name, true, |app, _| {
+                        if let Ok(mut a) = app.try_borrow_mut() {
+                            a.messages += 1;
+                        }
+                    });
+                }
+            }
+            schedule(app, w);
+        }
         None => done(app),
     }
 }

@@ -85,7 +85,16 @@ pub fn attach(app: &Shared) -> Result<(), String> {
         let h = web_sys::window()
             .and_then(|w| w.location().hash().ok())
             .unwrap_or_default();
-        dispatch(app, Msg::Hash(h));
+        // the page's own write coming back changes nothing
+        let url = app.borrow().url.clone();
+        if !crate::browser::url::navigated(&url, &h) {
+            dispatch(app, Msg::Hash(h));
+        }
+    });
+    // a URL write still waiting for its frame is made before the page goes
+    listen(app, &win, "pagehide", true, |app, _| {
+        let url = app.borrow().url.clone();
+        crate::browser::url::flush_now(&url);
     });
     on(app, "apply", "click", |app, _| {
         let m = apply_msg(&app.borrow().screen.doc);

@@ -10,6 +10,12 @@ use web_sys::MessageEvent;
 /// The workers' listeners.
 pub fn attach(app: &Shared) {
     let workers = app.borrow().workers.clone();
+    if workers.is_empty() {
+        // no workers (none could start): none to wait for
+        if let Some(b) = app.borrow().screen.doc.body() {
+            let _ = b.dataset().set("workers", WARM);
+        }
+    }
     for (k, w) in workers.iter().enumerate() {
         listen(app, &w.clone().into(), "message", true, move |app, e| {
             let Some(m) = e.dyn_ref::<MessageEvent>() else {
@@ -18,7 +24,7 @@ pub fn attach(app: &Shared) {
             // a reply that cannot be read stops what the worker was
             // computing, with a message (its values would never arrive)
             if m.data().as_string().as_deref() == Some(WARM) {
-                one_warm(app);
+                one_warm(app, k);
                 return;
             }
             let reply = m
@@ -39,7 +45,7 @@ pub fn attach(app: &Shared) {
         // the worker's script failed to load or to run: it will not answer
         listen(app, &w.clone().into(), "error", true, move |app, _| {
             dispatch(app, Msg::WorkerDied(k));
-            one_warm(app);
+            one_warm(app, k);
         });
     }
 }
@@ -48,15 +54,18 @@ pub fn attach(app: &Shared) {
 /// is over.
 const WARM: &str = "warm";
 
-/// One more worker is warm (or will never be: it stopped); after the last
-/// one, `body[data-workers]` is `warm` (a settled page, for the latency
-/// test).
-fn one_warm(app: &Shared) {
+/// Worker `k` is warm (or will never be: it stopped); once every one is,
+/// `body[data-workers]` is `warm` (a settled page, for the latency test).
+fn one_warm(app: &Shared, k: usize) {
     let Ok(mut a) = app.try_borrow_mut() else {
         return;
     };
-    a.warm_workers += 1;
-    if a.warm_workers >= a.workers.len() {
+    let n = a.workers.len();
+    a.warm_workers.resize(n, false);
+    if let Some(w) = a.warm_workers.get_mut(k) {
+        *w = true;
+    }
+    if a.warm_workers.iter().all(|&w| w) {
         if let Some(b) = a.screen.doc.body() {
             let _ = b.dataset().set("workers", WARM);
         }

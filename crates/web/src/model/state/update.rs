@@ -152,12 +152,6 @@ fn path_msg(s: &mut PageState, msg: Msg, now: f64) -> Update {
 /// The URL hash (on load, typed, the back button): the manipulator, the
 /// tour step, the design study, the path and the view keys.
 fn on_hash(s: &mut PageState, h: &str, now: f64) -> Update {
-    // the page's own write coming back (`hashchange` follows every
-    // `WriteHash`): the state already is what it says, and reading it again
-    // would only cost the click its frame
-    if h == s.hash() {
-        return Update::default();
-    }
     // a deep link to a tour step (`#tour=N` alone) sets the step's state
     let step = crate::model::tour::from_hash(h);
     let asks_tour = h
