@@ -36,6 +36,18 @@ pub struct AspectMap {
     degenerate: Option<(Vec<f64>, Vec<f64>)>,
 }
 
+/// θ3 mod 2π, in [0, 2π): a raster's θ3 ∈ [−π, π] needs no division (the
+/// same value as `rem_euclid` there, which is a call to `fmod` in wasm).
+fn turn(theta3: f64) -> f64 {
+    if (0.0..2.0 * PI).contains(&theta3) {
+        theta3
+    } else if (-2.0 * PI..0.0).contains(&theta3) {
+        theta3 + 2.0 * PI
+    } else {
+        theta3.rem_euclid(2.0 * PI)
+    }
+}
+
 impl AspectMap {
     /// Builds the labelling (exact sweep, see the module doc).
     pub fn new(man: &Manipulator) -> AspectMap {
@@ -204,15 +216,7 @@ impl AspectMap {
 
     /// Label of θ3 in a column from [`AspectMap::column`].
     pub fn label_in_column(column: &[(f64, usize)], theta3: f64) -> usize {
-        // θ3 mod 2π; a raster's θ3 ∈ [−π, π] needs no division (the same
-        // value as `rem_euclid` there, which is a call to `fmod` in wasm)
-        let t = if (0.0..2.0 * PI).contains(&theta3) {
-            theta3
-        } else if (-2.0 * PI..0.0).contains(&theta3) {
-            theta3 + 2.0 * PI
-        } else {
-            theta3.rem_euclid(2.0 * PI)
-        };
+        let t = turn(theta3);
         match column.iter().rposition(|&(s, _)| s <= t) {
             Some(k) => column[k].1,
             None => column.last().map(|c| c.1).unwrap_or(0),
@@ -224,15 +228,6 @@ impl AspectMap {
     /// descends (a raster's rows, top to bottom: a comparison or two per
     /// row) and by a search where it jumps up (the wrap at θ3 = 0).
     pub fn column_labels(column: &[(f64, usize)], theta3: &[f64]) -> Vec<usize> {
-        let wrap = |x: f64| {
-            if (0.0..2.0 * PI).contains(&x) {
-                x
-            } else if (-2.0 * PI..0.0).contains(&x) {
-                x + 2.0 * PI
-            } else {
-                x.rem_euclid(2.0 * PI)
-            }
-        };
         let last = column.last().map_or(0, |c| c.1);
         // `k`: the last start at or below the previous row's t (None: below
         // every start, the label of the last arc)
@@ -241,7 +236,7 @@ impl AspectMap {
         theta3
             .iter()
             .map(|&x| {
-                let t = wrap(x);
+                let t = turn(x);
                 // (a search after a θ3 that is not a number, too)
                 if t > before || before.is_nan() || t.is_nan() {
                     k = column.iter().rposition(|&(s, _)| s <= t);

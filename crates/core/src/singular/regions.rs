@@ -53,6 +53,23 @@ impl Piece {
     fn zmax(&self) -> f64 {
         self.z0.max(self.z1)
     }
+    /// The piece's ends in the order of increasing z: `(θ2 at the lower
+    /// end, θ2 at the upper end)`.
+    fn rising(&self) -> (f64, f64) {
+        if self.z0 < self.z1 {
+            (self.t0, self.t1)
+        } else {
+            (self.t1, self.t0)
+        }
+    }
+
+    /// θ2 at `z` (inside the piece's z-range) by linear interpolation between
+    /// the ends: the start of the root finders.
+    fn linear_guess(&self, z: f64) -> f64 {
+        let (a, b) = self.rising();
+        a + (b - a) * (z - self.zmin()) / (self.zmax() - self.zmin())
+    }
+
     /// ρ where the piece meets the height `z` (clamped to the piece's range).
     pub fn rho_at(&self, man: &Manipulator, z: f64) -> f64 {
         image(man, self.branch, self.t_at(man, z))[0]
@@ -120,12 +137,8 @@ impl Piece {
             return if self.z0 >= self.z1 { self.t0 } else { self.t1 };
         }
         // bracket [a, b] with fa < 0 < fb in the direction of increasing z
-        let (mut a, mut b) = if self.z0 < self.z1 {
-            (self.t0, self.t1)
-        } else {
-            (self.t1, self.t0)
-        };
-        let mut t = a + (b - a) * (z - self.zmin()) / (self.zmax() - self.zmin());
+        let (mut a, mut b) = self.rising();
+        let mut t = self.linear_guess(z);
         // Newton only while it stays in the bracket and at least halves the
         // step of the iteration before (rtsafe): near the axis z' has a
         // spike, where a tiny Newton step does not mean a nearby root
@@ -161,27 +174,24 @@ impl Piece {
         }
         t
     }
-}
 
-impl Piece {
     /// ρ where the piece meets the height `z` to a drawing's accuracy: the
-    /// root of `z(t) − z` from the guess `start` (a θ2 inside the piece),
-    /// stopped once `|z(t) − z| ≤ tol`; returns `(ρ, t, dz/dθ2)` at that t.
-    /// Newton steps are kept inside the piece's bracket (bisection
-    /// otherwise), as in [`Piece::t_at`]. From the root of a nearby height
-    /// (the row above), one or two evaluations.
-    fn rho_near(&self, man: &Manipulator, z: f64, start: f64, tol: f64) -> (f64, f64, f64) {
+    /// root of `z(t) − z` from the guess `start` (a θ2 inside the piece; the
+    /// linear guess when there is none or it is not a number), stopped once
+    /// `|z(t) − z| ≤ tol`; returns `(ρ, t, dz/dθ2)` at that t. Newton steps
+    /// are kept inside the piece's bracket (bisection otherwise), as in
+    /// [`Piece::t_at`]. From the root of a nearby height (the row above),
+    /// one or two evaluations.
+    fn rho_near(&self, man: &Manipulator, z: f64, start: Option<f64>, tol: f64) -> (f64, f64, f64) {
         if z <= self.zmin() || z >= self.zmax() {
             let t = self.t_at(man, z);
             let ([rho, _], [_, dz]) = crate::singular::image_and_velocity(man, self.branch, t);
             return (rho, t, dz);
         }
-        let (mut a, mut b) = if self.z0 < self.z1 {
-            (self.t0, self.t1)
-        } else {
-            (self.t1, self.t0)
-        };
-        let mut t = start;
+        let (mut a, mut b) = self.rising();
+        let mut t = start
+            .filter(|s| s.is_finite())
+            .unwrap_or_else(|| self.linear_guess(z));
         for _ in 0..100 {
             let ([rho, zt], [_, dz]) = crate::singular::image_and_velocity(man, self.branch, t);
             let f = zt - z;
@@ -562,25 +572,14 @@ impl Sweep {
         let rho_of = |p: usize, z: f64, last: &mut Vec<Option<(f64, f64, f64)>>| {
             let piece = &self.pieces[p];
             let (lo, hi) = (piece.t0.min(piece.t1), piece.t0.max(piece.t1));
-            let guess = match last[p] {
-                // a Newton step from the last root
-                Some((zl, t, dz)) if dz != 0.0 => (t + (z - zl) / dz).clamp(lo, hi),
-                Some((_, t, _)) => t,
-                None => f64::NAN,
-            };
-            let start = match guess {
-                g if g.is_finite() => g,
-                _ => {
-                    let (zmin, zmax) = (piece.zmin(), piece.zmax());
-                    let (a, b) = if piece.z0 < piece.z1 {
-                        (piece.t0, piece.t1)
-                    } else {
-                        (piece.t1, piece.t0)
-                    };
-                    let f = ((z - zmin) / (zmax - zmin)).clamp(0.0, 1.0);
-                    a + (b - a) * if f.is_finite() { f } else { 0.5 }
+            // a Newton step from the last root
+            let start = last[p].map(|(zl, t, dz)| {
+                if dz != 0.0 {
+                    (t + (z - zl) / dz).clamp(lo, hi)
+                } else {
+                    t
                 }
-            };
+            });
             let (rho, t, dz) = piece.rho_near(&self.man, z, start, tol);
             // (a root that is not a number is not a start for the next row)
             last[p] = t.is_finite().then_some((z, t, dz));
