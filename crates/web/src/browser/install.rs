@@ -42,7 +42,7 @@ pub fn install() -> Result<(), String> {
         messages: 0,
         warm_timer: None,
         warm_workers: Vec::new(),
-        url: crate::browser::url::Url::new(Rc::new(|| {})),
+        url: crate::browser::url::Url::new(),
     }));
     // once the URL is written the page is ready again
     let app2 = app.clone();

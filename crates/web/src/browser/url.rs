@@ -51,11 +51,12 @@ pub(crate) struct Url {
 }
 
 impl Url {
-    /// No write pending; `written` is called after each write.
-    pub(crate) fn new(written: Rc<dyn Fn()>) -> Shared {
+    /// No write pending; nothing called after a write until
+    /// [`Url::on_written`].
+    pub(crate) fn new() -> Shared {
         Rc::new(RefCell::new(Url {
             pending: None,
-            written,
+            written: Rc::new(|| {}),
             frame: None,
             requested: false,
             timer: None,
@@ -90,11 +91,6 @@ pub(crate) fn navigated(url: &Shared, hash: &str) -> bool {
     a.pending = None;
     a.timer = None;
     false
-}
-
-/// Writes a pending hash now (the page is being left).
-pub(crate) fn flush_now(url: &Shared) {
-    flush(url);
 }
 
 /// Asks for `hash` in the URL: a new history entry when `push`, else the
@@ -166,8 +162,9 @@ fn after_frame(url: &Shared) {
     }
 }
 
-/// Writes the pending hash; the page is ready again.
-fn flush(url: &Shared) {
+/// Writes the pending hash (also now, when the page is being left); the
+/// page is ready again.
+pub(crate) fn flush(url: &Shared) {
     let w = match url.try_borrow_mut() {
         Ok(mut a) => {
             a.timer = None;

@@ -8,8 +8,8 @@
 //! page's two cores, and clicks 10–16 took 30–100 ms instead of 10–20. The
 //! rounds run between events, 10–15 ms each, 25 ms apart (≈ 1.3 s in all),
 //! and stop at the first message the page receives or the first key,
-//! press, wheel or scroll (a click warms the engine itself). When they are over
-//! `body[data-engine]` is `warm`; the workers warm their own engines from
+//! press, wheel or scroll (a click warms the engine itself). When they are
+//! over `body[data-engine]` is `warm`; the workers warm their own engines from
 //! their start (`body[data-workers]` once all have: with both, a settled
 //! page, for the latency test).
 

@@ -94,7 +94,7 @@ pub fn attach(app: &Shared) -> Result<(), String> {
     // a URL write still waiting for its frame is made before the page goes
     listen(app, &win, "pagehide", true, |app, _| {
         let url = app.borrow().url.clone();
-        crate::browser::url::flush_now(&url);
+        crate::browser::url::flush(&url);
     });
     on(app, "apply", "click", |app, _| {
         let m = apply_msg(&app.borrow().screen.doc);

@@ -1,7 +1,7 @@
 //! The web workers' replies (one JSON string each) and failures.
 
 use super::listen;
-use crate::browser::app::{dispatch, Shared};
+use crate::browser::app::{dispatch, App, Shared};
 use crate::model::state::Msg;
 use crate::model::wire::FromWorker;
 use wasm_bindgen::JsCast;
@@ -10,12 +10,8 @@ use web_sys::MessageEvent;
 /// The workers' listeners.
 pub fn attach(app: &Shared) {
     let workers = app.borrow().workers.clone();
-    if workers.is_empty() {
-        // no workers (none could start): none to wait for
-        if let Some(b) = app.borrow().screen.doc.body() {
-            let _ = b.dataset().set("workers", WARM);
-        }
-    }
+    // no workers (none could start): none to wait for
+    publish_warm(&app.borrow());
     for (k, w) in workers.iter().enumerate() {
         listen(app, &w.clone().into(), "message", true, move |app, e| {
             let Some(m) = e.dyn_ref::<MessageEvent>() else {
@@ -65,7 +61,12 @@ fn one_warm(app: &Shared, k: usize) {
     if let Some(w) = a.warm_workers.get_mut(k) {
         *w = true;
     }
-    if a.warm_workers.iter().all(|&w| w) {
+    publish_warm(&a);
+}
+
+/// `body[data-workers]` is `warm` once every worker's warm-up is over.
+fn publish_warm(a: &App) {
+    if a.warm_workers.len() == a.workers.len() && a.warm_workers.iter().all(|&w| w) {
         if let Some(b) = a.screen.doc.body() {
             let _ = b.dataset().set("workers", WARM);
         }
